@@ -1,0 +1,42 @@
+# orientlab — orientation representation, shown live and tested offscreen.
+# Layers (each knows only the ones below it): orient (math) → scene (state + JSON)
+# → render (GL 3.3 core) → front ends (window, offscreen, CLI), one binary build/orientlab.
+cmake_minimum_required(VERSION 3.25)
+project(orientlab VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ORIENTLAB_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(ORIENTLAB_BUILD_TESTS "Build the test suite" ON)
+option(ORIENTLAB_BUILD_BENCHMARKS "Build the Google Benchmark harness" ON)
+
+# Every target of ours links this: warnings are errors of taste, not build breakers,
+# but the tree is kept clean at -Wall -Wextra -Wpedantic.
+add_library(orientlab_options INTERFACE)
+target_compile_options(orientlab_options INTERFACE -Wall -Wextra -Wpedantic)
+if(ORIENTLAB_SANITIZE)
+  target_compile_options(orientlab_options INTERFACE
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(orientlab_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(dependencies)
+
+# Everything the program produces sits at the top of the build tree: build/orientlab
+# and the image plugin beside it.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+add_subdirectory(src)
+
+if(ORIENTLAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

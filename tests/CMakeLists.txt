@@ -1,0 +1,6 @@
+# Each area adds its own tests; `ctest` (through scripts/test.sh) runs them all.
+foreach(area orient cli scene render image golden window bench)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()
