@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "app/window.hpp"
 #include "cli/command.hpp"
 
 namespace {
@@ -9,6 +10,7 @@ namespace {
 // The table of sub-commands. Add one line per sub-command, nothing else here.
 constexpr cli::Command kCommands[] = {
     {"help", "show this list", nullptr},
+    {"window", "the interactive demo (the default): drag the airplane, pick the representation", run_window},
 };
 
 int print_usage(std::FILE* out) {

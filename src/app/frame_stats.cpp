@@ -1,0 +1,64 @@
+#include "app/frame_stats.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <sstream>
+
+#include <unistd.h>
+
+namespace app {
+
+double ms_since_process_start() {
+  // Field 22 of /proc/self/stat: start time in clock ticks after boot; CLOCK_BOOTTIME is the same
+  // clock, so the difference is the process' age including dynamic loading before main().
+  std::ifstream in("/proc/self/stat");
+  std::string line;
+  if (!std::getline(in, line)) return -1.0;
+  const auto close = line.rfind(')');  // the command name may contain spaces
+  if (close == std::string::npos) return -1.0;
+  std::istringstream rest(line.substr(close + 2));
+  std::string field;
+  unsigned long long start_ticks = 0;
+  for (int i = 3; i <= 22 && rest >> field; ++i)
+    if (i == 22) start_ticks = std::stoull(field);
+  timespec now{};
+  clock_gettime(CLOCK_BOOTTIME, &now);
+  const double ticks = static_cast<double>(sysconf(_SC_CLK_TCK));
+  const double now_ms = static_cast<double>(now.tv_sec) * 1e3 + static_cast<double>(now.tv_nsec) * 1e-6;
+  return now_ms - static_cast<double>(start_ticks) / ticks * 1e3;
+}
+
+FrameStats::FrameStats() : last_(Clock::now()) {}
+
+void FrameStats::frame_presented() {
+  const Clock::time_point now = Clock::now();
+  if (frames_ == 0) first_frame_ms_ = ms_since_process_start();
+  else times_ms_.push_back(std::chrono::duration<double, std::milli>(now - last_).count());
+  last_ = now;
+  ++frames_;
+}
+
+double FrameStats::percentile_ms(double p) const {
+  if (times_ms_.size() < 2) return 0.0;
+  std::vector<double> sorted = times_ms_;
+  std::sort(sorted.begin(), sorted.end());
+  const double rank = std::ceil(p / 100.0 * static_cast<double>(sorted.size()));
+  const std::size_t i = static_cast<std::size_t>(std::clamp(rank, 1.0, static_cast<double>(sorted.size()))) - 1;
+  return sorted[i];
+}
+
+std::string FrameStats::summary(const std::string& gl_description, int width, int height) const {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "frame-stats: %ld frames at %dx%d on %s\n"
+                "frame-stats: frame time p50 %.2f ms, p95 %.2f ms, p99 %.2f ms\n"
+                "frame-stats: start to first frame %.0f ms\n",
+                frames_, width, height, gl_description.c_str(), percentile_ms(50), percentile_ms(95),
+                percentile_ms(99), first_frame_ms_);
+  return buf;
+}
+
+}  // namespace app

@@ -1,0 +1,34 @@
+#pragma once
+// --frame-stats (issue 4 §6): frame-time percentiles and the start-up time, measured in the real
+// loop. A benchmark figure printed at exit, never a timed assertion in a test.
+#include <chrono>
+#include <string>
+#include <vector>
+
+namespace app {
+
+class FrameStats {
+ public:
+  using Clock = std::chrono::steady_clock;
+  FrameStats();
+  // Call once per presented frame (after the buffer swap).
+  void frame_presented();
+  long frames() const { return frames_; }
+  // "p" in [0, 100] of the frame times in ms (nearest-rank); 0 with fewer than 2 frames.
+  double percentile_ms(double p) const;
+  // From process start (the kernel's start time, 10 ms resolution) to the first presented frame.
+  double start_to_first_frame_ms() const { return first_frame_ms_; }
+  // The summary printed at exit.
+  std::string summary(const std::string& gl_description, int width, int height) const;
+
+ private:
+  Clock::time_point last_;
+  std::vector<double> times_ms_;
+  long frames_ = 0;
+  double first_frame_ms_ = -1.0;
+};
+
+// Milliseconds since this process started (/proc/self/stat), or -1 if unknown.
+double ms_since_process_start();
+
+}  // namespace app

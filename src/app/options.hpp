@@ -1,0 +1,36 @@
+#pragma once
+// The window's start-up options (issue 4 §1 and §6). parse_options never exits: it returns the
+// options, or throws OptionsError with CLI11's message (exit 2), or sets help_shown.
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+namespace app {
+
+struct Options {
+  std::string scene_path;             // --scene F.json (empty: the built-in airplane scene)
+  std::string mesh_path;              // --mesh F.obj (overrides the scene's mesh)
+  std::optional<int> width, height;   // --size WxH (screen coordinates); default from the scene / 1280×720
+  bool fullscreen = false;            // --fullscreen
+  bool vsync = true;                  // --no-vsync turns it off (for --frame-stats)
+  long quit_after_frames = -1;        // --quit-after-frames N (−1: run until closed)
+  std::string screenshot_on_quit;     // --screenshot-on-quit F.png (what the window shows, UI included)
+  bool screenshot_no_ui = false;      // --screenshot-no-ui: that screenshot without the panels
+  bool frame_stats = false;           // --frame-stats: p50/p95/p99 frame time in ms at exit
+  bool print_state_on_quit = false;   // --print-state-on-quit: the state as JSON on stdout (for tests)
+  std::string screenshots_dir = "screenshots";  // --screenshots-dir DIR (S / F12 / the button)
+  std::optional<float> ui_scale;      // --ui-scale S (overrides the remembered one, not saved)
+  bool no_settings = false;           // --no-settings: neither read nor write ~/.config/orientlab
+  bool help_shown = false;
+};
+
+struct OptionsError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+Options parse_options(int argc, char** argv);
+
+// "1280x720" → (1280, 720); throws OptionsError for anything else (each side 1 … 16384).
+void parse_size(const std::string& text, int& width, int& height);
+
+}  // namespace app

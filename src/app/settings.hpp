@@ -1,0 +1,23 @@
+#pragma once
+// What the demo remembers between runs: the UI scale chosen with Ctrl +/− for the projector in
+// this room. Stored as JSON in $XDG_CONFIG_HOME/orientlab/settings.json (~/.config/... by default).
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace app {
+
+struct Settings {
+  float ui_scale = 0.0f;  // 0: not chosen yet (the app picks one from the window size and DPI)
+  std::string screenshots_dir;  // last folder chosen in the panel (empty: the default)
+};
+
+std::filesystem::path settings_path();  // empty if neither XDG_CONFIG_HOME nor HOME is set
+
+// A missing file gives defaults; an unreadable or malformed one gives defaults and a one-line
+// warning in *warning (the demo must start anyway, in front of 200 students).
+Settings load_settings(const std::filesystem::path& path, std::string* warning);
+// Atomic (temporary file, then rename). Returns false with a message on failure.
+bool save_settings(const std::filesystem::path& path, const Settings& s, std::string* error);
+
+}  // namespace app

@@ -1,0 +1,63 @@
+#pragma once
+// The interactive demo's GL 3.3 core context: a GLFW window. Same spirit as the offscreen contexts
+// (offscreen_context.hpp): construct it and it is current with glad loaded; destroy it and it is gone.
+// It knows nothing about what is drawn.
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+struct GLFWwindow;
+
+namespace platform {
+
+// There is no display to open a window on (no DISPLAY / WAYLAND_DISPLAY, or GLFW could not reach
+// it). what() is one line naming the cause; the caller adds where to go instead.
+class NoDisplayError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct WindowOptions {
+  std::string title = "orientlab";
+  int width = 1280;    // screen coordinates (GLFW scales them on high-DPI if the platform does)
+  int height = 720;
+  bool fullscreen = false;  // on the primary monitor, at its current video mode
+  bool vsync = true;
+};
+
+class GlfwWindow {
+ public:
+  // Throws NoDisplayError when there is no display, std::runtime_error for any other failure
+  // (e.g. no GL 3.3 core), with GLFW's own description of the error.
+  explicit GlfwWindow(const WindowOptions& options);
+  ~GlfwWindow();
+  GlfwWindow(const GlfwWindow&) = delete;
+  GlfwWindow& operator=(const GlfwWindow&) = delete;
+
+  GLFWwindow* handle() const { return window_; }
+  void make_current();  // also reloads glad for this context
+  void set_vsync(bool on);
+
+  bool should_close() const;
+  void request_close();
+  void swap_buffers();
+
+  // Sizes: the framebuffer is in pixels (what GL draws), the window in screen coordinates
+  // (what the cursor reports). They differ on high-DPI displays. Either may be 0 when minimized.
+  void framebuffer_size(int& width, int& height) const;
+  void window_size(int& width, int& height) const;
+  // The monitor's content scale (1 on a normal display, 2 on a typical high-DPI one).
+  float content_scale() const;
+
+  // GL_RENDERER / GL_VERSION, for --frame-stats and bug reports.
+  std::string description() const;
+
+ private:
+  GLFWwindow* window_ = nullptr;
+};
+
+// Whether a display looks reachable at all (DISPLAY or WAYLAND_DISPLAY set); a cheap check before
+// GLFW is even initialised, so the error can name the cause.
+bool display_variables_set();
+
+}  // namespace platform
