@@ -1,0 +1,147 @@
+#pragma once
+// Euler angles (slide "Euler Angles"): three sequential rotations about coordinate axes, in any of
+// the 12 sequences, intrinsic (upper case) or extrinsic (lower case) — the 24 conventions, with
+// exactly scipy's from_euler / as_euler semantics:
+//   intrinsic ABC (rotating axes):  R = R_A(a1) · R_B(a2) · R_C(a3)
+//   extrinsic abc (fixed axes):     R = R_c(a3) · R_b(a2) · R_a(a1)
+// "Composition of rotations and vector rotations resort to converting back to matrix
+// representation" — compose.hpp does exactly that.
+#include <cmath>
+
+#include "orient/euler_sequence.hpp"
+#include "orient/quat_matrix.hpp"
+#include "orient/quaternion.hpp"
+#include "orient/scalar.hpp"
+#include "orient/types.hpp"
+
+namespace orient {
+
+// The middle angle within this many radians of its singular value (±π/2 Tait–Bryan, 0 or π
+// proper) counts as gimbal lock (the same threshold as scipy).
+inline constexpr double kGimbalLockThreshold = 1e-7;
+
+template <class T>
+inline Vec3<T> basis_vector(Axis a) {
+  Vec3<T> e(T(0));
+  e[static_cast<int>(a)] = T(1);
+  return e;
+}
+
+// R_x, R_y, R_z by angle a (right-handed, active): with (i, j, k) a cyclic order starting at the
+// axis, R e_j = c e_j + s e_k and R e_k = −s e_j + c e_k.
+template <class T>
+inline Mat3<T> elementary_matrix(Axis axis, T a) {
+  using std::cos;
+  using std::sin;
+  const int i = static_cast<int>(axis), j = (i + 1) % 3, k = (i + 2) % 3;
+  const T c = cos(a), s = sin(a);
+  Mat3<T> m(T(0));
+  m[i][i] = T(1);
+  m[j][j] = c; m[j][k] = s;
+  m[k][j] = -s; m[k][k] = c;
+  return m;
+}
+
+template <class T>
+inline Quat<T> elementary_quat(Axis axis, T a) {
+  using std::cos;
+  using std::sin;
+  Quat<T> q{cos(a * T(0.5)), T(0), T(0), T(0)};
+  const T s = sin(a * T(0.5));
+  if (axis == Axis::X) q.x = s;
+  else if (axis == Axis::Y) q.y = s;
+  else q.z = s;
+  return q;
+}
+
+// The product of three elementary matrices, in the order the convention defines (see top).
+template <class T>
+inline Mat3<T> matrix_from_euler(const Euler<T>& e) {
+  const auto& ax = e.seq.axes;
+  const Mat3<T> r1 = elementary_matrix(ax[0], e.angles[0]), r2 = elementary_matrix(ax[1], e.angles[1]),
+                r3 = elementary_matrix(ax[2], e.angles[2]);
+  return e.seq.intrinsic ? r1 * r2 * r3 : r3 * r2 * r1;
+}
+
+// The same product with elementary quaternions (Hamilton order as on "Quaternion Composition").
+template <class T>
+inline Quat<T> quat_from_euler(const Euler<T>& e) {
+  const auto& ax = e.seq.axes;
+  const Quat<T> q1 = elementary_quat(ax[0], e.angles[0]), q2 = elementary_quat(ax[1], e.angles[1]),
+                q3 = elementary_quat(ax[2], e.angles[2]);
+  return canonical(e.seq.intrinsic ? q1 * (q2 * q3) : q3 * (q2 * q1));
+}
+
+template <class T>
+struct EulerExtraction {
+  Euler<T> euler;
+  bool gimbal_lock = false;  // middle angle within kGimbalLockThreshold of its singular value
+};
+
+namespace detail {
+template <class T>
+inline T quat_component(const Quat<T>& q, int i) {
+  return i == 0 ? q.x : (i == 1 ? q.y : q.z);
+}
+}  // namespace detail
+
+// Quaternion → Euler angles of any convention, by Bernardes & Viollet (2022), "Quaternion to Euler
+// angles conversion: a direct, general and computationally efficient method" (the method of
+// scipy ≥ 1.11). Every angle comes from atan2 of a well-conditioned pair:
+//   a2 = 2·atan2(hypot(c, d), hypot(a, b)),  a1, a3 = atan2(b, a) ∓ atan2(d, c)
+// where (a, b, c, d) are the quaternion's components permuted (and, for Tait–Bryan sequences,
+// rotated by 45° in a plane) so that every sequence looks like a proper Euler one. The classic
+// a2 = asin(clamped element) loses ~1e-8 rad near gimbal lock; this stays at ~1e-16.
+// Canonical ranges: a1, a3 ∈ [−π, π]; a2 ∈ [−π/2, π/2] (Tait–Bryan) or [0, π] (proper).
+// At gimbal lock a3 = 0 and a1 carries the whole remaining rotation (scipy's rule).
+template <class T>
+inline EulerExtraction<T> euler_from_quat(const Quat<T>& q_in, const EulerSequence& seq) {
+  using std::atan2;
+  using std::sqrt;
+  const Quat<T> q = normalized(q_in);
+  const bool extrinsic = !seq.intrinsic;
+  // The method is written for extrinsic sequences; intrinsic ABC is extrinsic cba reversed.
+  int i = static_cast<int>(seq.axes[extrinsic ? 0 : 2]);
+  const int j = static_cast<int>(seq.axes[1]);
+  int k = static_cast<int>(seq.axes[extrinsic ? 2 : 0]);
+  const bool proper = i == k;
+  if (proper) k = 3 - i - j;                                  // the axis not in the sequence
+  const int sign_i = (i - j) * (j - k) * (k - i) / 2;         // +1 for an even permutation (i,j,k)
+  const T sign = T(sign_i);
+  T a, b, c, d;
+  const T qi = detail::quat_component(q, i), qj = detail::quat_component(q, j);
+  const T qk = detail::quat_component(q, k) * sign;
+  if (proper) {
+    a = q.w; b = qi; c = qj; d = qk;
+  } else {
+    a = q.w - qj; b = qi + qk; c = qj + q.w; d = qk - qi;
+  }
+  Vec3<T> ang(T(0));
+  ang[1] = T(2) * atan2(sqrt(c * c + d * d), sqrt(a * a + b * b));
+  const T lock = T(kGimbalLockThreshold);
+  const int singular = ang[1] <= lock ? 1 : (ang[1] >= kPi<T> - lock ? 2 : 0);
+  const T half_sum = atan2(b, a), half_diff = atan2(d, c);
+  const int first = extrinsic ? 0 : 2, third = extrinsic ? 2 : 0;
+  if (singular == 0) {
+    ang[first] = half_sum - half_diff;
+    ang[third] = half_sum + half_diff;
+  } else {
+    // Only a1 ± a3 is defined: put it all in the first angle of the sequence as written.
+    ang[2] = T(0);
+    ang[0] = singular == 1 ? T(2) * half_sum : T(2) * half_diff * (extrinsic ? T(-1) : T(1));
+  }
+  if (!proper) {
+    ang[third] = ang[third] * sign;
+    ang[1] = ang[1] - kPi<T> * T(0.5);
+  }
+  for (int n = 0; n < 3; ++n) ang[n] = detail::wrap_pi(ang[n]);
+  return {Euler<T>{seq, ang}, singular != 0};
+}
+
+// Matrix → Euler through Shepperd's quaternion: both steps are well conditioned.
+template <class T>
+inline EulerExtraction<T> euler_from_matrix(const Mat3<T>& m, const EulerSequence& seq) {
+  return euler_from_quat(quat_from_matrix(m), seq);
+}
+
+}  // namespace orient

@@ -1,0 +1,137 @@
+#pragma once
+// Interpolating rotations (slides "Interpolating Rotations" and "Quaternion Interpolations").
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "orient/euler.hpp"
+#include "orient/quaternion.hpp"
+#include "orient/scalar.hpp"
+#include "orient/types.hpp"
+
+namespace orient {
+
+// Slide "Interpolating Rotations": (1 − t) M1 + t M2 — the slide's "NO!". Returned raw, so the
+// demo and `orientlab interpolate --method matrix-lerp` can show it is not a rotation.
+template <class T>
+inline Mat3<T> matrix_lerp(const Mat3<T>& a, const Mat3<T>& b, T t) {
+  return (T(1) - t) * a + t * b;
+}
+
+// Lerp of the three angles (same convention for both ends; the result has a's convention).
+template <class T>
+inline Euler<T> euler_lerp(const Euler<T>& a, const Euler<T>& b, T t) {
+  return {a.seq, (T(1) - t) * a.angles + t * b.angles};
+}
+
+// Lerp of the *canonical* angles of seq extracted from qa and qb (what `--method euler-lerp` does):
+// it takes the long way round whenever an angle wraps at ±π — that is the lesson.
+template <class T>
+inline Euler<T> euler_lerp(const Quat<T>& qa, const Quat<T>& qb, T t, const EulerSequence& seq) {
+  return euler_lerp(euler_from_quat(qa, seq).euler, euler_from_quat(qb, seq).euler, t);
+}
+
+// Raw 4-vector lerp (1 − t) qA + t qB, not normalized (slide "Quaternion Operations").
+template <class T>
+inline Quat<T> lerp(const Quat<T>& qa, const Quat<T>& qb, T t) {
+  return (T(1) - t) * qa + t * qb;
+}
+
+// Slide "Quaternion Interpolations" (LERP, normalized: NLERP). Inputs of any non-zero norm are
+// normalized first. With shortest, qB is negated when qA·qB < 0 so the path is the shorter arc.
+// Throws InvalidRotation when the blend is zero (antipodal inputs, t = ½, not shortest).
+template <class T>
+inline Quat<T> nlerp(const Quat<T>& qa_in, const Quat<T>& qb_in, T t, bool shortest = true) {
+  const Quat<T> qa = normalized(qa_in);
+  Quat<T> qb = normalized(qb_in);
+  if (shortest && dot(qa, qb) < T(0)) qb = negate(qb);
+  const Quat<T> m = lerp(qa, qb, t);
+  if (!(norm(m) > T(1e-300))) throw InvalidRotation("nlerp of antipodal quaternions at t = 1/2 is undefined");
+  return normalized(m);
+}
+
+namespace detail {
+// sin(x)/x, with its Taylor series where the quotient would be 0/0 or lose digits.
+template <class T>
+inline T sinc(T x) {
+  using std::abs;
+  using std::sin;
+  if (abs(x) < T(1e-4)) {
+    const T x2 = x * x;
+    return T(1) - x2 / T(6) + x2 * x2 / T(120);
+  }
+  return sin(x) / x;
+}
+
+// A unit quaternion orthogonal (as a 4-vector) to unit q.
+template <class T>
+inline Quat<T> perpendicular(const Quat<T>& q) {
+  return {-q.x, q.w, -q.z, q.y};
+}
+}  // namespace detail
+
+// Slide "Quaternion Interpolations" (SLERP): w_A qA + w_B qB, w_A = sin((1−t)θ)/sin θ,
+// w_B = sin(tθ)/sin θ, θ the angle between qA and qB as 4-vectors — along the great arc, at
+// constant angular speed. Made exact and stable:
+//   * θ = 2·atan2(‖qA − qB‖, ‖qA + qB‖) instead of acos(qA·qB) (acos loses ~1e-8 near θ = 0);
+//   * θ ≤ π/2: the weights as (1−t)·sinc((1−t)θ)/sinc θ and t·sinc(tθ)/sinc θ, which tend to
+//     (1−t, t) as θ → 0 instead of 0/0;
+//   * θ > π/2 (only possible when not shortest): the equivalent tangent form
+//     cos(tθ) qA + sin(tθ) û, û = the unit component of qB orthogonal to qA, which stays
+//     accurate near θ = π; for exactly antipodal inputs û is any perpendicular (the arc is not
+//     unique) — the rotation still turns by 2π·t about a fixed axis.
+// Inputs of any non-zero norm are normalized first; shortest negates qB when qA·qB < 0.
+template <class T>
+inline Quat<T> slerp(const Quat<T>& qa_in, const Quat<T>& qb_in, T t, bool shortest = true) {
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  const Quat<T> qa = normalized(qa_in);
+  Quat<T> qb = normalized(qb_in);
+  if (shortest && dot(qa, qb) < T(0)) qb = negate(qb);
+  const T theta = T(2) * atan2(norm(qa - qb), norm(qa + qb));
+  if (theta <= kPi<T> * T(0.5)) {
+    const T s = detail::sinc(theta);
+    const T wa = (T(1) - t) * detail::sinc((T(1) - t) * theta) / s;
+    const T wb = t * detail::sinc(t * theta) / s;
+    return wa * qa + wb * qb;
+  }
+  Quat<T> u = qb - dot(qa, qb) * qa;
+  const T un = norm(u);
+  u = un > T(64) * std::numeric_limits<T>::epsilon() ? (T(1) / un) * u : detail::perpendicular(qa);
+  return cos(t * theta) * qa + sin(t * theta) * u;
+}
+
+// Angular speed (rad per unit t) of a rotation path t ↦ q(t) at t, by a central difference of
+// angle_between (one-sided at the ends of [0, 1]). Used to show that NLERP is faster in the middle
+// and slower near the ends while SLERP is constant (slides "Quaternion Interpolations").
+template <class Path>
+inline double angular_speed(const Path& path, double t, double h = 1e-5) {
+  const double t0 = std::max(0.0, t - 0.5 * h), t1 = std::min(1.0, t + 0.5 * h);
+  return angle_between(path(t0), path(t1)) / (t1 - t0);
+}
+
+struct SpeedProfile {
+  double min = 0, max = 0, mean = 0;
+  double max_relative_deviation = 0;  // max |speed/mean − 1| over the samples
+};
+
+// Angular speed sampled at `samples` evenly spaced t in [0, 1] (samples ≥ 2).
+template <class Path>
+inline SpeedProfile angular_speed_profile(const Path& path, int samples = 101) {
+  SpeedProfile p;
+  p.min = std::numeric_limits<double>::infinity();
+  p.max = 0;
+  double sum = 0;
+  for (int i = 0; i < samples; ++i) {
+    const double v = angular_speed(path, double(i) / double(samples - 1));
+    p.min = std::min(p.min, v);
+    p.max = std::max(p.max, v);
+    sum += v;
+  }
+  p.mean = sum / samples;
+  if (p.mean > 0) p.max_relative_deviation = std::max(p.max / p.mean - 1.0, 1.0 - p.min / p.mean);
+  return p;
+}
+
+}  // namespace orient

@@ -1,0 +1,54 @@
+#pragma once
+// The rotation taking direction v to direction w (slide "Axis-Angle Representation"):
+//   r = v̂ × ŵ,  θ = arccos(v̂ · ŵ)
+// made robust:
+//   * θ = atan2(‖v̂ × ŵ‖, v̂ · ŵ): arccos loses ~1e-8 rad for nearly parallel vectors;
+//   * parallel → the identity (axis (1,0,0), angle 0), since v̂ × ŵ = 0 has no direction;
+//   * antiparallel or within ~1e-14 of it → θ = π about an axis perpendicular to v̂ built from
+//     the coordinate axis least aligned with v̂ (v̂ × ŵ there is rounding noise);
+//   * inputs of any non-zero length (normalized); zero or non-finite → InvalidRotation.
+#include <cmath>
+#include <limits>
+
+#include "orient/axis_angle.hpp"
+#include "orient/scalar.hpp"
+#include "orient/types.hpp"
+
+namespace orient {
+
+namespace detail {
+// A unit vector perpendicular to unit u: u × e, with e the basis axis of u's smallest component.
+template <class T>
+inline Vec3<T> any_perpendicular(const Vec3<T>& u) {
+  using std::abs;
+  const T ax = abs(u.x), ay = abs(u.y), az = abs(u.z);
+  const Vec3<T> e = ax <= ay && ax <= az ? Vec3<T>(T(1), T(0), T(0))
+                                         : (ay <= az ? Vec3<T>(T(0), T(1), T(0)) : Vec3<T>(T(0), T(0), T(1)));
+  const Vec3<T> p = cross3(u, e);
+  return p / length3(p);
+}
+}  // namespace detail
+
+template <class T>
+inline AxisAngle<T> rotation_between(const Vec3<T>& v, const Vec3<T>& w) {
+  using std::atan2;
+  using std::isfinite;
+  const T lv = detail::length3(v), lw = detail::length3(w);
+  if (!isfinite(lv) || !isfinite(lw)) throw InvalidRotation("rotation_between: non-finite vector");
+  if (lv == T(0) || lw == T(0)) throw InvalidRotation("rotation_between: zero-length vector has no direction");
+  const Vec3<T> vh = v / lv, wh = w / lw;
+  const Vec3<T> r = detail::cross3(vh, wh);
+  const T s = detail::length3(r), c = detail::dot3(vh, wh);
+  const T tiny = T(64) * std::numeric_limits<T>::epsilon();
+  if (s <= tiny && c < T(0)) return {detail::any_perpendicular(vh), kPi<T>};
+  if (s == T(0)) return {Vec3<T>(T(1), T(0), T(0)), T(0)};
+  return {r / s, atan2(s, c)};
+}
+
+// The same rotation as a canonical unit quaternion.
+template <class T>
+inline Quat<T> quat_rotation_between(const Vec3<T>& v, const Vec3<T>& w) {
+  return quat_from_axis_angle(rotation_between(v, w));
+}
+
+}  // namespace orient

@@ -1,0 +1,51 @@
+#pragma once
+// Scalar helpers shared by the templated code. The math functions are called unqualified after
+// `using std::sqrt;` etc., so that std:: is used for double and orient::Counted's own overloads
+// (found by argument-dependent lookup) are used when counting operations (op_count.hpp).
+#include <cmath>
+
+#include "orient/types.hpp"
+
+namespace orient {
+
+template <class T>
+inline const T kPi = T(3.141592653589793238462643383279502884);
+
+namespace detail {
+
+using std::abs;
+using std::atan2;
+using std::cos;
+using std::sin;
+using std::sqrt;
+
+// Plain (not glm::) dot and cross products: glm's static_assert(is_iec559) would reject a counting
+// scalar, and these spell out exactly the multiplications and additions being counted.
+template <class T>
+inline T dot3(const Vec3<T>& a, const Vec3<T>& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+
+template <class T>
+inline Vec3<T> cross3(const Vec3<T>& a, const Vec3<T>& b) {
+  return Vec3<T>(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
+}
+
+template <class T>
+inline T length3(const Vec3<T>& a) {
+  return sqrt(dot3(a, a));
+}
+
+// Wrap an angle into [-pi, pi] (one step is enough for sums/differences of values in [-pi, pi]).
+template <class T>
+inline T wrap_pi(T a) {
+  if (a < -kPi<T>) a = a + T(2) * kPi<T>;
+  if (a > kPi<T>) a = a - T(2) * kPi<T>;
+  return a;
+}
+
+// Number of a scalar as a double, for error messages (Counted converts explicitly).
+inline double as_double(double v) { return v; }
+
+}  // namespace detail
+}  // namespace orient
