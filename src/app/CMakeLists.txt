@@ -7,13 +7,16 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/imgui_backend.cmake)
 
 # Pure logic, no GL and no window: unit-tested without a display.
 add_library(orientlab_app_core STATIC
-  arcball.cpp)
+  arcball.cpp
+  rep_state.cpp)
 target_include_directories(orientlab_app_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(orientlab_app_core PUBLIC orientlab_options glm::glm)
+target_link_libraries(orientlab_app_core PUBLIC orientlab_options orientlab_orient glm::glm)
 
 add_library(orientlab_app STATIC
   ../platform/glfw_window.cpp
+  frame_stats.cpp
   options.cpp
+  settings.cpp
   window_main.cpp)
 target_include_directories(orientlab_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(orientlab_app PUBLIC orientlab_options orientlab_app_core orientlab_imgui_backend

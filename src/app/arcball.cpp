@@ -4,6 +4,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "orient/rotation_between.hpp"
+
 namespace app {
 
 void Arcball::set_circle(glm::dvec2 center_px, double radius_px) {
@@ -35,21 +37,6 @@ glm::dvec3 constrain_to_axis(glm::dvec3 p, glm::dvec3 axis) {
   return glm::normalize(glm::dvec3{-axis.y, axis.x, 0.0});
 }
 
-BallRotation rotation_taking(glm::dvec3 v, glm::dvec3 w) {
-  const glm::dvec3 vn = glm::normalize(v);
-  const glm::dvec3 wn = glm::normalize(w);
-  const glm::dvec3 r = glm::cross(vn, wn);
-  const double s = glm::length(r);
-  const double c = glm::dot(vn, wn);
-  // θ = acos v̂·ŵ, but atan2(|v̂×ŵ|, v̂·ŵ) keeps full precision for the tiny per-frame increments.
-  const double theta = std::atan2(s, c);
-  if (s > 1e-15) return {r / s, theta};
-  if (c > 0.0) return {{1.0, 0.0, 0.0}, 0.0};
-  // Antiparallel: half a turn about any axis perpendicular to v.
-  const glm::dvec3 other = std::abs(vn.x) < 0.9 ? glm::dvec3{1, 0, 0} : glm::dvec3{0, 1, 0};
-  return {glm::normalize(glm::cross(vn, other)), theta};
-}
-
 glm::dvec3 Arcball::constrained(glm::dvec3 p) const {
   return constraint_ ? constrain_to_axis(p, *constraint_) : p;
 }
@@ -78,7 +65,9 @@ void Arcball::begin(glm::dvec2 cursor_px, const std::array<glm::dvec3, 3>* const
 BallRotation Arcball::drag(glm::dvec2 cursor_px) {
   if (!dragging_) return {};
   current_ = constrained(ball_point(cursor_px));
-  BallRotation inc = rotation_taking(previous_, current_);
+  // The lecture's rotation taking v to w (slide "Axis-Angle Representation").
+  const orient::AxisAngle<double> aa = orient::rotation_between(previous_, current_);
+  BallRotation inc{aa.axis, aa.angle};
   previous_ = current_;
   if (constraint_ && inc.angle > 0.0) {
     // Both points lie on the circle perpendicular to the axis: the increment turns about ±axis

@@ -78,8 +78,4 @@ class Arcball {
 // taken on the front hemisphere (z ≥ 0) so the constrained drag stays under the cursor.
 glm::dvec3 constrain_to_axis(glm::dvec3 p, glm::dvec3 axis);
 
-// The lecture's rotation taking v to w (r = v̂ × ŵ, θ = acos v̂·ŵ), computed robustly with atan2;
-// for parallel vectors the angle is 0 (antiparallel: π about any perpendicular axis).
-BallRotation rotation_taking(glm::dvec3 v, glm::dvec3 w);
-
 }  // namespace app

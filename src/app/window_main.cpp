@@ -1,5 +1,9 @@
-// SMOKE version: window + ImGui, to be replaced by the real app.
+// `orientlab` (no sub-command) / `orientlab window`: the interactive demo. Start-up, the frame
+// loop and shutdown; everything else takes the one AppState (app_state.hpp).
+#include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <memory>
 
 #include <glad/gl.h>
 #define GLFW_INCLUDE_NONE
@@ -8,48 +12,215 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
-#include "app/options.hpp"
+#include "app/app.hpp"
+#include "app/scene_bridge.hpp"
+#include "app/window.hpp"
 #include "platform/glfw_window.hpp"
+#include "render/frame_from_scene.hpp"
+#include "render/mesh.hpp"
+#include "render/mesh_loader.hpp"
+#include "render/renderer.hpp"
+#include "scene/json.hpp"
+
+namespace app {
+namespace {
+
+constexpr int kExitUsage = 2;
+
+// The built-in scene: the airplane seen from the front-left and a little above, on white.
+scene::Scene default_scene() {
+  scene::Scene s;
+  s.camera.yaw = 35.0;
+  s.camera.pitch = 20.0;
+  s.camera.distance = 4.2;
+  return s;
+}
+
+// Everything that can fail because of the user's input, before any window opens.
+bool load_inputs(AppState& st) {
+  const Options& o = st.options;
+  try {
+    st.scene = o.scene_path.empty() ? default_scene() : scene::load_scene_file(o.scene_path);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "orientlab: %s\n", e.what());
+    return false;
+  }
+  if (!o.mesh_path.empty()) st.scene.mesh = std::filesystem::absolute(o.mesh_path).string();
+  st.scene.overlays.ui_panel = false;
+  st.start_scene = st.scene;
+  std::string note;
+  try {
+    load_body(st.rep, st.scene, &note);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "orientlab: %s: %s\n", o.scene_path.c_str(), e.what());
+    return false;
+  }
+  if (!note.empty()) show_toast(st, note, 6.0);
+  st.shown = st.shown_target = st.rep.rotation();
+  if (!o.no_settings) {
+    st.settings_file = settings_path();
+    std::string warning;
+    st.settings = load_settings(st.settings_file, &warning);
+    if (!warning.empty()) std::fprintf(stderr, "orientlab: %s\n", warning.c_str());
+  }
+  st.screenshots_dir = o.screenshots_dir;
+  std::snprintf(st.screenshots_dir_edit, sizeof st.screenshots_dir_edit, "%s", st.screenshots_dir.c_str());
+  return true;
+}
+
+void init_imgui(AppState& st) {
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // the layout is ours; nothing to remember per machine
+  ImGui_ImplGlfw_InitForOpenGL(st.window->handle(), true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+}
+
+void shutdown_imgui() {
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+}
+
+void choose_ui_scale(AppState& st) {
+  st.content_scale = st.window->content_scale();
+  if (st.options.ui_scale) st.ui_scale = *st.options.ui_scale;
+  else if (st.settings.ui_scale > 0.0f) st.ui_scale = st.settings.ui_scale;
+  else {
+    int w = 0, h = 0;
+    st.window->framebuffer_size(w, h);
+    st.ui_scale = default_ui_scale(static_cast<int>(static_cast<float>(h) / st.content_scale));
+  }
+}
+
+// One frame: input, animation, UI, the 3D view, the panel, screenshots, present.
+void frame(AppState& st, render::Renderer& renderer, double now) {
+  st.dt = st.frame == 0 ? 1.0 / 60.0 : now - st.time;
+  st.time = now;
+  int fbw = 0, fbh = 0, ww = 0, wh = 0;
+  st.window->framebuffer_size(fbw, fbh);
+  st.window->window_size(ww, wh);
+  update_layout(st, fbw, fbh, ww, wh);
+  if (st.fonts_dirty) {
+    st.fonts = build_fonts_and_style(st.ui_scale * st.content_scale, st.frame > 0);
+    st.fonts_dirty = false;
+  }
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  handle_input(st);
+  update_layout(st, fbw, fbh, ww, wh);  // Tab may have hidden the panel
+  update_animation(st);
+  draw_panel(st);
+  draw_view_overlay(st);
+  sync_scene(st);
+  ImGui::Render();
+
+  renderer.render(make_frame(st));
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, fbw, fbh);
+  const auto& bg = st.scene.background;
+  glClearColor(static_cast<float>(bg[0]), static_cast<float>(bg[1]), static_cast<float>(bg[2]), 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  renderer.present(0, st.layout.view_width, fbh);
+  if (st.screenshot_requested && !st.screenshot_with_ui) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    take_screenshot(st, false, st.screenshot_path);
+    st.screenshot_requested = false;
+  }
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  if (st.screenshot_requested) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    take_screenshot(st, true, st.screenshot_path);
+    st.screenshot_requested = false;
+  }
+}
+
+int loop(AppState& st) {
+  render::Renderer renderer;
+  st.renderer = &renderer;
+  if (auto data = render::load_scene_mesh(st.scene)) st.user_mesh = std::make_unique<render::Mesh>(*data);
+  init_imgui(st);
+  choose_ui_scale(st);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  const bool shot_on_quit = !st.options.screenshot_on_quit.empty();
+  for (;;) {
+    glfwPollEvents();
+    const bool closing = st.window->should_close();
+    if (closing && !shot_on_quit) break;
+    int fbw = 0, fbh = 0;
+    st.window->framebuffer_size(fbw, fbh);
+    if (fbw <= 0 || fbh <= 0) {  // minimized: nothing to draw, do not spin
+      if (closing) break;
+      glfwWaitEventsTimeout(0.1);
+      continue;
+    }
+    const bool last = closing || (st.options.quit_after_frames >= 0 && st.frame + 1 >= st.options.quit_after_frames);
+    if (last && shot_on_quit) {  // --screenshot-on-quit: this last frame, read before the swap
+      st.screenshot_requested = true;
+      st.screenshot_with_ui = !st.options.screenshot_no_ui;
+      st.screenshot_path = st.options.screenshot_on_quit;
+      st.toast = {};
+    }
+    frame(st, renderer, seconds());
+    st.window->swap_buffers();
+    st.stats.frame_presented();
+    ++st.frame;
+    if (last) break;
+  }
+  shutdown_imgui();
+  st.user_mesh.reset();
+  st.renderer = nullptr;
+  return 0;
+}
+
+}  // namespace
+}  // namespace app
 
 int run_window(int argc, char** argv) {
-  app::Options o;
+  app::AppState st;
   try {
-    o = app::parse_options(argc, argv);
+    st.options = app::parse_options(argc, argv);
   } catch (const app::OptionsError& e) {
     std::fprintf(stderr, "orientlab: %s\n", e.what());
-    return 2;
+    return app::kExitUsage;
   }
-  if (o.help_shown) return 0;
+  if (st.options.help_shown) return 0;
+  if (!app::load_inputs(st)) return app::kExitUsage;
+
+  platform::WindowOptions wo;
+  wo.title = "orientlab — orientation representation";
+  wo.width = st.options.width.value_or(st.options.scene_path.empty() ? 1280 : st.scene.width);
+  wo.height = st.options.height.value_or(st.options.scene_path.empty() ? 720 : st.scene.height);
+  wo.fullscreen = st.options.fullscreen;
+  wo.vsync = st.options.vsync;
+  std::unique_ptr<platform::GlfwWindow> window;
   try {
-    platform::GlfwWindow win({"orientlab", o.width.value_or(1280), o.height.value_or(720), o.fullscreen, o.vsync});
-    ImGui::CreateContext();
-    ImGui_ImplGlfw_InitForOpenGL(win.handle(), true);
-    ImGui_ImplOpenGL3_Init("#version 330 core");
-    long frame = 0;
-    while (!win.should_close()) {
-      glfwPollEvents();
-      ImGui_ImplOpenGL3_NewFrame();
-      ImGui_ImplGlfw_NewFrame();
-      ImGui::NewFrame();
-      ImGui::Begin("hello");
-      ImGui::Text("%s", win.description().c_str());
-      ImGui::End();
-      ImGui::Render();
-      int w, h;
-      win.framebuffer_size(w, h);
-      glViewport(0, 0, w, h);
-      glClearColor(0.2f, 0.3f, 0.4f, 1);
-      glClear(GL_COLOR_BUFFER_BIT);
-      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-      win.swap_buffers();
-      if (o.quit_after_frames >= 0 && ++frame >= o.quit_after_frames) break;
-    }
-    ImGui_ImplOpenGL3_Shutdown();
-    ImGui_ImplGlfw_Shutdown();
-    ImGui::DestroyContext();
-  } catch (const platform::NoDisplayError& e) {
-    std::fprintf(stderr, "orientlab: %s\n", e.what());
-    return 2;
+    window = std::make_unique<platform::GlfwWindow>(wo);
+  } catch (const std::exception& e) {
+    // One line: the cause, and where to go instead.
+    std::fprintf(stderr,
+                 "orientlab: cannot open the window: %s — render offscreen with `orientlab render --scene F.json "
+                 "--out F.png`, or run the window under a virtual display: `xvfb-run -a orientlab`\n",
+                 e.what());
+    return app::kExitUsage;
   }
-  return 0;
+  st.window = window.get();
+  int status = 0;
+  try {
+    status = app::loop(st);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "orientlab: %s\n", e.what());
+    return 1;
+  }
+  if (st.options.frame_stats) {
+    int w = 0, h = 0;
+    window->framebuffer_size(w, h);
+    std::fputs(st.stats.summary(window->description(), w, h).c_str(), stdout);
+  }
+  if (st.options.print_state_on_quit) std::printf("%s\n", app::state_json(st).c_str());
+  return status;
 }

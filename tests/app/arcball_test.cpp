@@ -127,15 +127,4 @@ TEST(Arcball, ConstrainToAxisStaysOnTheFrontHemisphere) {
   EXPECT_NEAR(glm::length(p), 1.0, 1e-12);
 }
 
-TEST(Arcball, RotationTakingIsTheLecturesFormula) {
-  const app::BallRotation r = app::rotation_taking({1, 0, 0}, {0, 2, 0});
-  EXPECT_NEAR(r.angle, kPi / 2, 1e-15);
-  EXPECT_NEAR(r.axis.z, 1.0, 1e-15);
-  const app::BallRotation tiny = app::rotation_taking({1, 0, 0}, {1, 1e-9, 0});
-  EXPECT_NEAR(tiny.angle, 1e-9, 1e-20);  // acos would lose this entirely
-  const app::BallRotation flip = app::rotation_taking({0, 0, 1}, {0, 0, -1});
-  EXPECT_NEAR(flip.angle, kPi, 1e-15);
-  EXPECT_NEAR(glm::dot(flip.axis, glm::dvec3(0, 0, 1)), 0.0, 1e-15);
-}
-
 }  // namespace

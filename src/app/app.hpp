@@ -1,0 +1,58 @@
+#pragma once
+// The demo's per-frame functions, each taking the one AppState (app_state.hpp):
+//   handle_input → update_animation → sync_scene → (draw the 3D view) → draw_ui → present.
+#include <ctime>
+#include <filesystem>
+#include <string>
+
+#include <glm/mat3x3.hpp>
+
+#include "app/app_state.hpp"
+#include "render/frame.hpp"
+
+namespace app {
+
+// input.cpp — keys, mouse and scroll (through ImGui's IO, so the panels get first claim).
+void handle_input(AppState& st);
+void apply_world_increment(AppState& st, const glm::dvec3& axis, double angle);
+void select_rep(AppState& st, Rep r);
+void reset_orientation(AppState& st);
+void change_ui_scale(AppState& st, float factor);  // factor 0: back to the default
+
+// animate.cpp — lag, fling, the gimbal-lock demo, the plot histories.
+void update_animation(AppState& st);
+void start_gimbal_demo(AppState& st);
+void stop_gimbal_demo(AppState& st);
+
+// view.cpp — the camera and the frame the renderer draws.
+glm::dmat3 camera_to_world(const scene::Camera& c);  // columns: camera right, up, toward the viewer
+void update_layout(AppState& st, int fb_width, int fb_height, int win_width, int win_height);
+void sync_scene(AppState& st);  // the live representation → st.scene (body, size, overlays)
+render::FrameDesc make_frame(const AppState& st);  // the 3D view's frame (view_width × fb_height)
+
+// panels.cpp / overlay.cpp — ImGui only (no GLFW): the same code draws the window's panel and
+// the offscreen "with UI panel" frames.
+void draw_panel(AppState& st);
+void draw_view_overlay(AppState& st);  // arcball rim and drag arc, hints, toast, demo caption
+
+// screenshot.cpp
+// dir/orientlab-YYYYMMDD-HHMMSS.png, or -2, -3 … if taken: a screenshot never overwrites.
+std::filesystem::path next_screenshot_path(const std::filesystem::path& dir, std::time_t when);
+// Reads the current frame (the whole window with the UI, or just the 3D view) and writes it with
+// the scene state embedded. Reports where it went (or why not) in a toast.
+void take_screenshot(AppState& st, bool with_ui, const std::filesystem::path& explicit_path = {});
+
+// state_dump.cpp — --print-state-on-quit: what tests check (JSON on stdout).
+std::string state_json(const AppState& st);
+
+// Gimbal analysis of the current Euler angles (degrees to the singularity, condition number).
+struct GimbalStatus {
+  bool euler = false;          // Euler angles are the storage
+  double distance_deg = 90.0;  // middle angle to its singular value
+  double condition = 1.0;      // of the Euler-rate matrix E (∞ at lock)
+  bool locked = false;         // within kGimbalLockDisplayDeg
+  bool near = false;           // within kGimbalNearDeg
+};
+GimbalStatus gimbal_status(const AppState& st);
+
+}  // namespace app

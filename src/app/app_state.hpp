@@ -1,0 +1,117 @@
+#pragma once
+// The demo's one state struct (like a Dear ImGui backend's: init, per-frame functions, shutdown
+// all take it). Input writes it, the panels read and edit it, the frame is drawn from it, and its
+// scene part is what screenshots embed and `orientlab render` reproduces.
+#include <deque>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/arcball.hpp"
+#include "app/frame_stats.hpp"
+#include "app/options.hpp"
+#include "app/rep_state.hpp"
+#include "app/settings.hpp"
+#include "app/ui_style.hpp"
+#include "orient/types.hpp"
+#include "scene/scene.hpp"
+
+namespace platform {
+class GlfwWindow;
+}
+namespace render {
+class Renderer;
+class Mesh;
+}  // namespace render
+
+namespace app {
+
+// Shoemake's constraint sets for shift-drag (issue 4 §2).
+enum class ConstraintSet { Body = 0, World = 1, Camera = 2 };
+
+struct ArcballPrefs {
+  ArcAngle arc_angle = ArcAngle::Doubled;
+  ConstraintSet constraint_set = ConstraintSet::Body;
+  float lag = 0.0f;     // 0 = none; else the fraction of the remaining turn left for the next frame
+  bool fling = false;   // keep spinning after a release with motion (off: a lecture needs stillness)
+};
+
+// The one-click gimbal-lock demonstration (issue 4 §4).
+struct GimbalDemo {
+  enum class Phase { Idle, IntoLock, TurnFirst, TurnThird, Locked };
+  Phase phase = Phase::Idle;
+  double phase_time = 0.0;           // seconds into the current phase
+  orient::Vec3<double> start{0.0};   // angles when the demo started
+  orient::Vec3<double> locked{0.0};  // the angles at the lock
+};
+
+struct Toast {
+  std::string text;
+  double until = 0.0;  // app time (s) when it fades out
+};
+
+// Where the frame is: the 3D view on the left, the side panel on the right (framebuffer pixels).
+struct Layout {
+  int fb_width = 0, fb_height = 0;
+  int view_width = 0;   // the 3D view: x in [0, view_width)
+  int panel_width = 0;  // 0 when the UI is hidden
+  float pixel_ratio = 1.0f;  // framebuffer pixels per window coordinate (high-DPI)
+};
+
+struct AppState {
+  Options options;
+  Settings settings;
+  std::filesystem::path settings_file;
+
+  // Platform and GL (null in the offscreen panel renderer, which only uses the parts below).
+  platform::GlfwWindow* window = nullptr;
+  render::Renderer* renderer = nullptr;
+  std::unique_ptr<render::Mesh> user_mesh;
+
+  scene::Scene scene;  // camera, overlays, background, mesh; body = the live orientation
+  scene::Scene start_scene;  // as loaded (R resets to it)
+  RepState rep;
+  bool gimbal_rings = true;  // show the rings while the Euler angles are the storage
+
+  Arcball arcball;
+  ArcballPrefs arc_prefs;
+  orient::Quat<double> shown{1.0, 0.0, 0.0, 0.0};  // the lagged rotation actually drawn
+  orient::Quat<double> shown_target{1.0, 0.0, 0.0, 0.0};
+  glm::dvec3 spin{0.0};  // world rad/s, for fling
+  glm::dvec2 last_cursor{0.0};
+  double last_drag_time = 0.0;
+
+  float ui_scale = 1.0f;       // the user's scale (Ctrl +/−), remembered
+  float content_scale = 1.0f;  // the monitor's (high-DPI)
+  bool fonts_dirty = true;
+  UiFonts fonts;
+  bool show_ui = true;
+  Layout layout;
+
+  GimbalDemo demo;
+  std::deque<float> condition_history;  // log10 of the Euler-rate condition number, per frame
+  std::deque<float> rate_gain_history;  // how fast the angles moved relative to the airplane
+  Toast toast;
+
+  bool screenshot_requested = false;
+  bool screenshot_with_ui = true;
+  std::filesystem::path screenshot_path;  // set: exactly this file (--screenshot-on-quit), else by time
+  std::string screenshots_dir;
+  char screenshots_dir_edit[512] = {};
+  std::vector<std::string> screenshots_written;
+
+  FrameStats stats;
+  long frame = 0;
+  double time = 0.0;  // seconds since start
+  double dt = 0.0;
+};
+
+// Messages the panel shows and tests read (--print-state-on-quit).
+inline constexpr const char* kGimbalLockMessage = "gimbal lock: one degree of freedom lost";
+inline constexpr double kGimbalLockDisplayDeg = 1.0;   // "locked" for the rings and the panel
+inline constexpr double kGimbalNearDeg = 15.0;         // "approaching" warning
+
+void show_toast(AppState& st, std::string text, double seconds = 4.0);
+
+}  // namespace app

@@ -1,0 +1,174 @@
+// Keys, mouse and scroll. Everything goes through ImGui's IO so that a click on a panel never
+// turns the airplane, and typing into a field never switches the representation.
+#include <algorithm>
+#include <cmath>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include "app/app.hpp"
+#include "app/scene_bridge.hpp"
+#include "orient/convert.hpp"
+#include "platform/glfw_window.hpp"
+
+namespace app {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Shoemake's constraint sets, as axes in camera coordinates.
+std::array<glm::dvec3, 3> constraint_axes(const AppState& st) {
+  const glm::dmat3 cam = camera_to_world(st.scene.camera);
+  const glm::dmat3 world_to_cam = glm::transpose(cam);
+  std::array<glm::dvec3, 3> axes{};
+  for (int i = 0; i < 3; ++i) {
+    glm::dvec3 a(0.0);
+    a[i] = 1.0;
+    switch (st.arc_prefs.constraint_set) {
+      case ConstraintSet::Camera: axes[static_cast<std::size_t>(i)] = a; break;
+      case ConstraintSet::World: axes[static_cast<std::size_t>(i)] = world_to_cam * a; break;
+      case ConstraintSet::Body: {
+        const orient::Mat3<double> R = orient::matrix_from_quat(st.rep.rotation());
+        axes[static_cast<std::size_t>(i)] = world_to_cam * R[i];
+        break;
+      }
+    }
+  }
+  return axes;
+}
+
+bool in_view(const AppState& st, ImVec2 p) {
+  const float ratio = st.layout.pixel_ratio;
+  return p.x >= 0 && p.y >= 0 && p.x * ratio < static_cast<float>(st.layout.view_width) &&
+         p.y * ratio < static_cast<float>(st.layout.fb_height);
+}
+
+void handle_mouse(AppState& st) {
+  ImGuiIO& io = ImGui::GetIO();
+  const glm::dvec2 cursor{io.MousePos.x, io.MousePos.y};
+  const bool over_view = in_view(st, io.MousePos) && !io.WantCaptureMouse;
+
+  // Left drag: the arcball. Shift at the press: constrained to the nearest axis of the chosen set.
+  if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && over_view) {
+    stop_gimbal_demo(st);
+    st.spin = glm::dvec3(0.0);
+    if (io.KeyShift) {
+      const auto axes = constraint_axes(st);
+      st.arcball.begin(cursor, &axes);
+    } else {
+      st.arcball.begin(cursor);
+    }
+    st.last_cursor = cursor;
+    st.last_drag_time = st.time;
+  }
+  if (st.arcball.dragging()) {
+    if (cursor != st.last_cursor) {
+      const BallRotation inc = st.arcball.drag(cursor);
+      const glm::dvec3 axis_world = camera_to_world(st.scene.camera) * inc.axis;
+      apply_world_increment(st, axis_world, inc.angle);
+      // The release velocity for fling: this increment over the time it took.
+      const double elapsed = std::max(st.time - st.last_drag_time, 1e-3);
+      st.spin = axis_world * (inc.angle / elapsed);
+      st.last_drag_time = st.time;
+      st.last_cursor = cursor;
+    }
+    if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+      st.arcball.end();
+      // No fling unless asked; and only if the cursor was still moving at the release.
+      if (!st.arc_prefs.fling || st.time - st.last_drag_time > 0.08) st.spin = glm::dvec3(0.0);
+    }
+  }
+
+  // Right drag: orbit the camera (yaw about world z, pitch), so any side of the body can be seen.
+  if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) && !io.WantCaptureMouse) {
+    st.scene.camera.yaw -= io.MouseDelta.x * 0.3;
+    st.scene.camera.pitch = std::clamp(st.scene.camera.pitch + io.MouseDelta.y * 0.3, -89.0, 89.0);
+  }
+  // Scroll: zoom.
+  if (io.MouseWheel != 0.0f && over_view)
+    st.scene.camera.distance = std::clamp(st.scene.camera.distance * std::pow(0.9, io.MouseWheel), 1.5, 40.0);
+}
+
+bool pressed(int key) { return ImGui::IsKeyPressed(key, false); }
+
+void handle_keys(AppState& st) {
+  ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput) return;
+  if (io.KeyCtrl) {
+    if (pressed(GLFW_KEY_EQUAL) || pressed(GLFW_KEY_KP_ADD)) change_ui_scale(st, 1.1f);
+    if (pressed(GLFW_KEY_MINUS) || pressed(GLFW_KEY_KP_SUBTRACT)) change_ui_scale(st, 1.0f / 1.1f);
+    if (pressed(GLFW_KEY_0) || pressed(GLFW_KEY_KP_0)) change_ui_scale(st, 0.0f);
+    if (pressed(GLFW_KEY_Q) && st.window) st.window->request_close();
+    return;
+  }
+  if (pressed(GLFW_KEY_1)) select_rep(st, Rep::Matrix);
+  if (pressed(GLFW_KEY_2)) select_rep(st, Rep::Euler);
+  if (pressed(GLFW_KEY_3)) select_rep(st, Rep::AxisAngle);
+  if (pressed(GLFW_KEY_4)) select_rep(st, Rep::Quaternion);
+  if (pressed(GLFW_KEY_R)) reset_orientation(st);
+  if (pressed(GLFW_KEY_G)) start_gimbal_demo(st);
+  if (pressed(GLFW_KEY_TAB) || pressed(GLFW_KEY_H)) st.show_ui = !st.show_ui;
+  if (pressed(GLFW_KEY_SPACE)) st.spin = glm::dvec3(0.0);
+  if (pressed(GLFW_KEY_S) || pressed(GLFW_KEY_F12)) {
+    st.screenshot_requested = true;
+    st.screenshot_with_ui = !io.KeyShift;  // Shift: the 3D view only
+  }
+}
+
+}  // namespace
+
+void apply_world_increment(AppState& st, const glm::dvec3& axis, double angle) {
+  st.rep.apply_world_increment(axis, angle);
+  if (st.rep.rep() == Rep::Euler) {
+    st.rate_gain_history.push_back(static_cast<float>(st.rep.last_euler_step().rate_gain));
+    if (st.rate_gain_history.size() > 240) st.rate_gain_history.pop_front();
+  }
+}
+
+void select_rep(AppState& st, Rep r) {
+  if (st.rep.rep() == r) return;
+  stop_gimbal_demo(st);
+  st.rep.select(r);
+  st.rate_gain_history.clear();
+  show_toast(st, std::string("stored as ") + std::string(rep_name(r)), 2.0);
+}
+
+void reset_orientation(AppState& st) {
+  stop_gimbal_demo(st);
+  st.spin = glm::dvec3(0.0);
+  // Back to where the session started (the scene file's orientation, else the identity) and the
+  // scene's camera, in the representation selected now.
+  RepState start;
+  load_body(start, st.start_scene);
+  st.rep.set_rotation(start.rotation());
+  st.scene.camera = st.start_scene.camera;
+  st.shown = st.shown_target = st.rep.rotation();
+  st.rate_gain_history.clear();
+}
+
+void change_ui_scale(AppState& st, float factor) {
+  const float s = factor == 0.0f ? default_ui_scale(st.layout.fb_height) / st.content_scale : st.ui_scale * factor;
+  st.ui_scale = std::clamp(s, kMinUiScale, kMaxUiScale);
+  st.fonts_dirty = true;
+  if (!st.options.no_settings && !st.options.ui_scale) {
+    st.settings.ui_scale = st.ui_scale;
+    std::string error;
+    if (!save_settings(st.settings_file, st.settings, &error)) show_toast(st, error);
+  }
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "UI scale %.0f%%", st.ui_scale * 100.0f);
+  show_toast(st, buf, 1.5);
+}
+
+void handle_input(AppState& st) {
+  handle_mouse(st);
+  handle_keys(st);
+}
+
+void show_toast(AppState& st, std::string text, double seconds) {
+  st.toast.text = std::move(text);
+  st.toast.until = st.time + seconds;
+}
+
+}  // namespace app

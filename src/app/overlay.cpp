@@ -1,0 +1,126 @@
+// Drawn over the 3D view with ImGui's background draw list (screen space, window coordinates):
+// the arcball's rim and the drag arc while dragging (Shoemake draws both), the constraint circle,
+// the key hints, the toast and the gimbal demo's captions.
+#include <cmath>
+#include <cstdio>
+
+#include <imgui.h>
+
+#include "app/app.hpp"
+#include "app/panel_widgets.hpp"
+#include "orient/euler_sequence.hpp"
+
+namespace app {
+namespace {
+
+ImU32 col(ImVec4 c, float alpha = 1.0f) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.x, c.y, c.z, c.w * alpha)); }
+
+ImVec2 to_screen(const Arcball& b, const glm::dvec3& p) {
+  return ImVec2(static_cast<float>(b.center().x + b.radius() * p.x), static_cast<float>(b.center().y - b.radius() * p.y));
+}
+
+// The great-circle arc from a to b on the unit ball, projected orthographically as Shoemake does.
+void draw_arc(ImDrawList* dl, const Arcball& b, glm::dvec3 a, glm::dvec3 c, ImU32 colour, float thickness) {
+  const double angle = std::acos(std::clamp(glm::dot(a, c), -1.0, 1.0));
+  const int n = std::max(2, static_cast<int>(angle / 0.03));
+  for (int i = 0; i < n; ++i) {
+    const double t0 = static_cast<double>(i) / n, t1 = static_cast<double>(i + 1) / n;
+    auto at = [&](double t) {
+      if (angle < 1e-6) return a;
+      return (std::sin((1 - t) * angle) * a + std::sin(t * angle) * c) / std::sin(angle);
+    };
+    dl->AddLine(to_screen(b, at(t0)), to_screen(b, at(t1)), colour, thickness);
+  }
+}
+
+void draw_arcball(AppState& st, ImDrawList* dl, float s) {
+  const Arcball& b = st.arcball;
+  if (!b.dragging()) return;
+  const ImVec2 c(static_cast<float>(b.center().x), static_cast<float>(b.center().y));
+  dl->AddCircle(c, static_cast<float>(b.radius()), col(ui::kAccent, 0.55f), 96, 2.0f * s);
+  if (auto axis = b.constraint_axis()) {
+    // The constraint's great circle (front half): the drag can only move along it.
+    const glm::dvec3 a = *axis;
+    glm::dvec3 u = glm::normalize(glm::cross(a, std::abs(a.z) < 0.9 ? glm::dvec3(0, 0, 1) : glm::dvec3(1, 0, 0)));
+    const glm::dvec3 v = glm::cross(a, u);
+    const ImU32 cc = col(ui::kAxis[b.constraint_index() % 3], 0.85f);
+    for (int i = 0; i < 96; ++i) {
+      const double t0 = 2 * 3.14159265358979 * i / 96, t1 = 2 * 3.14159265358979 * (i + 1) / 96;
+      const glm::dvec3 p0 = std::cos(t0) * u + std::sin(t0) * v, p1 = std::cos(t1) * u + std::sin(t1) * v;
+      if (p0.z >= 0 && p1.z >= 0) dl->AddLine(to_screen(b, p0), to_screen(b, p1), cc, 2.5f * s);
+    }
+  }
+  draw_arc(dl, b, b.start_point(), b.current_point(), col(ui::kAlarm, 0.9f), 3.0f * s);
+  dl->AddCircleFilled(to_screen(b, b.start_point()), 5.0f * s, col(ui::kAlarm));
+  dl->AddCircleFilled(to_screen(b, b.current_point()), 5.0f * s, col(ui::kAccent));
+}
+
+void boxed_text(ImDrawList* dl, ImFont* font, float size, ImVec2 pos, const char* text, ImU32 fg, ImU32 bg, bool centre) {
+  const ImVec2 ts = font->CalcTextSizeA(size, 1e9f, 0.0f, text);
+  const float pad = size * 0.35f;
+  if (centre) pos.x -= ts.x / 2;
+  dl->AddRectFilled(ImVec2(pos.x - pad, pos.y - pad), ImVec2(pos.x + ts.x + pad, pos.y + ts.y + pad), bg, pad);
+  dl->AddText(font, size, pos, fg, text);
+}
+
+const char* demo_caption(const AppState& st, char* buf, std::size_t n) {
+  const orient::EulerSequence& seq = st.rep.sequence();
+  const char a0 = orient::axis_name(seq.axes[0], seq.intrinsic), a1 = orient::axis_name(seq.axes[1], seq.intrinsic),
+             a2 = orient::axis_name(seq.axes[2], seq.intrinsic);
+  switch (st.demo.phase) {
+    case GimbalDemo::Phase::IntoLock: std::snprintf(buf, n, "a₂ (about %c) turns into the lock…", a1); break;
+    case GimbalDemo::Phase::TurnFirst: std::snprintf(buf, n, "slider a₁ (about %c) turns the airplane…", a0); break;
+    case GimbalDemo::Phase::TurnThird:
+      std::snprintf(buf, n, "…and a₃ (about %c) turns it about the SAME axis", a2);
+      break;
+    case GimbalDemo::Phase::Locked:
+      if (st.demo.phase_time < 6.0) std::snprintf(buf, n, "one degree of freedom lost — now drag: the angles jump");
+      else return nullptr;
+      break;
+    default: return nullptr;
+  }
+  return buf;
+}
+
+}  // namespace
+
+void draw_view_overlay(AppState& st) {
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
+  const float s = st.ui_scale * st.content_scale;
+  const float ratio = st.layout.pixel_ratio;
+  const float vw = static_cast<float>(st.layout.view_width) / ratio, vh = static_cast<float>(st.layout.fb_height) / ratio;
+  ImFont* text = st.fonts.text ? st.fonts.text : ImGui::GetFont();
+  ImFont* caption = st.fonts.caption ? st.fonts.caption : text;
+  const float fs = text->FontSize;
+
+  draw_arcball(st, dl, s);
+
+  float y = fs * 0.8f;
+  char buf[160];
+  if (const char* c = demo_caption(st, buf, sizeof buf)) {
+    boxed_text(dl, caption, caption->FontSize, ImVec2(vw / 2, y), c, IM_COL32(255, 255, 255, 255),
+               col(ui::kAccent, 0.92f), true);
+    y += caption->FontSize * 1.6f;
+  }
+  const GimbalStatus g = gimbal_status(st);
+  if (g.euler && g.locked) {
+    boxed_text(dl, caption, caption->FontSize, ImVec2(vw / 2, y), kGimbalLockMessage, IM_COL32(255, 255, 255, 255),
+               col(ui::kAlarm, 0.92f), true);
+    y += caption->FontSize * 1.6f;
+  }
+  if (st.time < st.toast.until && !st.toast.text.empty()) {
+    const float fade = static_cast<float>(std::min(1.0, (st.toast.until - st.time) / 0.5));
+    boxed_text(dl, text, fs, ImVec2(vw / 2, y), st.toast.text.c_str(), col(ImVec4(1, 1, 1, 1), fade),
+               col(ImVec4(0.1f, 0.1f, 0.12f, 0.85f), fade), true);
+  }
+  if (st.show_ui) {
+    const char* hints = "drag: turn   Shift-drag: about an axis   right-drag: camera   scroll: zoom\n"
+                        "1–4: representation   G: gimbal lock   R: reset   S: screenshot   Tab: hide panel   Ctrl ±: UI size";
+    const float hs = fs * 0.8f;
+    const ImVec2 ts = text->CalcTextSizeA(hs, 1e9f, 0.0f, hints);
+    boxed_text(dl, text, hs, ImVec2(hs * 0.6f, vh - ts.y - hs * 0.6f), hints, IM_COL32(40, 40, 48, 255),
+               IM_COL32(255, 255, 255, 190), false);
+  }
+}
+
+}  // namespace app

@@ -1,0 +1,211 @@
+// The side panel: one ImGui window docked to the right of the 3D view, read top to bottom like an
+// explorable explainer — what is stored, its numbers, all four side by side, gimbal lock, the
+// arcball, screenshots.
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "app/app.hpp"
+#include "app/panel_widgets.hpp"
+#include "app/panels.hpp"
+#include "orient/convert.hpp"
+#include "orient/euler_sequence.hpp"
+
+namespace app {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+
+// The twelve sequences in the order lecturers list them: Tait–Bryan, then proper Euler.
+constexpr const char* kSequences[12] = {"ZYX", "XYZ", "YXZ", "ZXY", "XZY", "YZX",
+                                        "ZXZ", "ZYZ", "XYX", "XZX", "YXY", "YZY"};
+
+void numbers_row(ImFont* mono, const char* label, int count, const char* values, bool selected) {
+  ImGui::TableNextRow();
+  ImGui::TableNextColumn();
+  if (selected) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(210, 224, 250, 255));
+  ImGui::TextUnformatted(label);
+  ImGui::TextColored(ui::kMuted, "%d number%s", count, count == 1 ? "" : "s");
+  ImGui::TableNextColumn();
+  ImGui::PushFont(mono);
+  ImGui::TextUnformatted(values);
+  ImGui::PopFont();
+}
+
+}  // namespace
+
+void all_four(AppState& st) {
+  if (!ImGui::CollapsingHeader("All four, live   (storage: 9 / 3 / 3+1 / 4)", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  const RepState& rep = st.rep;
+  const orient::Quat<double> q = rep.rotation();
+  // The selected representation shows its stored numbers; the others are conversions of them.
+  const orient::Mat3<double> m = rep.rep() == Rep::Matrix ? rep.matrix() : orient::matrix_from_quat(q);
+  const orient::Euler<double> e =
+      rep.rep() == Rep::Euler ? rep.euler() : orient::euler_from_quat(q, rep.sequence()).euler;
+  const orient::AxisAngle<double> a = rep.rep() == Rep::AxisAngle ? rep.axis_angle() : orient::axis_angle_from_quat(q);
+  const orient::Quat<double> qs = rep.rep() == Rep::Quaternion ? rep.quat() : q;
+  if (!ImGui::BeginTable("four", 2, ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_SizingFixedFit)) return;
+  ImGui::TableSetupColumn("what", ImGuiTableColumnFlags_WidthFixed);
+  ImGui::TableSetupColumn("numbers", ImGuiTableColumnFlags_WidthStretch);
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%+.3f %+.3f %+.3f\n%+.3f %+.3f %+.3f\n%+.3f %+.3f %+.3f", m[0][0], m[1][0], m[2][0],
+                m[0][1], m[1][1], m[2][1], m[0][2], m[1][2], m[2][2]);
+  numbers_row(st.fonts.numbers, "matrix", 9, buf, rep.rep() == Rep::Matrix);
+  std::snprintf(buf, sizeof buf, "%+.1f° %+.1f° %+.1f°", e.angles[0] * kRadToDeg, e.angles[1] * kRadToDeg,
+                e.angles[2] * kRadToDeg);
+  const std::string euler_label = "Euler " + orient::to_string(e.seq);
+  numbers_row(st.fonts.numbers, euler_label.c_str(), 3, buf, rep.rep() == Rep::Euler);
+  std::snprintf(buf, sizeof buf, "r = %+.3f %+.3f %+.3f\nθ = %.1f°", a.axis.x, a.axis.y, a.axis.z, a.angle * kRadToDeg);
+  numbers_row(st.fonts.numbers, "axis-angle", 4, buf, rep.rep() == Rep::AxisAngle);
+  std::snprintf(buf, sizeof buf, "%+.4f %+.4f\n%+.4f %+.4f", qs.w, qs.x, qs.y, qs.z);
+  numbers_row(st.fonts.numbers, "quaternion", 4, buf, rep.rep() == Rep::Quaternion);
+  ImGui::EndTable();
+  ui::explain("Euler's rotation theorem: three numbers are enough. The matrix stores nine, so six "
+              "constraints (RᵀR = I) must hold; the quaternion four, with ‖q‖ = 1.");
+}
+
+void sequence_selector(AppState& st) {
+  orient::EulerSequence seq = st.rep.sequence();
+  std::string upper = orient::to_string(seq);
+  for (char& c : upper) c = static_cast<char>(c >= 'a' ? c - 'a' + 'A' : c);
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 5.0f);
+  if (ImGui::BeginCombo("##sequence", upper.c_str())) {
+    for (const char* s : kSequences) {
+      if (ImGui::Selectable(s, upper == s)) {
+        std::string name = s;
+        if (!seq.intrinsic)
+          for (char& c : name) c = static_cast<char>(c - 'A' + 'a');
+        stop_gimbal_demo(st);
+        st.rep.set_sequence(*orient::parse_euler_sequence(name));
+      }
+    }
+    ImGui::EndCombo();
+  }
+  ImGui::SameLine();
+  int intrinsic = seq.intrinsic ? 1 : 0;
+  bool changed = ImGui::RadioButton("intrinsic", &intrinsic, 1);
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("extrinsic", &intrinsic, 0);
+  if (changed && (intrinsic == 1) != seq.intrinsic) {
+    seq.intrinsic = intrinsic == 1;
+    stop_gimbal_demo(st);
+    st.rep.set_sequence(seq);
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("intrinsic: about the body's own (rotating) axes; extrinsic: about the fixed world axes");
+}
+
+void gimbal_section(AppState& st) {
+  if (!ImGui::CollapsingHeader("Gimbal lock", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  const GimbalStatus g = gimbal_status(st);
+  const orient::EulerSequence& seq = st.rep.sequence();
+  if (!g.euler) {
+    ui::explain("Store the orientation as Euler angles (key 2) to see the gimbal and its lock.");
+  } else {
+    char buf[160];
+    if (g.locked) {
+      ImGui::TextColored(ui::kAlarm, "%s", kGimbalLockMessage);
+      ui::explain("The outer and inner rings are coplanar: a₁ and a₃ now turn the airplane about the same axis.");
+    } else if (g.near) {
+      std::snprintf(buf, sizeof buf, "approaching gimbal lock: a₂ is %.1f° from it", g.distance_deg);
+      ImGui::TextColored(ui::kWarn, "%s", buf);
+    } else {
+      ImGui::Text("a₂ is %.1f° from gimbal lock", g.distance_deg);
+    }
+    ImGui::Checkbox("gimbal rings", &st.gimbal_rings);
+  }
+  // The condition number of E: 1 far from lock, ∞ at it. log10 so the climb stays readable.
+  float values[240];
+  int n = 0;
+  for (float v : st.condition_history) values[n++] = v;
+  char overlay[64];
+  if (std::isfinite(g.condition)) std::snprintf(overlay, sizeof overlay, "cond E = %.3g", g.condition);
+  else std::snprintf(overlay, sizeof overlay, "cond E = ∞ (singular)");
+  ImGui::PushStyleColor(ImGuiCol_PlotLines, g.locked ? ui::kAlarm : ui::kAccent);
+  ImGui::PlotLines("##cond", values, n, 0, overlay, 0.0f, 8.0f,
+                   ImVec2(ImGui::GetContentRegionAvail().x, ImGui::GetFontSize() * 4.0f));
+  ImGui::PopStyleColor();
+  ImGui::TextColored(ui::kMuted, "log₁₀ of the Euler-rate condition number, last %d frames", n);
+  if (!st.rate_gain_history.empty()) {
+    n = 0;
+    float peak = 1.0f;
+    for (float v : st.rate_gain_history) {
+      values[n++] = v;
+      peak = v > peak ? v : peak;
+    }
+    char o2[64];
+    std::snprintf(o2, sizeof o2, "angles' speed ÷ airplane's: peak %.0f×", peak);
+    ImGui::PlotLines("##gain", values, n, 0, o2, 0.0f, peak * 1.1f,
+                     ImVec2(ImGui::GetContentRegionAvail().x, ImGui::GetFontSize() * 3.0f));
+  }
+  const bool running = st.demo.phase != GimbalDemo::Phase::Idle && st.demo.phase != GimbalDemo::Phase::Locked;
+  if (ImGui::Button(running ? "demo running…" : "Show me gimbal lock  (G)", ImVec2(ImGui::GetContentRegionAvail().x, 0)))
+    start_gimbal_demo(st);
+  (void)seq;
+}
+
+void arcball_section(AppState& st) {
+  if (!ImGui::CollapsingHeader("Arcball")) return;
+  ui::explain("Dragging from v to w on the glass ball turns about r = v̂×ŵ. Shoemake turns by twice the arc "
+              "angle: then a drag depends only on where it starts and ends, and dragging back undoes it.");
+  int arc = st.arc_prefs.arc_angle == ArcAngle::Doubled ? 0 : 1;
+  if (ImGui::RadioButton("2θ (Shoemake)", &arc, 0)) st.arc_prefs.arc_angle = ArcAngle::Doubled;
+  ImGui::SameLine();
+  if (ImGui::RadioButton("θ = acos v̂·ŵ", &arc, 1)) st.arc_prefs.arc_angle = ArcAngle::Single;
+  st.arcball.set_arc_angle(st.arc_prefs.arc_angle);
+  ImGui::TextUnformatted("Shift-drag about the nearest");
+  int set = static_cast<int>(st.arc_prefs.constraint_set);
+  ImGui::RadioButton("body", &set, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("world", &set, 1);
+  ImGui::SameLine();
+  ImGui::RadioButton("camera axis", &set, 2);
+  st.arc_prefs.constraint_set = static_cast<ConstraintSet>(set);
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.5f);
+  ImGui::SliderFloat("lag (slerp)", &st.arc_prefs.lag, 0.0f, 0.95f, "%.2f");
+  ImGui::Checkbox("fling on release", &st.arc_prefs.fling);
+}
+
+void screenshot_section(AppState& st) {
+  if (!ImGui::CollapsingHeader("Screenshot")) return;
+  const float w = (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) / 2.0f;
+  if (ImGui::Button("with panel  (S)", ImVec2(w, 0))) {
+    st.screenshot_requested = true;
+    st.screenshot_with_ui = true;
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("3D view  (Shift+S)", ImVec2(w, 0))) {
+    st.screenshot_requested = true;
+    st.screenshot_with_ui = false;
+  }
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.7f);
+  if (ImGui::InputText("folder", st.screenshots_dir_edit, sizeof st.screenshots_dir_edit))
+    st.screenshots_dir = st.screenshots_dir_edit;
+  ui::explain("Named by time, never overwritten; the scene state is inside the PNG: "
+              "orientlab render --from-png SHOT.png --out AGAIN.png");
+}
+
+void draw_panel(AppState& st) {
+  if (st.layout.panel_width <= 0) return;
+  const float ratio = st.layout.pixel_ratio;
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(st.layout.view_width) / ratio, 0.0f));
+  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(st.layout.panel_width) / ratio,
+                                  static_cast<float>(st.layout.fb_height) / ratio));
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
+                                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
+                                 ImGuiWindowFlags_NoBringToFrontOnFocus;
+  ImGui::Begin("orientlab", nullptr, flags);
+  ImGui::PushFont(st.fonts.caption);
+  ImGui::TextUnformatted("Orientation");
+  ImGui::PopFont();
+  rep_selector(st);
+  rep_editor(st);
+  ImGui::Spacing();
+  all_four(st);
+  gimbal_section(st);
+  arcball_section(st);
+  screenshot_section(st);
+  ImGui::End();
+}
+
+}  // namespace app

@@ -1,0 +1,162 @@
+// "Stored as": the selected representation — what it is, its formula, its numbers (editable),
+// and its arithmetic's drift (slides "Rotation Matrices", "Euler Angles", "Axis-Angle
+// Representation", "Quaternions" … "Quaternion Composition").
+#include <cmath>
+#include <cstdio>
+
+#include "app/app.hpp"
+#include "app/panel_widgets.hpp"
+#include "app/panels.hpp"
+#include "orient/convert.hpp"
+#include "orient/euler_sequence.hpp"
+#include "orient/quaternion.hpp"
+#include "orient/rotation_matrix.hpp"
+
+namespace app {
+namespace {
+
+void edit_matrix(AppState& st) {
+  RepState& rep = st.rep;
+  ui::explain("Nine numbers: the columns u, v, w are where the body's x (nose), y (left wing) and z (fin) "
+              "axes point. Each drag step multiplies: rounding slowly breaks RᵀR = I.");
+  ui::formula(st.fonts.numbers, "R = [u v w]     R ← ΔR·R");
+  ImGui::PushFont(st.fonts.numbers);
+  orient::Mat3<double>& m = rep.matrix();
+  const float w = (ImGui::GetContentRegionAvail().x - 2 * ImGui::GetStyle().ItemSpacing.x) / 3.0f;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      ImGui::PushID(r * 3 + c);
+      ImGui::SetNextItemWidth(w);
+      ImGui::PushStyleColor(ImGuiCol_Text, ui::kAxis[c]);
+      ui::drag_double("##m", m[c][r], 0.002f, -2.0, 2.0, "%+.5f");
+      ImGui::PopStyleColor();
+      ImGui::PopID();
+      if (c < 2) ImGui::SameLine();
+    }
+  }
+  ImGui::PopFont();
+  const double err = rep.orthonormality_error();
+  ImGui::Text("‖RᵀR − I‖ = %.2e    det R = %.6f", err, orient::determinant(m));
+  if (err > 1e-6) ImGui::TextColored(ui::kAlarm, "not a rotation any more: the airplane is sheared");
+  ImGui::Checkbox("re-orthonormalize after every step", &rep.reorthonormalize);
+  ImGui::SameLine();
+  if (ImGui::SmallButton("now##ortho")) {
+    try {
+      rep.matrix() = orient::nearest_rotation(rep.matrix());
+    } catch (const orient::InvalidRotation& e) {
+      show_toast(st, e.what());
+    }
+  }
+}
+
+void edit_quaternion(AppState& st) {
+  RepState& rep = st.rep;
+  ui::explain("Four numbers q = (w, x, y, z) = (cos θ/2, sin θ/2·r). Each drag step is one Hamilton "
+              "product: 16 multiplications, 12 additions.");
+  ui::formula(st.fonts.numbers, "q ← Δq·q");
+  ImGui::PushFont(st.fonts.numbers);
+  orient::Quat<double>& q = rep.quat();
+  double* parts[4] = {&q.w, &q.x, &q.y, &q.z};
+  const char* names[4] = {"w", "x", "y", "z"};
+  for (int i = 0; i < 4; ++i) {
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.75f);
+    ui::drag_double(names[i], *parts[i], 0.003f, -2.0, 2.0, "%+.6f");
+  }
+  ImGui::PopFont();
+  const double n = rep.quat_norm();
+  ImGui::Text("‖q‖ = %.15f", n);
+  if (std::abs(n - 1.0) > 1e-3) ImGui::TextColored(ui::kAlarm, "not a unit quaternion: the formula distorts the airplane");
+  if (q.w < 0.0) ImGui::TextColored(ui::kMuted, "w < 0: −q is the same rotation (slide \"Quaternion Negation\")");
+  ImGui::Checkbox("normalize after every step", &rep.normalize_quat);
+  ImGui::SameLine();
+  if (ImGui::SmallButton("now##norm") && n > 0.0) q = orient::normalized(q);
+}
+
+void edit_axis_angle(AppState& st) {
+  RepState& rep = st.rep;
+  ui::explain("Three numbers for the unit axis r (two degrees of freedom) plus the angle θ. There is no "
+              "product of axis-angles: each drag step converts to a quaternion, multiplies, converts back.");
+  ui::formula(st.fonts.numbers, "(r, θ) → q → Δq·q → (r, θ)");
+  orient::AxisAngle<double>& a = rep.axis_angle();
+  ImGui::PushFont(st.fonts.numbers);
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.75f);
+  const double lo = -1.0, hi = 1.0;
+  if (ImGui::DragScalarN("r", ImGuiDataType_Double, &a.axis.x, 3, 0.005f, &lo, &hi, "%+.4f")) {
+    const double len = glm::length(a.axis);
+    a.axis = len > 1e-9 ? a.axis / len : glm::dvec3(1.0, 0.0, 0.0);
+  }
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.75f);
+  ui::slider_deg("θ", a.angle, 0.0, 360.0);
+  ImGui::PopFont();
+}
+
+void edit_euler(AppState& st) {
+  RepState& rep = st.rep;
+  const orient::EulerSequence& seq = rep.sequence();
+  ui::explain("Three angles about coordinate axes, one after the other. A drag step is an angular velocity "
+              "ω; the angles follow it through the Euler-rate relation, which fails at gimbal lock.");
+  char f[160];
+  const char a0 = orient::axis_name(seq.axes[0], seq.intrinsic), a1 = orient::axis_name(seq.axes[1], seq.intrinsic),
+             a2 = orient::axis_name(seq.axes[2], seq.intrinsic);
+  if (seq.intrinsic) std::snprintf(f, sizeof f, "R = R%c(a₁)·R%c(a₂)·R%c(a₃)", a0, a1, a2);
+  else std::snprintf(f, sizeof f, "R = R%c(a₃)·R%c(a₂)·R%c(a₁)", a2, a1, a0);
+  ui::formula(st.fonts.numbers, f);
+  ui::formula(st.fonts.numbers, "ω = E(a)·ȧ   ⇒   ȧ = E(a)⁻¹·ω");
+  sequence_selector(st);
+  orient::Euler<double>& e = rep.euler();
+  const char* names[3] = {"a₁", "a₂", "a₃"};
+  const char axes[3] = {a0, a1, a2};
+  const bool demo_first = st.demo.phase == GimbalDemo::Phase::TurnFirst;
+  const bool demo_third = st.demo.phase == GimbalDemo::Phase::TurnThird;
+  ImGui::PushFont(st.fonts.numbers);
+  for (int i = 0; i < 3; ++i) {
+    char label[32];
+    std::snprintf(label, sizeof label, "%s about %c", names[i], axes[i]);
+    const bool lit = (i == 0 && demo_first) || (i == 2 && demo_third);
+    if (lit) ImGui::PushStyleColor(ImGuiCol_FrameBg, ImVec4(1.0f, 0.85f, 0.45f, 1.0f));
+    ImGui::PushStyleColor(ImGuiCol_SliderGrab, ui::kAxis[static_cast<int>(seq.axes[static_cast<std::size_t>(i)])]);
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.62f);
+    if (ui::slider_deg(label, e.angles[i], -180.0, 180.0)) stop_gimbal_demo(st);
+    ImGui::PopStyleColor(lit ? 2 : 1);
+  }
+  ImGui::PopFont();
+  const EulerStepInfo& step = rep.last_euler_step();
+  if (step.substeps > 0) {
+    if (step.jumped) ImGui::TextColored(ui::kAlarm, "last step: E singular, the angles JUMPED");
+    else ImGui::Text("last step: the angles moved %.1f× the airplane's turn", step.rate_gain);
+  }
+}
+
+}  // namespace
+
+void rep_selector(AppState& st) {
+  ui::heading("Stored as   (keys 1–4)");
+  const float w = (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) / 2.0f;
+  int k = 0;
+  for (Rep r : kAllReps) {
+    char label[64];
+    std::snprintf(label, sizeof label, "%d  %s", k + 1,
+                  r == Rep::Matrix ? "matrix" : r == Rep::Euler ? "Euler angles" : r == Rep::AxisAngle ? "axis-angle" : "quaternion");
+    const bool selected = st.rep.rep() == r;
+    if (selected) {
+      ImGui::PushStyleColor(ImGuiCol_Button, ui::kAccent);
+      ImGui::PushStyleColor(ImGuiCol_ButtonHovered, ui::kAccent);
+      ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 1, 1, 1));
+    }
+    if (ImGui::Button(label, ImVec2(w, 0))) select_rep(st, r);
+    if (selected) ImGui::PopStyleColor(3);
+    if (k % 2 == 0) ImGui::SameLine();
+    ++k;
+  }
+}
+
+void rep_editor(AppState& st) {
+  switch (st.rep.rep()) {
+    case Rep::Matrix: edit_matrix(st); break;
+    case Rep::Euler: edit_euler(st); break;
+    case Rep::AxisAngle: edit_axis_angle(st); break;
+    case Rep::Quaternion: edit_quaternion(st); break;
+  }
+}
+
+}  // namespace app

@@ -1,0 +1,40 @@
+// --print-state-on-quit: the final state as one JSON object on stdout — what the window tests
+// check (the representation, its numbers, the body's axes, the gimbal status and the panel's
+// message, the screenshots written), plus the scene state itself.
+#include <nlohmann/json.hpp>
+
+#include "app/app.hpp"
+#include "orient/euler_sequence.hpp"
+#include "scene/json.hpp"
+
+namespace app {
+
+std::string state_json(const AppState& st) {
+  nlohmann::json j;
+  j["rep"] = std::string(rep_short_name(st.rep.rep()));
+  j["sequence"] = orient::to_string(st.rep.sequence());
+  const orient::Mat3<double> body = st.rep.body_matrix();
+  // Columns of the body matrix: where the nose (x), the left wing (y) and the fin (z) point.
+  j["body_axes"] = {{"nose", {body[0][0], body[0][1], body[0][2]}},
+                    {"left_wing", {body[1][0], body[1][1], body[1][2]}},
+                    {"fin", {body[2][0], body[2][1], body[2][2]}}};
+  const orient::Quat<double> q = st.rep.rotation();
+  j["rotation_quat"] = {q.w, q.x, q.y, q.z};
+  j["euler_angles_rad"] = {st.rep.euler().angles[0], st.rep.euler().angles[1], st.rep.euler().angles[2]};
+  j["matrix_orthonormality_error"] = st.rep.orthonormality_error();
+  j["quat_norm"] = st.rep.quat_norm();
+  const GimbalStatus g = gimbal_status(st);
+  j["gimbal"] = {{"distance_deg", g.distance_deg},
+                 {"condition", std::isfinite(g.condition) ? nlohmann::json(g.condition) : nlohmann::json("inf")},
+                 {"locked", g.euler && g.locked},
+                 {"panel_message", g.euler && g.locked ? kGimbalLockMessage : ""}};
+  const char* phases[] = {"idle", "into-lock", "turn-first", "turn-third", "locked"};
+  j["gimbal_demo"] = phases[static_cast<int>(st.demo.phase)];
+  j["ui"] = {{"shown", st.show_ui}, {"scale", st.ui_scale}};
+  j["frames"] = st.frame;
+  j["screenshots"] = st.screenshots_written;
+  j["scene"] = nlohmann::json::parse(scene::write_scene(st.scene));
+  return j.dump(2);
+}
+
+}  // namespace app

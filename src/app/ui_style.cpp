@@ -1,0 +1,91 @@
+#include "app/ui_style.hpp"
+
+#include <algorithm>
+#include <filesystem>
+
+#include <imgui.h>
+#include <imgui_impl_opengl3.h>
+
+namespace app {
+namespace {
+
+// Debian's fonts-dejavu-core: covers Greek, arrows and the mathematical operators the formulas use
+// (θ, ω, ‖, ×, ·, ←, ², ⁻¹). Without it ImGui's built-in font is used and those show as '?'.
+constexpr const char* kTextFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+constexpr const char* kMonoFont = "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf";
+
+const ImWchar* glyph_ranges() {
+  static const ImWchar ranges[] = {
+      0x0020, 0x00FF,  // Basic Latin + Latin-1 (°, ·, ², ³, ±)
+      0x0370, 0x03FF,  // Greek (θ, ω, ψ, φ, Δ)
+      0x2000, 0x206F,  // punctuation (–, —, …, ‖)
+      0x2070, 0x209F,  // super- and subscripts (⁻¹, ₁, ₂, ₃)
+      0x2190, 0x21FF,  // arrows (←, →, ↔)
+      0x2200, 0x22FF,  // mathematical operators (−, ×, ≈, ≤, ∥, ⊥)
+      0x2300, 0x23FF,  // technical
+      0x25A0, 0x25FF,  // geometric shapes (●, ■)
+      0,
+  };
+  return ranges;
+}
+
+ImFont* add_font(const char* path, float px) {
+  ImGuiIO& io = ImGui::GetIO();
+  ImFontConfig cfg;
+  cfg.OversampleH = 2;
+  cfg.OversampleV = 1;
+  if (std::filesystem::exists(path)) return io.Fonts->AddFontFromFileTTF(path, px, &cfg, glyph_ranges());
+  cfg.SizePixels = px;
+  return io.Fonts->AddFontDefault(&cfg);
+}
+
+void apply_style(float scale) {
+  ImGuiStyle style;  // fresh, so repeated scale changes do not compound
+  ImGui::StyleColorsLight(&style);
+  style.WindowRounding = 6.0f;
+  style.FrameRounding = 4.0f;
+  style.GrabRounding = 4.0f;
+  style.WindowBorderSize = 0.0f;
+  style.FramePadding = ImVec2(7.0f, 4.0f);
+  style.ItemSpacing = ImVec2(8.0f, 6.0f);
+  style.WindowPadding = ImVec2(12.0f, 10.0f);
+  style.ScrollbarSize = 16.0f;
+  style.GrabMinSize = 14.0f;
+  // High contrast for projectors: near-black text on a light panel, a saturated accent.
+  ImVec4* c = style.Colors;
+  c[ImGuiCol_Text] = ImVec4(0.08f, 0.08f, 0.10f, 1.0f);
+  c[ImGuiCol_WindowBg] = ImVec4(0.975f, 0.975f, 0.97f, 0.97f);
+  c[ImGuiCol_Header] = ImVec4(0.80f, 0.86f, 0.97f, 1.0f);
+  c[ImGuiCol_HeaderHovered] = ImVec4(0.70f, 0.80f, 0.97f, 1.0f);
+  c[ImGuiCol_Button] = ImVec4(0.86f, 0.89f, 0.95f, 1.0f);
+  c[ImGuiCol_ButtonHovered] = ImVec4(0.72f, 0.80f, 0.96f, 1.0f);
+  c[ImGuiCol_ButtonActive] = ImVec4(0.55f, 0.68f, 0.95f, 1.0f);
+  c[ImGuiCol_FrameBg] = ImVec4(0.90f, 0.91f, 0.93f, 1.0f);
+  c[ImGuiCol_PlotLines] = ImVec4(0.80f, 0.20f, 0.15f, 1.0f);
+  style.ScaleAllSizes(scale);
+  ImGui::GetStyle() = style;
+}
+
+}  // namespace
+
+UiFonts build_fonts_and_style(float scale, bool recreate_backend_objects) {
+  ImGuiIO& io = ImGui::GetIO();
+  io.Fonts->Clear();
+  UiFonts f;
+  f.text = add_font(kTextFont, kBaseFontPx * scale);
+  f.numbers = add_font(kMonoFont, kBaseFontPx * scale);
+  f.caption = add_font(kTextFont, 1.7f * kBaseFontPx * scale);
+  io.Fonts->Build();
+  io.FontDefault = f.text;
+  apply_style(scale);
+  // The GL3 backend uploads the atlas when it creates its device objects; drop them so the next
+  // NewFrame uploads the new atlas.
+  if (recreate_backend_objects) ImGui_ImplOpenGL3_DestroyDeviceObjects();
+  return f;
+}
+
+float default_ui_scale(int fb_height) {
+  return std::clamp(static_cast<float>(fb_height) / 720.0f, 1.0f, kMaxUiScale);
+}
+
+}  // namespace app

@@ -1,0 +1,27 @@
+#pragma once
+// Fonts and style for a lecture hall: large, high-contrast, readable from the back row.
+// The UI scale multiplies everything (Ctrl +/− in the window, remembered in settings.json);
+// fonts are re-rasterised at the new size instead of stretched, so text stays crisp.
+struct ImFont;
+
+namespace app {
+
+struct UiFonts {
+  ImFont* text = nullptr;     // explainer text and widgets
+  ImFont* numbers = nullptr;  // live numbers (monospace, so columns line up)
+  ImFont* caption = nullptr;  // big captions over the 3D view (the gimbal-lock demo)
+};
+
+inline constexpr float kBaseFontPx = 19.0f;  // at UI scale 1; the default scale grows with the window
+inline constexpr float kMinUiScale = 0.5f;
+inline constexpr float kMaxUiScale = 4.0f;
+
+// (Re)builds the font atlas and the style for `scale` (in framebuffer pixels per 1 UI unit, i.e.
+// already multiplied by the display's content scale). Call before ImGui::NewFrame; the GL3
+// backend's device objects must be recreated afterwards (apply_ui_scale does that when asked).
+UiFonts build_fonts_and_style(float scale, bool recreate_backend_objects);
+
+// A default scale for a window `fb_height` pixels tall: 1 at 720p, growing with the height.
+float default_ui_scale(int fb_height);
+
+}  // namespace app
