@@ -93,7 +93,8 @@ inline T quat_component(const Quat<T>& q, int i) {
 // rotated by 45° in a plane) so that every sequence looks like a proper Euler one. The classic
 // a2 = asin(clamped element) loses ~1e-8 rad near gimbal lock; this stays at ~1e-16.
 // Canonical ranges: a1, a3 ∈ [−π, π]; a2 ∈ [−π/2, π/2] (Tait–Bryan) or [0, π] (proper).
-// At gimbal lock a3 = 0 and a1 carries the whole remaining rotation (scipy's rule).
+// At gimbal lock a3 = 0 and a1 carries the whole remaining rotation (scipy's rule); a2 keeps its
+// accurate value, so inside the 1e-7 band the angles reproduce the rotation to ~2·|a2 − singular|.
 template <class T>
 inline EulerExtraction<T> euler_from_quat(const Quat<T>& q_in, const EulerSequence& seq) {
   using std::atan2;

@@ -96,9 +96,15 @@ inline Quat<T> slerp(const Quat<T>& qa_in, const Quat<T>& qb_in, T t, bool short
     const T wb = t * detail::sinc(t * theta) / s;
     return wa * qa + wb * qb;
   }
+  // Gram–Schmidt twice: near θ = π the first pass leaves u only roughly orthogonal to qA.
   Quat<T> u = qb - dot(qa, qb) * qa;
   const T un = norm(u);
-  u = un > T(64) * std::numeric_limits<T>::epsilon() ? (T(1) / un) * u : detail::perpendicular(qa);
+  if (un > T(64) * std::numeric_limits<T>::epsilon()) {
+    u = (T(1) / un) * u;
+    u = normalized(u - dot(qa, u) * qa);
+  } else {
+    u = detail::perpendicular(qa);
+  }
   return cos(t * theta) * qa + sin(t * theta) * u;
 }
 

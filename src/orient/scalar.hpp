@@ -2,6 +2,7 @@
 // Scalar helpers shared by the templated code. The math functions are called unqualified after
 // `using std::sqrt;` etc., so that std:: is used for double and orient::Counted's own overloads
 // (found by argument-dependent lookup) are used when counting operations (op_count.hpp).
+#include <algorithm>
 #include <cmath>
 
 #include "orient/types.hpp"
@@ -31,9 +32,16 @@ inline Vec3<T> cross3(const Vec3<T>& a, const Vec3<T>& b) {
   return Vec3<T>(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
 }
 
+// ‖a‖, rescaled when the squares would underflow (components below ~1e-154, e.g. the vector part
+// of a quaternion for a 1e-200 rad turn) or overflow; one well-predicted branch otherwise.
 template <class T>
 inline T length3(const Vec3<T>& a) {
-  return sqrt(dot3(a, a));
+  const T s2 = dot3(a, a);
+  if (s2 > T(1e-290) && s2 < T(1e290)) return sqrt(s2);
+  const T m = std::max({abs(a.x), abs(a.y), abs(a.z)});
+  if (!(m > T(0)) || m - m != T(0)) return sqrt(s2);  // zero, NaN or infinity: nothing to rescale
+  const Vec3<T> b(a.x / m, a.y / m, a.z / m);
+  return m * sqrt(dot3(b, b));
 }
 
 // Wrap an angle into [-pi, pi] (one step is enough for sums/differences of values in [-pi, pi]).

@@ -2,6 +2,15 @@
 include(GoogleTest)
 set(ORIENT_TESTS
   quaternion_test
+  euler_test
+  convert_test
+  matrix_test
+  property_test
+  rotation_between_test
+  interpolate_test
+  integrate_test
+  gimbal_test
+  op_count_test
 )
 foreach(t ${ORIENT_TESTS})
   add_executable(orient_${t} ${t}.cpp)

@@ -1,0 +1,84 @@
+// Counted operation costs (slide "Quaternion Composition": "16 multiplications and 12 additions").
+// The figures come from running the library's templated code on orient::Counted.
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "orient/costs.hpp"
+#include "orient/op_count.hpp"
+
+using namespace orient;
+
+namespace {
+void record(const char* what, const OpCounts& c) {
+  std::printf("  %-32s %3lld mul %3lld add %2lld div %2lld func\n", what, c.mul, c.add, c.div, c.func);
+  ::testing::Test::RecordProperty(std::string(what) + "_mul", static_cast<int>(c.mul));
+  ::testing::Test::RecordProperty(std::string(what) + "_add", static_cast<int>(c.add));
+}
+}  // namespace
+
+TEST(OpCount, CountedScalarCountsAndResets) {
+  const OpCounts c = count_ops([] {
+    Counted a = 2.0, b = 3.0;
+    Counted r = a * b + a - b / a;
+    r = sqrt(r);
+    (void)r;
+  });
+  EXPECT_EQ(c, (OpCounts{1, 2, 1, 1}));
+  EXPECT_EQ(count_ops([] {}), OpCounts{});
+}
+
+// The lecture's claim, checked on the real Hamilton product.
+TEST(OpCount, QuaternionCompositionIsSixteenMulTwelveAdd) {
+  const Quat<Counted> a{0.5, 0.5, 0.5, 0.5}, b{0.1, 0.7, 0.1, 0.7};
+  const OpCounts c = count_ops([&] { (void)hamilton(a, b); });
+  record("quaternion compose", c);
+  EXPECT_EQ(c.mul, 16);
+  EXPECT_EQ(c.add, 12);
+  EXPECT_EQ(c.div + c.func, 0);
+}
+
+TEST(OpCount, MatrixComposeAndRotate) {
+  const Mat3<Counted> m(Counted(0.5));
+  const Vec3<Counted> v(Counted(1), Counted(2), Counted(3));
+  const OpCounts compose_c = count_ops([&] { (void)compose(m, m); });
+  const OpCounts rotate_c = count_ops([&] { (void)rotate(m, v); });
+  record("matrix compose", compose_c);
+  record("matrix rotate", rotate_c);
+  EXPECT_EQ(compose_c, (OpCounts{27, 18, 0, 0}));
+  EXPECT_EQ(rotate_c, (OpCounts{9, 6, 0, 0}));
+}
+
+// q v q⁻¹ as two Hamilton products costs 32 mul + 24 add; the cross-product form far less.
+TEST(OpCount, QuaternionRotateNaiveVersusOptimized) {
+  const Quat<Counted> q{0.5, 0.5, 0.5, 0.5};
+  const Vec3<Counted> v(Counted(1), Counted(2), Counted(3));
+  const OpCounts naive = count_ops([&] { (void)rotate_naive(q, v); });
+  const OpCounts fast = count_ops([&] { (void)rotate(q, v); });
+  record("quaternion rotate (q v q^-1)", naive);
+  record("quaternion rotate (optimized)", fast);
+  EXPECT_EQ(naive, (OpCounts{32, 24, 0, 0}));
+  EXPECT_EQ(fast, (OpCounts{15, 15, 0, 0}));
+}
+
+// The table `orientlab compare` prints: ordered as the lecture argues.
+TEST(OpCount, RepresentationTable) {
+  const auto costs = counted_costs();
+  for (const RepresentationCosts& r : costs) {
+    std::printf("%s (%d numbers)\n", r.name, r.numbers_stored);
+    record("  compose", r.compose);
+    record("  rotate", r.rotate);
+    record("  rotate (alt)", r.rotate_alt);
+    record("  to matrix", r.to_matrix);
+  }
+  const auto& matrix = costs[0];
+  const auto& euler = costs[1];
+  const auto& quat = costs[3];
+  EXPECT_EQ(quat.compose.mul, 16);
+  EXPECT_EQ(matrix.compose.mul, 27);
+  // Slide "Euler Angles": composing goes through conversions, costing far more (and trig).
+  EXPECT_GT(euler.compose.mul, matrix.compose.mul);
+  EXPECT_GT(euler.compose.func, 0);
+  EXPECT_LT(quat.rotate.mul, quat.rotate_alt.mul);
+  EXPECT_EQ(matrix_from_quat(Quat<Counted>{1, 0, 0, 0})[0][0].value(), 1.0);
+}
