@@ -1,0 +1,54 @@
+#pragma once
+// PNG files with the scene embedded, and image comparison — through the OpenImageIO plugin
+// build/orientlab-image.so, loaded on first use (see plugin_api.h for why). Nothing here links OIIO.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace image {
+
+// Any failure: a missing plugin, an unreadable/corrupt file, an existing output. The message names the file.
+struct Error : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// 8-bit RGBA, top row first (PNG order).
+struct Rgba8 {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> pixels;  // width * height * 4
+  bool operator==(const Rgba8&) const = default;
+};
+
+struct Png {
+  Rgba8 image;
+  std::optional<std::string> scene_json;  // the "orientlab:scene" attribute, if the file has one
+};
+
+enum class Overwrite { no, yes };
+
+// Atomic: written to a temporary file beside `path`, then renamed. With Overwrite::no an existing `path` is an
+// error and stays untouched.
+void write_png(const std::filesystem::path& path, const Rgba8& img, const std::string& scene_json,
+               Overwrite overwrite);
+Png read_png(const std::filesystem::path& path);
+
+struct Comparison {
+  double mean_error = 0, rms_error = 0, psnr = 0, max_error = 0;  // per channel value, 0..1
+  int max_x = 0, max_y = 0, max_c = 0;
+  std::uint64_t n_warn = 0, n_fail = 0;  // pixels over the warn / fail threshold
+};
+// ImageBufAlgo::compare. Throws Error if the sizes differ (OIIO itself does not check them).
+Comparison compare(const Rgba8& a, const Rgba8& b, float failthresh, float warnthresh);
+
+// A picture of where two same-sized images differ: the expected image dimmed to grey, pixels whose largest
+// channel difference exceeds `failthresh` in red, those over `warnthresh` in yellow.
+Rgba8 difference_picture(const Rgba8& expected, const Rgba8& actual, float failthresh, float warnthresh);
+
+// Where the plugin is looked for, in order (for messages and tests).
+std::vector<std::filesystem::path> plugin_candidates();
+
+}  // namespace image

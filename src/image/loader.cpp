@@ -1,0 +1,142 @@
+// Finds and dlopens build/orientlab-image.so the first time an image function is called.
+// Look-up order: beside the running executable (/proc/self/exe), then $ORIENTLAB_IMAGE_PLUGIN.
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <memory>
+#include <mutex>
+
+#include "image/image.hpp"
+#include "image/plugin_api.h"
+
+namespace image {
+namespace {
+
+struct Plugin {
+  decltype(&orientlab_image_abi) abi = nullptr;
+  decltype(&orientlab_image_write_png) write_png = nullptr;
+  decltype(&orientlab_image_read_png) read_png = nullptr;
+  decltype(&orientlab_image_free) free = nullptr;
+  decltype(&orientlab_image_compare) compare = nullptr;
+};
+
+template <class F>
+bool bind(void* handle, const char* name, F& f) {
+  f = reinterpret_cast<F>(dlsym(handle, name));
+  return f != nullptr;
+}
+
+Plugin load_plugin() {
+  std::string tried;
+  for (const auto& candidate : plugin_candidates()) {
+    void* handle = dlopen(candidate.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (handle == nullptr) {
+      tried += "\n  " + candidate.string() + ": " + dlerror();
+      continue;
+    }
+    Plugin p;
+    if (!bind(handle, "orientlab_image_abi", p.abi) || !bind(handle, "orientlab_image_write_png", p.write_png) ||
+        !bind(handle, "orientlab_image_read_png", p.read_png) || !bind(handle, "orientlab_image_free", p.free) ||
+        !bind(handle, "orientlab_image_compare", p.compare)) {
+      tried += "\n  " + candidate.string() + ": not an orientlab image plugin (missing symbols)";
+      dlclose(handle);
+      continue;
+    }
+    if (p.abi() != ORIENTLAB_IMAGE_ABI) {
+      tried += "\n  " + candidate.string() + ": plugin ABI " + std::to_string(p.abi()) + ", expected " +
+               std::to_string(ORIENTLAB_IMAGE_ABI) + " (rebuild it)";
+      dlclose(handle);
+      continue;
+    }
+    return p;  // kept loaded for the life of the process
+  }
+  throw Error("cannot load the image plugin orientlab-image.so (it is built beside orientlab; "
+              "or set ORIENTLAB_IMAGE_PLUGIN to its path). Tried:" + tried);
+}
+
+const Plugin& plugin() {
+  // Loaded once; a failure is retried on the next call so the message is given every time.
+  static std::mutex mutex;
+  static std::unique_ptr<Plugin> loaded;
+  std::lock_guard lock(mutex);
+  if (!loaded) loaded = std::make_unique<Plugin>(load_plugin());
+  return *loaded;
+}
+
+void check_size(const Rgba8& img, const std::string& what) {
+  if (img.width <= 0 || img.height <= 0 || img.pixels.size() != std::size_t(img.width) * std::size_t(img.height) * 4)
+    throw Error(what + ": image buffer does not match its size " + std::to_string(img.width) + "x" +
+                std::to_string(img.height));
+}
+
+}  // namespace
+
+std::vector<std::filesystem::path> plugin_candidates() {
+  std::vector<std::filesystem::path> out;
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) out.push_back(exe.parent_path() / "orientlab-image.so");
+  if (const char* env = std::getenv("ORIENTLAB_IMAGE_PLUGIN"); env != nullptr && *env != '\0') out.emplace_back(env);
+  return out;
+}
+
+void write_png(const std::filesystem::path& path, const Rgba8& img, const std::string& scene_json,
+               Overwrite overwrite) {
+  check_size(img, path.string());
+  char err[1024] = {};
+  if (!plugin().write_png(path.c_str(), img.width, img.height, img.pixels.data(), scene_json.c_str(),
+                          overwrite == Overwrite::yes ? 1 : 0, err, sizeof err))
+    throw Error(err);
+}
+
+Png read_png(const std::filesystem::path& path) {
+  const Plugin& p = plugin();
+  char err[1024] = {};
+  int w = 0, h = 0;
+  unsigned char* rgba = nullptr;
+  char* json = nullptr;
+  if (!p.read_png(path.c_str(), &w, &h, &rgba, &json, err, sizeof err)) throw Error(err);
+  Png out;
+  out.image.width = w;
+  out.image.height = h;
+  out.image.pixels.assign(rgba, rgba + std::size_t(w) * std::size_t(h) * 4);
+  if (json != nullptr) out.scene_json = std::string(json);
+  p.free(rgba);
+  p.free(json);
+  return out;
+}
+
+Comparison compare(const Rgba8& a, const Rgba8& b, float failthresh, float warnthresh) {
+  check_size(a, "expected image");
+  check_size(b, "actual image");
+  if (a.width != b.width || a.height != b.height)
+    throw Error("image sizes differ: expected " + std::to_string(a.width) + "x" + std::to_string(a.height) +
+                ", actual " + std::to_string(b.width) + "x" + std::to_string(b.height));
+  orientlab_compare_result r{};
+  char err[1024] = {};
+  if (!plugin().compare(a.width, a.height, a.pixels.data(), b.pixels.data(), failthresh, warnthresh, &r, err,
+                        sizeof err))
+    throw Error(err);
+  return Comparison{r.mean_error, r.rms_error, r.psnr, r.max_error, r.max_x, r.max_y, r.max_c, r.n_warn, r.n_fail};
+}
+
+Rgba8 difference_picture(const Rgba8& expected, const Rgba8& actual, float failthresh, float warnthresh) {
+  if (expected.width != actual.width || expected.height != actual.height)
+    throw Error("difference picture: image sizes differ");
+  Rgba8 out{expected.width, expected.height, std::vector<std::uint8_t>(expected.pixels.size())};
+  for (std::size_t i = 0; i < out.pixels.size(); i += 4) {
+    int largest = 0;
+    for (int c = 0; c < 4; ++c) largest = std::max(largest, std::abs(int(expected.pixels[i + c]) - int(actual.pixels[i + c])));
+    const float d = float(largest) / 255.0f;
+    const auto grey = std::uint8_t((expected.pixels[i] + expected.pixels[i + 1] + expected.pixels[i + 2]) / 3 / 3);
+    std::uint8_t* o = &out.pixels[i];
+    if (d > failthresh) o[0] = 255, o[1] = 40, o[2] = 40;
+    else if (d > warnthresh) o[0] = 255, o[1] = 220, o[2] = 0;
+    else o[0] = o[1] = o[2] = grey;
+    o[3] = 255;
+  }
+  return out;
+}
+
+}  // namespace image

@@ -1,0 +1,179 @@
+// build/orientlab-image.so: PNG read/write and image comparison through OpenImageIO (see plugin_api.h for why
+// this is a separate, dlopened module). Only plain C crosses the boundary; no exception escapes it.
+#include "image/plugin_api.h"
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace {
+
+constexpr const char* kSceneAttribute = "orientlab:scene";
+
+void set_error(char* err, size_t errlen, const std::string& message) {
+  if (err == nullptr || errlen == 0) return;
+  std::snprintf(err, errlen, "%s", message.c_str());
+}
+
+std::string trimmed(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  return s;
+}
+
+// A unique temporary name beside `path`, so the final rename never crosses a file system.
+std::string temporary_beside(const std::string& path) {
+  const auto slash = path.rfind('/');
+  const std::string dir = slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
+  const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+  static unsigned counter = 0;
+  return dir + "." + base + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(++counter);
+}
+
+bool write_to(const std::string& file, int w, int h, const unsigned char* rgba, const char* scene_json,
+              std::string& error) {
+  auto out = OIIO::ImageOutput::create("png");  // by format name: the temporary has no .png extension
+  if (!out) {
+    error = "OpenImageIO has no PNG writer: " + trimmed(OIIO::geterror());
+    return false;
+  }
+  OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::UINT8);
+  if (scene_json != nullptr) spec.attribute(kSceneAttribute, scene_json);
+  if (!out->open(file, spec)) {
+    error = trimmed(out->geterror());
+    return false;
+  }
+  const bool wrote = out->write_image(OIIO::TypeDesc::UINT8, rgba);
+  const std::string write_error = wrote ? std::string() : trimmed(out->geterror());
+  const bool closed = out->close();
+  if (!wrote || !closed) {
+    error = wrote ? trimmed(out->geterror()) : write_error;
+    if (error.empty()) error = "write failed";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+extern "C" {
+
+int orientlab_image_abi(void) { return ORIENTLAB_IMAGE_ABI; }
+
+int orientlab_image_write_png(const char* path, int w, int h, const unsigned char* rgba, const char* scene_json,
+                              int overwrite, char* err, size_t errlen) {
+  try {
+    if (w <= 0 || h <= 0 || rgba == nullptr) {
+      set_error(err, errlen, std::string(path) + ": nothing to write (empty image)");
+      return 0;
+    }
+    const std::string final_path = path;
+    const std::string tmp = temporary_beside(final_path);
+    std::string error;
+    if (!write_to(tmp, w, h, rgba, scene_json, error)) {
+      ::unlink(tmp.c_str());
+      set_error(err, errlen, final_path + ": cannot write PNG: " + error);
+      return 0;
+    }
+    // Put it in place atomically. Without overwrite, link(2) fails with EEXIST instead of replacing a file
+    // that appeared meanwhile; rename(2) replaces atomically.
+    const int rc = overwrite ? ::rename(tmp.c_str(), final_path.c_str()) : ::link(tmp.c_str(), final_path.c_str());
+    const int saved = errno;
+    if (rc != 0 || !overwrite) ::unlink(tmp.c_str());
+    if (rc != 0) {
+      set_error(err, errlen,
+                final_path + (saved == EEXIST ? ": already exists (not overwritten)"
+                                              : std::string(": cannot put the file in place: ") + std::strerror(saved)));
+      return 0;
+    }
+    return 1;
+  } catch (const std::exception& e) {
+    set_error(err, errlen, std::string(path) + ": " + e.what());
+    return 0;
+  }
+}
+
+int orientlab_image_read_png(const char* path, int* w, int* h, unsigned char** rgba, char** scene_json, char* err,
+                             size_t errlen) {
+  try {
+    *rgba = nullptr;
+    *scene_json = nullptr;
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) {
+      set_error(err, errlen, std::string(path) + ": cannot read image: " + trimmed(OIIO::geterror()));
+      return 0;
+    }
+    const OIIO::ImageSpec& spec = in->spec();
+    if (std::strcmp(in->format_name(), "png") != 0) {
+      set_error(err, errlen, std::string(path) + ": not a PNG file (it is " + in->format_name() + ")");
+      return 0;
+    }
+    const int nc = spec.nchannels;
+    if (spec.width <= 0 || spec.height <= 0 || nc < 1 || nc > 4) {
+      set_error(err, errlen, std::string(path) + ": unsupported PNG layout");
+      return 0;
+    }
+    const size_t npix = size_t(spec.width) * size_t(spec.height);
+    std::vector<unsigned char> src(npix * size_t(nc));
+    if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::UINT8, src.data())) {
+      set_error(err, errlen, std::string(path) + ": corrupt PNG: " + trimmed(in->geterror()));
+      return 0;
+    }
+    auto* out = static_cast<unsigned char*>(std::malloc(npix * 4));
+    if (out == nullptr) {
+      set_error(err, errlen, std::string(path) + ": out of memory");
+      return 0;
+    }
+    for (size_t i = 0; i < npix; ++i) {  // grey, grey+alpha, RGB → RGBA
+      const unsigned char* s = &src[i * size_t(nc)];
+      unsigned char* d = &out[i * 4];
+      if (nc <= 2) d[0] = d[1] = d[2] = s[0];
+      else d[0] = s[0], d[1] = s[1], d[2] = s[2];
+      d[3] = nc == 4 ? s[3] : nc == 2 ? s[1] : 255;
+    }
+    const std::string json = spec.get_string_attribute(kSceneAttribute);
+    if (spec.find_attribute(kSceneAttribute) != nullptr) *scene_json = strdup(json.c_str());
+    *w = spec.width;
+    *h = spec.height;
+    *rgba = out;
+    return 1;
+  } catch (const std::exception& e) {
+    set_error(err, errlen, std::string(path) + ": " + e.what());
+    return 0;
+  }
+}
+
+void orientlab_image_free(void* p) { std::free(p); }
+
+int orientlab_image_compare(int w, int h, const unsigned char* a, const unsigned char* b, float failthresh,
+                            float warnthresh, orientlab_compare_result* out, char* err, size_t errlen) {
+  try {
+    const OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::UINT8);
+    // Wrap the caller's buffers without copying (ImageBuf never writes through these).
+    const OIIO::ImageBuf A(spec, const_cast<unsigned char*>(a));
+    const OIIO::ImageBuf B(spec, const_cast<unsigned char*>(b));
+    const auto r = OIIO::ImageBufAlgo::compare(A, B, failthresh, warnthresh);
+    if (r.error) {
+      set_error(err, errlen, "image comparison failed: " + trimmed(OIIO::geterror()));
+      return 0;
+    }
+    *out = orientlab_compare_result{r.meanerror, r.rms_error, r.PSNR, r.maxerror, r.maxx, r.maxy, r.maxc,
+                                    static_cast<unsigned long long>(r.nwarn),
+                                    static_cast<unsigned long long>(r.nfail)};
+    return 1;
+  } catch (const std::exception& e) {
+    set_error(err, errlen, std::string("image comparison failed: ") + e.what());
+    return 0;
+  }
+}
+
+}  // extern "C"
