@@ -48,6 +48,7 @@ bool write_to(const std::string& file, int w, int h, const unsigned char* rgba, 
   }
   OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::UINT8);
   if (scene_json != nullptr) spec.attribute(kSceneAttribute, scene_json);
+  spec.attribute("oiio:UnassociatedAlpha", 1);  // our pixels are straight alpha: store them as they are
   if (!out->open(file, spec)) {
     error = trimmed(out->geterror());
     return false;
@@ -107,7 +108,9 @@ int orientlab_image_read_png(const char* path, int* w, int* h, unsigned char** r
   try {
     *rgba = nullptr;
     *scene_json = nullptr;
-    auto in = OIIO::ImageInput::open(path);
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);  // give back straight alpha, as written (no premultiplying)
+    auto in = OIIO::ImageInput::open(path, &config);
     if (!in) {
       set_error(err, errlen, std::string(path) + ": cannot read image: " + trimmed(OIIO::geterror()));
       return 0;
@@ -162,7 +165,8 @@ int orientlab_image_compare(int w, int h, const unsigned char* a, const unsigned
     const OIIO::ImageBuf A(spec, const_cast<unsigned char*>(a));
     const OIIO::ImageBuf B(spec, const_cast<unsigned char*>(b));
     const auto r = OIIO::ImageBufAlgo::compare(A, B, failthresh, warnthresh);
-    if (r.error) {
+    // r.error is also set when any pixel fails (OIIO 2.4), so real errors are told by OIIO's error state.
+    if (OIIO::has_error()) {
       set_error(err, errlen, "image comparison failed: " + trimmed(OIIO::geterror()));
       return 0;
     }

@@ -1,0 +1,151 @@
+// PNG I/O through the dlopened OpenImageIO plugin: state round trip, atomic and non-overwriting writes, clear
+// errors for bad files, and the comparison the golden tests rely on.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "image/image.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+class Png : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("orientlab-png-test-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+image::Rgba8 gradient(int w, int h) {
+  image::Rgba8 img{w, h, std::vector<std::uint8_t>(std::size_t(w * h * 4))};
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      std::uint8_t* p = &img.pixels[std::size_t((y * w + x) * 4)];
+      p[0] = std::uint8_t(x * 255 / (w - 1));
+      p[1] = std::uint8_t(y * 255 / (h - 1));
+      p[2] = std::uint8_t((x + y) % 256);
+      p[3] = std::uint8_t(x == 0 ? 128 : 255);
+    }
+  return img;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+std::vector<fs::path> entries(const fs::path& dir) {
+  std::vector<fs::path> out;
+  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename());
+  return out;
+}
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const image::Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const std::string kJson = "{\n  \"format\": \"orientlab-scene\",\n  \"mesh\": \"/tmp/ä ü.obj\",\n  \"t\": [0.5]\n}\n";
+
+TEST_F(Png, PixelsAndSceneRoundTrip) {
+  const auto img = gradient(37, 21);
+  image::write_png(dir_ / "a.png", img, kJson, image::Overwrite::no);
+  const auto back = image::read_png(dir_ / "a.png");
+  EXPECT_EQ(back.image, img);  // top row first both ways, alpha kept
+  ASSERT_TRUE(back.scene_json.has_value());
+  EXPECT_EQ(*back.scene_json, kJson);
+  EXPECT_EQ(entries(dir_), std::vector<fs::path>{"a.png"});  // no temporary left behind
+}
+
+TEST_F(Png, ExistingFileIsNeverOverwrittenSilently) {
+  const auto first = gradient(8, 8);
+  image::write_png(dir_ / "a.png", first, "first", image::Overwrite::no);
+  const std::string before = slurp(dir_ / "a.png");
+  const std::string e = error_of([&] { image::write_png(dir_ / "a.png", gradient(9, 9), "second", image::Overwrite::no); });
+  EXPECT_EQ(e, (dir_ / "a.png").string() + ": already exists (not overwritten)");
+  EXPECT_EQ(slurp(dir_ / "a.png"), before);
+  EXPECT_EQ(entries(dir_), std::vector<fs::path>{"a.png"});
+
+  image::write_png(dir_ / "a.png", gradient(9, 9), "second", image::Overwrite::yes);
+  const auto back = image::read_png(dir_ / "a.png");
+  EXPECT_EQ(back.image.width, 9);
+  EXPECT_EQ(*back.scene_json, "second");
+  EXPECT_EQ(entries(dir_), std::vector<fs::path>{"a.png"});
+}
+
+TEST_F(Png, FailedWritesLeaveNothingHalfWritten) {
+  // Into a missing directory: no file at all.
+  const std::string e = error_of([&] { image::write_png(dir_ / "no" / "a.png", gradient(4, 4), "", image::Overwrite::yes); });
+  EXPECT_NE(e.find((dir_ / "no" / "a.png").string() + ": cannot write PNG"), std::string::npos) << e;
+  // Onto a directory: the PNG is complete in its temporary, the rename fails, the temporary is removed.
+  fs::create_directories(dir_ / "taken.png");
+  const std::string e2 = error_of([&] { image::write_png(dir_ / "taken.png", gradient(4, 4), "", image::Overwrite::yes); });
+  EXPECT_NE(e2.find("taken.png: cannot put the file in place"), std::string::npos) << e2;
+  EXPECT_EQ(entries(dir_), std::vector<fs::path>{"taken.png"});
+  EXPECT_TRUE(fs::is_empty(dir_ / "taken.png"));
+  // A buffer that does not match its size is refused before anything is written.
+  image::Rgba8 bad{4, 4, std::vector<std::uint8_t>(10)};
+  EXPECT_NE(error_of([&] { image::write_png(dir_ / "b.png", bad, "", image::Overwrite::yes); }).find("does not match"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir_ / "b.png"));
+}
+
+TEST_F(Png, BadFilesAreClearErrorsNamingTheFile) {
+  const fs::path absent = dir_ / "absent.png";
+  EXPECT_NE(error_of([&] { image::read_png(absent); }).find(absent.string() + ": cannot read image"), std::string::npos)
+      << error_of([&] { image::read_png(absent); });
+
+  std::ofstream(dir_ / "garbage.png") << "this is not a picture";
+  const std::string g = error_of([&] { image::read_png(dir_ / "garbage.png"); });
+  EXPECT_NE(g.find((dir_ / "garbage.png").string() + ":"), std::string::npos) << g;
+
+  std::ofstream(dir_ / "pic.ppm") << "P3\n2 1\n255\n255 0 0 0 255 0\n";
+  EXPECT_NE(error_of([&] { image::read_png(dir_ / "pic.ppm"); }).find("pic.ppm: not a PNG file (it is pnm)"), std::string::npos)
+      << error_of([&] { image::read_png(dir_ / "pic.ppm"); });
+
+  image::write_png(dir_ / "whole.png", gradient(64, 64), kJson, image::Overwrite::no);
+  const std::string bytes = slurp(dir_ / "whole.png");
+  std::ofstream(dir_ / "cut.png", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  const std::string c = error_of([&] { image::read_png(dir_ / "cut.png"); });
+  EXPECT_NE(c.find((dir_ / "cut.png").string() + ":"), std::string::npos) << c;
+}
+
+
+TEST(Compare, CountsFailingPixelsAndChecksSizes) {
+  const auto a = gradient(16, 16);
+  auto b = a;
+  const auto same = image::compare(a, b, 0.1f, 0.01f);
+  EXPECT_EQ(same.n_fail, 0u);
+  EXPECT_EQ(same.max_error, 0.0);
+  b.pixels[(5 * 16 + 3) * 4 + 1] ^= 0xff;  // one channel of one pixel far off
+  b.pixels[(5 * 16 + 3) * 4 + 2] ^= 0xff;  // and another channel of the same pixel
+  b.pixels[(9 * 16 + 9) * 4 + 0] ^= 0x04;  // a small difference elsewhere: warn, not fail
+  const auto diff = image::compare(a, b, 0.1f, 0.01f);
+  EXPECT_EQ(diff.n_fail, 1u);  // counted per pixel, not per channel
+  EXPECT_EQ(diff.n_warn, 2u);
+  EXPECT_EQ(diff.max_x, 3);
+  EXPECT_EQ(diff.max_y, 5);
+  EXPECT_GT(diff.max_error, 0.5);
+
+  const auto picture = image::difference_picture(a, b, 0.1f, 0.01f);
+  const std::uint8_t* red = &picture.pixels[(5 * 16 + 3) * 4];
+  EXPECT_EQ(red[0], 255);
+  EXPECT_EQ(red[1], 40);
+
+  const std::string e = error_of([&] { image::compare(a, gradient(16, 15), 0.1f, 0.01f); });
+  EXPECT_EQ(e, "image sizes differ: expected 16x16, actual 16x15");
+}
+
+}  // namespace
