@@ -1,6 +1,7 @@
 // Drawn over the 3D view with ImGui's background draw list (screen space, window coordinates):
 // the arcball's rim and the drag arc while dragging (Shoemake draws both), the constraint circle,
 // the key hints, the toast and the gimbal demo's captions.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 

@@ -9,6 +9,7 @@
 
 #include "app/app.hpp"
 #include "app/scene_bridge.hpp"
+#include "orient/euler_sequence.hpp"
 #include "orient/quat_matrix.hpp"
 #include "orient/quaternion.hpp"
 #include "render/frame_from_scene.hpp"
