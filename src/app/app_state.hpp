@@ -4,7 +4,9 @@
 // scene part is what screenshots embed and `orientlab render` reproduces.
 #include <deque>
 #include <filesystem>
+#include <future>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -89,17 +91,42 @@ struct AppState {
   bool show_ui = true;
   Layout layout;
 
+  // Every representation switch, with the rotation before and after (tests check it does not jump).
+  struct RepSwitch {
+    Rep to;
+    orient::Quat<double> before, after;
+  };
+  std::vector<RepSwitch> rep_switches;
+
   GimbalDemo demo;
   std::deque<float> condition_history;  // log10 of the Euler-rate condition number, per frame
   std::deque<float> rate_gain_history;  // how fast the angles moved relative to the airplane
   Toast toast;
 
-  bool screenshot_requested = false;
-  bool screenshot_with_ui = true;
+  // Screenshots asked for since the last frame (several presses can land in one frame):
+  // how many of the whole window with the UI, and of the 3D view alone.
+  int screenshots_with_ui = 0;
+  int screenshots_view_only = 0;
   std::filesystem::path screenshot_path;  // set: exactly this file (--screenshot-on-quit), else by time
   std::string screenshots_dir;
   char screenshots_dir_edit[512] = {};
   std::vector<std::string> screenshots_written;
+  // PNG encoding (and loading OpenImageIO for the first one, ~1 s) runs in the background so the
+  // lecture never freezes; each future yields "" or the error. Names are reserved when taken.
+  struct PendingWrite {
+    std::string path;
+    std::future<std::string> result;
+  };
+  std::vector<PendingWrite> pending_writes;
+  std::set<std::filesystem::path> reserved_names;
+
+  // Key presses since the last frame, queued by a GLFW callback: ImGui 1.86 polls key state once
+  // per frame and misses a press and release that fall between two frames (xdotool's chords do).
+  struct KeyPress {
+    int key = 0;
+    bool ctrl = false, shift = false;
+  };
+  std::vector<KeyPress> key_presses;
 
   FrameStats stats;
   long frame = 0;

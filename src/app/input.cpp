@@ -90,30 +90,38 @@ void handle_mouse(AppState& st) {
     st.scene.camera.distance = std::clamp(st.scene.camera.distance * std::pow(0.9, io.MouseWheel), 1.5, 40.0);
 }
 
-bool pressed(int key) { return ImGui::IsKeyPressed(key, false); }
-
-void handle_keys(AppState& st) {
-  ImGuiIO& io = ImGui::GetIO();
-  if (io.WantTextInput) return;
-  if (io.KeyCtrl) {
-    if (pressed(GLFW_KEY_EQUAL) || pressed(GLFW_KEY_KP_ADD)) change_ui_scale(st, 1.1f);
-    if (pressed(GLFW_KEY_MINUS) || pressed(GLFW_KEY_KP_SUBTRACT)) change_ui_scale(st, 1.0f / 1.1f);
-    if (pressed(GLFW_KEY_0) || pressed(GLFW_KEY_KP_0)) change_ui_scale(st, 0.0f);
-    if (pressed(GLFW_KEY_Q) && st.window) st.window->request_close();
+void handle_key(AppState& st, const AppState::KeyPress& k) {
+  if (k.ctrl) {
+    switch (k.key) {
+      case GLFW_KEY_EQUAL: case GLFW_KEY_KP_ADD: change_ui_scale(st, 1.1f); break;
+      case GLFW_KEY_MINUS: case GLFW_KEY_KP_SUBTRACT: change_ui_scale(st, 1.0f / 1.1f); break;
+      case GLFW_KEY_0: case GLFW_KEY_KP_0: change_ui_scale(st, 0.0f); break;
+      case GLFW_KEY_Q: if (st.window) st.window->request_close(); break;
+      default: break;
+    }
     return;
   }
-  if (pressed(GLFW_KEY_1)) select_rep(st, Rep::Matrix);
-  if (pressed(GLFW_KEY_2)) select_rep(st, Rep::Euler);
-  if (pressed(GLFW_KEY_3)) select_rep(st, Rep::AxisAngle);
-  if (pressed(GLFW_KEY_4)) select_rep(st, Rep::Quaternion);
-  if (pressed(GLFW_KEY_R)) reset_orientation(st);
-  if (pressed(GLFW_KEY_G)) start_gimbal_demo(st);
-  if (pressed(GLFW_KEY_TAB) || pressed(GLFW_KEY_H)) st.show_ui = !st.show_ui;
-  if (pressed(GLFW_KEY_SPACE)) st.spin = glm::dvec3(0.0);
-  if (pressed(GLFW_KEY_S) || pressed(GLFW_KEY_F12)) {
-    st.screenshot_requested = true;
-    st.screenshot_with_ui = !io.KeyShift;  // Shift: the 3D view only
+  switch (k.key) {
+    case GLFW_KEY_1: select_rep(st, Rep::Matrix); break;
+    case GLFW_KEY_2: select_rep(st, Rep::Euler); break;
+    case GLFW_KEY_3: select_rep(st, Rep::AxisAngle); break;
+    case GLFW_KEY_4: select_rep(st, Rep::Quaternion); break;
+    case GLFW_KEY_R: reset_orientation(st); break;
+    case GLFW_KEY_G: start_gimbal_demo(st); break;
+    case GLFW_KEY_TAB: case GLFW_KEY_H: st.show_ui = !st.show_ui; break;
+    case GLFW_KEY_SPACE: st.spin = glm::dvec3(0.0); break;
+    case GLFW_KEY_S: case GLFW_KEY_F12:
+      ++(k.shift ? st.screenshots_view_only : st.screenshots_with_ui);  // Shift: the 3D view only
+      break;
+    default: break;
   }
+}
+
+void handle_keys(AppState& st) {
+  std::vector<AppState::KeyPress> presses;
+  presses.swap(st.key_presses);
+  if (ImGui::GetIO().WantTextInput) return;  // typing into a field is not a command
+  for (const AppState::KeyPress& k : presses) handle_key(st, k);
 }
 
 }  // namespace
@@ -129,7 +137,9 @@ void apply_world_increment(AppState& st, const glm::dvec3& axis, double angle) {
 void select_rep(AppState& st, Rep r) {
   if (st.rep.rep() == r) return;
   stop_gimbal_demo(st);
+  const orient::Quat<double> before = st.rep.rotation();
   st.rep.select(r);
+  st.rep_switches.push_back({r, before, st.rep.rotation()});
   st.rate_gain_history.clear();
   show_toast(st, std::string("stored as ") + std::string(rep_name(r)), 2.0);
 }

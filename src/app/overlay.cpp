@@ -75,7 +75,7 @@ const char* demo_caption(const AppState& st, char* buf, std::size_t n) {
       std::snprintf(buf, n, "…and a₃ (about %c) turns it about the SAME axis", a2);
       break;
     case GimbalDemo::Phase::Locked:
-      if (st.demo.phase_time < 6.0) std::snprintf(buf, n, "one degree of freedom lost — now drag: the angles jump");
+      if (st.demo.phase_time < 6.0) std::snprintf(buf, n, "now drag: the angles race and jump");
       else return nullptr;
       break;
     default: return nullptr;

@@ -170,13 +170,11 @@ void screenshot_section(AppState& st) {
   if (!ImGui::CollapsingHeader("Screenshot")) return;
   const float w = (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) / 2.0f;
   if (ImGui::Button("with panel  (S)", ImVec2(w, 0))) {
-    st.screenshot_requested = true;
-    st.screenshot_with_ui = true;
+    ++st.screenshots_with_ui;
   }
   ImGui::SameLine();
   if (ImGui::Button("3D view  (Shift+S)", ImVec2(w, 0))) {
-    st.screenshot_requested = true;
-    st.screenshot_with_ui = false;
+    ++st.screenshots_view_only;
   }
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.7f);
   if (ImGui::InputText("folder", st.screenshots_dir_edit, sizeof st.screenshots_dir_edit))

@@ -3,6 +3,7 @@
 // `orientlab render --from-png SHOT.png` re-renders it.
 #include <algorithm>
 #include <cstdio>
+#include <chrono>
 #include <system_error>
 
 #include <glad/gl.h>
@@ -33,13 +34,15 @@ image::Rgba8 read_pixels(int width, int height) {
 
 }  // namespace
 
-std::filesystem::path next_screenshot_path(const std::filesystem::path& dir, std::time_t when) {
+std::filesystem::path next_screenshot_path(const std::filesystem::path& dir, std::time_t when,
+                                           const std::set<std::filesystem::path>& reserved) {
   std::tm tm{};
   localtime_r(&when, &tm);
   char stamp[64];
   std::strftime(stamp, sizeof stamp, "orientlab-%Y%m%d-%H%M%S", &tm);
+  auto taken = [&](const std::filesystem::path& p) { return reserved.count(p) > 0 || std::filesystem::exists(p); };
   std::filesystem::path p = dir / (std::string(stamp) + ".png");
-  for (int i = 2; std::filesystem::exists(p); ++i) p = dir / (std::string(stamp) + "-" + std::to_string(i) + ".png");
+  for (int i = 2; taken(p); ++i) p = dir / (std::string(stamp) + "-" + std::to_string(i) + ".png");
   return p;
 }
 
@@ -49,22 +52,49 @@ void take_screenshot(AppState& st, bool with_ui, const std::filesystem::path& ex
   s.overlays.ui_panel = with_ui && st.show_ui;
   s.width = with_ui ? st.layout.fb_width : st.layout.view_width;
   s.height = st.layout.fb_height;
-  const image::Rgba8 img = read_pixels(s.width, s.height);
+  image::Rgba8 img = read_pixels(s.width, s.height);
   std::filesystem::path path = explicit_path;
-  try {
-    if (path.empty()) {
-      const std::filesystem::path dir = st.screenshots_dir.empty() ? "screenshots" : st.screenshots_dir;
-      std::error_code ec;
-      std::filesystem::create_directories(dir, ec);
-      if (ec) throw image::Error("cannot create the folder " + dir.string() + ": " + ec.message());
-      path = next_screenshot_path(dir, std::time(nullptr));
+  if (path.empty()) {
+    const std::filesystem::path dir = st.screenshots_dir.empty() ? "screenshots" : st.screenshots_dir;
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) {
+      show_toast(st, "screenshot failed: cannot create the folder " + dir.string() + ": " + ec.message(), 6.0);
+      return;
     }
-    image::write_png(path, img, scene::write_scene(s), explicit_path.empty() ? image::Overwrite::no : image::Overwrite::yes);
-    st.screenshots_written.push_back(path.string());
-    show_toast(st, "saved " + path.string() + (with_ui ? "" : " (3D view only)"), 4.0);
-  } catch (const std::exception& e) {
-    show_toast(st, std::string("screenshot failed: ") + e.what(), 6.0);
-    std::fprintf(stderr, "orientlab: screenshot failed: %s\n", e.what());
+    path = next_screenshot_path(dir, std::time(nullptr), st.reserved_names);
+  }
+  st.reserved_names.insert(path);
+  const image::Overwrite overwrite = explicit_path.empty() ? image::Overwrite::no : image::Overwrite::yes;
+  std::string json = scene::write_scene(s);
+  st.pending_writes.push_back(
+      {path.string(), std::async(std::launch::async, [path, img = std::move(img), json = std::move(json), overwrite] {
+         try {
+           image::write_png(path, img, json, overwrite);
+           return std::string();
+         } catch (const std::exception& e) {
+           return std::string(e.what()).empty() ? std::string("unknown error") : std::string(e.what());
+         }
+       })});
+  show_toast(st, "saving " + path.string() + "…", 10.0);
+}
+
+void collect_screenshot_writes(AppState& st, bool wait) {
+  for (auto it = st.pending_writes.begin(); it != st.pending_writes.end();) {
+    if (!wait && it->result.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+      ++it;
+      continue;
+    }
+    const std::string error = it->result.get();
+    if (error.empty()) {
+      st.screenshots_written.push_back(it->path);
+      show_toast(st, "saved " + it->path, 4.0);
+    } else {
+      show_toast(st, "screenshot failed: " + error, 6.0);
+      std::fprintf(stderr, "orientlab: screenshot failed: %s\n", error.c_str());
+    }
+    st.reserved_names.erase(it->path);
+    it = st.pending_writes.erase(it);
   }
 }
 

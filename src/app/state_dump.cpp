@@ -31,6 +31,12 @@ std::string state_json(const AppState& st) {
   const char* phases[] = {"idle", "into-lock", "turn-first", "turn-third", "locked"};
   j["gimbal_demo"] = phases[static_cast<int>(st.demo.phase)];
   j["ui"] = {{"shown", st.show_ui}, {"scale", st.ui_scale}};
+  nlohmann::json switches = nlohmann::json::array();
+  for (const AppState::RepSwitch& sw : st.rep_switches)
+    switches.push_back({{"to", std::string(rep_short_name(sw.to))},
+                        {"before", {sw.before.w, sw.before.x, sw.before.y, sw.before.z}},
+                        {"after", {sw.after.w, sw.after.x, sw.after.y, sw.after.z}}});
+  j["rep_switches"] = switches;
   j["frames"] = st.frame;
   j["screenshots"] = st.screenshots_written;
   j["scene"] = nlohmann::json::parse(scene::write_scene(st.scene));

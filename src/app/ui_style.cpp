@@ -17,7 +17,9 @@ constexpr const char* kMonoFont = "/usr/share/fonts/truetype/dejavu/DejaVuSansMo
 const ImWchar* glyph_ranges() {
   static const ImWchar ranges[] = {
       0x0020, 0x00FF,  // Basic Latin + Latin-1 (°, ·, ², ³, ±)
+      0x0100, 0x024F,  // Latin Extended (ȧ: the angle rates)
       0x0370, 0x03FF,  // Greek (θ, ω, ψ, φ, Δ)
+      0x1D00, 0x1DBF,  // phonetic extensions (ᵀ of Rᵀ)
       0x2000, 0x206F,  // punctuation (–, —, …, ‖)
       0x2070, 0x209F,  // super- and subscripts (⁻¹, ₁, ₂, ₃)
       0x2190, 0x21FF,  // arrows (←, →, ↔)

@@ -32,7 +32,7 @@ scene::Scene default_scene() {
   scene::Scene s;
   s.camera.yaw = 35.0;
   s.camera.pitch = 20.0;
-  s.camera.distance = 4.2;
+  s.camera.distance = 6.5;
   return s;
 }
 
@@ -68,10 +68,19 @@ bool load_inputs(AppState& st) {
   return true;
 }
 
+void on_key(GLFWwindow* w, int key, int /*scancode*/, int action, int mods) {
+  if (action != GLFW_PRESS) return;
+  auto* st = static_cast<AppState*>(glfwGetWindowUserPointer(w));
+  st->key_presses.push_back({key, (mods & GLFW_MOD_CONTROL) != 0, (mods & GLFW_MOD_SHIFT) != 0});
+}
+
 void init_imgui(AppState& st) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // the layout is ours; nothing to remember per machine
+  // Ours first: ImGui's GLFW backend chains to callbacks installed before it.
+  glfwSetWindowUserPointer(st.window->handle(), &st);
+  glfwSetKeyCallback(st.window->handle(), on_key);
   ImGui_ImplGlfw_InitForOpenGL(st.window->handle(), true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
 }
@@ -108,6 +117,7 @@ void frame(AppState& st, render::Renderer& renderer, double now) {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
+  collect_screenshot_writes(st, false);
   handle_input(st);
   update_layout(st, fbw, fbh, ww, wh);  // Tab may have hidden the panel
   update_animation(st);
@@ -123,18 +133,16 @@ void frame(AppState& st, render::Renderer& renderer, double now) {
   glClearColor(static_cast<float>(bg[0]), static_cast<float>(bg[1]), static_cast<float>(bg[2]), 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
   renderer.present(0, st.layout.view_width, fbh);
-  if (st.screenshot_requested && !st.screenshot_with_ui) {
+  for (; st.screenshots_view_only > 0; --st.screenshots_view_only) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
     glReadBuffer(GL_BACK);
     take_screenshot(st, false, st.screenshot_path);
-    st.screenshot_requested = false;
   }
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-  if (st.screenshot_requested) {
+  for (; st.screenshots_with_ui > 0; --st.screenshots_with_ui) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
     glReadBuffer(GL_BACK);
     take_screenshot(st, true, st.screenshot_path);
-    st.screenshot_requested = false;
   }
 }
 
@@ -160,8 +168,7 @@ int loop(AppState& st) {
     }
     const bool last = closing || (st.options.quit_after_frames >= 0 && st.frame + 1 >= st.options.quit_after_frames);
     if (last && shot_on_quit) {  // --screenshot-on-quit: this last frame, read before the swap
-      st.screenshot_requested = true;
-      st.screenshot_with_ui = !st.options.screenshot_no_ui;
+      ++(st.options.screenshot_no_ui ? st.screenshots_view_only : st.screenshots_with_ui);
       st.screenshot_path = st.options.screenshot_on_quit;
       st.toast = {};
     }
@@ -171,6 +178,7 @@ int loop(AppState& st) {
     ++st.frame;
     if (last) break;
   }
+  collect_screenshot_writes(st, true);  // nothing half-written is left behind
   shutdown_imgui();
   st.user_mesh.reset();
   st.renderer = nullptr;
@@ -193,8 +201,9 @@ int run_window(int argc, char** argv) {
 
   platform::WindowOptions wo;
   wo.title = "orientlab — orientation representation";
-  wo.width = st.options.width.value_or(st.options.scene_path.empty() ? 1280 : st.scene.width);
-  wo.height = st.options.height.value_or(st.options.scene_path.empty() ? 720 : st.scene.height);
+  // The scene's own size is for offscreen renders; the window opens at 1280×720 unless told.
+  wo.width = st.options.width.value_or(1280);
+  wo.height = st.options.height.value_or(720);
   wo.fullscreen = st.options.fullscreen;
   wo.vsync = st.options.vsync;
   std::unique_ptr<platform::GlfwWindow> window;

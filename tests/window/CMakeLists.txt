@@ -1,0 +1,8 @@
+# The real window under Xvfb, driven with xdotool (issue 4 §6). Each test starts its own
+# `xvfb-run -a` display; the test script needs only /usr/bin/python3's standard library.
+set(ORIENTLAB_WINDOW_TESTS drag keys gimbal_demo screenshot parity no_display)
+foreach(t ${ORIENTLAB_WINDOW_TESTS})
+  add_test(NAME window.${t}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/window_test.py ${t} --orientlab $<TARGET_FILE:orientlab>)
+  set_tests_properties(window.${t} PROPERTIES LABELS "window" TIMEOUT 90)
+endforeach()

@@ -1,0 +1,274 @@
+#!/usr/bin/python3
+"""Tests of the real orientlab window under Xvfb, driven with xdotool (issue 4 §6).
+
+Each test starts its own virtual display: `window_test.py NAME --orientlab BIN` re-runs itself
+inside `xvfb-run -a -s '-screen 0 1280x720x24'`, starts the window, sends real input (mouse drags,
+keys), quits with Ctrl+Q and checks the state the window prints (--print-state-on-quit) or the
+files it wrote. Only the standard library: the CI image has no numpy.
+"""
+import argparse
+import json
+import os
+import struct
+import subprocess
+import sys
+import tempfile
+import time
+import zlib
+
+XVFB = ["xvfb-run", "-a", "-s", "-screen 0 1280x720x24"]
+
+# The airplane's nose (+x) pointing at the viewer: an orbit camera on the +x axis, level.
+FRONT_SCENE = {"format": "orientlab-scene", "version": 1, "camera": {"yaw": 0, "pitch": 0, "distance": 6}}
+# Something not symmetric for the parity test: a general orientation with rings off.
+PARITY_SCENE = {"format": "orientlab-scene", "version": 1,
+                "camera": {"yaw": 35, "pitch": 20, "distance": 6},
+                "orientation": {"rep": "euler-ZYX", "value": [30, 20, 10], "degrees": True}}
+
+
+def fail(msg):
+    print("FAIL:", msg)
+    sys.exit(1)
+
+
+def check(cond, msg):
+    if not cond:
+        fail(msg)
+    print("ok:", msg)
+
+
+def xdo(*args):
+    subprocess.run(["xdotool", *map(str, args)], check=True)
+
+
+class Window:
+    """The orientlab window as a subprocess, with its stdout (the final state) captured."""
+
+    def __init__(self, binary, workdir, *args):
+        self.out = open(os.path.join(workdir, "stdout.txt"), "w+")
+        self.err = open(os.path.join(workdir, "stderr.txt"), "w+")
+        env = dict(os.environ, XDG_CONFIG_HOME=os.path.join(workdir, "config"))
+        self.proc = subprocess.Popen([binary, "--print-state-on-quit", *args], cwd=workdir, env=env,
+                                     stdout=self.out, stderr=self.err)
+        # Wait for the window, then for a few frames to have been drawn.
+        subprocess.run(["xdotool", "search", "--sync", "--name", "orientlab"], check=True,
+                       stdout=subprocess.DEVNULL, timeout=20)
+        time.sleep(1.0)
+
+    def key(self, *keys):
+        for k in keys:
+            xdo("key", k)
+            time.sleep(0.15)
+
+    def drag(self, x0, y0, x1, y1, steps=10, button=1, modifier=None):
+        xdo("mousemove", x0, y0)
+        time.sleep(0.15)
+        if modifier:
+            xdo("keydown", modifier)
+        xdo("mousedown", button)
+        time.sleep(0.1)
+        for i in range(1, steps + 1):
+            xdo("mousemove", round(x0 + (x1 - x0) * i / steps), round(y0 + (y1 - y0) * i / steps))
+            time.sleep(0.04)
+        time.sleep(0.2)
+        xdo("mouseup", button)
+        if modifier:
+            xdo("keyup", modifier)
+        time.sleep(0.2)
+
+    def quit(self):
+        xdo("keydown", "ctrl")
+        time.sleep(0.05)
+        xdo("key", "q")
+        time.sleep(0.05)
+        xdo("keyup", "ctrl")
+        self.proc.wait(timeout=20)
+        self.out.seek(0)
+        self.err.seek(0)
+        text = self.out.read()
+        if self.proc.returncode != 0:
+            fail(f"orientlab exited with {self.proc.returncode}: {self.err.read()}")
+        return json.loads(text)
+
+
+def png_text_chunks(path):
+    """The tEXt / zTXt / iTXt chunks of a PNG as a dict."""
+    chunks = {}
+    with open(path, "rb") as f:
+        data = f.read()
+    if data[:8] != b"\x89PNG\r\n\x1a\n":
+        fail(f"{path} is not a PNG")
+    pos = 8
+    while pos < len(data):
+        (length,) = struct.unpack(">I", data[pos:pos + 4])
+        kind = data[pos + 4:pos + 8]
+        body = data[pos + 8:pos + 8 + length]
+        pos += 12 + length
+        if kind == b"tEXt":
+            k, v = body.split(b"\0", 1)
+            chunks[k.decode("latin-1")] = v.decode("latin-1")
+        elif kind == b"zTXt":
+            k, rest = body.split(b"\0", 1)
+            chunks[k.decode("latin-1")] = zlib.decompress(rest[1:]).decode("latin-1")
+        elif kind == b"iTXt":
+            k, rest = body.split(b"\0", 1)
+            compressed, _method = rest[0], rest[1]
+            rest = rest[2:]
+            _lang, rest = rest.split(b"\0", 1)
+            _tkey, text = rest.split(b"\0", 1)
+            chunks[k.decode("utf-8")] = (zlib.decompress(text) if compressed else text).decode("utf-8")
+    return chunks
+
+
+def png_size(path):
+    with open(path, "rb") as f:
+        head = f.read(24)
+    return struct.unpack(">II", head[16:24])
+
+
+def write_json(workdir, name, obj):
+    path = os.path.join(workdir, name)
+    with open(path, "w") as f:
+        json.dump(obj, f)
+    return path
+
+
+# ---------------------------------------------------------------------------------------------
+# The tests (each runs inside its own Xvfb).
+
+def test_drag(binary, wd):
+    """Dragging right turns the near side right: with the nose pointing at the viewer, a drag to
+    the right brings the nose toward the viewer's right (world +y for a camera on +x)."""
+    scene = write_json(wd, "front.json", FRONT_SCENE)
+    w = Window(binary, wd, "--scene", scene, "--size", "1280x720")
+    view_w = 1280 - min(470, 1280 * 45 // 100)
+    cx, cy = view_w // 2, 360
+    w.drag(cx, cy, cx + 120, cy)
+    s = w.quit()
+    nose = s["body_axes"]["nose"]
+    print("nose after the drag:", nose)
+    check(nose[1] > 0.3, "the nose moved toward the viewer's right (+y)")
+    check(abs(nose[2]) < 0.05, "a horizontal drag did not tilt the nose up or down")
+    check(nose[0] > 0.0, "the nose still faces the viewer's side")
+    # Dragging up from the centre lifts the nose toward the viewer's up (+z).
+    w = Window(binary, wd, "--scene", scene, "--size", "1280x720")
+    w.drag(cx, cy, cx, cy - 120)
+    nose = w.quit()["body_axes"]["nose"]
+    check(nose[2] > 0.3, "dragging up lifts the nose (+z)")
+
+
+def test_keys(binary, wd):
+    """Keys 1–4 select matrix / Euler / axis-angle / quaternion, each without a jump."""
+    w = Window(binary, wd)
+    view_w = 1280 - min(470, 1280 * 45 // 100)
+    w.drag(view_w // 2 - 60, 300, view_w // 2 + 80, 420)  # somewhere general first
+    w.key("1", "2", "3", "4")
+    s = w.quit()
+    reps = [sw["to"] for sw in s["rep_switches"]]
+    check(reps == ["matrix", "euler", "axis-angle", "quat"], f"keys 1-4 switched to {reps}")
+    for sw in s["rep_switches"]:
+        b, a = sw["before"], sw["after"]
+        d = min(sum((x - y) ** 2 for x, y in zip(a, b)), sum((x + y) ** 2 for x, y in zip(a, b))) ** 0.5
+        check(d < 1e-9, f"switching to {sw['to']} kept the orientation (|Δq| = {d:.1e})")
+    check(s["rotation_quat"][0] < 0.999, "the drag before the switches turned the airplane")
+
+
+def test_gimbal_demo(binary, wd):
+    """G runs the gimbal-lock demo: the middle angle reaches the lock and the panel says so."""
+    w = Window(binary, wd)
+    w.key("g")
+    time.sleep(3.5)  # into the lock takes 2.5 s
+    s = w.quit()
+    check(s["rep"] == "euler", "the demo stores the orientation as Euler angles")
+    g = s["gimbal"]
+    print("gimbal:", g, "demo phase:", s["gimbal_demo"])
+    check(g["distance_deg"] < 1e-6, "the middle angle is at its singular value")
+    check(g["locked"], "the state reports gimbal lock")
+    check(g["panel_message"] == "gimbal lock: one degree of freedom lost", "the panel says so")
+    check(g["condition"] == "inf" or g["condition"] > 1e8, "the Euler-rate matrix is singular")
+
+
+def test_screenshot(binary, wd):
+    """S writes a new PNG into screenshots/ with the scene state inside; a second never overwrites."""
+    w = Window(binary, wd)
+    w.key("s")
+    time.sleep(0.4)
+    w.key("s")
+    time.sleep(0.4)
+    w.key("shift+s")
+    time.sleep(0.4)
+    s = w.quit()
+    shots = s["screenshots"]
+    print("screenshots:", shots)
+    check(len(shots) == 3 and len(set(shots)) == 3, "three presses wrote three different files")
+    files = sorted(os.listdir(os.path.join(wd, "screenshots")))
+    check(len(files) == 3, f"screenshots/ holds three files: {files}")
+    for path in shots:
+        full = os.path.join(wd, path)
+        state = json.loads(png_text_chunks(full)["orientlab:scene"])
+        check(state["format"] == "orientlab-scene", f"{path} carries the scene state")
+        check(tuple(png_size(full)) == (state["width"], state["height"]), f"{path}: the state's size is the image's")
+    states = [json.loads(png_text_chunks(os.path.join(wd, p))["orientlab:scene"]) for p in shots]
+    with_ui = [st for st in states if st["overlays"]["ui_panel"]]
+    view_only = [st for st in states if not st["overlays"]["ui_panel"]]
+    check(len(with_ui) == 2 and all(st["width"] == 1280 for st in with_ui), "S: the whole window, panel included")
+    check(len(view_only) == 1 and view_only[0]["width"] < 1280, "Shift+S: the 3D view only")
+
+
+def test_parity(binary, wd):
+    """The window's frame equals the offscreen render of the same state (same size, no UI)."""
+    scene = write_json(wd, "parity.json", PARITY_SCENE)
+    shot = os.path.join(wd, "window.png")
+    proc = subprocess.run([binary, "--scene", scene, "--size", "900x600", "--quit-after-frames", "20",
+                           "--screenshot-on-quit", shot, "--screenshot-no-ui", "--no-settings"],
+                          cwd=wd, capture_output=True, text=True, timeout=60)
+    check(proc.returncode == 0, f"the window ran 20 frames and quit ({proc.stderr.strip()})")
+    again = os.path.join(wd, "offscreen.png")
+    proc = subprocess.run([binary, "render", "--from-png", shot, "--out", again], cwd=wd,
+                          capture_output=True, text=True, timeout=60, env=dict(os.environ, DISPLAY=""))
+    check(proc.returncode == 0, f"orientlab render --from-png re-rendered it ({proc.stderr.strip()})")
+    check(png_size(shot) == png_size(again), f"same size {png_size(shot)}")
+    # The golden thresholds (tests/golden): no pixel off by more than 2/255 … counted by ImageMagick.
+    cmp = subprocess.run(["compare", "-metric", "AE", "-fuzz", "1%", shot, again, "null:"],
+                         capture_output=True, text=True)
+    differing = float(cmp.stderr.split()[0])
+    w, h = png_size(shot)
+    print(f"pixels differing by more than 1%: {differing:.0f} of {w * h}")
+    check(differing <= 0.0005 * w * h, "the window and the offscreen renderer agree")
+
+
+def test_no_display(binary, wd):
+    """No display: one clear line naming the cause and the ways out, exit status 2."""
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    proc = subprocess.run([binary], cwd=wd, env=env, capture_output=True, text=True, timeout=20)
+    err = proc.stderr.strip()
+    print("stderr:", err)
+    check(proc.returncode == 2, f"exit status 2 (got {proc.returncode})")
+    check(len(err.splitlines()) == 1, "exactly one line")
+    check("no display" in err and "DISPLAY" in err, "it names the cause")
+    check("orientlab render" in err and "xvfb-run" in err, "it points to orientlab render and xvfb-run")
+
+
+TESTS = {"drag": test_drag, "keys": test_keys, "gimbal_demo": test_gimbal_demo,
+         "screenshot": test_screenshot, "parity": test_parity, "no_display": test_no_display}
+NEEDS_DISPLAY = {"drag", "keys", "gimbal_demo", "screenshot", "parity"}
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("test", choices=sorted(TESTS))
+    ap.add_argument("--orientlab", required=True)
+    ap.add_argument("--inside", action="store_true", help=argparse.SUPPRESS)
+    a = ap.parse_args()
+    binary = os.path.abspath(a.orientlab)
+    if a.test in NEEDS_DISPLAY and not a.inside:
+        # Our own virtual display for this test alone.
+        sys.exit(subprocess.run([*XVFB, sys.executable, os.path.abspath(__file__), a.test,
+                                 "--orientlab", binary, "--inside"]).returncode)
+    with tempfile.TemporaryDirectory(prefix=f"orientlab-window-{a.test}-") as wd:
+        TESTS[a.test](binary, wd)
+    print("PASS")
+
+
+if __name__ == "__main__":
+    main()
