@@ -1,0 +1,28 @@
+// A MeshData uploaded to the GPU: vertex array + vertex and index buffers (attribute locations:
+// 0 position, 1 normal, 2 colour — the mesh shaders' layout). Needs a current GL context.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include "render/gl_types.hpp"
+#include "render/mesh_data.hpp"
+
+namespace render {
+
+class Mesh {
+ public:
+  explicit Mesh(const MeshData& data);
+  void draw() const;  // binds its vertex array and draws all triangles
+  std::size_t triangle_count() const { return static_cast<std::size_t>(index_count_) / 3; }
+  const std::string& name() const { return name_; }
+
+ private:
+  VertexArray vao_;
+  Buffer vertices_;
+  Buffer indices_;
+  GLsizei index_count_ = 0;
+  std::string name_;
+};
+
+}  // namespace render

@@ -1,0 +1,278 @@
+#include "render/renderer.hpp"
+
+#include <glm/gtc/constants.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "render/line_batch.hpp"
+#include "render/mesh_loader.hpp"
+#include "render/overlays.hpp"
+#include "render/render_target.hpp"
+#include "render/shapes.hpp"
+
+namespace render {
+namespace {
+
+constexpr glm::vec3 kAxisColor[3] = {{0.90f, 0.12f, 0.10f}, {0.10f, 0.68f, 0.16f}, {0.12f, 0.32f, 0.95f}};
+constexpr glm::vec3 kWorldAxisColor[3] = {{0.62f, 0.10f, 0.08f}, {0.08f, 0.45f, 0.10f}, {0.10f, 0.20f, 0.62f}};
+constexpr glm::vec3 kLockColor(0.95f, 0.10f, 0.80f);  // magenta: no part of the scene uses it
+constexpr float kGroundZ = -1.15f;                   // the body fits the unit sphere: always above
+constexpr double kRingRadius[3] = {1.62, 1.46, 1.30}; // outer → inner, all outside the body
+
+struct View {
+  glm::mat4 view_proj;
+  glm::vec3 eye, right, up, forward;
+  glm::vec2 viewport;
+};
+
+View make_view(const FrameDesc& f) {
+  const double pitch = glm::radians(std::clamp(f.camera.pitch_deg, -89.9, 89.9));
+  const double yaw = glm::radians(f.camera.yaw_deg);
+  const double distance = std::max(f.camera.distance, 1e-3);
+  const glm::dvec3 eye = distance * glm::dvec3(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw),
+                                               std::sin(pitch));
+  const glm::dmat4 view = glm::lookAt(eye, glm::dvec3(0.0), glm::dvec3(0, 0, 1));
+  const double aspect = static_cast<double>(f.width) / f.height;
+  const double fov = glm::radians(std::clamp(f.camera.fov_deg, 1.0, 170.0));
+  const glm::dmat4 proj = glm::perspective(fov, aspect, std::max(0.02, distance - 4.0), distance + 12.0);
+  View v;
+  v.view_proj = glm::mat4(proj * view);
+  v.eye = glm::vec3(eye);
+  v.forward = glm::vec3(glm::normalize(-eye));
+  v.right = glm::vec3(glm::normalize(glm::cross(glm::dvec3(v.forward), glm::dvec3(0, 0, 1))));
+  v.up = glm::cross(v.right, v.forward);
+  v.viewport = glm::vec2(f.width, f.height);
+  return v;
+}
+
+// Model matrix placing a unit shape (along +z) as an arrow part from `from` along `dir`.
+glm::mat4 along(glm::vec3 from, glm::vec3 dir, float length, float radius) {
+  const glm::vec3 d = glm::normalize(dir);
+  const glm::vec3 helper = std::abs(d.z) < 0.9f ? glm::vec3(0, 0, 1) : glm::vec3(1, 0, 0);
+  const glm::vec3 u = glm::normalize(glm::cross(helper, d));
+  const glm::vec3 w = glm::cross(d, u);
+  return glm::mat4(glm::vec4(u * radius, 0), glm::vec4(w * radius, 0), glm::vec4(d * length, 0), glm::vec4(from, 1));
+}
+
+glm::vec3 contrast_gray(glm::vec4 background, float amount) {
+  const float luminance = 0.2126f * background.r + 0.7152f * background.g + 0.0722f * background.b;
+  return luminance > 0.5f ? glm::vec3(luminance - amount) : glm::vec3(luminance + amount);
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  Program mesh_program{embedded_shader("mesh.vert.glsl"), embedded_shader("mesh.frag.glsl")};
+  Program line_program{embedded_shader("line.vert.glsl"), embedded_shader("line.geom.glsl"),
+                       embedded_shader("line.frag.glsl")};
+  Mesh airplane{builtin_airplane()};
+  Mesh torus{shapes::torus(0.016f)};
+  Mesh cylinder{shapes::cylinder()};
+  Mesh cone{shapes::cone()};
+  Mesh sphere{shapes::sphere()};
+  LineBatch lines;
+  RenderTarget target;
+  View view{};
+
+  void use_mesh_program(const FrameDesc& f) {
+    mesh_program.use();
+    mesh_program.set("u_view_proj", view.view_proj);
+    mesh_program.set("u_eye", view.eye);
+    // Lights in camera space (upper left key, right fill), expressed in the world.
+    mesh_program.set("u_key_dir", glm::normalize(-0.45f * view.right + 0.75f * view.up - 0.55f * view.forward));
+    mesh_program.set("u_fill_dir", glm::normalize(0.8f * view.right - 0.1f * view.up - 0.5f * view.forward));
+    (void)f;
+  }
+
+  void draw_shaded(const Mesh& mesh, const glm::mat4& model, const glm::mat3& normal_matrix, bool mirrored,
+                   glm::vec4 tint, float tint_amount) {
+    mesh_program.set("u_model", model);
+    mesh_program.set("u_normal_matrix", normal_matrix);
+    mesh_program.set("u_mirrored", mirrored ? 1 : 0);
+    mesh_program.set("u_tint", tint);
+    mesh_program.set("u_tint_amount", tint_amount);
+    mesh.draw();
+  }
+
+  void draw_shape(const Mesh& mesh, const glm::mat4& model, glm::vec3 color) {
+    const glm::dmat3 linear(model);
+    draw_shaded(mesh, model, overlay::normal_matrix(linear), glm::determinant(linear) < 0.0, glm::vec4(color, 1), 1);
+  }
+
+  void draw_body(const Mesh& mesh, const glm::dmat3& body, glm::vec4 tint, float tint_amount) {
+    draw_shaded(mesh, glm::mat4(glm::mat3(body)), overlay::normal_matrix(body), glm::determinant(body) < 0.0, tint,
+                tint_amount);
+  }
+
+  void draw_arrow(glm::vec3 dir, float length, float radius, glm::vec3 color) {
+    if (length <= 1e-6f) return;
+    const float head = std::min(0.18f, 0.5f * length), head_radius = radius * 2.6f;
+    draw_shape(cylinder, along(glm::vec3(0), dir, length - head, radius), color);
+    draw_shape(cone, along(dir * ((length - head) / glm::length(dir)), dir, head, head_radius), color);
+  }
+
+  void draw_gimbal(const GimbalRings& g) {
+    const auto poses = overlay::gimbal_ring_poses(g);
+    const bool locked = g.locked;
+    for (int k = 0; k < 3; ++k) {
+      const overlay::RingPose& p = poses[static_cast<std::size_t>(k)];
+      // Ring coordinates: torus z → the ring's axis, torus x → the next axis (where the knob sits).
+      glm::dmat3 place(0.0);
+      place[0][(p.axis + 1) % 3] = 1.0;
+      place[1][(p.axis + 2) % 3] = 1.0;
+      place[2][p.axis] = 1.0;
+      const glm::dmat3 linear = p.frame * place * kRingRadius[k];
+      const bool highlight = locked && k != 1;
+      const glm::vec3 color = highlight ? kLockColor : kAxisColor[p.axis];
+      draw_shape(torus, glm::mat4(glm::mat3(linear)), color);
+      const glm::vec3 knob = glm::vec3(linear[0]);
+      draw_shape(sphere, glm::translate(glm::mat4(1.0f), knob) * glm::scale(glm::mat4(1.0f), glm::vec3(0.055f)),
+                 color * 0.8f);
+    }
+  }
+};
+
+Renderer::Renderer() : impl_(std::make_unique<Impl>()) {}
+Renderer::~Renderer() = default;
+
+const Mesh& Renderer::airplane() const { return impl_->airplane; }
+int Renderer::samples() const { return impl_->target.samples(); }
+int Renderer::max_samples() const { return RenderTarget::max_samples(); }
+GLuint Renderer::framebuffer() const { return impl_->target.draw_framebuffer(); }
+
+void Renderer::begin_frame(const FrameDesc& f) {
+  Impl& r = *impl_;
+  r.target.ensure(f.width, f.height, f.msaa_samples);
+  r.target.bind_for_drawing();
+  r.view = make_view(f);
+  glDisable(GL_SCISSOR_TEST);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glDepthMask(GL_TRUE);
+  glClearColor(f.background.r, f.background.g, f.background.b, f.background.a);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+}
+
+void Renderer::draw_scene(const FrameDesc& f) {
+  Impl& r = *impl_;
+  const View& v = r.view;
+  const Mesh& mesh = f.mesh ? *f.mesh : r.airplane;
+  const float s = std::max(f.ui_scale, 0.1f);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDisable(GL_CULL_FACE);  // a mirroring body matrix flips the winding; lighting is two-sided
+  glDisable(GL_BLEND);
+  glEnable(GL_MULTISAMPLE);
+
+  // 1. Opaque: the body, its axes, the world axes, the gimbal rings.
+  r.use_mesh_program(f);
+  r.draw_body(mesh, f.body, glm::vec4(1.0f), 0.0f);
+  if (f.body_axes)
+    for (int a = 0; a < 3; ++a) {
+      const glm::vec3 column(f.body[a]);  // body axis a in the world: the matrix's column a
+      r.draw_arrow(column, 1.45f * glm::length(column), 0.022f, kAxisColor[a]);
+    }
+  if (f.world_axes)
+    for (int a = 0; a < 3; ++a) {
+      glm::vec3 e(0.0f);
+      e[a] = 1.0f;
+      r.draw_arrow(e, 2.0f, 0.010f, kWorldAxisColor[a]);
+    }
+  if (f.gimbal) r.draw_gimbal(*f.gimbal);
+
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  r.line_program.use();
+  r.line_program.set("u_view_proj", v.view_proj);
+  r.line_program.set("u_viewport", v.viewport);
+
+  // 2. Trails: opaque polylines, hidden by the body where it is in front.
+  for (const Trail& t : f.trails) {
+    r.lines.clear();
+    for (std::size_t k = 0; k + 1 < t.points.size(); ++k)
+      r.lines.segment(glm::vec3(t.points[k]), glm::vec3(t.points[k + 1]), t.color);
+    r.lines.draw(r.line_program, t.width_px * s);
+  }
+
+  // 3. Translucent: the grid (no depth writes), then the ghosts.
+  if (f.grid) {
+    glDepthMask(GL_FALSE);
+    r.lines.clear();
+    overlay::add_grid(r.lines, kGroundZ, 3.0f, 0.5f, 2, contrast_gray(f.background, 0.45f));
+    r.lines.draw(r.line_program, 1.6f * s);
+    glDepthMask(GL_TRUE);
+  }
+  if (!f.ghosts.empty()) {
+    // Each ghost: a depth-only pass, then its colour where it is the front-most surface, so a
+    // ghost shows its own outer skin once (no dark inner layers) and is hidden by opaque things.
+    r.use_mesh_program(f);
+    for (const Ghost& g : f.ghosts) {
+      glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+      r.draw_body(mesh, g.body, glm::vec4(g.color, 1.0f), 0.55f);
+      glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      glDepthFunc(GL_EQUAL);
+      r.draw_body(mesh, g.body, glm::vec4(g.color, std::clamp(g.alpha, 0.0f, 1.0f)), 0.55f);
+      glDepthFunc(GL_LEQUAL);
+    }
+  }
+
+  // 4. Labels on top of everything.
+  glDisable(GL_DEPTH_TEST);
+  r.line_program.use();
+  r.lines.clear();
+  if (f.world_axes)
+    for (int a = 0; a < 3; ++a) {
+      glm::vec3 tip(0.0f);
+      tip[a] = 2.2f;
+      overlay::add_label(r.lines, static_cast<char>('X' + a), tip, 15.0f * s, glm::vec4(kWorldAxisColor[a], 1));
+    }
+  if (f.body_axes)
+    for (int a = 0; a < 3; ++a) {
+      const glm::vec3 column(f.body[a]);
+      const float length = glm::length(column);
+      if (length < 1e-6f) continue;
+      const glm::vec3 tip = column * (1.62f);
+      overlay::add_label(r.lines, static_cast<char>('x' + a), tip, 11.0f * s, glm::vec4(kAxisColor[a], 1));
+    }
+  r.lines.draw(r.line_program, 2.4f * s);
+
+  glEnable(GL_DEPTH_TEST);
+  glDisable(GL_BLEND);
+  glBindVertexArray(0);
+  glUseProgram(0);
+  r.target.bind_for_drawing();  // leave the frame's framebuffer bound for the caller's UI
+}
+
+void Renderer::end_frame() { impl_->target.resolve(); }
+
+void Renderer::present(GLuint framebuffer, int width, int height) const {
+  const RenderTarget& t = impl_->target;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, t.resolved_framebuffer());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+  const GLenum filter = (width == t.width() && height == t.height()) ? GL_NEAREST : GL_LINEAR;
+  glBlitFramebuffer(0, 0, t.width(), t.height(), 0, 0, width, height, GL_COLOR_BUFFER_BIT, filter);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+}
+
+Image Renderer::read_rgba() const {
+  const RenderTarget& t = impl_->target;
+  Image image;
+  image.width = t.width();
+  image.height = t.height();
+  const std::size_t row = static_cast<std::size_t>(image.width) * 4;
+  std::vector<std::uint8_t> bottom_up(row * static_cast<std::size_t>(image.height));
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, t.resolved_framebuffer());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  image.rgba.resize(bottom_up.size());
+  for (int y = 0; y < image.height; ++y)  // GL's rows go bottom-up; images go top-down
+    std::memcpy(&image.rgba[static_cast<std::size_t>(y) * row],
+                &bottom_up[static_cast<std::size_t>(image.height - 1 - y) * row], row);
+  return image;
+}
+
+}  // namespace render

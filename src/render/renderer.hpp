@@ -1,0 +1,63 @@
+// The renderer: draws a FrameDesc into its own multisampled framebuffer, resolves it and reads it
+// back as RGBA8. Knows no window system: a GL 3.3 core context must be current with glad loaded
+// (platform::make_offscreen_context, or the app's GLFW window).
+//
+// Frame API, so a caller can draw its own UI (Dear ImGui) into the same anti-aliased frame:
+//   renderer.begin_frame(desc);   // binds the frame's framebuffer, clears
+//   renderer.draw_scene(desc);    // the scene; the framebuffer stays bound ...
+//   /* caller draws ImGui here (its GL3 backend draws into the bound framebuffer) */
+//   renderer.end_frame();         // resolves the multisampling
+//   renderer.present(0, w, h);    // window: copy to the default framebuffer; or read_rgba()
+// render(desc) does the first three in one call.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "render/frame.hpp"
+#include "render/gl_types.hpp"
+#include "render/mesh.hpp"
+#include "render/shader.hpp"
+
+namespace render {
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgba;  // width * height * 4 bytes, rows top-down
+};
+
+class Renderer {
+ public:
+  Renderer();  // compiles the shaders, uploads the built-in meshes; throws ShaderError
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  void begin_frame(const FrameDesc& frame);
+  void draw_scene(const FrameDesc& frame);
+  void end_frame();
+  void render(const FrameDesc& frame) {
+    begin_frame(frame);
+    draw_scene(frame);
+    end_frame();
+  }
+
+  // Copies the resolved frame into `framebuffer` (0 = a window's default framebuffer), scaled to
+  // width × height if that differs.
+  void present(GLuint framebuffer, int width, int height) const;
+  // The last resolved frame, top row first.
+  Image read_rgba() const;
+
+  int samples() const;      // the multisampling actually used (after clamping), 0 = none
+  int max_samples() const;  // GL_MAX_SAMPLES of this context
+  GLuint framebuffer() const;  // the framebuffer draw_scene draws into (valid after begin_frame)
+
+  const Mesh& airplane() const;  // the built-in mesh (FrameDesc::mesh == nullptr)
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace render

@@ -1,0 +1,134 @@
+#include "render/shader.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "render/embedded.hpp"
+
+namespace render {
+namespace {
+
+bool ends_with(std::string_view s, std::string_view suffix) {
+  return s.size() >= suffix.size() && s.substr(s.size() - suffix.size()) == suffix;
+}
+
+std::string shader_log(GLuint shader) {
+  GLint length = 0;
+  glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+  std::string log(static_cast<size_t>(length > 0 ? length : 0), '\0');
+  if (length > 0) glGetShaderInfoLog(shader, length, nullptr, log.data());
+  while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) log.pop_back();
+  return log;
+}
+
+std::string program_log(GLuint program) {
+  GLint length = 0;
+  glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
+  std::string log(static_cast<size_t>(length > 0 ? length : 0), '\0');
+  if (length > 0) glGetProgramInfoLog(program, length, nullptr, log.data());
+  while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) log.pop_back();
+  return log;
+}
+
+}  // namespace
+
+std::string_view find_embedded(std::span<const EmbeddedFile> files, std::string_view name) {
+  for (const EmbeddedFile& f : files)
+    if (f.name == name) return f.text;
+  throw std::runtime_error("no embedded file named '" + std::string(name) + "'");
+}
+
+ShaderSource embedded_shader(std::string_view name) {
+  GLenum stage = GL_FRAGMENT_SHADER;
+  if (ends_with(name, ".vert.glsl")) stage = GL_VERTEX_SHADER;
+  else if (ends_with(name, ".geom.glsl")) stage = GL_GEOMETRY_SHADER;
+  else if (!ends_with(name, ".frag.glsl"))
+    throw ShaderError(std::string(name) + ": shader file names end in .vert.glsl, .geom.glsl or .frag.glsl");
+  return {stage, name, find_embedded(embedded::shader_files(), name)};
+}
+
+Shader::Shader(const ShaderSource& source) : id_(glCreateShader(source.stage)) {
+  if (id_ == 0) throw ShaderError(std::string(source.name) + ": glCreateShader failed");
+  const char* text = source.text.data();
+  const GLint length = static_cast<GLint>(source.text.size());
+  glShaderSource(id_, 1, &text, &length);
+  glCompileShader(id_);
+  GLint ok = GL_FALSE;
+  glGetShaderiv(id_, GL_COMPILE_STATUS, &ok);
+  if (ok != GL_TRUE) {
+    std::string message = std::string(source.name) + ": compile error:\n" + shader_log(id_);
+    glDeleteShader(id_);
+    id_ = 0;
+    throw ShaderError(message);
+  }
+}
+
+Shader::~Shader() {
+  if (id_ != 0) glDeleteShader(id_);
+}
+Shader::Shader(Shader&& other) noexcept : id_(std::exchange(other.id_, 0)) {}
+Shader& Shader::operator=(Shader&& other) noexcept {
+  if (this != &other) {
+    if (id_ != 0) glDeleteShader(id_);
+    id_ = std::exchange(other.id_, 0);
+  }
+  return *this;
+}
+
+Program::Program(std::initializer_list<ShaderSource> sources) {
+  std::vector<Shader> shaders;  // compiled first: a compile error names its own file
+  std::string names;
+  for (const ShaderSource& s : sources) {
+    shaders.emplace_back(s);
+    names += (names.empty() ? "" : " + ") + std::string(s.name);
+  }
+  id_ = glCreateProgram();
+  for (const Shader& s : shaders) glAttachShader(id_, s.id());
+  glLinkProgram(id_);
+  for (const Shader& s : shaders) glDetachShader(id_, s.id());
+  GLint ok = GL_FALSE;
+  glGetProgramiv(id_, GL_LINK_STATUS, &ok);
+  if (ok != GL_TRUE) {
+    std::string message = names + ": link error:\n" + program_log(id_);
+    glDeleteProgram(id_);
+    id_ = 0;
+    throw ShaderError(message);
+  }
+}
+
+Program::~Program() {
+  if (id_ != 0) glDeleteProgram(id_);
+}
+Program::Program(Program&& other) noexcept
+    : id_(std::exchange(other.id_, 0)), locations_(std::move(other.locations_)) {}
+Program& Program::operator=(Program&& other) noexcept {
+  if (this != &other) {
+    if (id_ != 0) glDeleteProgram(id_);
+    id_ = std::exchange(other.id_, 0);
+    locations_ = std::move(other.locations_);
+  }
+  return *this;
+}
+
+GLint Program::location(const char* name) const {
+  auto it = locations_.find(name);
+  if (it == locations_.end()) it = locations_.emplace(name, glGetUniformLocation(id_, name)).first;
+  return it->second;
+}
+
+void Program::set(const char* name, int v) const { glUniform1i(location(name), v); }
+void Program::set(const char* name, float v) const { glUniform1f(location(name), v); }
+void Program::set(const char* name, const glm::vec2& v) const { glUniform2fv(location(name), 1, glm::value_ptr(v)); }
+void Program::set(const char* name, const glm::vec3& v) const { glUniform3fv(location(name), 1, glm::value_ptr(v)); }
+void Program::set(const char* name, const glm::vec4& v) const { glUniform4fv(location(name), 1, glm::value_ptr(v)); }
+void Program::set(const char* name, const glm::mat3& m) const {
+  glUniformMatrix3fv(location(name), 1, GL_FALSE, glm::value_ptr(m));
+}
+void Program::set(const char* name, const glm::mat4& m) const {
+  glUniformMatrix4fv(location(name), 1, GL_FALSE, glm::value_ptr(m));
+}
+
+}  // namespace render

@@ -1,0 +1,159 @@
+// RAII GL objects, shader error messages, MSAA clamping, the two offscreen backends.
+#include <gtest/gtest.h>
+
+#include <set>
+#include <utility>
+
+#include "render/gl_types.hpp"
+#include "render/shader.hpp"
+#include "test_util.hpp"
+
+using render_test::offscreen;
+
+TEST(GlTypes, CreateOwnMoveAndDelete) {
+  offscreen();
+  GLuint id = 0;
+  {
+    render::Buffer a;
+    id = a.id();
+    ASSERT_NE(id, 0u);
+    glBindBuffer(GL_ARRAY_BUFFER, id);  // a name becomes a buffer object when first bound
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    EXPECT_TRUE(glIsBuffer(id));
+    render::Buffer b = std::move(a);
+    EXPECT_EQ(a.id(), 0u);  // NOLINT(bugprone-use-after-move): moved-from is empty by contract
+    EXPECT_FALSE(a);
+    EXPECT_EQ(b.id(), id);
+    render::Buffer c;
+    c = std::move(b);
+    EXPECT_EQ(c.id(), id);
+    EXPECT_TRUE(glIsBuffer(id));
+  }
+  EXPECT_FALSE(glIsBuffer(id));  // the last owner deleted it
+}
+
+TEST(GlTypes, EveryKindDeletesItsObject) {
+  offscreen();
+  GLuint tex = 0, vao = 0, fbo = 0, rbo = 0;
+  {
+    render::Texture t;
+    render::VertexArray v;
+    render::Framebuffer f;
+    render::Renderbuffer r;
+    glBindTexture(GL_TEXTURE_2D, t.id());
+    glBindVertexArray(v.id());
+    glBindFramebuffer(GL_FRAMEBUFFER, f.id());
+    glBindRenderbuffer(GL_RENDERBUFFER, r.id());
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glBindVertexArray(0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    tex = t.id(), vao = v.id(), fbo = f.id(), rbo = r.id();
+    EXPECT_TRUE(glIsTexture(tex) && glIsVertexArray(vao) && glIsFramebuffer(fbo) && glIsRenderbuffer(rbo));
+  }
+  EXPECT_FALSE(glIsTexture(tex));
+  EXPECT_FALSE(glIsVertexArray(vao));
+  EXPECT_FALSE(glIsFramebuffer(fbo));
+  EXPECT_FALSE(glIsRenderbuffer(rbo));
+}
+
+TEST(Shader, CompileErrorNamesTheFileAndCarriesTheLog) {
+  offscreen();
+  const render::ShaderSource broken{GL_FRAGMENT_SHADER, "broken.frag.glsl",
+                                    "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(undeclared); }\n"};
+  try {
+    render::Program p({render::embedded_shader("mesh.vert.glsl"), broken});
+    FAIL() << "a broken shader compiled";
+  } catch (const render::ShaderError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("broken.frag.glsl"), std::string::npos) << message;
+    EXPECT_NE(message.find("undeclared"), std::string::npos) << message;  // the driver's log
+  }
+}
+
+TEST(Shader, LinkErrorNamesTheFiles) {
+  offscreen();
+  const render::ShaderSource vs{GL_VERTEX_SHADER, "a.vert.glsl",
+                                "#version 330 core\nout vec3 v_only_here;\nvoid main() { v_only_here = vec3(1); "
+                                "gl_Position = vec4(0); }\n"};
+  const render::ShaderSource fs{GL_FRAGMENT_SHADER, "b.frag.glsl",
+                                "#version 330 core\nout vec4 c;\nvoid not_main() { c = vec4(1); }\n"};
+  try {
+    render::Program p({vs, fs});
+    FAIL() << "mismatched shaders linked";
+  } catch (const render::ShaderError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("a.vert.glsl"), std::string::npos) << message;
+    EXPECT_NE(message.find("b.frag.glsl"), std::string::npos) << message;
+    EXPECT_NE(message.find("link"), std::string::npos) << message;
+  }
+}
+
+TEST(Shader, EmbeddedShadersAllCompile) {
+  offscreen();
+  EXPECT_NO_THROW(render::Program({render::embedded_shader("mesh.vert.glsl"),
+                                   render::embedded_shader("mesh.frag.glsl")}));
+  EXPECT_THROW(render::embedded_shader("no-such.frag.glsl"), std::runtime_error);
+}
+
+TEST(Msaa, SamplesAreClampedToTheContextMaximum) {
+  auto& o = offscreen();
+  render::FrameDesc f;
+  f.width = 64;
+  f.height = 48;
+  f.msaa_samples = 1000;
+  const render::Image image = o.render(f);
+  EXPECT_EQ(image.width, 64);
+  EXPECT_EQ(image.height, 48);
+  EXPECT_GE(o.renderer().max_samples(), 4);
+  EXPECT_EQ(o.renderer().samples(), o.renderer().max_samples());
+  f.msaa_samples = 4;
+  o.render(f);
+  EXPECT_EQ(o.renderer().samples(), 4);
+  f.msaa_samples = 1;
+  o.render(f);
+  EXPECT_EQ(o.renderer().samples(), 0);
+}
+
+TEST(Msaa, AntiAliasingSoftensEdges) {
+  // With MSAA a silhouette has in-between colours; without, every pixel is one of few values.
+  auto& o = offscreen();
+  render::FrameDesc f;
+  f.width = f.height = 128;
+  f.grid = f.world_axes = f.body_axes = false;
+  f.background = {1, 1, 1, 1};
+  const auto count_grays = [](const render::Image& im) {
+    std::set<int> levels;
+    for (std::size_t i = 0; i < im.rgba.size(); i += 4) levels.insert(im.rgba[i] * 65536 + im.rgba[i + 1] * 256 + im.rgba[i + 2]);
+    return levels.size();
+  };
+  f.msaa_samples = 0;
+  const std::size_t aliased = count_grays(o.render(f));
+  f.msaa_samples = 4;
+  const std::size_t smooth = count_grays(o.render(f));
+  EXPECT_GT(smooth, aliased);
+}
+
+TEST(Backends, OsmesaAndEglGiveIdenticalImages) {
+  render::FrameDesc f;
+  f.width = 200;
+  f.height = 150;
+  f.body = glm::dmat3(0.8, 0.5, 0.1, -0.5, 0.8, 0.2, 0.0, -0.2, 1.0);
+  f.gimbal = render::GimbalRings{{2, 0, 2}, false, {0.3, 0.9, -0.4}, false};
+  f.ghosts.push_back(render::Ghost{});
+  f.trails.push_back(render::Trail{{0.2f, 0.4f, 0.9f, 1.0f}, {{1, 0, 0}, {0.7, 0.7, 0}, {0, 1, 0.2}}, 5.0f});
+  const render::Image a = offscreen(platform::Backend::osmesa).render(f);
+  const render::Image b = offscreen(platform::Backend::egl).render(f);
+  ASSERT_EQ(a.width, b.width);
+  ASSERT_EQ(a.height, b.height);
+  EXPECT_TRUE(a.rgba == b.rgba);
+  // And rendering is deterministic run to run.
+  EXPECT_TRUE(offscreen(platform::Backend::osmesa).render(f).rgba == a.rgba);
+}
+
+TEST(Backends, NamesParse) {
+  EXPECT_EQ(platform::parse_backend("osmesa"), platform::Backend::osmesa);
+  EXPECT_EQ(platform::parse_backend("egl"), platform::Backend::egl);
+  EXPECT_EQ(platform::backend_name(platform::Backend::egl), "egl");
+  EXPECT_THROW(platform::parse_backend("vulkan"), std::invalid_argument);
+}
