@@ -17,6 +17,7 @@ add_library(orientlab_app STATIC
   animate.cpp
   frame_stats.cpp
   input.cpp
+  offscreen_panel.cpp
   options.cpp
   overlay.cpp
   panel.cpp

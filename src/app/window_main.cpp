@@ -16,7 +16,6 @@
 #include "app/scene_bridge.hpp"
 #include "app/window.hpp"
 #include "platform/glfw_window.hpp"
-#include "render/frame_from_scene.hpp"
 #include "render/mesh.hpp"
 #include "render/mesh_loader.hpp"
 #include "render/renderer.hpp"
@@ -27,14 +26,8 @@ namespace {
 
 constexpr int kExitUsage = 2;
 
-// The built-in scene: the airplane seen from the front-left and a little above, on white.
-scene::Scene default_scene() {
-  scene::Scene s;
-  s.camera.yaw = 35.0;
-  s.camera.pitch = 20.0;
-  s.camera.distance = 6.5;
-  return s;
-}
+// The built-in scene: the scene state's documented defaults (the airplane, camera, background).
+scene::Scene default_scene() { return scene::Scene{}; }
 
 // Everything that can fail because of the user's input, before any window opens.
 bool load_inputs(AppState& st) {
@@ -149,7 +142,8 @@ void frame(AppState& st, render::Renderer& renderer, double now) {
 int loop(AppState& st) {
   render::Renderer renderer;
   st.renderer = &renderer;
-  if (auto data = render::load_scene_mesh(st.scene)) st.user_mesh = std::make_unique<render::Mesh>(*data);
+  if (st.scene.mesh != scene::kBuiltinAirplane)
+    st.user_mesh = std::make_unique<render::Mesh>(render::load_obj(st.scene.mesh));
   init_imgui(st);
   choose_ui_scale(st);
   const auto t0 = std::chrono::steady_clock::now();

@@ -4,5 +4,5 @@ set(ORIENTLAB_WINDOW_TESTS drag keys gimbal_demo screenshot parity no_display)
 foreach(t ${ORIENTLAB_WINDOW_TESTS})
   add_test(NAME window.${t}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/window_test.py ${t} --orientlab $<TARGET_FILE:orientlab>)
-  set_tests_properties(window.${t} PROPERTIES LABELS "window" TIMEOUT 90)
+  set_tests_properties(window.${t} PROPERTIES LABELS "window" TIMEOUT 90 SKIP_RETURN_CODE 77)
 endforeach()

@@ -1,0 +1,110 @@
+#include "app/offscreen_panel.hpp"
+
+#include <cstring>
+#include <stdexcept>
+
+#include <glad/gl.h>
+#include <imgui.h>
+#include <imgui_impl_opengl3.h>
+
+#include "app/app.hpp"
+#include "app/scene_bridge.hpp"
+#include "render/gl_types.hpp"
+
+namespace app {
+namespace {
+
+// Owns an ImGui context with the GL3 backend for the duration of one offscreen frame, and puts
+// back whatever context was current before (e.g. the window's).
+class ScopedImGui {
+ public:
+  ScopedImGui() : previous_(ImGui::GetCurrentContext()) {
+    context_ = ImGui::CreateContext();
+    ImGui::SetCurrentContext(context_);
+    ImGui::GetIO().IniFilename = nullptr;
+    if (!ImGui_ImplOpenGL3_Init("#version 330 core")) throw std::runtime_error("ImGui's OpenGL 3 backend failed to start");
+  }
+  ~ScopedImGui() {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui::DestroyContext(context_);
+    ImGui::SetCurrentContext(previous_);
+  }
+  ScopedImGui(const ScopedImGui&) = delete;
+  ScopedImGui& operator=(const ScopedImGui&) = delete;
+
+ private:
+  ImGuiContext* previous_;
+  ImGuiContext* context_;
+};
+
+}  // namespace
+
+render::Image render_with_panel(const scene::Scene& s, render::Renderer& renderer, const render::Mesh* mesh) {
+  const int width = s.width, height = s.height;
+  AppState st;
+  st.scene = s;
+  st.start_scene = s;
+  load_body(st.rep, s);
+  st.shown = st.shown_target = st.rep.rotation();
+  st.gimbal_rings = s.overlays.gimbal_rings.show;
+  st.options.no_settings = true;
+  st.ui_scale = default_ui_scale(height);
+  st.dt = 1.0 / 60.0;
+
+  ScopedImGui imgui;
+  ImGuiIO& io = ImGui::GetIO();
+  io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
+  io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
+  io.DeltaTime = static_cast<float>(st.dt);
+  st.fonts = build_fonts_and_style(st.ui_scale, false);
+  update_layout(st, width, height, width, height);
+  for (int i = 0; i < 2; ++i) {  // the first frame measures, the second lays out
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui::NewFrame();
+    update_animation(st);
+    draw_panel(st);
+    draw_view_overlay(st);
+    ImGui::Render();
+  }
+
+  // The 3D view at its own size, exactly as the window draws it...
+  scene::Scene view = s;
+  view.width = st.layout.view_width;
+  view.overlays.ui_panel = false;
+  renderer.render(frame_of_scene(view, mesh));
+  // ...copied into a window-sized framebuffer, and the panel drawn over it: the window's path,
+  // with this framebuffer in place of the window's.
+  render::Renderbuffer colour;
+  glBindRenderbuffer(GL_RENDERBUFFER, colour.id());
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+  render::Framebuffer fbo;
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour.id());
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("cannot create the framebuffer for the UI panel frame");
+  glViewport(0, 0, width, height);
+  glClearColor(static_cast<float>(s.background[0]), static_cast<float>(s.background[1]),
+               static_cast<float>(s.background[2]), 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  renderer.present(fbo.id(), st.layout.view_width, height);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
+  glViewport(0, 0, width, height);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+  render::Image img;
+  img.width = width;
+  img.height = height;
+  const std::size_t row = static_cast<std::size_t>(width) * 4;
+  std::vector<std::uint8_t> bottom_up(row * static_cast<std::size_t>(height));
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo.id());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  img.rgba.resize(bottom_up.size());
+  for (int y = 0; y < height; ++y)
+    std::memcpy(&img.rgba[static_cast<std::size_t>(y) * row], &bottom_up[static_cast<std::size_t>(height - 1 - y) * row], row);
+  for (std::size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
+  return img;
+}
+
+}  // namespace app

@@ -1,0 +1,59 @@
+// The window's frame with its side panel, rendered offscreen (no display): laid out as the window
+// does, deterministic, and the panel shows the scene's own representation.
+#include "app/offscreen_panel.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "image/image.hpp"
+#include "platform/offscreen_render.hpp"
+
+namespace {
+
+scene::Scene euler_scene() {
+  scene::Scene s;
+  s.width = 1280;
+  s.height = 720;
+  s.background = {1.0, 1.0, 1.0};
+  s.body = scene::Orientation{"euler-ZYX", {30, 90, 10}, true};
+  s.overlays.gimbal_rings.show = true;
+  s.overlays.ui_panel = true;
+  return s;
+}
+
+std::array<int, 3> pixel(const render::Image& img, int x, int y) {
+  const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) + static_cast<std::size_t>(x)) * 4;
+  return {img.rgba[i], img.rgba[i + 1], img.rgba[i + 2]};
+}
+
+TEST(OffscreenPanel, DrawsTheSceneLeftAndThePanelRight) {
+  platform::OffscreenRenderer off(platform::Backend::osmesa);
+  const render::Image img = app::render_with_panel(euler_scene(), off.renderer(), nullptr);
+  if (const char* dump = std::getenv("ORIENTLAB_TEST_DUMP"))  // to look at it: a PNG path
+    image::write_png(dump, image::Rgba8{img.width, img.height, img.rgba}, "", image::Overwrite::yes);
+  ASSERT_EQ(img.width, 1280);
+  ASSERT_EQ(img.height, 720);
+  // Count non-background pixels in a column band of the panel (its text and widgets) and check the
+  // panel's own background (light grey, not the scene's white) fills its top-right corner.
+  const auto corner = pixel(img, 1240, 5);
+  EXPECT_LT(corner[0], 252);
+  EXPECT_GT(corner[0], 230);
+  int dark = 0;
+  for (int y = 0; y < 720; ++y)
+    for (int x = 830; x < 1270; ++x)
+      if (pixel(img, x, y)[0] < 100) ++dark;
+  EXPECT_GT(dark, 2000) << "the panel has text";
+  // The 3D view is centred in the left part: the airplane covers its centre.
+  const auto centre = pixel(img, (1280 - 470) / 2, 360);
+  EXPECT_NE(centre, (std::array<int, 3>{255, 255, 255}));
+}
+
+TEST(OffscreenPanel, IsDeterministic) {
+  platform::OffscreenRenderer off(platform::Backend::osmesa);
+  const render::Image a = app::render_with_panel(euler_scene(), off.renderer(), nullptr);
+  const render::Image b = app::render_with_panel(euler_scene(), off.renderer(), nullptr);
+  EXPECT_EQ(a.rgba, b.rgba);
+}
+
+}  // namespace
