@@ -9,9 +9,12 @@
 //   Euler:       compose, inverse and rotate via conversion (slide: they "resort to converting back
 //                to matrix representation and therefore are not efficient").
 #include <cmath>
+#include <cstddef>
+#include <span>
 
 #include "orient/axis_angle.hpp"
 #include "orient/euler.hpp"
+#include "orient/quat_matrix.hpp"
 #include "orient/quaternion.hpp"
 #include "orient/rotation_matrix.hpp"
 
@@ -62,6 +65,20 @@ inline Euler<T> inverse(const Euler<T>& r) {
 template <class T>
 inline Vec3<T> rotate(const Euler<T>& r, const Vec3<T>& v) {
   return matrix_from_euler(r) * v;
+}
+
+// Rotating many vectors by one rotation (slide "Criteria…": "How efficient to rotate points and
+// vectors?"): convert the quaternion to a matrix once (9 mul + 15 add), then 9 mul + 6 add per
+// vector instead of the 15 + 15 of the quaternion form — the standard choice for batches.
+// in and out may be the same span; out.size() must be ≥ in.size().
+template <class T>
+inline void rotate_batch(const Mat3<T>& r, std::span<const Vec3<T>> in, std::span<Vec3<T>> out) {
+  const std::size_t n = in.size() < out.size() ? in.size() : out.size();
+  for (std::size_t i = 0; i < n; ++i) out[i] = r * in[i];
+}
+template <class T>
+inline void rotate_batch(const Quat<T>& q, std::span<const Vec3<T>> in, std::span<Vec3<T>> out) {
+  rotate_batch(matrix_from_quat(q), in, out);
 }
 
 }  // namespace orient

@@ -38,19 +38,22 @@ inline Quat<T> quat_from_matrix(const Mat3<T>& m) {
   auto e = [&m](int r, int c) { return m[c][r]; };
   const T tr = e(0, 0) + e(1, 1) + e(2, 2);
   Quat<T> q{};
+  // Each branch: t = 4c² for the chosen component c, so c = ½√t and the others are sums or
+  // differences of off-diagonal pairs divided by 4c = 2√t (one reciprocal, three products).
   if (tr >= e(0, 0) && tr >= e(1, 1) && tr >= e(2, 2)) {
-    const T s = sqrt(T(1) + tr) * T(2);  // s = 4w
-    q = {s * T(0.25), (e(2, 1) - e(1, 2)) / s, (e(0, 2) - e(2, 0)) / s, (e(1, 0) - e(0, 1)) / s};
+    const T r = T(0.5) / sqrt(T(1) + tr);  // 1/(4w)
+    q = {T(0.25) / r, (e(2, 1) - e(1, 2)) * r, (e(0, 2) - e(2, 0)) * r, (e(1, 0) - e(0, 1)) * r};
   } else if (e(0, 0) >= e(1, 1) && e(0, 0) >= e(2, 2)) {
-    const T s = sqrt(T(1) + e(0, 0) - e(1, 1) - e(2, 2)) * T(2);  // s = 4x
-    q = {(e(2, 1) - e(1, 2)) / s, s * T(0.25), (e(0, 1) + e(1, 0)) / s, (e(0, 2) + e(2, 0)) / s};
+    const T r = T(0.5) / sqrt(T(1) + e(0, 0) - e(1, 1) - e(2, 2));  // 1/(4x)
+    q = {(e(2, 1) - e(1, 2)) * r, T(0.25) / r, (e(0, 1) + e(1, 0)) * r, (e(0, 2) + e(2, 0)) * r};
   } else if (e(1, 1) >= e(2, 2)) {
-    const T s = sqrt(T(1) - e(0, 0) + e(1, 1) - e(2, 2)) * T(2);  // s = 4y
-    q = {(e(0, 2) - e(2, 0)) / s, (e(0, 1) + e(1, 0)) / s, s * T(0.25), (e(1, 2) + e(2, 1)) / s};
+    const T r = T(0.5) / sqrt(T(1) - e(0, 0) + e(1, 1) - e(2, 2));  // 1/(4y)
+    q = {(e(0, 2) - e(2, 0)) * r, (e(0, 1) + e(1, 0)) * r, T(0.25) / r, (e(1, 2) + e(2, 1)) * r};
   } else {
-    const T s = sqrt(T(1) - e(0, 0) - e(1, 1) + e(2, 2)) * T(2);  // s = 4z
-    q = {(e(1, 0) - e(0, 1)) / s, (e(0, 2) + e(2, 0)) / s, (e(1, 2) + e(2, 1)) / s, s * T(0.25)};
+    const T r = T(0.5) / sqrt(T(1) - e(0, 0) - e(1, 1) + e(2, 2));  // 1/(4z)
+    q = {(e(1, 0) - e(0, 1)) * r, (e(0, 2) + e(2, 0)) * r, (e(1, 2) + e(2, 1)) * r, T(0.25) / r};
   }
+  // Normalizing absorbs the ~1e-6 non-orthonormality a validated input may still have.
   return canonical(normalized(q));
 }
 

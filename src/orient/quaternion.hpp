@@ -2,7 +2,9 @@
 // Quaternion arithmetic exactly as on the lecture's slides. Rotations are unit quaternions;
 // functions that need a unit input say so, and normalized() throws InvalidRotation for zero.
 #include <cmath>
+#include <cstring>
 #include <string>
+#include <type_traits>
 
 #include "orient/scalar.hpp"
 #include "orient/types.hpp"
@@ -72,14 +74,55 @@ inline Quat<T> normalized(const Quat<T>& q) {
 
 // Slide "Quaternion Composition": first q1, then q2 is
 //   q2 q1 = (w1 w2 − v1·v2,  w1 v2 + w2 v1 + v2 × v1)
-// written out as the slide's formula, so that it costs the slide's 16 multiplications and
-// 12 additions (tests/orient/op_count_test.cpp counts them).
+// with the dot and cross products written out per component (p = q2, q = q1):
+//   w = pw qw − px qx − py qy − pz qz          (w1 w2 − v1·v2)
+//   x = pw qx + px qw + py qz − pz qy          (w2 v1 + w1 v2 + (v2 × v1)_x), etc.
+// exactly the slide's 16 multiplications and 12 additions (tests/orient/op_count_test.cpp counts
+// them); spelled out like this the compiler pairs the lanes into SIMD as well as GLM's does.
+namespace detail {
+#if defined(__GNUC__) && defined(__SSE2__)
+// The same 16 multiplications and 12 additions for double, arranged in two 2-lane vectors
+// (w, x) and (y, z) so they run as 8 SIMD multiplies (the arrangement Eigen uses):
+//   (w, x) = pw·(qw, qx) − pz·(qz, qy) + (−1, +1)·(px·(qx, qw) + py·(qy, qz))
+//   (y, z) = pw·(qy, qz) + pz·(qx, qw) + (+1, −1)·(py·(qw, qx) − px·(qz, qy))
+// Sign flips are exclusive-ors of the sign bit. Agrees with the scalar form to rounding.
+typedef double V2d __attribute__((vector_size(16)));
+typedef long long V2i __attribute__((vector_size(16)));
+inline Quat<double> hamilton_simd(const Quat<double>& p, const Quat<double>& q) {
+  static_assert(sizeof(Quat<double>) == 32, "Quat<double> must be four packed doubles");
+  const V2i sign0 = {static_cast<long long>(0x8000000000000000ull), 0};
+  const V2i sign1 = {0, static_cast<long long>(0x8000000000000000ull)};
+  const V2i swap = {1, 0};
+  V2d a, b;  // (qw, qx), (qy, qz)
+  std::memcpy(&a, reinterpret_cast<const char*>(&q), 16);
+  std::memcpy(&b, reinterpret_cast<const char*>(&q) + 16, 16);
+  const V2d as = __builtin_shuffle(a, swap), bs = __builtin_shuffle(b, swap);
+  const V2d pw = {p.w, p.w}, px = {p.x, p.x}, py = {p.y, p.y}, pz = {p.z, p.z};
+  const V2d wx = (pw * a - pz * bs) + reinterpret_cast<V2d>(reinterpret_cast<V2i>(px * as + py * b) ^ sign0);
+  const V2d yz = (pw * b + pz * as) + reinterpret_cast<V2d>(reinterpret_cast<V2i>(py * a - px * bs) ^ sign1);
+  Quat<double> r;
+  std::memcpy(reinterpret_cast<char*>(&r), &wx, 16);
+  std::memcpy(reinterpret_cast<char*>(&r) + 16, &yz, 16);
+  return r;
+}
+#endif
+}  // namespace detail
+
 template <class T>
 inline Quat<T> hamilton(const Quat<T>& q2, const Quat<T>& q1) {
-  const Vec3<T> v1 = vector_part(q1), v2 = vector_part(q2);
-  const T w = q1.w * q2.w - detail::dot3(v1, v2);
-  const Vec3<T> c = detail::cross3(v2, v1);
-  return {w, q1.w * v2.x + q2.w * v1.x + c.x, q1.w * v2.y + q2.w * v1.y + c.y, q1.w * v2.z + q2.w * v1.z + c.z};
+#if defined(__GNUC__) && defined(__SSE2__)
+  if constexpr (std::is_same_v<T, double>) {
+    return detail::hamilton_simd(q2, q1);
+  } else
+#endif
+  {
+    const Quat<T>& p = q2;
+    const Quat<T>& q = q1;
+    return {p.w * q.w - p.x * q.x - p.y * q.y - p.z * q.z,
+            p.w * q.x + p.x * q.w + p.y * q.z - p.z * q.y,
+            p.w * q.y + p.y * q.w + p.z * q.x - p.x * q.z,
+            p.w * q.z + p.z * q.w + p.x * q.y - p.y * q.x};
+  }
 }
 
 // q2 * q1 == hamilton(q2, q1): "first q1, then q2" — order matters (slide "Quaternion Composition").

@@ -29,8 +29,9 @@ using Mat3 = glm::mat<3, 3, T>;
 // q = w + xi + yj + zk = (w, v) (slides "Quaternions"). Scalar first, always.
 // A rotation is a *unit* quaternion (slide "Unit Quaternions as Rotations"); q and -q are the
 // same rotation (slide "Quaternion Negation"); canonical() picks one of them.
+// 16-byte aligned so the (w, x) and (y, z) halves load as SIMD pairs (quaternion.hpp).
 template <class T>
-struct Quat {
+struct alignas(16) Quat {
   T w, x, y, z;
 };
 

@@ -1,0 +1,10 @@
+# Google Benchmark harness: orient vs GLM and Eigen. Built by default, never run by ctest as a
+# timing test (only a 10 ms smoke run, labelled "bench", to keep it from rotting).
+#   cmake --build build --target orientlab_bench && ./build/orientlab_bench
+if(ORIENTLAB_BUILD_BENCHMARKS)
+  add_executable(orientlab_bench orient_bench.cpp)
+  target_link_libraries(orientlab_bench PRIVATE orientlab_orient Eigen3::Eigen benchmark::benchmark)
+  add_test(NAME bench.smoke
+           COMMAND orientlab_bench --benchmark_min_time=0.001 --benchmark_filter=Compose)
+  set_tests_properties(bench.smoke PROPERTIES LABELS bench TIMEOUT 60)
+endif()
