@@ -37,20 +37,17 @@ inline Quat<T> lerp(const Quat<T>& qa, const Quat<T>& qb, T t) {
   return (T(1) - t) * qa + t * qb;
 }
 
-// Slide "Quaternion Interpolations" (LERP, normalized: NLERP). Inputs of any non-zero norm are
-// normalized first. With shortest, qB is negated when qA·qB < 0 so the path is the shorter arc.
-// Throws InvalidRotation when the blend is zero (antipodal inputs, t = ½, not shortest).
+namespace detail {
+// q / ‖q‖, skipping the square root and division when q is already unit to rounding (the usual
+// case): interpolation inputs of any norm are accepted, unit ones cost nothing extra.
 template <class T>
-inline Quat<T> nlerp(const Quat<T>& qa_in, const Quat<T>& qb_in, T t, bool shortest = true) {
-  const Quat<T> qa = normalized(qa_in);
-  Quat<T> qb = normalized(qb_in);
-  if (shortest && dot(qa, qb) < T(0)) qb = negate(qb);
-  const Quat<T> m = lerp(qa, qb, t);
-  if (!(norm(m) > T(1e-300))) throw InvalidRotation("nlerp of antipodal quaternions at t = 1/2 is undefined");
-  return normalized(m);
+inline Quat<T> as_unit(const Quat<T>& q) {
+  using std::abs;
+  const T n2 = dot(q, q);
+  if (abs(n2 - T(1)) <= T(4) * T(std::numeric_limits<double>::epsilon())) return q;
+  return normalized(q);
 }
 
-namespace detail {
 // sin(x)/x, with its Taylor series where the quotient would be 0/0 or lose digits.
 template <class T>
 inline T sinc(T x) {
@@ -70,12 +67,25 @@ inline Quat<T> perpendicular(const Quat<T>& q) {
 }
 }  // namespace detail
 
+// Slide "Quaternion Interpolations" (LERP, normalized: NLERP). Inputs of any non-zero norm are
+// normalized first. With shortest, qB is negated when qA·qB < 0 so the path is the shorter arc.
+// Throws InvalidRotation when the blend is zero (antipodal inputs, t = ½, not shortest).
+template <class T>
+inline Quat<T> nlerp(const Quat<T>& qa_in, const Quat<T>& qb_in, T t, bool shortest = true) {
+  const Quat<T> qa = detail::as_unit(qa_in);
+  Quat<T> qb = detail::as_unit(qb_in);
+  if (shortest && dot(qa, qb) < T(0)) qb = negate(qb);
+  const Quat<T> m = lerp(qa, qb, t);
+  if (!(norm(m) > T(1e-300))) throw InvalidRotation("nlerp of antipodal quaternions at t = 1/2 is undefined");
+  return normalized(m);
+}
+
 // Slide "Quaternion Interpolations" (SLERP): w_A qA + w_B qB, w_A = sin((1−t)θ)/sin θ,
 // w_B = sin(tθ)/sin θ, θ the angle between qA and qB as 4-vectors — along the great arc, at
 // constant angular speed. Made exact and stable:
 //   * θ = 2·atan2(‖qA − qB‖, ‖qA + qB‖) instead of acos(qA·qB) (acos loses ~1e-8 near θ = 0);
-//   * θ ≤ π/2: the weights as (1−t)·sinc((1−t)θ)/sinc θ and t·sinc(tθ)/sinc θ, which tend to
-//     (1−t, t) as θ → 0 instead of 0/0;
+//   * θ ≤ π/2: the slide's weights; below θ = 1e-4 written as (1−t)·sinc((1−t)θ)/sinc θ and
+//     t·sinc(tθ)/sinc θ with sinc's Taylor series, which tend to (1−t, t) as θ → 0 instead of 0/0;
 //   * θ > π/2 (only possible when not shortest): the equivalent tangent form
 //     cos(tθ) qA + sin(tθ) û, û = the unit component of qB orthogonal to qA, which stays
 //     accurate near θ = π; for exactly antipodal inputs û is any perpendicular (the arc is not
@@ -86,15 +96,19 @@ inline Quat<T> slerp(const Quat<T>& qa_in, const Quat<T>& qb_in, T t, bool short
   using std::atan2;
   using std::cos;
   using std::sin;
-  const Quat<T> qa = normalized(qa_in);
-  Quat<T> qb = normalized(qb_in);
+  const Quat<T> qa = detail::as_unit(qa_in);
+  Quat<T> qb = detail::as_unit(qb_in);
   if (shortest && dot(qa, qb) < T(0)) qb = negate(qb);
   const T theta = T(2) * atan2(norm(qa - qb), norm(qa + qb));
   if (theta <= kPi<T> * T(0.5)) {
-    const T s = detail::sinc(theta);
-    const T wa = (T(1) - t) * detail::sinc((T(1) - t) * theta) / s;
-    const T wb = t * detail::sinc(t * theta) / s;
-    return wa * qa + wb * qb;
+    if (theta < T(1e-4)) {  // sinc series: no 0/0, and exact to rounding
+      const T inv_s = T(1) / detail::sinc(theta);
+      const T wa = (T(1) - t) * detail::sinc((T(1) - t) * theta) * inv_s;
+      const T wb = t * detail::sinc(t * theta) * inv_s;
+      return wa * qa + wb * qb;
+    }
+    const T inv_s = T(1) / sin(theta);  // the slide's weights, one division
+    return (sin((T(1) - t) * theta) * inv_s) * qa + (sin(t * theta) * inv_s) * qb;
   }
   // Gram–Schmidt twice: near θ = π the first pass leaves u only roughly orthogonal to qA.
   Quat<T> u = qb - dot(qa, qb) * qa;
