@@ -54,13 +54,32 @@ inline Quat<T> elementary_quat(Axis axis, T a) {
   return q;
 }
 
-// The product of three elementary matrices, in the order the convention defines (see top).
+namespace detail {
+// M · R_axis(a) without multiplying by the zeros: only the two columns j, k of M mix,
+//   col_j ← c col_j + s col_k,  col_k ← −s col_j + c col_k   (12 mul, 6 add instead of 27 + 18).
+template <class T>
+inline Mat3<T> times_elementary(Mat3<T> m, Axis axis, T a) {
+  using std::cos;
+  using std::sin;
+  const int i = static_cast<int>(axis), j = (i + 1) % 3, k = (i + 2) % 3;
+  const T c = cos(a), s = sin(a);
+  const Vec3<T> cj = m[j], ck = m[k];
+  m[j] = Vec3<T>(c * cj.x + s * ck.x, c * cj.y + s * ck.y, c * cj.z + s * ck.z);
+  m[k] = Vec3<T>(c * ck.x - s * cj.x, c * ck.y - s * cj.y, c * ck.z - s * cj.z);
+  return m;
+}
+}  // namespace detail
+
+// The product of three elementary matrices, in the order the convention defines (see top):
+// intrinsic R_A(a1)·R_B(a2)·R_C(a3), extrinsic R_c(a3)·R_b(a2)·R_a(a1), multiplied from the left
+// factor rightwards with the zero pattern of each elementary rotation skipped.
 template <class T>
 inline Mat3<T> matrix_from_euler(const Euler<T>& e) {
   const auto& ax = e.seq.axes;
-  const Mat3<T> r1 = elementary_matrix(ax[0], e.angles[0]), r2 = elementary_matrix(ax[1], e.angles[1]),
-                r3 = elementary_matrix(ax[2], e.angles[2]);
-  return e.seq.intrinsic ? r1 * r2 * r3 : r3 * r2 * r1;
+  const Vec3<T>& a = e.angles;
+  if (e.seq.intrinsic)
+    return detail::times_elementary(detail::times_elementary(elementary_matrix(ax[0], a[0]), ax[1], a[1]), ax[2], a[2]);
+  return detail::times_elementary(detail::times_elementary(elementary_matrix(ax[2], a[2]), ax[1], a[1]), ax[0], a[0]);
 }
 
 // The same product with elementary quaternions (Hamilton order as on "Quaternion Composition").

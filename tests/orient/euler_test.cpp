@@ -172,6 +172,15 @@ TEST(Euler, GimbalLockAllConventions) {
           if (offset <= 1e-7) {
             EXPECT_EQ(x.euler.angles[2], 0.0);
           }
+          // The same distance on the far side of the singular value (outside the canonical range)
+          // comes back inside it, equally close to the singular value.
+          const Vec3<double> out(a[0], sv - inward * offset, a[2]);
+          const Mat3<double> mo = reference_matrix(s, out);
+          const EulerExtraction<double> xo = euler_from_matrix(mo, s);
+          expect_canonical_ranges(xo.euler);
+          EXPECT_NEAR(std::abs(xo.euler.angles[1] - sv), offset, 1e-15 + 1e-15 * std::abs(sv)) << to_string(s);
+          EXPECT_LT(test::max_abs_diff(matrix_from_euler(xo.euler), mo), tol) << to_string(s) << " offset " << offset;
+          EXPECT_EQ(xo.gimbal_lock, offset <= 1e-7) << to_string(s) << " offset " << offset;
         }
       }
   }
