@@ -27,6 +27,7 @@ add_library(orientlab_app STATIC
   state_dump.cpp
   ui_style.cpp
   view.cpp
+  views.cpp
   window_main.cpp)
 target_include_directories(orientlab_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(orientlab_app PUBLIC orientlab_options orientlab_app_core orientlab_imgui_backend

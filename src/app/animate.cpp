@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "app/app.hpp"
+#include "app/views.hpp"
 #include "orient/gimbal.hpp"
 #include "orient/interpolate.hpp"
 #include "orient/quaternion.hpp"
@@ -81,11 +82,8 @@ void start_gimbal_demo(AppState& st) {
   d.phase_time = 0.0;
 }
 
-void stop_gimbal_demo(AppState& st) {
-  if (st.demo.phase != GimbalDemo::Phase::Idle && st.demo.phase != GimbalDemo::Phase::Locked)
-    st.rep.euler().angles = st.demo.locked;
-  st.demo.phase = GimbalDemo::Phase::Idle;
-}
+// Stops where it is: a click during the demo must not make the airplane jump.
+void stop_gimbal_demo(AppState& st) { st.demo.phase = GimbalDemo::Phase::Idle; }
 
 GimbalStatus gimbal_status(const AppState& st) {
   GimbalStatus g;
@@ -100,6 +98,7 @@ GimbalStatus gimbal_status(const AppState& st) {
 
 void update_animation(AppState& st) {
   step_demo(st);
+  if (const View& v = active_view(st); v.update) v.update(st);
 
   // Fling (only if asked): keep turning at the release velocity, slowing down over ~1.5 s.
   if (!st.arcball.dragging() && glm::length(st.spin) > 1e-3) {

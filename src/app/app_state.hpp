@@ -90,6 +90,7 @@ struct AppState {
   UiFonts fonts;
   bool show_ui = true;
   Layout layout;
+  int view = 0;  // index into views() (views.hpp)
 
   // Every representation switch, with the rotation before and after (tests check it does not jump).
   struct RepSwitch {

@@ -51,9 +51,11 @@ void draw_arcball(AppState& st, ImDrawList* dl, float s) {
       if (p0.z >= 0 && p1.z >= 0) dl->AddLine(to_screen(b, p0), to_screen(b, p1), cc, 2.5f * s);
     }
   }
-  draw_arc(dl, b, b.start_point(), b.current_point(), col(ui::kAlarm, 0.9f), 3.0f * s);
-  dl->AddCircleFilled(to_screen(b, b.start_point()), 5.0f * s, col(ui::kAlarm));
-  dl->AddCircleFilled(to_screen(b, b.current_point()), 5.0f * s, col(ui::kAccent));
+  // v (where the drag started) → w (where it is now): the arc whose rotation is applied.
+  const ImU32 arc = IM_COL32(235, 120, 0, 255);
+  draw_arc(dl, b, b.start_point(), b.current_point(), arc, 4.0f * s);
+  dl->AddCircleFilled(to_screen(b, b.start_point()), 6.0f * s, arc);
+  dl->AddCircle(to_screen(b, b.current_point()), 8.0f * s, arc, 24, 3.0f * s);
 }
 
 void boxed_text(ImDrawList* dl, ImFont* font, float size, ImVec2 pos, const char* text, ImU32 fg, ImU32 bg, bool centre) {

@@ -8,6 +8,7 @@
 #include "app/app.hpp"
 #include "app/panel_widgets.hpp"
 #include "app/panels.hpp"
+#include "app/views.hpp"
 #include "orient/convert.hpp"
 #include "orient/euler_sequence.hpp"
 
@@ -96,7 +97,7 @@ void sequence_selector(AppState& st) {
 }
 
 void gimbal_section(AppState& st) {
-  if (!ImGui::CollapsingHeader("Gimbal lock", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (!ImGui::CollapsingHeader("Gimbal lock", st.rep.rep() == Rep::Euler ? ImGuiTreeNodeFlags_DefaultOpen : 0)) return;
   const GimbalStatus g = gimbal_status(st);
   const orient::EulerSequence& seq = st.rep.sequence();
   if (!g.euler) {
@@ -125,7 +126,7 @@ void gimbal_section(AppState& st) {
   ImGui::PlotLines("##cond", values, n, 0, overlay, 0.0f, 8.0f,
                    ImVec2(ImGui::GetContentRegionAvail().x, ImGui::GetFontSize() * 4.0f));
   ImGui::PopStyleColor();
-  ImGui::TextColored(ui::kMuted, "log₁₀ of the Euler-rate condition number, last %d frames", n);
+  ui::explain("cond E, the Euler-rate condition number, plotted as log₁₀: 1 far from the lock, ∞ at it");
   if (!st.rate_gain_history.empty()) {
     n = 0;
     float peak = 1.0f;
@@ -192,18 +193,36 @@ void draw_panel(AppState& st) {
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
                                  ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
                                  ImGuiWindowFlags_NoBringToFrontOnFocus;
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.0f);  // square: it must cover its whole strip
   ImGui::Begin("orientlab", nullptr, flags);
+  ImGui::PopStyleVar();
   ImGui::PushFont(st.fonts.caption);
   ImGui::TextUnformatted("Orientation");
   ImGui::PopFont();
+  const auto all = views();
+  if (all.size() > 1 && ImGui::BeginTabBar("views")) {
+    for (std::size_t i = 0; i < all.size(); ++i)
+      if (ImGui::BeginTabItem(all[i].name)) {
+        st.view = static_cast<int>(i);
+        ImGui::EndTabItem();
+      }
+    ImGui::EndTabBar();
+  }
+  active_view(st).panel(st);
+  ImGui::End();
+}
+
+void representation_view_panel(AppState& st) {
   rep_selector(st);
   rep_editor(st);
   ImGui::Spacing();
+  // With Euler angles stored, gimbal lock is the point: show it before the comparison table.
+  const bool euler = st.rep.rep() == Rep::Euler;
+  if (euler) gimbal_section(st);
   all_four(st);
-  gimbal_section(st);
+  if (!euler) gimbal_section(st);
   arcball_section(st);
   screenshot_section(st);
-  ImGui::End();
 }
 
 }  // namespace app

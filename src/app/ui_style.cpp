@@ -56,7 +56,7 @@ void apply_style(float scale) {
   // High contrast for projectors: near-black text on a light panel, a saturated accent.
   ImVec4* c = style.Colors;
   c[ImGuiCol_Text] = ImVec4(0.08f, 0.08f, 0.10f, 1.0f);
-  c[ImGuiCol_WindowBg] = ImVec4(0.975f, 0.975f, 0.97f, 0.97f);
+  c[ImGuiCol_WindowBg] = ImVec4(0.975f, 0.975f, 0.97f, 1.0f);  // opaque: nothing shows through
   c[ImGuiCol_Header] = ImVec4(0.80f, 0.86f, 0.97f, 1.0f);
   c[ImGuiCol_HeaderHovered] = ImVec4(0.70f, 0.80f, 0.97f, 1.0f);
   c[ImGuiCol_Button] = ImVec4(0.86f, 0.89f, 0.95f, 1.0f);

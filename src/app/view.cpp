@@ -9,6 +9,7 @@
 
 #include "app/app.hpp"
 #include "app/scene_bridge.hpp"
+#include "app/views.hpp"
 #include "orient/euler_sequence.hpp"
 #include "orient/quat_matrix.hpp"
 #include "orient/quaternion.hpp"
@@ -90,6 +91,7 @@ render::FrameDesc make_frame(const AppState& st) {
   f.body = glm::dmat3(orient::matrix_from_quat(behind)) * glm::dmat3(st.rep.body_matrix());
   f.ui_scale = st.ui_scale * st.content_scale;
   if (f.gimbal) f.gimbal->locked = gimbal_status(st).locked;  // highlighted within 1° of the lock
+  if (const View& v = active_view(st); v.frame) v.frame(st, f);
   return f;
 }
 

@@ -120,11 +120,10 @@ void frame(AppState& st, render::Renderer& renderer, double now) {
   ImGui::Render();
 
   renderer.render(make_frame(st));
+  // The 3D view fills [0, view_width); the opaque panel covers the rest, so no clear is needed
+  // (on llvmpipe a full-window clear costs about a millisecond).
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, fbw, fbh);
-  const auto& bg = st.scene.background;
-  glClearColor(static_cast<float>(bg[0]), static_cast<float>(bg[1]), static_cast<float>(bg[2]), 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
   renderer.present(0, st.layout.view_width, fbh);
   for (; st.screenshots_view_only > 0; --st.screenshots_view_only) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);

@@ -262,16 +262,35 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("test", choices=sorted(TESTS))
     ap.add_argument("--orientlab", required=True)
-    ap.add_argument("--inside", action="store_true", help=argparse.SUPPRESS)
+    ap.add_argument("--inside", metavar="RESULT_FILE", help=argparse.SUPPRESS)
     a = ap.parse_args()
     binary = os.path.abspath(a.orientlab)
     if a.test in NEEDS_DISPLAY and not a.inside:
-        # Our own virtual display for this test alone.
-        sys.exit(subprocess.run([*XVFB, sys.executable, os.path.abspath(__file__), a.test,
-                                 "--orientlab", binary, "--inside"]).returncode)
-    with tempfile.TemporaryDirectory(prefix=f"orientlab-window-{a.test}-") as wd:
-        TESTS[a.test](binary, wd)
-    print("PASS")
+        # Our own virtual display for this test alone. The verdict comes back through a file:
+        # xvfb-run's own exit status also reflects its clean-up, which can fail on its own.
+        with tempfile.TemporaryDirectory(prefix="orientlab-xvfb-") as d:
+            result = os.path.join(d, "result")
+            rc = subprocess.run([*XVFB, sys.executable, os.path.abspath(__file__), a.test,
+                                 "--orientlab", binary, "--inside", result]).returncode
+            if os.path.exists(result):
+                with open(result) as f:
+                    rc = int(f.read())
+            sys.exit(rc)
+    code = 0
+    try:
+        with tempfile.TemporaryDirectory(prefix=f"orientlab-window-{a.test}-") as wd:
+            TESTS[a.test](binary, wd)
+        print("PASS")
+    except SystemExit as e:
+        code = e.code if isinstance(e.code, int) else 1
+    except Exception:  # a crash of the test itself is a failure, with its traceback
+        import traceback
+        traceback.print_exc()
+        code = 1
+    if a.inside:
+        with open(a.inside, "w") as f:
+            f.write(str(code))
+    sys.exit(code)
 
 
 if __name__ == "__main__":
