@@ -50,11 +50,12 @@ struct Integration {
 
 using Body = std::variant<Orientation, Interpolation, Integration>;
 
-// An orbit camera looking at the origin. World frame: right-handed, z up (README "Conventions").
+// An orbit camera looking at the origin (render/frame.hpp). World frame: right-handed, z up. The eye sits at
+// distance · (cos pitch · cos yaw, cos pitch · sin yaw, sin pitch): yaw = 0 looks from +x, yaw = −90° from −y.
 struct Camera {
-  double yaw = 35;       // degrees: the camera position turned about world z, from +x toward +y
-  double pitch = 20;     // degrees above the xy plane
-  double distance = 6;   // from the origin, in body lengths (the mesh is scaled to fit a unit sphere)
+  double yaw = -60;      // degrees
+  double pitch = 20;     // degrees above the xy plane (looking down)
+  double distance = 5;   // from the origin; the mesh is scaled to fit the unit sphere
   double fov = 35;       // vertical field of view, degrees
   bool operator==(const Camera&) const = default;
 };
@@ -93,7 +94,7 @@ struct Trails {
 struct Scene {
   int width = 640;
   int height = 480;
-  Vec3 background{1.0, 1.0, 1.0};  // linear RGB in [0, 1]
+  Vec3 background{0.96, 0.96, 0.95};  // RGB in [0, 1]: a light grey that reads well on projectors
   int msaa = 4;                    // samples; the renderer clamps to GL_MAX_SAMPLES
   std::string mesh = "airplane";   // "airplane" (built in) or an OBJ file (relative to the scene file)
   Camera camera;
