@@ -64,6 +64,41 @@ bool write_to(const std::string& file, int w, int h, const unsigned char* rgba, 
   return true;
 }
 
+// libpng reports a truncated file through a longjmp that skips OIIO's destructors (a leak ASan sees, OIIO 2.4),
+// so a PNG's chunk structure is walked here first: signature, then length/type/data/CRC chunks up to IEND, all
+// inside the file. Returns "" if sound (or not a PNG at all: OIIO then names what it is), else the problem.
+std::string png_structure_problem(const char* path) {
+  std::FILE* f = std::fopen(path, "rb");
+  if (f == nullptr) return "";  // OIIO gives the error for a missing file
+  static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  unsigned char head[8];
+  std::string problem;
+  if (std::fread(head, 1, 8, f) == 8 && std::memcmp(head, kSignature, 8) == 0) {
+    std::fseek(f, 0, SEEK_END);
+    const long size = std::ftell(f);
+    long at = 8;
+    bool ended = false;
+    while (!ended) {
+      unsigned char chunk[8];
+      if (std::fseek(f, at, SEEK_SET) != 0 || std::fread(chunk, 1, 8, f) != 8) {
+        problem = "truncated PNG (no IEND chunk before the end of the file)";
+        break;
+      }
+      const unsigned long length = (unsigned long)chunk[0] << 24 | (unsigned long)chunk[1] << 16 |
+                                   (unsigned long)chunk[2] << 8 | chunk[3];
+      if (length > 0x7fffffffUL || at + 12 + long(length) > size) {
+        problem = "truncated PNG (chunk " + std::string(reinterpret_cast<char*>(chunk + 4), 4) + " at byte " +
+                  std::to_string(at) + " runs past the end of the file)";
+        break;
+      }
+      ended = std::memcmp(chunk + 4, "IEND", 4) == 0;
+      at += 12 + long(length);
+    }
+  }
+  std::fclose(f);
+  return problem;
+}
+
 }  // namespace
 
 extern "C" {
@@ -108,6 +143,10 @@ int orientlab_image_read_png(const char* path, int* w, int* h, unsigned char** r
   try {
     *rgba = nullptr;
     *scene_json = nullptr;
+    if (const std::string problem = png_structure_problem(path); !problem.empty()) {
+      set_error(err, errlen, std::string(path) + ": " + problem);
+      return 0;
+    }
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);  // give back straight alpha, as written (no premultiplying)
     auto in = OIIO::ImageInput::open(path, &config);

@@ -119,7 +119,7 @@ TEST_F(Png, BadFilesAreClearErrorsNamingTheFile) {
   const std::string bytes = slurp(dir_ / "whole.png");
   std::ofstream(dir_ / "cut.png", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
   const std::string c = error_of([&] { image::read_png(dir_ / "cut.png"); });
-  EXPECT_NE(c.find((dir_ / "cut.png").string() + ":"), std::string::npos) << c;
+  EXPECT_NE(c.find((dir_ / "cut.png").string() + ": truncated PNG (chunk "), std::string::npos) << c;
 }
 
 
