@@ -31,7 +31,7 @@ struct Png {
 enum class Overwrite { no, yes };
 
 // Atomic: written to a temporary file beside `path`, then renamed. With Overwrite::no an existing `path` is an
-// error and stays untouched.
+// error and stays untouched. An empty scene_json writes no "orientlab:scene" attribute.
 void write_png(const std::filesystem::path& path, const Rgba8& img, const std::string& scene_json,
                Overwrite overwrite);
 Png read_png(const std::filesystem::path& path);

@@ -85,7 +85,9 @@ void write_png(const std::filesystem::path& path, const Rgba8& img, const std::s
                Overwrite overwrite) {
   check_size(img, path.string());
   char err[1024] = {};
-  if (!plugin().write_png(path.c_str(), img.width, img.height, img.pixels.data(), scene_json.c_str(),
+  // An empty scene means none: the PNG then has no "orientlab:scene" attribute at all.
+  if (!plugin().write_png(path.c_str(), img.width, img.height, img.pixels.data(),
+                          scene_json.empty() ? nullptr : scene_json.c_str(),
                           overwrite == Overwrite::yes ? 1 : 0, err, sizeof err))
     throw Error(err);
 }

@@ -16,3 +16,8 @@ add_library(orientlab_render STATIC
 target_include_directories(orientlab_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(orientlab_render PUBLIC orientlab_glad glm::glm PRIVATE tinyobjloader::tinyobjloader
                       orientlab_options)
+
+# The scene → FrameDesc mapping (render may know the scene layer; the scene layer knows no GL). Its own small
+# target so the renderer itself does not depend on the scene layer.
+add_library(orientlab_render_scene STATIC frame_from_scene.cpp)
+target_link_libraries(orientlab_render_scene PUBLIC orientlab_render orientlab_scene PRIVATE orientlab_options)
