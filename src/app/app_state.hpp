@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <future>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "app/settings.hpp"
 #include "app/ui_style.hpp"
 #include "orient/types.hpp"
+#include "render/mesh_data.hpp"
 #include "scene/scene.hpp"
 
 namespace platform {
@@ -69,7 +71,8 @@ struct AppState {
   // Platform and GL (null in the offscreen panel renderer, which only uses the parts below).
   platform::GlfwWindow* window = nullptr;
   render::Renderer* renderer = nullptr;
-  std::unique_ptr<render::Mesh> user_mesh;
+  std::optional<render::MeshData> mesh_data;  // the scene's OBJ, read before the window opens
+  std::unique_ptr<render::Mesh> user_mesh;     // ... and uploaded once GL is up
 
   scene::Scene scene;  // camera, overlays, background, mesh; body = the live orientation
   scene::Scene start_scene;  // as loaded (R resets to it)

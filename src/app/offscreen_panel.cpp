@@ -9,6 +9,7 @@
 
 #include "app/app.hpp"
 #include "app/scene_bridge.hpp"
+#include "render/frame_from_scene.hpp"
 #include "render/gl_types.hpp"
 
 namespace app {
@@ -71,7 +72,7 @@ render::Image render_with_panel(const scene::Scene& s, render::Renderer& rendere
   scene::Scene view = s;
   view.width = st.layout.view_width;
   view.overlays.ui_panel = false;
-  renderer.render(frame_of_scene(view, mesh));
+  renderer.render(render::frame_from_scene(view, mesh));
   // ...copied into a window-sized framebuffer, and the panel drawn over it: the window's path,
   // with this framebuffer in place of the window's.
   render::Renderbuffer colour;

@@ -13,7 +13,7 @@
 #include "orient/euler_sequence.hpp"
 #include "orient/quat_matrix.hpp"
 #include "orient/quaternion.hpp"
-#include "orient/gimbal.hpp"
+#include "render/frame_from_scene.hpp"
 
 namespace app {
 
@@ -44,35 +44,6 @@ void update_layout(AppState& st, int fb_width, int fb_height, int win_width, int
   st.arcball.set_circle({w / 2.0, h / 2.0}, 0.42 * std::min(w, h));
 }
 
-// TRANSITIONAL, until render::frame_from_scene (the scene developer's shared mapping) is on main:
-// the same mapping for the window's scenes (orientation bodies; no trails or ghosts yet).
-render::FrameDesc frame_of_scene(const scene::Scene& s, const render::Mesh* mesh) {
-  render::FrameDesc f;
-  f.width = s.width;
-  f.height = s.height;
-  f.background = glm::vec4(float(s.background[0]), float(s.background[1]), float(s.background[2]), 1.0f);
-  f.camera = render::Camera{s.camera.yaw, s.camera.pitch, s.camera.distance, s.camera.fov};
-  f.mesh = mesh;
-  f.grid = s.overlays.grid;
-  f.world_axes = s.overlays.world_axes;
-  f.body_axes = s.overlays.body_axes;
-  RepState rep;
-  load_body(rep, s);
-  f.body = glm::dmat3(rep.body_matrix());
-  if (s.overlays.gimbal_rings.show && rep.rep() == Rep::Euler) {
-    render::GimbalRings r;
-    for (std::size_t i = 0; i < 3; ++i) {
-      r.axes[i] = static_cast<int>(rep.euler().seq.axes[i]);
-      r.angles_rad[i] = rep.euler().angles[static_cast<int>(i)];
-    }
-    r.intrinsic = rep.euler().seq.intrinsic;
-    r.locked = orient::gimbal_distance(rep.euler()) < 1e-6;
-    f.gimbal = r;
-  }
-  f.msaa_samples = s.msaa;
-  return f;
-}
-
 void sync_scene(AppState& st) {
   std::string note;
   st.scene.body = orientation_of(st.rep, &note);
@@ -84,7 +55,7 @@ void sync_scene(AppState& st) {
 }
 
 render::FrameDesc make_frame(const AppState& st) {
-  render::FrameDesc f = frame_of_scene(st.scene, st.user_mesh.get());
+  render::FrameDesc f = render::frame_from_scene(st.scene, st.user_mesh.get());
   // Draw the stored numbers at face value (a drifted matrix shears, an unnormalized quaternion
   // distorts), turned by what the lag has not caught up with yet.
   const orient::Quat<double> behind = orient::hamilton(st.shown, orient::conjugate(st.shown_target));

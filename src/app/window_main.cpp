@@ -16,6 +16,7 @@
 #include "app/scene_bridge.hpp"
 #include "app/window.hpp"
 #include "platform/glfw_window.hpp"
+#include "render/frame_from_scene.hpp"
 #include "render/mesh.hpp"
 #include "render/mesh_loader.hpp"
 #include "render/renderer.hpp"
@@ -39,6 +40,12 @@ bool load_inputs(AppState& st) {
     return false;
   }
   if (!o.mesh_path.empty()) st.scene.mesh = std::filesystem::absolute(o.mesh_path).string();
+  try {
+    st.mesh_data = render::load_scene_mesh(st.scene);  // a bad OBJ is bad input: say so before any window
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "orientlab: %s\n", e.what());
+    return false;
+  }
   st.scene.overlays.ui_panel = false;
   st.start_scene = st.scene;
   std::string note;
@@ -141,8 +148,7 @@ void frame(AppState& st, render::Renderer& renderer, double now) {
 int loop(AppState& st) {
   render::Renderer renderer;
   st.renderer = &renderer;
-  if (st.scene.mesh != scene::kBuiltinAirplane)
-    st.user_mesh = std::make_unique<render::Mesh>(render::load_obj(st.scene.mesh));
+  if (st.mesh_data) st.user_mesh = std::make_unique<render::Mesh>(*st.mesh_data);
   init_imgui(st);
   choose_ui_scale(st);
   const auto t0 = std::chrono::steady_clock::now();
