@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstddef>
 #include <span>
+#include <type_traits>
 
 #include "orient/axis_angle.hpp"
 #include "orient/euler.hpp"
@@ -20,9 +21,18 @@
 
 namespace orient {
 
+// Quaternion composition: the Hamilton product q2 q1 (16 mul + 12 add). For stored double
+// quaternions the same arithmetic runs as SIMD pairs (quaternion.hpp, detail::hamilton_simd).
 template <class T>
 inline Quat<T> compose(const Quat<T>& q2, const Quat<T>& q1) {
-  return hamilton(q2, q1);
+#if defined(__GNUC__) && defined(__SSE2__)
+  if constexpr (std::is_same_v<T, double>) {
+    return detail::hamilton_simd(q2, q1);
+  } else
+#endif
+  {
+    return hamilton(q2, q1);
+  }
 }
 
 // Axis-angle composition: through quaternions (Rodrigues' composition formula is the same algebra).

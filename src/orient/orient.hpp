@@ -14,12 +14,17 @@
 //   integrate.hpp         explicit steps for ω, the exact exponential map, drift
 //   gimbal.hpp            distance to lock, Euler-rate matrix, condition number
 //   op_count.hpp          a counting scalar: counted multiplications and additions
+//   costs.hpp             the counted cost table of the four representations (orientlab compare)
+//   svd3.hpp              3×3 one-sided Jacobi SVD (polar factor, condition numbers)
+//   glm_interop.hpp       to_glm / from_glm for glm::dquat
 #include "orient/axis_angle.hpp"
 #include "orient/compose.hpp"
+#include "orient/costs.hpp"
 #include "orient/convert.hpp"
 #include "orient/euler.hpp"
 #include "orient/euler_sequence.hpp"
 #include "orient/gimbal.hpp"
+#include "orient/glm_interop.hpp"
 #include "orient/integrate.hpp"
 #include "orient/interpolate.hpp"
 #include "orient/quat_matrix.hpp"

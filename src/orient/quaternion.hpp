@@ -86,14 +86,16 @@ namespace detail {
 //   (w, x) = pw·(qw, qx) − pz·(qz, qy) + (−1, +1)·(px·(qx, qw) + py·(qy, qz))
 //   (y, z) = pw·(qy, qz) + pz·(qx, qw) + (+1, −1)·(py·(qw, qx) − px·(qz, qy))
 // Sign flips are exclusive-ors of the sign bit. Agrees with the scalar form to rounding.
+// Only worth it for operands that sit in memory (compose() of stored rotations): an operand just
+// built from scalars (rotate_naive's (0, v), a conjugate) would stall the 16-byte loads on
+// store-to-load forwarding, so hamilton() itself stays scalar and compose() uses this.
 typedef double V2d __attribute__((vector_size(16)));
 typedef long long V2i __attribute__((vector_size(16)));
 inline Quat<double> hamilton_simd(const Quat<double>& p, const Quat<double>& q) {
-  static_assert(sizeof(Quat<double>) == 32, "Quat<double> must be four packed doubles");
   const V2i sign0 = {static_cast<long long>(0x8000000000000000ull), 0};
   const V2i sign1 = {0, static_cast<long long>(0x8000000000000000ull)};
   const V2i swap = {1, 0};
-  V2d a, b;  // (qw, qx), (qy, qz)
+  V2d a, b;  // (qw, qx), (qy, qz), loaded as 16-byte pairs
   std::memcpy(&a, reinterpret_cast<const char*>(&q), 16);
   std::memcpy(&b, reinterpret_cast<const char*>(&q) + 16, 16);
   const V2d as = __builtin_shuffle(a, swap), bs = __builtin_shuffle(b, swap);
@@ -110,19 +112,12 @@ inline Quat<double> hamilton_simd(const Quat<double>& p, const Quat<double>& q) 
 
 template <class T>
 inline Quat<T> hamilton(const Quat<T>& q2, const Quat<T>& q1) {
-#if defined(__GNUC__) && defined(__SSE2__)
-  if constexpr (std::is_same_v<T, double>) {
-    return detail::hamilton_simd(q2, q1);
-  } else
-#endif
-  {
-    const Quat<T>& p = q2;
-    const Quat<T>& q = q1;
-    return {p.w * q.w - p.x * q.x - p.y * q.y - p.z * q.z,
-            p.w * q.x + p.x * q.w + p.y * q.z - p.z * q.y,
-            p.w * q.y + p.y * q.w + p.z * q.x - p.x * q.z,
-            p.w * q.z + p.z * q.w + p.x * q.y - p.y * q.x};
-  }
+  const Quat<T>& p = q2;
+  const Quat<T>& q = q1;
+  return {p.w * q.w - p.x * q.x - p.y * q.y - p.z * q.z,
+          p.w * q.x + p.x * q.w + p.y * q.z - p.z * q.y,
+          p.w * q.y + p.y * q.w + p.z * q.x - p.x * q.z,
+          p.w * q.z + p.z * q.w + p.x * q.y - p.y * q.x};
 }
 
 // q2 * q1 == hamilton(q2, q1): "first q1, then q2" — order matters (slide "Quaternion Composition").

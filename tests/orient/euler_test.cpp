@@ -1,6 +1,7 @@
 // Euler angles, all 24 conventions: parsing, semantics against an independent construction
 // (Eigen's AngleAxis products), GLM's eulerAngle*, extraction ranges and round trips, and the
 // gimbal-lock rule at and near the singularity.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -215,4 +216,18 @@ TEST(Euler, HalfTurns) {
       expect_canonical_ranges(x.euler);
       EXPECT_LT(test::max_abs_diff(matrix_from_euler(x.euler), m), 2e-15) << to_string(s);
     }
+}
+
+// Why atan2 of well-conditioned pairs: the textbook ZYX pitch asin(−r₂₀) (clamped) cannot see
+// a distance of 1e-9 rad from lock (sin(π/2 − 1e-9) rounds to 1); our extraction recovers it.
+TEST(Euler, AccurateWhereAsinOfOneElementIsNot) {
+  const EulerSequence zyx = seq("ZYX");
+  for (double d : {1e-9, 1e-10, 3e-9}) {
+    const Vec3<double> a(0.3, M_PI / 2 - d, -0.4);
+    const Mat3<double> m = reference_matrix(zyx, a);
+    const double naive = std::asin(std::clamp(-m[0][2], -1.0, 1.0));  // −(row 2, column 0)
+    const double ours = euler_from_matrix(m, zyx).euler.angles[1];
+    EXPECT_GT(std::abs(naive - a[1]), 0.1 * d) << d;
+    EXPECT_LT(std::abs(ours - a[1]), 1e-15) << d;
+  }
 }

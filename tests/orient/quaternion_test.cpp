@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include "orient/axis_angle.hpp"
+#include "orient/compose.hpp"
 #include "orient/glm_interop.hpp"
+#include "orient/op_count.hpp"
 #include "orient/quat_matrix.hpp"
 #include "orient/quaternion.hpp"
 #include "test_util.hpp"
@@ -135,4 +137,22 @@ TEST(Quaternion, AngleBetween) {
   EXPECT_NEAR(angle_between(identity_quat<double>(), tiny), 1e-12, 1e-27);
   const Quat<double> half = quat_from_axis_angle(AxisAngle<double>{{1, 0, 0}, M_PI});
   EXPECT_NEAR(angle_between(identity_quat<double>(), half), M_PI, 1e-15);
+}
+
+// compose() for double (SIMD pairs) and the generic scalar hamilton (run here on Counted) are the
+// same formula: with small integers every product and sum is exact, so they agree bitwise.
+TEST(Quaternion, SimdAndScalarHamiltonAgreeExactly) {
+  RandomRotations rr(6);
+  for (int n = 0; n < 1000; ++n) {
+    double c[8];
+    for (double& v : c) v = std::round(rr.uniform(-50, 50));
+    const Quat<double> a{c[0], c[1], c[2], c[3]}, b{c[4], c[5], c[6], c[7]};
+    const Quat<double> d = compose(a, b);
+    EXPECT_LT(norm(d - hamilton(a, b)), 1e-12);
+    const Quat<Counted> k = hamilton(Quat<Counted>{c[0], c[1], c[2], c[3]}, Quat<Counted>{c[4], c[5], c[6], c[7]});
+    EXPECT_EQ(d.w, k.w.value());
+    EXPECT_EQ(d.x, k.x.value());
+    EXPECT_EQ(d.y, k.y.value());
+    EXPECT_EQ(d.z, k.z.value());
+  }
 }
