@@ -15,6 +15,7 @@ target_link_libraries(orientlab_app_core PUBLIC orientlab_options orientlab_orie
 add_library(orientlab_app STATIC
   ../platform/glfw_window.cpp
   animate.cpp
+  frame_cache.cpp
   frame_stats.cpp
   input.cpp
   offscreen_panel.cpp

@@ -18,6 +18,7 @@
 #include "app/settings.hpp"
 #include "app/ui_style.hpp"
 #include "orient/types.hpp"
+#include "render/frame.hpp"
 #include "render/mesh_data.hpp"
 #include "scene/scene.hpp"
 
@@ -93,6 +94,7 @@ struct AppState {
   UiFonts fonts;
   bool show_ui = true;
   Layout layout;
+  std::optional<render::FrameDesc> last_frame;  // what the renderer's framebuffer holds now
   int view = 0;  // index into views() (views.hpp)
 
   // Every representation switch, with the rotation before and after (tests check it does not jump).

@@ -13,8 +13,10 @@
 #include <imgui_impl_opengl3.h>
 
 #include "app/app.hpp"
+#include "app/frame_cache.hpp"
 #include "app/scene_bridge.hpp"
 #include "app/window.hpp"
+#include "orient/quaternion.hpp"
 #include "platform/glfw_window.hpp"
 #include "render/frame_from_scene.hpp"
 #include "render/mesh.hpp"
@@ -126,7 +128,12 @@ void frame(AppState& st, render::Renderer& renderer, double now) {
   sync_scene(st);
   ImGui::Render();
 
-  renderer.render(make_frame(st));
+  // The 3D view is drawn again only when it changed (see frame_cache.hpp).
+  render::FrameDesc desc = make_frame(st);
+  if (!st.last_frame || !same_frame(desc, *st.last_frame)) {
+    renderer.render(desc);
+    st.last_frame = std::move(desc);
+  }
   // The 3D view fills [0, view_width); the opaque panel covers the rest, so no clear is needed
   // (on llvmpipe a full-window clear costs about a millisecond).
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -145,6 +152,18 @@ void frame(AppState& st, render::Renderer& renderer, double now) {
   }
 }
 
+// Whether anything moves or may still change on screen. When nothing does, the loop sleeps until
+// the next event instead of drawing the same frame again (a lecture laptop on battery).
+bool busy(const AppState& st) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const bool demo = st.demo.phase != GimbalDemo::Phase::Idle &&
+                    !(st.demo.phase == GimbalDemo::Phase::Locked && st.demo.phase_time > 7.0);
+  return st.arcball.dragging() || demo || glm::length(st.spin) > 1e-3 || st.time < st.toast.until + 0.1 ||
+         !st.pending_writes.empty() || orient::dot(st.shown, st.shown_target) < 1.0 - 1e-12 ||
+         io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f || io.MouseWheel != 0.0f || ImGui::IsAnyMouseDown() ||
+         ImGui::IsAnyItemActive() || !st.key_presses.empty();
+}
+
 int loop(AppState& st) {
   render::Renderer renderer;
   st.renderer = &renderer;
@@ -154,8 +173,12 @@ int loop(AppState& st) {
   const auto t0 = std::chrono::steady_clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   const bool shot_on_quit = !st.options.screenshot_on_quit.empty();
+  // Measuring or testing: every frame is drawn. Otherwise the loop rests when nothing moves.
+  const bool continuous = st.options.quit_after_frames >= 0 || st.options.frame_stats;
+  int quiet_frames = 0;
   for (;;) {
-    glfwPollEvents();
+    if (!continuous && quiet_frames >= 3) glfwWaitEventsTimeout(0.5);
+    else glfwPollEvents();
     const bool closing = st.window->should_close();
     if (closing && !shot_on_quit) break;
     int fbw = 0, fbh = 0;
@@ -173,6 +196,7 @@ int loop(AppState& st) {
     }
     frame(st, renderer, seconds());
     st.window->swap_buffers();
+    quiet_frames = busy(st) ? 0 : quiet_frames + 1;
     st.stats.frame_presented();
     ++st.frame;
     if (last) break;
