@@ -14,5 +14,5 @@ add_library(orientlab_render STATIC
   shader.cpp shapes.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp)
 target_include_directories(orientlab_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(orientlab_render PUBLIC orientlab_glad glm::glm PRIVATE tinyobjloader::tinyobjloader
+target_link_libraries(orientlab_render PUBLIC orientlab_glad glm::glm orientlab_orient PRIVATE tinyobjloader::tinyobjloader
                       orientlab_options)

@@ -3,6 +3,9 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include "orient/euler.hpp"
+#include "orient/euler_sequence.hpp"
+#include "render/gimbal_from_orient.hpp"
 #include "render/overlays.hpp"
 
 using render::overlay::axis_rotation;
@@ -74,4 +77,21 @@ TEST(Overlay, NormalMatrixIsTheInverseTransposeUpToScale) {
   EXPECT_FLOAT_EQ(flat[2][2], 1.0f);
   const glm::mat3 zero = normal_matrix(glm::dmat3(0.0));
   EXPECT_EQ(zero, glm::mat3(0.0f));
+}
+
+TEST(Overlay, RingsAgreeWithTheMathLayerForAll24Conventions) {
+  for (const orient::EulerSequence& seq : orient::all_euler_sequences()) {
+    const orient::Euler<double> e{seq, {0.7, -0.4, 1.9}};
+    const render::GimbalRings g = render::gimbal_rings(e);
+    const auto poses = gimbal_ring_poses(g);
+    expect_near(poses[2].frame, orient::matrix_from_euler(e), 1e-12);
+    // The outer ring turns about a fixed world axis: the first axis if intrinsic, the last if not.
+    EXPECT_EQ(poses[0].axis, static_cast<int>(seq.intrinsic ? seq.axes[0] : seq.axes[2]));
+    EXPECT_FALSE(g.locked);
+    orient::Euler<double> at_lock = e;
+    at_lock.angles[1] = orient::nearest_singular_middle_angle(seq, 0.1);
+    const render::GimbalRings locked = render::gimbal_rings(at_lock);
+    EXPECT_TRUE(locked.locked);
+    EXPECT_TRUE(rings_coplanar(gimbal_ring_poses(locked)));
+  }
 }

@@ -1,0 +1,67 @@
+// Render frame time (Google Benchmark; not a test). A typical lecture frame at 512×512 with 4×
+// MSAA, rendered offscreen and read back as RGBA8 (PNG writing is measured elsewhere).
+// Run: build/orientlab_render_bench [--benchmark_repetitions=9] — report the median.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "platform/offscreen_render.hpp"
+#include "render/overlays.hpp"
+
+namespace {
+
+// Destroyed at the end of main, not by a static destructor (Mesa's threads are gone by then).
+std::unique_ptr<platform::OffscreenRenderer> g_renderers[2];
+
+platform::OffscreenRenderer& offscreen(platform::Backend backend) {
+  auto& r = g_renderers[backend == platform::Backend::osmesa ? 0 : 1];
+  if (!r) r = std::make_unique<platform::OffscreenRenderer>(backend);
+  return *r;
+}
+
+render::FrameDesc typical_frame(int detail) {
+  render::FrameDesc f;
+  f.width = f.height = 512;
+  f.body = render::overlay::axis_rotation(2, 0.6) * render::overlay::axis_rotation(1, -0.3) *
+           render::overlay::axis_rotation(0, 0.4);
+  if (detail >= 1) f.gimbal = render::GimbalRings{{2, 1, 0}, true, {0.6, -0.3, 0.4}, false};
+  if (detail >= 2) {
+    render::Trail trail;
+    for (int k = 0; k <= 200; ++k) {
+      const double t = 0.03 * k;
+      trail.points.push_back({std::cos(t) * std::cos(0.3 * t), std::sin(t) * std::cos(0.3 * t), std::sin(0.3 * t)});
+    }
+    f.trails.push_back(trail);
+    for (int k = 0; k < 3; ++k) f.ghosts.push_back({render::overlay::axis_rotation(2, 0.5 * k), {0.3f, 0.5f, 0.9f}, 0.3f});
+  }
+  return f;
+}
+
+// detail 0: airplane + grid + axes; 1: + gimbal rings; 2: + trail + 3 ghosts.
+void BM_RenderFrame(benchmark::State& state) {
+  const auto backend = state.range(0) == 0 ? platform::Backend::osmesa : platform::Backend::egl;
+  platform::OffscreenRenderer& o = offscreen(backend);
+  const render::FrameDesc f = typical_frame(static_cast<int>(state.range(1)));
+  for (auto _ : state) {
+    render::Image image = o.render(f);
+    benchmark::DoNotOptimize(image.rgba.data());
+  }
+  state.SetLabel(std::string(platform::backend_name(backend)) + ", detail " + std::to_string(state.range(1)));
+}
+BENCHMARK(BM_RenderFrame)
+    ->ArgsProduct({{0, 1}, {0, 1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  for (auto& r : g_renderers) r.reset();
+  return 0;
+}
