@@ -25,31 +25,26 @@ EGLDisplay surfaceless_display() {
   return d;
 }
 
-// EGL displays are not reference counted: eglTerminate ends every context on the display. Count
-// our live contexts and terminate only with the last one (contexts are created on one thread).
-int g_live_contexts = 0;
-
 }  // namespace
 
+// The display is initialized once and stays so for the life of the process, as libOSMesa stays
+// loaded: EGL displays are not reference counted (eglTerminate would end every context on it),
+// and terminating unloads Mesa's driver and LLVM under objects its worker threads still own
+// (LSan then reports them as leaks).
 EglContext::EglContext(int /*width*/, int /*height*/) {
   EGLDisplay d = surfaceless_display();
   EGLint major = 0, minor = 0;
   if (!eglInitialize(d, &major, &minor)) fail("eglInitialize failed");
   display_ = d;
-  const auto terminate = [d] {
-    if (g_live_contexts == 0) eglTerminate(d);
-  };
   const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
                                    EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8,
                                    EGL_NONE};
   EGLConfig config = nullptr;
   EGLint count = 0;
   if (!eglChooseConfig(d, config_attribs, &config, 1, &count) || count < 1) {
-    terminate();
     fail("no EGL config for desktop OpenGL");
   }
   if (!eglBindAPI(EGL_OPENGL_API)) {
-    terminate();
     fail("eglBindAPI(EGL_OPENGL_API) failed");
   }
   const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
@@ -57,7 +52,6 @@ EglContext::EglContext(int /*width*/, int /*height*/) {
                                     EGL_NONE};
   EGLContext ctx = eglCreateContext(d, config, EGL_NO_CONTEXT, context_attribs);
   if (ctx == EGL_NO_CONTEXT) {
-    terminate();
     fail("could not create a GL 3.3 core context");
   }
   context_ = ctx;
@@ -65,16 +59,14 @@ EglContext::EglContext(int /*width*/, int /*height*/) {
     make_current();
   } catch (...) {
     eglDestroyContext(d, ctx);
-    terminate();
     throw;
   }
-  ++g_live_contexts;
 }
 
 EglContext::~EglContext() {
   eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   eglDestroyContext(display_, context_);
-  if (--g_live_contexts == 0) eglTerminate(display_);
+  eglReleaseThread();
 }
 
 void EglContext::make_current() {

@@ -24,6 +24,7 @@ class OffscreenContext {
   OffscreenContext& operator=(const OffscreenContext&) = delete;
 
   // Makes this context current again (and reloads glad), e.g. after another context was used.
+  // (Destroying any offscreen context leaves no context current on the thread.)
   virtual void make_current() = 0;
   virtual Backend backend() const = 0;
   // GL_RENDERER and GL_VERSION of the context, e.g. "llvmpipe (LLVM 15.0.6, 256 bits) / 4.5 (Core…)".

@@ -17,7 +17,11 @@ namespace render {
 namespace {
 
 constexpr glm::vec3 kAxisColor[3] = {{0.90f, 0.12f, 0.10f}, {0.10f, 0.68f, 0.16f}, {0.12f, 0.32f, 0.95f}};
-constexpr glm::vec3 kWorldAxisColor[3] = {{0.62f, 0.10f, 0.08f}, {0.08f, 0.45f, 0.10f}, {0.10f, 0.20f, 0.62f}};
+// World axes: the same hues as the body's, muted so the two triads are told apart — darker on a
+// light background, lighter on a dark one.
+constexpr glm::vec3 kWorldAxisOnLight[3] = {{0.62f, 0.10f, 0.08f}, {0.08f, 0.45f, 0.10f}, {0.10f, 0.20f, 0.62f}};
+constexpr glm::vec3 kWorldAxisOnDark[3] = {{0.95f, 0.50f, 0.48f}, {0.50f, 0.88f, 0.52f}, {0.55f, 0.68f, 1.00f}};
+constexpr float kWorldAxisLength = 1.8f;
 constexpr glm::vec3 kLockColor(0.95f, 0.10f, 0.80f);  // magenta: no part of the scene uses it
 constexpr float kGroundZ = -1.15f;                   // the body fits the unit sphere: always above
 constexpr double kRingRadius[3] = {1.62, 1.46, 1.30}; // outer → inner, all outside the body
@@ -57,9 +61,15 @@ glm::mat4 along(glm::vec3 from, glm::vec3 dir, float length, float radius) {
   return glm::mat4(glm::vec4(u * radius, 0), glm::vec4(w * radius, 0), glm::vec4(d * length, 0), glm::vec4(from, 1));
 }
 
+float luminance(glm::vec4 c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
+
 glm::vec3 contrast_gray(glm::vec4 background, float amount) {
-  const float luminance = 0.2126f * background.r + 0.7152f * background.g + 0.0722f * background.b;
-  return luminance > 0.5f ? glm::vec3(luminance - amount) : glm::vec3(luminance + amount);
+  const float l = luminance(background);
+  return l > 0.5f ? glm::vec3(l - amount) : glm::vec3(l + amount);
+}
+
+glm::vec3 world_axis_color(glm::vec4 background, int axis) {
+  return luminance(background) > 0.5f ? kWorldAxisOnLight[axis] : kWorldAxisOnDark[axis];
 }
 
 }  // namespace
@@ -179,7 +189,7 @@ void Renderer::draw_scene(const FrameDesc& f) {
     for (int a = 0; a < 3; ++a) {
       glm::vec3 e(0.0f);
       e[a] = 1.0f;
-      r.draw_arrow(e, 2.0f, 0.010f, kWorldAxisColor[a]);
+      r.draw_arrow(e, kWorldAxisLength, 0.010f, world_axis_color(f.background, a));
     }
   if (f.gimbal) r.draw_gimbal(*f.gimbal);
 
@@ -226,8 +236,9 @@ void Renderer::draw_scene(const FrameDesc& f) {
   if (f.world_axes)
     for (int a = 0; a < 3; ++a) {
       glm::vec3 tip(0.0f);
-      tip[a] = 2.2f;
-      overlay::add_label(r.lines, static_cast<char>('X' + a), tip, 15.0f * s, glm::vec4(kWorldAxisColor[a], 1));
+      tip[a] = kWorldAxisLength + 0.17f;
+      overlay::add_label(r.lines, static_cast<char>('X' + a), tip, 15.0f * s,
+                         glm::vec4(world_axis_color(f.background, a), 1));
     }
   if (f.body_axes)
     for (int a = 0; a < 3; ++a) {
