@@ -58,7 +58,17 @@ std::string FrameStats::summary(const std::string& gl_description, int width, in
                 "frame-stats: start to first frame %.0f ms\n",
                 frames_, width, height, gl_description.c_str(), percentile_ms(50), percentile_ms(95),
                 percentile_ms(99), first_frame_ms_);
-  return buf;
+  std::string out = buf;
+  if (!milestones_.empty()) {
+    out += "frame-stats: start-up (ms since process start):";
+    for (const auto& [name, ms] : milestones_) {
+      std::snprintf(buf, sizeof buf, " %s %.0f,", name.c_str(), ms);
+      out += buf;
+    }
+    std::snprintf(buf, sizeof buf, " first frame %.0f\n", first_frame_ms_);
+    out += buf;
+  }
+  return out;
 }
 
 }  // namespace app

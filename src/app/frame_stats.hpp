@@ -3,9 +3,13 @@
 // loop. A benchmark figure printed at exit, never a timed assertion in a test.
 #include <chrono>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace app {
+
+// Milliseconds since this process started (/proc/self/stat), or -1 if unknown.
+double ms_since_process_start();
 
 class FrameStats {
  public:
@@ -18,6 +22,8 @@ class FrameStats {
   double percentile_ms(double p) const;
   // From process start (the kernel's start time, 10 ms resolution) to the first presented frame.
   double start_to_first_frame_ms() const { return first_frame_ms_; }
+  // Start-up milestones ("window", "renderer", ...), in ms since process start, for the summary.
+  void milestone(const char* name) { milestones_.emplace_back(name, ms_since_process_start()); }
   // The summary printed at exit.
   std::string summary(const std::string& gl_description, int width, int height) const;
 
@@ -26,9 +32,7 @@ class FrameStats {
   std::vector<double> times_ms_;
   long frames_ = 0;
   double first_frame_ms_ = -1.0;
+  std::vector<std::pair<std::string, double>> milestones_;
 };
-
-// Milliseconds since this process started (/proc/self/stat), or -1 if unknown.
-double ms_since_process_start();
 
 }  // namespace app

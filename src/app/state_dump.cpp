@@ -30,7 +30,10 @@ std::string state_json(const AppState& st) {
                  {"panel_message", g.euler && g.locked ? kGimbalLockMessage : ""}};
   const char* phases[] = {"idle", "into-lock", "turn-first", "turn-third", "locked"};
   j["gimbal_demo"] = phases[static_cast<int>(st.demo.phase)];
-  j["ui"] = {{"shown", st.show_ui}, {"scale", st.ui_scale}};
+  j["ui"] = {{"shown", st.show_ui},
+             {"scale", st.ui_scale},
+             {"view_width", st.layout.view_width},
+             {"panel_width", st.layout.panel_width}};
   nlohmann::json switches = nlohmann::json::array();
   for (const AppState::RepSwitch& sw : st.rep_switches)
     switches.push_back({{"to", std::string(rep_short_name(sw.to))},

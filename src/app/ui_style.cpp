@@ -14,21 +14,23 @@ namespace {
 constexpr const char* kTextFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 constexpr const char* kMonoFont = "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf";
 
+// Only the glyphs the panel uses: rasterising whole Unicode blocks (arrows, operators, …) for
+// three fonts took seconds on llvmpipe machines and delayed the first frame.
 const ImWchar* glyph_ranges() {
-  static const ImWchar ranges[] = {
-      0x0020, 0x00FF,  // Basic Latin + Latin-1 (°, ·, ², ³, ±)
-      0x0100, 0x024F,  // Latin Extended (ȧ: the angle rates)
-      0x0370, 0x03FF,  // Greek (θ, ω, ψ, φ, Δ)
-      0x1D00, 0x1DBF,  // phonetic extensions (ᵀ of Rᵀ)
-      0x2000, 0x206F,  // punctuation (–, —, …, ‖)
-      0x2070, 0x209F,  // super- and subscripts (⁻¹, ₁, ₂, ₃)
-      0x2190, 0x21FF,  // arrows (←, →, ↔)
-      0x2200, 0x22FF,  // mathematical operators (−, ×, ≈, ≤, ∥, ⊥)
-      0x2300, 0x23FF,  // technical
-      0x25A0, 0x25FF,  // geometric shapes (●, ■)
-      0,
-  };
-  return ranges;
+  static ImVector<ImWchar> ranges;
+  if (ranges.empty()) {
+    ImFontGlyphRangesBuilder b;
+    b.AddRanges(ImGui::GetIO().Fonts->GetGlyphRangesDefault());  // Basic Latin + Latin-1 (°, ·, ², ±)
+    b.AddText("αβγδεθλμπρσφψωΔΘΣΦΨΩ"              // Greek
+              "ȧ"                                  // the angle rates
+              "ᵀ⁻¹⁰²³⁴ⁿ₀₁₂₃"                       // Rᵀ, q⁻¹, a₁ a₂ a₃, log₁₀
+              "–—‘’“”…‖•"                          // punctuation, norms
+              "←→↑↓↔⇒⇐"                            // arrows
+              "−×÷·≈≠≤≥∞∥⊥√∂∑∘"                    // operators
+              "●○■□▶▼▲");                          // shapes
+    b.BuildRanges(&ranges);
+  }
+  return ranges.Data;
 }
 
 ImFont* add_font(const char* path, float px) {
@@ -80,9 +82,13 @@ UiFonts build_fonts_and_style(float scale, bool recreate_backend_objects) {
   io.Fonts->Build();
   io.FontDefault = f.text;
   apply_style(scale);
-  // The GL3 backend uploads the atlas when it creates its device objects; drop them so the next
-  // NewFrame uploads the new atlas.
-  if (recreate_backend_objects) ImGui_ImplOpenGL3_DestroyDeviceObjects();
+  // Upload the new atlas. Only the font texture is replaced: destroying all of the GL3 backend's
+  // device objects here (its program and buffers) left it drawing nothing, with GL_INVALID_VALUE,
+  // once the renderer had run.
+  if (recreate_backend_objects) {
+    ImGui_ImplOpenGL3_DestroyFontsTexture();
+    ImGui_ImplOpenGL3_CreateFontsTexture();
+  }
   return f;
 }
 

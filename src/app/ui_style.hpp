@@ -17,8 +17,8 @@ inline constexpr float kMinUiScale = 0.5f;
 inline constexpr float kMaxUiScale = 4.0f;
 
 // (Re)builds the font atlas and the style for `scale` (in framebuffer pixels per 1 UI unit, i.e.
-// already multiplied by the display's content scale). Call before ImGui::NewFrame; the GL3
-// backend's device objects must be recreated afterwards (apply_ui_scale does that when asked).
+// already multiplied by the display's content scale). Call between frames (before
+// ImGui::NewFrame); with recreate_backend_objects the GL3 backend's font texture is re-uploaded.
 UiFonts build_fonts_and_style(float scale, bool recreate_backend_objects);
 
 // A default scale for a window `fb_height` pixels tall: 1 at 720p, growing with the height.

@@ -115,6 +115,7 @@ void frame(AppState& st, render::Renderer& renderer, double now) {
   if (st.fonts_dirty) {
     st.fonts = build_fonts_and_style(st.ui_scale * st.content_scale, st.frame > 0);
     st.fonts_dirty = false;
+    if (st.frame == 0) st.stats.milestone("fonts");
   }
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
@@ -167,6 +168,7 @@ bool busy(const AppState& st) {
 int loop(AppState& st) {
   render::Renderer renderer;
   st.renderer = &renderer;
+  st.stats.milestone("renderer");
   if (st.mesh_data) st.user_mesh = std::make_unique<render::Mesh>(*st.mesh_data);
   init_imgui(st);
   choose_ui_scale(st);
@@ -221,6 +223,7 @@ int run_window(int argc, char** argv) {
   }
   if (st.options.help_shown) return 0;
   if (!app::load_inputs(st)) return app::kExitUsage;
+  st.stats.milestone("inputs");
 
   platform::WindowOptions wo;
   wo.title = "orientlab — orientation representation";
@@ -241,6 +244,7 @@ int run_window(int argc, char** argv) {
     return app::kExitUsage;
   }
   st.window = window.get();
+  st.stats.milestone("window");
   int status = 0;
   try {
     status = app::loop(st);
