@@ -12,6 +12,8 @@ uniform vec3 u_fill_dir;   // towards the fill light
 uniform vec4 u_tint;       // rgb mixed into the vertex colour by u_tint_amount; a = opacity
 uniform float u_tint_amount;
 uniform bool u_mirrored;   // det < 0: the map flips the winding, so flip gl_FrontFacing back
+uniform bool u_ghost;      // translucent copy: more opaque towards the silhouette (an x-ray look
+                           // that keeps the outline readable on a light background)
 
 out vec4 frag_color;
 
@@ -34,5 +36,11 @@ void main() {
   float rim = pow(1.0 - max(dot(n, view), 0.0), 3.0) * 0.30;
 
   vec3 color = base * (ambient + 0.75 * key + 0.25 * fill) + vec3(spec + rim);
-  frag_color = vec4(min(color, vec3(1.0)), u_tint.a);
+  float alpha = u_tint.a;
+  if (u_ghost) {
+    float edge = 1.0 - abs(dot(n, view));
+    alpha = mix(alpha, 1.0, 0.7 * edge * edge);
+    color *= 0.9;
+  }
+  frag_color = vec4(min(color, vec3(1.0)), alpha);
 }

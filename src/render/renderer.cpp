@@ -104,6 +104,7 @@ struct Renderer::Impl {
     mesh_program.set("u_mirrored", mirrored ? 1 : 0);
     mesh_program.set("u_tint", tint);
     mesh_program.set("u_tint_amount", tint_amount);
+    mesh_program.set("u_ghost", tint.a < 1.0f ? 1 : 0);
     mesh.draw();
   }
 

@@ -45,16 +45,17 @@ int main(int argc, char** argv) {
   lock.body = render::overlay::gimbal_ring_poses(*lock.gimbal)[2].frame;
   write(offscreen.render(lock), dir + "/lock.rgba");
 
+  // Interpolation from key A to key B: the keys as ghosts, the body at t = 0.5 by matrix lerp
+  // (the "NO!" slide: visibly squashed).
   render::FrameDesc ghosts = f;
-  ghosts.body = glm::dmat3(0.5 * (glm::dmat3(1.0) + render::overlay::axis_rotation(2, 2.5)));  // matrix lerp
-  for (int k = 0; k <= 4; ++k) {
-    render::Ghost gh;
-    gh.body = render::overlay::axis_rotation(2, 2.5 * k / 4.0);
-    ghosts.ghosts.push_back(gh);
-  }
+  const glm::dmat3 key_a(1.0);
+  const glm::dmat3 key_b = render::overlay::axis_rotation(2, 2.2) * render::overlay::axis_rotation(0, 1.0);
+  ghosts.body = 0.5 * key_a + 0.5 * key_b;
+  ghosts.ghosts.push_back({key_a, {0.35f, 0.55f, 0.95f}, 0.35f});
+  ghosts.ghosts.push_back({key_b, {0.95f, 0.45f, 0.35f}, 0.35f});
   render::Trail trail;
   for (int k = 0; k <= 64; ++k) {
-    const double t = 2.5 * k / 64.0;
+    const double t = 2.2 * k / 64.0;
     trail.points.push_back(glm::dvec3(std::cos(t), std::sin(t), 0.0));
   }
   ghosts.trails.push_back(trail);
