@@ -79,10 +79,10 @@ struct Renderer::Impl {
   Program line_program{embedded_shader("line.vert.glsl"), embedded_shader("line.geom.glsl"),
                        embedded_shader("line.frag.glsl")};
   Mesh airplane{builtin_airplane()};
-  Mesh torus{shapes::torus(0.016f)};
+  Mesh torus{shapes::torus(0.016f, 64, 8)};  // llvmpipe shades vertices on the calling thread: keep it lean
   Mesh cylinder{shapes::cylinder()};
   Mesh cone{shapes::cone()};
-  Mesh sphere{shapes::sphere()};
+  Mesh sphere{shapes::sphere(8, 14)};
   LineBatch lines;
   RenderTarget target;
   View view{};

@@ -2,6 +2,7 @@
 // MSAA, rendered offscreen and read back as RGBA8 (PNG writing is measured elsewhere).
 // Run: build/orientlab_render_bench [--benchmark_repetitions=9] — report the median.
 #include <benchmark/benchmark.h>
+#include <glad/gl.h>
 
 #include <cmath>
 #include <memory>
@@ -54,6 +55,21 @@ BENCHMARK(BM_RenderFrame)
     ->ArgsProduct({{0, 1}, {0, 1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// The window's size (1280×720, 4× MSAA, rings on; no readback: a window presents instead).
+void BM_WindowSizedFrame(benchmark::State& state) {
+  platform::OffscreenRenderer& o = offscreen(platform::Backend::osmesa);
+  render::FrameDesc f = typical_frame(1);
+  f.width = 1280;
+  f.height = 720;
+  f.msaa_samples = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    o.renderer().render(f);
+    glFinish();
+  }
+  state.SetLabel("osmesa, 1280x720, msaa " + std::to_string(state.range(0)));
+}
+BENCHMARK(BM_WindowSizedFrame)->Arg(0)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

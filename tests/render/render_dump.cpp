@@ -39,6 +39,12 @@ int main(int argc, char** argv) {
   g.body = render::overlay::gimbal_ring_poses(*g.gimbal)[2].frame;
   write(offscreen.render(g), dir + "/gimbal.rgba");
 
+  render::FrameDesc big = g;
+  big.width = 1280;
+  big.height = 720;
+  big.camera.distance = 5.0;
+  write(offscreen.render(big), dir + "/gimbal_1280.rgba");
+
   render::FrameDesc lock = g;
   lock.gimbal->angles_rad = {0.4, glm::half_pi<double>(), 0.3};
   lock.gimbal->locked = true;
