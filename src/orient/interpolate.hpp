@@ -76,7 +76,9 @@ inline Quat<T> nlerp(const Quat<T>& qa_in, const Quat<T>& qb_in, T t, bool short
   Quat<T> qb = detail::as_unit(qb_in);
   if (shortest && dot(qa, qb) < T(0)) qb = negate(qb);
   const Quat<T> m = lerp(qa, qb, t);
-  if (!(norm(m) > T(1e-300))) throw InvalidRotation("nlerp of antipodal quaternions at t = 1/2 is undefined");
+  // Antipodal ends at t = ½ blend to (numerically) zero: no direction is defined there.
+  if (!(norm(m) > T(64) * T(std::numeric_limits<double>::epsilon())))
+    throw InvalidRotation("nlerp of antipodal quaternions at t = 1/2 is undefined");
   return normalized(m);
 }
 

@@ -72,13 +72,6 @@ inline Quat<T> normalized(const Quat<T>& q) {
   return inv * q;
 }
 
-// Slide "Quaternion Composition": first q1, then q2 is
-//   q2 q1 = (w1 w2 − v1·v2,  w1 v2 + w2 v1 + v2 × v1)
-// with the dot and cross products written out per component (p = q2, q = q1):
-//   w = pw qw − px qx − py qy − pz qz          (w1 w2 − v1·v2)
-//   x = pw qx + px qw + py qz − pz qy          (w2 v1 + w1 v2 + (v2 × v1)_x), etc.
-// exactly the slide's 16 multiplications and 12 additions (tests/orient/op_count_test.cpp counts
-// them); spelled out like this the compiler pairs the lanes into SIMD as well as GLM's does.
 namespace detail {
 #if defined(__GNUC__) && defined(__SSE2__)
 // The same 16 multiplications and 12 additions for double, arranged in two 2-lane vectors
@@ -110,6 +103,13 @@ inline Quat<double> hamilton_simd(const Quat<double>& p, const Quat<double>& q) 
 #endif
 }  // namespace detail
 
+// Slide "Quaternion Composition": first q1, then q2 is
+//   q2 q1 = (w1 w2 − v1·v2,  w1 v2 + w2 v1 + v2 × v1)
+// with the dot and cross products written out per component (p = q2, q = q1):
+//   w = pw qw − px qx − py qy − pz qz          (w1 w2 − v1·v2)
+//   x = pw qx + px qw + py qz − pz qy          (w2 v1 + w1 v2 + (v2 × v1)_x), etc.
+// exactly the slide's 16 multiplications and 12 additions (tests/orient/op_count_test.cpp counts
+// them); spelled out like this the compiler pairs the lanes into SIMD as well as GLM's does.
 template <class T>
 inline Quat<T> hamilton(const Quat<T>& q2, const Quat<T>& q1) {
   const Quat<T>& p = q2;

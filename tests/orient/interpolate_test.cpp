@@ -119,6 +119,11 @@ TEST(Nlerp, IsNormalizedLerpOnTheShortArc) {
   }
   const Quat<double> a = identity_quat<double>();
   EXPECT_THROW(nlerp(a, negate(a), 0.5, false), InvalidRotation);
+  RandomRotations rr2(65);
+  for (int n = 0; n < 100; ++n) {  // rounding must not turn the zero blend into a random direction
+    const Quat<double> q = rr2.quat();
+    EXPECT_THROW(nlerp(q, negate(q), 0.5, false), InvalidRotation);
+  }
 }
 
 TEST(Lerp, RawIsUnnormalized) {
