@@ -7,7 +7,9 @@ add_library(orientlab_app_core STATIC
   arcball.cpp
   rep_state.cpp
   scene_bridge.cpp
-  settings.cpp)
+  settings.cpp
+  views/integration_model.cpp
+  views/interpolation_model.cpp)
 target_include_directories(orientlab_app_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(orientlab_app_core PUBLIC orientlab_options orientlab_orient orientlab_scene glm::glm
   PRIVATE nlohmann_json::nlohmann_json)
@@ -27,6 +29,13 @@ add_library(orientlab_app STATIC
   state_dump.cpp
   ui_style.cpp
   view.cpp
+  views/host.cpp
+  views/integration.cpp
+  views/interpolation.cpp
+  views/lecture.cpp
+  views/plot.cpp
+  views/registry.cpp
+  views/tiles.cpp
   window_main.cpp)
 target_include_directories(orientlab_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(orientlab_app PUBLIC orientlab_options orientlab_app_core orientlab_imgui_backend

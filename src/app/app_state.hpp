@@ -26,6 +26,9 @@ namespace render {
 class Renderer;
 class Mesh;
 }  // namespace render
+namespace app::views {
+struct ViewHost;  // the lecture views and lecture mode (views/host.hpp)
+}
 
 namespace app {
 
@@ -127,6 +130,8 @@ struct AppState {
     bool ctrl = false, shift = false;
   };
   std::vector<KeyPress> key_presses;
+
+  std::shared_ptr<views::ViewHost> views;  // created on first use (views/host.hpp)
 
   FrameStats stats;
   long frame = 0;

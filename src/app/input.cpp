@@ -9,6 +9,7 @@
 
 #include "app/app.hpp"
 #include "app/scene_bridge.hpp"
+#include "app/views/host.hpp"
 #include "orient/convert.hpp"
 #include "platform/glfw_window.hpp"
 
@@ -101,6 +102,7 @@ void handle_key(AppState& st, const AppState::KeyPress& k) {
     }
     return;
   }
+  if (views::handle_key(st, k.key, k.shift)) return;  // views and lecture mode first
   switch (k.key) {
     case GLFW_KEY_1: select_rep(st, Rep::Matrix); break;
     case GLFW_KEY_2: select_rep(st, Rep::Euler); break;

@@ -5,6 +5,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/views/host.hpp"
+
 namespace app {
 
 void parse_size(const std::string& text, int& width, int& height) {
@@ -50,6 +52,10 @@ Options parse_options(int argc, char** argv) {
   auto* scale_opt = cli.add_option("--ui-scale", scale, "UI scale for this run (0.5…4; Ctrl +/- to change)")
                         ->check(CLI::Range(0.5f, 4.0f));
   cli.add_flag("--no-settings", o.no_settings, "neither read nor write ~/.config/orientlab/settings.json");
+  cli.add_option("--view", o.view, "open this view: explore, interpolation, integration, ...")
+      ->check(CLI::IsMember(views::view_ids()));
+  cli.add_option("--slide", o.slide, "start in lecture mode at slide N (PageDown / PageUp step)")
+      ->check(CLI::Range(1, static_cast<int>(views::slides().size())));
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

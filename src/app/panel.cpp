@@ -8,6 +8,7 @@
 #include "app/app.hpp"
 #include "app/panel_widgets.hpp"
 #include "app/panels.hpp"
+#include "app/views/host.hpp"
 #include "orient/convert.hpp"
 #include "orient/euler_sequence.hpp"
 
@@ -193,6 +194,11 @@ void draw_panel(AppState& st) {
                                  ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
                                  ImGuiWindowFlags_NoBringToFrontOnFocus;
   ImGui::Begin("orientlab", nullptr, flags);
+  if (views::draw_panel(st)) {  // a lecture view took the panel (views/host.hpp)
+    screenshot_section(st);
+    ImGui::End();
+    return;
+  }
   ImGui::PushFont(st.fonts.caption);
   ImGui::TextUnformatted("Orientation");
   ImGui::PopFont();

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/app.hpp"
+#include "app/views/host.hpp"
 #include "orient/euler_sequence.hpp"
 #include "scene/json.hpp"
 
@@ -39,6 +40,7 @@ std::string state_json(const AppState& st) {
   j["rep_switches"] = switches;
   j["frames"] = st.frame;
   j["screenshots"] = st.screenshots_written;
+  views::state(st, j);
   j["scene"] = nlohmann::json::parse(scene::write_scene(st.scene));
   return j.dump(2);
 }

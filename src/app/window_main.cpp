@@ -14,6 +14,7 @@
 
 #include "app/app.hpp"
 #include "app/scene_bridge.hpp"
+#include "app/views/host.hpp"
 #include "app/window.hpp"
 #include "platform/glfw_window.hpp"
 #include "render/mesh.hpp"
@@ -114,18 +115,14 @@ void frame(AppState& st, render::Renderer& renderer, double now) {
   handle_input(st);
   update_layout(st, fbw, fbh, ww, wh);  // Tab may have hidden the panel
   update_animation(st);
+  views::update(st);
   draw_panel(st);
   draw_view_overlay(st);
+  views::draw_overlay(st);
   sync_scene(st);
   ImGui::Render();
 
-  renderer.render(make_frame(st));
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glViewport(0, 0, fbw, fbh);
-  const auto& bg = st.scene.background;
-  glClearColor(static_cast<float>(bg[0]), static_cast<float>(bg[1]), static_cast<float>(bg[2]), 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
-  renderer.present(0, st.layout.view_width, fbh);
+  views::draw_3d(st, renderer);  // the app's frame, or the selected view's small multiples
   for (; st.screenshots_view_only > 0; --st.screenshots_view_only) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
     glReadBuffer(GL_BACK);

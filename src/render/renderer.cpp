@@ -249,11 +249,15 @@ void Renderer::draw_scene(const FrameDesc& f) {
 void Renderer::end_frame() { impl_->target.resolve(); }
 
 void Renderer::present(GLuint framebuffer, int width, int height) const {
+  present(framebuffer, 0, 0, width, height);
+}
+
+void Renderer::present(GLuint framebuffer, int x, int y, int width, int height) const {
   const RenderTarget& t = impl_->target;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, t.resolved_framebuffer());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
   const GLenum filter = (width == t.width() && height == t.height()) ? GL_NEAREST : GL_LINEAR;
-  glBlitFramebuffer(0, 0, t.width(), t.height(), 0, 0, width, height, GL_COLOR_BUFFER_BIT, filter);
+  glBlitFramebuffer(0, 0, t.width(), t.height(), x, y, x + width, y + height, GL_COLOR_BUFFER_BIT, filter);
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
 }
 

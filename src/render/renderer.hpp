@@ -46,6 +46,9 @@ class Renderer {
   // Copies the resolved frame into `framebuffer` (0 = a window's default framebuffer), scaled to
   // width × height if that differs.
   void present(GLuint framebuffer, int width, int height) const;
+  // The same into the rectangle (x, y) … (x + width, y + height) of `framebuffer`, y from the bottom
+  // (GL's convention) — small multiples side by side in one window.
+  void present(GLuint framebuffer, int x, int y, int width, int height) const;
   // The last resolved frame, top row first.
   Image read_rgba() const;
 

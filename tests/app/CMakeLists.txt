@@ -8,3 +8,8 @@ gtest_discover_tests(app_unit_tests TEST_PREFIX "app." PROPERTIES LABELS "unit")
 add_executable(app_offscreen_panel_tests offscreen_panel_test.cpp)
 target_link_libraries(app_offscreen_panel_tests PRIVATE orientlab_options orientlab_app orientlab_platform orientlab_image GTest::gtest_main)
 gtest_discover_tests(app_offscreen_panel_tests TEST_PREFIX "app." PROPERTIES LABELS "render")
+
+# The lecture views' logic and lecture mode (issue 5), headless: no display, no GL.
+add_executable(app_views_tests views_test.cpp)
+target_link_libraries(app_views_tests PRIVATE orientlab_options orientlab_app GTest::gtest_main)
+gtest_discover_tests(app_views_tests TEST_PREFIX "app." PROPERTIES LABELS "unit")

@@ -1,0 +1,210 @@
+// The views' host: selector, keys, per-frame update, tiles into the window, captions, state.
+#include "app/views/host.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include <glad/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <nlohmann/json.hpp>
+
+#include "app/app.hpp"
+#include "app/panel_widgets.hpp"
+#include "render/renderer.hpp"
+
+namespace app::views {
+namespace {
+
+ImU32 u32(glm::vec4 c, float alpha = 1.0f) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a * alpha)); }
+
+void boxed(ImDrawList* dl, ImFont* font, float size, ImVec2 pos, const char* text, ImU32 fg, ImU32 bg, bool centre) {
+  const ImVec2 ts = font->CalcTextSizeA(size, 1e9f, 0.0f, text);
+  const float pad = size * 0.3f;
+  if (centre) pos.x -= ts.x / 2;
+  dl->AddRectFilled(ImVec2(pos.x - pad, pos.y - pad), ImVec2(pos.x + ts.x + pad, pos.y + ts.y + pad), bg, pad);
+  dl->AddText(font, size, pos, fg, text);
+}
+
+void cycle_view(AppState& st, int step) {
+  ViewHost& h = host(st);
+  const int n = static_cast<int>(h.views.size()) + 1;  // + explore
+  const int next = ((h.active + 1 + step) % n + n) % n - 1;
+  select_view(st, next < 0 ? "explore" : h.views[static_cast<std::size_t>(next)]->id());
+}
+
+}  // namespace
+
+int ViewHost::find(std::string_view id) const {
+  for (std::size_t i = 0; i < views.size(); ++i)
+    if (id == views[i]->id()) return static_cast<int>(i);
+  return -1;
+}
+
+ViewHost& host(AppState& st) {
+  if (!st.views) {
+    st.views = std::make_shared<ViewHost>();
+    if (st.options.slide > 0) go_to_slide(st, st.options.slide - 1);
+    else if (!st.options.view.empty()) select_view(st, st.options.view);
+  }
+  return *st.views;
+}
+
+const ViewHost* host_if_any(const AppState& st) { return st.views.get(); }
+
+bool select_view(AppState& st, std::string_view id) {
+  ViewHost& h = host(st);
+  if (id.empty() || id == "explore") {
+    h.active = -1;
+    return true;
+  }
+  const int i = h.find(id);
+  if (i < 0) return false;
+  h.active = i;
+  h.views[static_cast<std::size_t>(i)]->enter(st);
+  return true;
+}
+
+std::vector<std::string> view_ids() {
+  std::vector<std::string> ids{"explore"};
+  for (const auto& v : make_views()) ids.emplace_back(v->id());
+  return ids;
+}
+
+bool handle_key(AppState& st, int key, bool shift) {
+  ViewHost& h = host(st);
+  const int n = static_cast<int>(slides().size());
+  switch (key) {
+    case GLFW_KEY_PAGE_DOWN:
+      go_to_slide(st, h.lecture.on ? std::min(h.lecture.slide + 1, n - 1) : h.lecture.slide);
+      return true;
+    case GLFW_KEY_PAGE_UP:
+      go_to_slide(st, h.lecture.on ? std::max(h.lecture.slide - 1, 0) : h.lecture.slide);
+      return true;
+    case GLFW_KEY_ESCAPE:
+      stop_lecture(st);
+      select_view(st, "explore");
+      return true;
+    case GLFW_KEY_V: cycle_view(st, shift ? -1 : 1); return true;
+    default: break;
+  }
+  if (View* v = h.current()) return v->key(st, key, shift);
+  return false;
+}
+
+void update(AppState& st) {
+  if (View* v = host(st).current()) v->update(st);
+}
+
+bool draw_panel(AppState& st) {
+  // The offscreen "with UI panel" frames of plain scenes (offscreen_panel.cpp, no window, no views)
+  // keep the app's panel exactly as it was: their goldens do not change.
+  if (!st.window && !st.views) return false;
+  ViewHost& h = host(st);
+  const float half = (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) / 2.0f;
+  // The view selector: explore (the app's own panel) and every registered view.
+  ImGui::SetNextItemWidth(half);
+  View* cur = h.current();
+  if (ImGui::BeginCombo("##view", cur ? cur->title() : "Explore (1–4, G)")) {
+    if (ImGui::Selectable("Explore (1–4, G)", cur == nullptr)) select_view(st, "explore");
+    for (const auto& v : h.views)
+      if (ImGui::Selectable(v->title(), v.get() == cur)) select_view(st, v->id());
+    ImGui::EndCombo();
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("V / Shift+V: next / previous view");
+  ImGui::SameLine();
+  // Lecture mode: the slide list (any slide in two clicks) and PageDown / PageUp.
+  const auto& ss = slides();
+  char label[160];
+  if (h.lecture.on)
+    std::snprintf(label, sizeof label, "%d/%d %s", h.lecture.slide + 1, static_cast<int>(ss.size()),
+                  ss[static_cast<std::size_t>(h.lecture.slide)].title);
+  else
+    std::snprintf(label, sizeof label, "Lecture… (PgDn)");
+  ImGui::SetNextItemWidth(half);
+  if (ImGui::BeginCombo("##slide", label, ImGuiComboFlags_HeightLargest)) {
+    for (int i = 0; i < static_cast<int>(ss.size()); ++i) {
+      char item[160];
+      std::snprintf(item, sizeof item, "%2d  %s", i + 1, ss[static_cast<std::size_t>(i)].title);
+      if (ImGui::Selectable(item, h.lecture.on && i == h.lecture.slide)) go_to_slide(st, i);
+    }
+    if (h.lecture.on && ImGui::Selectable("leave lecture mode  (Esc)")) stop_lecture(st);
+    ImGui::EndCombo();
+  }
+  ImGui::Separator();
+  cur = h.current();
+  if (!cur) return false;
+  cur->panel(st);
+  return true;
+}
+
+void draw_overlay(AppState& st) {
+  ViewHost& h = host(st);
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
+  const float ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0f;
+  ImFont* text = st.fonts.text ? st.fonts.text : ImGui::GetFont();
+  ImFont* caption = st.fonts.caption ? st.fonts.caption : text;
+  const float fs = text->FontSize;
+  if (View* v = h.current()) {
+    const auto tiles = v->tiles(st, st.layout.view_width, st.layout.fb_height);
+    for (std::size_t i = 0; i < tiles.size(); ++i) {
+      const Tile& t = tiles[i];
+      const ImVec2 p(static_cast<float>(t.x) / ratio, static_cast<float>(t.y) / ratio);
+      const float w = static_cast<float>(t.frame.width) / ratio, hgt = static_cast<float>(t.frame.height) / ratio;
+      if (tiles.size() > 1) dl->AddRect(p, ImVec2(p.x + w, p.y + hgt), IM_COL32(190, 190, 200, 255), 0.0f, 0, 1.0f);
+      boxed(dl, caption, caption->FontSize * 0.8f, ImVec2(p.x + fs * 0.6f, p.y + fs * 0.5f), t.label.c_str(),
+            IM_COL32(255, 255, 255, 255), u32(t.color, 0.92f), false);
+      if (!t.note.empty())
+        boxed(dl, text, fs * 0.85f, ImVec2(p.x + fs * 0.6f, p.y + fs * 0.8f + caption->FontSize), t.note.c_str(),
+              IM_COL32(30, 30, 36, 255), IM_COL32(255, 255, 255, 200), false);
+    }
+  }
+  if (h.lecture.on) {
+    const Slide& s = slides()[static_cast<std::size_t>(h.lecture.slide)];
+    const float vw = static_cast<float>(st.layout.view_width) / ratio, vh = static_cast<float>(st.layout.fb_height) / ratio;
+    // Above the app's two-line key hints at the bottom of the view.
+    const float y2 = vh - fs * 3.9f, y1 = y2 - caption->FontSize * 1.35f;
+    char head[200];
+    std::snprintf(head, sizeof head, "%d/%d  %s", h.lecture.slide + 1, static_cast<int>(slides().size()), s.caption1);
+    boxed(dl, caption, caption->FontSize * 0.9f, ImVec2(vw / 2, y1), head, IM_COL32(255, 255, 255, 255),
+          u32(glm::vec4(0.10f, 0.32f, 0.75f, 0.94f)), true);
+    boxed(dl, text, fs, ImVec2(vw / 2, y2), s.caption2, IM_COL32(25, 25, 30, 255), IM_COL32(255, 255, 255, 225), true);
+  }
+}
+
+void draw_3d(AppState& st, render::Renderer& renderer) {
+  const int fbw = st.layout.fb_width, fbh = st.layout.fb_height;
+  View* v = host(st).current();
+  if (!v) renderer.render(make_frame(st));
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, fbw, fbh);
+  const auto& bg = st.scene.background;
+  glClearColor(static_cast<float>(bg[0]), static_cast<float>(bg[1]), static_cast<float>(bg[2]), 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  if (!v) {
+    renderer.present(0, st.layout.view_width, fbh);
+    return;
+  }
+  // Small multiples: each tile rendered (anti-aliased) at its own size, then copied into its place.
+  for (const Tile& t : v->tiles(st, st.layout.view_width, fbh)) {
+    renderer.render(t.frame);
+    renderer.present(0, t.x, fbh - t.y - t.frame.height, t.frame.width, t.frame.height);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void state(const AppState& st, nlohmann::json& out) {
+  const ViewHost* h = host_if_any(st);
+  const View* v = h ? h->current() : nullptr;
+  out["view"] = v ? v->id() : "explore";
+  nlohmann::json vs = nlohmann::json::object();
+  if (v) v->state(vs);
+  out["view_state"] = vs;
+  const bool on = h && h->lecture.on;
+  out["lecture"] = {{"on", on}, {"slide", on ? h->lecture.slide + 1 : 0},
+                    {"title", on ? slides()[static_cast<std::size_t>(h->lecture.slide)].title : ""},
+                    {"slides", slides().size()}};
+}
+
+}  // namespace app::views

@@ -1,0 +1,35 @@
+#pragma once
+// The integration race (issue 5 §2): exact, matrix, quaternion and Euler integrators side by side
+// (2 × 2 small multiples, the exact rotation as a ghost in each), the same ω and step h, the
+// renormalize toggles, and the drift and angle-error plots.
+#include "app/views/integration_model.hpp"
+#include "app/views/view.hpp"
+
+namespace app::views {
+
+class IntegrationView : public View {
+ public:
+  const char* id() const override { return "integration"; }
+  const char* title() const override { return "Integration race"; }
+  void enter(AppState& st) override;
+  void update(AppState& st) override;
+  void panel(AppState& st) override;
+  bool key(AppState& st, int key, bool shift) override;
+  std::vector<Tile> tiles(const AppState& st, int width, int height) const override;
+  void state(nlohmann::json& out) const override;
+
+  void apply_preset(AppState& st, int i);
+
+  IntegrationRace race;
+  bool playing = true;
+  double steps_per_second = 50.0;  // simulation steps of h per wall-clock second
+  double max_time = 60.0;          // simulated seconds before it restarts by itself
+  int preset = 0;
+
+ private:
+  bool entered_ = false;
+  double step_debt_ = 0.0;
+  std::deque<glm::dvec3> trail_[4];  // nose tips: exact, matrix, quaternion, Euler
+};
+
+}  // namespace app::views

@@ -1,0 +1,81 @@
+#pragma once
+// The integration race (issue 5 §2; slide "Criteria for Orientation Formats": "How suitable for
+// numeric integration?"). One angular velocity ω (world frame), one step h, three first-order
+// integrators from orient/integrate.hpp running side by side, and the exact exponential map:
+//   matrix      R ← R + h [ω]× R       (re-orthonormalize toggle)  → drifts off SO(3): shears, grows
+//   quaternion  q ← q + ½ h ω q        (normalize toggle)          → ‖q‖ drifts from 1
+//   Euler       a ← a + h E(a)⁻¹ ω                                  → races and blows up near the lock
+// Pure logic (no GL, no ImGui): unit-tested in tests/app/views_test.cpp.
+#include <deque>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "orient/types.hpp"
+
+namespace app::views {
+
+struct IntegrationSample {
+  float t;
+  float matrix_drift, quat_drift;                   // ‖RᵀR − I‖_F, |‖q‖ − 1|
+  float matrix_error, quat_error, euler_error;      // degrees from the exact rotation
+  float euler_lock_distance;                        // degrees of the middle angle from its singular value
+};
+
+struct OmegaPreset {
+  const char* name;
+  glm::dvec3 omega;  // rad/s, world frame
+  double h;          // step, s
+};
+const std::vector<OmegaPreset>& omega_presets();
+
+class IntegrationRace {
+ public:
+  // Settings (change them, then reset() — or keep running with the new ones).
+  glm::dvec3 omega{0.3, 1.0, 0.2};
+  double h = 0.02;
+  bool reorthonormalize = false;
+  bool normalize = false;
+  orient::EulerSequence seq{};
+
+  explicit IntegrationRace(const orient::Quat<double>& start = {1, 0, 0, 0}) { reset(start); }
+  void reset(const orient::Quat<double>& start);
+  void reset() { reset(start_); }
+  void step(int n = 1);  // n steps of h
+
+  double time() const { return time_; }
+  long steps() const { return steps_; }
+  const orient::Mat3<double>& matrix() const { return matrix_; }      // raw, drawn as is
+  const orient::Quat<double>& quat() const { return quat_; }          // raw
+  const orient::Euler<double>& euler() const { return euler_; }
+  const orient::Quat<double>& exact() const { return exact_; }
+  orient::Mat3<double> quat_body() const;   // the slide's q → R formula on the raw q (‖q‖ ≠ 1 distorts)
+  orient::Mat3<double> euler_body() const;  // identity-free: the last finite angles
+
+  bool euler_blew_up() const { return euler_blown_; }      // non-finite angles: stopped there
+  double euler_blow_up_time() const { return euler_blown_time_; }
+  double closest_lock_deg() const { return closest_lock_deg_; }  // the Euler path's nearest approach
+  double max_euler_error_deg() const { return max_euler_error_deg_; }
+  const IntegrationSample& last() const { return history_.back(); }
+  const std::deque<IntegrationSample>& history() const { return history_; }
+  static constexpr std::size_t kHistory = 600;
+
+ private:
+  void record();
+
+  orient::Quat<double> start_{1, 0, 0, 0};
+  double time_ = 0;
+  long steps_ = 0;
+  orient::Mat3<double> matrix_{1.0};
+  orient::Quat<double> quat_{1, 0, 0, 0};
+  orient::Euler<double> euler_{};
+  orient::Quat<double> exact_{1, 0, 0, 0};
+  bool euler_blown_ = false;
+  double euler_blown_time_ = 0;
+  double closest_lock_deg_ = 90;
+  double max_euler_error_deg_ = 0;
+  std::deque<IntegrationSample> history_;
+};
+
+}  // namespace app::views

@@ -1,0 +1,245 @@
+// The interpolation race: panel, animation and tiles (the maths is in interpolation_model.cpp).
+#include "app/views/interpolation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <nlohmann/json.hpp>
+
+#include "app/app.hpp"
+#include "app/panel_widgets.hpp"
+#include "app/views/plot.hpp"
+#include "orient/euler_sequence.hpp"
+#include "orient/quaternion.hpp"
+
+namespace app::views {
+namespace {
+
+// One colour per method, used for its tile caption, trail and plot line.
+constexpr glm::vec4 kMethodColor[4] = {{0.85f, 0.33f, 0.10f, 1.0f},   // matrix lerp: orange
+                                       {0.15f, 0.55f, 0.20f, 1.0f},   // Euler lerp: green
+                                       {0.55f, 0.20f, 0.70f, 1.0f},   // NLERP: purple
+                                       {0.10f, 0.35f, 0.85f, 1.0f}};  // SLERP: blue
+ImU32 u32(glm::vec4 c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a)); }
+
+bool same(const orient::Quat<double>& a, const orient::Quat<double>& b) {
+  return a.w == b.w && a.x == b.x && a.y == b.y && a.z == b.z;
+}
+
+const glm::dvec3 kNose{1.12, 0.0, 0.0};  // just past the airplane's nose tip
+
+}  // namespace
+
+void InterpolationView::apply_preset(int i) {
+  const auto& p = key_presets();
+  if (i < 0 || i >= static_cast<int>(p.size())) return;
+  preset = i;
+  keys.a = p[static_cast<std::size_t>(i)].a;
+  keys.b = p[static_cast<std::size_t>(i)].b;
+  t = 0.0;
+  hold_ = 0.0;
+}
+
+void InterpolationView::enter(AppState& st) {
+  if (!entered_) apply_preset(0);
+  entered_ = true;
+  keys.seq = st.rep.sequence();
+}
+
+const std::array<SpeedCurve, 4>& InterpolationView::curves() const {
+  const bool changed = !cache_valid_ || !same(keys.a, cached_keys_.a) || !same(keys.b, cached_keys_.b) ||
+                       keys.shortest != cached_keys_.shortest || keys.seq != cached_keys_.seq;
+  if (changed) {
+    for (Method m : kMethods) curves_[static_cast<std::size_t>(m)] = speed_curve(m, keys, 101);
+    cached_keys_ = keys;
+    cache_valid_ = true;
+  }
+  return curves_;
+}
+
+void InterpolationView::update(AppState& st) {
+  keys.seq = st.rep.sequence();  // the Euler lerp uses the sequence selected in the app
+  // A drag in the 3D view turns the chosen key: the app's arcball turns its orientation, which
+  // starts at the key and is copied back into it while the drag lasts.
+  const bool dragging = st.arcball.dragging();
+  orient::Quat<double>& k = drag_key == 0 ? keys.a : keys.b;
+  if (dragging && !was_dragging_) {
+    st.rep.set_rotation(k);
+    st.shown = st.shown_target = st.rep.rotation();
+  }
+  if (dragging) {
+    k = st.rep.rotation();
+    preset = -1;
+    t = drag_key == 0 ? 0.0 : 1.0;  // show the key being turned
+  }
+  was_dragging_ = dragging;
+  if (!playing || dragging) return;
+  if (t >= 1.0) {
+    hold_ += st.dt;
+    if (hold_ >= kHoldAtEnd) {
+      t = 0.0;
+      hold_ = 0.0;
+    }
+    return;
+  }
+  t = std::min(1.0, t + st.dt / std::max(duration, 0.1));
+}
+
+bool InterpolationView::key(AppState& st, int k, bool /*shift*/) {
+  switch (k) {
+    case GLFW_KEY_SPACE: playing = !playing; return true;
+    case GLFW_KEY_LEFT: playing = false; t = std::max(0.0, t - 0.05); return true;
+    case GLFW_KEY_RIGHT: playing = false; t = std::min(1.0, t + 0.05); return true;
+    case GLFW_KEY_HOME: t = 0.0; hold_ = 0.0; return true;
+    case GLFW_KEY_A: keys.a = st.rep.rotation(); preset = -1; return true;
+    case GLFW_KEY_B: keys.b = st.rep.rotation(); preset = -1; return true;
+    case GLFW_KEY_N: keys.shortest = !keys.shortest; return true;
+    default: return false;
+  }
+}
+
+void InterpolationView::panel(AppState& st) {
+  ui::heading("Interpolating rotations");
+  ui::explain("Four ways from key A to key B at the same t. Matrix lerp is not a rotation (the slide's "
+              "\"NO!\"), Euler lerp depends on the sequence, NLERP speeds up in the middle, SLERP keeps a "
+              "constant angular speed along the great arc.");
+  const auto& presets = key_presets();
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
+  if (ImGui::BeginCombo("##preset", preset >= 0 ? presets[static_cast<std::size_t>(preset)].name : "keys set by hand")) {
+    for (int i = 0; i < static_cast<int>(presets.size()); ++i)
+      if (ImGui::Selectable(presets[static_cast<std::size_t>(i)].name, i == preset)) apply_preset(i);
+    ImGui::EndCombo();
+  }
+  const float half = (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) / 2.0f;
+  if (ImGui::Button("A ← current  (A)", ImVec2(half, 0))) key(st, GLFW_KEY_A, false);
+  ImGui::SameLine();
+  if (ImGui::Button("B ← current  (B)", ImVec2(half, 0))) key(st, GLFW_KEY_B, false);
+  ImGui::TextUnformatted("drag turns");
+  ImGui::SameLine();
+  ImGui::RadioButton("key A", &drag_key, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("key B", &drag_key, 1);
+
+  if (ImGui::Button(playing ? "pause  (Space)" : "play  (Space)", ImVec2(half, 0))) playing = !playing;
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(half);
+  static const double kMinDuration = 1.0, kMaxDuration = 12.0;
+  ImGui::SliderScalar("##dur", ImGuiDataType_Double, &duration, &kMinDuration, &kMaxDuration, "%.0f s A→B");
+  float tf = static_cast<float>(t);
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
+  if (ImGui::SliderFloat("##t", &tf, 0.0f, 1.0f, "t = %.3f  (← →)")) {
+    t = tf;
+    playing = false;
+  }
+  ImGui::Checkbox("shortest arc  (N)", &keys.shortest);
+  ImGui::SameLine();
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "arc %.0f°%s", arc_angle(keys) * 180.0 / 3.14159265358979, keys.shortest ? "" : ": −q_B, the long way");
+  ImGui::TextColored(keys.shortest ? ui::kMuted : ui::kWarn, "%s", buf);
+  if (ImGui::IsItemHovered() || !keys.shortest)
+    ui::explain("q and −q are the same rotation. Using −q_B turns by 360° − θ the other way round "
+                "(slide \"Quaternion Negation\"): SLERP and NLERP take the long way.");
+
+  // Angular speed against t, per method, with the measured max/min ratio.
+  const auto& cs = curves();
+  std::vector<PlotSeries> series;
+  // The y range fits the rotations' curves; matrix lerp's (its nearest rotation's) speed can peak
+  // far higher and is clipped at the top rather than flattening NLERP's bump.
+  float top = 1.0f;
+  for (Method m : kMethods) {
+    const SpeedCurve& c = cs[static_cast<std::size_t>(m)];
+    if (m != Method::MatrixLerp) top = std::max(top, static_cast<float>(c.max));
+    series.push_back({c.deg_per_t, u32(kMethodColor[static_cast<int>(m)]), method_name(m)});
+  }
+  top = std::max(top * 1.15f, static_cast<float>(cs[static_cast<std::size_t>(Method::Slerp)].mean) * 1.6f);
+  PlotOptions po;
+  po.y_min = 0.0f;
+  po.y_max = top;
+  po.cursor = static_cast<float>(t);
+  po.height_em = 6.5f;
+  po.y_label = "angular speed (° per unit t) against t";
+  multi_plot("speed", series, po);
+  if (ImGui::BeginTable("ratios", 3, ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_BordersInnerH)) {
+    ImGui::TableSetupColumn("method");
+    ImGui::TableSetupColumn("speed min…max");
+    ImGui::TableSetupColumn("max/min");
+    ImGui::TableHeadersRow();
+    for (Method m : kMethods) {
+      const SpeedCurve& c = cs[static_cast<std::size_t>(m)];
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      const glm::vec4 col = kMethodColor[static_cast<int>(m)];
+      ImGui::TextColored(ImVec4(col.r, col.g, col.b, 1), "%s", method_name(m));
+      ImGui::TableNextColumn();
+      ImGui::Text("%.0f … %.0f °", c.min, c.max);
+      ImGui::TableNextColumn();
+      if (std::isfinite(c.ratio)) ImGui::Text("%.3f", c.ratio);
+      else ImGui::TextUnformatted("∞");
+    }
+    ImGui::EndTable();
+  }
+  const std::string seq = orient::to_string(keys.seq);
+  std::snprintf(buf, sizeof buf, "Euler lerp in %s (the sequence selected under Explore). Matrix lerp's speed is that of "
+                "its nearest rotation.", seq.c_str());
+  ui::explain(buf);
+}
+
+std::vector<Tile> InterpolationView::tiles(const AppState& st, int width, int height) const {
+  std::vector<Tile> out;
+  const auto& cs = curves();
+  for (Method m : kMethods) {
+    Tile tile;
+    tile.frame = tile_frame(st, width, height);
+    tile.frame.body = glm::dmat3(body_at(m, keys, t));
+    const glm::vec4 col = kMethodColor[static_cast<int>(m)];
+    // The keys as ghosts: A greyish, B tinted with the method's colour.
+    tile.frame.ghosts.push_back({glm::dmat3(body_at(m, keys, 0.0)), glm::vec3(0.55f, 0.55f, 0.6f), 0.22f});
+    tile.frame.ghosts.push_back({glm::dmat3(body_at(m, keys, 1.0)), glm::vec3(col), 0.22f});
+    // The nose tip's path: the whole way faint, the part travelled bright.
+    render::Trail full;
+    full.points = nose_path(m, keys, 1.0, 97, kNose);
+    full.color = glm::vec4(glm::vec3(col), 0.28f);
+    full.width_px = 3.0f;
+    render::Trail done;
+    done.points = nose_path(m, keys, t, 97, kNose);
+    done.color = col;
+    done.width_px = 5.0f;
+    tile.frame.trails = {std::move(full), std::move(done)};
+    tile.label = method_name(m);
+    tile.color = col;
+    char buf[128];
+    if (m == Method::MatrixLerp) {
+      const Squash s = squash_at(m, keys, t);
+      std::snprintf(buf, sizeof buf, "det %.2f   ‖MᵀM − I‖ %.2f%s", s.det, s.orthonormality_error,
+                    s.orthonormality_error > 0.05 ? "  not a rotation" : "");
+    } else {
+      const SpeedCurve& c = cs[static_cast<std::size_t>(m)];
+      const int i = std::clamp(static_cast<int>(std::lround(t * 100.0)), 0, 100);
+      std::snprintf(buf, sizeof buf, "%.0f °/t now   max/min %.2f", c.deg_per_t[static_cast<std::size_t>(i)], c.ratio);
+    }
+    tile.note = buf;
+    out.push_back(std::move(tile));
+  }
+  lay_out(out, width, height);
+  return out;
+}
+
+void InterpolationView::state(nlohmann::json& out) const {
+  const auto& cs = curves();
+  out["t"] = t;
+  out["playing"] = playing;
+  out["shortest"] = keys.shortest;
+  out["arc_deg"] = arc_angle(keys) * 180.0 / 3.14159265358979;
+  out["keys"] = {{"a", {keys.a.w, keys.a.x, keys.a.y, keys.a.z}}, {"b", {keys.b.w, keys.b.x, keys.b.y, keys.b.z}}};
+  for (Method m : kMethods) {
+    const SpeedCurve& c = cs[static_cast<std::size_t>(m)];
+    out["speed"][method_name(m)] = {{"min", c.min}, {"max", c.max}, {"max_deviation", c.max_deviation}};
+  }
+  out["matrix_lerp_det_now"] = squash_at(Method::MatrixLerp, keys, t).det;
+}
+
+}  // namespace app::views

@@ -1,0 +1,134 @@
+#include "app/views/interpolation_model.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "orient/axis_angle.hpp"
+#include "orient/euler.hpp"
+#include "orient/interpolate.hpp"
+#include "orient/quat_matrix.hpp"
+#include "orient/quaternion.hpp"
+#include "orient/rotation_matrix.hpp"
+
+namespace app::views {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+
+orient::Quat<double> about(glm::dvec3 axis, double deg) {
+  return orient::quat_from_axis_angle(orient::AxisAngle<double>{glm::normalize(axis), deg * kDeg});
+}
+
+orient::Quat<double> from_euler_deg(double a1, double a2, double a3) {
+  const orient::EulerSequence zyx{};
+  return orient::quat_from_euler(orient::Euler<double>{zyx, {a1 * kDeg, a2 * kDeg, a3 * kDeg}});
+}
+
+}  // namespace
+
+const char* method_name(Method m) {
+  switch (m) {
+    case Method::MatrixLerp: return "matrix lerp";
+    case Method::EulerLerp: return "Euler lerp";
+    case Method::Nlerp: return "NLERP";
+    case Method::Slerp: return "SLERP";
+  }
+  return "?";
+}
+
+orient::Quat<double> quat_b_used(const InterpolationKeys& k) {
+  const bool same_side = orient::dot(k.a, k.b) >= 0.0;
+  return same_side == k.shortest ? k.b : orient::negate(k.b);
+}
+
+double arc_angle(const InterpolationKeys& k) {
+  const orient::Quat<double> b = quat_b_used(k);
+  const double c = std::clamp(orient::dot(k.a, b) / (orient::norm(k.a) * orient::norm(b)), -1.0, 1.0);
+  return 2.0 * std::acos(c);
+}
+
+orient::Mat3<double> body_at(Method m, const InterpolationKeys& k, double t) {
+  switch (m) {
+    case Method::MatrixLerp:
+      return orient::matrix_lerp(orient::matrix_from_quat(k.a), orient::matrix_from_quat(k.b), t);
+    case Method::EulerLerp: return orient::matrix_from_euler(orient::euler_lerp(k.a, k.b, t, k.seq));
+    default: return orient::matrix_from_quat(rotation_at(m, k, t));
+  }
+}
+
+orient::Quat<double> rotation_at(Method m, const InterpolationKeys& k, double t) {
+  const orient::Quat<double> b = quat_b_used(k);
+  switch (m) {
+    case Method::MatrixLerp: {
+      const orient::Mat3<double> raw = body_at(m, k, t);
+      if (!(std::abs(orient::determinant(raw)) > 1e-9)) return orient::slerp(k.a, k.b, t);  // degenerate: no nearest rotation
+      return orient::quat_from_matrix(orient::nearest_rotation(raw));
+    }
+    case Method::EulerLerp: return orient::quat_from_euler(orient::euler_lerp(k.a, k.b, t, k.seq));
+    case Method::Nlerp:
+      try {
+        return orient::nlerp(k.a, b, t, false);
+      } catch (const orient::InvalidRotation&) {  // q and −q blended at t = ½: the lerp is zero
+        return orient::slerp(k.a, b, t, false);
+      }
+    case Method::Slerp: return orient::slerp(k.a, b, t, false);
+  }
+  return k.a;
+}
+
+Squash squash_at(Method m, const InterpolationKeys& k, double t) {
+  const orient::Mat3<double> b = body_at(m, k, t);
+  return {orient::determinant(b), orient::orthonormality_error(b)};
+}
+
+SpeedCurve speed_curve(Method m, const InterpolationKeys& k, int samples) {
+  SpeedCurve c;
+  samples = std::max(samples, 2);
+  c.deg_per_t.reserve(static_cast<std::size_t>(samples));
+  c.min = std::numeric_limits<double>::infinity();
+  double sum = 0;
+  // The quaternion methods move along one arc; speed = d(angle)/dt by a central difference of the
+  // rotations themselves (orient::angular_speed), so sign flips of q do not count as motion.
+  auto path = [&](double t) { return rotation_at(m, k, t); };
+  for (int i = 0; i < samples; ++i) {
+    const double t = static_cast<double>(i) / (samples - 1);
+    const double v = orient::angular_speed(path, t) / kDeg;
+    c.deg_per_t.push_back(static_cast<float>(v));
+    c.min = std::min(c.min, v);
+    c.max = std::max(c.max, v);
+    sum += v;
+  }
+  c.mean = sum / samples;
+  c.ratio = c.min > 0 ? c.max / c.min : std::numeric_limits<double>::infinity();
+  if (c.mean > 0) c.max_deviation = std::max(c.max / c.mean - 1.0, 1.0 - c.min / c.mean);
+  return c;
+}
+
+std::vector<glm::dvec3> nose_path(Method m, const InterpolationKeys& k, double t_end, int samples,
+                                  const glm::dvec3& nose) {
+  std::vector<glm::dvec3> p;
+  samples = std::max(samples, 2);
+  for (int i = 0; i < samples; ++i) {
+    const double t = static_cast<double>(i) / (samples - 1);
+    if (t > t_end + 1e-12) {
+      p.push_back(glm::dmat3(body_at(m, k, t_end)) * nose);  // end exactly at the body's nose
+      break;
+    }
+    p.push_back(glm::dmat3(body_at(m, k, t)) * nose);
+  }
+  return p;
+}
+
+const std::vector<KeyPreset>& key_presets() {
+  static const std::vector<KeyPreset> presets{
+      {"30° about x → 150° about (0,1,1)  (compare's)", about({1, 0, 0}, 30), about({0, 1, 1}, 150)},
+      {"identity → 90° about z  (the slide's example)", {1, 0, 0, 0}, about({0, 0, 1}, 90)},
+      {"identity → 170° about (1,1,0): matrix lerp collapses", {1, 0, 0, 0}, about({1, 1, 0}, 170)},
+      {"yaw 170° → yaw −170°: Euler goes the long way", from_euler_deg(170, 20, 0), from_euler_deg(-170, 20, 0)},
+      {"pitch 80° → 80° with yaw & roll 90°: near the lock", from_euler_deg(0, 80, 0), from_euler_deg(90, 80, 90)},
+  };
+  return presets;
+}
+
+}  // namespace app::views

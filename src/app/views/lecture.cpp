@@ -1,0 +1,124 @@
+// The lecture's slides in order (shared/lecture/orientation-representation.md), each with the view
+// that shows it and a two-line caption. README "Lecture views and lecture mode" lists the mapping.
+#include "app/views/lecture.hpp"
+
+#include <algorithm>
+
+#include "app/app.hpp"
+#include "app/views/host.hpp"
+#include "app/views/integration.hpp"
+#include "app/views/interpolation.hpp"
+#include "orient/axis_angle.hpp"
+#include "orient/euler.hpp"
+#include "orient/euler_sequence.hpp"
+
+namespace app::views {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+void set_orientation(AppState& st, const orient::Quat<double>& q) {
+  stop_gimbal_demo(st);
+  st.spin = glm::dvec3(0.0);
+  st.rep.set_rotation(q);
+  st.shown = st.shown_target = st.rep.rotation();
+}
+
+orient::Quat<double> zyx_deg(double yaw, double pitch, double roll) {
+  return orient::quat_from_euler(orient::Euler<double>{orient::EulerSequence{}, {yaw * kDeg, pitch * kDeg, roll * kDeg}});
+}
+
+void explore(AppState& st, Rep rep, const orient::Quat<double>& q) {
+  select_rep(st, rep);
+  if (rep == Rep::Euler) st.rep.set_sequence(orient::EulerSequence{});
+  set_orientation(st, q);
+}
+
+InterpolationView& interpolation(AppState& st) {
+  return static_cast<InterpolationView&>(*host(st).current());
+}
+IntegrationView& integration(AppState& st) { return static_cast<IntegrationView&>(*host(st).current()); }
+
+void interp(AppState& st, int preset, bool shortest, bool playing, double t) {
+  InterpolationView& v = interpolation(st);
+  v.apply_preset(preset);
+  v.keys.shortest = shortest;
+  v.playing = playing;
+  v.t = t;
+}
+
+const orient::Quat<double> kPose = zyx_deg(35, -20, 15);  // a pose that reads well: nose left, up a bit
+
+}  // namespace
+
+const std::vector<Slide>& slides() {
+  static const std::vector<Slide> s{
+      {"Objectives", "explore", "Four orientation formats: matrix, Euler angles, axis-angle, quaternion",
+       "The panel shows all four for this airplane, live — drag it", [](AppState& st) { explore(st, Rep::Quaternion, kPose); }},
+      {"Criteria for Orientation Formats", "explore", "Storage, composing, rotating vectors, interpolating, integrating",
+       "Storage first: 9 / 3 / 3+1 / 4 numbers in \"All four, live\"", [](AppState& st) { explore(st, Rep::Quaternion, kPose); }},
+      {"Rotation Matrices", "explore", "The columns u, v, w are the body's orthonormal axes",
+       "x red = nose, y green = left wing, z blue = fin; drag and watch ‖RᵀR − I‖",
+       [](AppState& st) { explore(st, Rep::Matrix, kPose); }},
+      {"Euler Angles", "explore", "Three rotations about fixed axes, in some order (ZYX here)",
+       "The rings are the three rotations; sliders turn one angle each", [](AppState& st) { explore(st, Rep::Euler, kPose); }},
+      {"Euler Angles: gimbal lock", "explore", "At the middle angle's singular value one degree of freedom is lost",
+       "Watch the outer and inner rings become coplanar; then a₁ and a₃ turn about the same axis",
+       [](AppState& st) {
+         explore(st, Rep::Euler, kPose);
+         start_gimbal_demo(st);
+       }},
+      {"Axis-Angle Representation", "explore", "An axis r and an angle θ about it: 3 degrees of freedom",
+       "Composition is not trivial: every drag goes through a conversion (see the panel)",
+       [](AppState& st) { explore(st, Rep::AxisAngle, kPose); }},
+      {"Quaternions", "explore", "q = w + xi + yj + zk = (w, v): a scalar and a 3D vector",
+       "The orientation is stored as these four numbers; every drag is a Hamilton product",
+       [](AppState& st) { explore(st, Rep::Quaternion, kPose); }},
+      {"Unit Quaternions as Rotations", "explore", "q = (cos θ/2, sin θ/2 r) with ‖q‖ = 1",
+       "Turn \"normalize\" off and drag a lot: ‖q‖ drifts and the airplane distorts",
+       [](AppState& st) { explore(st, Rep::Quaternion, kPose); }},
+      {"Example: 90° about z", "explore", "q = (√2/2, 0, 0, √2/2): a quarter turn about z",
+       "The nose (x, red) now points along world y", [](AppState& st) {
+         explore(st, Rep::Quaternion, orient::quat_from_axis_angle(orient::AxisAngle<double>{{0, 0, 1}, 90 * kDeg}));
+       }},
+      {"Quaternion Negation", "interpolation", "−q is the same rotation: 360° − θ about −r",
+       "SLERP and NLERP to −q_B take the long way round (270° instead of 90°)",
+       [](AppState& st) { interp(st, 1, false, true, 0.0); }},
+      {"Interpolating Rotations: matrix lerp", "interpolation", "(1 − t) M₁ + t M₂ is NOT a rotation",
+       "Matrix lerp (top left) squashes the airplane: det and ‖MᵀM − I‖ at t = ½",
+       [](AppState& st) { interp(st, 2, true, false, 0.5); }},
+      {"Quaternion Interpolations: LERP", "interpolation", "Normalized LERP is a rotation, but not at constant speed",
+       "In the plot NLERP (purple) is faster in the middle and slower near the ends",
+       [](AppState& st) { interp(st, 0, true, true, 0.0); }},
+      {"Quaternion Interpolations: SLERP", "interpolation", "SLERP follows the great arc at constant angular speed",
+       "In the plot SLERP (blue) is flat: max/min = 1.000", [](AppState& st) { interp(st, 0, true, true, 0.0); }},
+      {"Euler-angle interpolation", "interpolation", "Lerping Euler angles depends on the sequence and wraps badly",
+       "Yaw 170° → −170°: Euler lerp (green) turns 340° the long way",
+       [](AppState& st) { interp(st, 3, true, true, 0.0); }},
+      {"Numerical integration: drift", "integration", "First-order steps drift off the rotations",
+       "Unnormalized, the matrix grows and shears and ‖q‖ drifts; the grey ghost is exact",
+       [](AppState& st) { integration(st).apply_preset(st, 1); }},
+      {"Numerical integration: Euler angles", "integration", "Euler-angle integration races near the singularity",
+       "The path passes 0.2° from gimbal lock: the Euler error jumps, the others stay small", [](AppState& st) {
+         integration(st).apply_preset(st, 2);
+         integration(st).race.normalize = integration(st).race.reorthonormalize = true;
+         integration(st).steps_per_second = 40;
+       }},
+  };
+  return s;
+}
+
+void go_to_slide(AppState& st, int i) {
+  ViewHost& h = host(st);
+  const int n = static_cast<int>(slides().size());
+  i = std::clamp(i, 0, n - 1);
+  const Slide& s = slides()[static_cast<std::size_t>(i)];
+  h.lecture.on = true;
+  h.lecture.slide = i;
+  select_view(st, s.view);
+  s.setup(st);
+}
+
+void stop_lecture(AppState& st) { host(st).lecture.on = false; }
+
+}  // namespace app::views

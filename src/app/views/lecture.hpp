@@ -1,0 +1,34 @@
+#pragma once
+// Lecture mode (issue 5 §5): the lecture (/shared/lecture/orientation-representation.md) in its
+// order, one step per slide. PageDown / PageUp step; the panel's slide list jumps (two clicks
+// reach any slide). Each step sets up the view, the orientation and overlays, and shows a
+// two-line caption over the 3D view.
+#include <string>
+#include <vector>
+
+namespace app {
+struct AppState;
+}
+
+namespace app::views {
+
+struct Slide {
+  const char* title;     // the lecture slide's heading
+  const char* view;      // the view it opens ("explore": the app's own panel)
+  const char* caption1;  // the claim, as the slide makes it
+  const char* caption2;  // what to look at on the screen
+  void (*setup)(AppState& st);  // orientation, representation, the view's settings
+};
+
+const std::vector<Slide>& slides();
+
+struct Lecture {
+  bool on = false;
+  int slide = 0;
+};
+
+// Opens slide i (clamped), lecture mode on: selects its view and runs its setup.
+void go_to_slide(AppState& st, int i);
+void stop_lecture(AppState& st);
+
+}  // namespace app::views

@@ -1,0 +1,63 @@
+#include "app/views/plot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "app/panel_widgets.hpp"
+
+namespace app::views {
+
+void multi_plot(const char* id, const std::vector<PlotSeries>& series, const PlotOptions& o) {
+  ImGui::PushID(id);
+  if (o.y_label && *o.y_label) ImGui::TextColored(ui::kMuted, "%s", o.y_label);
+  const float w = ImGui::GetContentRegionAvail().x;
+  const float h = ImGui::GetFontSize() * o.height_em;
+  const ImVec2 p0 = ImGui::GetCursorScreenPos();
+  const ImVec2 p1(p0.x + w, p0.y + h);
+  ImGui::Dummy(ImVec2(w, h));
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddRectFilled(p0, p1, IM_COL32(255, 255, 255, 255));
+  dl->AddRect(p0, p1, IM_COL32(150, 150, 160, 255));
+  const float span = std::max(o.y_max - o.y_min, 1e-12f);
+  auto y_of = [&](float v) {
+    if (o.log10) v = std::log10(std::max(v, 1e-30f));
+    const float f = std::clamp((v - o.y_min) / span, 0.0f, 1.0f);
+    return p1.y - f * (h - 2.0f) - 1.0f;
+  };
+  // Tick labels: the y range's ends.
+  char buf[48];
+  const ImU32 muted = ImGui::GetColorU32(ui::kMuted);
+  const float small = ImGui::GetFontSize() * 0.8f;
+  if (o.log10) std::snprintf(buf, sizeof buf, "1e%+.0f", o.y_max);
+  else std::snprintf(buf, sizeof buf, "%.3g", o.y_max);
+  dl->AddText(ImGui::GetFont(), small, ImVec2(p0.x + 3, p0.y + 1), muted, buf);
+  if (o.log10) std::snprintf(buf, sizeof buf, "1e%+.0f", o.y_min);
+  else std::snprintf(buf, sizeof buf, "%.3g", o.y_min);
+  dl->AddText(ImGui::GetFont(), small, ImVec2(p0.x + 3, p1.y - small - 1), muted, buf);
+  const float thick = std::max(1.5f, ImGui::GetFontSize() * 0.11f);
+  for (const PlotSeries& s : series) {
+    const int n = static_cast<int>(s.values.size());
+    if (n < 2) continue;
+    for (int i = 0; i + 1 < n; ++i) {
+      const float x0 = p0.x + w * static_cast<float>(i) / static_cast<float>(n - 1);
+      const float x1 = p0.x + w * static_cast<float>(i + 1) / static_cast<float>(n - 1);
+      dl->AddLine(ImVec2(x0, y_of(s.values[static_cast<std::size_t>(i)])),
+                  ImVec2(x1, y_of(s.values[static_cast<std::size_t>(i + 1)])), s.color, thick);
+    }
+  }
+  if (o.cursor >= 0)
+    dl->AddLine(ImVec2(p0.x + w * std::clamp(o.cursor, 0.0f, 1.0f), p0.y),
+                ImVec2(p0.x + w * std::clamp(o.cursor, 0.0f, 1.0f), p1.y), IM_COL32(40, 40, 48, 160), 1.5f);
+  // Legend: coloured labels on one wrapped line.
+  bool first = true;
+  for (const PlotSeries& s : series) {
+    if (!first) ImGui::SameLine();
+    first = false;
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(s.color), "■ %s", s.label.c_str());
+  }
+  if (o.x_label && *o.x_label) ImGui::TextColored(ui::kMuted, "%s", o.x_label);
+  ImGui::PopID();
+}
+
+}  // namespace app::views

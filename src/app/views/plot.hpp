@@ -1,0 +1,28 @@
+#pragma once
+// A plot of several series against one x axis, drawn with ImGui's draw list (ImGui 1.86's
+// PlotLines draws one series only): shared y range, a legend, an optional cursor (the current t).
+#include <string>
+#include <vector>
+
+#include <imgui.h>
+
+namespace app::views {
+
+struct PlotSeries {
+  std::vector<float> values;  // evenly spaced over the x range
+  ImU32 color;
+  std::string label;
+};
+
+struct PlotOptions {
+  float y_min = 0, y_max = 1;
+  float height_em = 6.0f;      // in font heights
+  float cursor = -1;           // x in [0, 1] of a vertical cursor; < 0 none
+  const char* x_label = "";    // under the plot, left
+  const char* y_label = "";    // above the plot
+  bool log10 = false;          // values are plotted as log10 (y range in log10 units)
+};
+
+void multi_plot(const char* id, const std::vector<PlotSeries>& series, const PlotOptions& o);
+
+}  // namespace app::views

@@ -1,0 +1,42 @@
+// Helpers shared by the views' tiles: the common starting frame and the small-multiples layout.
+#include <algorithm>
+
+#include "app/app.hpp"
+#include "app/views/view.hpp"
+
+namespace app::views {
+
+void View::state(nlohmann::json& /*out*/) const {}
+
+render::FrameDesc tile_frame(const AppState& st, int width, int height) {
+  render::FrameDesc f = frame_of_scene(st.scene, st.user_mesh.get());
+  f.width = std::max(width, 1);
+  f.height = std::max(height, 1);
+  f.ui_scale = st.ui_scale * st.content_scale;
+  f.grid = false;
+  f.world_axes = false;
+  f.body_axes = true;
+  f.gimbal.reset();
+  f.trails.clear();
+  f.ghosts.clear();
+  // A tile is a fraction of the view: move the camera in so the airplane keeps a readable size.
+  f.camera.distance = std::min(f.camera.distance, 5.2);
+  return f;
+}
+
+void lay_out(std::vector<Tile>& tiles, int width, int height) {
+  const int n = static_cast<int>(tiles.size());
+  if (n == 0) return;
+  const int cols = n == 1 ? 1 : 2;
+  const int rows = (n + cols - 1) / cols;
+  const int tw = std::max(width / cols, 1), th = std::max(height / rows, 1);
+  for (int i = 0; i < n; ++i) {
+    Tile& t = tiles[static_cast<std::size_t>(i)];
+    t.x = (i % cols) * tw;
+    t.y = (i / cols) * th;
+    t.frame.width = tw;
+    t.frame.height = th;
+  }
+}
+
+}  // namespace app::views

@@ -1,0 +1,53 @@
+#pragma once
+// A lecture view (issue 5): a self-contained unit that reads the app state and draws — its panel
+// section, and the 3D view as one or more tiles (small multiples side by side, each a full
+// render::FrameDesc: body, ghosts, trails). Adding a view = one folder entry + one line in
+// registry.cpp. The host (host.hpp) owns the views, the selector and lecture mode.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/vec4.hpp>
+#include <nlohmann/json_fwd.hpp>
+
+#include "app/app_state.hpp"
+#include "render/frame.hpp"
+
+namespace app::views {
+
+// One small multiple: its frame, where it sits in the 3D view, and its two caption lines.
+struct Tile {
+  render::FrameDesc frame;  // width × height = the tile's size in framebuffer pixels
+  int x = 0, y = 0;         // top-left corner in the 3D view, framebuffer pixels, y down
+  std::string label;        // "SLERP" — drawn boxed at the tile's top left, in `color`
+  std::string note;         // a live figure under the label ("det = 0.41: squashed")
+  glm::vec4 color{0.1f, 0.1f, 0.12f, 1.0f};
+};
+
+class View {
+ public:
+  virtual ~View() = default;
+  virtual const char* id() const = 0;     // "interpolation": --view, the state JSON, slides
+  virtual const char* title() const = 0;  // "Interpolation race": the selector
+  virtual void enter(AppState& /*st*/) {}  // selected (by the selector, a key or a slide)
+  virtual void update(AppState& /*st*/) {}  // every frame, after the app's animation (st.dt)
+  virtual void panel(AppState& st) = 0;     // its panel section (ImGui)
+  // A key the view uses (GLFW key code); true: consumed, the app does not see it.
+  virtual bool key(AppState& /*st*/, int /*key*/, bool /*shift*/) { return false; }
+  // The 3D view, width × height framebuffer pixels. No GL here: pure description.
+  virtual std::vector<Tile> tiles(const AppState& st, int width, int height) const = 0;
+  // What tests read from --print-state-on-quit (the view's live figures).
+  virtual void state(nlohmann::json& out) const;
+};
+
+// registry.cpp: every view, in the selector's order.
+std::vector<std::unique_ptr<View>> make_views();
+
+// Helpers for views (tiles.cpp).
+// The frame every tile starts from: the app's camera, background, mesh and UI scale, no grid,
+// no world axes, no gimbal rings (small multiples stay readable), the body's own axes on.
+render::FrameDesc tile_frame(const AppState& st, int width, int height);
+// Splits width × height into n tiles (1, 2 side by side, 3–4 as 2 × 2), filling `tiles` positions.
+void lay_out(std::vector<Tile>& tiles, int width, int height);
+
+}  // namespace app::views

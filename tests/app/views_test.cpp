@@ -1,0 +1,246 @@
+// The lecture views' logic without a display (issue 5 §6): what each view claims to show is what
+// its numbers say — SLERP's angular speed is flat, NLERP's is not, matrix lerp squashes, −q goes
+// the long way; the unnormalized matrix drifts more and more, the Euler integrator breaks near the
+// lock; lecture mode steps through every slide, panel and captions drawn in a headless ImGui frame.
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <imgui.h>
+#include <nlohmann/json.hpp>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include "app/app.hpp"
+#include "app/views/host.hpp"
+#include "app/views/integration.hpp"
+#include "app/views/integration_model.hpp"
+#include "app/views/interpolation.hpp"
+#include "app/views/interpolation_model.hpp"
+#include "orient/quaternion.hpp"
+#include "render/mesh.hpp"
+
+namespace app::views {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+InterpolationKeys preset_keys(int i) {
+  InterpolationKeys k;
+  k.a = key_presets()[static_cast<std::size_t>(i)].a;
+  k.b = key_presets()[static_cast<std::size_t>(i)].b;
+  return k;
+}
+
+TEST(InterpolationModel, SlerpSpeedIsFlatWithinOnePercentNlerpIsNot) {
+  for (int preset : {0, 2}) {
+    const InterpolationKeys k = preset_keys(preset);
+    const SpeedCurve slerp = speed_curve(Method::Slerp, k);
+    const SpeedCurve nlerp = speed_curve(Method::Nlerp, k);
+    EXPECT_LT(slerp.max_deviation, 0.01) << "preset " << preset;
+    EXPECT_LT(slerp.ratio, 1.01);
+    EXPECT_GT(nlerp.max_deviation, 0.01) << "preset " << preset;
+    EXPECT_GT(nlerp.ratio, 1.2);
+    // NLERP is faster in the middle than at the ends (slide "Quaternion Interpolations").
+    EXPECT_GT(nlerp.deg_per_t[50], nlerp.deg_per_t[0] * 1.2f);
+    // Both cover the same arc: mean speed = the angle between the keys.
+    EXPECT_NEAR(slerp.mean, orient::angle_between(k.a, k.b) / kDeg, 0.5);
+  }
+}
+
+TEST(InterpolationModel, MatrixLerpSquashesTheBody) {
+  const InterpolationKeys k = preset_keys(2);  // a 170° turn
+  const Squash mid = squash_at(Method::MatrixLerp, k, 0.5);
+  EXPECT_LT(mid.det, 0.2);
+  EXPECT_GT(mid.orthonormality_error, 0.5);
+  const Squash end = squash_at(Method::MatrixLerp, k, 1.0);
+  EXPECT_NEAR(end.det, 1.0, 1e-12);
+  EXPECT_LT(end.orthonormality_error, 1e-12);
+  for (Method m : {Method::EulerLerp, Method::Nlerp, Method::Slerp})
+    EXPECT_NEAR(squash_at(m, k, 0.5).det, 1.0, 1e-9) << method_name(m);
+}
+
+TEST(InterpolationModel, NegatedKeyTakesTheLongWayRound) {
+  InterpolationKeys k = preset_keys(1);  // 90° about z
+  EXPECT_NEAR(arc_angle(k) / kDeg, 90.0, 1e-9);
+  k.shortest = false;
+  EXPECT_NEAR(arc_angle(k) / kDeg, 270.0, 1e-9);
+  // Halfway along the long way: 135° the other way round (about −z), i.e. 135° from A.
+  const orient::Quat<double> mid = rotation_at(Method::Slerp, k, 0.5);
+  EXPECT_NEAR(orient::angle_between(k.a, mid) / kDeg, 135.0, 1e-6);
+  const glm::dvec3 nose = glm::dmat3(body_at(Method::Slerp, k, 0.5)) * glm::dvec3(1, 0, 0);
+  EXPECT_LT(nose.y, -0.5) << "turned clockwise seen from above (about −z)";
+  // Still the same rotation at the end.
+  EXPECT_NEAR(orient::angle_between(rotation_at(Method::Slerp, k, 1.0), k.b), 0.0, 1e-9);
+  // Matrix and Euler lerp do not care about the quaternion's sign.
+  EXPECT_NEAR(squash_at(Method::MatrixLerp, k, 0.5).det, squash_at(Method::MatrixLerp, preset_keys(1), 0.5).det, 1e-12);
+}
+
+TEST(InterpolationModel, EulerLerpGoesTheLongWayWhenYawWraps) {
+  const InterpolationKeys k = preset_keys(3);  // yaw 170° → −170°
+  const orient::Quat<double> euler_mid = rotation_at(Method::EulerLerp, k, 0.5);
+  const orient::Quat<double> slerp_mid = rotation_at(Method::Slerp, k, 0.5);
+  EXPECT_GT(orient::angle_between(euler_mid, slerp_mid) / kDeg, 150.0);
+  EXPECT_GT(speed_curve(Method::EulerLerp, k).mean, 10.0 * speed_curve(Method::Slerp, k).mean);
+}
+
+TEST(InterpolationModel, NosePathEndsAtTheBodysNose) {
+  const InterpolationKeys k = preset_keys(0);
+  const auto p = nose_path(Method::Slerp, k, 0.37, 50, {1, 0, 0});
+  ASSERT_GE(p.size(), 2u);
+  const glm::dvec3 want = glm::dmat3(body_at(Method::Slerp, k, 0.37)) * glm::dvec3(1, 0, 0);
+  EXPECT_LT(glm::length(p.back() - want), 1e-12);
+  for (const auto& q : nose_path(Method::Nlerp, k, 1.0, 50, {1, 0, 0})) EXPECT_NEAR(glm::length(q), 1.0, 1e-12);
+}
+
+TEST(IntegrationModel, UnnormalizedMatrixDriftGrowsRenormalizedDoesNot) {
+  IntegrationRace raw;
+  raw.h = 0.05;
+  raw.reset();
+  double last = 0;
+  for (int k = 0; k < 5; ++k) {
+    raw.step(100);
+    EXPECT_GT(raw.last().matrix_drift, last * 1.2) << "after " << raw.steps() << " steps";
+    last = raw.last().matrix_drift;
+  }
+  EXPECT_GT(last, 0.5) << "visibly sheared";
+  EXPECT_GT(raw.last().quat_drift, 1e-3);
+  IntegrationRace fixed;
+  fixed.h = 0.05;
+  fixed.reorthonormalize = fixed.normalize = true;
+  fixed.reset();
+  fixed.step(500);
+  EXPECT_LT(fixed.last().matrix_drift, 1e-12);
+  EXPECT_LT(fixed.last().quat_drift, 1e-14);
+  // Renormalizing fixes the drift, not the first-order error (both stay close to each other).
+  EXPECT_LT(fixed.last().quat_error, 5.0);
+}
+
+TEST(IntegrationModel, EulerIntegratorBreaksPastTheSingularity) {
+  const OmegaPreset& p = omega_presets()[2];
+  IntegrationRace race;
+  race.omega = p.omega;
+  race.h = p.h;
+  race.normalize = true;
+  race.reset();
+  race.step(static_cast<int>(3.0 / p.h));  // 3 s: the path passes the lock at t ≈ π/2
+  EXPECT_LT(race.closest_lock_deg(), 1.0);
+  EXPECT_GT(race.max_euler_error_deg(), 4.0);
+  EXPECT_GT(race.last().euler_error, 50.0 * race.last().quat_error);
+  // Far from the lock (the first second) the Euler integrator is as good as the others.
+  IntegrationRace early;
+  early.omega = p.omega;
+  early.h = p.h;
+  early.reset();
+  early.step(static_cast<int>(1.0 / p.h));
+  EXPECT_LT(early.last().euler_error, 0.2);
+}
+
+// A headless ImGui frame (no backend): enough to run the panel and overlay code.
+struct HeadlessImGui {
+  HeadlessImGui() {
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;
+    io.DisplaySize = ImVec2(1280, 720);
+    unsigned char* px = nullptr;
+    int w = 0, h = 0;
+    io.Fonts->GetTexDataAsRGBA32(&px, &w, &h);
+  }
+  ~HeadlessImGui() { ImGui::DestroyContext(); }
+  void frame(AppState& st) {
+    ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
+    ImGui::NewFrame();
+    views::update(st);
+    ImGui::Begin("panel");
+    views::draw_panel(st);
+    ImGui::End();
+    views::draw_overlay(st);
+    ImGui::Render();
+  }
+};
+
+AppState make_state() {
+  AppState st;
+  st.options.no_settings = true;
+  st.layout.fb_width = 1280;
+  st.layout.fb_height = 720;
+  st.layout.view_width = 810;
+  st.layout.panel_width = 470;
+  st.dt = 1.0 / 60.0;
+  return st;
+}
+
+TEST(LectureMode, StepsThroughEverySlideWithPageDown) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  const int n = static_cast<int>(slides().size());
+  ASSERT_GE(n, 12);
+  EXPECT_TRUE(handle_key(st, GLFW_KEY_PAGE_DOWN, false));  // starts the lecture at slide 1
+  for (int i = 0; i < n; ++i) {
+    const ViewHost& h = host(st);
+    ASSERT_TRUE(h.lecture.on);
+    ASSERT_EQ(h.lecture.slide, i);
+    const Slide& s = slides()[static_cast<std::size_t>(i)];
+    EXPECT_STREQ(h.current() ? h.current()->id() : "explore", s.view) << s.title;
+    for (int f = 0; f < 3; ++f) gui.frame(st);
+    if (View* v = h.current()) {
+      const auto tiles = v->tiles(st, 810, 720);
+      ASSERT_FALSE(tiles.empty()) << s.title;
+      for (const Tile& t : tiles) {
+        EXPECT_GT(t.frame.width, 100);
+        EXPECT_LE(t.x + t.frame.width, 810);
+        EXPECT_LE(t.y + t.frame.height, 720);
+        EXPECT_FALSE(t.label.empty());
+      }
+    }
+    nlohmann::json j;
+    state(st, j);
+    EXPECT_EQ(j["lecture"]["slide"], i + 1);
+    handle_key(st, GLFW_KEY_PAGE_DOWN, false);
+  }
+  EXPECT_EQ(host(st).lecture.slide, n - 1) << "PageDown stops at the last slide";
+  handle_key(st, GLFW_KEY_PAGE_UP, false);
+  EXPECT_EQ(host(st).lecture.slide, n - 2);
+  handle_key(st, GLFW_KEY_ESCAPE, false);
+  EXPECT_FALSE(host(st).lecture.on);
+  EXPECT_EQ(host(st).current(), nullptr);
+}
+
+TEST(LectureMode, EverySlideIsReachableFromTheSlideList) {
+  AppState st = make_state();
+  for (int i = static_cast<int>(slides().size()) - 1; i >= 0; --i) {
+    go_to_slide(st, i);  // one click opens the list, one picks the slide
+    EXPECT_EQ(host(st).lecture.slide, i);
+  }
+}
+
+TEST(Views, SelectorKeysAndStateDump) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  EXPECT_TRUE(select_view(st, "interpolation"));
+  EXPECT_FALSE(select_view(st, "no-such-view"));
+  auto& iv = static_cast<InterpolationView&>(*host(st).current());
+  iv.playing = true;
+  const double t0 = iv.t;
+  gui.frame(st);
+  EXPECT_GT(iv.t, t0) << "playing advances t";
+  EXPECT_TRUE(handle_key(st, GLFW_KEY_SPACE, false));
+  EXPECT_FALSE(iv.playing);
+  nlohmann::json j;
+  state(st, j);
+  EXPECT_EQ(j["view"], "interpolation");
+  EXPECT_LT(j["view_state"]["speed"]["SLERP"]["max_deviation"].get<double>(), 0.01);
+  EXPECT_TRUE(handle_key(st, GLFW_KEY_V, false));  // next view
+  EXPECT_STREQ(host(st).current()->id(), "integration");
+  auto& gv = static_cast<IntegrationView&>(*host(st).current());
+  for (int f = 0; f < 30; ++f) gui.frame(st);
+  EXPECT_GT(gv.race.steps(), 0);
+  EXPECT_TRUE(handle_key(st, GLFW_KEY_M, false));
+  EXPECT_TRUE(gv.race.reorthonormalize);
+  for (std::size_t k = 0; k < view_ids().size(); ++k) handle_key(st, GLFW_KEY_V, false);  // a full cycle
+  EXPECT_STREQ(host(st).current()->id(), "integration");
+}
+
+}  // namespace
+}  // namespace app::views
