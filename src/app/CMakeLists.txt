@@ -8,8 +8,8 @@ add_library(orientlab_app_core STATIC
   rep_state.cpp
   scene_bridge.cpp
   settings.cpp
-  views/integration_model.cpp
-  views/interpolation_model.cpp)
+  lecture/integration_model.cpp
+  lecture/interpolation_model.cpp)
 target_include_directories(orientlab_app_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(orientlab_app_core PUBLIC orientlab_options orientlab_orient orientlab_scene glm::glm
   PRIVATE nlohmann_json::nlohmann_json)
@@ -29,14 +29,15 @@ add_library(orientlab_app STATIC
   state_dump.cpp
   ui_style.cpp
   view.cpp
-  views/host.cpp
-  views/integration.cpp
-  views/interpolation.cpp
-  views/lecture.cpp
-  views/plot.cpp
-  views/registry.cpp
-  views/tiles.cpp
+  lecture/host.cpp
+  lecture/integration.cpp
+  lecture/interpolation.cpp
+  lecture/lecture.cpp
+  lecture/plot.cpp
+  lecture/registry.cpp
+  lecture/tiles.cpp
+  views.cpp
   window_main.cpp)
 target_include_directories(orientlab_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(orientlab_app PUBLIC orientlab_options orientlab_app_core orientlab_imgui_backend
-  orientlab_render orientlab_image orientlab_scene glfw nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
+  orientlab_render orientlab_render_scene orientlab_image orientlab_scene glfw nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)

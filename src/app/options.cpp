@@ -5,7 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "app/views/host.hpp"
+#include "app/lecture/host.hpp"
 
 namespace app {
 
@@ -53,9 +53,9 @@ Options parse_options(int argc, char** argv) {
                         ->check(CLI::Range(0.5f, 4.0f));
   cli.add_flag("--no-settings", o.no_settings, "neither read nor write ~/.config/orientlab/settings.json");
   cli.add_option("--view", o.view, "open this view: explore, interpolation, integration, ...")
-      ->check(CLI::IsMember(views::view_ids()));
+      ->check(CLI::IsMember(lecture::view_ids()));
   cli.add_option("--slide", o.slide, "start in lecture mode at slide N (PageDown / PageUp step)")
-      ->check(CLI::Range(1, static_cast<int>(views::slides().size())));
+      ->check(CLI::Range(1, static_cast<int>(lecture::slides().size())));
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

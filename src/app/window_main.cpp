@@ -14,9 +14,10 @@
 
 #include "app/app.hpp"
 #include "app/scene_bridge.hpp"
-#include "app/views/host.hpp"
+#include "app/lecture/host.hpp"
 #include "app/window.hpp"
 #include "platform/glfw_window.hpp"
+#include "render/frame_from_scene.hpp"
 #include "render/mesh.hpp"
 #include "render/mesh_loader.hpp"
 #include "render/renderer.hpp"
@@ -40,6 +41,12 @@ bool load_inputs(AppState& st) {
     return false;
   }
   if (!o.mesh_path.empty()) st.scene.mesh = std::filesystem::absolute(o.mesh_path).string();
+  try {
+    st.mesh_data = render::load_scene_mesh(st.scene);  // a bad OBJ is bad input: say so before any window
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "orientlab: %s\n", e.what());
+    return false;
+  }
   st.scene.overlays.ui_panel = false;
   st.start_scene = st.scene;
   std::string note;
@@ -115,14 +122,14 @@ void frame(AppState& st, render::Renderer& renderer, double now) {
   handle_input(st);
   update_layout(st, fbw, fbh, ww, wh);  // Tab may have hidden the panel
   update_animation(st);
-  views::update(st);
+  lecture::update(st);
   draw_panel(st);
   draw_view_overlay(st);
-  views::draw_overlay(st);
+  lecture::draw_overlay(st);
   sync_scene(st);
   ImGui::Render();
 
-  views::draw_3d(st, renderer);  // the app's frame, or the selected view's small multiples
+  lecture::draw_3d(st, renderer);  // the app's frame, or the lecture view's small multiples
   for (; st.screenshots_view_only > 0; --st.screenshots_view_only) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
     glReadBuffer(GL_BACK);
@@ -139,8 +146,7 @@ void frame(AppState& st, render::Renderer& renderer, double now) {
 int loop(AppState& st) {
   render::Renderer renderer;
   st.renderer = &renderer;
-  if (st.scene.mesh != scene::kBuiltinAirplane)
-    st.user_mesh = std::make_unique<render::Mesh>(render::load_obj(st.scene.mesh));
+  if (st.mesh_data) st.user_mesh = std::make_unique<render::Mesh>(*st.mesh_data);
   init_imgui(st);
   choose_ui_scale(st);
   const auto t0 = std::chrono::steady_clock::now();

@@ -12,15 +12,15 @@
 #include <GLFW/glfw3.h>
 
 #include "app/app.hpp"
-#include "app/views/host.hpp"
-#include "app/views/integration.hpp"
-#include "app/views/integration_model.hpp"
-#include "app/views/interpolation.hpp"
-#include "app/views/interpolation_model.hpp"
+#include "app/lecture/host.hpp"
+#include "app/lecture/integration.hpp"
+#include "app/lecture/integration_model.hpp"
+#include "app/lecture/interpolation.hpp"
+#include "app/lecture/interpolation_model.hpp"
 #include "orient/quaternion.hpp"
 #include "render/mesh.hpp"
 
-namespace app::views {
+namespace app::lecture {
 namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
@@ -151,11 +151,11 @@ struct HeadlessImGui {
   void frame(AppState& st) {
     ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
     ImGui::NewFrame();
-    views::update(st);
+    lecture::update(st);
     ImGui::Begin("panel");
-    views::draw_panel(st);
+    lecture::draw_panel(st);
     ImGui::End();
-    views::draw_overlay(st);
+    lecture::draw_overlay(st);
     ImGui::Render();
   }
 };
@@ -243,4 +243,4 @@ TEST(Views, SelectorKeysAndStateDump) {
 }
 
 }  // namespace
-}  // namespace app::views
+}  // namespace app::lecture

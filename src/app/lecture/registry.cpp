@@ -1,9 +1,9 @@
 // Every lecture view, in the selector's order. Adding a view: its files in this folder, one line here.
-#include "app/views/integration.hpp"
-#include "app/views/interpolation.hpp"
-#include "app/views/view.hpp"
+#include "app/lecture/integration.hpp"
+#include "app/lecture/interpolation.hpp"
+#include "app/lecture/view.hpp"
 
-namespace app::views {
+namespace app::lecture {
 
 std::vector<std::unique_ptr<View>> make_views() {
   std::vector<std::unique_ptr<View>> v;
@@ -12,4 +12,4 @@ std::vector<std::unique_ptr<View>> make_views() {
   return v;
 }
 
-}  // namespace app::views
+}  // namespace app::lecture

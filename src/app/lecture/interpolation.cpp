@@ -1,5 +1,5 @@
 // The interpolation race: panel, animation and tiles (the maths is in interpolation_model.cpp).
-#include "app/views/interpolation.hpp"
+#include "app/lecture/interpolation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,11 +12,11 @@
 
 #include "app/app.hpp"
 #include "app/panel_widgets.hpp"
-#include "app/views/plot.hpp"
+#include "app/lecture/plot.hpp"
 #include "orient/euler_sequence.hpp"
 #include "orient/quaternion.hpp"
 
-namespace app::views {
+namespace app::lecture {
 namespace {
 
 // One colour per method, used for its tile caption, trail and plot line.
@@ -242,4 +242,4 @@ void InterpolationView::state(nlohmann::json& out) const {
   out["matrix_lerp_det_now"] = squash_at(Method::MatrixLerp, keys, t).det;
 }
 
-}  // namespace app::views
+}  // namespace app::lecture

@@ -1,18 +1,18 @@
 // The lecture's slides in order (shared/lecture/orientation-representation.md), each with the view
 // that shows it and a two-line caption. README "Lecture views and lecture mode" lists the mapping.
-#include "app/views/lecture.hpp"
+#include "app/lecture/lecture.hpp"
 
 #include <algorithm>
 
 #include "app/app.hpp"
-#include "app/views/host.hpp"
-#include "app/views/integration.hpp"
-#include "app/views/interpolation.hpp"
+#include "app/lecture/host.hpp"
+#include "app/lecture/integration.hpp"
+#include "app/lecture/interpolation.hpp"
 #include "orient/axis_angle.hpp"
 #include "orient/euler.hpp"
 #include "orient/euler_sequence.hpp"
 
-namespace app::views {
+namespace app::lecture {
 namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
@@ -121,4 +121,4 @@ void go_to_slide(AppState& st, int i) {
 
 void stop_lecture(AppState& st) { host(st).lecture.on = false; }
 
-}  // namespace app::views
+}  // namespace app::lecture

@@ -2,10 +2,10 @@
 // The integration race (issue 5 §2): exact, matrix, quaternion and Euler integrators side by side
 // (2 × 2 small multiples, the exact rotation as a ghost in each), the same ω and step h, the
 // renormalize toggles, and the drift and angle-error plots.
-#include "app/views/integration_model.hpp"
-#include "app/views/view.hpp"
+#include "app/lecture/integration_model.hpp"
+#include "app/lecture/view.hpp"
 
-namespace app::views {
+namespace app::lecture {
 
 class IntegrationView : public View {
  public:
@@ -32,4 +32,4 @@ class IntegrationView : public View {
   std::deque<glm::dvec3> trail_[4];  // nose tips: exact, matrix, quaternion, Euler
 };
 
-}  // namespace app::views
+}  // namespace app::lecture

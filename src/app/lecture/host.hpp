@@ -9,14 +9,14 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "app/app_state.hpp"
-#include "app/views/lecture.hpp"
-#include "app/views/view.hpp"
+#include "app/lecture/lecture.hpp"
+#include "app/lecture/view.hpp"
 
 namespace render {
 class Renderer;
 }
 
-namespace app::views {
+namespace app::lecture {
 
 struct ViewHost {
   std::vector<std::unique_ptr<View>> views = make_views();
@@ -44,4 +44,4 @@ void draw_overlay(AppState& st);      // window_main.cpp: tile captions, the sli
 void draw_3d(AppState& st, render::Renderer& renderer);
 void state(const AppState& st, nlohmann::json& out);  // state_dump.cpp
 
-}  // namespace app::views
+}  // namespace app::lecture

@@ -4,10 +4,10 @@
 // nose tip's trail), and a plot of angular speed against t with each method's max/min ratio.
 #include <array>
 
-#include "app/views/interpolation_model.hpp"
-#include "app/views/view.hpp"
+#include "app/lecture/interpolation_model.hpp"
+#include "app/lecture/view.hpp"
 
-namespace app::views {
+namespace app::lecture {
 
 class InterpolationView : public View {
  public:
@@ -41,4 +41,4 @@ class InterpolationView : public View {
   mutable std::array<SpeedCurve, 4> curves_{};
 };
 
-}  // namespace app::views
+}  // namespace app::lecture

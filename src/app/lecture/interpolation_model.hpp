@@ -13,7 +13,7 @@
 
 #include "orient/types.hpp"
 
-namespace app::views {
+namespace app::lecture {
 
 enum class Method { MatrixLerp = 0, EulerLerp = 1, Nlerp = 2, Slerp = 3 };
 inline constexpr std::array<Method, 4> kMethods{Method::MatrixLerp, Method::EulerLerp, Method::Nlerp, Method::Slerp};
@@ -64,4 +64,4 @@ struct KeyPreset {
 };
 const std::vector<KeyPreset>& key_presets();
 
-}  // namespace app::views
+}  // namespace app::lecture

@@ -6,7 +6,7 @@
 
 #include <imgui.h>
 
-namespace app::views {
+namespace app::lecture {
 
 struct PlotSeries {
   std::vector<float> values;  // evenly spaced over the x range
@@ -25,4 +25,4 @@ struct PlotOptions {
 
 void multi_plot(const char* id, const std::vector<PlotSeries>& series, const PlotOptions& o);
 
-}  // namespace app::views
+}  // namespace app::lecture

@@ -10,7 +10,7 @@ namespace app {
 struct AppState;
 }
 
-namespace app::views {
+namespace app::lecture {
 
 struct Slide {
   const char* title;     // the lecture slide's heading
@@ -31,4 +31,4 @@ struct Lecture {
 void go_to_slide(AppState& st, int i);
 void stop_lecture(AppState& st);
 
-}  // namespace app::views
+}  // namespace app::lecture

@@ -13,7 +13,7 @@
 #include "app/app_state.hpp"
 #include "render/frame.hpp"
 
-namespace app::views {
+namespace app::lecture {
 
 // One small multiple: its frame, where it sits in the 3D view, and its two caption lines.
 struct Tile {
@@ -50,4 +50,4 @@ render::FrameDesc tile_frame(const AppState& st, int width, int height);
 // Splits width × height into n tiles (1, 2 side by side, 3–4 as 2 × 2), filling `tiles` positions.
 void lay_out(std::vector<Tile>& tiles, int width, int height);
 
-}  // namespace app::views
+}  // namespace app::lecture

@@ -14,7 +14,7 @@
 
 #include "orient/types.hpp"
 
-namespace app::views {
+namespace app::lecture {
 
 struct IntegrationSample {
   float t;
@@ -78,4 +78,4 @@ class IntegrationRace {
   std::deque<IntegrationSample> history_;
 };
 
-}  // namespace app::views
+}  // namespace app::lecture

@@ -2,14 +2,15 @@
 #include <algorithm>
 
 #include "app/app.hpp"
-#include "app/views/view.hpp"
+#include "app/lecture/view.hpp"
 
-namespace app::views {
+namespace app::lecture {
 
 void View::state(nlohmann::json& /*out*/) const {}
 
 render::FrameDesc tile_frame(const AppState& st, int width, int height) {
-  render::FrameDesc f = frame_of_scene(st.scene, st.user_mesh.get());
+  render::FrameDesc f = make_frame(st);
+  f.body = glm::dmat3(1.0);
   f.width = std::max(width, 1);
   f.height = std::max(height, 1);
   f.ui_scale = st.ui_scale * st.content_scale;
@@ -32,11 +33,13 @@ void lay_out(std::vector<Tile>& tiles, int width, int height) {
   const int tw = std::max(width / cols, 1), th = std::max(height / rows, 1);
   for (int i = 0; i < n; ++i) {
     Tile& t = tiles[static_cast<std::size_t>(i)];
-    t.x = (i % cols) * tw;
-    t.y = (i / cols) * th;
-    t.frame.width = tw;
-    t.frame.height = th;
+    const int c = i % cols, r = i / cols;
+    t.x = c * tw;
+    t.y = r * th;
+    // The last column and row take the remainder: the tiles cover the view exactly (no clear).
+    t.frame.width = c == cols - 1 ? width - t.x : tw;
+    t.frame.height = r == rows - 1 ? height - t.y : th;
   }
 }
 
-}  // namespace app::views
+}  // namespace app::lecture

@@ -1,4 +1,4 @@
-#include "app/views/integration_model.hpp"
+#include "app/lecture/integration_model.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include "orient/quaternion.hpp"
 #include "orient/rotation_matrix.hpp"
 
-namespace app::views {
+namespace app::lecture {
 namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
@@ -93,4 +93,4 @@ void IntegrationRace::record() {
   if (history_.size() > kHistory) history_.pop_front();
 }
 
-}  // namespace app::views
+}  // namespace app::lecture

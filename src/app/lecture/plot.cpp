@@ -1,4 +1,4 @@
-#include "app/views/plot.hpp"
+#include "app/lecture/plot.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "app/panel_widgets.hpp"
 
-namespace app::views {
+namespace app::lecture {
 
 void multi_plot(const char* id, const std::vector<PlotSeries>& series, const PlotOptions& o) {
   ImGui::PushID(id);
@@ -60,4 +60,4 @@ void multi_plot(const char* id, const std::vector<PlotSeries>& series, const Plo
   ImGui::PopID();
 }
 
-}  // namespace app::views
+}  // namespace app::lecture

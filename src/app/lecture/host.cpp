@@ -1,5 +1,5 @@
 // The views' host: selector, keys, per-frame update, tiles into the window, captions, state.
-#include "app/views/host.hpp"
+#include "app/lecture/host.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -14,7 +14,7 @@
 #include "app/panel_widgets.hpp"
 #include "render/renderer.hpp"
 
-namespace app::views {
+namespace app::lecture {
 namespace {
 
 ImU32 u32(glm::vec4 c, float alpha = 1.0f) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a * alpha)); }
@@ -43,15 +43,15 @@ int ViewHost::find(std::string_view id) const {
 }
 
 ViewHost& host(AppState& st) {
-  if (!st.views) {
-    st.views = std::make_shared<ViewHost>();
+  if (!st.lecture_host) {
+    st.lecture_host = std::make_shared<ViewHost>();
     if (st.options.slide > 0) go_to_slide(st, st.options.slide - 1);
     else if (!st.options.view.empty()) select_view(st, st.options.view);
   }
-  return *st.views;
+  return *st.lecture_host;
 }
 
-const ViewHost* host_if_any(const AppState& st) { return st.views.get(); }
+const ViewHost* host_if_any(const AppState& st) { return st.lecture_host.get(); }
 
 bool select_view(AppState& st, std::string_view id) {
   ViewHost& h = host(st);
@@ -100,7 +100,7 @@ void update(AppState& st) {
 bool draw_panel(AppState& st) {
   // The offscreen "with UI panel" frames of plain scenes (offscreen_panel.cpp, no window, no views)
   // keep the app's panel exactly as it was: their goldens do not change.
-  if (!st.window && !st.views) return false;
+  if (!st.window && !st.lecture_host) return false;
   ViewHost& h = host(st);
   const float half = (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) / 2.0f;
   // The view selector: explore (the app's own panel) and every registered view.
@@ -176,13 +176,12 @@ void draw_overlay(AppState& st) {
 void draw_3d(AppState& st, render::Renderer& renderer) {
   const int fbw = st.layout.fb_width, fbh = st.layout.fb_height;
   View* v = host(st).current();
-  if (!v) renderer.render(make_frame(st));
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glViewport(0, 0, fbw, fbh);
-  const auto& bg = st.scene.background;
-  glClearColor(static_cast<float>(bg[0]), static_cast<float>(bg[1]), static_cast<float>(bg[2]), 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
+  // The 3D view fills [0, view_width) — one frame, or tiles that cover it exactly — and the opaque
+  // panel covers the rest, so no clear is needed (on llvmpipe a full-window clear costs ~1 ms).
   if (!v) {
+    renderer.render(make_frame(st));
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, fbw, fbh);
     renderer.present(0, st.layout.view_width, fbh);
     return;
   }
@@ -192,6 +191,7 @@ void draw_3d(AppState& st, render::Renderer& renderer) {
     renderer.present(0, t.x, fbh - t.y - t.frame.height, t.frame.width, t.frame.height);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, fbw, fbh);
 }
 
 void state(const AppState& st, nlohmann::json& out) {
@@ -207,4 +207,4 @@ void state(const AppState& st, nlohmann::json& out) {
                     {"slides", slides().size()}};
 }
 
-}  // namespace app::views
+}  // namespace app::lecture

@@ -1,4 +1,4 @@
-#include "app/views/interpolation_model.hpp"
+#include "app/lecture/interpolation_model.hpp"
 
 #include <cmath>
 #include <limits>
@@ -10,7 +10,7 @@
 #include "orient/quaternion.hpp"
 #include "orient/rotation_matrix.hpp"
 
-namespace app::views {
+namespace app::lecture {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -131,4 +131,4 @@ const std::vector<KeyPreset>& key_presets() {
   return presets;
 }
 
-}  // namespace app::views
+}  // namespace app::lecture

@@ -1,5 +1,5 @@
 // The integration race: panel, animation and tiles (the maths is in integration_model.cpp).
-#include "app/views/integration.hpp"
+#include "app/lecture/integration.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,11 +12,11 @@
 
 #include "app/app.hpp"
 #include "app/panel_widgets.hpp"
-#include "app/views/plot.hpp"
+#include "app/lecture/plot.hpp"
 #include "orient/euler_sequence.hpp"
 #include "orient/quat_matrix.hpp"
 
-namespace app::views {
+namespace app::lecture {
 namespace {
 
 constexpr glm::vec4 kColor[4] = {{0.25f, 0.25f, 0.30f, 1.0f},   // exact
@@ -190,4 +190,4 @@ void IntegrationView::state(nlohmann::json& out) const {
   out["euler_blew_up"] = race.euler_blew_up();
 }
 
-}  // namespace app::views
+}  // namespace app::lecture
