@@ -8,3 +8,10 @@ if(ORIENTLAB_BUILD_BENCHMARKS)
            COMMAND orientlab_bench --benchmark_min_time=0.001 --benchmark_filter=Compose)
   set_tests_properties(bench.smoke PROPERTIES LABELS bench TIMEOUT 60)
 endif()
+
+# Render frame time at 512² with readback (OSMesa and EGL), run by hand, not in ctest:
+#   cmake --build build --target orientlab_render_bench && ./build/orientlab_render_bench
+if(ORIENTLAB_BUILD_BENCHMARKS AND TARGET orientlab_platform)
+  add_executable(orientlab_render_bench render_bench.cpp)
+  target_link_libraries(orientlab_render_bench PRIVATE orientlab_platform benchmark::benchmark orientlab_options)
+endif()
