@@ -3,12 +3,17 @@
 #include <cstring>
 
 #include "cli/command.hpp"
+#include "cli/commands.hpp"
 
 namespace {
 
 // The table of sub-commands. Add one line per sub-command, nothing else here.
 constexpr cli::Command kCommands[] = {
     {"help", "show this list", nullptr},
+    {"convert", "convert rotations between representations (stdin → stdout)", run_convert},
+    {"interpolate", "slerp, nlerp, lerp, matrix-lerp, euler-lerp between two rotations", run_interpolate},
+    {"integrate", "integrate a constant angular velocity step by step, with its error", run_integrate},
+    {"compare", "the lecture's comparison table of the four representations", run_compare},
 };
 
 int print_usage(std::FILE* out) {

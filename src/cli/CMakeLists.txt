@@ -1,0 +1,20 @@
+# orientlab_cli — the headless calculator's sub-commands (convert, interpolate, integrate, compare)
+# and their shared I/O helpers. Links only the math (orientlab_orient) and CLI11: nothing that
+# costs start-up time (no GL, no OpenImageIO, no OSMesa), so a one-shot `convert` stays in ~ms.
+add_library(orientlab_cli STATIC
+  args.cpp
+  number_io.cpp
+  line_input.cpp
+  record_input.cpp
+  rep_io.cpp
+  convert.cpp
+  interpolate.cpp
+  integrate.cpp
+  compare.cpp
+  compare_measure.cpp
+)
+target_include_directories(orientlab_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(orientlab_cli PUBLIC orientlab_options PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(TARGET orientlab_orient)
+  target_link_libraries(orientlab_cli PUBLIC orientlab_orient)
+endif()

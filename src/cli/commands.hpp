@@ -1,0 +1,9 @@
+#pragma once
+// The sub-commands of `orientlab`, one declaration each; main.cpp's table points at them.
+// Each takes argv[0] = the sub-command's name and returns an exit status from cli/command.hpp.
+
+// The calculator (headless, double precision): src/cli/{convert,interpolate,integrate,compare}.cpp
+int run_convert(int argc, char** argv);
+int run_interpolate(int argc, char** argv);
+int run_integrate(int argc, char** argv);
+int run_compare(int argc, char** argv);
