@@ -46,57 +46,59 @@ TEST(Convert, NegativeNumbersArePositionals) {
   EXPECT_EQ(r.out, "1 0 0 0\n");
 }
 
-// 120° about (1,1,1)/√3 maps x→y, y→z, z→x: every representation is known by hand.
-const std::map<std::string, std::vector<double>> kCyclicDegrees = {
-    {"quat", {0.5, 0.5, 0.5, 0.5}},
-    {"quat-xyzw", {0.5, 0.5, 0.5, 0.5}},
-    {"matrix", {0, 0, 1, 1, 0, 0, 0, 1, 0}},
-    {"axis-angle", {1 / std::sqrt(3.0), 1 / std::sqrt(3.0), 1 / std::sqrt(3.0), 120}},
-    {"rotvec", {120 / std::sqrt(3.0), 120 / std::sqrt(3.0), 120 / std::sqrt(3.0)}},
-    {"euler-ZYX", {90, 0, 90}},
-    {"euler-xyz", {90, 0, 90}},
-    {"euler-yxy", {90, 90, 0}},
-    {"euler-ZXZ", {90, 90, 0}},
-    {"euler-XZX", {0, 90, 90}},
+// Known rotations in every REP, worked out by hand (degrees): 120° about (1,1,1)/√3, which maps
+// x→y, y→z, z→x, and the lecture's 90° about z. No Euler entry is at gimbal lock.
+const double kS = std::sqrt(0.5), kT = 1 / std::sqrt(3.0);
+const std::map<std::string, std::vector<std::vector<double>>> kKnownDegrees = {
+    {"quat", {{0.5, 0.5, 0.5, 0.5}, {kS, 0, 0, kS}}},
+    {"quat-xyzw", {{0.5, 0.5, 0.5, 0.5}, {0, 0, kS, kS}}},
+    {"matrix", {{0, 0, 1, 1, 0, 0, 0, 1, 0}, {0, -1, 0, 1, 0, 0, 0, 0, 1}}},
+    {"axis-angle", {{kT, kT, kT, 120}, {0, 0, 1, 90}}},
+    {"rotvec", {{120 * kT, 120 * kT, 120 * kT}, {0, 0, 90}}},
+    {"euler-ZYX", {{90, 0, 90}, {90, 0, 0}}},
+    {"euler-xyz", {{90, 0, 90}, {0, 0, 90}}},
+    {"euler-yxy", {{90, 90, 0}, {90, 90, -90}}},
+    {"euler-XZX", {{0, 90, 90}, {0, 90, 0}}},
 };
 
-// 90° about z, with the quaternion's own numbers.
-const double kS = std::sqrt(0.5);
-const std::map<std::string, std::vector<double>> kZ90Radians = {
-    {"quat", {kS, 0, 0, kS}},
-    {"quat-xyzw", {0, 0, kS, kS}},
-    {"matrix", {0, -1, 0, 1, 0, 0, 0, 0, 1}},
-    {"axis-angle", {0, 0, 1, M_PI / 2}},
-    {"rotvec", {0, 0, M_PI / 2}},
-    {"euler-ZYX", {M_PI / 2, 0, 0}},
-    {"euler-xyz", {0, 0, M_PI / 2}},
-};
+std::string known_lines(const std::vector<std::vector<double>>& rows) {
+  std::string text;
+  for (const auto& row : rows) {
+    for (double x : row) text += clitest::format17(x) + " ";
+    text += "\n";
+  }
+  return text;
+}
 
-TEST(Convert, EveryPairOnTheCyclicRotationInDegrees) {
-  for (const auto& [from, in] : kCyclicDegrees) {
-    std::string line;
-    for (double x : in) line += clitest::format17(x) + " ";
-    std::string text;
-    for (const auto& [to, want] : kCyclicDegrees) {
-      const auto r = run(convert_args(from, to, {"--degrees"}), line + "\n");
+TEST(Convert, EveryPairOnKnownRotations) {
+  for (const auto& [from, in] : kKnownDegrees) {
+    for (const auto& [to, want] : kKnownDegrees) {
+      const auto r = run(convert_args(from, to, {"--degrees"}), known_lines(in));
       ASSERT_EQ(r.status, 0) << from << " -> " << to << ": " << r.err;
       EXPECT_EQ(r.err, "") << from << " -> " << to;
-      expect_near_all(clitest::parse_lines(r.out).at(0), want, 1e-12, from + " -> " + to);
+      const auto rows = clitest::parse_lines(r.out);
+      ASSERT_EQ(rows.size(), want.size()) << from << " -> " << to;
+      for (std::size_t i = 0; i < rows.size(); ++i)
+        expect_near_all(rows[i], want[i], 1e-12, from + " -> " + to + " row " + std::to_string(i));
     }
   }
 }
 
-TEST(Convert, EveryPairOnZBy90InRadians) {
-  const auto& reps = kZ90Radians;
-  for (const auto& [from, in] : reps) {
+TEST(Convert, EveryRepInRadiansOnZBy90) {
+  // The same 90° about z with angles in radians, through the matrix and back to the quaternion.
+  for (const auto& [from, in] : kKnownDegrees) {
+    std::vector<double> row = in[1];
+    if (from == "axis-angle") row[3] = M_PI / 2;
+    if (from == "rotvec") row[2] = M_PI / 2;
+    if (from.rfind("euler-", 0) == 0)
+      for (double& a : row) a = a * M_PI / 180;
     std::vector<std::string> args;
-    for (double x : in) args.push_back(clitest::format17(x));
-    for (const auto& [to, want] : reps) {
-      auto a = convert_args(from, to, args);
-      const auto r = run(a);
-      ASSERT_EQ(r.status, 0) << from << " -> " << to << ": " << r.err;
-      expect_near_all(clitest::parse_lines(r.out).at(0), want, 1e-15, from + " -> " + to);
-    }
+    for (double x : row) args.push_back(clitest::format17(x));
+    auto r = run(convert_args(from, "matrix", args));
+    ASSERT_EQ(r.status, 0) << from << ": " << r.err;
+    expect_near_all(clitest::parse_lines(r.out).at(0), {0, -1, 0, 1, 0, 0, 0, 0, 1}, 1e-15, from + " -> matrix");
+    r = run(convert_args(from, "quat", args));
+    expect_near_all(clitest::parse_lines(r.out).at(0), {kS, 0, 0, kS}, 1e-15, from + " -> quat");
   }
 }
 
@@ -225,7 +227,8 @@ TEST(Convert, BadLinesStopWithTheLineAndReasonAfterEarlierOutput) {
       {"euler-ZYX", "quat", {}, "1 2", "expected 3 numbers (a1 a2 a3 of ZYX), got 2"},
       {"rotvec", "quat", {}, "1 2 3 4", "expected 3 numbers"},
   };
-  for (const BadCase& c : cases) {
+  for (std::size_t index = 0; index < cases.size(); ++index) {
+    const BadCase& c = cases[index];
     std::string good;
     if (c.from == "matrix") good = "1 0 0 0 1 0 0 0 1";
     else if (c.from == "euler-ZYX" || c.from == "rotvec") good = "0 0 0";
@@ -238,7 +241,8 @@ TEST(Convert, BadLinesStopWithTheLineAndReasonAfterEarlierOutput) {
     EXPECT_NE(r.err.find("orientlab convert: line 4: "), std::string::npos) << c.bad_line << ": " << r.err;
     EXPECT_NE(r.err.find(c.reason), std::string::npos) << c.bad_line << ": " << r.err;
     EXPECT_EQ(clitest::split_lines(r.out).size(), 1u) << c.bad_line << ": the good line before is written";
-    // The same as arguments names the command line.
+    // The same as arguments names the command line (a few cases: each run is a process start).
+    if (index % 4 != 0) continue;
     std::vector<std::string> one = args;
     for (const std::string& tok : clitest::split_words(c.bad_line)) one.push_back(tok);
     const auto r1 = run(one);

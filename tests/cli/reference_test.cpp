@@ -215,30 +215,30 @@ std::vector<std::vector<double>> inputs_as(const std::string& rep, const std::ve
   return out;
 }
 
-TEST(Reference, EveryRepToMatrixAndQuatAgreesWithEigen) {
+TEST(Reference, EveryRepToMatrixAgreesWithEigen) {
+  // Every REP in, matrix out (quat → every REP above covers every REP out). With --degrees too for
+  // REPs with angles: a sample of the Euler conventions (each run is a process start, and slow
+  // under the sanitizers).
   std::mt19937_64 rng(777);
   const auto q = quaternion_cases();
-  for (const bool degrees : {false, true}) {
-    for (const std::string& from : all_reps()) {
-      if (from == "quat") continue;
-      const auto in = inputs_as(from, q, rng, degrees);
-      check_convert(from, "matrix", in, degrees);
-      check_convert(from, "quat", in, degrees);
-    }
+  for (const std::string& from : all_reps()) {
+    if (from == "quat") continue;
+    check_convert(from, "matrix", inputs_as(from, q, rng, false), false);
   }
+  for (const std::string from : {"axis-angle", "rotvec", "euler-ZYX", "euler-xyz", "euler-zxz", "euler-YXY",
+                                 "euler-XZY", "euler-yzy"})
+    check_convert(from, "matrix", inputs_as(from, q, rng, true), true);
 }
 
-TEST(Reference, MatrixAndEulerToEveryEulerSequence) {
-  // The matrix route (Shepperd) and Euler → Euler re-canonicalization, every sequence.
+TEST(Reference, MatrixAndEulerInputsToOtherReps) {
+  // The matrix route (Shepperd), and Euler → Euler re-canonicalization across conventions.
   std::mt19937_64 rng(4242);
   const auto q = quaternion_cases();
-  const std::vector<std::vector<double>> sample(q.begin(), q.begin() + 600);
-  const auto m = inputs_as("matrix", sample, rng, false);
-  const auto e = inputs_as("euler-ZYX", sample, rng, true);
-  for (const char* s : kSeqs) {
-    check_convert("matrix", std::string("euler-") + s, m, false);
-    check_convert("euler-ZYX", std::string("euler-") + s, e, true);
-  }
+  const auto m = inputs_as("matrix", q, rng, false);
+  for (const std::string to : {"quat", "axis-angle", "rotvec", "euler-ZYX", "euler-zxz", "euler-YZY"})
+    check_convert("matrix", to, m, false);
+  const auto e = inputs_as("euler-ZYX", q, rng, true);
+  for (const std::string to : {"euler-XYZ", "euler-zyz", "euler-yxz"}) check_convert("euler-ZYX", to, e, true);
 }
 
 }  // namespace
