@@ -81,6 +81,11 @@ std::vector<Row> table_rows(const cli::Comparison& c) {
   rows.push_back({"Compose: time", each([](const auto& r) { return ns_text(r.compose.ns); }),
                   "measured now: best of many batches of " + std::to_string(s.timing_batch) +
                       " independent compositions"});
+  rows.push_back({"To a matrix: mul, add", each([&](const auto& r) {
+                    return &r == &c.reps[0] ? std::string("-") : mul_add(r.to_matrix);
+                  }),
+                  "\"resort to converting back to matrix\" (slide), plus " + other_ops_text(c.reps[1].to_matrix) +
+                      " for Euler, " + other_ops_text(c.reps[2].to_matrix) + " for axis-angle"});
   rows.push_back({"Rotate vector: mul, add", each([&](const auto& r) { return mul_add(r.rotate.counted); }),
                   "quaternion: v + 2w(r x v) + 2r x (r x v); as q v q^-1 (two products): " +
                       (quat.rotate_naive ? mul_add(quat.rotate_naive->counted) : std::string("?"))});
@@ -114,9 +119,9 @@ std::vector<Row> table_rows(const cli::Comparison& c) {
   const auto integration_cell = [](const std::optional<double>& x) { return x ? small_text(*x) : std::string("-"); };
   rows.push_back({"Integration: angle error",
                   each([&](const auto& r) { return integration_cell(r.integration.angle_error); }),
-                  std::to_string(s.steps) + " explicit first-order steps of ω = (" + short_number(s.omega[0]) + ", " +
+                  std::to_string(s.steps) + " first-order steps of ω = (" + short_number(s.omega[0]) + ", " +
                       short_number(s.omega[1]) + ", " + short_number(s.omega[2]) + ") rad/s, dt = " +
-                      short_number(s.dt) + " s; radians from the exact exp map"});
+                      short_number(s.dt) + " s: radians off the exact exp map"});
   rows.push_back({"Integration: drift", each([&](const auto& r) { return integration_cell(r.integration.drift); }),
                   "how far the raw state left the rotations: |MtM - I|_F, | |q| - 1 |; Euler angles cannot drift"});
   rows.push_back({"  renormalized: error",
@@ -179,6 +184,8 @@ std::string format_json(const cli::Comparison& c) {
     j["compose"] = ops_json(r.compose);
     j["rotate"] = ops_json(r.rotate);
     if (r.rotate_naive) j["rotate_naive"] = ops_json(*r.rotate_naive);
+    j["to_matrix"] = {{"mul", r.to_matrix.mul}, {"add", r.to_matrix.add}, {"div", r.to_matrix.div},
+                      {"func", r.to_matrix.func}};
     const auto& i = r.interpolation;
     j["interpolation"] = {{"method", i.method},
                           {"speed_deviation", optional_json(i.speed_deviation)},

@@ -7,13 +7,12 @@
 #include <random>
 
 #include "orient/orient.hpp"
-#include "orient/op_count.hpp"
+#include "orient/costs.hpp"
 
 namespace cli {
 
 namespace {
 
-using orient::Counted;
 using Qd = orient::Quat<double>;
 using Md = orient::Mat3<double>;
 using Vd = orient::Vec3<double>;
@@ -21,30 +20,6 @@ using Ed = orient::Euler<double>;
 using AAd = orient::AxisAngle<double>;
 
 const orient::EulerSequence kSeq = *orient::parse_euler_sequence("ZYX");
-
-// ---- counted operations: orient's own templated code, run on the counting scalar ----
-
-orient::Quat<Counted> counted(const Qd& q) { return {q.w, q.x, q.y, q.z}; }
-orient::Vec3<Counted> counted(const Vd& v) { return {v.x, v.y, v.z}; }
-orient::Mat3<Counted> counted(const Md& m) {
-  orient::Mat3<Counted> c;
-  for (int i = 0; i < 3; ++i) c[i] = counted(Vd(m[i]));
-  return c;
-}
-orient::Euler<Counted> counted(const Ed& e) { return {e.seq, counted(e.angles)}; }
-orient::AxisAngle<Counted> counted(const AAd& a) { return {counted(a.axis), a.angle}; }
-
-template <class R>
-orient::OpCounts count_compose(const R& a, const R& b) {
-  const auto ca = counted(a), cb = counted(b);
-  return orient::count_ops([&] { (void)orient::compose(ca, cb); });
-}
-template <class R>
-orient::OpCounts count_rotate(const R& r, const Vd& v) {
-  const auto cr = counted(r);
-  const auto cv = counted(v);
-  return orient::count_ops([&] { (void)orient::rotate(cr, cv); });
-}
 
 // ---- timing: independent operations over small arrays (L1-resident), best of many batches ----
 
@@ -193,10 +168,10 @@ Comparison measure_comparison(double time_budget_s) {
 
   c.reps.resize(4);
   RepresentationFigures &m = c.reps[0], &e = c.reps[1], &a = c.reps[2], &q = c.reps[3];
-  m.key = "matrix", m.title = "Matrix", m.numbers = 9;
-  e.key = "euler-ZYX", e.title = "Euler ZYX", e.numbers = 3;
-  a.key = "axis-angle", a.title = "Axis-angle", a.numbers = 4;
-  q.key = "quat", q.title = "Quaternion", q.numbers = 4;
+  m.key = "matrix", m.title = "Matrix";
+  e.key = "euler-ZYX", e.title = "Euler ZYX";
+  a.key = "axis-angle", a.title = "Axis-angle";
+  q.key = "quat", q.title = "Quaternion";
   m.compose.route = "R2 R1 (matrix product)";
   m.rotate.route = "R v";
   e.compose.route = "via quaternions: 2 conversions in, 1 out";
@@ -206,22 +181,19 @@ Comparison measure_comparison(double time_budget_s) {
   q.compose.route = "Hamilton product q2 q1";
   q.rotate.route = "q v q^-1 as v + 2w(r x v) + 2r x (r x v)";
 
-  const Samples s = make_samples();
-  m.compose.counted = count_compose(s.m2[0], s.m1[0]);
-  m.rotate.counted = count_rotate(s.m1[0], s.v[0]);
-  e.compose.counted = count_compose(s.e2[0], s.e1[0]);
-  e.rotate.counted = count_rotate(s.e1[0], s.v[0]);
-  a.compose.counted = count_compose(s.a2[0], s.a1[0]);
-  a.rotate.counted = count_rotate(s.a1[0], s.v[0]);
-  q.compose.counted = count_compose(s.q2[0], s.q1[0]);
-  q.rotate.counted = count_rotate(s.q1[0], s.v[0]);
+  // Counted by orient (costs.hpp): its own templated code run on the counting scalar.
+  const auto costs = orient::counted_costs();  // matrix, Euler ZYX, axis-angle, quaternion
+  for (std::size_t i = 0; i < 4; ++i) {
+    c.reps[i].numbers = costs[i].numbers_stored;
+    c.reps[i].compose.counted = costs[i].compose;
+    c.reps[i].rotate.counted = costs[i].rotate;
+    c.reps[i].to_matrix = costs[i].to_matrix;
+  }
   OpFigures naive;
   naive.route = "q v q^-1 as two Hamilton products";
-  {
-    const auto cq = counted(s.q1[0]);
-    const auto cv = counted(s.v[0]);
-    naive.counted = orient::count_ops([&] { (void)orient::rotate_naive(cq, cv); });
-  }
+  naive.counted = costs[3].rotate_alt;
+
+  const Samples s = make_samples();
 
   const auto t0 = std::chrono::steady_clock::now();
   const double budget = time_budget_s / 9;  // 4 representations × (compose, rotate) + the naive rotation

@@ -1,6 +1,6 @@
 // The figures behind `orientlab compare`: the lecture's criteria (slide "Criteria for Orientation
 // Formats") measured for the four representations on the spot. No figure is typed in: operation
-// counts come from running orient's templated code on orient::Counted, times from a timing loop on
+// counts come from running orient's templated code on orient::Counted (orient/costs.hpp), times from a timing loop on
 // this machine, interpolation and integration figures from running those algorithms.
 #pragma once
 #include <optional>
@@ -41,6 +41,7 @@ struct RepresentationFigures {
   int numbers = 0;    // numbers stored
   int degrees_of_freedom = 3;
   OpFigures compose, rotate;
+  orient::OpCounts to_matrix;             // converting to a rotation matrix (zero for the matrix)
   std::optional<OpFigures> rotate_naive;  // quaternion: q v q⁻¹ as two Hamilton products
   InterpolationFigures interpolation;
   IntegrationFigures integration;
