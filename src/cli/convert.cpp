@@ -34,13 +34,12 @@ int run_convert(int argc, char** argv) {
   std::string from_name, to_name;
   cli::ReadOptions read;
   std::vector<std::string> numbers;
-  app.add_option("--from", from_name, "representation of the input (see REP below)")->required();
-  app.add_option("--to", to_name, "representation of the output")->required();
+  app.add_option("--from", from_name, "representation of the input (see REP below)")->required()->type_name("REP");
+  app.add_option("--to", to_name, "representation of the output")->required()->type_name("REP");
   app.add_flag("--degrees", read.degrees, "angles in degrees, in and out (also the rotvec length)");
   app.add_flag("--orthonormalize", read.orthonormalize,
-               "matrix input: use the nearest rotation (polar factor) instead of rejecting a matrix "
-               "that is not orthonormal; det < 0 stays an error");
-  app.add_option("NUMBERS", numbers, "one rotation's numbers (otherwise: read standard input)");
+               "matrix input: take the nearest rotation (polar factor); det < 0 stays an error");
+  app.add_option("NUMBERS", numbers, "one rotation's numbers (otherwise: read standard input)")->type_name("NUMBER");
   app.footer(std::string(kExamples) + "\n" + cli::kRepHelp);
   if (auto status = cli::parse_command_line(app, kSynopsis, argc, argv)) return *status;
 

@@ -44,11 +44,12 @@ int run_integrate(int argc, char** argv) {
   std::vector<std::string> omega_text;
   long long steps = 0;
   bool renormalize = false, degrees = false;
-  app.add_option("--rep", rep_name, "quat, matrix or euler-SEQ (e.g. euler-ZYX)")->required();
+  app.add_option("--rep", rep_name, "quat, matrix or euler-SEQ (e.g. euler-ZYX)")->required()->type_name("REP");
   app.add_option("--omega", omega_text, "angular velocity WX WY WZ (rad/s; deg/s with --degrees)")
       ->required()
-      ->expected(3);
-  app.add_option("--dt", dt_text, "time step (s)")->required();
+      ->expected(3)
+      ->type_name("W");
+  app.add_option("--dt", dt_text, "time step (s)")->required()->type_name("DT");
   app.add_option("--steps", steps, "number of steps N (>= 0)")->required()->check(CLI::NonNegativeNumber);
   app.add_option("--frame", frame_name, "omega in the world (fixed) or body (moving) frame")
       ->check(CLI::IsMember({"world", "body"}));

@@ -49,9 +49,9 @@ int run_interpolate(int argc, char** argv) {
   app.add_option("--method", method, "slerp, nlerp, lerp, matrix-lerp or euler-lerp")
       ->required()
       ->transform(CLI::CheckedTransformer(methods, CLI::ignore_case));
-  app.add_option("--seq", seq_name, "Euler sequence for euler-lerp (default ZYX)");
+  app.add_option("--seq", seq_name, "Euler sequence for euler-lerp (default ZYX)")->type_name("SEQ");
   app.add_flag("--no-shortest", no_shortest, "slerp/nlerp: do not flip B to the shorter arc");
-  app.add_option("--to", to_name, "representation of the output (default quat)");
+  app.add_option("--to", to_name, "representation of the output (default quat)")->type_name("REP");
   app.add_flag("--degrees", degrees, "output angles in degrees (for --to axis-angle, rotvec, euler-SEQ)");
   app.footer(std::string(kDetails) + "\n" + cli::kRepHelp);
   if (auto status = cli::parse_command_line(app, kSynopsis, argc, argv)) return *status;
