@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "app/window.hpp"
 #include "cli/command.hpp"
 #include "cli/commands.hpp"
 
@@ -14,6 +15,7 @@ constexpr cli::Command kCommands[] = {
     {"interpolate", "slerp, nlerp, lerp, matrix-lerp, euler-lerp between two rotations", run_interpolate},
     {"integrate", "integrate a constant angular velocity step by step, with its error", run_integrate},
     {"compare", "the lecture's comparison table of the four representations", run_compare},
+    {"window", "the interactive demo (the default): drag the airplane, pick the representation", run_window},
 };
 
 int print_usage(std::FILE* out) {
