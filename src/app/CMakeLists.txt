@@ -7,7 +7,9 @@ add_library(orientlab_app_core STATIC
   arcball.cpp
   rep_state.cpp
   scene_bridge.cpp
-  settings.cpp)
+  settings.cpp
+  lecture/integration_model.cpp
+  lecture/interpolation_model.cpp)
 target_include_directories(orientlab_app_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(orientlab_app_core PUBLIC orientlab_options orientlab_orient orientlab_scene glm::glm
   PRIVATE nlohmann_json::nlohmann_json)
@@ -27,6 +29,13 @@ add_library(orientlab_app STATIC
   state_dump.cpp
   ui_style.cpp
   view.cpp
+  lecture/host.cpp
+  lecture/integration.cpp
+  lecture/interpolation.cpp
+  lecture/lecture.cpp
+  lecture/plot.cpp
+  lecture/registry.cpp
+  lecture/tiles.cpp
   views.cpp
   window_main.cpp)
 target_include_directories(orientlab_app PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -28,6 +28,9 @@ namespace render {
 class Renderer;
 class Mesh;
 }  // namespace render
+namespace app::lecture {
+struct ViewHost;  // the lecture views and lecture mode (lecture/host.hpp)
+}
 
 namespace app {
 
@@ -131,6 +134,8 @@ struct AppState {
     bool ctrl = false, shift = false;
   };
   std::vector<KeyPress> key_presses;
+
+  std::shared_ptr<lecture::ViewHost> lecture_host;  // the lecture views, created on first use (lecture/host.hpp)
 
   FrameStats stats;
   long frame = 0;
