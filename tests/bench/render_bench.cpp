@@ -69,6 +69,20 @@ void BM_WindowSizedFrame(benchmark::State& state) {
   }
   state.SetLabel("osmesa, 1280x720, msaa " + std::to_string(state.range(0)));
 }
+// Cost of the line overlays alone (grid + labels through the geometry shader).
+void BM_NoLines(benchmark::State& state) {
+  platform::OffscreenRenderer& o = offscreen(platform::Backend::osmesa);
+  render::FrameDesc f = typical_frame(0);
+  f.grid = state.range(0) != 0;
+  f.world_axes = f.body_axes = false;
+  for (auto _ : state) {
+    render::Image image = o.render(f);
+    benchmark::DoNotOptimize(image.rgba.data());
+  }
+  state.SetLabel(f.grid ? "airplane + grid" : "airplane only");
+}
+BENCHMARK(BM_NoLines)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 BENCHMARK(BM_WindowSizedFrame)->Arg(0)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
