@@ -34,6 +34,7 @@ add_library(orientlab_app STATIC
   lecture/interpolation.cpp
   lecture/lecture.cpp
   lecture/plot.cpp
+  lecture/quaternion.cpp
   lecture/registry.cpp
   lecture/tiles.cpp
   views.cpp

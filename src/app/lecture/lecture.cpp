@@ -8,6 +8,7 @@
 #include "app/lecture/host.hpp"
 #include "app/lecture/integration.hpp"
 #include "app/lecture/interpolation.hpp"
+#include "app/lecture/quaternion.hpp"
 #include "orient/axis_angle.hpp"
 #include "orient/euler.hpp"
 #include "orient/euler_sequence.hpp"
@@ -38,6 +39,17 @@ InterpolationView& interpolation(AppState& st) {
   return static_cast<InterpolationView&>(*host(st).current());
 }
 IntegrationView& integration(AppState& st) { return static_cast<IntegrationView&>(*host(st).current()); }
+
+void quat(AppState& st, bool playing, glm::dvec3 v) {
+  auto& q = static_cast<QuaternionView&>(*host(st).current());
+  q.axis1 = 0;
+  q.deg1 = 90;
+  q.axis2 = 2;
+  q.deg2 = 90;
+  q.v = v;
+  q.playing = playing;
+  q.s = playing ? 0.0 : 2.0;
+}
 
 void interp(AppState& st, int preset, bool shortest, bool playing, double t) {
   InterpolationView& v = interpolation(st);
@@ -81,9 +93,20 @@ const std::vector<Slide>& slides() {
        "The nose (x, red) now points along world y", [](AppState& st) {
          explore(st, Rep::Quaternion, orient::quat_from_axis_angle(orient::AxisAngle<double>{{0, 0, 1}, 90 * kDeg}));
        }},
+      {"Quaternion Operations", "explore", "Added and scaled like 4-vectors: a(w, x, y, z) = (aw, ax, ay, az)",
+       "Given q, what is −q? Next slide", [](AppState& st) { explore(st, Rep::Quaternion, kPose); }},
       {"Quaternion Negation", "interpolation", "−q is the same rotation: 360° − θ about −r",
        "SLERP and NLERP to −q_B take the long way round (270° instead of 90°)",
        [](AppState& st) { interp(st, 1, false, true, 0.0); }},
+      {"Quaternion Composition", "quaternion", "First q₁, then q₂ is q₂q₁: 16 multiplications, 12 additions",
+       "Order matters: 90° about x then z (left) is not z then x (right)", [](AppState& st) { quat(st, true, {1, 0, 0}); }},
+      {"Quaternion Inverse", "quaternion", "q⁻¹ = (w, −v): negate the axis — inverting is fast",
+       "The panel shows q q⁻¹ = (1, 0, 0, 0), the identity", [](AppState& st) { quat(st, false, {1, 0, 0}); }},
+      {"Rotating Vectors with Quaternions", "quaternion", "v' = q v q⁻¹ with v = (0, x, y, z)",
+       "Bottom right: v (green) turned to v' (orange); the panel shows q v, then q v q⁻¹",
+       [](AppState& st) { quat(st, false, {0, 1, 0.5}); }},
+      {"Quaternion to Rotational Matrix", "quaternion", "Simplifying q v q⁻¹ gives R (1 − 2y² − 2z², 2xy − 2wz, …)",
+       "The panel's R v equals the vector part of q v q⁻¹", [](AppState& st) { quat(st, false, {0, 1, 0.5}); }},
       {"Interpolating Rotations: matrix lerp", "interpolation", "(1 − t) M₁ + t M₂ is NOT a rotation",
        "Matrix lerp (top left) squashes the airplane: det and ‖MᵀM − I‖ at t = ½",
        [](AppState& st) { interp(st, 2, true, false, 0.5); }},

@@ -1,6 +1,7 @@
 // Every lecture view, in the selector's order. Adding a view: its files in this folder, one line here.
 #include "app/lecture/integration.hpp"
 #include "app/lecture/interpolation.hpp"
+#include "app/lecture/quaternion.hpp"
 #include "app/lecture/view.hpp"
 
 namespace app::lecture {
@@ -9,6 +10,7 @@ std::vector<std::unique_ptr<View>> make_views() {
   std::vector<std::unique_ptr<View>> v;
   v.push_back(std::make_unique<InterpolationView>());
   v.push_back(std::make_unique<IntegrationView>());
+  v.push_back(std::make_unique<QuaternionView>());
   return v;
 }
 

@@ -1,0 +1,200 @@
+// The quaternion algebra view: composition order, negation, inverse, q v q⁻¹ and q → R, live.
+#include "app/lecture/quaternion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <nlohmann/json.hpp>
+
+#include "app/app.hpp"
+#include "app/panel_widgets.hpp"
+#include "orient/axis_angle.hpp"
+#include "orient/costs.hpp"
+#include "orient/interpolate.hpp"
+#include "orient/quat_matrix.hpp"
+#include "orient/quaternion.hpp"
+
+namespace app::lecture {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr const char* kAxisNames[3] = {"x", "y", "z"};
+constexpr glm::vec4 kFirst{0.85f, 0.33f, 0.10f, 1.0f}, kSecond{0.10f, 0.35f, 0.85f, 1.0f},
+    kNeg{0.55f, 0.20f, 0.70f, 1.0f}, kVec{0.15f, 0.55f, 0.20f, 1.0f};
+constexpr double kRest = 1.2;  // s: the rest after both rotations
+
+orient::Quat<double> about(int axis, double deg) {
+  glm::dvec3 a(0.0);
+  a[axis] = 1.0;
+  return orient::quat_from_axis_angle(orient::AxisAngle<double>{a, deg * kDeg});
+}
+
+void quat_text(const char* name, const orient::Quat<double>& q) {
+  ImGui::Text("%s = (%+.3f, %+.3f, %+.3f, %+.3f)", name, q.w, q.x, q.y, q.z);
+}
+
+// An arc of rotations from the identity to q along slerp (shortest or not), applied to `p`.
+std::vector<glm::dvec3> arc(const orient::Quat<double>& q, bool shortest, const glm::dvec3& p) {
+  std::vector<glm::dvec3> out;
+  for (int i = 0; i <= 64; ++i)
+    out.push_back(glm::dmat3(orient::matrix_from_quat(orient::slerp({1, 0, 0, 0}, q, i / 64.0, shortest))) * p);
+  return out;
+}
+
+}  // namespace
+
+orient::Quat<double> QuaternionView::q1() const { return about(axis1, deg1); }
+orient::Quat<double> QuaternionView::q2() const { return about(axis2, deg2); }
+
+orient::Quat<double> QuaternionView::partial(const orient::Quat<double>& a, const orient::Quat<double>& b, double s) {
+  const orient::Quat<double> id{1, 0, 0, 0};
+  if (s <= 1.0) return orient::slerp(id, a, std::clamp(s, 0.0, 1.0));
+  return orient::hamilton(orient::slerp(id, b, std::clamp(s - 1.0, 0.0, 1.0)), a);  // first a, then b: b·a
+}
+
+void QuaternionView::update(AppState& st) {
+  if (!playing) return;
+  s += st.dt / 1.5;  // 1.5 s per rotation
+  if (s > 2.0 + kRest / 1.5) s = 0.0;
+}
+
+bool QuaternionView::key(AppState& /*st*/, int k, bool /*shift*/) {
+  if (k == GLFW_KEY_SPACE) {
+    playing = !playing;
+    return true;
+  }
+  if (k == GLFW_KEY_HOME) {
+    s = 0.0;
+    return true;
+  }
+  return false;
+}
+
+void QuaternionView::panel(AppState& st) {
+  ui::heading("Quaternion composition");
+  ui::explain("First q₁, then q₂ is the product q₂q₁ (right to left). Top left applies q₁ then q₂; top "
+              "right q₂ then q₁ — order matters. The ghost in each is the rotation applied first.");
+  for (int k = 0; k < 2; ++k) {
+    ImGui::PushID(k);
+    int& axis = k == 0 ? axis1 : axis2;
+    double& deg = k == 0 ? deg1 : deg2;
+    ImGui::TextColored(k == 0 ? ImVec4(kFirst.r, kFirst.g, kFirst.b, 1) : ImVec4(kSecond.r, kSecond.g, kSecond.b, 1),
+                       "q%s", k == 0 ? "₁" : "₂");
+    ImGui::SameLine();
+    for (int a = 0; a < 3; ++a) {
+      ImGui::SameLine();
+      ImGui::RadioButton(kAxisNames[a], &axis, a);
+    }
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
+    static const double kMin = -180, kMax = 180;
+    ImGui::SliderScalar("##deg", ImGuiDataType_Double, &deg, &kMin, &kMax, "%.0f°");
+    ImGui::PopID();
+  }
+  const orient::Quat<double> a = q1(), b = q2(), ba = orient::hamilton(b, a), ab = orient::hamilton(a, b);
+  ImGui::PushFont(st.fonts.numbers);
+  quat_text("q₁   ", a);
+  quat_text("q₂   ", b);
+  quat_text("q₂q₁ ", ba);
+  quat_text("q₁q₂ ", ab);
+  ImGui::PopFont();
+  ui::formula(st.fonts.numbers, "q₂q₁ = (w₁w₂ − v₁·v₂, w₁v₂ + w₂v₁ + v₂×v₁)");
+  const orient::OpCounts c = orient::counted_costs()[3].compose;
+  ImGui::Text("counted: %lld multiplications, %lld additions", c.mul, c.add);
+  const double differ = orient::angle_between(ba, ab) / kDeg;
+  ImGui::TextColored(differ > 0.01 ? ui::kWarn : ui::kMuted, "q₂q₁ and q₁q₂ differ by %.1f°", differ);
+
+  ui::heading("Negation and inverse");
+  quat_text("q₂q₁ ", ba);
+  quat_text("−q₂q₁", orient::negate(ba));
+  ui::explain("Bottom left: q and −q are the same rotation — θ about r, or 360° − θ about −r (the two arcs).");
+  const orient::Quat<double> inv = orient::conjugate(ba), prod = orient::hamilton(ba, inv);
+  quat_text("q⁻¹  ", inv);
+  quat_text("q q⁻¹", prod);
+  ui::explain("For a unit quaternion q⁻¹ = (w, −v): negate the axis. Inverting is free.");
+
+  ui::heading("Rotating a vector: v' = q v q⁻¹");
+  float vf[3] = {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.7f);
+  if (ImGui::DragFloat3("v", vf, 0.01f, -2.0f, 2.0f, "%.2f")) v = glm::dvec3(vf[0], vf[1], vf[2]);
+  const orient::Quat<double> qv{0.0, v.x, v.y, v.z};
+  const orient::Quat<double> step1 = orient::hamilton(ba, qv), step2 = orient::hamilton(step1, inv);
+  ImGui::PushFont(st.fonts.numbers);
+  quat_text("v     ", qv);
+  quat_text("q v   ", step1);
+  quat_text("q v q⁻¹", step2);
+  const orient::Mat3<double> R = orient::matrix_from_quat(ba);
+  const glm::dvec3 rv = glm::dmat3(R) * v;
+  ImGui::Text("R =  %+.3f %+.3f %+.3f\n     %+.3f %+.3f %+.3f\n     %+.3f %+.3f %+.3f", R[0][0], R[1][0], R[2][0],
+              R[0][1], R[1][1], R[2][1], R[0][2], R[1][2], R[2][2]);
+  ImGui::Text("R v = (%+.3f, %+.3f, %+.3f)", rv.x, rv.y, rv.z);
+  ImGui::PopFont();
+  ui::explain("The scalar part of q v q⁻¹ is 0 and its vector part is R v, R from the slide's formula "
+              "(1 − 2y² − 2z², 2xy − 2wz, …). Bottom right: v (green) and v' = q v q⁻¹.");
+  if (ImGui::Button(playing ? "pause  (Space)" : "play  (Space)")) playing = !playing;
+}
+
+std::vector<Tile> QuaternionView::tiles(const AppState& st, int width, int height) const {
+  const orient::Quat<double> a = q1(), b = q2(), ba = orient::hamilton(b, a);
+  std::vector<Tile> out(4);
+  // 1 and 2: the two orders, animated; the ghost shows the first rotation alone.
+  const orient::Quat<double> firsts[2] = {a, b}, seconds[2] = {b, a};
+  for (int k = 0; k < 2; ++k) {
+    Tile& t = out[static_cast<std::size_t>(k)];
+    t.frame = tile_frame(st, width, height);
+    t.frame.body = glm::dmat3(orient::matrix_from_quat(partial(firsts[k], seconds[k], s)));
+    t.frame.ghosts.push_back({glm::dmat3(orient::matrix_from_quat(firsts[k])), glm::vec3(k == 0 ? kFirst : kSecond), 0.25f});
+    t.label = k == 0 ? "q₂q₁: first q₁, then q₂" : "q₁q₂: first q₂, then q₁";
+    t.color = k == 0 ? kFirst : kSecond;
+    const orient::Quat<double> final = orient::hamilton(seconds[k], firsts[k]);
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "= (%+.2f, %+.2f, %+.2f, %+.2f)", final.w, final.x, final.y, final.z);
+    t.note = buf;
+  }
+  // 3: q and −q — one orientation, two arcs of the nose: θ about r and 360° − θ about −r.
+  {
+    Tile& t = out[2];
+    t.frame = tile_frame(st, width, height);
+    t.frame.body = glm::dmat3(orient::matrix_from_quat(ba));
+    const glm::dvec3 nose{1.12, 0, 0};
+    t.frame.trails.push_back({kSecond, arc(ba, true, nose), 5.0f});
+    t.frame.trails.push_back({kNeg, arc(orient::negate(ba), false, nose), 5.0f});
+    const orient::AxisAngle<double> aa = orient::axis_angle_from_quat(ba);
+    t.label = "q and −q: the same rotation";
+    t.color = kNeg;
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "blue %.0f° about r, purple %.0f° about −r", aa.angle / kDeg, 360.0 - aa.angle / kDeg);
+    t.note = buf;
+  }
+  // 4: v and v' = q v q⁻¹, and v's path as q turns it.
+  {
+    Tile& t = out[3];
+    t.frame = tile_frame(st, width, height);
+    t.frame.body = glm::dmat3(orient::matrix_from_quat(ba));
+    t.frame.body_axes = false;
+    const glm::dvec3 vr = orient::rotate(ba, orient::Vec3<double>(v));
+    t.frame.trails.push_back({kVec, {glm::dvec3(0.0), 1.5 * v}, 7.0f});
+    t.frame.trails.push_back({kFirst, {glm::dvec3(0.0), 1.5 * vr}, 7.0f});
+    t.frame.trails.push_back({glm::vec4(0.3f, 0.3f, 0.35f, 0.6f), arc(ba, true, 1.5 * v), 3.0f});
+    t.label = "v' = q v q⁻¹";
+    t.color = kVec;
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "v (%.2f, %.2f, %.2f) green → v' (%.2f, %.2f, %.2f) orange", v.x, v.y, v.z, vr.x, vr.y, vr.z);
+    t.note = buf;
+  }
+  lay_out(out, width, height);
+  return out;
+}
+
+void QuaternionView::state(nlohmann::json& out) const {
+  const orient::Quat<double> a = q1(), b = q2(), ba = orient::hamilton(b, a), ab = orient::hamilton(a, b);
+  out["q2q1"] = {ba.w, ba.x, ba.y, ba.z};
+  out["q1q2"] = {ab.w, ab.x, ab.y, ab.z};
+  out["order_difference_deg"] = orient::angle_between(ba, ab) / kDeg;
+}
+
+}  // namespace app::lecture

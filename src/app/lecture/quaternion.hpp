@@ -1,0 +1,34 @@
+#pragma once
+// The quaternion slides (issue 5 §4): "Quaternion Composition" (order matters: q₂q₁ beside q₁q₂),
+// "Quaternion Negation" (q and −q: the same rotation, reached the short and the long way),
+// "Quaternion Inverse" (q⁻¹ = (w, −v)), "Rotating Vectors with Quaternions" (v' = q v q⁻¹ step by
+// step) and "Quaternion to Rotational Matrix" (the formula with live numbers).
+#include "app/lecture/view.hpp"
+#include "orient/types.hpp"
+
+namespace app::lecture {
+
+class QuaternionView : public View {
+ public:
+  const char* id() const override { return "quaternion"; }
+  const char* title() const override { return "Quaternion algebra"; }
+  void update(AppState& st) override;
+  void panel(AppState& st) override;
+  bool key(AppState& st, int key, bool shift) override;
+  std::vector<Tile> tiles(const AppState& st, int width, int height) const override;
+  void state(nlohmann::json& out) const override;
+
+  // The two rotations (axis 0/1/2 = x/y/z, angle in degrees) and the vector to rotate.
+  int axis1 = 0, axis2 = 2;
+  double deg1 = 90, deg2 = 90;
+  glm::dvec3 v{1.0, 0.0, 0.0};
+  double s = 0.0;  // animation: 0 → 1 the first rotation, 1 → 2 the second, then a rest
+  bool playing = true;
+
+  orient::Quat<double> q1() const;
+  orient::Quat<double> q2() const;
+  // The body after s of the sequence "first a, then b".
+  static orient::Quat<double> partial(const orient::Quat<double>& a, const orient::Quat<double>& b, double s);
+};
+
+}  // namespace app::lecture
