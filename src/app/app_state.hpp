@@ -29,6 +29,9 @@ namespace render {
 class Renderer;
 class Mesh;
 }  // namespace render
+namespace app::lecture {
+struct ViewHost;  // the lecture views and lecture mode (lecture/host.hpp)
+}
 
 namespace app {
 
@@ -133,6 +136,8 @@ struct AppState {
     bool ctrl = false, shift = false;
   };
   std::vector<KeyPress> key_presses;
+
+  std::shared_ptr<lecture::ViewHost> lecture_host;  // the lecture views, created on first use (lecture/host.hpp)
 
   FrameStats stats;
   long frame = 0;

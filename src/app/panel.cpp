@@ -8,6 +8,7 @@
 #include "app/app.hpp"
 #include "app/panel_widgets.hpp"
 #include "app/panels.hpp"
+#include "app/lecture/host.hpp"
 #include "app/views.hpp"
 #include "orient/convert.hpp"
 #include "orient/euler_sequence.hpp"
@@ -196,6 +197,11 @@ void draw_panel(AppState& st) {
   ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.0f);  // square: it must cover its whole strip
   ImGui::Begin("orientlab", nullptr, flags);
   ImGui::PopStyleVar();
+  if (lecture::draw_panel(st)) {  // a lecture view took the panel (lecture/host.hpp)
+    screenshot_section(st);
+    ImGui::End();
+    return;
+  }
   ImGui::PushFont(st.fonts.caption);
   ImGui::TextUnformatted("Orientation");
   ImGui::PopFont();

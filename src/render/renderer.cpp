@@ -79,10 +79,10 @@ struct Renderer::Impl {
   Program line_program{embedded_shader("line.vert.glsl"), embedded_shader("line.geom.glsl"),
                        embedded_shader("line.frag.glsl")};
   Mesh airplane{builtin_airplane()};
-  Mesh torus{shapes::torus(0.016f)};
+  Mesh torus{shapes::torus(0.016f, 64, 8)};  // llvmpipe shades vertices on the calling thread: keep it lean
   Mesh cylinder{shapes::cylinder()};
   Mesh cone{shapes::cone()};
-  Mesh sphere{shapes::sphere()};
+  Mesh sphere{shapes::sphere(8, 14)};
   LineBatch lines;
   RenderTarget target;
   View view{};
@@ -104,6 +104,7 @@ struct Renderer::Impl {
     mesh_program.set("u_mirrored", mirrored ? 1 : 0);
     mesh_program.set("u_tint", tint);
     mesh_program.set("u_tint_amount", tint_amount);
+    mesh_program.set("u_ghost", tint.a < 1.0f ? 1 : 0);
     mesh.draw();
   }
 
@@ -260,11 +261,15 @@ void Renderer::draw_scene(const FrameDesc& f) {
 void Renderer::end_frame() { impl_->target.resolve(); }
 
 void Renderer::present(GLuint framebuffer, int width, int height) const {
+  present(framebuffer, 0, 0, width, height);
+}
+
+void Renderer::present(GLuint framebuffer, int x, int y, int width, int height) const {
   const RenderTarget& t = impl_->target;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, t.resolved_framebuffer());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
   const GLenum filter = (width == t.width() && height == t.height()) ? GL_NEAREST : GL_LINEAR;
-  glBlitFramebuffer(0, 0, t.width(), t.height(), 0, 0, width, height, GL_COLOR_BUFFER_BIT, filter);
+  glBlitFramebuffer(0, 0, t.width(), t.height(), x, y, x + width, y + height, GL_COLOR_BUFFER_BIT, filter);
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
 }
 
