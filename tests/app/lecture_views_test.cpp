@@ -12,6 +12,7 @@
 #include <GLFW/glfw3.h>
 
 #include "app/app.hpp"
+#include "app/lecture/comparison.hpp"
 #include "app/lecture/host.hpp"
 #include "app/lecture/integration.hpp"
 #include "app/lecture/integration_model.hpp"
@@ -240,6 +241,32 @@ TEST(Views, SelectorKeysAndStateDump) {
   EXPECT_TRUE(gv.race.reorthonormalize);
   for (std::size_t k = 0; k < view_ids().size(); ++k) handle_key(st, GLFW_KEY_V, false);  // a full cycle
   EXPECT_STREQ(host(st).current()->id(), "integration");
+}
+
+}  // namespace
+}  // namespace app::lecture
+
+namespace app::lecture {
+namespace {
+
+TEST(ComparisonView, ShowsCompareOwnFiguresMeasuredInTheBackground) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  ASSERT_TRUE(select_view(st, "comparison"));
+  auto& v = static_cast<ComparisonView&>(*host(st).current());
+  gui.frame(st);  // draws "measuring…" without blocking
+  v.wait();
+  ASSERT_TRUE(v.ready());
+  gui.frame(st);
+  const cli::Comparison& c = *v.result();
+  ASSERT_EQ(c.reps.size(), 4u);
+  EXPECT_EQ(c.reps[3].numbers, 4);
+  EXPECT_EQ(c.reps[3].compose.counted.mul, 16);  // the slide's 16 multiplications, 12 additions
+  EXPECT_EQ(c.reps[3].compose.counted.add, 12);
+  nlohmann::json j;
+  state(st, j);
+  EXPECT_EQ(j["view_state"]["reps"]["quat"]["compose_mul"], 16);
+  EXPECT_EQ(v.tiles(st, 810, 720).size(), 4u);
 }
 
 }  // namespace

@@ -127,6 +127,10 @@ const std::vector<Slide>& slides() {
          integration(st).race.normalize = integration(st).race.reorthonormalize = true;
          integration(st).steps_per_second = 40;
        }},
+      {"Comparisons of these representations", "comparison",
+       "The criteria measured on this machine: storage, cost, interpolation, integration",
+       "Counted operations and measured ns, as `orientlab compare`; shorter bars are better",
+       [](AppState& st) { explore(st, Rep::Quaternion, kPose); }},
   };
   return s;
 }

@@ -1,4 +1,5 @@
 // Every lecture view, in the selector's order. Adding a view: its files in this folder, one line here.
+#include "app/lecture/comparison.hpp"
 #include "app/lecture/integration.hpp"
 #include "app/lecture/interpolation.hpp"
 #include "app/lecture/quaternion.hpp"
@@ -11,6 +12,7 @@ std::vector<std::unique_ptr<View>> make_views() {
   v.push_back(std::make_unique<InterpolationView>());
   v.push_back(std::make_unique<IntegrationView>());
   v.push_back(std::make_unique<QuaternionView>());
+  v.push_back(std::make_unique<ComparisonView>());
   return v;
 }
 

@@ -1,0 +1,184 @@
+// The comparison view: the compare table with bars, and the four formats side by side.
+#include "app/lecture/comparison.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+
+#include <imgui.h>
+#include <nlohmann/json.hpp>
+
+#include "app/app.hpp"
+#include "app/panel_widgets.hpp"
+#include "orient/axis_angle.hpp"
+#include "orient/convert.hpp"
+#include "orient/euler.hpp"
+#include "orient/quat_matrix.hpp"
+
+namespace app::lecture {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+constexpr glm::vec4 kRepColor[4] = {{0.85f, 0.33f, 0.10f, 1.0f}, {0.15f, 0.55f, 0.20f, 1.0f},
+                                    {0.55f, 0.20f, 0.70f, 1.0f}, {0.10f, 0.35f, 0.85f, 1.0f}};
+
+// One criterion: a value per representation (absent: "—"), how to print it; smaller is better.
+struct Row {
+  const char* name;
+  std::function<std::optional<double>(const cli::RepresentationFigures&)> value;
+  const char* format;
+};
+
+const std::vector<Row>& rows() {
+  static const std::vector<Row> r{
+      {"numbers", [](const cli::RepresentationFigures& f) { return std::optional<double>(f.numbers); }, "%.0f"},
+      {"compose ops",
+       [](const cli::RepresentationFigures& f) {
+         return std::optional<double>(static_cast<double>(f.compose.counted.mul + f.compose.counted.add));
+       },
+       "%.0f"},
+      {"compose ns", [](const cli::RepresentationFigures& f) { return std::optional<double>(f.compose.ns); }, "%.1f"},
+      {"rotate ops",
+       [](const cli::RepresentationFigures& f) {
+         return std::optional<double>(static_cast<double>(f.rotate.counted.mul + f.rotate.counted.add));
+       },
+       "%.0f"},
+      {"rotate ns", [](const cli::RepresentationFigures& f) { return std::optional<double>(f.rotate.ns); }, "%.1f"},
+      {"→ matrix ops",
+       [](const cli::RepresentationFigures& f) {
+         return std::optional<double>(static_cast<double>(f.to_matrix.mul + f.to_matrix.add));
+       },
+       "%.0f"},
+      {"interp. dev. %",
+       [](const cli::RepresentationFigures& f) {
+         return f.interpolation.speed_deviation ? std::optional<double>(*f.interpolation.speed_deviation * 100.0)
+                                                : std::nullopt;
+       },
+       "%.1f"},
+      {"integr. error °",
+       [](const cli::RepresentationFigures& f) {
+         return f.integration.angle_error ? std::optional<double>(*f.integration.angle_error * kRadToDeg) : std::nullopt;
+       },
+       "%.3g"},
+      {"integr. drift",
+       [](const cli::RepresentationFigures& f) { return f.integration.drift; }, "%.2g"},
+  };
+  return r;
+}
+
+}  // namespace
+
+void ComparisonView::measure() {
+  if (pending_.valid()) return;
+  pending_ = std::async(std::launch::async, [] { return cli::measure_comparison(0.2); });
+}
+
+void ComparisonView::wait() {
+  if (pending_.valid()) result_ = std::make_shared<const cli::Comparison>(pending_.get());
+}
+
+void ComparisonView::enter(AppState& /*st*/) {
+  if (!result_) measure();
+}
+
+void ComparisonView::update(AppState& /*st*/) {
+  if (pending_.valid() && pending_.wait_for(std::chrono::seconds(0)) == std::future_status::ready)
+    result_ = std::make_shared<const cli::Comparison>(pending_.get());
+}
+
+void ComparisonView::panel(AppState& st) {
+  ui::heading("Comparing the four formats");
+  ui::explain("The lecture's criteria, measured now on this machine by the same code as `orientlab compare`: "
+              "operations counted by running the library on a counting scalar, times from a timing loop. "
+              "Each bar is scaled to its row's largest value — shorter is better. ops = multiplications + "
+              "additions; dev. = max |speed/mean − 1|; error = angle from the exact spin.");
+  if (!result_) {
+    ImGui::TextColored(ui::kWarn, "measuring on this machine…");
+    return;
+  }
+  const cli::Comparison& c = *result_;
+  const int n = static_cast<int>(c.reps.size());
+  if (ImGui::BeginTable("compare", n + 1, ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_SizingStretchProp)) {
+    ImGui::TableSetupColumn("criterion", ImGuiTableColumnFlags_WidthStretch, 1.5f);
+    static const char* kShort[4] = {"matrix", "Euler", "axis-ang.", "quat"};  // compare's order
+    for (int i = 0; i < n; ++i)
+      ImGui::TableSetupColumn(n == 4 ? kShort[i] : c.reps[static_cast<std::size_t>(i)].title.c_str(), 0, 1.0f);
+    ImGui::TableHeadersRow();
+    for (const Row& r : rows()) {
+      double top = 0;
+      for (const auto& f : c.reps)
+        if (auto v = r.value(f)) top = std::max(top, std::abs(*v));
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(r.name);
+      for (int i = 0; i < n; ++i) {
+        ImGui::TableNextColumn();
+        const auto v = r.value(c.reps[static_cast<std::size_t>(i)]);
+        if (!v) {
+          ImGui::TextColored(ui::kMuted, "—");
+          continue;
+        }
+        // The bar behind the number: this criterion's value relative to its worst.
+        const ImVec2 p = ImGui::GetCursorScreenPos();
+        const float w = ImGui::GetContentRegionAvail().x, h = ImGui::GetTextLineHeight();
+        const float frac = top > 0 ? static_cast<float>(std::abs(*v) / top) : 0.0f;
+        const glm::vec4 col = kRepColor[i % 4];
+        ImGui::GetWindowDrawList()->AddRectFilled(p, ImVec2(p.x + w * frac, p.y + h),
+                                                  ImGui::ColorConvertFloat4ToU32(ImVec4(col.r, col.g, col.b, 0.30f)));
+        ImGui::Text(r.format, *v);
+      }
+    }
+    ImGui::EndTable();
+  }
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "Interpolation: %.0f° between the keys, %d samples (quaternion: SLERP). Integration: ω = (%.1f, %.1f, %.1f) "
+                "rad/s, %d steps of %.2f s, not renormalized. Timing loops: %.2f s.",
+                c.setup.interpolate_angle * kRadToDeg, c.setup.speed_samples, c.setup.omega[0], c.setup.omega[1],
+                c.setup.omega[2], c.setup.steps, c.setup.dt, c.setup.timing_seconds);
+  ui::explain(buf);
+  if (ImGui::Button("measure again")) measure();
+  (void)st;
+}
+
+std::vector<Tile> ComparisonView::tiles(const AppState& st, int width, int height) const {
+  // The same orientation in the four formats, each with its stored numbers.
+  const orient::Quat<double> q = st.rep.rotation();
+  const orient::Mat3<double> m = orient::matrix_from_quat(q);
+  const orient::Euler<double> e = orient::euler_from_quat(q, orient::EulerSequence{}).euler;
+  const orient::AxisAngle<double> a = orient::axis_angle_from_quat(q);
+  const char* names[4] = {"matrix: 9 numbers", "Euler ZYX: 3 numbers", "axis-angle: 3 + 1 numbers", "quaternion: 4 numbers"};
+  char notes[4][160];
+  std::snprintf(notes[0], sizeof notes[0], "u (%+.2f %+.2f %+.2f)  v (%+.2f %+.2f %+.2f)  w …", m[0][0], m[0][1], m[0][2],
+                m[1][0], m[1][1], m[1][2]);
+  std::snprintf(notes[1], sizeof notes[1], "(%.1f°, %.1f°, %.1f°)", e.angles[0] * kRadToDeg, e.angles[1] * kRadToDeg,
+                e.angles[2] * kRadToDeg);
+  std::snprintf(notes[2], sizeof notes[2], "r (%+.2f %+.2f %+.2f)  θ %.1f°", a.axis.x, a.axis.y, a.axis.z, a.angle * kRadToDeg);
+  std::snprintf(notes[3], sizeof notes[3], "(%+.3f, %+.3f, %+.3f, %+.3f)", q.w, q.x, q.y, q.z);
+  const orient::Mat3<double> bodies[4] = {m, orient::matrix_from_euler(e), orient::matrix_from_axis_angle(a), m};
+  std::vector<Tile> out(4);
+  for (int i = 0; i < 4; ++i) {
+    Tile& t = out[static_cast<std::size_t>(i)];
+    t.frame = tile_frame(st, width, height);
+    t.frame.body = glm::dmat3(bodies[i]);
+    t.label = names[i];
+    t.note = notes[i];
+    t.color = kRepColor[i];
+  }
+  lay_out(out, width, height);
+  return out;
+}
+
+void ComparisonView::state(nlohmann::json& out) const {
+  out["measured"] = result_ != nullptr;
+  if (!result_) return;
+  for (const auto& f : result_->reps)
+    out["reps"][f.key] = {{"numbers", f.numbers},
+                          {"compose_mul", f.compose.counted.mul},
+                          {"compose_add", f.compose.counted.add},
+                          {"compose_ns", f.compose.ns}};
+}
+
+}  // namespace app::lecture

@@ -1,0 +1,34 @@
+#pragma once
+// The comparison view (issue 5 §3; slide "Criteria for Orientation Formats"): the table of
+// `orientlab compare`, measured live on this machine by the calculator's own code
+// (cli/compare_measure.hpp — not measured a second way here), each cell with a bar scaled to its
+// criterion's worst value. Measuring takes ~0.3 s, so it runs in the background.
+#include <future>
+#include <memory>
+
+#include "app/lecture/view.hpp"
+#include "cli/compare_measure.hpp"
+
+namespace app::lecture {
+
+class ComparisonView : public View {
+ public:
+  const char* id() const override { return "comparison"; }
+  const char* title() const override { return "Comparison table"; }
+  void enter(AppState& st) override;
+  void update(AppState& st) override;
+  void panel(AppState& st) override;
+  std::vector<Tile> tiles(const AppState& st, int width, int height) const override;
+  void state(nlohmann::json& out) const override;
+
+  void measure();                        // starts a measurement (if none is running)
+  bool ready() const { return result_ != nullptr; }
+  void wait();                           // blocks until the running measurement is done (tests)
+  const cli::Comparison* result() const { return result_.get(); }
+
+ private:
+  std::future<cli::Comparison> pending_;
+  std::shared_ptr<const cli::Comparison> result_;
+};
+
+}  // namespace app::lecture
