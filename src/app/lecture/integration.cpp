@@ -61,7 +61,11 @@ void IntegrationView::update(AppState& st) {
     trail_[i].push_back(tips[i]);
     if (trail_[i].size() > kTrail) trail_[i].pop_front();
   }
-  if (race.time() >= max_time) apply_preset(st, preset);
+  // Bounded: restart once the unnormalized matrix has grown to ~2× (the airplane would leave its tile).
+  if (race.time() >= max_time || race.last().matrix_drift > 3.0f) {
+    race.reset();  // the same settings (an edited ω or h is kept)
+    for (auto& t : trail_) t.clear();
+  }
 }
 
 bool IntegrationView::key(AppState& st, int k, bool /*shift*/) {

@@ -23,7 +23,7 @@ class IntegrationView : public View {
   IntegrationRace race;
   bool playing = true;
   double steps_per_second = 50.0;  // simulation steps of h per wall-clock second
-  double max_time = 60.0;          // simulated seconds before it restarts by itself
+  double max_time = 120.0;         // simulated seconds before it restarts by itself (or ‖RᵀR − I‖ > 3)
   int preset = 0;
 
  private:

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Regenerates screenshots/lecture-*.png, the README's pictures of the lecture views, under a virtual
+# display (Xvfb): each is a lecture-mode slide (its view, settings and caption) after a few seconds of
+# animation, written by the window itself (--screenshot-on-quit, the scene state embedded).
+# Usage: scripts/lecture-screenshots.sh   (builds the release preset first if build/orientlab is missing)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+[ -x build/orientlab ] || scripts/build.sh release
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+# name:slide:frames — slide numbers as in README "Lecture views and lecture mode".
+for shot in interpolation:17:40 matrix-lerp:16:20 negation:11:120 composition:12:70 \
+            integration:20:120 integration-lock:21:200 comparison:22:60; do
+  IFS=: read -r name slide frames <<<"$shot"
+  xvfb-run -a -s '-screen 0 1280x720x24' build/orientlab --no-settings --slide "$slide" \
+    --quit-after-frames "$frames" --screenshot-on-quit "$work/$name.png"
+  mv "$work/$name.png" "screenshots/lecture-$name.png"
+  echo "screenshots/lecture-$name.png"
+done

@@ -1,0 +1,83 @@
+#!/usr/bin/python3
+"""The lecture views in the real window under Xvfb (issue 5 §6), driven with xdotool.
+
+`lecture_window_test.py NAME --orientlab BIN` re-runs itself inside `xvfb-run -a`, starts the
+window, sends real keys and checks the state it prints at exit (--print-state-on-quit).
+  pagedown       PageDown x3 from the start: lecture mode on, slide 3, its view; PageUp back one.
+  interpolation  --view interpolation: SLERP's measured speed is flat within 1 %, NLERP's is not;
+                 Space pauses; V switches to the next view.
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+XVFB = ["xvfb-run", "-a", "-s", "-screen 0 1280x720x24"]
+
+
+def check(cond, msg):
+    if not cond:
+        print("FAIL:", msg)
+        sys.exit(1)
+    print("ok:", msg)
+
+
+def run_window(binary, workdir, args, keys):
+    env = dict(os.environ, XDG_CONFIG_HOME=os.path.join(workdir, "config"))
+    with open(os.path.join(workdir, "out.txt"), "w+") as out, open(os.path.join(workdir, "err.txt"), "w+") as err:
+        proc = subprocess.Popen([binary, "--no-settings", "--print-state-on-quit", *args], cwd=workdir, env=env,
+                                stdout=out, stderr=err)
+        subprocess.run(["xdotool", "search", "--sync", "--name", "orientlab"], check=True,
+                       stdout=subprocess.DEVNULL, timeout=20)
+        time.sleep(1.0)
+        for k in keys:
+            subprocess.run(["xdotool", "key", k], check=True)
+            time.sleep(0.4)
+        subprocess.run(["xdotool", "keydown", "ctrl", "key", "q", "keyup", "ctrl"], check=True)
+        code = proc.wait(timeout=30)
+        out.seek(0)
+        err.seek(0)
+        check(code == 0, f"window exits 0 (stderr: {err.read().strip()})")
+        return json.loads(out.read())
+
+
+def test_pagedown(binary, workdir):
+    s = run_window(binary, workdir, [], ["Next", "Next", "Next", "Next", "Prior"])
+    check(s["lecture"]["on"], "PageDown turns lecture mode on")
+    check(s["lecture"]["slide"] == 3, f"4 × PageDown, 1 × PageUp → slide 3 (got {s['lecture']['slide']})")
+    check(s["lecture"]["title"] == "Rotation Matrices", "slide 3 is the lecture's third slide")
+    check(s["rep"] == "matrix", "the slide stores the orientation as a matrix")
+
+
+def test_interpolation(binary, workdir):
+    s = run_window(binary, workdir, ["--view", "interpolation"], ["space"])
+    v = s["view_state"]
+    check(s["view"] == "interpolation", "--view interpolation opens the view")
+    check(v["speed"]["SLERP"]["max_deviation"] < 0.01, "SLERP's angular speed is flat within 1 %")
+    check(v["speed"]["NLERP"]["max_deviation"] > 0.01, "NLERP's is not")
+    check(not v["playing"], "Space pauses")
+    s = run_window(binary, workdir, ["--view", "interpolation"], ["v"])
+    check(s["view"] == "integration", "V switches to the next view")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("name", choices=["pagedown", "interpolation"])
+    ap.add_argument("--orientlab", required=True)
+    ap.add_argument("--inside", action="store_true")
+    a = ap.parse_args()
+    if not a.inside:
+        for tool in ("xvfb-run", "xdotool"):
+            if subprocess.run(["which", tool], stdout=subprocess.DEVNULL).returncode != 0:
+                print(f"skip: {tool} not installed")
+                sys.exit(77)
+        sys.exit(subprocess.run([*XVFB, sys.executable, __file__, a.name, "--orientlab", a.orientlab, "--inside"]).returncode)
+    with tempfile.TemporaryDirectory() as d:
+        {"pagedown": test_pagedown, "interpolation": test_interpolation}[a.name](os.path.abspath(a.orientlab), d)
+
+
+if __name__ == "__main__":
+    main()
