@@ -3,6 +3,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -47,7 +48,10 @@ ShaderSource embedded_shader(std::string_view name) {
   else if (ends_with(name, ".geom.glsl")) stage = GL_GEOMETRY_SHADER;
   else if (!ends_with(name, ".frag.glsl"))
     throw ShaderError(std::string(name) + ": shader file names end in .vert.glsl, .geom.glsl or .frag.glsl");
-  return {stage, name, find_embedded(embedded::shader_files(), name)};
+  // Report it as the source file it was embedded from: "shaders/mesh.frag.glsl: compile error: ...".
+  static std::unordered_map<std::string, std::string> display_names;
+  const std::string& shown = display_names.try_emplace(std::string(name), "shaders/" + std::string(name)).first->second;
+  return {stage, shown, find_embedded(embedded::shader_files(), name)};
 }
 
 Shader::Shader(const ShaderSource& source) : id_(glCreateShader(source.stage)) {

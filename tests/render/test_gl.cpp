@@ -89,6 +89,11 @@ TEST(Shader, LinkErrorNamesTheFiles) {
   }
 }
 
+TEST(Shader, EmbeddedShadersAreNamedByTheirSourceFile) {
+  EXPECT_EQ(render::embedded_shader("mesh.frag.glsl").name, "shaders/mesh.frag.glsl");
+  EXPECT_EQ(render::embedded_shader("line.geom.glsl").stage, static_cast<GLenum>(GL_GEOMETRY_SHADER));
+}
+
 TEST(Shader, EmbeddedShadersAllCompile) {
   offscreen();
   EXPECT_NO_THROW(render::Program({render::embedded_shader("mesh.vert.glsl"),
