@@ -5,7 +5,7 @@
 window, sends real keys and checks the state it prints at exit (--print-state-on-quit).
   pagedown       PageDown x3 from the start: lecture mode on, slide 3, its view; PageUp back one.
   interpolation  --view interpolation: SLERP's measured speed is flat within 1 %, NLERP's is not;
-                 Space pauses; V switches to the next view.
+                 Space pauses; V switches to the next view; a drag turns key B.
 """
 import argparse
 import json
@@ -25,6 +25,15 @@ def check(cond, msg):
     print("ok:", msg)
 
 
+def drag(x0, y0, dx, steps=10):
+    subprocess.run(["xdotool", "mousemove", str(x0), str(y0), "mousedown", "1"], check=True)
+    for i in range(1, steps + 1):
+        subprocess.run(["xdotool", "mousemove", str(x0 + i * dx // steps), str(y0)], check=True)
+        time.sleep(0.05)
+    subprocess.run(["xdotool", "mouseup", "1"], check=True)
+    time.sleep(0.4)
+
+
 def run_window(binary, workdir, args, keys):
     env = dict(os.environ, XDG_CONFIG_HOME=os.path.join(workdir, "config"))
     with open(os.path.join(workdir, "out.txt"), "w+") as out, open(os.path.join(workdir, "err.txt"), "w+") as err:
@@ -34,8 +43,11 @@ def run_window(binary, workdir, args, keys):
                        stdout=subprocess.DEVNULL, timeout=20)
         time.sleep(1.0)
         for k in keys:
-            subprocess.run(["xdotool", "key", k], check=True)
-            time.sleep(0.4)
+            if callable(k):
+                k()
+            else:
+                subprocess.run(["xdotool", "key", k], check=True)
+                time.sleep(0.4)
         subprocess.run(["xdotool", "keydown", "ctrl", "key", "q", "keyup", "ctrl"], check=True)
         code = proc.wait(timeout=30)
         out.seek(0)
@@ -61,6 +73,13 @@ def test_interpolation(binary, workdir):
     check(not v["playing"], "Space pauses")
     s = run_window(binary, workdir, ["--view", "interpolation"], ["v"])
     check(s["view"] == "integration", "V switches to the next view")
+    # A drag in the 3D view turns key B (the default), starting from the preset's B.
+    preset_b = v["keys"]["b"]
+    s = run_window(binary, workdir, ["--view", "interpolation"], [lambda: drag(400, 360, 120)])
+    b = s["view_state"]["keys"]["b"]
+    dot = abs(sum(x * y for x, y in zip(b, preset_b)))
+    check(dot < 0.99, f"dragging turns key B (|q_B·q_B'| = {dot:.3f})")
+    check(s["view_state"]["keys"]["a"] == v["keys"]["a"], "key A stays")
 
 
 def main():

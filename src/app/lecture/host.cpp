@@ -167,7 +167,7 @@ void draw_overlay(AppState& st) {
     const float y2 = vh - fs * 3.9f, y1 = y2 - caption->FontSize * 1.35f;
     char head[200];
     std::snprintf(head, sizeof head, "%d/%d  %s", h.lecture.slide + 1, static_cast<int>(slides().size()), s.caption1);
-    boxed(dl, caption, caption->FontSize * 0.9f, ImVec2(vw / 2, y1), head, IM_COL32(255, 255, 255, 255),
+    boxed(dl, caption, caption->FontSize * 0.8f, ImVec2(vw / 2, y1), head, IM_COL32(255, 255, 255, 255),
           u32(glm::vec4(0.10f, 0.32f, 0.75f, 0.94f)), true);
     boxed(dl, text, fs, ImVec2(vw / 2, y2), s.caption2, IM_COL32(25, 25, 30, 255), IM_COL32(255, 255, 255, 225), true);
   }
