@@ -55,7 +55,7 @@ glm::mat3 normal_matrix(const glm::dmat3& m) {
   return glm::mat3(cof * ((det < 0.0 ? -1.0 : 1.0) / largest));
 }
 
-void add_label(LineBatch& batch, char letter, glm::vec3 anchor, float size_px, glm::vec4 color) {
+void add_label(LineBatch& batch, char letter, glm::vec3 anchor, float size_px, glm::vec4 color, glm::vec2 offset_px) {
   // Strokes in a unit box, x to the right, y up, centred at (0.5, 0.5).
   using P = glm::vec2;
   static const P kX[] = {{0, 0}, {1, 1}, {0, 1}, {1, 0}};
@@ -73,8 +73,8 @@ void add_label(LineBatch& batch, char letter, glm::vec3 anchor, float size_px, g
   }
   const float width = 0.72f * size_px;
   for (int k = 0; k + 1 < count; k += 2) {
-    const P a = (strokes[k] - P(0.5f)) * P(width, size_px);
-    const P b = (strokes[k + 1] - P(0.5f)) * P(width, size_px);
+    const P a = (strokes[k] - P(0.5f)) * P(width, size_px) + offset_px;
+    const P b = (strokes[k + 1] - P(0.5f)) * P(width, size_px) + offset_px;
     batch.segment({anchor, a, color}, {anchor, b, color});
   }
 }

@@ -38,8 +38,9 @@ bool rings_coplanar(const std::array<RingPose, 3>& poses, double tolerance_rad =
 glm::mat3 normal_matrix(const glm::dmat3& m);
 
 // Stroke glyphs for the axis labels 'X', 'Y', 'Z' (and lowercase 'x', 'y', 'z', drawn smaller
-// by the caller): segments centred on `anchor` (a world point), size_px tall on screen.
-void add_label(LineBatch& batch, char letter, glm::vec3 anchor, float size_px, glm::vec4 color);
+// by the caller): segments centred `offset_px` pixels from `anchor` (a world point), size_px tall.
+void add_label(LineBatch& batch, char letter, glm::vec3 anchor, float size_px, glm::vec4 color,
+               glm::vec2 offset_px = glm::vec2(0.0f));
 
 // A square grid of lines in the plane z = height, from -half_extent to +half_extent, every `step`,
 // fading out towards its edge; every `major`-th line is stronger.

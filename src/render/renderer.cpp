@@ -237,17 +237,18 @@ void Renderer::draw_scene(const FrameDesc& f) {
   if (f.world_axes)
     for (int a = 0; a < 3; ++a) {
       glm::vec3 tip(0.0f);
-      tip[a] = kWorldAxisLength + 0.17f;
+      tip[a] = kWorldAxisLength;  // beside the tip (right of it), so a label never leaves the frame first
       overlay::add_label(r.lines, static_cast<char>('X' + a), tip, 15.0f * s,
-                         glm::vec4(world_axis_color(f.background, a), 1));
+                         glm::vec4(world_axis_color(f.background, a), 1), glm::vec2(14.0f, 6.0f) * s);
     }
   if (f.body_axes)
     for (int a = 0; a < 3; ++a) {
       const glm::vec3 column(f.body[a]);
       const float length = glm::length(column);
       if (length < 1e-6f) continue;
-      const glm::vec3 tip = column * (1.62f);
-      overlay::add_label(r.lines, static_cast<char>('x' + a), tip, 11.0f * s, glm::vec4(kAxisColor[a], 1));
+      const glm::vec3 tip = column * 1.45f;
+      overlay::add_label(r.lines, static_cast<char>('x' + a), tip, 11.0f * s, glm::vec4(kAxisColor[a], 1),
+                         glm::vec2(11.0f, 5.0f) * s);
     }
   r.lines.draw(r.line_program, 2.4f * s);
 
