@@ -37,6 +37,7 @@ add_library(orientlab_app STATIC
   lecture/plot.cpp
   lecture/quaternion.cpp
   lecture/registry.cpp
+  lecture/rotation_between.cpp
   lecture/tiles.cpp
   views.cpp
   window_main.cpp)

@@ -18,6 +18,7 @@
 #include "app/lecture/integration_model.hpp"
 #include "app/lecture/interpolation.hpp"
 #include "app/lecture/interpolation_model.hpp"
+#include "app/lecture/rotation_between.hpp"
 #include "orient/quaternion.hpp"
 #include "render/mesh.hpp"
 
@@ -267,6 +268,27 @@ TEST(ComparisonView, ShowsCompareOwnFiguresMeasuredInTheBackground) {
   state(st, j);
   EXPECT_EQ(j["view_state"]["reps"]["quat"]["compose_mul"], 16);
   EXPECT_EQ(v.tiles(st, 810, 720).size(), 4u);
+}
+
+}  // namespace
+}  // namespace app::lecture
+
+namespace app::lecture {
+namespace {
+
+TEST(RotationBetweenView, TurnsVOntoWAboutTheirCrossProduct) {
+  AppState st = make_state();
+  ASSERT_TRUE(select_view(st, "v-to-w"));
+  auto& v = static_cast<RotationBetweenView&>(*host(st).current());
+  v.v = glm::dvec3(0.3, -0.2, 0.9);
+  const glm::dvec3 w = v.w_of(st);
+  const auto tiles = v.tiles(st, 810, 720);
+  ASSERT_EQ(tiles.size(), 1u);
+  const glm::dvec3 turned = tiles[0].frame.body * glm::normalize(v.v);  // the airplane's map takes v to w
+  EXPECT_LT(glm::length(turned - w), 1e-12);
+  // The axis trail is along v × w.
+  const auto& axis = tiles[0].frame.trails[2].points;
+  EXPECT_NEAR(std::abs(glm::dot(glm::normalize(axis[1]), glm::normalize(glm::cross(glm::normalize(v.v), w)))), 1.0, 1e-12);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include <glm/geometric.hpp>
+
 #include "app/app.hpp"
 #include "app/lecture/host.hpp"
 #include "app/lecture/integration.hpp"
@@ -83,6 +85,11 @@ const std::vector<Slide>& slides() {
       {"Axis-Angle Representation", "explore", "An axis r and an angle θ about it: 3 degrees of freedom",
        "Composition is not trivial: every drag goes through a conversion (see the panel)",
        [](AppState& st) { explore(st, Rep::AxisAngle, kPose); }},
+      {"Axis-angle: the rotation taking v to w", "v-to-w", "r = v × w,  θ = arccos(v · w)",
+       "Drag to move w (orange); the airplane turns by θ about r (purple)", [](AppState& st) {
+         select_rep(st, Rep::AxisAngle);
+         set_orientation(st, orient::quat_from_axis_angle(orient::AxisAngle<double>{glm::normalize(glm::dvec3(0.2, 0.3, 1.0)), 1.75}));
+       }},
       {"Quaternions", "explore", "q = w + xi + yj + zk = (w, v): a scalar and a 3D vector",
        "The orientation is stored as these four numbers; every drag is a Hamilton product",
        [](AppState& st) { explore(st, Rep::Quaternion, kPose); }},

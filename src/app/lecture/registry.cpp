@@ -3,6 +3,7 @@
 #include "app/lecture/integration.hpp"
 #include "app/lecture/interpolation.hpp"
 #include "app/lecture/quaternion.hpp"
+#include "app/lecture/rotation_between.hpp"
 #include "app/lecture/view.hpp"
 
 namespace app::lecture {
@@ -11,6 +12,7 @@ std::vector<std::unique_ptr<View>> make_views() {
   std::vector<std::unique_ptr<View>> v;
   v.push_back(std::make_unique<InterpolationView>());
   v.push_back(std::make_unique<IntegrationView>());
+  v.push_back(std::make_unique<RotationBetweenView>());
   v.push_back(std::make_unique<QuaternionView>());
   v.push_back(std::make_unique<ComparisonView>());
   return v;
