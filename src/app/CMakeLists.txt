@@ -30,6 +30,7 @@ add_library(orientlab_app STATIC
   state_dump.cpp
   ui_style.cpp
   view.cpp
+  lecture/comparison.cpp
   lecture/host.cpp
   lecture/integration.cpp
   lecture/interpolation.cpp
@@ -37,9 +38,12 @@ add_library(orientlab_app STATIC
   lecture/plot.cpp
   lecture/quaternion.cpp
   lecture/registry.cpp
+  lecture/rotation_between.cpp
   lecture/tiles.cpp
   views.cpp
   window_main.cpp)
 target_include_directories(orientlab_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(orientlab_app PUBLIC orientlab_options orientlab_app_core orientlab_imgui_backend
-  orientlab_render orientlab_render_scene orientlab_image orientlab_scene glfw nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
+  orientlab_render orientlab_render_scene orientlab_image orientlab_scene
+  orientlab_cli  # cli/compare_measure: the comparison view shows `orientlab compare`'s own figures
+  glfw nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)

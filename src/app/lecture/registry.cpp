@@ -1,7 +1,9 @@
 // Every lecture view, in the selector's order. Adding a view: its files in this folder, one line here.
+#include "app/lecture/comparison.hpp"
 #include "app/lecture/integration.hpp"
 #include "app/lecture/interpolation.hpp"
 #include "app/lecture/quaternion.hpp"
+#include "app/lecture/rotation_between.hpp"
 #include "app/lecture/view.hpp"
 
 namespace app::lecture {
@@ -10,7 +12,9 @@ std::vector<std::unique_ptr<View>> make_views() {
   std::vector<std::unique_ptr<View>> v;
   v.push_back(std::make_unique<InterpolationView>());
   v.push_back(std::make_unique<IntegrationView>());
+  v.push_back(std::make_unique<RotationBetweenView>());
   v.push_back(std::make_unique<QuaternionView>());
+  v.push_back(std::make_unique<ComparisonView>());
   return v;
 }
 
