@@ -1,0 +1,132 @@
+// orientlab render: a scene file (or the scene embedded in an orientlab PNG) to PNG, offscreen, no display.
+//   orientlab render --scene F.json --out F.png [--width W --height H] [--backend osmesa|egl] [--frames N] [--force]
+//   orientlab render --from-png SHOT.png --out AGAIN.png          (pixel-identical re-render)
+// Every PNG carries the exact scene it was rendered from (attribute "orientlab:scene"), so it can be re-rendered.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "cli/args.hpp"
+#include "cli/command.hpp"
+#include "cli/commands.hpp"
+#include "cli/scene_render.hpp"
+#include "image/image.hpp"
+#include "render/mesh_loader.hpp"
+#include "scene/json.hpp"
+#include "scene/resolve.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kSynopsis =
+    "orientlab render (--scene F.json | --from-png SHOT.png) --out F.png [--width W] [--height H] "
+    "[--backend osmesa|egl] [--frames N] [--force]";
+
+const char* const kDetails =
+    "Renders offscreen (OSMesa or EGL, no display needed) and writes a PNG through OpenImageIO: atomically\n"
+    "(a temporary file beside it, then renamed), never over an existing file unless --force.\n"
+    "The PNG carries the full scene as the text attribute \"orientlab:scene\" (see `oiiotool --info -v`),\n"
+    "so `orientlab render --from-png SHOT.png --out AGAIN.png` renders the same pixels again.\n"
+    "--frames N renders the scene's motion as N numbered PNGs, F_000.png ... : an interpolation at\n"
+    "t = 0, 1/(N-1), ..., 1, or an integration after 0, ..., steps steps (evenly spread).\n\n"
+    "Examples:\n"
+    "  orientlab render --scene tests/golden/scenes/lecture_z90.json --out z90.png\n"
+    "  orientlab render --scene tests/golden/scenes/interp_matrix_lerp_050.json --out lerp.png --frames 9\n";
+
+// F.png, frame 3 of 12 → F_003.png (at least three digits, more if N needs them).
+fs::path numbered(const fs::path& out, int i, int n) {
+  const std::size_t digits = std::max<std::size_t>(3, std::to_string(n - 1).size());
+  std::string index = std::to_string(i);
+  index.insert(0, digits - index.size(), '0');
+  fs::path p = out;
+  p.replace_filename(out.stem().string() + "_" + index + out.extension().string());
+  return p;
+}
+
+struct Options {
+  std::string scene_file, from_png, out, backend = "osmesa";
+  int width = 0, height = 0, frames = 0;
+  bool force = false;
+};
+
+scene::Scene load_input(const Options& o) {
+  if (!o.scene_file.empty()) return scene::load_scene_file(o.scene_file);
+  const image::Png png = image::read_png(o.from_png);
+  if (!png.scene_json)
+    throw image::Error(o.from_png + ": has no embedded scene (attribute \"orientlab:scene\"): it was not written by "
+                       "orientlab");
+  scene::Scene s = scene::parse_scene(*png.scene_json, o.from_png + " (embedded scene)");
+  // Goldens store their OBJ relative to their own folder (so they do not depend on the checkout's location).
+  if (s.mesh != scene::kBuiltinAirplane && fs::path(s.mesh).is_relative())
+    s.mesh = (fs::absolute(o.from_png).parent_path() / s.mesh).lexically_normal().string();
+  return s;
+}
+
+int render_all(const Options& o) {
+  scene::Scene s = load_input(o);
+  if (o.width > 0) s.width = o.width;
+  if (o.height > 0) s.height = o.height;
+
+  std::vector<std::pair<fs::path, scene::Scene>> jobs;
+  if (o.frames > 0) {
+    if (std::holds_alternative<scene::Orientation>(s.body))
+      throw std::invalid_argument("--frames needs a scene with an \"interpolation\" or \"integration\" to animate");
+    for (int i = 0; i < o.frames; ++i) jobs.emplace_back(numbered(o.out, i, o.frames), scene::frame_of(s, i, o.frames));
+  } else {
+    jobs.emplace_back(o.out, s);
+  }
+  // Refuse before rendering anything, so a sequence is never left half-replaced; the write itself checks again
+  // atomically (link(2)) in case a file appears meanwhile.
+  if (!o.force)
+    for (const auto& [path, _] : jobs)
+      if (fs::exists(path)) throw image::Error(path.string() + ": already exists (use --force to overwrite)");
+
+  cli::SceneRenderer renderer(platform::parse_backend(o.backend));
+  for (const auto& [path, frame] : jobs) {
+    const image::Rgba8 pixels = renderer.render(frame);
+    image::write_png(path, pixels, scene::write_scene(frame), o.force ? image::Overwrite::yes : image::Overwrite::no);
+    std::printf("%s\n", path.c_str());
+  }
+  return cli::kExitOk;
+}
+
+}  // namespace
+
+int run_render(int argc, char** argv) {
+  CLI::App app{"Render a scene offscreen to PNG (no display needed).", "orientlab render"};
+  Options o;
+  auto* scene_opt = app.add_option("--scene", o.scene_file, "scene file (JSON, README \"Scene files\")");
+  auto* png_opt = app.add_option("--from-png", o.from_png, "re-render the scene embedded in an orientlab PNG");
+  scene_opt->excludes(png_opt);
+  app.add_option("--out", o.out, "PNG to write (with --frames: the pattern, F.png -> F_000.png ...)")->required();
+  app.add_option("--width", o.width, "image width in pixels (overrides the scene's)")->check(CLI::Range(16, 8192));
+  app.add_option("--height", o.height, "image height in pixels (overrides the scene's)")->check(CLI::Range(16, 8192));
+  app.add_option("--backend", o.backend, "offscreen GL context: osmesa (default) or egl")
+      ->check(CLI::IsMember({"osmesa", "egl"}));
+  app.add_option("--frames", o.frames, "render the scene's motion as N >= 2 numbered PNGs")->check(CLI::Range(2, 100000));
+  app.add_flag("--force", o.force, "overwrite existing output files");
+  app.footer(kDetails);
+  if (auto status = cli::parse_command_line(app, kSynopsis, argc, argv)) return *status;
+  if (o.scene_file.empty() && o.from_png.empty()) return cli::usage_error(app, kSynopsis, "give --scene or --from-png");
+
+  try {
+    return render_all(o);
+  } catch (const scene::ParseError& e) {
+    std::fprintf(stderr, "orientlab render: %s\n", e.what());
+    return cli::kExitUsage;
+  } catch (const image::Error& e) {
+    std::fprintf(stderr, "orientlab render: %s\n", e.what());
+    return cli::kExitUsage;
+  } catch (const render::MeshError& e) {
+    std::fprintf(stderr, "orientlab render: %s\n", e.what());
+    return cli::kExitUsage;
+  } catch (const std::invalid_argument& e) {  // --frames on a still, a path through the zero quaternion, ui_panel
+    std::fprintf(stderr, "orientlab render: %s\n", e.what());
+    return cli::kExitUsage;
+  } catch (const std::exception& e) {  // no GL context, shader errors
+    std::fprintf(stderr, "orientlab render: %s\n", e.what());
+    return cli::kExitFailure;
+  }
+}

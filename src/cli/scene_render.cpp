@@ -1,0 +1,51 @@
+#include "cli/scene_render.hpp"
+
+#include <stdexcept>
+
+#include "platform/offscreen_render.hpp"
+#include "render/frame_from_scene.hpp"
+#include "render/mesh.hpp"
+
+#if ORIENTLAB_HAVE_APP_PANEL
+#include "app/offscreen_panel.hpp"
+#endif
+
+namespace cli {
+
+bool can_render_ui_panel() { return ORIENTLAB_HAVE_APP_PANEL != 0; }
+
+struct SceneRenderer::Impl {
+  explicit Impl(platform::Backend backend) : offscreen(backend) {}
+  platform::OffscreenRenderer offscreen;
+  std::string mesh_name;  // the OBJ currently uploaded ("" = none)
+  const render::Mesh* mesh = nullptr;
+};
+
+SceneRenderer::SceneRenderer(platform::Backend backend) : impl_(std::make_unique<Impl>(backend)) {}
+SceneRenderer::~SceneRenderer() = default;
+
+image::Rgba8 SceneRenderer::render(const scene::Scene& s) {
+  if (s.overlays.ui_panel && !can_render_ui_panel())
+    throw std::invalid_argument("/overlays/ui_panel: the UI panel is drawn by the interactive demo, which this build "
+                                "does not have");
+  const render::Mesh* mesh = nullptr;
+  if (s.mesh != scene::kBuiltinAirplane) {
+    if (impl_->mesh_name != s.mesh) {  // consecutive scenes with one OBJ load it once
+      impl_->mesh = &impl_->offscreen.upload(*render::load_scene_mesh(s));
+      impl_->mesh_name = s.mesh;
+    }
+    mesh = impl_->mesh;
+  }
+  render::Image img;
+#if ORIENTLAB_HAVE_APP_PANEL
+  if (s.overlays.ui_panel) {
+    impl_->offscreen.context().make_current();
+    img = app::render_with_panel(s, impl_->offscreen.renderer(), mesh);
+    return image::Rgba8{img.width, img.height, std::move(img.rgba)};
+  }
+#endif
+  img = impl_->offscreen.render(render::frame_from_scene(s, mesh));
+  return image::Rgba8{img.width, img.height, std::move(img.rgba)};
+}
+
+}  // namespace cli
