@@ -16,14 +16,14 @@ inline const fs::path kGoldenDir = ORIENTLAB_GOLDEN_DIR;  // tests/golden in the
 inline const fs::path kScenes = kGoldenDir / "scenes";
 inline const std::string kExe = ORIENTLAB_EXE;            // build/orientlab
 
-struct Run {
+struct RunResult {
   int status = -1;
   std::string output;  // stdout and stderr together
 };
 
 // Runs `orientlab ARGS` through the shell (ARGS already quoted), capturing its output.
-inline Run orientlab(const std::string& args) {
-  Run r;
+inline RunResult orientlab(const std::string& args) {
+  RunResult r;
   const std::string cmd = "'" + kExe + "' " + args + " 2>&1";
   FILE* p = ::popen(cmd.c_str(), "r");
   if (p == nullptr) return r;
