@@ -14,6 +14,7 @@
 
 #include "app/app.hpp"
 #include "app/scene_bridge.hpp"
+#include "app/lecture/host.hpp"
 #include "app/window.hpp"
 #include "platform/glfw_window.hpp"
 #include "render/frame_from_scene.hpp"
@@ -121,17 +122,14 @@ void frame(AppState& st, render::Renderer& renderer, double now) {
   handle_input(st);
   update_layout(st, fbw, fbh, ww, wh);  // Tab may have hidden the panel
   update_animation(st);
+  lecture::update(st);
   draw_panel(st);
   draw_view_overlay(st);
+  lecture::draw_overlay(st);
   sync_scene(st);
   ImGui::Render();
 
-  renderer.render(make_frame(st));
-  // The 3D view fills [0, view_width); the opaque panel covers the rest, so no clear is needed
-  // (on llvmpipe a full-window clear costs about a millisecond).
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glViewport(0, 0, fbw, fbh);
-  renderer.present(0, st.layout.view_width, fbh);
+  lecture::draw_3d(st, renderer);  // the app's frame, or the lecture view's small multiples
   for (; st.screenshots_view_only > 0; --st.screenshots_view_only) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
     glReadBuffer(GL_BACK);
