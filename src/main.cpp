@@ -15,6 +15,8 @@ constexpr cli::Command kCommands[] = {
     {"interpolate", "slerp, nlerp, lerp, matrix-lerp, euler-lerp between two rotations", run_interpolate},
     {"integrate", "integrate a constant angular velocity step by step, with its error", run_integrate},
     {"compare", "the lecture's comparison table of the four representations", run_compare},
+    {"render", "render a scene offscreen to PNG (no display needed)", run_render},
+    {"golden", "golden-image regression: check or update against tests/golden", run_golden},
     {"window", "the interactive demo (the default): drag the airplane, pick the representation", run_window},
 };
 

@@ -7,3 +7,7 @@ int run_convert(int argc, char** argv);
 int run_interpolate(int argc, char** argv);
 int run_integrate(int argc, char** argv);
 int run_compare(int argc, char** argv);
+
+// Offscreen images, no display needed: src/cli/render.cpp, src/cli/golden.cpp
+int run_render(int argc, char** argv);
+int run_golden(int argc, char** argv);

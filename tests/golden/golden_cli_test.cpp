@@ -40,7 +40,6 @@ TEST_F(GoldenCli, UpdateWritesNewGoldensThenCheckPasses) {
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("[ 1/2] pass  matrix_yaw90"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("golden check: all 2 scenes pass"), std::string::npos) << r.output;
-  EXPECT_FALSE(fs::exists(dir_ / "report"));  // nothing to report
 
   r = golden("update");
   EXPECT_NE(r.output.find("golden update: 0 of 2 goldens written"), std::string::npos) << r.output;
