@@ -17,6 +17,7 @@ target_link_libraries(orientlab_app_core PUBLIC orientlab_options orientlab_orie
 add_library(orientlab_app STATIC
   ../platform/glfw_window.cpp
   animate.cpp
+  frame_cache.cpp
   frame_stats.cpp
   input.cpp
   offscreen_panel.cpp
@@ -37,6 +38,7 @@ add_library(orientlab_app STATIC
   lecture/plot.cpp
   lecture/quaternion.cpp
   lecture/registry.cpp
+  lecture/rotation_between.cpp
   lecture/tiles.cpp
   views.cpp
   window_main.cpp)

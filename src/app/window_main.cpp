@@ -16,6 +16,7 @@
 #include "app/scene_bridge.hpp"
 #include "app/lecture/host.hpp"
 #include "app/window.hpp"
+#include "orient/quaternion.hpp"
 #include "platform/glfw_window.hpp"
 #include "render/frame_from_scene.hpp"
 #include "render/mesh.hpp"
@@ -114,6 +115,7 @@ void frame(AppState& st, render::Renderer& renderer, double now) {
   if (st.fonts_dirty) {
     st.fonts = build_fonts_and_style(st.ui_scale * st.content_scale, st.frame > 0);
     st.fonts_dirty = false;
+    if (st.frame == 0) st.stats.milestone("fonts");
   }
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
@@ -143,17 +145,34 @@ void frame(AppState& st, render::Renderer& renderer, double now) {
   }
 }
 
+// Whether anything moves or may still change on screen. When nothing does, the loop sleeps until
+// the next event instead of drawing the same frame again (a lecture laptop on battery).
+bool busy(const AppState& st) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const bool demo = st.demo.phase != GimbalDemo::Phase::Idle &&
+                    !(st.demo.phase == GimbalDemo::Phase::Locked && st.demo.phase_time > 7.0);
+  return st.arcball.dragging() || demo || glm::length(st.spin) > 1e-3 || st.time < st.toast.until + 0.1 ||
+         !st.pending_writes.empty() || orient::dot(st.shown, st.shown_target) < 1.0 - 1e-12 ||
+         io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f || io.MouseWheel != 0.0f || ImGui::IsAnyMouseDown() ||
+         ImGui::IsAnyItemActive() || !st.key_presses.empty();
+}
+
 int loop(AppState& st) {
   render::Renderer renderer;
   st.renderer = &renderer;
+  st.stats.milestone("renderer");
   if (st.mesh_data) st.user_mesh = std::make_unique<render::Mesh>(*st.mesh_data);
   init_imgui(st);
   choose_ui_scale(st);
   const auto t0 = std::chrono::steady_clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   const bool shot_on_quit = !st.options.screenshot_on_quit.empty();
+  // Measuring or testing: every frame is drawn. Otherwise the loop rests when nothing moves.
+  const bool continuous = st.options.quit_after_frames >= 0 || st.options.frame_stats;
+  int quiet_frames = 0;
   for (;;) {
-    glfwPollEvents();
+    if (!continuous && quiet_frames >= 3) glfwWaitEventsTimeout(0.5);
+    else glfwPollEvents();
     const bool closing = st.window->should_close();
     if (closing && !shot_on_quit) break;
     int fbw = 0, fbh = 0;
@@ -171,6 +190,7 @@ int loop(AppState& st) {
     }
     frame(st, renderer, seconds());
     st.window->swap_buffers();
+    quiet_frames = busy(st) ? 0 : quiet_frames + 1;
     st.stats.frame_presented();
     ++st.frame;
     if (last) break;
@@ -195,6 +215,7 @@ int run_window(int argc, char** argv) {
   }
   if (st.options.help_shown) return 0;
   if (!app::load_inputs(st)) return app::kExitUsage;
+  st.stats.milestone("inputs");
 
   platform::WindowOptions wo;
   wo.title = "orientlab — orientation representation";
@@ -215,6 +236,7 @@ int run_window(int argc, char** argv) {
     return app::kExitUsage;
   }
   st.window = window.get();
+  st.stats.milestone("window");
   int status = 0;
   try {
     status = app::loop(st);

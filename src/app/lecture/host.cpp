@@ -179,12 +179,10 @@ void draw_3d(AppState& st, render::Renderer& renderer) {
   // The 3D view fills [0, view_width) — one frame, or tiles that cover it exactly — and the opaque
   // panel covers the rest, so no clear is needed (on llvmpipe a full-window clear costs ~1 ms).
   if (!v) {
-    renderer.render(make_frame(st));
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glViewport(0, 0, fbw, fbh);
-    renderer.present(0, st.layout.view_width, fbh);
+    draw_app_frame(st, renderer);  // re-rendered only when it changed (app/frame_cache.hpp)
     return;
   }
+  st.last_frame.reset();  // the tiles overwrite the renderer's frame
   // Small multiples: each tile rendered (anti-aliased) at its own size, then copied into its place.
   for (const Tile& t : v->tiles(st, st.layout.view_width, fbh)) {
     renderer.render(t.frame);
