@@ -1,12 +1,13 @@
 # One library per layer, added bottom-up; each may only link the layers below it.
 #   orient   — the lecture's mathematics (header-first, no GL, no I/O)
+#   measure  — the comparison criteria measured on the spot (compare and the comparison view)
 #   scene    — scene state and its strict JSON form
 #   render   — GL 3.3 core renderer (glad generated at build time), no window system
 #   platform — GL contexts: OSMesa (dlopened), EGL surfaceless, GLFW window
 #   image    — PNG I/O through OpenImageIO, in a plugin loaded only when images are written
 #   app      — the interactive demo
 #   cli      — the sub-commands
-foreach(layer orient scene render platform image app cli)
+foreach(layer orient measure scene render platform image app cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

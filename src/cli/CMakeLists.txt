@@ -11,12 +11,11 @@ add_library(orientlab_cli STATIC
   interpolate.cpp
   integrate.cpp
   compare.cpp
-  compare_measure.cpp
 )
 target_include_directories(orientlab_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(orientlab_cli PUBLIC orientlab_options PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET orientlab_orient)
-  target_link_libraries(orientlab_cli PUBLIC orientlab_orient)
+  target_link_libraries(orientlab_cli PUBLIC orientlab_orient orientlab_measure)
 endif()
 
 # `render` and `golden` (offscreen images): scene, renderer, offscreen contexts and the image-plugin loader.

@@ -1,5 +1,5 @@
 // orientlab compare: the lecture's comparison of the four orientation formats (slide "Criteria for
-// Orientation Formats"), every figure computed on the spot (compare_measure.cpp). Plain text for a
+// Orientation Formats"), every figure computed on the spot (measure/criteria.cpp). Plain text for a
 // projector by default, --json for machines.
 #include <cmath>
 #include <cstdio>
@@ -11,7 +11,7 @@
 #include "cli/args.hpp"
 #include "cli/command.hpp"
 #include "cli/commands.hpp"
-#include "cli/compare_measure.hpp"
+#include "measure/criteria.hpp"
 #include "cli/number_io.hpp"
 
 namespace {
@@ -53,16 +53,16 @@ std::string other_ops_text(const orient::OpCounts& c) {
   return s;
 }
 
-std::vector<Row> table_rows(const cli::Comparison& c) {
+std::vector<Row> table_rows(const measure::Comparison& c) {
   const auto each = [&](auto&& f) {
     std::vector<std::string> cells;
-    for (const cli::RepresentationFigures& r : c.reps) cells.push_back(f(r));
+    for (const measure::RepresentationFigures& r : c.reps) cells.push_back(f(r));
     return cells;
   };
-  const cli::RepresentationFigures& quat = c.reps[3];
-  const cli::InterpolationFigures& mi = c.reps[0].interpolation;
-  const cli::InterpolationFigures& qi = quat.interpolation;
-  const cli::ComparisonSetup& s = c.setup;
+  const measure::RepresentationFigures& quat = c.reps[3];
+  const measure::InterpolationFigures& mi = c.reps[0].interpolation;
+  const measure::InterpolationFigures& qi = quat.interpolation;
+  const measure::ComparisonSetup& s = c.setup;
   const auto mul_add = [](const orient::OpCounts& n) {
     return std::to_string(n.mul) + " mul " + std::to_string(n.add) + " add";
   };
@@ -135,7 +135,7 @@ std::string pad(const std::string& s, std::size_t width) {
   return s + std::string(width > w ? width - w : 0, ' ');
 }
 
-std::string format_text(const cli::Comparison& c) {
+std::string format_text(const measure::Comparison& c) {
   const std::vector<Row> rows = table_rows(c);
   std::vector<std::size_t> widths(c.reps.size() + 1, 0);
   widths[0] = 9;
@@ -169,14 +169,14 @@ std::string format_text(const cli::Comparison& c) {
 
 nlohmann::ordered_json optional_json(const std::optional<double>& x) { return x ? nlohmann::ordered_json(*x) : nullptr; }
 
-nlohmann::ordered_json ops_json(const cli::OpFigures& f) {
+nlohmann::ordered_json ops_json(const measure::OpFigures& f) {
   return {{"mul", f.counted.mul}, {"add", f.counted.add},    {"div", f.counted.div},
           {"func", f.counted.func}, {"ns", f.ns}, {"route", f.route}};
 }
 
-std::string format_json(const cli::Comparison& c) {
+std::string format_json(const measure::Comparison& c) {
   nlohmann::ordered_json reps = nlohmann::ordered_json::object();
-  for (const cli::RepresentationFigures& r : c.reps) {
+  for (const measure::RepresentationFigures& r : c.reps) {
     nlohmann::ordered_json j;
     j["title"] = r.title;
     j["numbers"] = r.numbers;
@@ -201,7 +201,7 @@ std::string format_json(const cli::Comparison& c) {
                         {"note", r.integration.note}};
     reps[r.key] = j;
   }
-  const cli::ComparisonSetup& s = c.setup;
+  const measure::ComparisonSetup& s = c.setup;
   nlohmann::ordered_json out = {
       {"setup",
        {{"interpolation",
@@ -228,7 +228,7 @@ int run_compare(int argc, char** argv) {
   app.add_option("--time", seconds, "seconds to spend in the timing loops (default 0.2)")
       ->check(CLI::Range(0.0, 60.0));
   if (auto status = cli::parse_command_line(app, kSynopsis, argc, argv)) return *status;
-  const cli::Comparison c = cli::measure_comparison(seconds);
+  const measure::Comparison c = measure::measure_comparison(seconds);
   cli::OutBuffer out;
   out.text(json ? format_json(c) : format_text(c));
   out.flush();

@@ -27,43 +27,43 @@ constexpr glm::vec4 kRepColor[4] = {{0.85f, 0.33f, 0.10f, 1.0f}, {0.15f, 0.55f, 
 // One criterion: a value per representation (absent: "—"), how to print it; smaller is better.
 struct Row {
   const char* name;
-  std::function<std::optional<double>(const cli::RepresentationFigures&)> value;
+  std::function<std::optional<double>(const measure::RepresentationFigures&)> value;
   const char* format;
 };
 
 const std::vector<Row>& rows() {
   static const std::vector<Row> r{
-      {"numbers", [](const cli::RepresentationFigures& f) { return std::optional<double>(f.numbers); }, "%.0f"},
+      {"numbers", [](const measure::RepresentationFigures& f) { return std::optional<double>(f.numbers); }, "%.0f"},
       {"compose ops",
-       [](const cli::RepresentationFigures& f) {
+       [](const measure::RepresentationFigures& f) {
          return std::optional<double>(static_cast<double>(f.compose.counted.mul + f.compose.counted.add));
        },
        "%.0f"},
-      {"compose ns", [](const cli::RepresentationFigures& f) { return std::optional<double>(f.compose.ns); }, "%.1f"},
+      {"compose ns", [](const measure::RepresentationFigures& f) { return std::optional<double>(f.compose.ns); }, "%.1f"},
       {"rotate ops",
-       [](const cli::RepresentationFigures& f) {
+       [](const measure::RepresentationFigures& f) {
          return std::optional<double>(static_cast<double>(f.rotate.counted.mul + f.rotate.counted.add));
        },
        "%.0f"},
-      {"rotate ns", [](const cli::RepresentationFigures& f) { return std::optional<double>(f.rotate.ns); }, "%.1f"},
+      {"rotate ns", [](const measure::RepresentationFigures& f) { return std::optional<double>(f.rotate.ns); }, "%.1f"},
       {"→ matrix ops",
-       [](const cli::RepresentationFigures& f) {
+       [](const measure::RepresentationFigures& f) {
          return std::optional<double>(static_cast<double>(f.to_matrix.mul + f.to_matrix.add));
        },
        "%.0f"},
       {"interp. dev. %",
-       [](const cli::RepresentationFigures& f) {
+       [](const measure::RepresentationFigures& f) {
          return f.interpolation.speed_deviation ? std::optional<double>(*f.interpolation.speed_deviation * 100.0)
                                                 : std::nullopt;
        },
        "%.1f"},
       {"integr. error °",
-       [](const cli::RepresentationFigures& f) {
+       [](const measure::RepresentationFigures& f) {
          return f.integration.angle_error ? std::optional<double>(*f.integration.angle_error * kRadToDeg) : std::nullopt;
        },
        "%.3g"},
       {"integr. drift",
-       [](const cli::RepresentationFigures& f) { return f.integration.drift; }, "%.2g"},
+       [](const measure::RepresentationFigures& f) { return f.integration.drift; }, "%.2g"},
   };
   return r;
 }
@@ -72,11 +72,11 @@ const std::vector<Row>& rows() {
 
 void ComparisonView::measure() {
   if (pending_.valid()) return;
-  pending_ = std::async(std::launch::async, [] { return cli::measure_comparison(0.2); });
+  pending_ = std::async(std::launch::async, [] { return measure::measure_comparison(0.2); });
 }
 
 void ComparisonView::wait() {
-  if (pending_.valid()) result_ = std::make_shared<const cli::Comparison>(pending_.get());
+  if (pending_.valid()) result_ = std::make_shared<const measure::Comparison>(pending_.get());
 }
 
 void ComparisonView::enter(AppState& /*st*/) {
@@ -85,7 +85,7 @@ void ComparisonView::enter(AppState& /*st*/) {
 
 void ComparisonView::update(AppState& /*st*/) {
   if (pending_.valid() && pending_.wait_for(std::chrono::seconds(0)) == std::future_status::ready)
-    result_ = std::make_shared<const cli::Comparison>(pending_.get());
+    result_ = std::make_shared<const measure::Comparison>(pending_.get());
 }
 
 void ComparisonView::panel(AppState& st) {
@@ -98,7 +98,7 @@ void ComparisonView::panel(AppState& st) {
     ImGui::TextColored(ui::kWarn, "measuring on this machine…");
     return;
   }
-  const cli::Comparison& c = *result_;
+  const measure::Comparison& c = *result_;
   const int n = static_cast<int>(c.reps.size());
   if (ImGui::BeginTable("compare", n + 1, ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_SizingStretchProp)) {
     ImGui::TableSetupColumn("criterion", ImGuiTableColumnFlags_WidthStretch, 1.5f);

@@ -1,13 +1,13 @@
 #pragma once
 // The comparison view (issue 5 §3; slide "Criteria for Orientation Formats"): the table of
 // `orientlab compare`, measured live on this machine by the calculator's own code
-// (cli/compare_measure.hpp — not measured a second way here), each cell with a bar scaled to its
+// (measure/criteria.hpp — not measured a second way here), each cell with a bar scaled to its
 // criterion's worst value. Measuring takes ~0.3 s, so it runs in the background.
 #include <future>
 #include <memory>
 
 #include "app/lecture/view.hpp"
-#include "cli/compare_measure.hpp"
+#include "measure/criteria.hpp"
 
 namespace app::lecture {
 
@@ -24,11 +24,11 @@ class ComparisonView : public View {
   void measure();                        // starts a measurement (if none is running)
   bool ready() const { return result_ != nullptr; }
   void wait();                           // blocks until the running measurement is done (tests)
-  const cli::Comparison* result() const { return result_.get(); }
+  const measure::Comparison* result() const { return result_.get(); }
 
  private:
-  std::future<cli::Comparison> pending_;
-  std::shared_ptr<const cli::Comparison> result_;
+  std::future<measure::Comparison> pending_;
+  std::shared_ptr<const measure::Comparison> result_;
 };
 
 }  // namespace app::lecture

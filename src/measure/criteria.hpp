@@ -9,7 +9,7 @@
 
 #include "orient/op_count.hpp"
 
-namespace cli {
+namespace measure {
 
 struct OpFigures {
   orient::OpCounts counted;  // multiplications, additions, divisions, elementary functions
@@ -68,4 +68,4 @@ struct Comparison {
 // Measures everything; `time_budget_s` is the total spent in timing loops (~0.2 s by default).
 Comparison measure_comparison(double time_budget_s = 0.2);
 
-}  // namespace cli
+}  // namespace measure

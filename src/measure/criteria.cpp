@@ -1,4 +1,4 @@
-#include "cli/compare_measure.hpp"
+#include "measure/criteria.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -9,7 +9,7 @@
 #include "orient/orient.hpp"
 #include "orient/costs.hpp"
 
-namespace cli {
+namespace measure {
 
 namespace {
 
@@ -214,4 +214,4 @@ Comparison measure_comparison(double time_budget_s) {
   return c;
 }
 
-}  // namespace cli
+}  // namespace measure
