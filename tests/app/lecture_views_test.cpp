@@ -259,7 +259,7 @@ TEST(ComparisonView, ShowsCompareOwnFiguresMeasuredInTheBackground) {
   v.wait();
   ASSERT_TRUE(v.ready());
   gui.frame(st);
-  const cli::Comparison& c = *v.result();
+  const measure::Comparison& c = *v.result();
   ASSERT_EQ(c.reps.size(), 4u);
   EXPECT_EQ(c.reps[3].numbers, 4);
   EXPECT_EQ(c.reps[3].compose.counted.mul, 16);  // the slide's 16 multiplications, 12 additions
