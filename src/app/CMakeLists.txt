@@ -44,6 +44,6 @@ add_library(orientlab_app STATIC
   window_main.cpp)
 target_include_directories(orientlab_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(orientlab_app PUBLIC orientlab_options orientlab_app_core orientlab_imgui_backend
-  orientlab_render orientlab_render_scene orientlab_image orientlab_scene
+  orientlab_platform orientlab_render orientlab_render_scene orientlab_image orientlab_scene
   orientlab_measure  # the comparison view shows `orientlab compare`'s own figures
   glfw nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)

@@ -8,6 +8,8 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include "platform/allocator.hpp"
+
 namespace platform {
 namespace {
 
@@ -49,6 +51,7 @@ bool display_variables_set() {
 }
 
 GlfwWindow::GlfwWindow(const WindowOptions& options) {
+  keep_freed_memory_mapped();
   init_glfw();
   glfwDefaultWindowHints();
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);

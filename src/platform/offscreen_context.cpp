@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "platform/allocator.hpp"
 #include "platform/egl_context.hpp"
 #include "platform/osmesa_context.hpp"
 
@@ -41,6 +42,7 @@ std::string OffscreenContext::description() const {
 
 std::unique_ptr<OffscreenContext> make_offscreen_context(Backend backend, int width, int height) {
   if (width <= 0 || height <= 0) throw std::invalid_argument("offscreen context: size must be positive");
+  keep_freed_memory_mapped();
   if (backend == Backend::osmesa) return std::make_unique<OsmesaContext>(width, height);
   return std::make_unique<EglContext>(width, height);
 }

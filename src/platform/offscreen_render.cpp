@@ -20,9 +20,15 @@ const render::Mesh& OffscreenRenderer::upload(const render::MeshData& mesh) {
 }
 
 render::Image OffscreenRenderer::render(const render::FrameDesc& frame) {
+  render::Image image;
+  render(frame, image);
+  return image;
+}
+
+void OffscreenRenderer::render(const render::FrameDesc& frame, render::Image& image) {
   context_->make_current();
   renderer_->render(frame);
-  return renderer_->read_rgba();
+  renderer_->read_rgba(image);
 }
 
 render::Image render_offscreen(const render::FrameDesc& frame, Backend backend, const render::MeshData* mesh) {

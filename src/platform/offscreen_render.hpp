@@ -22,6 +22,8 @@ class OffscreenRenderer {
   // Uploads a mesh in this context; pass its address as FrameDesc::mesh. Replaces the previous one.
   const render::Mesh& upload(const render::MeshData& mesh);
   render::Image render(const render::FrameDesc& frame);
+  // The same into `image`, reusing its buffer.
+  void render(const render::FrameDesc& frame, render::Image& image);
 
   OffscreenContext& context() { return *context_; }
   render::Renderer& renderer() { return *renderer_; }

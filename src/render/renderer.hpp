@@ -51,6 +51,8 @@ class Renderer {
   void present(GLuint framebuffer, int x, int y, int width, int height) const;
   // The last resolved frame, top row first.
   Image read_rgba() const;
+  // The same into `image`, reusing its buffer (frame sequences, benchmarks: no allocation).
+  void read_rgba(Image& image) const;
 
   int samples() const;      // the multisampling actually used (after clamping), 0 = none
   int max_samples() const;  // GL_MAX_SAMPLES of this context

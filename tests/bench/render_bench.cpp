@@ -45,8 +45,9 @@ void BM_RenderFrame(benchmark::State& state) {
   const auto backend = state.range(0) == 0 ? platform::Backend::osmesa : platform::Backend::egl;
   platform::OffscreenRenderer& o = offscreen(backend);
   const render::FrameDesc f = typical_frame(static_cast<int>(state.range(1)));
+  render::Image image;  // reused, as a frame sequence or the golden check reuses it
   for (auto _ : state) {
-    render::Image image = o.render(f);
+    o.render(f, image);
     benchmark::DoNotOptimize(image.rgba.data());
   }
   state.SetLabel(std::string(platform::backend_name(backend)) + ", detail " + std::to_string(state.range(1)));
@@ -75,13 +76,25 @@ void BM_NoLines(benchmark::State& state) {
   render::FrameDesc f = typical_frame(0);
   f.grid = state.range(0) != 0;
   f.world_axes = f.body_axes = false;
+  render::Image image;
   for (auto _ : state) {
-    render::Image image = o.render(f);
+    o.render(f, image);
     benchmark::DoNotOptimize(image.rgba.data());
   }
   state.SetLabel(f.grid ? "airplane + grid" : "airplane only");
 }
+
+// The readback alone (glReadPixels of the resolved frame + the row flip), into a reused buffer.
+void BM_Readback(benchmark::State& state) {
+  platform::OffscreenRenderer& o = offscreen(platform::Backend::osmesa);
+  render::Image image = o.render(typical_frame(0));
+  for (auto _ : state) {
+    o.renderer().read_rgba(image);
+    benchmark::DoNotOptimize(image.rgba.data());
+  }
+}
 BENCHMARK(BM_NoLines)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Readback)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK(BM_WindowSizedFrame)->Arg(0)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -162,3 +162,22 @@ TEST(Backends, NamesParse) {
   EXPECT_EQ(platform::backend_name(platform::Backend::egl), "egl");
   EXPECT_THROW(platform::parse_backend("vulkan"), std::invalid_argument);
 }
+
+TEST(Readback, IntoAReusedImageEqualsAFreshOne) {
+  // read_rgba(Image&) flips rows in place in the caller's buffer: whatever size that buffer had,
+  // the result is the fresh readback, pixel for pixel (odd and even heights: the middle row stays).
+  auto& o = offscreen();
+  render::FrameDesc f;
+  render::Image reused;
+  for (const auto& [w, h] : {std::pair{96, 64}, std::pair{40, 33}, std::pair{120, 90}}) {
+    f.width = w;
+    f.height = h;
+    f.body = glm::dmat3(glm::dvec3(0, 1, 0), glm::dvec3(-1, 0, 0), glm::dvec3(0, 0, 1));
+    const render::Image fresh = o.render(f);
+    o.render(f, reused);
+    EXPECT_EQ(reused.width, w);
+    EXPECT_EQ(reused.height, h);
+    ASSERT_EQ(reused.rgba.size(), static_cast<std::size_t>(w * h * 4));
+    EXPECT_TRUE(reused.rgba == fresh.rgba) << w << "x" << h;
+  }
+}
