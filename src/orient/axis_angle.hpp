@@ -11,21 +11,20 @@ namespace orient {
 
 // Slide "Unit Quaternions as Rotations": q = (cos θ/2, sin θ/2 r̂). The axis need not be unit
 // (it is normalized); a zero axis is the identity if θ = 0 and an InvalidRotation otherwise.
-// Any angle is accepted. Returns the canonical quaternion (w ≥ 0).
-template <class T>
-inline Quat<T> quat_from_axis_angle(const AxisAngle<T>& aa) {
-  using std::cos;
+// Any angle is accepted. Returns the canonical quaternion (w ≥ 0). sin_cos maps an angle to its
+// SinCos: radians by default; the calculator's --degrees passes sin_cos_degrees (degrees.hpp).
+template <class T, class SinCosOf = SinCosRadians>
+inline Quat<T> quat_from_axis_angle(const AxisAngle<T>& aa, SinCosOf sin_cos = {}) {
   using std::isfinite;
-  using std::sin;
   const T len = detail::length3(aa.axis);
   if (!isfinite(len) || !isfinite(aa.angle)) throw InvalidRotation("non-finite axis-angle");
   if (len == T(0)) {
     if (aa.angle == T(0)) return identity_quat<T>();
     throw InvalidRotation("zero-length rotation axis with a non-zero angle");
   }
-  const T h = aa.angle * T(0.5);
-  const T s = sin(h) / len;
-  return canonical(Quat<T>{cos(h), s * aa.axis.x, s * aa.axis.y, s * aa.axis.z});
+  const SinCos<T> h = sin_cos(aa.angle * T(0.5));
+  const T s = h.sin / len;
+  return canonical(Quat<T>{h.cos, s * aa.axis.x, s * aa.axis.y, s * aa.axis.z});
 }
 
 // Quaternion → axis-angle with θ ∈ [0, π]. θ = 2·atan2(‖v‖, |w|) is accurate everywhere, unlike

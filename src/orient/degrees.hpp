@@ -6,23 +6,23 @@
 // cos(fl(π/2)) = 6.1e-17. Reducing the argument exactly in degrees first (fmod and the quadrant
 // shifts are exact in floating point) gives exact 0, ±1, ±1/2 and √2/2 at multiples of 30° and
 // 45°, and the usual ~1 ulp elsewhere.
-// Same formulas as axis_angle.hpp and euler.hpp (slide "Unit Quaternions as Rotations":
-// q = (cos θ/2, sin θ/2 r); slide "Euler Angles": products of elementary rotations), only the
-// sines and cosines are taken in degrees. Double only: these are input conversions.
+// The formulas are not repeated here: q = (cos θ/2, sin θ/2 r̂) is axis_angle.hpp's
+// quat_from_axis_angle (slide "Unit Quaternions as Rotations") and the Euler products are
+// euler.hpp's matrix_from_euler / quat_from_euler (slide "Euler Angles"; each convention's product
+// order is written once, there), called with sin_cos_degrees in place of the radian sine and
+// cosine. Only Rodrigues' matrix is here (the radian path goes through the quaternion). Double
+// only: these are input conversions.
 #include <cmath>
 
+#include "orient/axis_angle.hpp"
 #include "orient/euler.hpp"
 #include "orient/quaternion.hpp"
 #include "orient/types.hpp"
 
 namespace orient {
 
-struct SinCos {
-  double sin, cos;
-};
-
 // sin and cos of an angle in degrees.
-inline SinCos sin_cos_degrees(double degrees) {
+inline SinCos<double> sin_cos_degrees(double degrees) {
   double r = std::fmod(degrees, 360.0);  // exact
   if (r > 180) r -= 360;                 // exact (Sterbenz), r ∈ [−180, 180]
   else if (r < -180) r += 360;
@@ -46,17 +46,9 @@ inline SinCos sin_cos_degrees(double degrees) {
   }
 }
 
-// q = (cos θ/2, sin θ/2 r̂), θ in degrees; the axis need not be unit. Canonical (w ≥ 0).
+// quat_from_axis_angle with θ in degrees; the axis need not be unit. Canonical (w ≥ 0).
 inline Quat<double> quat_from_axis_angle_degrees(const Vec3<double>& axis, double degrees) {
-  const double len = std::sqrt(axis.x * axis.x + axis.y * axis.y + axis.z * axis.z);
-  if (!std::isfinite(len) || !std::isfinite(degrees)) throw InvalidRotation("non-finite axis-angle");
-  if (len == 0) {
-    if (degrees == 0) return identity_quat<double>();
-    throw InvalidRotation("zero-length rotation axis with a non-zero angle");
-  }
-  const SinCos h = sin_cos_degrees(degrees * 0.5);
-  const double k = h.sin / len;
-  return canonical(Quat<double>{h.cos, k * axis.x, k * axis.y, k * axis.z});
+  return quat_from_axis_angle(AxisAngle<double>{axis, degrees}, [](double d) { return sin_cos_degrees(d); });
 }
 
 // Rodrigues' formula R = c I + s [r̂]× + (1 − c) r̂ r̂ᵀ with the full angle's c, s in degrees:
@@ -78,39 +70,13 @@ inline Mat3<double> matrix_from_axis_angle_degrees(const Vec3<double>& axis, dou
   return m;
 }
 
-// The elementary rotations of euler.hpp, angle in degrees.
-inline Mat3<double> elementary_matrix_degrees(Axis axis, double degrees) {
-  const int i = static_cast<int>(axis), j = (i + 1) % 3, k = (i + 2) % 3;
-  const SinCos a = sin_cos_degrees(degrees);
-  Mat3<double> m(0.0);
-  m[i][i] = 1;
-  m[j][j] = a.cos, m[j][k] = a.sin;
-  m[k][j] = -a.sin, m[k][k] = a.cos;
-  return m;
-}
-
-inline Quat<double> elementary_quat_degrees(Axis axis, double degrees) {
-  const SinCos h = sin_cos_degrees(degrees * 0.5);
-  Quat<double> q{h.cos, 0, 0, 0};
-  (axis == Axis::X ? q.x : axis == Axis::Y ? q.y : q.z) = h.sin;
-  return q;
-}
-
-// matrix_from_euler / quat_from_euler for angles in degrees (same products, same order).
+// matrix_from_euler / quat_from_euler with the angles in degrees.
 inline Mat3<double> matrix_from_euler_degrees(const Euler<double>& e) {
-  const auto& ax = e.seq.axes;
-  const Mat3<double> r1 = elementary_matrix_degrees(ax[0], e.angles[0]),
-                     r2 = elementary_matrix_degrees(ax[1], e.angles[1]),
-                     r3 = elementary_matrix_degrees(ax[2], e.angles[2]);
-  return e.seq.intrinsic ? r1 * r2 * r3 : r3 * r2 * r1;
+  return matrix_from_euler(e, [](double degrees) { return sin_cos_degrees(degrees); });
 }
 
 inline Quat<double> quat_from_euler_degrees(const Euler<double>& e) {
-  const auto& ax = e.seq.axes;
-  const Quat<double> q1 = elementary_quat_degrees(ax[0], e.angles[0]),
-                     q2 = elementary_quat_degrees(ax[1], e.angles[1]),
-                     q3 = elementary_quat_degrees(ax[2], e.angles[2]);
-  return canonical(e.seq.intrinsic ? q1 * (q2 * q3) : q3 * (q2 * q1));
+  return quat_from_euler(e, [](double degrees) { return sin_cos_degrees(degrees); });
 }
 
 }  // namespace orient

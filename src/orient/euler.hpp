@@ -27,42 +27,47 @@ inline Vec3<T> basis_vector(Axis a) {
   return e;
 }
 
-// R_x, R_y, R_z by angle a (right-handed, active): with (i, j, k) a cyclic order starting at the
-// axis, R e_j = c e_j + s e_k and R e_k = −s e_j + c e_k.
+// R_x, R_y, R_z with the given sine and cosine (right-handed, active): with (i, j, k) a cyclic
+// order starting at the axis, R e_j = c e_j + s e_k and R e_k = −s e_j + c e_k.
 template <class T>
-inline Mat3<T> elementary_matrix(Axis axis, T a) {
-  using std::cos;
-  using std::sin;
+inline Mat3<T> elementary_matrix(Axis axis, const SinCos<T>& a) {
   const int i = static_cast<int>(axis), j = (i + 1) % 3, k = (i + 2) % 3;
-  const T c = cos(a), s = sin(a);
   Mat3<T> m(T(0));
   m[i][i] = T(1);
-  m[j][j] = c; m[j][k] = s;
-  m[k][j] = -s; m[k][k] = c;
+  m[j][j] = a.cos; m[j][k] = a.sin;
+  m[k][j] = -a.sin; m[k][k] = a.cos;
   return m;
 }
 
+// R_axis(a), a in radians.
 template <class T>
-inline Quat<T> elementary_quat(Axis axis, T a) {
-  using std::cos;
-  using std::sin;
-  Quat<T> q{cos(a * T(0.5)), T(0), T(0), T(0)};
-  const T s = sin(a * T(0.5));
-  if (axis == Axis::X) q.x = s;
-  else if (axis == Axis::Y) q.y = s;
-  else q.z = s;
+inline Mat3<T> elementary_matrix(Axis axis, T a) {
+  return elementary_matrix(axis, SinCosRadians{}(a));
+}
+
+// q = (cos a/2, sin a/2 e_axis), given the HALF angle's sine and cosine.
+template <class T>
+inline Quat<T> elementary_quat(Axis axis, const SinCos<T>& half) {
+  Quat<T> q{half.cos, T(0), T(0), T(0)};
+  if (axis == Axis::X) q.x = half.sin;
+  else if (axis == Axis::Y) q.y = half.sin;
+  else q.z = half.sin;
   return q;
 }
 
+// The elementary quaternion for angle a in radians.
+template <class T>
+inline Quat<T> elementary_quat(Axis axis, T a) {
+  return elementary_quat(axis, SinCosRadians{}(a * T(0.5)));
+}
+
 namespace detail {
-// M · R_axis(a) without multiplying by the zeros: only the two columns j, k of M mix,
+// M · R_axis without multiplying by the zeros: only the two columns j, k of M mix,
 //   col_j ← c col_j + s col_k,  col_k ← −s col_j + c col_k   (12 mul, 6 add instead of 27 + 18).
 template <class T>
-inline Mat3<T> times_elementary(Mat3<T> m, Axis axis, T a) {
-  using std::cos;
-  using std::sin;
+inline Mat3<T> times_elementary(Mat3<T> m, Axis axis, const SinCos<T>& a) {
   const int i = static_cast<int>(axis), j = (i + 1) % 3, k = (i + 2) % 3;
-  const T c = cos(a), s = sin(a);
+  const T c = a.cos, s = a.sin;
   const Vec3<T> cj = m[j], ck = m[k];
   m[j] = Vec3<T>(c * cj.x + s * ck.x, c * cj.y + s * ck.y, c * cj.z + s * ck.z);
   m[k] = Vec3<T>(c * ck.x - s * cj.x, c * ck.y - s * cj.y, c * ck.z - s * cj.z);
@@ -73,21 +78,25 @@ inline Mat3<T> times_elementary(Mat3<T> m, Axis axis, T a) {
 // The product of three elementary matrices, in the order the convention defines (see top):
 // intrinsic R_A(a1)·R_B(a2)·R_C(a3), extrinsic R_c(a3)·R_b(a2)·R_a(a1), multiplied from the left
 // factor rightwards with the zero pattern of each elementary rotation skipped.
-template <class T>
-inline Mat3<T> matrix_from_euler(const Euler<T>& e) {
+// This and quat_from_euler are the only places the product order is written: sin_cos maps an
+// angle to its SinCos — radians by default, exact degrees for the calculator (degrees.hpp).
+template <class T, class SinCosOf = SinCosRadians>
+inline Mat3<T> matrix_from_euler(const Euler<T>& e, SinCosOf sin_cos = {}) {
   const auto& ax = e.seq.axes;
   const Vec3<T>& a = e.angles;
-  if (e.seq.intrinsic)
-    return detail::times_elementary(detail::times_elementary(elementary_matrix(ax[0], a[0]), ax[1], a[1]), ax[2], a[2]);
-  return detail::times_elementary(detail::times_elementary(elementary_matrix(ax[2], a[2]), ax[1], a[1]), ax[0], a[0]);
+  const int first = e.seq.intrinsic ? 0 : 2, last = 2 - first;
+  const Mat3<T> m = elementary_matrix(ax[first], sin_cos(a[first]));
+  return detail::times_elementary(detail::times_elementary(m, ax[1], sin_cos(a[1])), ax[last], sin_cos(a[last]));
 }
 
 // The same product with elementary quaternions (Hamilton order as on "Quaternion Composition").
-template <class T>
-inline Quat<T> quat_from_euler(const Euler<T>& e) {
+template <class T, class SinCosOf = SinCosRadians>
+inline Quat<T> quat_from_euler(const Euler<T>& e, SinCosOf sin_cos = {}) {
   const auto& ax = e.seq.axes;
-  const Quat<T> q1 = elementary_quat(ax[0], e.angles[0]), q2 = elementary_quat(ax[1], e.angles[1]),
-                q3 = elementary_quat(ax[2], e.angles[2]);
+  const Vec3<T>& a = e.angles;
+  const Quat<T> q1 = elementary_quat(ax[0], sin_cos(a[0] * T(0.5))),
+                q2 = elementary_quat(ax[1], sin_cos(a[1] * T(0.5))),
+                q3 = elementary_quat(ax[2], sin_cos(a[2] * T(0.5)));
   return canonical(e.seq.intrinsic ? q1 * (q2 * q3) : q3 * (q2 * q1));
 }
 

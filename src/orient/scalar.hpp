@@ -12,6 +12,23 @@ namespace orient {
 template <class T>
 inline const T kPi = T(3.141592653589793238462643383279502884);
 
+// sin and cos of one angle. The rotations built from angles (elementary rotations, q = (cos θ/2,
+// sin θ/2 r̂)) take a callable angle → SinCos, so the same formula serves radians (SinCosRadians,
+// the default) and the calculator's exact degrees (degrees.hpp, sin_cos_degrees).
+template <class T = double>
+struct SinCos {
+  T sin, cos;
+};
+
+struct SinCosRadians {
+  template <class T>
+  SinCos<T> operator()(T a) const {
+    using std::cos;
+    using std::sin;
+    return {sin(a), cos(a)};
+  }
+};
+
 namespace detail {
 
 using std::abs;

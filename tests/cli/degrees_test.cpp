@@ -65,4 +65,29 @@ TEST(Degrees, RotationsMatchTheRadianFunctions) {
   EXPECT_EQ(orient::quat_from_axis_angle_degrees(orient::Vec3<double>(0, 0, 0), 0).w, 1);
 }
 
+// Quarter turns in degrees give exact matrices through euler.hpp's one product order: ZYX
+// (intrinsic) 90, 90, 0 is R_z(90°)·R_y(90°), extrinsic zyx the reverse product R_y(90°)·R_z(90°).
+TEST(Degrees, EulerQuarterTurnsAreExact) {
+  const auto intrinsic = orient::matrix_from_euler_degrees({*orient::parse_euler_sequence("ZYX"), {90, 90, 0}});
+  const auto extrinsic = orient::matrix_from_euler_degrees({*orient::parse_euler_sequence("zyx"), {90, 90, 0}});
+  // Column c is the image of e_c: R_z R_y e_x = R_z(−e_z) = −e_z, etc.
+  const double rz_ry[3][3] = {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}};
+  const double ry_rz[3][3] = {{0, 1, 0}, {0, 0, 1}, {1, 0, 0}};
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) {
+      EXPECT_EQ(intrinsic[c][r], rz_ry[c][r]) << c << r;
+      EXPECT_EQ(extrinsic[c][r], ry_rz[c][r]) << c << r;
+    }
+  // And the quaternion of the same product: q_z(90°)·q_y(90°) = (1/2)(1, −1, 1, 1) (to rounding:
+  // (√½)² is 0.5000000000000001), the reverse order (1/2)(1, 1, 1, 1).
+  const auto q = orient::quat_from_euler_degrees({*orient::parse_euler_sequence("ZYX"), {90, 90, 0}});
+  const auto qe = orient::quat_from_euler_degrees({*orient::parse_euler_sequence("zyx"), {90, 90, 0}});
+  const double want[4] = {0.5, -0.5, 0.5, 0.5}, want_e[4] = {0.5, 0.5, 0.5, 0.5};
+  const double got[4] = {q.w, q.x, q.y, q.z}, got_e[4] = {qe.w, qe.x, qe.y, qe.z};
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_NEAR(got[i], want[i], 2e-16) << i;
+    EXPECT_NEAR(got_e[i], want_e[i], 2e-16) << i;
+  }
+}
+
 }  // namespace
