@@ -8,7 +8,8 @@
 // The quaternion drifts off the unit sphere and the matrix off SO(3) (renormalize /
 // re-orthonormalize to fix that); the Euler step stays a rotation but E⁻¹ blows up at gimbal lock
 // (non-finite angles when E is exactly singular, e.g. a proper sequence at the identity).
-// The reference is the exact exponential map.
+// The reference is the exact exponential map (constant ω) or, for a time-varying ω, the closed
+// form of PrecessingSpin below.
 #include <cmath>
 
 #include "orient/axis_angle.hpp"
@@ -133,5 +134,46 @@ inline Quat<double> integrate_exact(const OmegaFn& omega, const IntegrationSetti
 inline auto constant_omega(const Vec3<double>& w) {
   return [w](double) { return w; };
 }
+
+// A time-varying ω whose orientation is known in closed form — the reference for integrators
+// when exp(ω t) no longer applies (the "coning" motion of strapdown navigation, generalized):
+// a body spins about its axis ŝ = spin/|spin| at the rate s(t) = |spin| + wobble·sin(2πt/period)
+// while that axis precesses about the world vector Ω = precession at |Ω| rad/s. World frame:
+//   ω(t) = Ω + exp(t[Ω]×) s(t) ŝ
+//   P(t) = exp(t[Ω]×) · exp(φ(t)[ŝ]×),  φ(t) = ∫₀ᵗ s = |spin| t + wobble·period/(2π)·(1 − cos(2πt/period))
+// P solves Ṗ = [ω]× P with P(0) = I (Ṗ = [Ω]×P + exp(t[Ω]×)[sŝ]×exp(−t[Ω]×)·P), and since the
+// equation is linear the solution through q₀ at t₀ is P(t) P(t₀)⁻¹ q₀. Constant ω: spin = ω.
+template <class T>
+struct PrecessingSpin {
+  Vec3<T> spin{T(0), T(0), T(0)};        // ŝ |spin|, rad/s (the body's axis, as in the world at t = 0)
+  T wobble = T(0);                      // amplitude of the spin rate's oscillation, rad/s (along ŝ)
+  T period = T(1);                      // of the oscillation, s (> 0)
+  Vec3<T> precession{T(0), T(0), T(0)};  // Ω, rad/s, world frame
+
+  Vec3<T> spin_axis() const {  // ŝ; zero when there is no spin (then the wobble has no axis)
+    using std::sqrt;
+    const T n = sqrt(detail::dot3(spin, spin));
+    return n > T(0) ? spin / n : Vec3<T>(T(0), T(0), T(0));
+  }
+  T spin_angle(T t) const {  // φ(t)
+    using std::cos;
+    using std::sqrt;
+    const T two_pi = T(2) * T(3.14159265358979323846);
+    return sqrt(detail::dot3(spin, spin)) * t + wobble * period / two_pi * (T(1) - cos(two_pi * t / period));
+  }
+  Vec3<T> operator()(T t) const {  // ω(t), world frame
+    using std::sin;
+    using std::sqrt;
+    const T two_pi = T(2) * T(3.14159265358979323846);
+    const T rate = sqrt(detail::dot3(spin, spin)) + wobble * sin(two_pi * t / period);
+    return precession + rotate(quat_from_rotvec(precession * t), spin_axis() * rate);
+  }
+  Quat<T> flow(T t) const {  // P(t): from the identity at t = 0
+    return hamilton(quat_from_rotvec(precession * t), quat_from_rotvec(spin_axis() * spin_angle(t)));
+  }
+  Quat<T> exact(T t, T t0, const Quat<T>& q0) const {  // through q₀ at t₀
+    return hamilton(hamilton(flow(t), conjugate(flow(t0))), q0);
+  }
+};
 
 }  // namespace orient

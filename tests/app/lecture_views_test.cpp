@@ -18,7 +18,11 @@
 #include "app/lecture/integration_model.hpp"
 #include "app/lecture/interpolation.hpp"
 #include "app/lecture/interpolation_model.hpp"
+#include "app/lecture/lecture.hpp"
+#include "app/lecture/quaternion.hpp"
 #include "app/lecture/rotation_between.hpp"
+#include "orient/euler.hpp"
+#include "orient/integrate.hpp"
 #include "orient/quaternion.hpp"
 #include "render/mesh.hpp"
 
@@ -136,6 +140,64 @@ TEST(IntegrationModel, EulerIntegratorBreaksPastTheSingularity) {
   early.reset();
   early.step(static_cast<int>(1.0 / p.h));
   EXPECT_LT(early.last().euler_error, 0.2);
+}
+
+// A time-varying ω (issue 5 §2): the exact ghost is the closed form, not a stepped approximation,
+// and every integrator is fed the same ω(tₙ) — the race equals orient's integrators run on it.
+TEST(IntegrationModel, TimeVaryingOmegaHasAnExactReferenceAndFeedsAllThree) {
+  for (int preset : {4, 5}) {
+    const OmegaPreset& p = omega_presets()[static_cast<std::size_t>(preset)];
+    IntegrationRace race;
+    race.omega = p.omega;
+    race.h = p.h;
+    race.wobble = p.wobble;
+    race.period = p.period;
+    race.precession = p.precession;
+    race.reset();
+    ASSERT_TRUE(race.time_varying()) << p.name;
+    const int n = static_cast<int>(std::lround(5.0 / p.h));  // not a whole period: ω(T) ≠ ω(0)
+    for (int k = 0; k < n; k += 10) race.step(10);
+    const double t = race.time();
+    const orient::PrecessingSpin<double> spin = race.profile();
+    // ω really varies, and the exact answer is its closed form, not exp(ω₀ t).
+    EXPECT_GT(glm::length(glm::dvec3(spin(0.0)) - glm::dvec3(spin(1.0))), 0.2) << p.name;
+    EXPECT_LT(orient::angle_between(race.exact(), spin.flow(t)), 1e-12) << p.name;
+    EXPECT_GT(orient::angle_between(race.exact(), orient::exact_rotation(orient::Vec3<double>(race.omega), t)) / kDeg, 5.0);
+    // Each integrator matches orient's run on the same ω(t) with the same steps.
+    const orient::IntegrationSettings s{p.h, static_cast<int>(race.steps()), orient::Frame::World, false};
+    EXPECT_LT(orient::angle_between(orient::normalized(race.quat()), orient::integrate_quat(spin, s).orientation), 1e-12);
+    const double qd = orient::integrate_quat(spin, s).drift, md = orient::integrate_matrix(spin, s).drift;
+    EXPECT_GT(qd, 1e-4);  // unnormalized: both drift (the figures are floats: compare relatively)
+    EXPECT_NEAR(race.last().quat_drift, qd, 1e-6 * qd);
+    EXPECT_NEAR(race.last().matrix_drift, md, 1e-6 * md);
+    const orient::Euler<double> e0{race.seq, orient::Vec3<double>(0.0)};
+    EXPECT_LT(orient::angle_between(orient::quat_from_euler(race.euler()), orient::integrate_euler(spin, s, e0).orientation), 1e-9);
+    // The error figures are against that exact answer: first order, halving h about halves them.
+    IntegrationRace fine = race;
+    fine.h = p.h / 2;
+    fine.normalize = race.normalize = true;
+    race.reset();
+    fine.reset();
+    race.step(n);
+    fine.step(2 * n);
+    EXPECT_NEAR(race.last().quat_error / fine.last().quat_error, 2.0, 0.3) << p.name;
+  }
+}
+
+// Editing ω(t) while it runs: the exact answer carries on from where it is (no jump), as the new
+// ω(t)'s solution through that point.
+TEST(IntegrationModel, EditingOmegaWhileRunningKeepsTheExactAnswerContinuous) {
+  IntegrationRace race;
+  race.reset();
+  race.step(100);
+  const orient::Quat<double> before = race.exact();
+  const double t0 = race.time();
+  race.wobble = 1.5;
+  race.precession = glm::dvec3(0.5, 0.0, 0.0);
+  race.step(1);
+  EXPECT_LT(orient::angle_between(before, race.exact()), 3.0 * glm::length(race.omega_now()) * race.h);
+  race.step(99);
+  EXPECT_LT(orient::angle_between(race.exact(), race.profile().exact(race.time(), t0, before)), 1e-12);
 }
 
 // A headless ImGui frame (no backend): enough to run the panel and overlay code.
@@ -289,6 +351,56 @@ TEST(RotationBetweenView, TurnsVOntoWAboutTheirCrossProduct) {
   // The axis trail is along v × w.
   const auto& axis = tiles[0].frame.trails[2].points;
   EXPECT_NEAR(std::abs(glm::dot(glm::normalize(axis[1]), glm::normalize(glm::cross(glm::normalize(v.v), w)))), 1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace app::lecture
+
+namespace app::lecture {
+namespace {
+
+// Slide "Quaternion Composition" (90° about x, then 90° about z): the figures the panel shows,
+// q₂q₁ = (½, ½, ½, ½) and q₁q₂ = (½, ½, −½, ½), 120° apart, agree with the matrix path R₂R₁ / R₁R₂;
+// the tiles end with the nose along +y (first x, then z) and along +z (first z, then x).
+TEST(QuaternionView, CompositionOrderFiguresForTheSlidesSetup) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  int slide = -1;
+  for (std::size_t i = 0; i < slides().size(); ++i)
+    if (std::string(slides()[i].title) == "Quaternion Composition") slide = static_cast<int>(i);
+  ASSERT_GE(slide, 0);
+  go_to_slide(st, slide);
+  auto& v = static_cast<QuaternionView&>(*host(st).current());
+  ASSERT_STREQ(v.id(), "quaternion");
+  gui.frame(st);
+  const CompositionFigures f = v.composition();
+  ASSERT_EQ(f.lines.size(), 7u);
+  EXPECT_EQ(f.lines[0], "q₁    = (+0.707, +0.707, +0.000, +0.000)");
+  EXPECT_EQ(f.lines[1], "q₂    = (+0.707, +0.000, +0.000, +0.707)");
+  EXPECT_EQ(f.lines[2], "q₂q₁  = (+0.500, +0.500, +0.500, +0.500)");
+  EXPECT_EQ(f.lines[3], "q₁q₂  = (+0.500, +0.500, -0.500, +0.500)");
+  EXPECT_EQ(f.lines[4], "R₂R₁  = (+0.500, +0.500, +0.500, +0.500)");
+  EXPECT_EQ(f.lines[5], "R₁R₂  = (+0.500, +0.500, -0.500, +0.500)");
+  EXPECT_EQ(f.lines[6], "q₂q₁ and q₁q₂ differ by 120.0°");
+  // Beyond the printed digits: the products agree with the matrix path to rounding.
+  EXPECT_LT(orient::norm(f.q2q1 - f.q2q1_matrix), 1e-15);
+  EXPECT_LT(orient::norm(f.q1q2 - f.q1q2_matrix), 1e-15);
+  EXPECT_NEAR(f.difference_deg, 120.0, 1e-9);
+  // The state dump agrees with the panel.
+  nlohmann::json j;
+  state(st, j);
+  EXPECT_NEAR(j["view_state"]["q1q2"][2].get<double>(), -0.5, 1e-15);
+  EXPECT_NEAR(j["view_state"]["order_difference_deg"].get<double>(), 120.0, 1e-9);
+  // At the end of the animation the two tiles show the two orders.
+  v.playing = false;
+  v.s = 2.0;
+  const auto tiles = v.tiles(st, 810, 720);
+  ASSERT_EQ(tiles.size(), 4u);
+  const glm::dvec3 nose_ba = tiles[0].frame.body * glm::dvec3(1, 0, 0), nose_ab = tiles[1].frame.body * glm::dvec3(1, 0, 0);
+  EXPECT_LT(glm::length(nose_ba - glm::dvec3(0, 1, 0)), 1e-12) << "first x (nose stays), then z: nose → +y";
+  EXPECT_LT(glm::length(nose_ab - glm::dvec3(0, 0, 1)), 1e-12) << "first z: nose → +y, then x: → +z";
+  EXPECT_EQ(tiles[0].note, "= (+0.50, +0.50, +0.50, +0.50)");
+  EXPECT_EQ(tiles[1].note, "= (+0.50, +0.50, -0.50, +0.50)");
 }
 
 }  // namespace

@@ -108,3 +108,61 @@ TEST(Integrate, EulerBlowsUpNearGimbalLock) {
   const EulerSequence zxz = *parse_euler_sequence("ZXZ");
   EXPECT_THROW(integrate_euler(constant_omega(w), s, Euler<double>{zxz, Vec3<double>(0.0)}), InvalidRotation);
 }
+
+// PrecessingSpin: a time-varying ω with a closed-form orientation (the integrators' reference
+// when exp(ω t) does not apply).
+namespace {
+double len(const Vec3<double>& v) { return std::sqrt(detail::dot3(v, v)); }
+const PrecessingSpin<double> kConing{Vec3<double>(0.3, 1.0, 0.2), 0.8, 4.0, Vec3<double>(0.0, 0.0, 0.7)};
+}  // namespace
+
+TEST(PrecessingSpin, ConstantSpinIsTheExponentialMap) {
+  const PrecessingSpin<double> c{kOmega, 0.0, 1.0, Vec3<double>(0.0)};
+  for (double t : {0.0, 0.4, 3.0, 11.0}) {
+    EXPECT_LT(len(c(t) - kOmega), 1e-15);
+    EXPECT_LT(angle_between(c.flow(t), exact_rotation(kOmega, t)), 1e-13) << t;
+  }
+}
+
+// ω really varies (magnitude and direction), and the closed form solves q̇ = ½ ω q: the rotation
+// from P(t − ε) to P(t + ε) is exp(2ε ω(t)) to O(ε³).
+TEST(PrecessingSpin, ClosedFormSolvesTheKinematics) {
+  EXPECT_GT(std::abs(len(kConing(1.0)) - len(kConing(0.0))), 0.3);
+  EXPECT_GT(std::acos(detail::dot3(kConing(0.0), kConing(2.0)) / len(kConing(0.0)) / len(kConing(2.0))), 0.3);
+  const double eps = 1e-5;
+  for (double t : {0.0, 0.7, 2.5, 9.1}) {
+    const Quat<double> d = hamilton(kConing.flow(t + eps), conjugate(kConing.flow(t - eps)));
+    const Vec3<double> omega = rotvec_from_quat(d) / (2 * eps);
+    EXPECT_LT(len(omega - kConing(t)), 1e-8) << "t = " << t;
+    EXPECT_NEAR(norm(kConing.flow(t)), 1.0, 1e-15);
+  }
+  EXPECT_LT(angle_between(kConing.flow(0.0), identity_quat<double>()), 1e-15);
+}
+
+// Started anywhere (q₀ at t₀), the solution passes through q₀ and agrees with the flow it shifts.
+TEST(PrecessingSpin, SolutionThroughAnyStart) {
+  test::RandomRotations rr;
+  const Quat<double> q0 = rr.quat();
+  EXPECT_LT(test::quat_distance(kConing.exact(1.3, 1.3, q0), q0), 1e-15);
+  EXPECT_LT(angle_between(kConing.exact(5.0, 1.3, kConing.flow(1.3)), kConing.flow(5.0)), 1e-13);
+  // Right-multiplying the start carries through (the equation is linear): P(t)P(t₀)⁻¹ q₀.
+  const Quat<double> a = kConing.exact(4.0, 0.5, q0), b = kConing.exact(4.0, 0.5, identity_quat<double>());
+  EXPECT_LT(test::quat_distance(a, hamilton(b, q0)), 1e-14);
+}
+
+// The first-order integrators converge to the closed form at first order, and the piecewise-
+// constant exponential map (integrate_exact) is NOT exact for a time-varying ω (only close).
+TEST(PrecessingSpin, IntegratorsConvergeToTheClosedForm) {
+  const Quat<double> ref = kConing.flow(2.0);
+  auto err = [&](auto&& integrate, double dt) {
+    const IntegrationSettings s{dt, static_cast<int>(std::lround(2.0 / dt)), Frame::World, true};
+    return angle_between(integrate(s), ref);
+  };
+  auto quat = [&](const IntegrationSettings& s) { return integrate_quat(kConing, s).orientation; };
+  auto mat = [&](const IntegrationSettings& s) { return integrate_matrix(kConing, s).orientation; };
+  auto expo = [&](const IntegrationSettings& s) { return integrate_exact(kConing, s); };
+  for (double ratio : {err(quat, 2e-3) / err(quat, 1e-3), err(mat, 2e-3) / err(mat, 1e-3), err(expo, 2e-3) / err(expo, 1e-3)})
+    EXPECT_NEAR(ratio, 2.0, 0.1);
+  EXPECT_GT(err(expo, 1e-2), 1e-4) << "the stepped exponential map has an error for a varying ω";
+  EXPECT_LT(err(expo, 1e-4), 1e-3);
+}

@@ -24,6 +24,7 @@ constexpr glm::vec4 kColor[4] = {{0.25f, 0.25f, 0.30f, 1.0f},   // exact
                                  {0.10f, 0.35f, 0.85f, 1.0f},   // quaternion
                                  {0.15f, 0.55f, 0.20f, 1.0f}};  // Euler
 ImU32 u32(glm::vec4 c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a)); }
+constexpr glm::vec4 kOmegaColor{0.55f, 0.20f, 0.70f, 1.0f};  // ω(t): purple (no body part is)
 const glm::dvec3 kNose{1.12, 0.0, 0.0};
 constexpr std::size_t kTrail = 240;
 
@@ -33,8 +34,12 @@ void IntegrationView::apply_preset(AppState& st, int i) {
   const auto& p = omega_presets();
   if (i < 0 || i >= static_cast<int>(p.size())) return;
   preset = i;
-  race.omega = p[static_cast<std::size_t>(i)].omega;
-  race.h = p[static_cast<std::size_t>(i)].h;
+  const OmegaPreset& o = p[static_cast<std::size_t>(i)];
+  race.omega = o.omega;
+  race.h = o.h;
+  race.wobble = o.wobble;
+  race.period = o.period;
+  race.precession = o.precession;
   race.seq = st.rep.sequence();
   race.reset(orient::Quat<double>{1, 0, 0, 0});
   for (auto& t : trail_) t.clear();
@@ -68,21 +73,22 @@ void IntegrationView::update(AppState& st) {
   }
 }
 
-bool IntegrationView::key(AppState& st, int k, bool /*shift*/) {
+bool IntegrationView::key(AppState& st, int k, bool shift) {
+  const int n = static_cast<int>(omega_presets().size());
   switch (k) {
+    case GLFW_KEY_P: apply_preset(st, (preset + (shift ? n - 1 : 1)) % n); return true;
     case GLFW_KEY_SPACE: playing = !playing; return true;
     case GLFW_KEY_HOME: race.reset(); for (auto& t : trail_) t.clear(); return true;
     case GLFW_KEY_M: race.reorthonormalize = !race.reorthonormalize; return true;
     case GLFW_KEY_Q: race.normalize = !race.normalize; return true;
-    default: (void)st; return false;
+    default: return false;
   }
 }
 
 void IntegrationView::panel(AppState& st) {
   ui::heading("Numerical integration");
-  ui::explain("Spin at a constant angular velocity ω with first-order steps of h in each representation. "
-              "Matrix and quaternion drift off the rotations unless renormalized; Euler angles race and "
-              "blow up near the singularity. The grey ghost is the exact answer exp(ω t).");
+  ui::explain("First-order steps of h, all three fed the same ω(t). Matrix and quaternion drift off the "
+              "rotations unless renormalized; Euler angles blow up near the singularity. Grey ghost: exact.");
   const auto& presets = omega_presets();
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
   if (ImGui::BeginCombo("##omega_preset", presets[static_cast<std::size_t>(preset)].name)) {
@@ -90,9 +96,7 @@ void IntegrationView::panel(AppState& st) {
       if (ImGui::Selectable(presets[static_cast<std::size_t>(i)].name, i == preset)) apply_preset(st, i);
     ImGui::EndCombo();
   }
-  float w[3] = {static_cast<float>(race.omega.x), static_cast<float>(race.omega.y), static_cast<float>(race.omega.z)};
-  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.7f);
-  if (ImGui::DragFloat3("ω rad/s", w, 0.01f, -5.0f, 5.0f, "%.2f")) race.omega = glm::dvec3(w[0], w[1], w[2]);
+  omega_controls(st);
   float h = static_cast<float>(race.h);
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.7f);
   if (ImGui::SliderFloat("step h (s)", &h, 0.001f, 0.2f, "%.3f", ImGuiSliderFlags_Logarithmic)) race.h = h;
@@ -107,7 +111,8 @@ void IntegrationView::panel(AppState& st) {
   ImGui::SetNextItemWidth(third);
   float sps = static_cast<float>(steps_per_second);
   if (ImGui::SliderFloat("##sps", &sps, 5.0f, 400.0f, "%.0f steps/s", ImGuiSliderFlags_Logarithmic)) steps_per_second = sps;
-  ImGui::Text("t = %.2f s   %ld steps", race.time(), race.steps());
+  const glm::dvec3 wn = race.omega_now();
+  ImGui::Text("t = %.2f s   %ld steps   ω(t) = (%.2f, %.2f, %.2f)", race.time(), race.steps(), wn.x, wn.y, wn.z);
 
   // Drift off the rotations (log scale) and the angle error against the exact rotation.
   std::vector<PlotSeries> drift(2), error(3);
@@ -129,13 +134,13 @@ void IntegrationView::panel(AppState& st) {
   po.log10 = true;
   po.y_min = -16.0f;
   po.y_max = 1.0f;
-  po.height_em = 4.5f;
+  po.height_em = 4.0f;
   po.y_label = "drift off the rotations (log scale) against time";
   multi_plot("drift", drift, po);
   PlotOptions pe;
   pe.y_min = 0.0f;
   pe.y_max = std::min(top * 1.1f, 180.0f);
-  pe.height_em = 4.5f;
+  pe.height_em = 4.0f;
   pe.y_label = "angle from the exact rotation (°) against time";
   multi_plot("error", error, pe);
   const IntegrationSample& s = race.last();
@@ -147,16 +152,59 @@ void IntegrationView::panel(AppState& st) {
   if (race.euler_blew_up()) ImGui::TextColored(ui::kAlarm, "Euler integrator blew up at t = %.2f s (E singular)", race.euler_blow_up_time());
 }
 
+// ω₀, the wobble of its rate and the precession of its axis: ω(t) = Ω + exp(tΩ)(|ω₀| + A sin 2πt/T) u.
+void IntegrationView::omega_controls(AppState& st) {
+  (void)st;
+  const float full = ImGui::GetContentRegionAvail().x;
+  float w[3] = {static_cast<float>(race.omega.x), static_cast<float>(race.omega.y), static_cast<float>(race.omega.z)};
+  ImGui::SetNextItemWidth(full * 0.7f);
+  if (ImGui::DragFloat3("ω₀ rad/s", w, 0.01f, -5.0f, 5.0f, "%.2f")) race.omega = glm::dvec3(w[0], w[1], w[2]);
+  float a = static_cast<float>(race.wobble), T = static_cast<float>(race.period);
+  ImGui::SetNextItemWidth(full * 0.3f);
+  if (ImGui::SliderFloat("± A", &a, 0.0f, 3.0f, "%.2f rad/s")) race.wobble = a;
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(full * 0.3f);
+  if (ImGui::SliderFloat("period T", &T, 0.5f, 20.0f, "%.1f s", ImGuiSliderFlags_Logarithmic)) race.period = T;
+  float p[3] = {static_cast<float>(race.precession.x), static_cast<float>(race.precession.y),
+                static_cast<float>(race.precession.z)};
+  ImGui::SetNextItemWidth(full * 0.7f);
+  if (ImGui::DragFloat3("Ω precession", p, 0.01f, -3.0f, 3.0f, "%.2f")) race.precession = glm::dvec3(p[0], p[1], p[2]);
+  if (race.time_varying()) {
+    ui::formula(st.fonts.numbers, "ω(t) = Ω + exp(tΩ)(|ω₀| + A sin 2πt/T) u");
+    ui::explain("u = ω₀/|ω₀|. Exact: exp(tΩ)·exp(φ(t) u), φ = |ω₀|t + (AT/2π)(1 − cos 2πt/T).");
+  } else {
+    ui::formula(st.fonts.numbers, "ω = ω₀ constant: exact = exp(ω t)");
+  }
+}
+
+// The exact tile shows ω(t) itself: a line from the centre along ω, long enough to clear the body
+// and the path its tip has drawn — a cone when ω precesses, a line when only its rate wobbles.
+void IntegrationView::add_omega_arrow(render::FrameDesc& f) const {
+  auto tip = [](const float w[3]) {
+    const glm::dvec3 v(w[0], w[1], w[2]);
+    const double len = glm::length(v);
+    return len > 1e-9 ? v * (std::min(1.25 + 0.2 * len, 1.75) / len) : v;
+  };
+  render::Trail path{kOmegaColor * glm::vec4(1, 1, 1, 0.5f), {}, 2.5f};
+  const auto& hist = race.history();
+  const std::size_t from = hist.size() > kTrail ? hist.size() - kTrail : 0;
+  for (std::size_t i = from; i < hist.size(); ++i) path.points.push_back(tip(hist[i].omega));
+  if (path.points.size() >= 2) f.trails.push_back(std::move(path));
+  f.trails.push_back({kOmegaColor, {glm::dvec3(0.0), tip(race.last().omega)}, 8.0f});
+}
+
 std::vector<Tile> IntegrationView::tiles(const AppState& st, int width, int height) const {
   std::vector<Tile> out(4);
   const IntegrationSample& s = race.last();
   const glm::dmat3 exact(orient::matrix_from_quat(race.exact()));
   const glm::dmat3 bodies[4] = {exact, glm::dmat3(race.matrix()), glm::dmat3(race.quat_body()),
                                 glm::dmat3(race.euler_body())};
-  const char* labels[4] = {"exact  exp(ω t)", "matrix  R ← R + h[ω]×R", "quaternion  q ← q + ½hωq",
+  const char* labels[4] = {race.time_varying() ? "exact  exp(tΩ)·exp(φ(t) u)" : "exact  exp(ω t)", "matrix  R ← R + h[ω]×R", "quaternion  q ← q + ½hωq",
                            "Euler angles  a ← a + hE⁻¹ω"};
   char notes[4][128];
-  std::snprintf(notes[0], sizeof notes[0], "t = %.2f s, %ld steps of %.3f s", race.time(), race.steps(), race.h);
+  const glm::dvec3 wn = race.omega_now();
+  std::snprintf(notes[0], sizeof notes[0], "t = %.2f s   ω (purple) = (%+.1f, %+.1f, %+.1f)", race.time(), wn.x, wn.y,
+                wn.z);
   std::snprintf(notes[1], sizeof notes[1], "‖RᵀR − I‖ %.2e   error %.2f°%s", s.matrix_drift, s.matrix_error,
                 race.reorthonormalize ? "   (re-orthonormalized)" : "");
   std::snprintf(notes[2], sizeof notes[2], "| ‖q‖ − 1 | %.2e   error %.2f°%s", s.quat_drift, s.quat_error,
@@ -173,6 +221,7 @@ std::vector<Tile> IntegrationView::tiles(const AppState& st, int width, int heig
     tr.color = kColor[i];
     tr.width_px = 4.0f;
     if (tr.points.size() >= 2) t.frame.trails.push_back(std::move(tr));
+    if (i == 0) add_omega_arrow(t.frame);
     t.label = labels[i];
     t.note = notes[i];
     t.color = kColor[i];
@@ -187,6 +236,12 @@ void IntegrationView::state(nlohmann::json& out) const {
   out["steps"] = race.steps();
   out["h"] = race.h;
   out["omega"] = {race.omega.x, race.omega.y, race.omega.z};
+  out["wobble"] = race.wobble;
+  out["period"] = race.period;
+  out["precession"] = {race.precession.x, race.precession.y, race.precession.z};
+  out["time_varying"] = race.time_varying();
+  const glm::dvec3 wn = race.omega_now();
+  out["omega_now"] = {wn.x, wn.y, wn.z};
   out["matrix_drift"] = s.matrix_drift;
   out["quat_drift"] = s.quat_drift;
   out["error_deg"] = {{"matrix", s.matrix_error}, {"quaternion", s.quat_error}, {"euler", s.euler_error}};

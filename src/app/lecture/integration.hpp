@@ -1,7 +1,8 @@
 #pragma once
 // The integration race (issue 5 §2): exact, matrix, quaternion and Euler integrators side by side
 // (2 × 2 small multiples, the exact rotation as a ghost in each), the same ω and step h, the
-// renormalize toggles, and the drift and angle-error plots.
+// renormalize toggles, and the drift and angle-error plots. ω may vary in time (a wobbling rate,
+// a precessing axis); the exact tile draws ω(t) as a purple line with the path of its tip.
 #include "app/lecture/integration_model.hpp"
 #include "app/lecture/view.hpp"
 
@@ -27,6 +28,9 @@ class IntegrationView : public View {
   int preset = 0;
 
  private:
+  void omega_controls(AppState& st);
+  void add_omega_arrow(render::FrameDesc& f) const;
+
   bool entered_ = false;
   double step_debt_ = 0.0;
   std::deque<glm::dvec3> trail_[4];  // nose tips: exact, matrix, quaternion, Euler

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/geometric.hpp>
+
 #include "orient/euler.hpp"
 #include "orient/gimbal.hpp"
 #include "orient/integrate.hpp"
@@ -29,6 +31,8 @@ const std::vector<OmegaPreset>& omega_presets() {
       {"big steps  ω = (0.3, 1, 0.2), h = 0.1", {0.3, 1.0, 0.2}, 0.1},
       {"past the singularity  ω = (0.05, 1, 0), h = 0.05", {0.05, 1.0, 0.0}, 0.05},
       {"fast spin about z  ω = (0, 0, 3), h = 0.02", {0.0, 0.0, 3.0}, 0.02},
+      {"wobbling rate  |ω| = 1.06 ± 0.8, T = 4 s", {0.3, 1.0, 0.2}, 0.02, 0.8, 4.0, {0.0, 0.0, 0.0}},
+      {"precessing axis  Ω = 0.7 z, h = 0.05", {1.5, 0.0, 0.3}, 0.05, 0.0, 4.0, {0.0, 0.0, 0.7}},
   };
   return presets;
 }
@@ -41,6 +45,9 @@ void IntegrationRace::reset(const orient::Quat<double>& start) {
   quat_ = start_;
   euler_ = orient::euler_from_quat(start_, seq).euler;
   exact_ = start_;
+  anchor_profile_ = profile();
+  anchor_t_ = 0;
+  anchor_q_ = start_;
   euler_blown_ = false;
   euler_blown_time_ = 0;
   closest_lock_deg_ = orient::gimbal_distance(euler_) / kDeg;
@@ -49,12 +56,31 @@ void IntegrationRace::reset(const orient::Quat<double>& start) {
   record();
 }
 
+orient::PrecessingSpin<double> IntegrationRace::profile() const {
+  return {orient::Vec3<double>(omega), wobble, std::max(period, 1e-3), orient::Vec3<double>(precession)};
+}
+
+bool IntegrationRace::time_varying() const {
+  return (wobble != 0.0 && glm::length(omega) > 0.0) || glm::length(precession) > 0.0;
+}
+
+glm::dvec3 IntegrationRace::omega_now() const { return glm::dvec3(profile()(time_)); }
+
 orient::Mat3<double> IntegrationRace::quat_body() const { return orient::matrix_from_quat(quat_); }
 orient::Mat3<double> IntegrationRace::euler_body() const { return orient::matrix_from_euler(euler_); }
 
 void IntegrationRace::step(int n) {
-  const orient::Vec3<double> w(omega);
+  const orient::PrecessingSpin<double> p = profile();
+  const auto same = [](const orient::PrecessingSpin<double>& a, const orient::PrecessingSpin<double>& b) {
+    return a.spin == b.spin && a.wobble == b.wobble && a.period == b.period && a.precession == b.precession;
+  };
+  if (!same(p, anchor_profile_)) {  // edited while running: the new ω(t)'s solution through here
+    anchor_profile_ = p;
+    anchor_t_ = time_;
+    anchor_q_ = exact_;
+  }
   for (int i = 0; i < n; ++i) {
+    const orient::Vec3<double> w = p(time_);  // ω(t_n), the same for every integrator
     matrix_ = orient::matrix_step(matrix_, w, h, orient::Frame::World);
     if (reorthonormalize) matrix_ = orient::reorthonormalize(matrix_);
     quat_ = orient::quat_step(quat_, w, h, orient::Frame::World);
@@ -69,8 +95,8 @@ void IntegrationRace::step(int n) {
         euler_blown_time_ = time_;
       }
     }
-    exact_ = orient::exact_step(exact_, w, h, orient::Frame::World);
     time_ += h;
+    exact_ = p.exact(time_, anchor_t_, anchor_q_);  // closed form: no step error, no drift
     ++steps_;
     closest_lock_deg_ = std::min(closest_lock_deg_, orient::gimbal_distance(euler_) / kDeg);
   }
@@ -88,6 +114,8 @@ void IntegrationRace::record() {
   s.quat_error = static_cast<float>(angle_deg(quat_, exact_));
   s.euler_error = static_cast<float>(angle_deg(orient::quat_from_euler(euler_), exact_));
   s.euler_lock_distance = static_cast<float>(orient::gimbal_distance(euler_) / kDeg);
+  const orient::Vec3<double> w = profile()(time_);
+  for (int i = 0; i < 3; ++i) s.omega[i] = static_cast<float>(w[i]);
   max_euler_error_deg_ = std::max(max_euler_error_deg_, static_cast<double>(s.euler_error));
   history_.push_back(s);
   if (history_.size() > kHistory) history_.pop_front();

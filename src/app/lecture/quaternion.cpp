@@ -13,6 +13,7 @@
 #include "app/app.hpp"
 #include "app/panel_widgets.hpp"
 #include "orient/axis_angle.hpp"
+#include "orient/convert.hpp"
 #include "orient/costs.hpp"
 #include "orient/interpolate.hpp"
 #include "orient/quat_matrix.hpp"
@@ -33,8 +34,18 @@ orient::Quat<double> about(int axis, double deg) {
   return orient::quat_from_axis_angle(orient::AxisAngle<double>{a, deg * kDeg});
 }
 
-void quat_text(const char* name, const orient::Quat<double>& q) {
-  ImGui::Text("%s = (%+.3f, %+.3f, %+.3f, %+.3f)", name, q.w, q.x, q.y, q.z);
+void quat_text(const char* name, const orient::Quat<double>& q) { ImGui::TextUnformatted(quat_line(name, q).c_str()); }
+
+// The rotation about a coordinate axis as a matrix, independently of the quaternion path.
+orient::Mat3<double> matrix_about(int axis, double deg) {
+  glm::dvec3 a(0.0);
+  a[axis] = 1.0;
+  return orient::matrix_from_axis_angle(orient::AxisAngle<double>{a, deg * kDeg});
+}
+
+// q or −q, whichever is nearer `like` (so the matrix path's quaternion prints with the same sign).
+orient::Quat<double> signed_like(const orient::Quat<double>& q, const orient::Quat<double>& like) {
+  return orient::dot(q, like) < 0 ? orient::negate(q) : q;
 }
 
 // An arc of rotations from the identity to q along slerp (shortest or not), applied to `p`.
@@ -49,6 +60,30 @@ std::vector<glm::dvec3> arc(const orient::Quat<double>& q, bool shortest, const 
 
 orient::Quat<double> QuaternionView::q1() const { return about(axis1, deg1); }
 orient::Quat<double> QuaternionView::q2() const { return about(axis2, deg2); }
+
+std::string quat_line(const char* name, const orient::Quat<double>& q) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "%s = (%+.3f, %+.3f, %+.3f, %+.3f)", name, q.w, q.x, q.y, q.z);
+  return buf;
+}
+
+CompositionFigures QuaternionView::composition() const {
+  CompositionFigures f;
+  f.q1 = q1();
+  f.q2 = q2();
+  f.q2q1 = orient::hamilton(f.q2, f.q1);  // first q₁, then q₂ (slide "Quaternion Composition")
+  f.q1q2 = orient::hamilton(f.q1, f.q2);
+  const orient::Mat3<double> r1 = matrix_about(axis1, deg1), r2 = matrix_about(axis2, deg2);
+  f.q2q1_matrix = signed_like(orient::quat_from_matrix(r2 * r1), f.q2q1);
+  f.q1q2_matrix = signed_like(orient::quat_from_matrix(r1 * r2), f.q1q2);
+  f.difference_deg = orient::angle_between(f.q2q1, f.q1q2) / kDeg;
+  f.lines = {quat_line("q₁   ", f.q1), quat_line("q₂   ", f.q2), quat_line("q₂q₁ ", f.q2q1),
+             quat_line("q₁q₂ ", f.q1q2), quat_line("R₂R₁ ", f.q2q1_matrix), quat_line("R₁R₂ ", f.q1q2_matrix)};
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "q₂q₁ and q₁q₂ differ by %.1f°", f.difference_deg);
+  f.lines.emplace_back(buf);
+  return f;
+}
 
 orient::Quat<double> QuaternionView::partial(const orient::Quat<double>& a, const orient::Quat<double>& b, double s) {
   const orient::Quat<double> id{1, 0, 0, 0};
@@ -95,18 +130,19 @@ void QuaternionView::panel(AppState& st) {
     ImGui::SliderScalar("##deg", ImGuiDataType_Double, &deg, &kMin, &kMax, "%.0f°");
     ImGui::PopID();
   }
-  const orient::Quat<double> a = q1(), b = q2(), ba = orient::hamilton(b, a), ab = orient::hamilton(a, b);
+  const CompositionFigures fig = composition();
+  const orient::Quat<double> ba = fig.q2q1;
   ImGui::PushFont(st.fonts.numbers);
-  quat_text("q₁   ", a);
-  quat_text("q₂   ", b);
-  quat_text("q₂q₁ ", ba);
-  quat_text("q₁q₂ ", ab);
+  for (std::size_t i = 0; i < 4; ++i) ImGui::TextUnformatted(fig.lines[i].c_str());
   ImGui::PopFont();
   ui::formula(st.fonts.numbers, "q₂q₁ = (w₁w₂ − v₁·v₂, w₁v₂ + w₂v₁ + v₂×v₁)");
   const orient::OpCounts c = orient::counted_costs()[3].compose;
   ImGui::Text("counted: %lld multiplications, %lld additions", c.mul, c.add);
-  const double differ = orient::angle_between(ba, ab) / kDeg;
-  ImGui::TextColored(differ > 0.01 ? ui::kWarn : ui::kMuted, "q₂q₁ and q₁q₂ differ by %.1f°", differ);
+  ImGui::TextColored(ui::kMuted, "the matrix path, R₂R₁ and R₁R₂ back to quaternions:");
+  ImGui::PushFont(st.fonts.numbers);
+  for (std::size_t i = 4; i < 6; ++i) ImGui::TextUnformatted(fig.lines[i].c_str());
+  ImGui::PopFont();
+  ImGui::TextColored(fig.difference_deg > 0.01 ? ui::kWarn : ui::kMuted, "%s", fig.lines[6].c_str());
 
   ui::heading("Negation and inverse");
   quat_text("q₂q₁ ", ba);

@@ -3,10 +3,24 @@
 // "Quaternion Negation" (q and −q: the same rotation, reached the short and the long way),
 // "Quaternion Inverse" (q⁻¹ = (w, −v)), "Rotating Vectors with Quaternions" (v' = q v q⁻¹ step by
 // step) and "Quaternion to Rotational Matrix" (the formula with live numbers).
+#include <string>
+#include <vector>
+
 #include "app/lecture/view.hpp"
 #include "orient/types.hpp"
 
 namespace app::lecture {
+
+// The composition-order figures the panel shows, computed once for the panel, the tiles and the
+// tests: the products both ways, and the same two compositions through the matrix path
+// (R₂R₁ and R₁R₂ built from the axis-angle matrices, converted back to quaternions).
+struct CompositionFigures {
+  orient::Quat<double> q1, q2, q2q1, q1q2;
+  orient::Quat<double> q2q1_matrix, q1q2_matrix;  // quat_from_matrix(R₂R₁), quat_from_matrix(R₁R₂), sign as q2q1 / q1q2
+  double difference_deg = 0;                      // the angle between the two results
+  std::vector<std::string> lines;                 // the panel's text lines, in order
+};
+std::string quat_line(const char* name, const orient::Quat<double>& q);  // "q₁ = (+0.707, +0.707, +0.000, +0.000)"
 
 class QuaternionView : public View {
  public:
@@ -27,6 +41,7 @@ class QuaternionView : public View {
 
   orient::Quat<double> q1() const;
   orient::Quat<double> q2() const;
+  CompositionFigures composition() const;
   // The body after s of the sequence "first a, then b".
   static orient::Quat<double> partial(const orient::Quat<double>& a, const orient::Quat<double>& b, double s);
 };
