@@ -14,6 +14,11 @@ target_include_directories(orientlab_app_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(orientlab_app_core PUBLIC orientlab_options orientlab_orient orientlab_scene glm::glm
   PRIVATE nlohmann_json::nlohmann_json)
 
+# The views (src/app/lecture/, one registration line in registry.cpp): every .cpp in the folder,
+# so adding a view touches only that folder. The *_model.cpp files are pure logic in app_core.
+file(GLOB lecture_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lecture/*.cpp)
+list(FILTER lecture_sources EXCLUDE REGEX "_model\\.cpp$")
+
 add_library(orientlab_app STATIC
   ../platform/glfw_window.cpp
   animate.cpp
@@ -30,18 +35,8 @@ add_library(orientlab_app STATIC
   state_dump.cpp
   ui_style.cpp
   view.cpp
-  lecture/comparison.cpp
-  lecture/host.cpp
-  lecture/integration.cpp
-  lecture/interpolation.cpp
-  lecture/lecture.cpp
-  lecture/plot.cpp
-  lecture/quaternion.cpp
-  lecture/registry.cpp
-  lecture/rotation_between.cpp
-  lecture/tiles.cpp
-  views.cpp
-  window_main.cpp)
+  window_main.cpp
+  ${lecture_sources})
 target_include_directories(orientlab_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(orientlab_app PUBLIC orientlab_options orientlab_app_core orientlab_imgui_backend
   orientlab_render orientlab_render_scene orientlab_image orientlab_scene

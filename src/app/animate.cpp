@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "app/app.hpp"
-#include "app/views.hpp"
 #include "orient/gimbal.hpp"
 #include "orient/interpolate.hpp"
 #include "orient/quaternion.hpp"
@@ -98,7 +97,6 @@ GimbalStatus gimbal_status(const AppState& st) {
 
 void update_animation(AppState& st) {
   step_demo(st);
-  if (const View& v = active_view(st); v.update) v.update(st);
 
   // Fling (only if asked): keep turning at the release velocity, slowing down over ~1.5 s.
   if (!st.arcball.dragging() && glm::length(st.spin) > 1e-3) {

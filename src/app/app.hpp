@@ -29,10 +29,6 @@ glm::dmat3 camera_to_world(const scene::Camera& c);  // columns: camera right, u
 void update_layout(AppState& st, int fb_width, int fb_height, int win_width, int win_height);
 void sync_scene(AppState& st);  // the live representation → st.scene (body, size, overlays)
 render::FrameDesc make_frame(const AppState& st);  // the 3D view's frame (view_width × fb_height)
-// Draws make_frame(st) into the default framebuffer's [0, view_width) strip — re-rendering only
-// when the frame changed (frame_cache.hpp); whoever renders something else with the renderer
-// must reset st.last_frame.
-void draw_app_frame(AppState& st, render::Renderer& renderer);
 
 // panels.cpp / overlay.cpp — ImGui only (no GLFW): the same code draws the window's panel and
 // the offscreen "with UI panel" frames.

@@ -98,7 +98,6 @@ struct AppState {
   bool show_ui = true;
   Layout layout;
   std::optional<render::FrameDesc> last_frame;  // what the renderer's framebuffer holds now
-  int view = 0;  // index into views() (views.hpp)
 
   // Every representation switch, with the rotation before and after (tests check it does not jump).
   struct RepSwitch {

@@ -8,6 +8,7 @@
 #include <imgui_impl_opengl3.h>
 
 #include "app/app.hpp"
+#include "app/lecture/host.hpp"
 #include "app/scene_bridge.hpp"
 #include "render/frame_from_scene.hpp"
 #include "render/gl_types.hpp"
@@ -51,6 +52,7 @@ render::Image render_with_panel(const scene::Scene& s, render::Renderer& rendere
   st.options.no_settings = true;
   st.ui_scale = default_ui_scale(height);
   st.dt = 1.0 / 60.0;
+  lecture::host(st).selector = false;  // the Explore panel alone, as these goldens show it
 
   ScopedImGui imgui;
   ImGuiIO& io = ImGui::GetIO();

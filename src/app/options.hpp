@@ -21,7 +21,7 @@ struct Options {
   std::string screenshots_dir = "screenshots";  // --screenshots-dir DIR (S / F12 / the button)
   std::optional<float> ui_scale;      // --ui-scale S (overrides the remembered one, not saved)
   bool no_settings = false;           // --no-settings: neither read nor write ~/.config/orientlab
-  std::string view;                   // --view ID: open a lecture view (views/registry.cpp)
+  std::string view;                   // --view ID: open a view (lecture/registry.cpp)
   int slide = 0;                      // --slide N: start lecture mode at slide N (1-based; 0 = off)
   bool help_shown = false;
 };

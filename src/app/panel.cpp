@@ -9,7 +9,6 @@
 #include "app/panel_widgets.hpp"
 #include "app/panels.hpp"
 #include "app/lecture/host.hpp"
-#include "app/views.hpp"
 #include "orient/convert.hpp"
 #include "orient/euler_sequence.hpp"
 
@@ -197,28 +196,12 @@ void draw_panel(AppState& st) {
   ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.0f);  // square: it must cover its whole strip
   ImGui::Begin("orientlab", nullptr, flags);
   ImGui::PopStyleVar();
-  if (lecture::draw_panel(st)) {  // a lecture view took the panel (lecture/host.hpp)
-    screenshot_section(st);
-    ImGui::End();
-    return;
-  }
-  ImGui::PushFont(st.fonts.caption);
-  ImGui::TextUnformatted("Orientation");
-  ImGui::PopFont();
-  const auto all = views();
-  if (all.size() > 1 && ImGui::BeginTabBar("views")) {
-    for (std::size_t i = 0; i < all.size(); ++i)
-      if (ImGui::BeginTabItem(all[i].name)) {
-        st.view = static_cast<int>(i);
-        ImGui::EndTabItem();
-      }
-    ImGui::EndTabBar();
-  }
-  active_view(st).panel(st);
+  lecture::draw_panel(st);  // the view selector, slide list and the current view's section (lecture/host.hpp)
+  screenshot_section(st);
   ImGui::End();
 }
 
-void representation_view_panel(AppState& st) {
+void representation_panel(AppState& st) {
   rep_selector(st);
   rep_editor(st);
   ImGui::Spacing();
@@ -228,7 +211,6 @@ void representation_view_panel(AppState& st) {
   all_four(st);
   if (!euler) gimbal_section(st);
   arcball_section(st);
-  screenshot_section(st);
 }
 
 }  // namespace app

@@ -11,5 +11,7 @@ void sequence_selector(AppState& st);   // the 12 sequences × intrinsic/extrins
 void gimbal_section(AppState& st);      // gimbal lock status, condition-number plot, the demo
 void arcball_section(AppState& st);     // Shoemake's choices, constraints, lag, fling
 void screenshot_section(AppState& st);  // buttons, folder
+// The Explore view's sections (lecture/explore.cpp): the selector, editor, gimbal, all four, arcball.
+void representation_panel(AppState& st);
 
 }  // namespace app

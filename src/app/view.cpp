@@ -1,8 +1,6 @@
 // The camera, the layout of the window, and the frame the renderer draws — built from the scene
 // state through render::frame_from_scene, exactly as `orientlab render` builds it, so the window
 // and the offscreen renderer show the same picture for the same state.
-#include <glad/gl.h>
-
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -10,14 +8,11 @@
 #include <glm/geometric.hpp>
 
 #include "app/app.hpp"
-#include "app/frame_cache.hpp"
 #include "app/scene_bridge.hpp"
-#include "app/views.hpp"
 #include "orient/euler_sequence.hpp"
 #include "orient/quat_matrix.hpp"
 #include "orient/quaternion.hpp"
 #include "render/frame_from_scene.hpp"
-#include "render/renderer.hpp"
 
 namespace app {
 
@@ -66,21 +61,7 @@ render::FrameDesc make_frame(const AppState& st) {
   f.body = glm::dmat3(orient::matrix_from_quat(behind)) * glm::dmat3(st.rep.body_matrix());
   f.ui_scale = st.ui_scale * st.content_scale;
   if (f.gimbal) f.gimbal->locked = gimbal_status(st).locked;  // highlighted within 1° of the lock
-  if (const View& v = active_view(st); v.frame) v.frame(st, f);
   return f;
-}
-
-void draw_app_frame(AppState& st, render::Renderer& renderer) {
-  // A still airplane costs nothing: the 3D view is drawn again only when its frame changed.
-  render::FrameDesc desc = make_frame(st);
-  if (!st.last_frame || !same_frame(desc, *st.last_frame)) {
-    renderer.render(desc);
-    st.last_frame = std::move(desc);
-  }
-  // The 3D view fills [0, view_width); the opaque panel covers the rest, so no clear is needed.
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glViewport(0, 0, st.layout.fb_width, st.layout.fb_height);
-  renderer.present(0, st.layout.view_width, st.layout.fb_height);
 }
 
 }  // namespace app

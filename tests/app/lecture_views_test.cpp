@@ -3,6 +3,7 @@
 // the long way; the unnormalized matrix drifts more and more, the Euler integrator breaks near the
 // lock; lecture mode steps through every slide, panel and captions drawn in a headless ImGui frame.
 #include <cmath>
+#include <string>
 
 #include <gtest/gtest.h>
 #include <imgui.h>
@@ -184,17 +185,17 @@ TEST(LectureMode, StepsThroughEverySlideWithPageDown) {
     ASSERT_TRUE(h.lecture.on);
     ASSERT_EQ(h.lecture.slide, i);
     const Slide& s = slides()[static_cast<std::size_t>(i)];
-    EXPECT_STREQ(h.current() ? h.current()->id() : "explore", s.view) << s.title;
+    EXPECT_STREQ(h.current()->id(), s.view) << s.title;
     for (int f = 0; f < 3; ++f) gui.frame(st);
-    if (View* v = h.current()) {
-      const auto tiles = v->tiles(st, 810, 720);
-      ASSERT_FALSE(tiles.empty()) << s.title;
-      for (const Tile& t : tiles) {
-        EXPECT_GT(t.frame.width, 100);
-        EXPECT_LE(t.x + t.frame.width, 810);
-        EXPECT_LE(t.y + t.frame.height, 720);
-        EXPECT_FALSE(t.label.empty());
-      }
+    const View* v = h.current();
+    const auto tiles = v->tiles(st, 810, 720);
+    ASSERT_FALSE(tiles.empty()) << s.title;
+    for (const Tile& t : tiles) {
+      EXPECT_GT(t.frame.width, 100);
+      EXPECT_LE(t.x + t.frame.width, 810);
+      EXPECT_LE(t.y + t.frame.height, 720);
+      // Explore is the app's own frame (no caption); every other view labels its tiles.
+      EXPECT_EQ(t.label.empty(), std::string(v->id()) == "explore") << s.title;
     }
     nlohmann::json j;
     state(st, j);
@@ -206,7 +207,29 @@ TEST(LectureMode, StepsThroughEverySlideWithPageDown) {
   EXPECT_EQ(host(st).lecture.slide, n - 2);
   handle_key(st, GLFW_KEY_ESCAPE, false);
   EXPECT_FALSE(host(st).lecture.on);
-  EXPECT_EQ(host(st).current(), nullptr);
+  EXPECT_STREQ(host(st).current()->id(), "explore");
+}
+
+TEST(Views, OneRegistryExploreFirstIdsUnique) {
+  AppState st = make_state();
+  const ViewHost& h = host(st);
+  ASSERT_GE(h.views.size(), 6u);
+  EXPECT_STREQ(h.current()->id(), "explore") << "the app opens in the first view";
+  const auto ids = view_ids();
+  ASSERT_EQ(ids.size(), h.views.size());
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    EXPECT_EQ(ids[i], h.views[i]->id());
+    EXPECT_EQ(h.find(ids[i]), static_cast<int>(i));
+    for (std::size_t k = i + 1; k < ids.size(); ++k) EXPECT_NE(ids[i], ids[k]);
+  }
+  // Explore's one tile is the app's own frame at the view's size: grid and world axes on.
+  const auto tiles = h.current()->tiles(st, 810, 720);
+  ASSERT_EQ(tiles.size(), 1u);
+  EXPECT_EQ(tiles[0].frame.width, 810);
+  EXPECT_EQ(tiles[0].frame.height, 720);
+  EXPECT_EQ(tiles[0].frame.grid, st.scene.overlays.grid);
+  // Every slide names a registered view.
+  for (const Slide& s : slides()) EXPECT_GE(h.find(s.view), 0) << s.title;
 }
 
 TEST(LectureMode, EverySlideIsReachableFromTheSlideList) {

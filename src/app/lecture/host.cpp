@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/app.hpp"
+#include "app/frame_cache.hpp"
 #include "app/panel_widgets.hpp"
 #include "render/renderer.hpp"
 
@@ -29,9 +30,8 @@ void boxed(ImDrawList* dl, ImFont* font, float size, ImVec2 pos, const char* tex
 
 void cycle_view(AppState& st, int step) {
   ViewHost& h = host(st);
-  const int n = static_cast<int>(h.views.size()) + 1;  // + explore
-  const int next = ((h.active + 1 + step) % n + n) % n - 1;
-  select_view(st, next < 0 ? "explore" : h.views[static_cast<std::size_t>(next)]->id());
+  const int n = static_cast<int>(h.views.size());
+  select_view(st, h.views[static_cast<std::size_t>(((h.active + step) % n + n) % n)]->id());
 }
 
 }  // namespace
@@ -55,11 +55,7 @@ const ViewHost* host_if_any(const AppState& st) { return st.lecture_host.get(); 
 
 bool select_view(AppState& st, std::string_view id) {
   ViewHost& h = host(st);
-  if (id.empty() || id == "explore") {
-    h.active = -1;
-    return true;
-  }
-  const int i = h.find(id);
+  const int i = h.find(id.empty() ? std::string_view("explore") : id);
   if (i < 0) return false;
   h.active = i;
   h.views[static_cast<std::size_t>(i)]->enter(st);
@@ -67,7 +63,7 @@ bool select_view(AppState& st, std::string_view id) {
 }
 
 std::vector<std::string> view_ids() {
-  std::vector<std::string> ids{"explore"};
+  std::vector<std::string> ids;
   for (const auto& v : make_views()) ids.emplace_back(v->id());
   return ids;
 }
@@ -97,17 +93,17 @@ void update(AppState& st) {
   if (View* v = host(st).current()) v->update(st);
 }
 
-bool draw_panel(AppState& st) {
-  // The offscreen "with UI panel" frames of plain scenes (offscreen_panel.cpp, no window, no views)
-  // keep the app's panel exactly as it was: their goldens do not change.
-  if (!st.window && !st.lecture_host) return false;
+void draw_panel(AppState& st) {
   ViewHost& h = host(st);
+  if (!h.selector) {
+    h.current()->panel(st);
+    return;
+  }
   const float half = (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) / 2.0f;
   // The view selector: explore (the app's own panel) and every registered view.
   ImGui::SetNextItemWidth(half);
   View* cur = h.current();
-  if (ImGui::BeginCombo("##view", cur ? cur->title() : "Explore (1–4, G)")) {
-    if (ImGui::Selectable("Explore (1–4, G)", cur == nullptr)) select_view(st, "explore");
+  if (ImGui::BeginCombo("##view", cur->title())) {
     for (const auto& v : h.views)
       if (ImGui::Selectable(v->title(), v.get() == cur)) select_view(st, v->id());
     ImGui::EndCombo();
@@ -133,10 +129,7 @@ bool draw_panel(AppState& st) {
     ImGui::EndCombo();
   }
   ImGui::Separator();
-  cur = h.current();
-  if (!cur) return false;
-  cur->panel(st);
-  return true;
+  h.current()->panel(st);
 }
 
 void draw_overlay(AppState& st) {
@@ -146,10 +139,11 @@ void draw_overlay(AppState& st) {
   ImFont* text = st.fonts.text ? st.fonts.text : ImGui::GetFont();
   ImFont* caption = st.fonts.caption ? st.fonts.caption : text;
   const float fs = text->FontSize;
-  if (View* v = h.current()) {
-    const auto tiles = v->tiles(st, st.layout.view_width, st.layout.fb_height);
+  {
+    const auto tiles = h.current()->tiles(st, st.layout.view_width, st.layout.fb_height);
     for (std::size_t i = 0; i < tiles.size(); ++i) {
       const Tile& t = tiles[i];
+      if (t.label.empty()) continue;  // explore: the app's own frame, no caption
       const ImVec2 p(static_cast<float>(t.x) / ratio, static_cast<float>(t.y) / ratio);
       const float w = static_cast<float>(t.frame.width) / ratio, hgt = static_cast<float>(t.frame.height) / ratio;
       if (tiles.size() > 1) dl->AddRect(p, ImVec2(p.x + w, p.y + hgt), IM_COL32(190, 190, 200, 255), 0.0f, 0, 1.0f);
@@ -175,18 +169,23 @@ void draw_overlay(AppState& st) {
 
 void draw_3d(AppState& st, render::Renderer& renderer) {
   const int fbw = st.layout.fb_width, fbh = st.layout.fb_height;
-  View* v = host(st).current();
-  // The 3D view fills [0, view_width) — one frame, or tiles that cover it exactly — and the opaque
-  // panel covers the rest, so no clear is needed (on llvmpipe a full-window clear costs ~1 ms).
-  if (!v) {
-    draw_app_frame(st, renderer);  // re-rendered only when it changed (app/frame_cache.hpp)
-    return;
-  }
-  st.last_frame.reset();  // the tiles overwrite the renderer's frame
-  // Small multiples: each tile rendered (anti-aliased) at its own size, then copied into its place.
-  for (const Tile& t : v->tiles(st, st.layout.view_width, fbh)) {
-    renderer.render(t.frame);
-    renderer.present(0, t.x, fbh - t.y - t.frame.height, t.frame.width, t.frame.height);
+  // The 3D view fills [0, view_width) — tiles that cover it exactly — and the opaque panel covers
+  // the rest, so no clear is needed (on llvmpipe a full-window clear costs ~1 ms).
+  std::vector<Tile> tiles = host(st).current()->tiles(st, st.layout.view_width, fbh);
+  if (tiles.size() == 1) {  // one frame: drawn again only when it changed
+    Tile& t = tiles.front();
+    if (!st.last_frame || !same_frame(t.frame, *st.last_frame)) {
+      renderer.render(t.frame);
+      st.last_frame = std::move(t.frame);
+    }
+    renderer.present(0, t.x, fbh - t.y - st.last_frame->height, st.last_frame->width, st.last_frame->height);
+  } else {
+    st.last_frame.reset();  // the tiles overwrite the renderer's frame
+    // Small multiples: each tile rendered (anti-aliased) at its own size, then copied into its place.
+    for (const Tile& t : tiles) {
+      renderer.render(t.frame);
+      renderer.present(0, t.x, fbh - t.y - t.frame.height, t.frame.width, t.frame.height);
+    }
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, fbw, fbh);

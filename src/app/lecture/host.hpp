@@ -1,7 +1,7 @@
 #pragma once
 // The views' host: which view is shown, the selector, lecture mode, and the few hooks the app's
 // frame calls (window_main.cpp, panel.cpp, input.cpp, state_dump.cpp — one line each).
-// No view selected (active == -1) is the app's own "explore" panel and frame, unchanged.
+// The first view, "explore" (explore.hpp), is the demo's own panel and frame.
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,9 +20,12 @@ namespace app::lecture {
 
 struct ViewHost {
   std::vector<std::unique_ptr<View>> views = make_views();
-  int active = -1;  // index into views; -1: the app's own explore panel
+  int active = 0;  // index into views; 0: explore
+  // The view selector and slide list at the panel's top. Off only for the offscreen frames of plain
+  // scenes (offscreen_panel.cpp), whose goldens show the Explore panel alone.
+  bool selector = true;
   Lecture lecture;
-  View* current() const { return active >= 0 ? views[static_cast<std::size_t>(active)].get() : nullptr; }
+  View* current() const { return views[static_cast<std::size_t>(active)].get(); }
   int find(std::string_view id) const;  // -1 if none
 };
 
@@ -30,17 +33,19 @@ struct ViewHost {
 ViewHost& host(AppState& st);
 const ViewHost* host_if_any(const AppState& st);
 
-// Selects a view by id ("explore" or "" = none); false if there is no such view.
+// Selects a view by id ("" = explore); false if there is no such view.
 bool select_view(AppState& st, std::string_view id);
-// All view ids, "explore" first (for --view's help and errors).
+// All view ids in the selector's order, "explore" first (for --view's help and errors).
 std::vector<std::string> view_ids();
 
 // The hooks.
 bool handle_key(AppState& st, int key, bool shift);  // input.cpp: true = consumed
 void update(AppState& st);                           // window_main.cpp, after update_animation
-bool draw_panel(AppState& st);        // panel.cpp: the selector (+ the view's section); true = the view took the panel
+void draw_panel(AppState& st);        // panel.cpp: the selector and slide list, then the view's section
 void draw_overlay(AppState& st);      // window_main.cpp: tile captions, the slide caption
-// window_main.cpp: the 3D view into the default framebuffer (the app's own frame when no view).
+// window_main.cpp: the 3D view's tiles into the default framebuffer. A single tile is re-rendered
+// only when its frame changed (frame_cache.hpp: a still airplane costs no CPU); whoever renders
+// something else with the renderer must reset st.last_frame.
 void draw_3d(AppState& st, render::Renderer& renderer);
 void state(const AppState& st, nlohmann::json& out);  // state_dump.cpp
 

@@ -1,5 +1,7 @@
-// Every lecture view, in the selector's order. Adding a view: its files in this folder, one line here.
+// Every view, in the selector's order (the first is the one the app opens in). Adding a view: its
+// files in this folder (src/app/CMakeLists.txt picks them up), one line here.
 #include "app/lecture/comparison.hpp"
+#include "app/lecture/explore.hpp"
 #include "app/lecture/integration.hpp"
 #include "app/lecture/interpolation.hpp"
 #include "app/lecture/quaternion.hpp"
@@ -10,6 +12,7 @@ namespace app::lecture {
 
 std::vector<std::unique_ptr<View>> make_views() {
   std::vector<std::unique_ptr<View>> v;
+  v.push_back(std::make_unique<ExploreView>());
   v.push_back(std::make_unique<InterpolationView>());
   v.push_back(std::make_unique<IntegrationView>());
   v.push_back(std::make_unique<RotationBetweenView>());

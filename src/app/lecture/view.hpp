@@ -1,8 +1,10 @@
 #pragma once
-// A lecture view (issue 5): a self-contained unit that reads the app state and draws — its panel
+// A view (issues 4 and 5): a self-contained unit that reads the app state and draws — its panel
 // section, and the 3D view as one or more tiles (small multiples side by side, each a full
-// render::FrameDesc: body, ghosts, trails). Adding a view = one folder entry + one line in
-// registry.cpp. The host (host.hpp) owns the views, the selector and lecture mode.
+// render::FrameDesc: body, ghosts, trails). Explore (the demo, explore.hpp) is the first view; the
+// lecture views follow. Adding a view = its files in this folder + one line in registry.cpp (the
+// build picks the folder's .cpp files up). The host (host.hpp) owns the views, the selector and
+// lecture mode.
 #include <memory>
 #include <string>
 #include <vector>
