@@ -22,6 +22,10 @@
 #include "app/lecture/lecture.hpp"
 #include "app/lecture/quaternion.hpp"
 #include "app/lecture/rotation_between.hpp"
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "orient/axis_angle.hpp"
+#include "orient/convert.hpp"
 #include "orient/euler.hpp"
 #include "orient/integrate.hpp"
 #include "orient/quaternion.hpp"
@@ -361,19 +365,114 @@ TEST(ComparisonView, ShowsCompareOwnFiguresMeasuredInTheBackground) {
 namespace app::lecture {
 namespace {
 
-TEST(RotationBetweenView, TurnsVOntoWAboutTheirCrossProduct) {
+// The projection the view picks and drags with is the renderer's (lookAt the origin, +z up, perspective).
+TEST(RotationBetweenView, ProjectionIsTheRenderersAndOnSphereInvertsIt) {
+  ViewProjection vp;
+  vp.camera.yaw_deg = -60;
+  vp.camera.pitch_deg = 20;
+  vp.camera.distance = 6.5;
+  vp.camera.fov_deg = 35;
+  vp.width = 810;
+  vp.height = 720;
+  const glm::dvec3 eye = vp.eye();
+  const glm::dmat4 view = glm::lookAt(eye, glm::dvec3(0.0), glm::dvec3(0, 0, 1));
+  const glm::dmat4 proj = glm::perspective(35 * kDeg, 810.0 / 720.0, 2.5, 18.5);
+  for (const glm::dvec3 p : {glm::dvec3(1.35, 0, 0), glm::dvec3(0.2, -0.9, 1.0), glm::dvec3(-1, 1, -0.3)}) {
+    const glm::dvec3 g = glm::project(p, view, proj, glm::dvec4(0, 0, 810, 720));
+    const glm::dvec2 px = vp.project(p);
+    EXPECT_NEAR(px.x, g.x, 1e-9);
+    EXPECT_NEAR(px.y, 720 - g.y, 1e-9) << "y down";
+  }
+  for (const glm::dvec2 px : {glm::dvec2(405, 360), glm::dvec2(300, 250), glm::dvec2(500, 420)}) {
+    const glm::dvec3 front = vp.on_sphere(px, 1.35), back = vp.on_sphere(px, 1.35, true);
+    EXPECT_NEAR(glm::length(front), 1.35, 1e-12);
+    EXPECT_NEAR(glm::length(back), 1.35, 1e-12);
+    EXPECT_LT(glm::length(vp.project(front) - px), 1e-9);
+    EXPECT_LT(glm::length(vp.project(back) - px), 1e-9);
+    EXPECT_LT(glm::length(front - eye), glm::length(back - eye));
+  }
+  // Outside the sphere's image: the silhouette point nearest the ray (still on the sphere, in front of the eye).
+  const glm::dvec3 rim = vp.on_sphere({20, 20}, 1.35);
+  EXPECT_NEAR(glm::length(rim), 1.35, 1e-12);
+  EXPECT_NEAR(glm::dot(rim, eye - rim), 0.0, 1e-9) << "on the silhouette: the eye ray is tangent there";
+  const glm::dvec2 centre = vp.project(glm::dvec3(0.0)), rim_px = vp.project(rim);
+  const glm::dvec2 a = glm::normalize(rim_px - centre), c = glm::normalize(glm::dvec2(20, 20) - centre);
+  EXPECT_NEAR(a.x * c.x + a.y * c.y, 1.0, 1e-9) << "in the cursor's direction from the centre";
+  EXPECT_LT(glm::length(rim_px - centre), glm::length(glm::dvec2(20, 20) - centre));
+}
+
+// Drag near v's tip: v follows the cursor, w stays; the figures (r, θ) and the app's orientation follow.
+TEST(RotationBetweenView, DragNearATipMovesThatVectorAndTheNumbersFollow) {
+  HeadlessImGui gui;
   AppState st = make_state();
   ASSERT_TRUE(select_view(st, "v-to-w"));
-  auto& v = static_cast<RotationBetweenView&>(*host(st).current());
-  v.v = glm::dvec3(0.3, -0.2, 0.9);
-  const glm::dvec3 w = v.w_of(st);
-  const auto tiles = v.tiles(st, 810, 720);
+  auto& view = static_cast<RotationBetweenView&>(*host(st).current());
+  gui.frame(st);
+  const glm::dvec3 v0 = view.m.v, w0 = view.m.w;
+  EXPECT_GT(std::acos(glm::dot(v0, w0)) / kDeg, 30.0) << "starts with v and w apart";
+  const ViewProjection vp = view.projection(st);
+  EXPECT_EQ(vp.width, 810);
+  auto drag = [&](glm::dvec2 from, glm::dvec2 to) {
+    st.last_cursor = from;
+    st.arcball.begin(from);
+    view.update(st);
+    for (int i = 1; i <= 5; ++i) {
+      st.last_cursor = from + (to - from) * (i / 5.0);
+      st.arcball.drag(st.last_cursor);
+      view.update(st);
+    }
+    st.arcball.end();
+    view.update(st);
+  };
+  const glm::dvec2 v_tip = vp.project(VToW::kTip * v0);
+  const glm::dvec2 target = v_tip + glm::dvec2(-60, 80);
+  st.last_cursor = v_tip + glm::dvec2(4, -3);
+  st.arcball.begin(st.last_cursor);
+  view.update(st);
+  EXPECT_EQ(view.dragging(), 0) << "pressed near v's tip";
+  st.arcball.end();
+  view.update(st);
+  EXPECT_EQ(view.dragging(), -1);
+  drag(v_tip + glm::dvec2(4, -3), target);
+  EXPECT_LT(glm::length(vp.project(VToW::kTip * view.m.v) - target), 1e-6) << "v's tip is under the cursor";
+  EXPECT_LT(glm::length(view.m.w - w0), 1e-15) << "w stays";
+  EXPECT_GT(glm::length(view.m.v - v0), 0.1);
+  EXPECT_NEAR(glm::length(view.m.v), 1.0, 1e-12);
+  // The slide's figures for the new pair, and the airplane turned by them, = the app's orientation.
+  const orient::AxisAngle<double> aa = view.m.rotation();
+  const glm::dvec3 v = view.m.v, w = view.m.w;
+  EXPECT_NEAR(aa.angle, std::acos(glm::dot(v, w)), 1e-9);
+  EXPECT_LT(glm::length(glm::dvec3(aa.axis) - glm::normalize(glm::cross(v, w))), 1e-12);
+  EXPECT_LT(glm::length(glm::dmat3(orient::matrix_from_quat(st.rep.rotation())) * v - w), 1e-12);
+  const auto tiles = view.tiles(st, 810, 720);
   ASSERT_EQ(tiles.size(), 1u);
-  const glm::dvec3 turned = tiles[0].frame.body * glm::normalize(v.v);  // the airplane's map takes v to w
-  EXPECT_LT(glm::length(turned - w), 1e-12);
-  // The axis trail is along v × w.
-  const auto& axis = tiles[0].frame.trails[2].points;
-  EXPECT_NEAR(std::abs(glm::dot(glm::normalize(axis[1]), glm::normalize(glm::cross(glm::normalize(v.v), w)))), 1.0, 1e-12);
+  EXPECT_LT(glm::length(tiles[0].frame.body * v - w), 1e-12) << "the airplane's map takes v to w";
+  EXPECT_LT(glm::length(tiles[0].frame.trails[0].points[1] - VToW::kTip * v), 1e-12);
+  EXPECT_LT(glm::length(tiles[0].frame.trails[1].points[1] - VToW::kTip * w), 1e-12);
+  EXPECT_NEAR(std::abs(glm::dot(glm::normalize(tiles[0].frame.trails[2].points[1]), glm::normalize(glm::cross(v, w)))), 1.0, 1e-12);
+  nlohmann::json j;
+  state(st, j);
+  EXPECT_NEAR(j["view_state"]["theta_deg"].get<double>(), aa.angle / kDeg, 1e-9);
+  EXPECT_NEAR(j["view_state"]["v"][0].get<double>(), v.x, 1e-15);
+  gui.frame(st);  // the panel draws the new numbers
+
+  // Now from w's tip: w follows, v stays.
+  const glm::dvec2 w_tip = vp.project(VToW::kTip * w0);
+  drag(w_tip, w_tip + glm::dvec2(90, 30));
+  EXPECT_LT(glm::length(vp.project(VToW::kTip * view.m.w) - (w_tip + glm::dvec2(90, 30))), 1e-6);
+  EXPECT_LT(glm::length(view.m.v - v), 1e-15);
+  // The toggle: "drag moves v" moves v even from w's tip.
+  view.drag_target = DragTarget::V;
+  const glm::dvec3 w1 = view.m.w;
+  const glm::dvec2 w1_tip = vp.project(VToW::kTip * w1);
+  drag(w1_tip, w1_tip + glm::dvec2(-40, 0));
+  EXPECT_LT(glm::length(view.m.w - w1), 1e-15);
+  EXPECT_LT(glm::length(vp.project(VToW::kTip * view.m.v) - (w1_tip + glm::dvec2(-40, 0))), 1e-6);
+  // Turning the app's orientation some other way (a slide, R reset) carries w with it: w = R v.
+  const orient::Quat<double> q = orient::quat_from_axis_angle(orient::AxisAngle<double>{{0, 0, 1}, 0.7});
+  st.rep.set_rotation(q);
+  view.update(st);
+  EXPECT_LT(glm::length(view.m.w - glm::dmat3(orient::matrix_from_quat(q)) * view.m.v), 1e-12);
 }
 
 }  // namespace

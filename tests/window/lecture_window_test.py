@@ -6,9 +6,12 @@ window, sends real keys and checks the state it prints at exit (--print-state-on
   pagedown       PageDown x3 from the start: lecture mode on, slide 3, its view; PageUp back one.
   interpolation  --view interpolation: SLERP's measured speed is flat within 1 %, NLERP's is not;
                  Space pauses; V switches to the next view; a drag turns key B.
+  vtow           --view v-to-w: a drag from v's tip moves v (its tip ends under the cursor), w
+                 stays; a drag from w's tip moves w, v stays; θ and r follow.
 """
 import argparse
 import json
+import math
 import os
 import subprocess
 import sys
@@ -25,10 +28,10 @@ def check(cond, msg):
     print("ok:", msg)
 
 
-def drag(x0, y0, dx, steps=10):
+def drag(x0, y0, dx, steps=10, dy=0):
     subprocess.run(["xdotool", "mousemove", str(x0), str(y0), "mousedown", "1"], check=True)
     for i in range(1, steps + 1):
-        subprocess.run(["xdotool", "mousemove", str(x0 + i * dx // steps), str(y0)], check=True)
+        subprocess.run(["xdotool", "mousemove", str(x0 + i * dx // steps), str(y0 + i * dy // steps)], check=True)
         time.sleep(0.05)
     subprocess.run(["xdotool", "mouseup", "1"], check=True)
     time.sleep(0.4)
@@ -82,9 +85,26 @@ def test_interpolation(binary, workdir):
     check(s["view_state"]["keys"]["a"] == v["keys"]["a"], "key A stays")
 
 
+def test_vtow(binary, workdir):
+    s = run_window(binary, workdir, ["--view", "v-to-w"], [])["view_state"]
+    check(abs(sum(a * b for a, b in zip(s["v"], s["w"]))) < 0.9, "v and w start apart")
+    for name, other in (("v", "w"), ("w", "v")):
+        x, y = (round(c) for c in s[name + "_tip_px"])
+        dx, dy = (-70, 60) if name == "v" else (80, 40)
+        d = run_window(binary, workdir, ["--view", "v-to-w"], [lambda: drag(x + 3, y - 2, dx, dy=dy)])["view_state"]
+        moved = sum((a - b) ** 2 for a, b in zip(d[name], s[name])) ** 0.5
+        check(moved > 0.1, f"a drag from {name}'s tip moves {name} (by {moved:.3f})")
+        check(d[other] == s[other], f"{other} stays")
+        ex, ey = d[name + "_tip_px"]
+        check(abs(ex - (x + 3 + dx)) < 3 and abs(ey - (y - 2 + dy)) < 3,
+              f"{name}'s tip ends under the cursor ({ex:.0f}, {ey:.0f}) vs ({x + 3 + dx}, {y - 2 + dy})")
+        dot = sum(a * b for a, b in zip(d["v"], d["w"]))
+        check(abs(d["theta_deg"] - math.degrees(math.acos(max(-1, min(1, dot))))) < 1e-6, "θ = arccos(v · w) follows")
+
+
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("name", choices=["pagedown", "interpolation"])
+    ap.add_argument("name", choices=["pagedown", "interpolation", "vtow"])
     ap.add_argument("--orientlab", required=True)
     ap.add_argument("--inside", action="store_true")
     a = ap.parse_args()
@@ -95,7 +115,7 @@ def main():
                 sys.exit(77)
         sys.exit(subprocess.run([*XVFB, sys.executable, __file__, a.name, "--orientlab", a.orientlab, "--inside"]).returncode)
     with tempfile.TemporaryDirectory() as d:
-        {"pagedown": test_pagedown, "interpolation": test_interpolation}[a.name](os.path.abspath(a.orientlab), d)
+        {"pagedown": test_pagedown, "interpolation": test_interpolation, "vtow": test_vtow}[a.name](os.path.abspath(a.orientlab), d)
 
 
 if __name__ == "__main__":
