@@ -56,6 +56,10 @@ Options parse_options(int argc, char** argv) {
       ->check(CLI::IsMember(lecture::view_ids()));
   cli.add_option("--slide", o.slide, "start in lecture mode at slide N (PageDown / PageUp step)")
       ->check(CLI::Range(1, static_cast<int>(lecture::slides().size())));
+  double fixed_dt = 0.0;
+  auto* fixed_opt = cli.add_option("--fixed-dt", fixed_dt,
+                                   "every frame advances exactly S seconds (reproducible screenshots)")
+                        ->check(CLI::Range(1e-4, 1.0));
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -72,6 +76,7 @@ Options parse_options(int argc, char** argv) {
     o.height = h;
   }
   if (*scale_opt) o.ui_scale = scale;
+  if (*fixed_opt) o.fixed_dt = fixed_dt;
   o.vsync = !no_vsync;
   return o;
 }

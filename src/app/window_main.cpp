@@ -106,8 +106,13 @@ void choose_ui_scale(AppState& st) {
 
 // One frame: input, animation, UI, the 3D view, the panel, screenshots, present.
 void frame(AppState& st, render::Renderer& renderer, double now) {
-  st.dt = st.frame == 0 ? 1.0 / 60.0 : now - st.time;
-  st.time = now;
+  if (st.options.fixed_dt) {  // reproducible: frame k is at k·S whatever the machine's speed
+    st.dt = *st.options.fixed_dt;
+    st.time = static_cast<double>(st.frame) * st.dt;
+  } else {
+    st.dt = st.frame == 0 ? 1.0 / 60.0 : now - st.time;
+    st.time = now;
+  }
   int fbw = 0, fbh = 0, ww = 0, wh = 0;
   st.window->framebuffer_size(fbw, fbh);
   st.window->window_size(ww, wh);
@@ -119,6 +124,7 @@ void frame(AppState& st, render::Renderer& renderer, double now) {
   }
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
+  if (st.options.fixed_dt) ImGui::GetIO().DeltaTime = static_cast<float>(st.dt);
   ImGui::NewFrame();
   collect_screenshot_writes(st, false);
   handle_input(st);

@@ -6,6 +6,9 @@ window, sends real keys and checks the state it prints at exit (--print-state-on
   pagedown       PageDown x3 from the start: lecture mode on, slide 3, its view; PageUp back one.
   interpolation  --view interpolation: SLERP's measured speed is flat within 1 %, NLERP's is not;
                  Space pauses; V switches to the next view; a drag turns key B.
+  fixed_dt       --slide 18 --fixed-dt 0.05 --quit-after-frames 20, twice: t = 20 × 0.05 s / 4 s
+                 exactly, and the two screenshots are the same bytes; the comparison slide has its
+                 table at once (no background timing) under --fixed-dt.
 """
 import argparse
 import json
@@ -82,9 +85,34 @@ def test_interpolation(binary, workdir):
     check(s["view_state"]["keys"]["a"] == v["keys"]["a"], "key A stays")
 
 
+def run_frames(binary, workdir, args):
+    """The window for a fixed number of frames (it quits by itself); its printed state."""
+    env = dict(os.environ, XDG_CONFIG_HOME=os.path.join(workdir, "config"))
+    p = subprocess.run([binary, "--no-settings", "--print-state-on-quit", *args], cwd=workdir, env=env,
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=60)
+    check(p.returncode == 0, f"{' '.join(args)}: exit 0 (stderr: {p.stderr.strip()})")
+    return json.loads(p.stdout)
+
+
+def test_fixed_dt(binary, workdir):
+    shots = []
+    for i in range(2):
+        shot = os.path.join(workdir, f"step18_{i}.png")
+        s = run_frames(binary, workdir, ["--slide", "18", "--fixed-dt", "0.05", "--quit-after-frames", "20",
+                                         "--screenshot-on-quit", shot])
+        check(s["lecture"]["slide"] == 18 and s["view"] == "interpolation", "--slide 18 opens the LERP step")
+        t = s["view_state"]["t"]
+        check(abs(t - 0.25) < 1e-9, f"20 frames of 0.05 s on a 4 s interpolation: t = 0.25 (got {t!r})")
+        with open(shot, "rb") as f:
+            shots.append(f.read())
+    check(len(shots[0]) > 1000 and shots[0] == shots[1], "the same step and frame count: the same screenshot bytes")
+    s = run_frames(binary, workdir, ["--slide", "23", "--fixed-dt", "0.05", "--quit-after-frames", "2"])
+    check(s["view"] == "comparison" and s["view_state"]["measured"], "the comparison table is there at frame 2")
+
+
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("name", choices=["pagedown", "interpolation"])
+    ap.add_argument("name", choices=["pagedown", "interpolation", "fixed_dt"])
     ap.add_argument("--orientlab", required=True)
     ap.add_argument("--inside", action="store_true")
     a = ap.parse_args()
@@ -95,7 +123,7 @@ def main():
                 sys.exit(77)
         sys.exit(subprocess.run([*XVFB, sys.executable, __file__, a.name, "--orientlab", a.orientlab, "--inside"]).returncode)
     with tempfile.TemporaryDirectory() as d:
-        {"pagedown": test_pagedown, "interpolation": test_interpolation}[a.name](os.path.abspath(a.orientlab), d)
+        {"pagedown": test_pagedown, "interpolation": test_interpolation, "fixed_dt": test_fixed_dt}[a.name](os.path.abspath(a.orientlab), d)
 
 
 if __name__ == "__main__":

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <functional>
 
 #include <imgui.h>
@@ -79,7 +80,9 @@ void ComparisonView::wait() {
   if (pending_.valid()) result_ = std::make_shared<const measure::Comparison>(pending_.get());
 }
 
-void ComparisonView::enter(AppState& /*st*/) {
+void ComparisonView::enter(AppState& st) {
+  timed_ = !st.options.fixed_dt;
+  if (!timed_ && !result_) result_ = std::make_shared<const measure::Comparison>(measure::measure_comparison(0.0));
   if (!result_) measure();
 }
 
@@ -116,7 +119,7 @@ void ComparisonView::panel(AppState& st) {
       for (int i = 0; i < n; ++i) {
         ImGui::TableNextColumn();
         const auto v = r.value(c.reps[static_cast<std::size_t>(i)]);
-        if (!v) {
+        if (!v || (!timed_ && std::strstr(r.name, " ns") != nullptr)) {
           ImGui::TextColored(ui::kMuted, "—");
           continue;
         }
@@ -132,14 +135,17 @@ void ComparisonView::panel(AppState& st) {
     }
     ImGui::EndTable();
   }
-  char buf[256];
+  char timing[64];
+  std::snprintf(timing, sizeof timing, "Timing loops: %.2f s.", c.setup.timing_seconds);
+  char buf[320];
   std::snprintf(buf, sizeof buf,
                 "Interpolation: %.0f° between the keys, %d samples (quaternion: SLERP). Integration: ω = (%.1f, %.1f, %.1f) "
-                "rad/s, %d steps of %.2f s, not renormalized. Timing loops: %.2f s.",
+                "rad/s, %d steps of %.2f s, not renormalized. %s",
                 c.setup.interpolate_angle * kRadToDeg, c.setup.speed_samples, c.setup.omega[0], c.setup.omega[1],
-                c.setup.omega[2], c.setup.steps, c.setup.dt, c.setup.timing_seconds);
+                c.setup.omega[2], c.setup.steps, c.setup.dt,
+                timed_ ? timing : "Times: not measured in reproducible frames (--fixed-dt).");
   ui::explain(buf);
-  if (ImGui::Button("measure again")) measure();
+  if (timed_ && ImGui::Button("measure again")) measure();
   (void)st;
 }
 

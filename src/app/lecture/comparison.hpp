@@ -29,6 +29,9 @@ class ComparisonView : public View {
  private:
   std::future<measure::Comparison> pending_;
   std::shared_ptr<const measure::Comparison> result_;
+  // With --fixed-dt (reproducible frames) the table is computed at once and its ns rows are left
+  // out: a time measured on a busy machine differs run to run, the counted figures do not.
+  bool timed_ = true;
 };
 
 }  // namespace app::lecture

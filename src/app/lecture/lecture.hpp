@@ -18,6 +18,9 @@ struct Slide {
   const char* caption1;  // the claim, as the slide makes it
   const char* caption2;  // what to look at on the screen
   void (*setup)(AppState& st);  // orientation, representation, the view's settings
+  // The step's figure (golden image, README picture): its animation this many seconds after the
+  // step opens, advanced in fixed steps (1/60 s; at least the 2 frames ImGui needs to lay out).
+  double figure_s;
 };
 
 const std::vector<Slide>& slides();
