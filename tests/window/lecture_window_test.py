@@ -8,6 +8,9 @@ window, sends real keys and checks the state it prints at exit (--print-state-on
                  Space pauses; V switches to the next view; a drag turns key B.
   vtow           --view v-to-w: a drag from v's tip moves v (its tip ends under the cursor), w
                  stays; a drag from w's tip moves w, v stays; θ and r follow.
+  fixed_dt       --slide 18 --fixed-dt 0.05 --quit-after-frames 20, twice: t = 20 × 0.05 s / 4 s
+                 exactly, and the two screenshots are the same bytes; the comparison slide has its
+                 table at once (no background timing) under --fixed-dt.
 """
 import argparse
 import json
@@ -102,9 +105,34 @@ def test_vtow(binary, workdir):
         check(abs(d["theta_deg"] - math.degrees(math.acos(max(-1, min(1, dot))))) < 1e-6, "θ = arccos(v · w) follows")
 
 
+def run_frames(binary, workdir, args):
+    """The window for a fixed number of frames (it quits by itself); its printed state."""
+    env = dict(os.environ, XDG_CONFIG_HOME=os.path.join(workdir, "config"))
+    p = subprocess.run([binary, "--no-settings", "--print-state-on-quit", *args], cwd=workdir, env=env,
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=60)
+    check(p.returncode == 0, f"{' '.join(args)}: exit 0 (stderr: {p.stderr.strip()})")
+    return json.loads(p.stdout)
+
+
+def test_fixed_dt(binary, workdir):
+    shots = []
+    for i in range(2):
+        shot = os.path.join(workdir, f"step18_{i}.png")
+        s = run_frames(binary, workdir, ["--slide", "18", "--fixed-dt", "0.05", "--quit-after-frames", "20",
+                                         "--screenshot-on-quit", shot])
+        check(s["lecture"]["slide"] == 18 and s["view"] == "interpolation", "--slide 18 opens the LERP step")
+        t = s["view_state"]["t"]
+        check(abs(t - 0.25) < 1e-9, f"20 frames of 0.05 s on a 4 s interpolation: t = 0.25 (got {t!r})")
+        with open(shot, "rb") as f:
+            shots.append(f.read())
+    check(len(shots[0]) > 1000 and shots[0] == shots[1], "the same step and frame count: the same screenshot bytes")
+    s = run_frames(binary, workdir, ["--slide", "23", "--fixed-dt", "0.05", "--quit-after-frames", "2"])
+    check(s["view"] == "comparison" and s["view_state"]["measured"], "the comparison table is there at frame 2")
+
+
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("name", choices=["pagedown", "interpolation", "vtow"])
+    ap.add_argument("name", choices=["pagedown", "interpolation", "vtow", "fixed_dt"])
     ap.add_argument("--orientlab", required=True)
     ap.add_argument("--inside", action="store_true")
     a = ap.parse_args()
@@ -115,7 +143,8 @@ def main():
                 sys.exit(77)
         sys.exit(subprocess.run([*XVFB, sys.executable, __file__, a.name, "--orientlab", a.orientlab, "--inside"]).returncode)
     with tempfile.TemporaryDirectory() as d:
-        {"pagedown": test_pagedown, "interpolation": test_interpolation, "vtow": test_vtow}[a.name](os.path.abspath(a.orientlab), d)
+        tests = {"pagedown": test_pagedown, "interpolation": test_interpolation, "vtow": test_vtow, "fixed_dt": test_fixed_dt}
+        tests[a.name](os.path.abspath(a.orientlab), d)
 
 
 if __name__ == "__main__":
