@@ -3,6 +3,7 @@
 // the long way; the unnormalized matrix drifts more and more, the Euler integrator breaks near the
 // lock; lecture mode steps through every slide, panel and captions drawn in a headless ImGui frame.
 #include <cmath>
+#include <string>
 
 #include <gtest/gtest.h>
 #include <imgui.h>
@@ -18,7 +19,15 @@
 #include "app/lecture/integration_model.hpp"
 #include "app/lecture/interpolation.hpp"
 #include "app/lecture/interpolation_model.hpp"
+#include "app/lecture/lecture.hpp"
+#include "app/lecture/quaternion.hpp"
 #include "app/lecture/rotation_between.hpp"
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "orient/axis_angle.hpp"
+#include "orient/convert.hpp"
+#include "orient/euler.hpp"
+#include "orient/integrate.hpp"
 #include "orient/quaternion.hpp"
 #include "render/mesh.hpp"
 
@@ -138,6 +147,64 @@ TEST(IntegrationModel, EulerIntegratorBreaksPastTheSingularity) {
   EXPECT_LT(early.last().euler_error, 0.2);
 }
 
+// A time-varying ω (issue 5 §2): the exact ghost is the closed form, not a stepped approximation,
+// and every integrator is fed the same ω(tₙ) — the race equals orient's integrators run on it.
+TEST(IntegrationModel, TimeVaryingOmegaHasAnExactReferenceAndFeedsAllThree) {
+  for (int preset : {4, 5}) {
+    const OmegaPreset& p = omega_presets()[static_cast<std::size_t>(preset)];
+    IntegrationRace race;
+    race.omega = p.omega;
+    race.h = p.h;
+    race.wobble = p.wobble;
+    race.period = p.period;
+    race.precession = p.precession;
+    race.reset();
+    ASSERT_TRUE(race.time_varying()) << p.name;
+    const int n = static_cast<int>(std::lround(5.0 / p.h));  // not a whole period: ω(T) ≠ ω(0)
+    for (int k = 0; k < n; k += 10) race.step(10);
+    const double t = race.time();
+    const orient::PrecessingSpin<double> spin = race.profile();
+    // ω really varies, and the exact answer is its closed form, not exp(ω₀ t).
+    EXPECT_GT(glm::length(glm::dvec3(spin(0.0)) - glm::dvec3(spin(1.0))), 0.2) << p.name;
+    EXPECT_LT(orient::angle_between(race.exact(), spin.flow(t)), 1e-12) << p.name;
+    EXPECT_GT(orient::angle_between(race.exact(), orient::exact_rotation(orient::Vec3<double>(race.omega), t)) / kDeg, 5.0);
+    // Each integrator matches orient's run on the same ω(t) with the same steps.
+    const orient::IntegrationSettings s{p.h, static_cast<int>(race.steps()), orient::Frame::World, false};
+    EXPECT_LT(orient::angle_between(orient::normalized(race.quat()), orient::integrate_quat(spin, s).orientation), 1e-12);
+    const double qd = orient::integrate_quat(spin, s).drift, md = orient::integrate_matrix(spin, s).drift;
+    EXPECT_GT(qd, 1e-4);  // unnormalized: both drift (the figures are floats: compare relatively)
+    EXPECT_NEAR(race.last().quat_drift, qd, 1e-6 * qd);
+    EXPECT_NEAR(race.last().matrix_drift, md, 1e-6 * md);
+    const orient::Euler<double> e0{race.seq, orient::Vec3<double>(0.0)};
+    EXPECT_LT(orient::angle_between(orient::quat_from_euler(race.euler()), orient::integrate_euler(spin, s, e0).orientation), 1e-9);
+    // The error figures are against that exact answer: first order, halving h about halves them.
+    IntegrationRace fine = race;
+    fine.h = p.h / 2;
+    fine.normalize = race.normalize = true;
+    race.reset();
+    fine.reset();
+    race.step(n);
+    fine.step(2 * n);
+    EXPECT_NEAR(race.last().quat_error / fine.last().quat_error, 2.0, 0.3) << p.name;
+  }
+}
+
+// Editing ω(t) while it runs: the exact answer carries on from where it is (no jump), as the new
+// ω(t)'s solution through that point.
+TEST(IntegrationModel, EditingOmegaWhileRunningKeepsTheExactAnswerContinuous) {
+  IntegrationRace race;
+  race.reset();
+  race.step(100);
+  const orient::Quat<double> before = race.exact();
+  const double t0 = race.time();
+  race.wobble = 1.5;
+  race.precession = glm::dvec3(0.5, 0.0, 0.0);
+  race.step(1);
+  EXPECT_LT(orient::angle_between(before, race.exact()), 3.0 * glm::length(race.omega_now()) * race.h);
+  race.step(99);
+  EXPECT_LT(orient::angle_between(race.exact(), race.profile().exact(race.time(), t0, before)), 1e-12);
+}
+
 // A headless ImGui frame (no backend): enough to run the panel and overlay code.
 struct HeadlessImGui {
   HeadlessImGui() {
@@ -184,17 +251,17 @@ TEST(LectureMode, StepsThroughEverySlideWithPageDown) {
     ASSERT_TRUE(h.lecture.on);
     ASSERT_EQ(h.lecture.slide, i);
     const Slide& s = slides()[static_cast<std::size_t>(i)];
-    EXPECT_STREQ(h.current() ? h.current()->id() : "explore", s.view) << s.title;
+    EXPECT_STREQ(h.current()->id(), s.view) << s.title;
     for (int f = 0; f < 3; ++f) gui.frame(st);
-    if (View* v = h.current()) {
-      const auto tiles = v->tiles(st, 810, 720);
-      ASSERT_FALSE(tiles.empty()) << s.title;
-      for (const Tile& t : tiles) {
-        EXPECT_GT(t.frame.width, 100);
-        EXPECT_LE(t.x + t.frame.width, 810);
-        EXPECT_LE(t.y + t.frame.height, 720);
-        EXPECT_FALSE(t.label.empty());
-      }
+    const View* v = h.current();
+    const auto tiles = v->tiles(st, 810, 720);
+    ASSERT_FALSE(tiles.empty()) << s.title;
+    for (const Tile& t : tiles) {
+      EXPECT_GT(t.frame.width, 100);
+      EXPECT_LE(t.x + t.frame.width, 810);
+      EXPECT_LE(t.y + t.frame.height, 720);
+      // Explore is the app's own frame (no caption); every other view labels its tiles.
+      EXPECT_EQ(t.label.empty(), std::string(v->id()) == "explore") << s.title;
     }
     nlohmann::json j;
     state(st, j);
@@ -206,7 +273,29 @@ TEST(LectureMode, StepsThroughEverySlideWithPageDown) {
   EXPECT_EQ(host(st).lecture.slide, n - 2);
   handle_key(st, GLFW_KEY_ESCAPE, false);
   EXPECT_FALSE(host(st).lecture.on);
-  EXPECT_EQ(host(st).current(), nullptr);
+  EXPECT_STREQ(host(st).current()->id(), "explore");
+}
+
+TEST(Views, OneRegistryExploreFirstIdsUnique) {
+  AppState st = make_state();
+  const ViewHost& h = host(st);
+  ASSERT_GE(h.views.size(), 6u);
+  EXPECT_STREQ(h.current()->id(), "explore") << "the app opens in the first view";
+  const auto ids = view_ids();
+  ASSERT_EQ(ids.size(), h.views.size());
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    EXPECT_EQ(ids[i], h.views[i]->id());
+    EXPECT_EQ(h.find(ids[i]), static_cast<int>(i));
+    for (std::size_t k = i + 1; k < ids.size(); ++k) EXPECT_NE(ids[i], ids[k]);
+  }
+  // Explore's one tile is the app's own frame at the view's size: grid and world axes on.
+  const auto tiles = h.current()->tiles(st, 810, 720);
+  ASSERT_EQ(tiles.size(), 1u);
+  EXPECT_EQ(tiles[0].frame.width, 810);
+  EXPECT_EQ(tiles[0].frame.height, 720);
+  EXPECT_EQ(tiles[0].frame.grid, st.scene.overlays.grid);
+  // Every slide names a registered view.
+  for (const Slide& s : slides()) EXPECT_GE(h.find(s.view), 0) << s.title;
 }
 
 TEST(LectureMode, EverySlideIsReachableFromTheSlideList) {
@@ -276,19 +365,164 @@ TEST(ComparisonView, ShowsCompareOwnFiguresMeasuredInTheBackground) {
 namespace app::lecture {
 namespace {
 
-TEST(RotationBetweenView, TurnsVOntoWAboutTheirCrossProduct) {
+// The projection the view picks and drags with is the renderer's (lookAt the origin, +z up, perspective).
+TEST(RotationBetweenView, ProjectionIsTheRenderersAndOnSphereInvertsIt) {
+  ViewProjection vp;
+  vp.camera.yaw_deg = -60;
+  vp.camera.pitch_deg = 20;
+  vp.camera.distance = 6.5;
+  vp.camera.fov_deg = 35;
+  vp.width = 810;
+  vp.height = 720;
+  const glm::dvec3 eye = vp.eye();
+  const glm::dmat4 view = glm::lookAt(eye, glm::dvec3(0.0), glm::dvec3(0, 0, 1));
+  const glm::dmat4 proj = glm::perspective(35 * kDeg, 810.0 / 720.0, 2.5, 18.5);
+  for (const glm::dvec3 p : {glm::dvec3(1.35, 0, 0), glm::dvec3(0.2, -0.9, 1.0), glm::dvec3(-1, 1, -0.3)}) {
+    const glm::dvec3 g = glm::project(p, view, proj, glm::dvec4(0, 0, 810, 720));
+    const glm::dvec2 px = vp.project(p);
+    EXPECT_NEAR(px.x, g.x, 1e-9);
+    EXPECT_NEAR(px.y, 720 - g.y, 1e-9) << "y down";
+  }
+  for (const glm::dvec2 px : {glm::dvec2(405, 360), glm::dvec2(300, 250), glm::dvec2(500, 420)}) {
+    const glm::dvec3 front = vp.on_sphere(px, 1.35), back = vp.on_sphere(px, 1.35, true);
+    EXPECT_NEAR(glm::length(front), 1.35, 1e-12);
+    EXPECT_NEAR(glm::length(back), 1.35, 1e-12);
+    EXPECT_LT(glm::length(vp.project(front) - px), 1e-9);
+    EXPECT_LT(glm::length(vp.project(back) - px), 1e-9);
+    EXPECT_LT(glm::length(front - eye), glm::length(back - eye));
+  }
+  // Outside the sphere's image: the silhouette point nearest the ray (still on the sphere, in front of the eye).
+  const glm::dvec3 rim = vp.on_sphere({20, 20}, 1.35);
+  EXPECT_NEAR(glm::length(rim), 1.35, 1e-12);
+  EXPECT_NEAR(glm::dot(rim, eye - rim), 0.0, 1e-9) << "on the silhouette: the eye ray is tangent there";
+  const glm::dvec2 centre = vp.project(glm::dvec3(0.0)), rim_px = vp.project(rim);
+  const glm::dvec2 a = glm::normalize(rim_px - centre), c = glm::normalize(glm::dvec2(20, 20) - centre);
+  EXPECT_NEAR(a.x * c.x + a.y * c.y, 1.0, 1e-9) << "in the cursor's direction from the centre";
+  EXPECT_LT(glm::length(rim_px - centre), glm::length(glm::dvec2(20, 20) - centre));
+}
+
+// Drag near v's tip: v follows the cursor, w stays; the figures (r, θ) and the app's orientation follow.
+TEST(RotationBetweenView, DragNearATipMovesThatVectorAndTheNumbersFollow) {
+  HeadlessImGui gui;
   AppState st = make_state();
   ASSERT_TRUE(select_view(st, "v-to-w"));
-  auto& v = static_cast<RotationBetweenView&>(*host(st).current());
-  v.v = glm::dvec3(0.3, -0.2, 0.9);
-  const glm::dvec3 w = v.w_of(st);
-  const auto tiles = v.tiles(st, 810, 720);
+  auto& view = static_cast<RotationBetweenView&>(*host(st).current());
+  gui.frame(st);
+  const glm::dvec3 v0 = view.m.v, w0 = view.m.w;
+  EXPECT_GT(std::acos(glm::dot(v0, w0)) / kDeg, 30.0) << "starts with v and w apart";
+  const ViewProjection vp = view.projection(st);
+  EXPECT_EQ(vp.width, 810);
+  auto drag = [&](glm::dvec2 from, glm::dvec2 to) {
+    st.last_cursor = from;
+    st.arcball.begin(from);
+    view.update(st);
+    for (int i = 1; i <= 5; ++i) {
+      st.last_cursor = from + (to - from) * (i / 5.0);
+      st.arcball.drag(st.last_cursor);
+      view.update(st);
+    }
+    st.arcball.end();
+    view.update(st);
+  };
+  const glm::dvec2 v_tip = vp.project(VToW::kTip * v0);
+  const glm::dvec2 target = v_tip + glm::dvec2(-60, 80);
+  st.last_cursor = v_tip + glm::dvec2(4, -3);
+  st.arcball.begin(st.last_cursor);
+  view.update(st);
+  EXPECT_EQ(view.dragging(), 0) << "pressed near v's tip";
+  st.arcball.end();
+  view.update(st);
+  EXPECT_EQ(view.dragging(), -1);
+  drag(v_tip + glm::dvec2(4, -3), target);
+  EXPECT_LT(glm::length(vp.project(VToW::kTip * view.m.v) - target), 1e-6) << "v's tip is under the cursor";
+  EXPECT_LT(glm::length(view.m.w - w0), 1e-15) << "w stays";
+  EXPECT_GT(glm::length(view.m.v - v0), 0.1);
+  EXPECT_NEAR(glm::length(view.m.v), 1.0, 1e-12);
+  // The slide's figures for the new pair, and the airplane turned by them, = the app's orientation.
+  const orient::AxisAngle<double> aa = view.m.rotation();
+  const glm::dvec3 v = view.m.v, w = view.m.w;
+  EXPECT_NEAR(aa.angle, std::acos(glm::dot(v, w)), 1e-9);
+  EXPECT_LT(glm::length(glm::dvec3(aa.axis) - glm::normalize(glm::cross(v, w))), 1e-12);
+  EXPECT_LT(glm::length(glm::dmat3(orient::matrix_from_quat(st.rep.rotation())) * v - w), 1e-12);
+  const auto tiles = view.tiles(st, 810, 720);
   ASSERT_EQ(tiles.size(), 1u);
-  const glm::dvec3 turned = tiles[0].frame.body * glm::normalize(v.v);  // the airplane's map takes v to w
-  EXPECT_LT(glm::length(turned - w), 1e-12);
-  // The axis trail is along v × w.
-  const auto& axis = tiles[0].frame.trails[2].points;
-  EXPECT_NEAR(std::abs(glm::dot(glm::normalize(axis[1]), glm::normalize(glm::cross(glm::normalize(v.v), w)))), 1.0, 1e-12);
+  EXPECT_LT(glm::length(tiles[0].frame.body * v - w), 1e-12) << "the airplane's map takes v to w";
+  EXPECT_LT(glm::length(tiles[0].frame.trails[0].points[1] - VToW::kTip * v), 1e-12);
+  EXPECT_LT(glm::length(tiles[0].frame.trails[1].points[1] - VToW::kTip * w), 1e-12);
+  EXPECT_NEAR(std::abs(glm::dot(glm::normalize(tiles[0].frame.trails[2].points[1]), glm::normalize(glm::cross(v, w)))), 1.0, 1e-12);
+  nlohmann::json j;
+  state(st, j);
+  EXPECT_NEAR(j["view_state"]["theta_deg"].get<double>(), aa.angle / kDeg, 1e-9);
+  EXPECT_NEAR(j["view_state"]["v"][0].get<double>(), v.x, 1e-15);
+  gui.frame(st);  // the panel draws the new numbers
+
+  // Now from w's tip: w follows, v stays.
+  const glm::dvec2 w_tip = vp.project(VToW::kTip * w0);
+  drag(w_tip, w_tip + glm::dvec2(90, 30));
+  EXPECT_LT(glm::length(vp.project(VToW::kTip * view.m.w) - (w_tip + glm::dvec2(90, 30))), 1e-6);
+  EXPECT_LT(glm::length(view.m.v - v), 1e-15);
+  // The toggle: "drag moves v" moves v even from w's tip.
+  view.drag_target = DragTarget::V;
+  const glm::dvec3 w1 = view.m.w;
+  const glm::dvec2 w1_tip = vp.project(VToW::kTip * w1);
+  drag(w1_tip, w1_tip + glm::dvec2(-40, 0));
+  EXPECT_LT(glm::length(view.m.w - w1), 1e-15);
+  EXPECT_LT(glm::length(vp.project(VToW::kTip * view.m.v) - (w1_tip + glm::dvec2(-40, 0))), 1e-6);
+  // Turning the app's orientation some other way (a slide, R reset) carries w with it: w = R v.
+  const orient::Quat<double> q = orient::quat_from_axis_angle(orient::AxisAngle<double>{{0, 0, 1}, 0.7});
+  st.rep.set_rotation(q);
+  view.update(st);
+  EXPECT_LT(glm::length(view.m.w - glm::dmat3(orient::matrix_from_quat(q)) * view.m.v), 1e-12);
+}
+
+}  // namespace
+}  // namespace app::lecture
+
+namespace app::lecture {
+namespace {
+
+// Slide "Quaternion Composition" (90° about x, then 90° about z): the figures the panel shows,
+// q₂q₁ = (½, ½, ½, ½) and q₁q₂ = (½, ½, −½, ½), 120° apart, agree with the matrix path R₂R₁ / R₁R₂;
+// the tiles end with the nose along +y (first x, then z) and along +z (first z, then x).
+TEST(QuaternionView, CompositionOrderFiguresForTheSlidesSetup) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  int slide = -1;
+  for (std::size_t i = 0; i < slides().size(); ++i)
+    if (std::string(slides()[i].title) == "Quaternion Composition") slide = static_cast<int>(i);
+  ASSERT_GE(slide, 0);
+  go_to_slide(st, slide);
+  auto& v = static_cast<QuaternionView&>(*host(st).current());
+  ASSERT_STREQ(v.id(), "quaternion");
+  gui.frame(st);
+  const CompositionFigures f = v.composition();
+  ASSERT_EQ(f.lines.size(), 7u);
+  EXPECT_EQ(f.lines[0], "q₁    = (+0.707, +0.707, +0.000, +0.000)");
+  EXPECT_EQ(f.lines[1], "q₂    = (+0.707, +0.000, +0.000, +0.707)");
+  EXPECT_EQ(f.lines[2], "q₂q₁  = (+0.500, +0.500, +0.500, +0.500)");
+  EXPECT_EQ(f.lines[3], "q₁q₂  = (+0.500, +0.500, -0.500, +0.500)");
+  EXPECT_EQ(f.lines[4], "R₂R₁  = (+0.500, +0.500, +0.500, +0.500)");
+  EXPECT_EQ(f.lines[5], "R₁R₂  = (+0.500, +0.500, -0.500, +0.500)");
+  EXPECT_EQ(f.lines[6], "q₂q₁ and q₁q₂ differ by 120.0°");
+  // Beyond the printed digits: the products agree with the matrix path to rounding.
+  EXPECT_LT(orient::norm(f.q2q1 - f.q2q1_matrix), 1e-15);
+  EXPECT_LT(orient::norm(f.q1q2 - f.q1q2_matrix), 1e-15);
+  EXPECT_NEAR(f.difference_deg, 120.0, 1e-9);
+  // The state dump agrees with the panel.
+  nlohmann::json j;
+  state(st, j);
+  EXPECT_NEAR(j["view_state"]["q1q2"][2].get<double>(), -0.5, 1e-15);
+  EXPECT_NEAR(j["view_state"]["order_difference_deg"].get<double>(), 120.0, 1e-9);
+  // At the end of the animation the two tiles show the two orders.
+  v.playing = false;
+  v.s = 2.0;
+  const auto tiles = v.tiles(st, 810, 720);
+  ASSERT_EQ(tiles.size(), 4u);
+  const glm::dvec3 nose_ba = tiles[0].frame.body * glm::dvec3(1, 0, 0), nose_ab = tiles[1].frame.body * glm::dvec3(1, 0, 0);
+  EXPECT_LT(glm::length(nose_ba - glm::dvec3(0, 1, 0)), 1e-12) << "first x (nose stays), then z: nose → +y";
+  EXPECT_LT(glm::length(nose_ab - glm::dvec3(0, 0, 1)), 1e-12) << "first z: nose → +y, then x: → +z";
+  EXPECT_EQ(tiles[0].note, "= (+0.50, +0.50, +0.50, +0.50)");
+  EXPECT_EQ(tiles[1].note, "= (+0.50, +0.50, -0.50, +0.50)");
 }
 
 }  // namespace
