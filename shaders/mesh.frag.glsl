@@ -32,8 +32,12 @@ void main() {
   float hemi = 0.5 + 0.5 * n.z;  // world up is +Z
   vec3 ambient = mix(vec3(0.30, 0.28, 0.27), vec3(0.50, 0.53, 0.58), hemi);
   vec3 half_vec = normalize(u_key_dir + view);
-  float spec = pow(max(dot(n, half_vec), 0.0), 48.0) * 0.25;
-  float rim = pow(1.0 - max(dot(n, view), 0.0), 3.0) * 0.30;
+  // Powers by multiplication: the same values as pow(), without llvmpipe's exp2/log2 per fragment.
+  float h = max(dot(n, half_vec), 0.0);
+  float h4 = (h * h) * (h * h), h16 = (h4 * h4) * (h4 * h4);
+  float spec = h16 * h16 * h16 * 0.25;  // h^48
+  float r = 1.0 - max(dot(n, view), 0.0);
+  float rim = r * r * r * 0.30;
 
   vec3 color = base * (ambient + 0.75 * key + 0.25 * fill) + vec3(spec + rim);
   float alpha = u_tint.a;

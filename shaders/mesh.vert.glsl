@@ -9,6 +9,10 @@ uniform mat3 u_normal_matrix;  // sign(det) * cofactor(linear part): the inverse
                                // positive scale, defined even when the map is singular
 uniform mat4 u_view_proj;
 
+// The ghosts draw the same mesh twice (depth.frag.glsl, then this lighting) with GL_EQUAL depth: the
+// two programs must compute bit-identical positions.
+invariant gl_Position;
+
 out vec3 v_world;
 out vec3 v_normal;
 out vec3 v_color;

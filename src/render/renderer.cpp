@@ -76,12 +76,15 @@ glm::vec3 world_axis_color(glm::vec4 background, int axis) {
 
 struct Renderer::Impl {
   Program mesh_program{embedded_shader("mesh.vert.glsl"), embedded_shader("mesh.frag.glsl")};
+  Program depth_program{embedded_shader("mesh.vert.glsl"), embedded_shader("depth.frag.glsl")};
   Program line_program{embedded_shader("line.vert.glsl"), embedded_shader("line.geom.glsl"),
                        embedded_shader("line.frag.glsl")};
   Mesh airplane{builtin_airplane()};
-  Mesh torus{shapes::torus(0.016f, 64, 8)};  // llvmpipe shades vertices on the calling thread: keep it lean
-  Mesh cylinder{shapes::cylinder()};
-  Mesh cone{shapes::cone()};
+  // Lean shapes: on llvmpipe a thin shape costs per triangle it spans, so the rings (a few pixels
+  // thick) have 4 sides, the axis shafts 8 — at that size they still read as round.
+  Mesh torus{shapes::torus(0.016f, 64, 4)};
+  Mesh cylinder{shapes::cylinder(8)};
+  Mesh cone{shapes::cone(12)};
   Mesh sphere{shapes::sphere(8, 14)};
   LineBatch lines;
   RenderTarget target;
@@ -108,9 +111,16 @@ struct Renderer::Impl {
     mesh.draw();
   }
 
+  // The overlay shapes (shapes.cpp) are closed and wound counter-clockwise seen from outside, and
+  // placed by non-singular maps: their back faces are never seen, so they are culled — on llvmpipe
+  // a frame's cost grows with its triangle count (the rings alone were ~40 % of a window frame).
   void draw_shape(const Mesh& mesh, const glm::mat4& model, glm::vec3 color) {
     const glm::dmat3 linear(model);
-    draw_shaded(mesh, model, overlay::normal_matrix(linear), glm::determinant(linear) < 0.0, glm::vec4(color, 1), 1);
+    const bool mirrored = glm::determinant(linear) < 0.0;
+    glEnable(GL_CULL_FACE);
+    glCullFace(mirrored ? GL_FRONT : GL_BACK);
+    draw_shaded(mesh, model, overlay::normal_matrix(linear), mirrored, glm::vec4(color, 1), 1);
+    glDisable(GL_CULL_FACE);
   }
 
   void draw_body(const Mesh& mesh, const glm::dmat3& body, glm::vec4 tint, float tint_amount) {
@@ -219,12 +229,15 @@ void Renderer::draw_scene(const FrameDesc& f) {
   if (!f.ghosts.empty()) {
     // Each ghost: a depth-only pass, then its colour where it is the front-most surface, so a
     // ghost shows its own outer skin once (no dark inner layers) and is hidden by opaque things.
-    r.use_mesh_program(f);
     for (const Ghost& g : f.ghosts) {
       glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-      r.draw_body(mesh, g.body, glm::vec4(g.color, 1.0f), 0.55f);
+      r.depth_program.use();
+      r.depth_program.set("u_view_proj", v.view_proj);
+      r.depth_program.set("u_model", glm::mat4(glm::mat3(g.body)));
+      mesh.draw();
       glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
       glDepthFunc(GL_EQUAL);
+      r.use_mesh_program(f);
       r.draw_body(mesh, g.body, glm::vec4(g.color, std::clamp(g.alpha, 0.0f, 1.0f)), 0.55f);
       glDepthFunc(GL_LEQUAL);
     }

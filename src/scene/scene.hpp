@@ -55,7 +55,8 @@ using Body = std::variant<Orientation, Interpolation, Integration>;
 struct Camera {
   double yaw = -60;      // degrees
   double pitch = 20;     // degrees above the xy plane (looking down)
-  double distance = 5;   // from the origin; the mesh is scaled to fit the unit sphere
+  double distance = 6.5; // from the origin; the mesh fits the unit sphere, the world axes reach 1.8 and the
+                         // rings 1.62: from 6.5 (fov 35°) they and their labels stay inside the frame
   double fov = 35;       // vertical field of view, degrees
   bool operator==(const Camera&) const = default;
 };

@@ -96,6 +96,24 @@ void BM_Readback(benchmark::State& state) {
 BENCHMARK(BM_NoLines)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Readback)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+void BM_Parts(benchmark::State& state) {
+  platform::OffscreenRenderer& o = offscreen(platform::Backend::osmesa);
+  render::FrameDesc f = typical_frame(1);
+  f.width = 880;
+  f.height = 720;
+  f.msaa_samples = 4;
+  const int part = static_cast<int>(state.range(0));
+  if (part >= 1) f.gimbal.reset();
+  if (part >= 2) f.grid = false;
+  if (part >= 3) f.world_axes = false;
+  if (part >= 4) f.body_axes = false;
+  if (part >= 5) f.body = glm::dmat3(0.0);
+  for (auto _ : state) {
+    o.renderer().render(f);
+    glFinish();
+  }
+}
+BENCHMARK(BM_Parts)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK(BM_WindowSizedFrame)->Arg(0)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

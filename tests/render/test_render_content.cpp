@@ -100,7 +100,9 @@ TEST(RenderContent, SquashedAndSingularMatricesDrawHonestly) {
 TEST(RenderContent, GimbalLockHighlightsRings) {
   auto& o = offscreen();
   render::FrameDesc f = plain_frame(-60, 25);
-  const auto magenta = [](glm::vec3 c) { return c.r > 0.5f && c.b > 0.4f && c.g < 0.3f; };
+  // The lock colour (0.95, 0.10, 0.80) as lit; strict enough that an edge pixel blending the red
+  // and blue rings (≈ 0.5, 0.2, 0.5) is not taken for it.
+  const auto magenta = [](glm::vec3 c) { return c.r > 0.6f && c.b > 0.5f && c.g < 0.3f; };
   f.gimbal = render::GimbalRings{{2, 1, 0}, true, {0.3, 0.2, 0.1}, false};
   EXPECT_EQ(find_pixels(o.render(f), magenta).count, 0);
   f.gimbal->angles_rad[1] = glm::half_pi<double>();
