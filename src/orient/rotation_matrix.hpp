@@ -4,7 +4,9 @@
 // by matrix-vector multiplication."
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <string>
+#include <type_traits>
 
 #include "orient/scalar.hpp"
 #include "orient/svd3.hpp"
@@ -17,10 +19,61 @@ inline Mat3<T> identity_matrix() {
   return Mat3<T>(T(1));
 }
 
+namespace detail {
+#if defined(__GNUC__) && defined(__SSE2__)
+// R2·R1 for double, the same 27 multiplications and 18 additions in the same order as the generic
+// product (each entry Σ_k R2[k][r]·R1[c][k] summed k = 0, 1, 2 — bit-identical results, checked in
+// matrix_test), laid out column by column: rows 0 and 1 of a result column are one 2-lane vector,
+//   (out[c][0], out[c][1]) = (R2[0][0..1])·R1[c][0] + (R2[1][0..1])·R1[c][1] + (R2[2][0..1])·R1[c][2],
+// row 2 is scalar. So 9 SIMD + 9 scalar multiplies instead of GCC's auto-vectorized form of
+// glm's operator*, which shuffles lanes and spills. Every input is read before the first store,
+// so a result written over an input (NRVO into an aliasing destination) changes nothing.
+typedef double M2d __attribute__((vector_size(16)));
+inline Mat3<double> product_simd(const Mat3<double>& r2, const Mat3<double>& r1) {
+  const double* a = &r2[0][0];
+  const double* b = &r1[0][0];
+  M2d a0, a1, a2;  // rows 0–1 of R2's columns
+  std::memcpy(&a0, a + 0, 16);
+  std::memcpy(&a1, a + 3, 16);
+  std::memcpy(&a2, a + 6, 16);
+  const double a02 = a[2], a12 = a[5], a22 = a[8];  // row 2
+  M2d top[3];
+  double bottom[3];
+  for (int c = 0; c < 3; ++c) {
+    const double x = b[3 * c], y = b[3 * c + 1], z = b[3 * c + 2];
+    const M2d bx = {x, x}, by = {y, y}, bz = {z, z};
+    top[c] = a0 * bx + a1 * by + a2 * bz;
+    bottom[c] = a02 * x + a12 * y + a22 * z;
+  }
+  Mat3<double> out;
+  double* o = &out[0][0];
+  for (int c = 0; c < 3; ++c) {
+    std::memcpy(o + 3 * c, &top[c], 16);
+    o[3 * c + 2] = bottom[c];
+  }
+  return out;
+}
+#endif
+}  // namespace detail
+
+// Matrix·matrix (27 multiplications, 18 additions): the generic product for any scalar (what
+// op_count_test counts on orient::Counted), the SIMD arrangement of the same arithmetic for double.
+template <class T>
+inline Mat3<T> product(const Mat3<T>& a, const Mat3<T>& b) {
+#if defined(__GNUC__) && defined(__SSE2__)
+  if constexpr (std::is_same_v<T, double>) {
+    return detail::product_simd(a, b);
+  } else
+#endif
+  {
+    return a * b;
+  }
+}
+
 // First R1, then R2: R2·R1 (27 multiplications, 18 additions — counted in op_count_test).
 template <class T>
 inline Mat3<T> compose(const Mat3<T>& r2, const Mat3<T>& r1) {
-  return r2 * r1;
+  return product(r2, r1);
 }
 
 // Matrix·vector: 9 multiplications, 6 additions.

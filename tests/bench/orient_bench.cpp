@@ -55,7 +55,10 @@ const Data& data() {
       d.gm.push_back(d.m.back());
       d.gv.push_back(d.v.back());
       d.eq.emplace_back(q.w, q.x, q.y, q.z);
-      d.em.push_back(d.eq.back().toRotationMatrix());
+      Eigen::Matrix3d em;  // the very matrices orient and GLM get (not Eigen's own toRotationMatrix rounding)
+      for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) em(r, c) = d.m.back()[c][r];
+      d.em.push_back(em);
       d.ev.emplace_back(d.v.back().x, d.v.back().y, d.v.back().z);
       d.t.push_back(u(rng));
     }

@@ -1,6 +1,8 @@
 // Counted operation costs (slide "Quaternion Composition": "16 multiplications and 12 additions").
 // The figures come from running the library's templated code on orient::Counted.
 #include <cstdio>
+#include <cstring>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -47,6 +49,38 @@ TEST(OpCount, MatrixComposeAndRotate) {
   record("matrix rotate", rotate_c);
   EXPECT_EQ(compose_c, (OpCounts{27, 18, 0, 0}));
   EXPECT_EQ(rotate_c, (OpCounts{9, 6, 0, 0}));
+}
+
+// compose() of double matrices runs a SIMD arrangement (rotation_matrix.hpp, product_simd), not
+// the generic code counted above: it must be the same arithmetic — every entry bit-identical to
+// the counted product's, on general matrices (not only rotations), also when the result is
+// assigned over an operand.
+TEST(OpCount, DoubleMatrixComposeIsTheCountedArithmetic) {
+  std::mt19937_64 rng(41);
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (int t = 0; t < 20000; ++t) {
+    Mat3<double> a, b;
+    Mat3<Counted> ca, cb;
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 3; ++r) {
+        a[c][r] = n(rng) * (t % 7 == 0 ? 1e150 : 1.0), b[c][r] = n(rng);
+        ca[c][r] = a[c][r], cb[c][r] = b[c][r];
+      }
+    Mat3<Counted> counted;
+    const OpCounts ops = count_ops([&] { counted = compose(ca, cb); });
+    ASSERT_EQ(ops, (OpCounts{27, 18, 0, 0}));
+    const Mat3<double> fast = compose(a, b);
+    Mat3<double> over_left = a, over_right = b;
+    over_left = compose(over_left, b);
+    over_right = compose(a, over_right);
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 3; ++r) {
+        const double want = counted[c][r].value();
+        ASSERT_EQ(std::memcmp(&fast[c][r], &want, sizeof want), 0) << t << " [" << c << "][" << r << "]";
+        ASSERT_EQ(over_left[c][r], want);
+        ASSERT_EQ(over_right[c][r], want);
+      }
+  }
 }
 
 // q v q⁻¹ as two Hamilton products costs 32 mul + 24 add; the cross-product form far less.
