@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
+#include "orient/axis_angle.hpp"
 #include "orient/euler.hpp"
 #include "orient/quaternion.hpp"
 #include "orient/scalar.hpp"
@@ -122,6 +124,55 @@ inline Quat<T> slerp(const Quat<T>& qa_in, const Quat<T>& qb_in, T t, bool short
     u = detail::perpendicular(qa);
   }
   return cos(t * theta) * qa + sin(t * theta) * u;
+}
+
+// More than two keys (issue 5 §1, optional): piecewise SLERP is continuous but its angular
+// velocity jumps at every interior key; Shoemake's SQUAD (SIGGRAPH '85; C¹ as shown by Dam, Koch
+// and Lillholm, "Quaternions, Interpolation and Animation", 1998) bends through the keys with a
+// continuous angular velocity. One unit of the parameter u per segment, keys q_0 … q_{n−1}:
+//   squad(q_i, q_{i+1}, s_i, s_{i+1}, h) = slerp(slerp(q_i, q_{i+1}, h), slerp(s_i, s_{i+1}, h), 2h(1 − h))
+//   s_i = q_i exp(−(log(q_i⁻¹ q_{i+1}) + log(q_i⁻¹ q_{i−1})) / 4),  s_0 = q_0, s_{n−1} = q_{n−1}
+// with log(q) = (0, rotvec(q)/2) and exp of a pure quaternion (0, v) = quat_from_rotvec(2v).
+// The keys must form one hemisphere chain (q_i · q_{i+1} ≥ 0): align_keys flips signs to make it.
+template <class T>
+inline std::vector<Quat<T>> align_keys(std::vector<Quat<T>> keys) {
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    keys[i] = normalized(keys[i]);
+    if (i > 0 && dot(keys[i - 1], keys[i]) < T(0)) keys[i] = negate(keys[i]);
+  }
+  return keys;
+}
+
+template <class T>
+inline Quat<T> squad_control(const Quat<T>& prev, const Quat<T>& q, const Quat<T>& next) {
+  const Quat<T> qi = conjugate(q);
+  const Vec3<T> sum = rotvec_from_quat(hamilton(qi, next)) + rotvec_from_quat(hamilton(qi, prev));
+  return hamilton(q, quat_from_rotvec(sum * T(-0.25)));
+}
+
+template <class T>
+inline Quat<T> squad(const Quat<T>& q0, const Quat<T>& q1, const Quat<T>& s0, const Quat<T>& s1, T h) {
+  return slerp(slerp(q0, q1, h, false), slerp(s0, s1, h, false), T(2) * h * (T(1) - h), false);
+}
+
+// The whole sequence at u ∈ [0, n − 1] (clamped); `aligned` from align_keys, at least two keys.
+template <class T>
+inline Quat<T> slerp_keys(const std::vector<Quat<T>>& aligned, T u) {
+  const std::size_t n = aligned.size();
+  const T uc = std::clamp(u, T(0), T(n - 1));
+  const std::size_t i = std::min(static_cast<std::size_t>(uc), n - 2);
+  return slerp(aligned[i], aligned[i + 1], uc - T(i), false);
+}
+
+template <class T>
+inline Quat<T> squad_keys(const std::vector<Quat<T>>& aligned, T u) {
+  const std::size_t n = aligned.size();
+  const T uc = std::clamp(u, T(0), T(n - 1));
+  const std::size_t i = std::min(static_cast<std::size_t>(uc), n - 2);
+  auto control = [&](std::size_t k) {
+    return k == 0 || k == n - 1 ? aligned[k] : squad_control(aligned[k - 1], aligned[k], aligned[k + 1]);
+  };
+  return squad(aligned[i], aligned[i + 1], control(i), control(i + 1), uc - T(i));
 }
 
 // Angular speed (rad per unit t) of a rotation path t ↦ q(t) at t, by a central difference of

@@ -147,6 +147,36 @@ TEST(IntegrationModel, EulerIntegratorBreaksPastTheSingularity) {
   EXPECT_LT(early.last().euler_error, 0.2);
 }
 
+// More than two keys: SQUAD passes through every key with a continuous angular velocity;
+// piecewise SLERP passes through them too, but its ω jumps at each interior key.
+TEST(InterpolationModel, SquadThroughMoreKeysIsC1PiecewiseSlerpIsNot) {
+  for (const ChainPreset& p : chain_presets()) {
+    const std::size_t n = p.keys.size();
+    ASSERT_GE(n, 4u) << p.name;
+    for (std::size_t k = 0; k < n; ++k)
+      for (SplineMethod m : kSplineMethods)
+        EXPECT_LT(orient::angle_between(spline_at(m, p.keys, static_cast<double>(k) / (n - 1)), p.keys[k]), 1e-12)
+            << p.name << " key " << k << " " << spline_name(m);
+    const std::vector<double> sq = velocity_jumps(SplineMethod::Squad, p.keys);
+    const std::vector<double> sl = velocity_jumps(SplineMethod::PiecewiseSlerp, p.keys);
+    ASSERT_EQ(sq.size(), n - 2);
+    for (double j : sq) EXPECT_LT(j, 1e-3) << p.name;
+    const bool one_axis = std::string(p.name).find("one axis") != std::string::npos;
+    for (double j : sl) {
+      if (one_axis) EXPECT_LT(j, 1e-3) << "evenly spaced about one axis: SLERP is already smooth";
+      else EXPECT_GT(j, 0.1) << p.name;
+    }
+    // The speed curve shows it: piecewise SLERP is flat on each segment and steps at the keys.
+    const SpeedCurve c = spline_speed_curve(SplineMethod::PiecewiseSlerp, p.keys, 200);
+    const double seg0 = c.deg_per_t[10], seg0b = c.deg_per_t[35];
+    EXPECT_NEAR(seg0, seg0b, 1e-3 * seg0) << "constant within a segment";
+  }
+  // The 4-keys-on-one-axis preset: SQUAD = SLERP there (a uniform turn).
+  const ChainPreset& even = chain_presets()[2];
+  for (double t : {0.1, 0.5, 0.8})
+    EXPECT_LT(orient::angle_between(spline_at(SplineMethod::Squad, even.keys, t), spline_at(SplineMethod::PiecewiseSlerp, even.keys, t)), 1e-12);
+}
+
 // A time-varying ω (issue 5 §2): the exact ghost is the closed form, not a stepped approximation,
 // and every integrator is fed the same ω(tₙ) — the race equals orient's integrators run on it.
 TEST(IntegrationModel, TimeVaryingOmegaHasAnExactReferenceAndFeedsAllThree) {
@@ -523,6 +553,52 @@ TEST(QuaternionView, CompositionOrderFiguresForTheSlidesSetup) {
   EXPECT_LT(glm::length(nose_ab - glm::dvec3(0, 0, 1)), 1e-12) << "first z: nose → +y, then x: → +z";
   EXPECT_EQ(tiles[0].note, "= (+0.50, +0.50, +0.50, +0.50)");
   EXPECT_EQ(tiles[1].note, "= (+0.50, +0.50, -0.50, +0.50)");
+}
+
+}  // namespace
+}  // namespace app::lecture
+
+namespace app::lecture {
+namespace {
+
+// K switches the interpolation view to more keys: two tiles (piecewise SLERP, SQUAD) with every
+// key as a ghost, the state reporting SQUAD's continuous ω; a drag turns the key nearest t.
+TEST(InterpolationView, MoreKeysModeShowsPiecewiseSlerpBesideSquad) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  ASSERT_TRUE(select_view(st, "interpolation"));
+  auto& v = static_cast<InterpolationView&>(*host(st).current());
+  EXPECT_TRUE(handle_key(st, GLFW_KEY_K, false));
+  ASSERT_TRUE(v.chain_mode);
+  ASSERT_GE(v.chain.size(), 4u);
+  for (int f = 0; f < 3; ++f) gui.frame(st);
+  const auto tiles = v.tiles(st, 810, 720);
+  ASSERT_EQ(tiles.size(), 2u);
+  EXPECT_EQ(tiles[0].label, "piecewise SLERP");
+  EXPECT_EQ(tiles[1].label, "SQUAD");
+  EXPECT_EQ(tiles[1].frame.ghosts.size(), v.chain.size());
+  const glm::dmat3 squad_body(orient::matrix_from_quat(spline_at(SplineMethod::Squad, v.chain, v.t)));
+  for (int c = 0; c < 3; ++c) EXPECT_LT(glm::length(tiles[1].frame.body[c] - squad_body[c]), 1e-12);
+  nlohmann::json j;
+  state(st, j);
+  EXPECT_TRUE(j["view_state"]["chain_mode"].get<bool>());
+  EXPECT_LT(j["view_state"]["chain"]["SQUAD"]["max_velocity_jump"].get<double>(), 1e-3);
+  EXPECT_GT(j["view_state"]["chain"]["piecewise SLERP"]["max_velocity_jump"].get<double>(), 0.1);
+  // A drag turns the key nearest t (key 2 of 5 at t = 0.52), and the figures are recomputed.
+  v.playing = false;
+  v.t = 0.52;
+  const orient::Quat<double> before = v.chain[2];
+  st.arcball.begin({400, 360});
+  v.update(st);
+  st.rep.set_rotation(orient::hamilton(orient::quat_from_axis_angle(orient::AxisAngle<double>{{0, 0, 1}, 0.4}), before));
+  v.update(st);
+  st.arcball.end();
+  v.update(st);
+  EXPECT_NEAR(orient::angle_between(v.chain[2], before), 0.4, 1e-9);
+  EXPECT_DOUBLE_EQ(v.t, 0.5);
+  EXPECT_LT(orient::angle_between(spline_at(SplineMethod::Squad, v.chain, 0.5), v.chain[2]), 1e-12);
+  EXPECT_TRUE(handle_key(st, GLFW_KEY_K, false));
+  EXPECT_EQ(v.tiles(st, 810, 720).size(), 4u) << "K again: back to the four methods";
 }
 
 }  // namespace

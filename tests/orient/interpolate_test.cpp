@@ -159,3 +159,53 @@ TEST(EulerLerp, LerpsCanonicalAngles) {
   const Quat<double> qb = quat_from_euler(Euler<double>{zyx, {-170 * M_PI / 180, 0, 0}});
   EXPECT_NEAR(euler_lerp(qa, qb, 0.5, zyx).angles[0], 0.0, 1e-14);
 }
+
+// SQUAD through more than two keys (Shoemake; Dam, Koch & Lillholm 1998) against piecewise SLERP.
+namespace {
+// World angular velocity of a path u ↦ q(u) just after (side = +1) or before (−1) u.
+template <class Path>
+Vec3<double> one_sided_omega(const Path& q, double u, int side, double eps = 1e-6) {
+  const Quat<double> a = q(side > 0 ? u : u - eps), b = q(side > 0 ? u + eps : u);
+  return rotvec_from_quat(hamilton(b, conjugate(a))) / eps;
+}
+double len(const Vec3<double>& v) { return std::sqrt(detail::dot3(v, v)); }
+}  // namespace
+
+TEST(Squad, PassesThroughTheKeysAndItsAngularVelocityIsContinuousThere) {
+  RandomRotations rr(93);
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<Quat<double>> keys;
+    for (int k = 0; k < 5; ++k) keys.push_back(rr.quat());
+    const std::vector<Quat<double>> a = align_keys(keys);
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      EXPECT_LT(test::quat_distance(a[k], keys[k]), 1e-15) << "align_keys only flips signs";
+      EXPECT_LT(angle_between(squad_keys(a, double(k)), keys[k]), 1e-12) << "through key " << k;
+      EXPECT_LT(angle_between(slerp_keys(a, double(k)), keys[k]), 1e-12);
+      if (k > 0) {
+        EXPECT_GE(dot(a[k - 1], a[k]), 0.0);
+      }
+    }
+    auto sq = [&](double u) { return squad_keys(a, u); };
+    auto sl = [&](double u) { return slerp_keys(a, u); };
+    for (int k = 1; k + 1 < static_cast<int>(a.size()); ++k) {
+      const Vec3<double> sq_l = one_sided_omega(sq, k, -1), sq_r = one_sided_omega(sq, k, +1);
+      const Vec3<double> sl_l = one_sided_omega(sl, k, -1), sl_r = one_sided_omega(sl, k, +1);
+      EXPECT_LT(len(sq_r - sq_l), 1e-4 * (1 + len(sq_r))) << "SQUAD is C¹ at key " << k;
+      EXPECT_GT(len(sl_r - sl_l), 0.05 * len(sl_r)) << "piecewise SLERP's ω jumps at key " << k;
+    }
+  }
+}
+
+TEST(Squad, ReducesToSlerpForTwoKeysAndForEvenlySpacedKeysOnOneAxis) {
+  RandomRotations rr(94);
+  const Quat<double> q0 = rr.quat(), q1 = rr.quat();
+  const std::vector<Quat<double>> two = align_keys(std::vector<Quat<double>>{q0, q1});
+  for (double u : {0.0, 0.2, 0.5, 0.9, 1.0})
+    EXPECT_LT(angle_between(squad_keys(two, u), slerp(q0, q1, u)), 1e-12);
+  // Keys 40° apart about one axis: the control points are the keys, SQUAD is uniform rotation.
+  const Vec3<double> r = rr.vec(), axis = r / len(r);
+  std::vector<Quat<double>> keys;
+  for (int k = 0; k < 4; ++k) keys.push_back(quat_from_rotvec(axis * (0.7 * k)));
+  for (int k = 1; k < 3; ++k) EXPECT_LT(test::quat_distance(squad_control(keys[k - 1], keys[k], keys[k + 1]), keys[k]), 1e-14);
+  for (double u : {0.3, 1.5, 2.75}) EXPECT_LT(angle_between(squad_keys(keys, u), quat_from_rotvec(axis * (0.7 * u))), 1e-12);
+}

@@ -5,7 +5,8 @@
 window, sends real keys and checks the state it prints at exit (--print-state-on-quit).
   pagedown       PageDown x3 from the start: lecture mode on, slide 3, its view; PageUp back one.
   interpolation  --view interpolation: SLERP's measured speed is flat within 1 %, NLERP's is not;
-                 Space pauses; V switches to the next view; a drag turns key B.
+                 Space pauses; V switches to the next view; a drag turns key B; K shows more keys
+                 (SQUAD's angular velocity continuous at the keys, piecewise SLERP's not).
   vtow           --view v-to-w: a drag from v's tip moves v (its tip ends under the cursor), w
                  stays; a drag from w's tip moves w, v stays; θ and r follow.
   fixed_dt       --slide 18 --fixed-dt 0.05 --quit-after-frames 20, twice: t = 20 × 0.05 s / 4 s
@@ -86,6 +87,11 @@ def test_interpolation(binary, workdir):
     dot = abs(sum(x * y for x, y in zip(b, preset_b)))
     check(dot < 0.99, f"dragging turns key B (|q_B·q_B'| = {dot:.3f})")
     check(s["view_state"]["keys"]["a"] == v["keys"]["a"], "key A stays")
+    # K: more keys, piecewise SLERP beside SQUAD.
+    c = run_window(binary, workdir, ["--view", "interpolation"], ["k"])["view_state"]
+    check(c["chain_mode"], "K switches to more keys")
+    check(c["chain"]["SQUAD"]["max_velocity_jump"] < 1e-3, "SQUAD's angular velocity is continuous at the keys")
+    check(c["chain"]["piecewise SLERP"]["max_velocity_jump"] > 0.1, "piecewise SLERP's jumps")
 
 
 def test_vtow(binary, workdir):

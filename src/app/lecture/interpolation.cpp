@@ -46,6 +46,7 @@ void InterpolationView::apply_preset(int i) {
 
 void InterpolationView::enter(AppState& st) {
   if (!entered_) apply_preset(0);
+  if (chain.empty()) apply_chain_preset(0);
   entered_ = true;
   keys.seq = st.rep.sequence();
 }
@@ -66,15 +67,17 @@ void InterpolationView::update(AppState& st) {
   // A drag in the 3D view turns the chosen key: the app's arcball turns its orientation, which
   // starts at the key and is copied back into it while the drag lasts.
   const bool dragging = st.arcball.dragging();
-  orient::Quat<double>& k = drag_key == 0 ? keys.a : keys.b;
-  if (dragging && !was_dragging_) {
-    st.rep.set_rotation(k);
-    st.shown = st.shown_target = st.rep.rotation();
-  }
-  if (dragging) {
-    k = st.rep.rotation();
-    preset = -1;
-    t = drag_key == 0 ? 0.0 : 1.0;  // show the key being turned
+  if (!chain_drag(st, dragging)) {
+    orient::Quat<double>& k = drag_key == 0 ? keys.a : keys.b;
+    if (dragging && !was_dragging_) {
+      st.rep.set_rotation(k);
+      st.shown = st.shown_target = st.rep.rotation();
+    }
+    if (dragging) {
+      k = st.rep.rotation();
+      preset = -1;
+      t = drag_key == 0 ? 0.0 : 1.0;  // show the key being turned
+    }
   }
   was_dragging_ = dragging;
   if (!playing || dragging) return;
@@ -86,7 +89,9 @@ void InterpolationView::update(AppState& st) {
     }
     return;
   }
-  t = std::min(1.0, t + st.dt / std::max(duration, 0.1));
+  // Two keys: `duration` from A to B; a chain: `duration` a segment.
+  const double span = chain_mode ? duration * static_cast<double>(std::max<std::size_t>(chain.size(), 2) - 1) : duration;
+  t = std::min(1.0, t + st.dt / std::max(span, 0.1));
 }
 
 bool InterpolationView::key(AppState& st, int k, bool /*shift*/) {
@@ -98,12 +103,18 @@ bool InterpolationView::key(AppState& st, int k, bool /*shift*/) {
     case GLFW_KEY_A: keys.a = st.rep.rotation(); preset = -1; return true;
     case GLFW_KEY_B: keys.b = st.rep.rotation(); preset = -1; return true;
     case GLFW_KEY_N: keys.shortest = !keys.shortest; return true;
+    case GLFW_KEY_K: chain_mode = !chain_mode; t = 0.0; hold_ = 0.0; return true;
     default: return false;
   }
 }
 
 void InterpolationView::panel(AppState& st) {
   ui::heading("Interpolating rotations");
+  if (ImGui::Checkbox("more keys: piecewise SLERP vs SQUAD  (K)", &chain_mode)) t = hold_ = 0.0;
+  if (chain_mode) {
+    chain_panel(st);
+    return;
+  }
   ui::explain("Four ways from key A to key B at the same t. Matrix lerp is not a rotation (the slide's "
               "\"NO!\"), Euler lerp depends on the sequence, NLERP speeds up in the middle, SLERP keeps a "
               "constant angular speed along the great arc.");
@@ -189,6 +200,7 @@ void InterpolationView::panel(AppState& st) {
 }
 
 std::vector<Tile> InterpolationView::tiles(const AppState& st, int width, int height) const {
+  if (chain_mode) return chain_tiles(st, width, height);
   std::vector<Tile> out;
   const auto& cs = curves();
   for (Method m : kMethods) {
@@ -240,6 +252,8 @@ void InterpolationView::state(nlohmann::json& out) const {
     out["speed"][method_name(m)] = {{"min", c.min}, {"max", c.max}, {"max_deviation", c.max_deviation}};
   }
   out["matrix_lerp_det_now"] = squash_at(Method::MatrixLerp, keys, t).det;
+  out["chain_mode"] = chain_mode;
+  if (chain_mode) chain_state(out);
 }
 
 }  // namespace app::lecture

@@ -2,7 +2,9 @@
 // The interpolation race (issue 5 §1): keys A and B, t played / paused / scrubbed, the four
 // methods of interpolation_model.hpp side by side (2 × 2 small multiples, keys as ghosts, the
 // nose tip's trail), and a plot of angular speed against t with each method's max/min ratio.
+// With more keys (chain_mode): piecewise SLERP beside SQUAD, and their angular velocity at the keys.
 #include <array>
+#include <vector>
 
 #include "app/lecture/interpolation_model.hpp"
 #include "app/lecture/view.hpp"
@@ -21,6 +23,7 @@ class InterpolationView : public View {
   void state(nlohmann::json& out) const override;
 
   void apply_preset(int i);
+  void apply_chain_preset(int i);
   // The speed curves for the current keys (recomputed when the keys change).
   const std::array<SpeedCurve, 4>& curves() const;
 
@@ -30,10 +33,29 @@ class InterpolationView : public View {
   double duration = 4.0;  // seconds from A to B
   int preset = -1;        // -1: keys set by hand
   int drag_key = 1;       // what a drag in the 3D view turns: 0 key A, 1 key B
+
+  // More than two keys (interpolation_chain.cpp): piecewise SLERP beside SQUAD through `chain`,
+  // t ∈ [0, 1] over all of it; a drag turns the key nearest t.
+  bool chain_mode = false;
+  std::vector<orient::Quat<double>> chain;
+  int chain_preset = -1;  // -1: keys turned by hand
+  struct ChainFigures {
+    std::array<SpeedCurve, 2> curves;
+    std::array<std::vector<double>, 2> jumps;  // velocity_jumps per method
+  };
+  const ChainFigures& chain_figures() const;
   static constexpr double kHoldAtEnd = 1.0;  // seconds the race rests at B before restarting
 
  private:
+  void chain_panel(AppState& st);
+  std::vector<Tile> chain_tiles(const AppState& st, int width, int height) const;
+  void chain_state(nlohmann::json& out) const;
+  bool chain_drag(AppState& st, bool dragging);  // true: the drag belongs to the chain
+
   bool entered_ = false;
+  int chain_drag_key_ = -1;
+  mutable std::vector<orient::Quat<double>> cached_chain_;
+  mutable ChainFigures chain_figures_{};
   bool was_dragging_ = false;
   double hold_ = 0.0;
   mutable InterpolationKeys cached_keys_{};

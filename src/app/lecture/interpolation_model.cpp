@@ -25,6 +25,28 @@ orient::Quat<double> from_euler_deg(double a1, double a2, double a3) {
   return orient::quat_from_euler(orient::Euler<double>{zyx, {a1 * kDeg, a2 * kDeg, a3 * kDeg}});
 }
 
+// Angular speed (° per unit t) of a path t ↦ q(t) at `samples` evenly spaced t, with its extremes.
+template <class Path>
+SpeedCurve curve_of(const Path& path, int samples) {
+  SpeedCurve c;
+  samples = std::max(samples, 2);
+  c.deg_per_t.reserve(static_cast<std::size_t>(samples));
+  c.min = std::numeric_limits<double>::infinity();
+  double sum = 0;
+  for (int i = 0; i < samples; ++i) {
+    const double t = static_cast<double>(i) / (samples - 1);
+    const double v = orient::angular_speed(path, t) / kDeg;
+    c.deg_per_t.push_back(static_cast<float>(v));
+    c.min = std::min(c.min, v);
+    c.max = std::max(c.max, v);
+    sum += v;
+  }
+  c.mean = sum / samples;
+  c.ratio = c.min > 0 ? c.max / c.min : std::numeric_limits<double>::infinity();
+  if (c.mean > 0) c.max_deviation = std::max(c.max / c.mean - 1.0, 1.0 - c.min / c.mean);
+  return c;
+}
+
 }  // namespace
 
 const char* method_name(Method m) {
@@ -83,26 +105,9 @@ Squash squash_at(Method m, const InterpolationKeys& k, double t) {
 }
 
 SpeedCurve speed_curve(Method m, const InterpolationKeys& k, int samples) {
-  SpeedCurve c;
-  samples = std::max(samples, 2);
-  c.deg_per_t.reserve(static_cast<std::size_t>(samples));
-  c.min = std::numeric_limits<double>::infinity();
-  double sum = 0;
   // The quaternion methods move along one arc; speed = d(angle)/dt by a central difference of the
   // rotations themselves (orient::angular_speed), so sign flips of q do not count as motion.
-  auto path = [&](double t) { return rotation_at(m, k, t); };
-  for (int i = 0; i < samples; ++i) {
-    const double t = static_cast<double>(i) / (samples - 1);
-    const double v = orient::angular_speed(path, t) / kDeg;
-    c.deg_per_t.push_back(static_cast<float>(v));
-    c.min = std::min(c.min, v);
-    c.max = std::max(c.max, v);
-    sum += v;
-  }
-  c.mean = sum / samples;
-  c.ratio = c.min > 0 ? c.max / c.min : std::numeric_limits<double>::infinity();
-  if (c.mean > 0) c.max_deviation = std::max(c.max / c.mean - 1.0, 1.0 - c.min / c.mean);
-  return c;
+  return curve_of([&](double t) { return rotation_at(m, k, t); }, samples);
 }
 
 std::vector<glm::dvec3> nose_path(Method m, const InterpolationKeys& k, double t_end, int samples,
@@ -127,6 +132,64 @@ const std::vector<KeyPreset>& key_presets() {
       {"identity → 170° about (1,1,0): matrix lerp collapses", {1, 0, 0, 0}, about({1, 1, 0}, 170)},
       {"yaw 170° → yaw −170°: Euler goes the long way", from_euler_deg(170, 20, 0), from_euler_deg(-170, 20, 0)},
       {"pitch 80° → 80° with yaw & roll 90°: near the lock", from_euler_deg(0, 80, 0), from_euler_deg(90, 80, 90)},
+  };
+  return presets;
+}
+
+}  // namespace app::lecture
+
+namespace app::lecture {
+
+const char* spline_name(SplineMethod m) { return m == SplineMethod::Squad ? "SQUAD" : "piecewise SLERP"; }
+
+orient::Quat<double> spline_at(SplineMethod m, const std::vector<orient::Quat<double>>& keys, double t) {
+  if (keys.size() < 2) return keys.empty() ? orient::Quat<double>{1, 0, 0, 0} : keys[0];
+  const std::vector<orient::Quat<double>> a = orient::align_keys(keys);
+  const double u = std::clamp(t, 0.0, 1.0) * static_cast<double>(a.size() - 1);
+  return m == SplineMethod::Squad ? orient::squad_keys(a, u) : orient::slerp_keys(a, u);
+}
+
+SpeedCurve spline_speed_curve(SplineMethod m, const std::vector<orient::Quat<double>>& keys, int samples) {
+  return curve_of([&](double t) { return spline_at(m, keys, t); }, samples);
+}
+
+std::vector<double> velocity_jumps(SplineMethod m, const std::vector<orient::Quat<double>>& keys) {
+  std::vector<double> jumps;
+  if (keys.size() < 3) return jumps;
+  const double n = static_cast<double>(keys.size() - 1), eps = 1e-6;
+  auto omega = [&](double t0, double t1) {  // world angular velocity over [t0, t1], rad per unit t
+    return glm::dvec3(orient::rotvec_from_quat(
+               orient::hamilton(spline_at(m, keys, t1), orient::conjugate(spline_at(m, keys, t0))))) /
+           (t1 - t0);
+  };
+  const double mean = spline_speed_curve(m, keys, 200).mean * kDeg;
+  for (std::size_t k = 1; k + 1 < keys.size(); ++k) {
+    const double t = static_cast<double>(k) / n;
+    jumps.push_back(glm::length(omega(t, t + eps) - omega(t - eps, t)) / std::max(mean, 1e-12));
+  }
+  return jumps;
+}
+
+std::vector<glm::dvec3> spline_nose_path(SplineMethod m, const std::vector<orient::Quat<double>>& keys, double t_end,
+                                         int samples, const glm::dvec3& nose) {
+  std::vector<glm::dvec3> p;
+  samples = std::max(samples, 2);
+  for (int i = 0; i < samples; ++i) {
+    const double t = std::min(static_cast<double>(i) / (samples - 1), t_end);
+    p.push_back(glm::dmat3(orient::matrix_from_quat(spline_at(m, keys, t))) * nose);
+    if (t >= t_end) break;
+  }
+  return p;
+}
+
+const std::vector<ChainPreset>& chain_presets() {
+  static const std::vector<ChainPreset> presets{
+      {"a loop: yaw, climb, roll, back (5 keys)",
+       {from_euler_deg(0, 0, 0), from_euler_deg(80, 0, 0), from_euler_deg(120, -50, 30), from_euler_deg(40, -70, 120),
+        from_euler_deg(-20, -10, 60)}},
+      {"zig-zag about z and x (4 keys)", {{1, 0, 0, 0}, about({0, 0, 1}, 90), about({1, 0, 1}, 120), about({1, 0, 0}, 60)}},
+      {"evenly about one axis: SQUAD = SLERP (4 keys)",
+       {{1, 0, 0, 0}, about({0, 0, 1}, 60), about({0, 0, 1}, 120), about({0, 0, 1}, 180)}},
   };
   return presets;
 }

@@ -5,7 +5,8 @@
 //   Euler lerp    angles (1 − t) a_A + t a_B     — in the chosen sequence; wraps the long way
 //   NLERP         ((1 − t) q_A + t q_B) / ‖…‖    — a rotation, but faster in the middle
 //   SLERP         w_A q_A + w_B q_B              — the great arc at constant angular speed
-// Pure logic (no GL, no ImGui): unit-tested in tests/app/views_test.cpp.
+// More than two keys: piecewise SLERP vs SQUAD (below).
+// Pure logic (no GL, no ImGui): unit-tested in tests/app/lecture_views_test.cpp.
 #include <array>
 #include <vector>
 
@@ -63,5 +64,23 @@ struct KeyPreset {
   orient::Quat<double> a, b;
 };
 const std::vector<KeyPreset>& key_presets();
+
+// More than two keys (issue 5 §1, optional): piecewise SLERP against SQUAD (orient/interpolate.hpp)
+// through keys q_0 … q_{n−1}, each segment an equal share of t ∈ [0, 1]. Piecewise SLERP's angular
+// velocity jumps at every interior key; SQUAD's is continuous there (C¹).
+enum class SplineMethod { PiecewiseSlerp = 0, Squad = 1 };
+inline constexpr std::array<SplineMethod, 2> kSplineMethods{SplineMethod::PiecewiseSlerp, SplineMethod::Squad};
+const char* spline_name(SplineMethod m);  // "piecewise SLERP", "SQUAD"
+orient::Quat<double> spline_at(SplineMethod m, const std::vector<orient::Quat<double>>& keys, double t);
+SpeedCurve spline_speed_curve(SplineMethod m, const std::vector<orient::Quat<double>>& keys, int samples = 200);
+// At each interior key, |ω(t⁺) − ω(t⁻)| / the mean angular speed: 0 for a C¹ path.
+std::vector<double> velocity_jumps(SplineMethod m, const std::vector<orient::Quat<double>>& keys);
+std::vector<glm::dvec3> spline_nose_path(SplineMethod m, const std::vector<orient::Quat<double>>& keys, double t_end,
+                                         int samples, const glm::dvec3& nose);
+struct ChainPreset {
+  const char* name;
+  std::vector<orient::Quat<double>> keys;
+};
+const std::vector<ChainPreset>& chain_presets();
 
 }  // namespace app::lecture
