@@ -9,6 +9,7 @@ window, sends real keys and checks the state it prints at exit (--print-state-on
                  (SQUAD's angular velocity continuous at the keys, piecewise SLERP's not).
   vtow           --view v-to-w: a drag from v's tip moves v (its tip ends under the cursor), w
                  stays; a drag from w's tip moves w, v stays; θ and r follow.
+  integration    --view integration, P × 5: the precessing-axis ω(t) runs, ω(t) ≠ ω₀.
   fixed_dt       --slide 18 --fixed-dt 0.05 --quit-after-frames 20, twice: t = 20 × 0.05 s / 4 s
                  exactly, and the two screenshots are the same bytes; the comparison slide has its
                  table at once (no background timing) under --fixed-dt.
@@ -111,6 +112,15 @@ def test_vtow(binary, workdir):
         check(abs(d["theta_deg"] - math.degrees(math.acos(max(-1, min(1, dot))))) < 1e-6, "θ = arccos(v · w) follows")
 
 
+def test_integration(binary, workdir):
+    s = run_window(binary, workdir, ["--view", "integration"], ["p", "p", "p", "p", "p"])["view_state"]
+    check(s["time_varying"] and s["precession"] == [0.0, 0.0, 0.7], "P × 5: the precessing-axis preset")
+    check(s["steps"] > 0, f"it runs ({s['steps']} steps)")
+    w0, wn = s["omega"], s["omega_now"]
+    check(sum((a - b) ** 2 for a, b in zip(w0, wn)) ** 0.5 > 0.05, f"ω(t) = {wn} is not ω₀ = {w0}")
+    check(max(s["error_deg"].values()) < 45, "every integrator still tracks the exact answer")
+
+
 def run_frames(binary, workdir, args):
     """The window for a fixed number of frames (it quits by itself); its printed state."""
     env = dict(os.environ, XDG_CONFIG_HOME=os.path.join(workdir, "config"))
@@ -138,7 +148,7 @@ def test_fixed_dt(binary, workdir):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("name", choices=["pagedown", "interpolation", "vtow", "fixed_dt"])
+    ap.add_argument("name", choices=["pagedown", "interpolation", "vtow", "integration", "fixed_dt"])
     ap.add_argument("--orientlab", required=True)
     ap.add_argument("--inside", action="store_true")
     a = ap.parse_args()
@@ -149,7 +159,8 @@ def main():
                 sys.exit(77)
         sys.exit(subprocess.run([*XVFB, sys.executable, __file__, a.name, "--orientlab", a.orientlab, "--inside"]).returncode)
     with tempfile.TemporaryDirectory() as d:
-        tests = {"pagedown": test_pagedown, "interpolation": test_interpolation, "vtow": test_vtow, "fixed_dt": test_fixed_dt}
+        tests = {"pagedown": test_pagedown, "interpolation": test_interpolation, "vtow": test_vtow, "integration": test_integration,
+                 "fixed_dt": test_fixed_dt}
         tests[a.name](os.path.abspath(a.orientlab), d)
 
 
