@@ -1,6 +1,9 @@
 #include "app/offscreen_panel.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <string>
 #include <stdexcept>
 
 #include <glad/gl.h>
@@ -39,20 +42,38 @@ class ScopedImGui {
   ImGuiContext* context_;
 };
 
+// The lecture step's state: the slide (checked against the lecture), its moment, and the frames
+// that reach it at a fixed 1/60 s — at least 2, the ImGui layout's.
+int prepare_lecture_step(AppState& st, const scene::Scene& s, const render::Mesh* mesh) {
+  const int n = static_cast<int>(lecture::slides().size());
+  if (s.lecture->slide > n)
+    throw std::invalid_argument("/lecture/slide: the lecture has " + std::to_string(n) + " slides, got " +
+                                std::to_string(s.lecture->slide));
+  if (mesh != nullptr) throw std::invalid_argument("/mesh: a lecture step draws the built-in airplane");
+  st.options.fixed_dt = 1.0 / 60.0;
+  st.options.slide = s.lecture->slide;  // the host opens it on first use, as the window's --slide
+  st.show_ui = s.overlays.ui_panel;
+  const lecture::Slide& slide = lecture::slides()[static_cast<std::size_t>(s.lecture->slide - 1)];
+  const double at = s.lecture->time.value_or(slide.figure_s);
+  return std::max(2, static_cast<int>(std::ceil(at * 60.0 - 1e-9)));
+}
+
 }  // namespace
 
 render::Image render_with_panel(const scene::Scene& s, render::Renderer& renderer, const render::Mesh* mesh) {
   const int width = s.width, height = s.height;
   AppState st;
   st.scene = s;
-  st.start_scene = s;
-  load_body(st.rep, s);
+  st.scene.lecture.reset();
+  st.start_scene = st.scene;
+  load_body(st.rep, st.scene);
   st.shown = st.shown_target = st.rep.rotation();
   st.gimbal_rings = s.overlays.gimbal_rings.show;
   st.options.no_settings = true;
   st.ui_scale = default_ui_scale(height);
   st.dt = 1.0 / 60.0;
-  lecture::host(st).selector = false;  // the Explore panel alone, as these goldens show it
+  const int frames = s.lecture ? prepare_lecture_step(st, s, mesh) : 2;
+  if (!s.lecture) lecture::host(st).selector = false;  // the Explore panel alone, as these goldens show it
 
   ScopedImGui imgui;
   ImGuiIO& io = ImGui::GetIO();
@@ -61,22 +82,22 @@ render::Image render_with_panel(const scene::Scene& s, render::Renderer& rendere
   io.DeltaTime = static_cast<float>(st.dt);
   st.fonts = build_fonts_and_style(st.ui_scale, false);
   update_layout(st, width, height, width, height);
-  for (int i = 0; i < 2; ++i) {  // the first frame measures, the second lays out
+  for (int i = 0; i < frames; ++i) {  // the window's frame, without input; the last two lay the panel out
+    st.time = static_cast<double>(i) * st.dt;
     ImGui_ImplOpenGL3_NewFrame();
     ImGui::NewFrame();
     update_animation(st);
-    draw_panel(st);
+    if (s.lecture) {
+      lecture::update(st);
+      lecture::draw_overlay(st);
+    }
+    if (st.show_ui) draw_panel(st);
     draw_view_overlay(st);
+    if (s.lecture) sync_scene(st);
     ImGui::Render();
+    ++st.frame;
   }
 
-  // The 3D view at its own size, exactly as the window draws it...
-  scene::Scene view = s;
-  view.width = st.layout.view_width;
-  view.overlays.ui_panel = false;
-  renderer.render(render::frame_from_scene(view, mesh));
-  // ...copied into a window-sized framebuffer, and the panel drawn over it: the window's path,
-  // with this framebuffer in place of the window's.
   render::Renderbuffer colour;
   glBindRenderbuffer(GL_RENDERBUFFER, colour.id());
   glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
@@ -89,11 +110,21 @@ render::Image render_with_panel(const scene::Scene& s, render::Renderer& rendere
   glClearColor(static_cast<float>(s.background[0]), static_cast<float>(s.background[1]),
                static_cast<float>(s.background[2]), 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
-  renderer.present(fbo.id(), st.layout.view_width, height);
+  if (s.lecture) {
+    lecture::draw_3d(st, renderer, fbo.id());  // the view's tiles, as the window draws them
+  } else {
+    // The 3D view at its own size, exactly as the window draws it...
+    scene::Scene view = s;
+    view.width = st.layout.view_width;
+    view.overlays.ui_panel = false;
+    renderer.render(render::frame_from_scene(view, mesh));
+    renderer.present(fbo.id(), st.layout.view_width, height);
+  }
+  // ...copied into a window-sized framebuffer, and the panel drawn over it: the window's path,
+  // with this framebuffer in place of the window's.
   glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
   glViewport(0, 0, width, height);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-
   render::Image img;
   img.width = width;
   img.height = height;

@@ -8,6 +8,7 @@
 #include <imgui.h>
 
 #include "app/app.hpp"
+#include "app/lecture/host.hpp"
 #include "app/panel_widgets.hpp"
 #include "orient/euler_sequence.hpp"
 
@@ -58,8 +59,14 @@ void draw_arcball(AppState& st, ImDrawList* dl, float s) {
   dl->AddCircle(to_screen(b, b.current_point()), 8.0f * s, arc, 24, 3.0f * s);
 }
 
-void boxed_text(ImDrawList* dl, ImFont* font, float size, ImVec2 pos, const char* text, ImU32 fg, ImU32 bg, bool centre) {
-  const ImVec2 ts = font->CalcTextSizeA(size, 1e9f, 0.0f, text);
+// fit > 0: the text shrinks to that width if it is wider (a small window, a large UI scale).
+void boxed_text(ImDrawList* dl, ImFont* font, float size, ImVec2 pos, const char* text, ImU32 fg, ImU32 bg, bool centre,
+                float fit = 0.0f) {
+  ImVec2 ts = font->CalcTextSizeA(size, 1e9f, 0.0f, text);
+  if (fit > 0.0f && ts.x > fit) {
+    size *= fit / ts.x;
+    ts = font->CalcTextSizeA(size, 1e9f, 0.0f, text);
+  }
   const float pad = size * 0.35f;
   if (centre) pos.x -= ts.x / 2;
   dl->AddRectFilled(ImVec2(pos.x - pad, pos.y - pad), ImVec2(pos.x + ts.x + pad, pos.y + ts.y + pad), bg, pad);
@@ -102,25 +109,29 @@ void draw_view_overlay(AppState& st) {
   char buf[160];
   if (const char* c = demo_caption(st, buf, sizeof buf)) {
     boxed_text(dl, caption, caption->FontSize, ImVec2(vw / 2, y), c, IM_COL32(255, 255, 255, 255),
-               col(ui::kAccent, 0.92f), true);
+               col(ui::kAccent, 0.92f), true, vw - fs);
     y += caption->FontSize * 1.6f;
   }
   const GimbalStatus g = gimbal_status(st);
   if (g.euler && g.locked) {
     boxed_text(dl, caption, caption->FontSize, ImVec2(vw / 2, y), kGimbalLockMessage, IM_COL32(255, 255, 255, 255),
-               col(ui::kAlarm, 0.92f), true);
+               col(ui::kAlarm, 0.92f), true, vw - fs);
     y += caption->FontSize * 1.6f;
   }
   if (st.time < st.toast.until && !st.toast.text.empty()) {
     const float fade = static_cast<float>(std::min(1.0, (st.toast.until - st.time) / 0.5));
     boxed_text(dl, text, fs, ImVec2(vw / 2, y), st.toast.text.c_str(), col(ImVec4(1, 1, 1, 1), fade),
-               col(ImVec4(0.1f, 0.1f, 0.12f, 0.85f), fade), true);
+               col(ImVec4(0.1f, 0.1f, 0.12f, 0.85f), fade), true, vw - fs);
   }
-  if (st.show_ui) {
+  if (st.show_ui && !lecture::lecture_on(st)) {  // lecture mode: its keys are in the caption band
     const char* hints = "drag: turn   Shift-drag: about an axis   right-drag: camera   scroll: zoom\n"
                         "1–4: representation   G: gimbal lock   R: reset   S: screenshot   Tab: hide panel   Ctrl ±: UI size";
-    const float hs = fs * 0.8f;
-    const ImVec2 ts = text->CalcTextSizeA(hs, 1e9f, 0.0f, hints);
+    float hs = fs * 0.8f;
+    ImVec2 ts = text->CalcTextSizeA(hs, 1e9f, 0.0f, hints);
+    if (const float fit = vw - hs * 1.4f; ts.x > fit) {  // a narrow view: smaller, never cut off
+      hs *= fit / ts.x;
+      ts = text->CalcTextSizeA(hs, 1e9f, 0.0f, hints);
+    }
     boxed_text(dl, text, hs, ImVec2(hs * 0.6f, vh - ts.y - hs * 0.6f), hints, IM_COL32(40, 40, 48, 255),
                IM_COL32(255, 255, 255, 190), false);
   }

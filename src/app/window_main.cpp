@@ -132,8 +132,8 @@ void frame(AppState& st, render::Renderer& renderer, double now) {
   update_animation(st);
   lecture::update(st);
   draw_panel(st);
+  lecture::draw_overlay(st);  // first: the caption band is opaque, the app's overlay goes on top
   draw_view_overlay(st);
-  lecture::draw_overlay(st);
   sync_scene(st);
   ImGui::Render();
 

@@ -28,6 +28,9 @@ image::Rgba8 SceneRenderer::render(const scene::Scene& s) {
   if (s.overlays.ui_panel && !can_render_ui_panel())
     throw std::invalid_argument("/overlays/ui_panel: the UI panel is drawn by the interactive demo, which this build "
                                 "does not have");
+  if (s.lecture && !can_render_ui_panel())
+    throw std::invalid_argument("/lecture: lecture steps are drawn by the interactive demo, which this build does not "
+                                "have");
   const render::Mesh* mesh = nullptr;
   if (s.mesh != scene::kBuiltinAirplane) {
     if (impl_->mesh_name != s.mesh) {  // consecutive scenes with one OBJ load it once
@@ -38,7 +41,7 @@ image::Rgba8 SceneRenderer::render(const scene::Scene& s) {
   }
   render::Image img;
 #if ORIENTLAB_HAVE_APP_PANEL
-  if (s.overlays.ui_panel) {
+  if (s.overlays.ui_panel || s.lecture) {
     impl_->offscreen.context().make_current();
     img = app::render_with_panel(s, impl_->offscreen.renderer(), mesh);
     return image::Rgba8{img.width, img.height, std::move(img.rgba)};

@@ -10,7 +10,7 @@
 
 namespace cli {
 
-// Scenes with "ui_panel": true are drawn by the interactive demo's app::render_with_panel (the window's own
+// Scenes with "ui_panel": true or a "lecture" step are drawn by the interactive demo's app::render_with_panel (the window's own
 // ImGui panel, offscreen) when the build has the demo; otherwise they are refused with a clear error.
 bool can_render_ui_panel();
 

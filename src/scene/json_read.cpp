@@ -252,6 +252,18 @@ Trails trails(const json& j, const std::string& path, const Context& ctx) {
   return t;
 }
 
+LectureStep lecture_step(const json& j, const std::string& path, const Context& ctx) {
+  ObjectReader r(j, path, ctx);
+  LectureStep l;
+  if (!j.contains("slide")) ctx.fail(path, "missing \"slide\" (1-based, as the window's --slide)");
+  read(r, "slide", l.slide, 1, 999);  // the app checks it against its lecture's length
+  double time = -1;
+  read(r, "time", time, 0.0, 600.0);
+  if (time >= 0) l.time = time;
+  r.finish();
+  return l;
+}
+
 bool has_motion(const Scene& s) { return !std::holds_alternative<Orientation>(s.body); }
 
 Scene scene_from(const json& j, const Context& ctx) {
@@ -291,6 +303,16 @@ Scene scene_from(const json& j, const Context& ctx) {
   if (const json* ov = r.get("overlays")) s.overlays = overlays(*ov, "/overlays", ctx);
   if (const json* g = r.get("ghosts")) s.ghosts = ghosts(*g, "/ghosts", ctx);
   if (const json* t = r.get("trails")) s.trails = trails(*t, "/trails", ctx);
+  if (const json* l = r.get("lecture")) {
+    s.lecture = lecture_step(*l, "/lecture", ctx);
+    for (const char* body : {"orientation", "interpolation", "integration"})
+      if (j.contains(body))
+        ctx.fail(std::string("/") + body,
+                 std::string("a \"lecture\" step sets the body itself: leave out \"") + body + "\"");
+    if (!s.ghosts.orientations.empty() || !s.ghosts.t.empty() || s.ghosts.keys || !s.trails.points.empty())
+      ctx.fail(s.trails.points.empty() ? "/ghosts" : "/trails",
+               "a \"lecture\" step draws its view's own ghosts and trails");
+  }
   r.finish();
 
   if (!s.ghosts.t.empty() && !has_motion(s))

@@ -84,12 +84,17 @@ std::string write_scene(const Scene& s) {
           {"background", to_json(s.background)}, {"msaa", s.msaa}, {"mesh", s.mesh},
           {"camera", ojson{{"yaw", s.camera.yaw}, {"pitch", s.camera.pitch}, {"distance", s.camera.distance},
                            {"fov", s.camera.fov}}}};
-  if (const auto* o = std::get_if<Orientation>(&s.body)) j["orientation"] = to_json(*o);
+  const auto* o = std::get_if<Orientation>(&s.body);
+  if (o != nullptr && !s.lecture) j["orientation"] = to_json(*o);  // a lecture step sets the body itself
   if (const auto* in = std::get_if<Interpolation>(&s.body)) j["interpolation"] = to_json(*in);
   if (const auto* ig = std::get_if<Integration>(&s.body)) j["integration"] = to_json(*ig);
   j["overlays"] = to_json(s.overlays);
   j["ghosts"] = to_json(s.ghosts);
   j["trails"] = to_json(s.trails);
+  if (s.lecture) {
+    j["lecture"] = ojson{{"slide", s.lecture->slide}};
+    if (s.lecture->time) j["lecture"]["time"] = *s.lecture->time;
+  }
   std::string out;
   print(j, 0, out);
   return out + "\n";

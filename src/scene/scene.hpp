@@ -91,6 +91,15 @@ struct Trails {
   bool operator==(const Trails&) const = default;
 };
 
+// A step of the demo's lecture mode (README "Lecture views and lecture mode"): the window's frame
+// at that slide — its view's tiles, the caption band and (with "ui_panel") the panel — drawn by the
+// demo's own code offscreen. The slide sets the body, so a scene with one has no body keys.
+struct LectureStep {
+  int slide = 1;                // 1-based, as the window's --slide
+  std::optional<double> time;   // seconds into the step (default: the slide's own figure moment)
+  bool operator==(const LectureStep&) const = default;
+};
+
 struct Scene {
   int width = 640;
   int height = 480;
@@ -102,6 +111,7 @@ struct Scene {
   Overlays overlays;
   Ghosts ghosts;
   Trails trails;
+  std::optional<LectureStep> lecture;
   bool operator==(const Scene&) const = default;
 };
 

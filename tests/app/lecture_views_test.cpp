@@ -2,6 +2,7 @@
 // its numbers say — SLERP's angular speed is flat, NLERP's is not, matrix lerp squashes, −q goes
 // the long way; the unnormalized matrix drifts more and more, the Euler integrator breaks near the
 // lock; lecture mode steps through every slide, panel and captions drawn in a headless ImGui frame.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -270,6 +271,34 @@ TEST(LectureMode, StepsThroughEverySlideWithPageDown) {
   handle_key(st, GLFW_KEY_ESCAPE, false);
   EXPECT_FALSE(host(st).lecture.on);
   EXPECT_STREQ(host(st).current()->id(), "explore");
+}
+
+TEST(LectureMode, TheCaptionBandIsReservedBelowTheTilesAndWrapsOnANarrowView) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  gui.frame(st);
+  EXPECT_EQ(caption_band_pixels(st), 0) << "no band outside lecture mode";
+  go_to_slide(st, 4);  // the gimbal-lock step: the longest claim
+  gui.frame(st);
+  const int band = caption_band_pixels(st);
+  EXPECT_GT(band, 40);
+  EXPECT_LT(band, 720 / 3);
+  for (int i = 0; i < static_cast<int>(slides().size()); ++i) {
+    go_to_slide(st, i);
+    int bottom = 0;
+    for (const Tile& t : view_tiles(st)) bottom = std::max(bottom, t.y + t.frame.height);
+    EXPECT_EQ(bottom, 720 - caption_band_pixels(st)) << "the tiles end where the band starts: " << slides()[i].title;
+  }
+  // A narrow view wraps the caption onto more lines: the band grows, the tiles shrink.
+  go_to_slide(st, 4);
+  st.layout.view_width = 330;
+  EXPECT_GT(caption_band_pixels(st), band);
+  // Without the panel (Tab) the key help line goes: the band is smaller.
+  st.layout.view_width = 810;
+  st.show_ui = false;
+  EXPECT_LT(caption_band_pixels(st), band);
+  stop_lecture(st);
+  EXPECT_EQ(caption_band_pixels(st), 0);
 }
 
 TEST(Views, OneRegistryExploreFirstIdsUnique) {

@@ -144,4 +144,29 @@ TEST_F(RenderCli, MissingImagePluginIsAClearError) {
   EXPECT_FALSE(fs::exists(dir_ / "o.png"));
 }
 
+TEST_F(RenderCli, LectureStepRendersWithTheSceneInsideAndRejectsABadSlide) {
+  // The window's frame at slide 13 (quaternion algebra: four tiles, caption band, panel), small.
+  const auto scene = write_scene("step.json", R"(, "overlays": {"ui_panel": true}, "lecture": {"slide": 13, "time": 0.5})");
+  const auto r = orientlab("render --scene " + q(scene) + " --width 640 --height 360 --out " + q(dir_ / "step.png"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto shot = image::read_png(dir_ / "step.png");
+  EXPECT_EQ(shot.image.width, 640);
+  ASSERT_TRUE(shot.scene_json.has_value());
+  EXPECT_EQ(scene::parse_scene(*shot.scene_json, "embedded").lecture, (scene::LectureStep{13, 0.5}));
+  const auto again = orientlab("render --from-png " + q(dir_ / "step.png") + " --out " + q(dir_ / "again.png"));
+  ASSERT_EQ(again.status, 0) << again.output;
+  EXPECT_EQ(image::read_png(dir_ / "again.png").image, shot.image) << "a lecture step is reproducible";
+  // Another moment of the same step's animation is another picture.
+  const auto later = write_scene("later.json", R"(, "overlays": {"ui_panel": true}, "lecture": {"slide": 13, "time": 1.5})");
+  ASSERT_EQ(orientlab("render --scene " + q(later) + " --width 640 --height 360 --out " + q(dir_ / "later.png")).status, 0);
+  EXPECT_NE(image::read_png(dir_ / "later.png").image, shot.image);
+
+  const auto bad = write_scene("bad.json", R"(, "lecture": {"slide": 99})");
+  const auto e = orientlab("render --scene " + q(bad) + " --out " + q(dir_ / "bad.png"));
+  EXPECT_EQ(e.status, 2);
+  EXPECT_NE(e.output.find("/lecture/slide: the lecture has "), std::string::npos) << e.output;
+  EXPECT_NE(e.output.find(" slides, got 99"), std::string::npos) << e.output;
+  EXPECT_FALSE(fs::exists(dir_ / "bad.png"));
+}
+
 }  // namespace

@@ -271,3 +271,41 @@ TEST(SceneJson, LoadResolvesRelativeMeshPaths) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(SceneJson, LectureStepIsReadStrictly) {
+  const scene::Scene s = parse_scene(with(R"("lecture": {"slide": 12, "time": 1.5})"), "scene.json");
+  ASSERT_TRUE(s.lecture.has_value());
+  EXPECT_EQ(s.lecture->slide, 12);
+  EXPECT_EQ(s.lecture->time, 1.5);
+  EXPECT_FALSE(parse_scene(with(R"("lecture": {"slide": 3})"), "scene.json").lecture->time.has_value());
+  EXPECT_FALSE(parse_scene(with(""), "scene.json").lecture.has_value());
+  EXPECT_ERROR(with(R"("lecture": {"slide": 3, "slides": 4})"),
+               "scene.json: /lecture/slides: unknown key (known here: slide, time)");
+  EXPECT_ERROR(with(R"("lecture": {"slide": 0})"), "scene.json: /lecture/slide: expected an integer in [1, 999], got 0");
+  EXPECT_ERROR(with(R"("lecture": {"slide": "3"})"), "scene.json: /lecture/slide: expected an integer, got a string");
+  EXPECT_ERROR(with(R"("lecture": {"time": 2})"), "scene.json: /lecture: missing \"slide\" (1-based, as the window's --slide)");
+  EXPECT_ERROR(with(R"("lecture": {"slide": 3, "time": -1})"),
+               "scene.json: /lecture/time: expected a number in [0, 600], got -1");
+  EXPECT_ERROR(with(R"("lecture": 3)"), "scene.json: /lecture: expected an object, got a number");
+  EXPECT_ERROR(with(R"("lecture": {"slide": 3}, "orientation": {"rep": "quat", "value": [1, 0, 0, 0]})"),
+               "scene.json: /orientation: a \"lecture\" step sets the body itself: leave out \"orientation\"");
+  EXPECT_ERROR_HAS(with(R"("lecture": {"slide": 3}, "ghosts": {"orientations": [{"rep": "quat", "value": [1, 0, 0, 0]}]})"),
+                   "/ghosts: a \"lecture\" step draws its view's own ghosts and trails");
+}
+
+TEST(SceneJson, LectureStepRoundTrips) {
+  scene::Scene s;
+  s.width = 1280;
+  s.height = 720;
+  s.overlays.ui_panel = true;
+  s.lecture = scene::LectureStep{5, 3.25};
+  const std::string text = scene::write_scene(s);
+  EXPECT_EQ(text.find("\"orientation\""), std::string::npos) << "the slide sets the body: " << text;
+  EXPECT_EQ(parse_scene(text, "w"), s);
+  s.lecture->time.reset();
+  EXPECT_EQ(parse_scene(scene::write_scene(s), "w"), s);
+}
+
+}  // namespace

@@ -20,12 +20,13 @@ namespace {
 
 ImU32 u32(glm::vec4 c, float alpha = 1.0f) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a * alpha)); }
 
-void boxed(ImDrawList* dl, ImFont* font, float size, ImVec2 pos, const char* text, ImU32 fg, ImU32 bg, bool centre) {
-  const ImVec2 ts = font->CalcTextSizeA(size, 1e9f, 0.0f, text);
+// A label in a box at pos (top left), wrapped to `wrap` (0: one line); returns its height.
+float boxed(ImDrawList* dl, ImFont* font, float size, ImVec2 pos, const char* text, ImU32 fg, ImU32 bg, float wrap) {
+  const ImVec2 ts = font->CalcTextSizeA(size, 1e9f, wrap, text);
   const float pad = size * 0.3f;
-  if (centre) pos.x -= ts.x / 2;
   dl->AddRectFilled(ImVec2(pos.x - pad, pos.y - pad), ImVec2(pos.x + ts.x + pad, pos.y + ts.y + pad), bg, pad);
-  dl->AddText(font, size, pos, fg, text);
+  dl->AddText(font, size, pos, fg, text, nullptr, wrap);
+  return ts.y + 2 * pad;
 }
 
 void cycle_view(AppState& st, int step) {
@@ -132,62 +133,70 @@ void draw_panel(AppState& st) {
   h.current()->panel(st);
 }
 
+bool lecture_on(const AppState& st) {
+  const ViewHost* h = host_if_any(st);
+  return h && h->lecture.on;
+}
+
+std::vector<Tile> view_tiles(const AppState& st) {
+  const ViewHost* h = host_if_any(st);
+  if (!h) return {};
+  const int height = std::max(st.layout.fb_height - caption_band_pixels(st), 1);
+  return h->current()->tiles(st, st.layout.view_width, height);
+}
+
 void draw_overlay(AppState& st) {
-  ViewHost& h = host(st);
+  host(st);
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   const float ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0f;
   ImFont* text = st.fonts.text ? st.fonts.text : ImGui::GetFont();
   ImFont* caption = st.fonts.caption ? st.fonts.caption : text;
   const float fs = text->FontSize;
-  {
-    const auto tiles = h.current()->tiles(st, st.layout.view_width, st.layout.fb_height);
-    for (std::size_t i = 0; i < tiles.size(); ++i) {
-      const Tile& t = tiles[i];
-      if (t.label.empty()) continue;  // explore: the app's own frame, no caption
-      const ImVec2 p(static_cast<float>(t.x) / ratio, static_cast<float>(t.y) / ratio);
-      const float w = static_cast<float>(t.frame.width) / ratio, hgt = static_cast<float>(t.frame.height) / ratio;
-      if (tiles.size() > 1) dl->AddRect(p, ImVec2(p.x + w, p.y + hgt), IM_COL32(190, 190, 200, 255), 0.0f, 0, 1.0f);
-      boxed(dl, caption, caption->FontSize * 0.8f, ImVec2(p.x + fs * 0.6f, p.y + fs * 0.5f), t.label.c_str(),
-            IM_COL32(255, 255, 255, 255), u32(t.color, 0.92f), false);
-      if (!t.note.empty())
-        boxed(dl, text, fs * 0.85f, ImVec2(p.x + fs * 0.6f, p.y + fs * 0.8f + caption->FontSize), t.note.c_str(),
-              IM_COL32(30, 30, 36, 255), IM_COL32(255, 255, 255, 200), false);
-    }
+  const auto tiles = view_tiles(st);
+  for (const Tile& t : tiles) {
+    if (t.label.empty()) continue;  // explore: the app's own frame, no caption
+    const ImVec2 p(static_cast<float>(t.x) / ratio, static_cast<float>(t.y) / ratio);
+    const float w = static_cast<float>(t.frame.width) / ratio, hgt = static_cast<float>(t.frame.height) / ratio;
+    if (tiles.size() > 1) dl->AddRect(p, ImVec2(p.x + w, p.y + hgt), IM_COL32(190, 190, 200, 255), 0.0f, 0, 1.0f);
+    // Inside its tile: the label shrinks to fit the width (down to a readable size), the note wraps;
+    // whatever still does not fit is clipped at the tile's edge, never drawn over the neighbour.
+    const float inner = std::max(w - fs * 1.2f, fs * 2.0f);
+    float ls = caption->FontSize * 0.8f;
+    const float lw = caption->CalcTextSizeA(ls, 1e9f, 0.0f, t.label.c_str()).x;
+    if (lw > inner) ls = std::max(ls * inner / lw, fs * 0.8f);
+    dl->PushClipRect(p, ImVec2(p.x + w, p.y + hgt), true);
+    const float lh = boxed(dl, caption, ls, ImVec2(p.x + fs * 0.6f, p.y + fs * 0.5f), t.label.c_str(),
+                           IM_COL32(255, 255, 255, 255), u32(t.color, 0.92f), 0.0f);
+    if (!t.note.empty())
+      boxed(dl, text, fs * 0.85f, ImVec2(p.x + fs * 0.6f, p.y + fs * 0.7f + lh), t.note.c_str(), IM_COL32(30, 30, 36, 255),
+            IM_COL32(255, 255, 255, 200), inner);
+    dl->PopClipRect();
   }
-  if (h.lecture.on) {
-    const Slide& s = slides()[static_cast<std::size_t>(h.lecture.slide)];
-    const float vw = static_cast<float>(st.layout.view_width) / ratio, vh = static_cast<float>(st.layout.fb_height) / ratio;
-    // Above the app's two-line key hints at the bottom of the view.
-    const float y2 = vh - fs * 3.9f, y1 = y2 - caption->FontSize * 1.35f;
-    char head[200];
-    std::snprintf(head, sizeof head, "%d/%d  %s", h.lecture.slide + 1, static_cast<int>(slides().size()), s.caption1);
-    boxed(dl, caption, caption->FontSize * 0.8f, ImVec2(vw / 2, y1), head, IM_COL32(255, 255, 255, 255),
-          u32(glm::vec4(0.10f, 0.32f, 0.75f, 0.94f)), true);
-    boxed(dl, text, fs, ImVec2(vw / 2, y2), s.caption2, IM_COL32(25, 25, 30, 255), IM_COL32(255, 255, 255, 225), true);
-  }
+  draw_caption(st);
 }
 
-void draw_3d(AppState& st, render::Renderer& renderer) {
+void draw_3d(AppState& st, render::Renderer& renderer, unsigned framebuffer) {
   const int fbw = st.layout.fb_width, fbh = st.layout.fb_height;
-  // The 3D view fills [0, view_width) — tiles that cover it exactly — and the opaque panel covers
-  // the rest, so no clear is needed (on llvmpipe a full-window clear costs ~1 ms).
-  std::vector<Tile> tiles = host(st).current()->tiles(st, st.layout.view_width, fbh);
+  // The 3D view fills [0, view_width) — tiles that cover it exactly down to lecture mode's caption
+  // band, which ImGui paints opaque — and the opaque panel covers the rest, so no clear is needed
+  // (on llvmpipe a full-window clear costs ~1 ms).
+  std::vector<Tile> tiles = view_tiles(st);
   if (tiles.size() == 1) {  // one frame: drawn again only when it changed
     Tile& t = tiles.front();
     if (!st.last_frame || !same_frame(t.frame, *st.last_frame)) {
       renderer.render(t.frame);
       st.last_frame = std::move(t.frame);
     }
-    renderer.present(0, t.x, fbh - t.y - st.last_frame->height, st.last_frame->width, st.last_frame->height);
+    renderer.present(framebuffer, t.x, fbh - t.y - st.last_frame->height, st.last_frame->width, st.last_frame->height);
   } else {
     st.last_frame.reset();  // the tiles overwrite the renderer's frame
     // Small multiples: each tile rendered (anti-aliased) at its own size, then copied into its place.
     for (const Tile& t : tiles) {
       renderer.render(t.frame);
-      renderer.present(0, t.x, fbh - t.y - t.frame.height, t.frame.width, t.frame.height);
+      renderer.present(framebuffer, t.x, fbh - t.y - t.frame.height, t.frame.width, t.frame.height);
     }
   }
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   glViewport(0, 0, fbw, fbh);
 }
 

@@ -42,11 +42,20 @@ std::vector<std::string> view_ids();
 bool handle_key(AppState& st, int key, bool shift);  // input.cpp: true = consumed
 void update(AppState& st);                           // window_main.cpp, after update_animation
 void draw_panel(AppState& st);        // panel.cpp: the selector and slide list, then the view's section
-void draw_overlay(AppState& st);      // window_main.cpp: tile captions, the slide caption
+// window_main.cpp, before the app's draw_view_overlay: tile captions, the slide caption band.
+void draw_overlay(AppState& st);
+bool lecture_on(const AppState& st);  // overlay.cpp: lecture mode shows its own key help in the band
+// The current view's tiles for the window's layout: the 3D view minus lecture mode's caption band.
+std::vector<Tile> view_tiles(const AppState& st);
+// caption.cpp: the caption band's height in framebuffer pixels (0 when lecture mode is off), and
+// drawing it (ImGui background list).
+int caption_band_pixels(const AppState& st);
+void draw_caption(AppState& st);
 // window_main.cpp: the 3D view's tiles into the default framebuffer. A single tile is re-rendered
 // only when its frame changed (frame_cache.hpp: a still airplane costs no CPU); whoever renders
 // something else with the renderer must reset st.last_frame.
-void draw_3d(AppState& st, render::Renderer& renderer);
+// The offscreen lecture frames (offscreen_panel.cpp) pass their own framebuffer.
+void draw_3d(AppState& st, render::Renderer& renderer, unsigned framebuffer = 0);
 void state(const AppState& st, nlohmann::json& out);  // state_dump.cpp
 
 }  // namespace app::lecture

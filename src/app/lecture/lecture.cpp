@@ -33,7 +33,10 @@ orient::Quat<double> zyx_deg(double yaw, double pitch, double roll) {
 
 void explore(AppState& st, Rep rep, const orient::Quat<double>& q) {
   select_rep(st, rep);
-  if (rep == Rep::Euler) st.rep.set_sequence(orient::EulerSequence{});
+  if (rep == Rep::Euler) {
+    st.rep.set_sequence(orient::EulerSequence{});
+    st.gimbal_rings = true;  // the captions point at the rings
+  }
   set_orientation(st, q);
 }
 
@@ -151,6 +154,7 @@ void go_to_slide(AppState& st, int i) {
   h.lecture.slide = i;
   select_view(st, s.view);
   s.setup(st);
+  st.toast = {};  // "stored as …" from the setup: the caption says what the step is, and a toast would cover a label
 }
 
 void stop_lecture(AppState& st) { host(st).lecture.on = false; }

@@ -1,0 +1,98 @@
+// Lecture mode's caption band: a strip at the bottom of the 3D view, reserved (the tiles are laid
+// out above it, so the caption never hides a tile's body or figure), holding the slide's two lines
+// — the claim and what to look at — and the lecture's keys. Each line wraps to the view's width,
+// and the band grows with it: a long caption, a small window or a large UI scale stay readable.
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include <imgui.h>
+
+#include "app/lecture/host.hpp"
+
+namespace app::lecture {
+namespace {
+
+constexpr const char* kKeys = "PgDn / PgUp: next / previous slide    Esc: leave the lecture    V: next view    "
+                              "Tab: hide the panel";
+
+struct Line {
+  std::string text;
+  ImFont* font = nullptr;
+  float size = 0, pad = 0;
+  ImVec2 box;  // the wrapped text's size
+};
+
+struct Band {
+  float top = 0, height = 0, wrap = 0;
+  Line head, body, keys;
+};
+
+Line line(std::string text, ImFont* font, float size, float pad, float wrap) {
+  Line l{std::move(text), font, size, pad, {}};
+  l.box = font->CalcTextSizeA(size, FLT_MAX, wrap, l.text.c_str());
+  return l;
+}
+
+// Window coordinates (what ImGui draws in); the band is empty when lecture mode is off.
+Band band(const AppState& st) {
+  Band b;
+  const ViewHost* h = host_if_any(st);
+  if (!h || !h->lecture.on) return b;
+  const float ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0f;
+  const float vw = static_cast<float>(st.layout.view_width) / ratio, vh = static_cast<float>(st.layout.fb_height) / ratio;
+  ImFont* text = st.fonts.text ? st.fonts.text : ImGui::GetFont();
+  ImFont* caption = st.fonts.caption ? st.fonts.caption : text;
+  const float fs = text->FontSize;
+  const Slide& s = slides()[static_cast<std::size_t>(h->lecture.slide)];
+  char head[240];
+  std::snprintf(head, sizeof head, "%d/%d  %s", h->lecture.slide + 1, static_cast<int>(slides().size()), s.caption1);
+  const float hs = caption->FontSize * 0.8f;
+  b.wrap = std::max(vw - fs * 2.0f, fs * 4.0f);  // inside the margins and the boxes' padding
+  b.head = line(head, caption, hs, hs * 0.3f, b.wrap);
+  b.body = line(s.caption2, text, fs, fs * 0.3f, b.wrap);
+  if (st.show_ui) b.keys = line(kKeys, text, fs * 0.8f, 0.0f, b.wrap);
+  const float gap = fs * 0.45f;
+  b.height = gap + b.head.box.y + 2 * b.head.pad + gap + b.body.box.y + 2 * b.body.pad + gap;
+  if (!b.keys.text.empty()) b.height += b.keys.box.y + gap * 0.5f;
+  b.height = std::min(b.height, vh * 0.6f);  // a tiny window: the tiles keep at least 40 %
+  b.top = vh - b.height;
+  return b;
+}
+
+void boxed(ImDrawList* dl, const Line& l, float centre_x, float y, ImU32 fg, ImU32 bg, float wrap) {
+  const ImVec2 p(centre_x - l.box.x / 2, y + l.pad);
+  if (bg != 0)
+    dl->AddRectFilled(ImVec2(p.x - l.pad, p.y - l.pad), ImVec2(p.x + l.box.x + l.pad, p.y + l.box.y + l.pad), bg, l.pad);
+  dl->AddText(l.font, l.size, p, fg, l.text.c_str(), nullptr, wrap);
+}
+
+}  // namespace
+
+int caption_band_pixels(const AppState& st) {
+  const float ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0f;
+  return static_cast<int>(std::ceil(band(st).height * ratio));
+}
+
+void draw_caption(AppState& st) {
+  const Band b = band(st);
+  if (b.height <= 0) return;
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
+  const float ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0f;
+  const float vw = static_cast<float>(st.layout.view_width) / ratio, vh = static_cast<float>(st.layout.fb_height) / ratio;
+  // Opaque: nothing is rendered under the band (the tiles end above it), so it must cover the strip.
+  const float top = vh - static_cast<float>(caption_band_pixels(st)) / ratio;
+  dl->AddRectFilled(ImVec2(0, top), ImVec2(vw, vh), IM_COL32(232, 235, 241, 255));
+  dl->AddLine(ImVec2(0, top), ImVec2(vw, top), IM_COL32(170, 176, 190, 255), 1.0f);
+  const float gap = b.body.size * 0.45f;
+  float y = top + gap;
+  boxed(dl, b.head, vw / 2, y, IM_COL32(255, 255, 255, 255), IM_COL32(26, 82, 191, 240), b.wrap);
+  y += b.head.box.y + 2 * b.head.pad + gap;
+  boxed(dl, b.body, vw / 2, y, IM_COL32(25, 25, 30, 255), IM_COL32(255, 255, 255, 255), b.wrap);
+  y += b.body.box.y + 2 * b.body.pad + gap * 0.5f;
+  if (!b.keys.text.empty()) boxed(dl, b.keys, vw / 2, y, IM_COL32(70, 74, 88, 255), 0, b.wrap);
+}
+
+}  // namespace app::lecture
