@@ -305,6 +305,20 @@ TEST(LectureMode, TheCaptionBandIsReservedBelowTheTilesAndWrapsOnANarrowView) {
   EXPECT_EQ(caption_band_pixels(st), 0);
 }
 
+TEST(LectureMode, VToWMapsTheMouseIntoTheTileAboveTheCaption) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  go_to_slide(st, 6);  // "the rotation taking v to w"
+  ASSERT_STREQ(host(st).current()->id(), "v-to-w");
+  gui.frame(st);
+  const auto& v = static_cast<const RotationBetweenView&>(*host(st).current());
+  const auto tiles = view_tiles(st);
+  ASSERT_EQ(tiles.size(), 1u);
+  ASSERT_GT(caption_band_pixels(st), 0);
+  EXPECT_EQ(v.projection(st).height, tiles[0].frame.height) << "a drag maps into the tile that is drawn";
+  EXPECT_EQ(v.projection(st).width, tiles[0].frame.width);
+}
+
 TEST(Views, OneRegistryExploreFirstIdsUnique) {
   AppState st = make_state();
   const ViewHost& h = host(st);

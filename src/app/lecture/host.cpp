@@ -138,11 +138,12 @@ bool lecture_on(const AppState& st) {
   return h && h->lecture.on;
 }
 
+int tiles_height(const AppState& st) { return std::max(st.layout.fb_height - caption_band_pixels(st), 1); }
+
 std::vector<Tile> view_tiles(const AppState& st) {
   const ViewHost* h = host_if_any(st);
   if (!h) return {};
-  const int height = std::max(st.layout.fb_height - caption_band_pixels(st), 1);
-  return h->current()->tiles(st, st.layout.view_width, height);
+  return h->current()->tiles(st, st.layout.view_width, tiles_height(st));
 }
 
 void draw_overlay(AppState& st) {

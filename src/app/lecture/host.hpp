@@ -45,8 +45,10 @@ void draw_panel(AppState& st);        // panel.cpp: the selector and slide list,
 // window_main.cpp, before the app's draw_view_overlay: tile captions, the slide caption band.
 void draw_overlay(AppState& st);
 bool lecture_on(const AppState& st);  // overlay.cpp: lecture mode shows its own key help in the band
-// The current view's tiles for the window's layout: the 3D view minus lecture mode's caption band.
+// The current view's tiles for the window's layout: the 3D view minus lecture mode's caption band
+// (tiles_height: what a view's tiles() gets — views that map the mouse into a tile use it too).
 std::vector<Tile> view_tiles(const AppState& st);
+int tiles_height(const AppState& st);
 // caption.cpp: the caption band's height in framebuffer pixels (0 when lecture mode is off), and
 // drawing it (ImGui background list).
 int caption_band_pixels(const AppState& st);

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/app.hpp"
+#include "app/lecture/host.hpp"
 #include "app/panel_widgets.hpp"
 #include "orient/axis_angle.hpp"
 #include "orient/convert.hpp"
@@ -115,7 +116,7 @@ void VToW::set(int which, const glm::dvec3& u) {
 }
 
 ViewProjection RotationBetweenView::projection(const AppState& st) const {
-  const render::FrameDesc f = tile_frame(st, st.layout.view_width, st.layout.fb_height);
+  const render::FrameDesc f = tile_frame(st, st.layout.view_width, tiles_height(st));  // above lecture mode's caption
   ViewProjection vp;
   vp.camera = f.camera;
   vp.camera.distance = st.scene.camera.distance;  // as tiles() draws it
