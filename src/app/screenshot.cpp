@@ -9,6 +9,7 @@
 #include <glad/gl.h>
 
 #include "app/app.hpp"
+#include "app/lecture/lecture.hpp"
 #include "image/image.hpp"
 #include "scene/json.hpp"
 
@@ -52,6 +53,14 @@ void take_screenshot(AppState& st, bool with_ui, const std::filesystem::path& ex
   s.overlays.ui_panel = with_ui && st.show_ui;
   s.width = with_ui ? st.layout.fb_width : st.layout.view_width;
   s.height = st.layout.fb_height;
+  if (with_ui) {  // a lecture step: `orientlab render --from-png` draws that step again, tiles and caption
+    if (auto step = lecture::current_step(st)) {
+      s.lecture = step;
+      s.body = scene::Orientation{};  // the slide sets the body, ghosts and trails
+      s.ghosts = {};
+      s.trails = {};
+    }
+  }
   image::Rgba8 img = read_pixels(s.width, s.height);
   std::filesystem::path path = explicit_path;
   if (path.empty()) {

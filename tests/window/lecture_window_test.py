@@ -13,6 +13,11 @@ window, sends real keys and checks the state it prints at exit (--print-state-on
   fixed_dt       --slide 18 --fixed-dt 0.05 --quit-after-frames 20, twice: t = 20 × 0.05 s / 4 s
                  exactly, and the two screenshots are the same bytes; the comparison slide has its
                  table at once (no background timing) under --fixed-dt.
+  allslides      PageDown through every slide, S (a screenshot with the UI) at each: every step is
+                 reached in order with nothing on stderr, PageDown stops at the last, each screenshot
+                 carries its step ("lecture": {"slide": N}) and `orientlab render --from-png` redraws
+                 one; and the window at step 3 (--fixed-dt, 2 frames) equals its offscreen golden
+                 within the golden thresholds.
 """
 import argparse
 import json
@@ -146,21 +151,75 @@ def test_fixed_dt(binary, workdir):
     check(s["view"] == "comparison" and s["view_state"]["measured"], "the comparison table is there at frame 2")
 
 
+def test_allslides(binary, workdir):
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    from window_test import png_text_chunks  # the PNG's embedded scene
+    env = dict(os.environ, XDG_CONFIG_HOME=os.path.join(workdir, "config"))
+    shots = os.path.join(workdir, "shots")
+    # The lecture's length, from the window itself (a one-frame run, before the real one opens).
+    total = run_frames(binary, workdir, ["--quit-after-frames", "1"])["lecture"]["slides"]
+    check(total >= 12, f"the lecture has {total} slides")
+    with open(os.path.join(workdir, "out.txt"), "w+") as out, open(os.path.join(workdir, "err.txt"), "w+") as err:
+        proc = subprocess.Popen([binary, "--no-settings", "--print-state-on-quit", "--screenshots-dir", shots],
+                                cwd=workdir, env=env, stdout=out, stderr=err)
+        subprocess.run(["xdotool", "search", "--sync", "--name", "orientlab"], check=True,
+                       stdout=subprocess.DEVNULL, timeout=20)
+        time.sleep(1.0)
+        for _ in range(total):
+            subprocess.run(["xdotool", "key", "Next"], check=True)
+            time.sleep(0.35)
+            subprocess.run(["xdotool", "key", "s"], check=True)
+            time.sleep(0.35)
+        subprocess.run(["xdotool", "key", "Next"], check=True)  # past the last slide: stays there
+        time.sleep(0.35)
+        subprocess.run(["xdotool", "keydown", "ctrl", "key", "q", "keyup", "ctrl"], check=True)
+        code = proc.wait(timeout=30)
+        out.seek(0)
+        err.seek(0)
+        errors = err.read().strip()
+        check(code == 0, "the window exits 0")
+        check(errors == "", f"nothing on stderr through the whole lecture ({errors!r})")
+        s = json.loads(out.read())
+    check(s["lecture"]["slides"] == total, "the same lecture")
+    check(s["lecture"]["on"] and s["lecture"]["slide"] == total, f"PageDown stops at the last slide ({s['lecture']['slide']})")
+    files = sorted(os.listdir(shots))
+    check(len(files) == total, f"one screenshot per step ({len(files)})")
+    steps = {}
+    for f in files:
+        scene = json.loads(png_text_chunks(os.path.join(shots, f))["orientlab:scene"])
+        steps[scene["lecture"]["slide"]] = f
+    check(sorted(steps) == list(range(1, total + 1)), f"the screenshots show steps 1 … {total}, each once")
+    again = os.path.join(workdir, "again.png")
+    r = subprocess.run([binary, "render", "--from-png", os.path.join(shots, steps[12]), "--out", again],
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    check(r.returncode == 0 and os.path.getsize(again) > 10000, f"render --from-png redraws step 12 ({r.stdout.strip()})")
+
+    # Parity: the window at step 3 after 2 frames of 1/60 s is the offscreen golden of that step.
+    shot = os.path.join(workdir, "step3.png")
+    run_frames(binary, workdir, ["--slide", "3", "--fixed-dt", repr(1 / 60), "--quit-after-frames", "2",
+                                 "--screenshot-on-quit", shot])
+    golden = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "golden", "lecture_03_rotation_matrices.png")
+    c = subprocess.run(["compare", "-fuzz", "10%", "-metric", "AE", shot, golden, "null:"],
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    differing = float(c.stderr.split()[0])
+    check(differing <= 1280 * 720 * 0.0005, f"the window's step 3 equals its golden within the thresholds ({differing:.0f} px)")
+
+
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("name", choices=["pagedown", "interpolation", "vtow", "integration", "fixed_dt"])
+    ap.add_argument("name", choices=["pagedown", "interpolation", "vtow", "integration", "fixed_dt", "allslides"])
     ap.add_argument("--orientlab", required=True)
     ap.add_argument("--inside", action="store_true")
     a = ap.parse_args()
     if not a.inside:
-        for tool in ("xvfb-run", "xdotool"):
+        for tool in ("xvfb-run", "xdotool", "compare"):
             if subprocess.run(["which", tool], stdout=subprocess.DEVNULL).returncode != 0:
                 print(f"skip: {tool} not installed")
                 sys.exit(77)
         sys.exit(subprocess.run([*XVFB, sys.executable, __file__, a.name, "--orientlab", a.orientlab, "--inside"]).returncode)
     with tempfile.TemporaryDirectory() as d:
         tests = {"pagedown": test_pagedown, "interpolation": test_interpolation, "vtow": test_vtow, "integration": test_integration,
-                 "fixed_dt": test_fixed_dt}
+                 "fixed_dt": test_fixed_dt, "allslides": test_allslides}
         tests[a.name](os.path.abspath(a.orientlab), d)
 
 

@@ -3,6 +3,7 @@
 #include "app/lecture/lecture.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <glm/geometric.hpp>
 
@@ -152,11 +153,20 @@ void go_to_slide(AppState& st, int i) {
   const Slide& s = slides()[static_cast<std::size_t>(i)];
   h.lecture.on = true;
   h.lecture.slide = i;
+  h.lecture.opened_at = st.time;
   select_view(st, s.view);
   s.setup(st);
   st.toast = {};  // "stored as …" from the setup: the caption says what the step is, and a toast would cover a label
 }
 
 void stop_lecture(AppState& st) { host(st).lecture.on = false; }
+
+std::optional<scene::LectureStep> current_step(const AppState& st) {
+  const ViewHost* h = host_if_any(st);
+  if (!h || !h->lecture.on) return std::nullopt;
+  // Frame k after the step opened has run its animation k + 1 times (the opening frame included).
+  const double t = std::clamp(st.time - h->lecture.opened_at + st.dt, 0.0, 600.0);
+  return scene::LectureStep{h->lecture.slide + 1, std::round(t * 1e6) / 1e6};
+}
 
 }  // namespace app::lecture

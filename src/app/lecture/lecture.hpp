@@ -3,8 +3,11 @@
 // order, one step per slide. PageDown / PageUp step; the panel's slide list jumps (two clicks
 // reach any slide). Each step sets up the view, the orientation and overlays, and shows a
 // two-line caption over the 3D view.
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "scene/scene.hpp"
 
 namespace app {
 struct AppState;
@@ -28,7 +31,12 @@ const std::vector<Slide>& slides();
 struct Lecture {
   bool on = false;
   int slide = 0;
+  double opened_at = 0;  // app time (st.time) when the step opened
 };
+
+// The step shown now as a scene's "lecture" key (screenshots embed it): slide, and the time into
+// its animation — exact under --fixed-dt 1/60, the offscreen renderer's step. Empty when off.
+std::optional<scene::LectureStep> current_step(const AppState& st);
 
 // Opens slide i (clamped), lecture mode on: selects its view and runs its setup.
 void go_to_slide(AppState& st, int i);
