@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "app/app.hpp"
+#include "app/lecture/host.hpp"
 #include "app/scene_bridge.hpp"
 #include "orient/euler_sequence.hpp"
 #include "orient/quat_matrix.hpp"
@@ -39,7 +40,8 @@ void update_layout(AppState& st, int fb_width, int fb_height, int win_width, int
   l.view_width = std::max(fb_width - l.panel_width, 1);
   // The arcball's circle: centred on the 3D view (where the camera looks), in window coordinates.
   const double ratio = l.pixel_ratio;
-  const double w = l.view_width / ratio, h = fb_height / ratio;
+  // (lecture mode: the frame ends above its caption band, lecture/caption.cpp)
+  const double w = l.view_width / ratio, h = lecture::tiles_height(st) / ratio;
   st.arcball.set_circle({w / 2.0, h / 2.0}, 0.42 * std::min(w, h));
 }
 

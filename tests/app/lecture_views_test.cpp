@@ -323,7 +323,14 @@ TEST(LectureMode, TheCaptionBandIsReservedBelowTheTilesAndWrapsOnANarrowView) {
     for (const Tile& t : view_tiles(st)) bottom = std::max(bottom, t.y + t.frame.height);
     EXPECT_EQ(bottom, 720 - caption_band_pixels(st)) << "the tiles end where the band starts: " << slides()[i].title;
   }
+  // Explore's arcball is centred on the frame drawn above the band, where the airplane is.
+  go_to_slide(st, 2);
+  update_layout(st, 1280, 720, 1280, 720);
+  ASSERT_GT(caption_band_pixels(st), 0);
+  EXPECT_DOUBLE_EQ(st.arcball.center().y, (720 - caption_band_pixels(st)) / 2.0);
+  EXPECT_DOUBLE_EQ(st.arcball.center().x, st.layout.view_width / 2.0);
   // A narrow view wraps the caption onto more lines: the band grows, the tiles shrink.
+  st.layout.view_width = 810;
   go_to_slide(st, 4);
   st.layout.view_width = 330;
   EXPECT_GT(caption_band_pixels(st), band);

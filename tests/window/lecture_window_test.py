@@ -165,11 +165,15 @@ def test_allslides(binary, workdir):
         subprocess.run(["xdotool", "search", "--sync", "--name", "orientlab"], check=True,
                        stdout=subprocess.DEVNULL, timeout=20)
         time.sleep(1.0)
-        for _ in range(total):
+        for i in range(total):
             subprocess.run(["xdotool", "key", "Next"], check=True)
-            time.sleep(0.35)
+            time.sleep(0.3)
             subprocess.run(["xdotool", "key", "s"], check=True)
-            time.sleep(0.35)
+            # The next PageDown only once this step's screenshot is written (a loaded machine may
+            # otherwise deliver S and the next PageDown in one frame).
+            deadline = time.time() + 15
+            while time.time() < deadline and (not os.path.isdir(shots) or len(os.listdir(shots)) <= i):
+                time.sleep(0.1)
         subprocess.run(["xdotool", "key", "Next"], check=True)  # past the last slide: stays there
         time.sleep(0.35)
         subprocess.run(["xdotool", "keydown", "ctrl", "key", "q", "keyup", "ctrl"], check=True)

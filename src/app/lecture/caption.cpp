@@ -43,7 +43,8 @@ Band band(const AppState& st) {
   if (!h || !h->lecture.on) return b;
   const float ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0f;
   const float vw = static_cast<float>(st.layout.view_width) / ratio, vh = static_cast<float>(st.layout.fb_height) / ratio;
-  ImFont* text = st.fonts.text ? st.fonts.text : ImGui::GetFont();
+  ImFont* text = st.fonts.text ? st.fonts.text : ImGui::GetCurrentContext() ? ImGui::GetFont() : nullptr;
+  if (text == nullptr) return b;  // no font yet (before the first frame): nothing to measure
   ImFont* caption = st.fonts.caption ? st.fonts.caption : text;
   const float fs = text->FontSize;
   const Slide& s = slides()[static_cast<std::size_t>(h->lecture.slide)];
