@@ -26,7 +26,7 @@ struct Line {
 };
 
 struct Band {
-  float top = 0, height = 0, wrap = 0;
+  float height = 0, wrap = 0;  // window coordinates
   Line head, body, keys;
 };
 
@@ -59,7 +59,6 @@ Band band(const AppState& st) {
   b.height = gap + b.head.box.y + 2 * b.head.pad + gap + b.body.box.y + 2 * b.body.pad + gap;
   if (!b.keys.text.empty()) b.height += b.keys.box.y + gap * 0.5f;
   b.height = std::min(b.height, vh * 0.6f);  // a tiny window: the tiles keep at least 40 %
-  b.top = vh - b.height;
   return b;
 }
 
