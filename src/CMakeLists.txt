@@ -1,4 +1,5 @@
 # One library per layer, added bottom-up; each may only link the layers below it.
+#   sys      — operating-system helpers (run-time library loading), used by platform and image
 #   orient   — the lecture's mathematics (header-first, no GL, no I/O)
 #   measure  — the comparison criteria measured on the spot (compare and the comparison view)
 #   scene    — scene state and its strict JSON form
@@ -7,7 +8,7 @@
 #   image    — PNG I/O through OpenImageIO, in a plugin loaded only when images are written
 #   app      — the interactive demo
 #   cli      — the sub-commands
-foreach(layer orient measure scene render platform image app cli)
+foreach(layer sys orient measure scene render platform image app cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

@@ -9,6 +9,6 @@ target_link_libraries(orientlab-image PRIVATE orientlab_options OpenImageIO::Ope
 
 add_library(orientlab_image STATIC loader.cpp)
 target_include_directories(orientlab_image PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(orientlab_image PUBLIC orientlab_options PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(orientlab_image PUBLIC orientlab_options PRIVATE orientlab_sys)
 # Whoever links the loader needs the plugin built beside it.
 add_dependencies(orientlab_image orientlab-image)

@@ -1,7 +1,5 @@
 // Finds and dlopens build/orientlab-image.so the first time an image function is called.
 // Look-up order: beside the running executable (/proc/self/exe), then $ORIENTLAB_IMAGE_PLUGIN.
-#include <dlfcn.h>
-
 #include <algorithm>
 #include <cstdlib>
 #include <memory>
@@ -9,6 +7,7 @@
 
 #include "image/image.hpp"
 #include "image/plugin_api.h"
+#include "sys/dynamic_library.hpp"
 
 namespace image {
 namespace {
@@ -21,35 +20,28 @@ struct Plugin {
   decltype(&orientlab_image_compare) compare = nullptr;
 };
 
-template <class F>
-bool bind(void* handle, const char* name, F& f) {
-  f = reinterpret_cast<F>(dlsym(handle, name));
-  return f != nullptr;
-}
-
 Plugin load_plugin() {
   std::string tried;
   for (const auto& candidate : plugin_candidates()) {
-    void* handle = dlopen(candidate.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (handle == nullptr) {
-      tried += "\n  " + candidate.string() + ": " + dlerror();
-      continue;
+    try {
+      sys::DynamicLibrary lib = sys::DynamicLibrary::open(candidate.string());
+      Plugin p;
+      if (!lib.bind("orientlab_image_abi", p.abi) || !lib.bind("orientlab_image_write_png", p.write_png) ||
+          !lib.bind("orientlab_image_read_png", p.read_png) || !lib.bind("orientlab_image_free", p.free) ||
+          !lib.bind("orientlab_image_compare", p.compare)) {
+        tried += "\n  " + candidate.string() + ": not an orientlab image plugin (missing symbols)";
+        continue;  // closed by lib's destructor
+      }
+      if (p.abi() != ORIENTLAB_IMAGE_ABI) {
+        tried += "\n  " + candidate.string() + ": plugin ABI " + std::to_string(p.abi()) + ", expected " +
+                 std::to_string(ORIENTLAB_IMAGE_ABI) + " (rebuild it)";
+        continue;
+      }
+      lib.keep_loaded();  // its functions are used for the life of the process
+      return p;
+    } catch (const sys::LoadError& e) {
+      tried += "\n  " + candidate.string() + ": " + e.what();
     }
-    Plugin p;
-    if (!bind(handle, "orientlab_image_abi", p.abi) || !bind(handle, "orientlab_image_write_png", p.write_png) ||
-        !bind(handle, "orientlab_image_read_png", p.read_png) || !bind(handle, "orientlab_image_free", p.free) ||
-        !bind(handle, "orientlab_image_compare", p.compare)) {
-      tried += "\n  " + candidate.string() + ": not an orientlab image plugin (missing symbols)";
-      dlclose(handle);
-      continue;
-    }
-    if (p.abi() != ORIENTLAB_IMAGE_ABI) {
-      tried += "\n  " + candidate.string() + ": plugin ABI " + std::to_string(p.abi()) + ", expected " +
-               std::to_string(ORIENTLAB_IMAGE_ABI) + " (rebuild it)";
-      dlclose(handle);
-      continue;
-    }
-    return p;  // kept loaded for the life of the process
   }
   throw Error("cannot load the image plugin orientlab-image.so (it is built beside orientlab; "
               "or set ORIENTLAB_IMAGE_PLUGIN to its path). Tried:" + tried);

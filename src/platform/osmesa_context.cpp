@@ -1,10 +1,12 @@
 #include "platform/osmesa_context.hpp"
 
 #include <GL/osmesa.h>  // constants and types only; the functions come from dlsym
-#include <dlfcn.h>
 
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
+
+#include "sys/dynamic_library.hpp"
 
 namespace platform {
 namespace {
@@ -18,26 +20,29 @@ struct OsmesaApi {
   decltype(&OSMesaDestroyContext) destroy_context = nullptr;
 };
 
-template <class F>
-void resolve(void* lib, const char* name, F& out) {
-  out = reinterpret_cast<F>(dlsym(lib, name));
-  if (!out) throw std::runtime_error(std::string("OSMesa: libOSMesa.so.8 has no symbol ") + name);
+// The library: libOSMesa.so.8, or $ORIENTLAB_OSMESA_LIBRARY (another Mesa build, or a test of the
+// "not installed" message).
+std::string osmesa_library_path() {
+  const char* env = std::getenv("ORIENTLAB_OSMESA_LIBRARY");
+  return env != nullptr && *env != '\0' ? env : "libOSMesa.so.8";
 }
 
 const OsmesaApi& osmesa_api() {
   static const OsmesaApi api = [] {
-    void* lib = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL);
-    if (!lib) {
-      const char* why = dlerror();
-      throw std::runtime_error(std::string("OSMesa: cannot load libOSMesa.so.8 (") + (why ? why : "?") +
+    const std::string path = osmesa_library_path();
+    try {
+      sys::DynamicLibrary lib = sys::DynamicLibrary::open(path);
+      OsmesaApi a;
+      lib.require("OSMesaCreateContextAttribs", a.create_context_attribs);
+      lib.require("OSMesaMakeCurrent", a.make_current);
+      lib.require("OSMesaGetProcAddress", a.get_proc_address);
+      lib.require("OSMesaDestroyContext", a.destroy_context);
+      lib.keep_loaded();
+      return a;
+    } catch (const sys::LoadError& e) {
+      throw std::runtime_error("OSMesa: cannot use " + path + " (" + e.what() +
                                "); install libosmesa6 or use --backend egl");
     }
-    OsmesaApi a;
-    resolve(lib, "OSMesaCreateContextAttribs", a.create_context_attribs);
-    resolve(lib, "OSMesaMakeCurrent", a.make_current);
-    resolve(lib, "OSMesaGetProcAddress", a.get_proc_address);
-    resolve(lib, "OSMesaDestroyContext", a.destroy_context);
-    return a;
   }();
   return api;
 }

@@ -1,5 +1,6 @@
 // `orientlab render` driven as a user would: PNG with the scene inside, --from-png reproducing the pixels,
 // --frames, never overwriting without --force, and clear errors for bad input.
+#include <cstdlib>
 #include <fstream>
 
 #include "golden_test_util.hpp"
@@ -142,6 +143,28 @@ TEST_F(RenderCli, MissingImagePluginIsAClearError) {
   EXPECT_NE(out.find("cannot load the image plugin orientlab-image.so"), std::string::npos) << out;
   EXPECT_NE(out.find("ORIENTLAB_IMAGE_PLUGIN"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(dir_ / "o.png"));
+}
+
+TEST_F(RenderCli, MissingOsmesaIsAClearErrorThatPointsToEgl) {
+  // As on a system without libosmesa6 (or a Mesa ≥ 25.1, which dropped it): the library is not found.
+  const std::string cmd = "ORIENTLAB_OSMESA_LIBRARY=" + q(dir_ / "no" / "libOSMesa.so.8") + " " + q(kExe) +
+                          " render --backend osmesa --scene " + q(write_scene("s.json", "")) + " --out " +
+                          q(dir_ / "o.png") + " 2>&1";
+  FILE* p = ::popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p) != nullptr) out += buf;
+  const int rc = ::pclose(p);
+  EXPECT_NE(WEXITSTATUS(rc), 0);
+  EXPECT_NE(out.find("OSMesa: cannot use " + (dir_ / "no" / "libOSMesa.so.8").string()), std::string::npos) << out;
+  EXPECT_NE(out.find("install libosmesa6 or use --backend egl"), std::string::npos) << out;
+  EXPECT_EQ(out.find('\n'), out.size() - 1) << "one line: " << out;
+  EXPECT_FALSE(fs::exists(dir_ / "o.png"));
+  // The way out it names works.
+  EXPECT_EQ(std::system(("ORIENTLAB_OSMESA_LIBRARY=/no/such.so " + q(kExe) + " render --backend egl --scene " +
+                         q(dir_ / "s.json") + " --out " + q(dir_ / "o.png") + " >/dev/null 2>&1").c_str()),
+            0);
+  EXPECT_TRUE(fs::exists(dir_ / "o.png"));
 }
 
 TEST_F(RenderCli, LectureStepRendersWithTheSceneInsideAndRejectsABadSlide) {
