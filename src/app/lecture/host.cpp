@@ -199,6 +199,15 @@ void draw_3d(AppState& st, render::Renderer& renderer, unsigned framebuffer) {
   }
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   glViewport(0, 0, fbw, fbh);
+  // Lecture mode's caption band (drawn by ImGui later) gets its colour now, so a "3D view only"
+  // screenshot, read before the UI is drawn, has a clean strip there rather than stale pixels.
+  if (const int band = caption_band_pixels(st); band > 0) {
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, st.layout.view_width, band);
+    glClearColor(232.0f / 255.0f, 235.0f / 255.0f, 241.0f / 255.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+  }
 }
 
 void state(const AppState& st, nlohmann::json& out) {
