@@ -19,6 +19,7 @@
 #include "app/ui_style.hpp"
 #include "orient/types.hpp"
 #include "render/frame.hpp"
+#include "render/frame_from_scene.hpp"
 #include "render/mesh_data.hpp"
 #include "scene/scene.hpp"
 
@@ -146,7 +147,7 @@ struct AppState {
 
 // Messages the panel shows and tests read (--print-state-on-quit).
 inline constexpr const char* kGimbalLockMessage = "gimbal lock: one degree of freedom lost";
-inline constexpr double kGimbalLockDisplayDeg = 1.0;   // "locked" for the rings and the panel
+inline constexpr double kGimbalLockDisplayDeg = render::kRingsLockedWithinDeg;  // "locked": rings and panel
 inline constexpr double kGimbalNearDeg = 15.0;         // "approaching" warning
 
 void show_toast(AppState& st, std::string text, double seconds = 4.0);

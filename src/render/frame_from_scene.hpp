@@ -18,7 +18,11 @@ FrameDesc frame_from_scene(const scene::Scene& s, const scene::Resolved& resolve
 // The OBJ named by scene.mesh, or nullopt for the built-in airplane. Throws render::MeshError.
 std::optional<MeshData> load_scene_mesh(const scene::Scene& s);
 
-// Gimbal lock as the rings show it: the middle angle within this many radians of its singular value.
-inline constexpr double kRingsLockedWithin = 1e-6;
+// Gimbal lock as the rings show it: the middle angle within 1° (in radians) of its singular value.
+// One threshold for the window and the offscreen renders, so a screenshot re-rendered from its PNG
+// (`render --from-png`) highlights exactly what the window did. A display threshold, not the
+// calculator's 1e-7 rad lock rule: within 1° the outer and inner rings already look coplanar.
+inline constexpr double kRingsLockedWithinDeg = 1.0;
+inline constexpr double kRingsLockedWithin = kRingsLockedWithinDeg * 3.14159265358979323846 / 180.0;
 
 }  // namespace render
