@@ -40,6 +40,7 @@ void IntegrationView::apply_preset(AppState& st, int i) {
   race.wobble = o.wobble;
   race.period = o.period;
   race.precession = o.precession;
+  open_varying_ = race.time_varying() ? 1 : 0;
   race.seq = st.rep.sequence();
   race.reset(orient::Quat<double>{1, 0, 0, 0});
   for (auto& t : trail_) t.clear();
@@ -154,11 +155,19 @@ void IntegrationView::panel(AppState& st) {
 
 // ω₀, the wobble of its rate and the precession of its axis: ω(t) = Ω + exp(tΩ)(|ω₀| + A sin 2πt/T) u.
 void IntegrationView::omega_controls(AppState& st) {
-  (void)st;
   const float full = ImGui::GetContentRegionAvail().x;
   float w[3] = {static_cast<float>(race.omega.x), static_cast<float>(race.omega.y), static_cast<float>(race.omega.z)};
   ImGui::SetNextItemWidth(full * 0.7f);
   if (ImGui::DragFloat3("ω₀ rad/s", w, 0.01f, -5.0f, 5.0f, "%.2f")) race.omega = glm::dvec3(w[0], w[1], w[2]);
+  // The time-varying part folds away for a constant ω (the panel then fits a 720-pixel screen);
+  // it opens by itself whenever a preset makes ω vary.
+  if (open_varying_ >= 0) ImGui::SetNextItemOpen(open_varying_ == 1, ImGuiCond_Always);
+  open_varying_ = -1;
+  if (!ImGui::TreeNode("varying ω(t): wobble ± A, precession Ω")) {
+    if (race.time_varying()) ImGui::TextColored(ui::kWarn, "ω varies: A = %.2f, |Ω| = %.2f", race.wobble, glm::length(race.precession));
+    ui::formula(st.fonts.numbers, race.time_varying() ? "exact: exp(tΩ)·exp(φ(t) u)" : "ω = ω₀ constant: exact = exp(ω t)");
+    return;
+  }
   float a = static_cast<float>(race.wobble), T = static_cast<float>(race.period);
   ImGui::SetNextItemWidth(full * 0.3f);
   if (ImGui::SliderFloat("± A", &a, 0.0f, 3.0f, "%.2f rad/s")) race.wobble = a;
@@ -175,6 +184,7 @@ void IntegrationView::omega_controls(AppState& st) {
   } else {
     ui::formula(st.fonts.numbers, "ω = ω₀ constant: exact = exp(ω t)");
   }
+  ImGui::TreePop();
 }
 
 // The exact tile shows ω(t) itself: a line from the centre along ω, long enough to clear the body

@@ -32,6 +32,7 @@ class IntegrationView : public View {
   void add_omega_arrow(render::FrameDesc& f) const;
 
   bool entered_ = false;
+  int open_varying_ = -1;  // the ω(t) section: 1 open it, 0 fold it at the next panel, -1 leave it
   double step_debt_ = 0.0;
   std::deque<glm::dvec3> trail_[4];  // nose tips: exact, matrix, quaternion, Euler
 };
