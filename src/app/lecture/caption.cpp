@@ -26,7 +26,7 @@ struct Line {
 };
 
 struct Band {
-  float top = 0, height = 0, wrap = 0;
+  float height = 0, wrap = 0;  // window coordinates
   Line head, body, keys;
 };
 
@@ -43,7 +43,8 @@ Band band(const AppState& st) {
   if (!h || !h->lecture.on) return b;
   const float ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0f;
   const float vw = static_cast<float>(st.layout.view_width) / ratio, vh = static_cast<float>(st.layout.fb_height) / ratio;
-  ImFont* text = st.fonts.text ? st.fonts.text : ImGui::GetFont();
+  ImFont* text = st.fonts.text ? st.fonts.text : ImGui::GetCurrentContext() ? ImGui::GetFont() : nullptr;
+  if (text == nullptr) return b;  // no font yet (before the first frame): nothing to measure
   ImFont* caption = st.fonts.caption ? st.fonts.caption : text;
   const float fs = text->FontSize;
   const Slide& s = slides()[static_cast<std::size_t>(h->lecture.slide)];
@@ -58,7 +59,6 @@ Band band(const AppState& st) {
   b.height = gap + b.head.box.y + 2 * b.head.pad + gap + b.body.box.y + 2 * b.body.pad + gap;
   if (!b.keys.text.empty()) b.height += b.keys.box.y + gap * 0.5f;
   b.height = std::min(b.height, vh * 0.6f);  // a tiny window: the tiles keep at least 40 %
-  b.top = vh - b.height;
   return b;
 }
 
