@@ -16,6 +16,7 @@ endforeach()
 
 add_executable(orientlab main.cpp)
 target_include_directories(orientlab PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(orientlab PRIVATE ORIENTLAB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(orientlab PRIVATE orientlab_options)
 foreach(lib orientlab_cli orientlab_app)
   if(TARGET ${lib})

@@ -23,7 +23,7 @@ constexpr cli::Command kCommands[] = {
 int print_usage(std::FILE* out) {
   std::fprintf(out,
                "orientlab — orientation representations, shown live and computed exactly\n\n"
-               "usage: orientlab [SUB-COMMAND] [OPTIONS]   (each sub-command has --help)\n\n");
+               "usage: orientlab [SUB-COMMAND] [OPTIONS]   (each sub-command has --help; --version)\n\n");
   for (const cli::Command& c : kCommands) std::fprintf(out, "  %-12s %s\n", c.name, c.summary);
   return out == stdout ? cli::kExitOk : cli::kExitUsage;
 }
@@ -43,6 +43,10 @@ int main(int argc, char** argv) {
     return print_usage(stdout);
   }
   const char* name = argv[1];
+  if (std::strcmp(name, "--version") == 0 || std::strcmp(name, "version") == 0) {
+    std::printf("orientlab %s\n", ORIENTLAB_VERSION);
+    return cli::kExitOk;
+  }
   if (std::strcmp(name, "--help") == 0 || std::strcmp(name, "-h") == 0 || std::strcmp(name, "help") == 0)
     return print_usage(stdout);
   if (const cli::Command* c = find_command(name)) return c->run(argc - 1, argv + 1);

@@ -1,6 +1,8 @@
 // orientlab interpolate: the lecture's interpolation methods side by side (slides "Interpolating
 // Rotations", "Quaternion Interpolations"): stdin lines "wA xA yA zA wB xB yB zB t".
 #include <cstdio>
+#include <algorithm>
+#include <cctype>
 #include <map>
 #include <string>
 #include <unistd.h>
@@ -38,7 +40,7 @@ enum class Method { kSlerp, kNlerp, kLerp, kMatrixLerp, kEulerLerp };
 
 int run_interpolate(int argc, char** argv) {
   CLI::App app{"Interpolate between two rotations.", "orientlab interpolate"};
-  Method method = Method::kSlerp;
+  std::string method_name;
   std::string seq_name = "ZYX", to_name = "quat";
   bool no_shortest = false, degrees = false;
   const std::map<std::string, Method> methods = {{"slerp", Method::kSlerp},
@@ -46,9 +48,7 @@ int run_interpolate(int argc, char** argv) {
                                                  {"lerp", Method::kLerp},
                                                  {"matrix-lerp", Method::kMatrixLerp},
                                                  {"euler-lerp", Method::kEulerLerp}};
-  app.add_option("--method", method, "slerp, nlerp, lerp, matrix-lerp or euler-lerp")
-      ->required()
-      ->transform(CLI::CheckedTransformer(methods, CLI::ignore_case));
+  app.add_option("--method", method_name, "slerp, nlerp, lerp, matrix-lerp or euler-lerp")->required()->type_name("METHOD");
   app.add_option("--seq", seq_name, "Euler sequence for euler-lerp (default ZYX)")->type_name("SEQ");
   app.add_flag("--no-shortest", no_shortest, "slerp/nlerp: do not flip B to the shorter arc");
   app.add_option("--to", to_name, "representation of the output (default quat)")->type_name("REP");
@@ -56,6 +56,14 @@ int run_interpolate(int argc, char** argv) {
   app.footer(std::string(kDetails) + "\n" + cli::kRepHelp);
   if (auto status = cli::parse_command_line(app, kSynopsis, argc, argv)) return *status;
 
+  std::string lower = method_name;  // SLERP or slerp, as the slides write it
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+  const auto found = methods.find(lower);
+  if (found == methods.end())
+    return cli::usage_error(app, kSynopsis,
+                            "unknown method '" + method_name + "' for --method (slerp, nlerp, lerp, matrix-lerp or "
+                            "euler-lerp)");
+  const Method method = found->second;
   const auto seq = orient::parse_euler_sequence(seq_name);
   if (!seq) return cli::usage_error(app, kSynopsis, "unknown Euler sequence '" + seq_name + "' for --seq");
   const auto to = cli::parse_rep(to_name);

@@ -74,4 +74,18 @@ TEST(Compare, UsageAndHelp) {
   EXPECT_NE(h.out.find("--json"), std::string::npos);
 }
 
+TEST(Orientlab, VersionAndTheListOfSubCommands) {
+  const auto v = run({"--version"});
+  EXPECT_EQ(v.status, 0);
+  EXPECT_EQ(v.out.rfind("orientlab ", 0), 0u) << v.out;
+  EXPECT_EQ(v.out.back(), '\n');
+  const auto h = run({"--help"});
+  EXPECT_EQ(h.status, 0);
+  for (const char* sub : {"convert", "interpolate", "integrate", "compare", "render", "golden", "window"})
+    EXPECT_NE(h.out.find(std::string("  ") + sub + " "), std::string::npos) << sub;
+  const auto bad = run({"frobnicate"});
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("unknown sub-command 'frobnicate'"), std::string::npos) << bad.err;
+}
+
 }  // namespace

@@ -111,6 +111,16 @@ TEST(Interpolate, BadLinesAndUsage) {
     EXPECT_EQ(r.status, 2) << args.back();
     EXPECT_NE(r.err.find("usage: orientlab interpolate"), std::string::npos) << r.err;
   }
+  // An unknown method is named, with the ones there are (not the parser's internals); case does not matter.
+  const auto squad = run({"interpolate", "--method", "squad"}, good);
+  EXPECT_NE(squad.err.find("orientlab interpolate: unknown method 'squad' for --method (slerp, nlerp, lerp, "
+                           "matrix-lerp or euler-lerp)"),
+            std::string::npos)
+      << squad.err;
+  EXPECT_EQ(squad.err.find("FAILED"), std::string::npos) << squad.err;
+  const auto upper = run({"interpolate", "--method", "SLERP"}, good);
+  EXPECT_EQ(upper.status, 0) << upper.err;
+  EXPECT_EQ(upper.out, run({"interpolate", "--method", "slerp"}, good).out);
   const auto h = run({"interpolate", "--help"});
   EXPECT_EQ(h.status, 0);
   EXPECT_NE(h.out.find("matrix-lerp"), std::string::npos);
