@@ -90,7 +90,7 @@ const std::vector<Slide>& slides() {
        "Composition is not trivial: every drag goes through a conversion (see the panel)",
        [](AppState& st) { explore(st, Rep::AxisAngle, kPose); }, 0.0},
       {"Axis-angle: the rotation taking v to w", "v-to-w", "r = v × w,  θ = arccos(v · w)",
-       "Drag to move w (orange); the airplane turns by θ about r (purple)", [](AppState& st) {
+       "Drag either tip, v (green) or w (orange); the airplane turns by θ about r (purple)", [](AppState& st) {
          select_rep(st, Rep::AxisAngle);
          set_orientation(st, orient::quat_from_axis_angle(orient::AxisAngle<double>{glm::normalize(glm::dvec3(0.2, 0.3, 1.0)), 1.75}));
        }, 0.0},
@@ -98,7 +98,7 @@ const std::vector<Slide>& slides() {
        "The orientation is stored as these four numbers; every drag is a Hamilton product",
        [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0},
       {"Unit Quaternions as Rotations", "explore", "q = (cos θ/2, sin θ/2 r) with ‖q‖ = 1",
-       "Turn \"normalize\" off and drag a lot: ‖q‖ drifts and the airplane distorts",
+       "‖q‖ is live in the panel: in double precision drags move it only ~1e-15; the integration race (slide 21) drifts it visibly",
        [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0},
       {"Example: 90° about z", "explore", "q = (√2/2, 0, 0, √2/2): a quarter turn about z",
        "The nose (x, red) now points along world y", [](AppState& st) {
