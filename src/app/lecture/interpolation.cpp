@@ -174,6 +174,9 @@ void InterpolationView::panel(AppState& st) {
   po.height_em = 6.5f;
   po.y_label = "angular speed (° per unit t) against t";
   multi_plot("speed", series, po);
+  // A clipped curve's flat top would read as "constant speed": say that it leaves the plot.
+  const double matrix_peak = cs[static_cast<std::size_t>(Method::MatrixLerp)].max;
+  if (matrix_peak > top) ImGui::TextColored(ui::kWarn, "matrix lerp leaves the plot: peak %.0f°", matrix_peak);
   if (ImGui::BeginTable("ratios", 3, ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_BordersInnerH)) {
     ImGui::TableSetupColumn("method");
     ImGui::TableSetupColumn("speed min…max");
