@@ -1,5 +1,3 @@
-#include <algorithm>
-#include <cstdlib>
 // `orientlab` (no sub-command) / `orientlab window`: the interactive demo. Start-up, the frame
 // loop and shutdown; everything else takes the one AppState (app_state.hpp).
 #include <chrono>
@@ -107,27 +105,7 @@ void choose_ui_scale(AppState& st) {
 }
 
 // One frame: input, animation, UI, the 3D view, the panel, screenshots, present.
-static std::vector<double> g_ph[5];
-static auto g_t = std::chrono::steady_clock::now();
-static void mark(int k) {
-  if (!std::getenv("PHASES")) return;
-  glFinish();
-  auto n = std::chrono::steady_clock::now();
-  if (k >= 0) g_ph[k].push_back(std::chrono::duration<double, std::milli>(n - g_t).count());
-  g_t = n;
-}
-void print_phases() {
-  if (!std::getenv("PHASES")) return;
-  const char* names[] = {"ui-build", "3d", "panel-draw", "swap", "other"};
-  for (int k = 0; k < 5; ++k) {
-    auto v = g_ph[k];
-    if (v.empty()) continue;
-    std::sort(v.begin(), v.end());
-    std::printf("phase %s p50 %.2f p95 %.2f max %.2f\n", names[k], v[v.size() / 2], v[v.size() * 95 / 100], v.back());
-  }
-}
 void frame(AppState& st, render::Renderer& renderer, double now) {
-  mark(4);
   if (st.options.fixed_dt) {  // reproducible: frame k is at k·S whatever the machine's speed
     st.dt = *st.options.fixed_dt;
     st.time = static_cast<double>(st.frame) * st.dt;
@@ -145,17 +123,6 @@ void frame(AppState& st, render::Renderer& renderer, double now) {
     if (st.frame == 0) st.stats.milestone("fonts");
   }
   ImGui_ImplOpenGL3_NewFrame();
-  if (std::getenv("NEAREST")) {
-    static ImTextureID last = nullptr;
-    ImTextureID id = ImGui::GetIO().Fonts->TexID;
-    if (id != last) {
-      glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(reinterpret_cast<intptr_t>(id)));
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-      glBindTexture(GL_TEXTURE_2D, 0);
-      last = id;
-    }
-  }
   ImGui_ImplGlfw_NewFrame();
   if (st.options.fixed_dt) ImGui::GetIO().DeltaTime = static_cast<float>(st.dt);
   ImGui::NewFrame();
@@ -169,17 +136,14 @@ void frame(AppState& st, render::Renderer& renderer, double now) {
   draw_view_overlay(st);
   sync_scene(st);
   ImGui::Render();
-  mark(0);
 
-  lecture::draw_3d(st, renderer);
-  mark(1);  // the app's frame, or the lecture view's small multiples
+  lecture::draw_3d(st, renderer);  // the app's frame, or the lecture view's small multiples
   for (; st.screenshots_view_only > 0; --st.screenshots_view_only) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
     glReadBuffer(GL_BACK);
     take_screenshot(st, false, st.screenshot_path);
   }
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-  mark(2);
   for (; st.screenshots_with_ui > 0; --st.screenshots_with_ui) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
     glReadBuffer(GL_BACK);
@@ -232,13 +196,11 @@ int loop(AppState& st) {
     }
     frame(st, renderer, seconds());
     st.window->swap_buffers();
-    mark(3);
     quiet_frames = busy(st) ? 0 : quiet_frames + 1;
     st.stats.frame_presented();
     ++st.frame;
     if (last) break;
   }
-  print_phases();
   collect_screenshot_writes(st, true);  // nothing half-written is left behind
   shutdown_imgui();
   st.user_mesh.reset();
