@@ -33,6 +33,20 @@ render::FrameDesc make_frame(const AppState& st);  // the 3D view's frame (view_
 // panels.cpp / overlay.cpp — ImGui only (no GLFW): the same code draws the window's panel and
 // the offscreen "with UI panel" frames.
 void draw_panel(AppState& st);
+// Fills the panel's strip of the bound framebuffer with the panel's background colour. The panel
+// window itself draws no background (draw_panel): a scissored clear costs llvmpipe a fraction of
+// ImGui's textured, blended full-strip rectangle (~1.5 ms a frame at 1280×720). Call it before
+// ImGui_ImplOpenGL3_RenderDrawData.
+void clear_panel_background(const AppState& st);
+// While alive, ImGui's background draw list (the 3D view's overlays: captions, toasts, the arcball)
+// is clipped to the 3D view — the panel, which draws no background of its own, does not cover them.
+class ViewOverlayClip {
+ public:
+  explicit ViewOverlayClip(const AppState& st);
+  ~ViewOverlayClip();
+  ViewOverlayClip(const ViewOverlayClip&) = delete;
+  ViewOverlayClip& operator=(const ViewOverlayClip&) = delete;
+};
 void draw_view_overlay(AppState& st);  // arcball rim and drag arc, hints, toast, demo caption
 
 // screenshot.cpp

@@ -124,6 +124,7 @@ render::Image render_with_panel(const scene::Scene& s, render::Renderer& rendere
   // with this framebuffer in place of the window's.
   glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
   glViewport(0, 0, width, height);
+  clear_panel_background(st);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   render::Image img;
   img.width = width;

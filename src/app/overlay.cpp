@@ -95,6 +95,7 @@ const char* demo_caption(const AppState& st, char* buf, std::size_t n) {
 }  // namespace
 
 void draw_view_overlay(AppState& st) {
+  const ViewOverlayClip clip(st);
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   const float s = st.ui_scale * st.content_scale;
   const float ratio = st.layout.pixel_ratio;

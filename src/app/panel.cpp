@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <string>
 
+#include <glad/gl.h>
+
 #include "app/app.hpp"
 #include "app/panel_widgets.hpp"
 #include "app/panels.hpp"
@@ -194,12 +196,34 @@ void draw_panel(AppState& st) {
                                  ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
                                  ImGuiWindowFlags_NoBringToFrontOnFocus;
   ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.0f);  // square: it must cover its whole strip
+  ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0, 0, 0, 0));  // clear_panel_background paints it
   ImGui::Begin("orientlab", nullptr, flags);
+  ImGui::PopStyleColor();
   ImGui::PopStyleVar();
   lecture::draw_panel(st);  // the view selector, slide list and the current view's section (lecture/host.hpp)
   screenshot_section(st);
   ImGui::End();
 }
+
+void clear_panel_background(const AppState& st) {
+  if (st.layout.panel_width <= 0) return;
+  // The style's opaque WindowBg, as ImGui would have drawn it (alpha 1: the blend is exact).
+  const ImVec4 c = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(st.layout.view_width, 0, st.layout.panel_width, st.layout.fb_height);
+  glClearColor(c.x, c.y, c.z, c.w);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
+}
+
+ViewOverlayClip::ViewOverlayClip(const AppState& st) {
+  const float ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0f;
+  ImGui::GetBackgroundDrawList()->PushClipRect(
+      ImVec2(0, 0), ImVec2(static_cast<float>(st.layout.view_width) / ratio, static_cast<float>(st.layout.fb_height) / ratio),
+      true);
+}
+
+ViewOverlayClip::~ViewOverlayClip() { ImGui::GetBackgroundDrawList()->PopClipRect(); }
 
 void representation_panel(AppState& st) {
   rep_selector(st);

@@ -143,6 +143,7 @@ void frame(AppState& st, render::Renderer& renderer, double now) {
     glReadBuffer(GL_BACK);
     take_screenshot(st, false, st.screenshot_path);
   }
+  clear_panel_background(st);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   for (; st.screenshots_with_ui > 0; --st.screenshots_with_ui) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);

@@ -10,6 +10,7 @@
 
 #include <imgui.h>
 
+#include "app/app.hpp"
 #include "app/lecture/host.hpp"
 
 namespace app::lecture {
@@ -79,6 +80,7 @@ int caption_band_pixels(const AppState& st) {
 void draw_caption(AppState& st) {
   const Band b = band(st);
   if (b.height <= 0) return;
+  const ViewOverlayClip clip(st);
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   const float ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0f;
   const float vw = static_cast<float>(st.layout.view_width) / ratio, vh = static_cast<float>(st.layout.fb_height) / ratio;

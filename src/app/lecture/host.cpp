@@ -148,6 +148,7 @@ std::vector<Tile> view_tiles(const AppState& st) {
 
 void draw_overlay(AppState& st) {
   host(st);
+  const ViewOverlayClip clip(st);
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   const float ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0f;
   ImFont* text = st.fonts.text ? st.fonts.text : ImGui::GetFont();
