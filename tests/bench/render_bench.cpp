@@ -96,6 +96,10 @@ void BM_Readback(benchmark::State& state) {
 BENCHMARK(BM_NoLines)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Readback)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// What each part of the window's 3D view costs (810×720-ish, 4× MSAA; CPU time of the whole process,
+// llvmpipe's threads included, so it is less sensitive to other load than the wall time): part 0 is
+// the full frame with rings; each next part drops one more thing — rings, grid, world axes, body
+// axes, the body (5 = clear + resolve only). Differences between consecutive rows are the costs.
 void BM_Parts(benchmark::State& state) {
   platform::OffscreenRenderer& o = offscreen(platform::Backend::osmesa);
   render::FrameDesc f = typical_frame(1);
