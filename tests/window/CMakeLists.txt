@@ -2,7 +2,7 @@
 # `xvfb-run -a` display; the test script needs only /usr/bin/python3's standard library.
 # RUN_SERIAL: a window test drives real input with xdotool and waits for frames; with llvmpipe and
 # other tests competing for the 2 cores its waits were seen to run out (window.drag, window.keys).
-set(ORIENTLAB_WINDOW_TESTS drag keys gimbal_demo screenshot parity no_display)
+set(ORIENTLAB_WINDOW_TESTS drag keys gimbal_demo screenshot parity no_display ui_scale)
 foreach(t ${ORIENTLAB_WINDOW_TESTS})
   add_test(NAME window.${t}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/window_test.py ${t} --orientlab $<TARGET_FILE:orientlab>)

@@ -241,6 +241,31 @@ def test_parity(binary, wd):
     check(differing <= 0.0005 * w * h, "the window and the offscreen renderer agree")
 
 
+def test_ui_scale(binary, wd):
+    """Ctrl + / Ctrl − change the UI scale, which is remembered; resizing re-lays the window out."""
+    w = Window(binary, wd)
+    for _ in range(2):
+        xdo("key", "ctrl+equal")
+        time.sleep(0.3)
+    s = w.quit()
+    scale = s["ui"]["scale"]
+    check(scale > 1.15, f"Ctrl + twice made the UI larger (scale {scale:.3f})")
+    settings = os.path.join(wd, "config", "orientlab", "settings.json")
+    check(os.path.exists(settings), "the scale was written to the settings file")
+    # A new start remembers it, then Ctrl − brings it back down; a resize re-lays the panel and the view.
+    w = Window(binary, wd)
+    xdo("key", "ctrl+minus")
+    time.sleep(0.3)
+    win = subprocess.run(["xdotool", "search", "--name", "orientlab"], capture_output=True, text=True).stdout.split()[0]
+    xdo("windowsize", win, 900, 600)
+    time.sleep(1.0)
+    s2 = w.quit()
+    check(abs(s2["ui"]["scale"] * 1.1 - scale) < 1e-3, f"remembered, then Ctrl − (scale {s2['ui']['scale']:.3f})")
+    total = s2["ui"]["view_width"] + s2["ui"]["panel_width"]
+    check(total == 900, f"after the resize the view and the panel fill the new width ({total} px)")
+    check(s2["ui"]["panel_width"] <= 900 * 45 // 100, "the panel keeps to at most 45 % of it")
+
+
 def test_no_display(binary, wd):
     """No display: one clear line naming the cause and the ways out, exit status 2."""
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
@@ -254,8 +279,9 @@ def test_no_display(binary, wd):
 
 
 TESTS = {"drag": test_drag, "keys": test_keys, "gimbal_demo": test_gimbal_demo,
-         "screenshot": test_screenshot, "parity": test_parity, "no_display": test_no_display}
-NEEDS_DISPLAY = {"drag", "keys", "gimbal_demo", "screenshot", "parity"}
+         "screenshot": test_screenshot, "parity": test_parity, "no_display": test_no_display,
+         "ui_scale": test_ui_scale}
+NEEDS_DISPLAY = {"drag", "keys", "gimbal_demo", "screenshot", "parity", "ui_scale"}
 
 
 def main():
