@@ -1,6 +1,7 @@
 // `orientlab` (no sub-command) / `orientlab window`: the interactive demo. Start-up, the frame
 // loop and shutdown; everything else takes the one AppState (app_state.hpp).
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -28,6 +29,15 @@ namespace app {
 namespace {
 
 constexpr int kExitUsage = 2;
+
+// SIGTERM / SIGINT (a terminal's Ctrl-C, `kill`, a session ending) close the window as its close
+// button does, so screenshots still being written are finished, not lost.
+volatile std::sig_atomic_t g_close_requested = 0;
+extern "C" void request_close(int) { g_close_requested = 1; }
+void close_on_signals() {
+  std::signal(SIGTERM, request_close);
+  std::signal(SIGINT, request_close);
+}
 
 // The built-in scene: the scene state's documented defaults (the airplane, camera, background).
 scene::Scene default_scene() { return scene::Scene{}; }
@@ -180,7 +190,7 @@ int loop(AppState& st) {
   for (;;) {
     if (!continuous && quiet_frames >= 3) glfwWaitEventsTimeout(0.5);
     else glfwPollEvents();
-    const bool closing = st.window->should_close();
+    const bool closing = st.window->should_close() || g_close_requested != 0;
     if (closing && !shot_on_quit) break;
     int fbw = 0, fbh = 0;
     st.window->framebuffer_size(fbw, fbh);
@@ -243,6 +253,7 @@ int run_window(int argc, char** argv) {
     return app::kExitUsage;
   }
   st.window = window.get();
+  app::close_on_signals();
   st.stats.milestone("window");
   int status = 0;
   try {

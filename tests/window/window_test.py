@@ -10,6 +10,7 @@ import argparse
 import json
 import os
 import struct
+import signal
 import subprocess
 import sys
 import tempfile
@@ -213,6 +214,15 @@ def test_screenshot(binary, wd):
     view_only = [st for st in states if not st["overlays"]["ui_panel"]]
     check(len(with_ui) == 2 and all(st["width"] == 1280 for st in with_ui), "S: the whole window, panel included")
     check(len(view_only) == 1 and view_only[0]["width"] < 1280, "Shift+S: the 3D view only")
+    # S and at once `kill` (SIGTERM): the window closes as by its close button, the PNG is finished.
+    w = Window(binary, wd)
+    w.key("s")
+    w.proc.send_signal(signal.SIGTERM)
+    w.proc.wait(timeout=20)
+    check(w.proc.returncode == 0, f"SIGTERM closes the window cleanly (exit {w.proc.returncode})")
+    files = sorted(os.listdir(os.path.join(wd, "screenshots")))
+    check(len(files) == 4 and all(f.endswith(".png") for f in files),
+          f"the screenshot taken just before SIGTERM was written, nothing half-written: {files}")
 
 
 def test_parity(binary, wd):
