@@ -13,6 +13,9 @@ window, sends real keys and checks the state it prints at exit (--print-state-on
   fixed_dt       --slide 18 --fixed-dt 0.05 --quit-after-frames 20, twice: t = 20 × 0.05 s / 4 s
                  exactly, and the two screenshots are the same bytes; the comparison slide has its
                  table at once (no background timing) under --fixed-dt.
+  panelfocus     --slide 19 / 15 / 16: the panel opens scrolled so the section the caption points
+                 at is in view; the mouse wheel then scrolls freely (no snap back); the next step
+                 (no focus) opens at the panel's top, PageUp back to 16 scrolls to its section again.
   allslides      PageDown through every slide, S (a screenshot with the UI) at each: every step is
                  reached in order with nothing on stderr, PageDown stops at the last, each screenshot
                  carries its step ("lecture": {"slide": N}) and `orientlab render --from-png` redraws
@@ -151,6 +154,38 @@ def test_fixed_dt(binary, workdir):
     check(s["view"] == "comparison" and s["view_state"]["measured"], "the comparison table is there at frame 2")
 
 
+def wheel(x, y, button, times):
+    subprocess.run(["xdotool", "mousemove", str(x), str(y)], check=True)
+    for _ in range(times):
+        subprocess.run(["xdotool", "click", button], check=True)
+        time.sleep(0.05)
+    time.sleep(0.4)
+
+
+def test_panelfocus(binary, workdir):
+    def focus_in_view(s, what):
+        p = s["panel"]
+        check(p["focus"] != "" and 0 <= p["focus_y"] <= p["height"] * 0.55,
+              f"{what}: the '{p['focus']}' section starts in the panel's upper half (at {p['focus_y']:.0f} of "
+              f"{p['height']:.0f} px, scrolled {p['scroll']:.0f})")
+        return p
+
+    for slide in (15, 16):
+        focus_in_view(run_window(binary, workdir, ["--slide", str(slide)], []), f"slide {slide}")
+    p = focus_in_view(run_window(binary, workdir, ["--slide", "19"], []), "slide 19")
+    check(p["scroll"] > 0, "the panel is scrolled to reach it")
+    up = run_window(binary, workdir, ["--slide", "19"], [lambda: wheel(1000, 300, "4", 15)])["panel"]
+    check(up["scroll"] == 0 and up["focus_y"] > p["focus_y"], f"the wheel then scrolls up freely (scroll {up['scroll']:.0f})")
+    down = run_window(binary, workdir, ["--slide", "19"], [lambda: wheel(1000, 300, "4", 15),
+                                                          lambda: wheel(1000, 300, "5", 1)])["panel"]
+    check(0 < down["scroll"] < p["scroll"], f"and down again without snapping to the section ({down['scroll']:.0f})")
+    s = run_window(binary, workdir, ["--slide", "19"], ["Next"])
+    check(s["lecture"]["slide"] == 20 and s["panel"]["scroll"] == 0, "the next step (no focus) opens at the panel's top")
+    s = run_window(binary, workdir, ["--slide", "19"], ["Next", "Prior", "Prior", "Prior", "Prior"])
+    check(s["lecture"]["slide"] == 16, "PageUp back to slide 16")
+    focus_in_view(s, "slide 16 again")
+
+
 def test_allslides(binary, workdir):
     sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
     from window_test import png_text_chunks  # the PNG's embedded scene
@@ -211,7 +246,8 @@ def test_allslides(binary, workdir):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("name", choices=["pagedown", "interpolation", "vtow", "integration", "fixed_dt", "allslides"])
+    ap.add_argument("name", choices=["pagedown", "interpolation", "vtow", "integration", "fixed_dt", "allslides",
+                                     "panelfocus"])
     ap.add_argument("--orientlab", required=True)
     ap.add_argument("--inside", action="store_true")
     a = ap.parse_args()
@@ -223,7 +259,7 @@ def main():
         sys.exit(subprocess.run([*XVFB, sys.executable, __file__, a.name, "--orientlab", a.orientlab, "--inside"]).returncode)
     with tempfile.TemporaryDirectory() as d:
         tests = {"pagedown": test_pagedown, "interpolation": test_interpolation, "vtow": test_vtow, "integration": test_integration,
-                 "fixed_dt": test_fixed_dt, "allslides": test_allslides}
+                 "fixed_dt": test_fixed_dt, "allslides": test_allslides, "panelfocus": test_panelfocus}
         tests[a.name](os.path.abspath(a.orientlab), d)
 
 

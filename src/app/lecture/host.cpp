@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <string_view>
 
 #include <glad/gl.h>
 #define GLFW_INCLUDE_NONE
@@ -130,7 +131,29 @@ void draw_panel(AppState& st) {
     ImGui::EndCombo();
   }
   ImGui::Separator();
+  const bool scroll = h.lecture.on && h.lecture.scroll_pending;
+  const char* focus = h.lecture.on ? slides()[static_cast<std::size_t>(h.lecture.slide)].focus : nullptr;
+  if (scroll && focus == nullptr) ImGui::SetScrollY(0.0f);  // a new step opens at the panel's top
+  h.panel_view.focus_y = -1;
   h.current()->panel(st);
+  if (scroll && h.lecture.scroll_pending) ImGui::SetScrollY(0.0f);  // its focus was not drawn: the top
+  h.lecture.scroll_pending = false;
+  h.panel_view.scroll = ImGui::GetScrollY();
+  h.panel_view.height = ImGui::GetWindowHeight();
+}
+
+void panel_anchor(AppState& st, const char* id) {
+  ViewHost& h = host(st);
+  if (!h.lecture.on) return;
+  const char* focus = slides()[static_cast<std::size_t>(h.lecture.slide)].focus;
+  if (focus == nullptr || std::string_view(focus) != id) return;
+  // Relative to the panel's visible top, in this frame's scroll.
+  const float y = ImGui::GetCursorScreenPos().y - ImGui::GetWindowPos().y;
+  h.panel_view.focus_y = y;
+  if (!h.lecture.scroll_pending) return;
+  // The section's top a line below the panel's top (ImGui applies the scroll at the next frame).
+  ImGui::SetScrollFromPosY(y - ImGui::GetFrameHeightWithSpacing(), 0.0f);
+  h.lecture.scroll_pending = false;
 }
 
 bool lecture_on(const AppState& st) {
@@ -222,6 +245,11 @@ void state(const AppState& st, nlohmann::json& out) {
   out["lecture"] = {{"on", on}, {"slide", on ? h->lecture.slide + 1 : 0},
                     {"title", on ? slides()[static_cast<std::size_t>(h->lecture.slide)].title : ""},
                     {"slides", slides().size()}};
+  if (h) {
+    const char* focus = on ? slides()[static_cast<std::size_t>(h->lecture.slide)].focus : nullptr;
+    out["panel"] = {{"scroll", h->panel_view.scroll}, {"height", h->panel_view.height},
+                    {"focus", focus ? focus : ""}, {"focus_y", h->panel_view.focus_y}};
+  }
 }
 
 }  // namespace app::lecture

@@ -25,6 +25,12 @@ struct ViewHost {
   // scenes (offscreen_panel.cpp), whose goldens show the Explore panel alone.
   bool selector = true;
   Lecture lecture;
+  // The panel as last drawn (state(): tests check what a slide scrolled into view), window
+  // coordinates: its scroll, visible height, and where the current slide's focus section starts
+  // relative to the panel's top (−1: not drawn).
+  struct PanelView {
+    float scroll = 0, height = 0, focus_y = -1;
+  } panel_view;
   View* current() const { return views[static_cast<std::size_t>(active)].get(); }
   int find(std::string_view id) const;  // -1 if none
 };
@@ -42,6 +48,11 @@ std::vector<std::string> view_ids();
 bool handle_key(AppState& st, int key, bool shift);  // input.cpp: true = consumed
 void update(AppState& st);                           // window_main.cpp, after update_animation
 void draw_panel(AppState& st);        // panel.cpp: the selector and slide list, then the view's section
+// Views call this where a section a slide's caption points at begins (Slide::focus): when that
+// slide opens, the panel is scrolled once so the section starts near its top.
+void panel_anchor(AppState& st, const char* id);
+inline constexpr const char* kFocusRotateVector = "rotate-vector";  // quaternion.cpp: v' = q v q⁻¹, R v
+inline constexpr const char* kFocusSpeedPlot = "speed-plot";        // interpolation.cpp: plot and max/min table
 // window_main.cpp, before the app's draw_view_overlay: tile captions, the slide caption band.
 void draw_overlay(AppState& st);
 bool lecture_on(const AppState& st);  // overlay.cpp: lecture mode shows its own key help in the band

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/app.hpp"
+#include "app/lecture/host.hpp"
 #include "app/panel_widgets.hpp"
 #include "app/lecture/plot.hpp"
 #include "orient/euler_sequence.hpp"
@@ -156,6 +157,7 @@ void InterpolationView::panel(AppState& st) {
                 "(slide \"Quaternion Negation\"): SLERP and NLERP take the long way.");
 
   // Angular speed against t, per method, with the measured max/min ratio.
+  panel_anchor(st, kFocusSpeedPlot);  // slide "SLERP" points at the plot and the max/min table
   const auto& cs = curves();
   std::vector<PlotSeries> series;
   // The y range fits the rotations' curves; matrix lerp's (its nearest rotation's) speed can peak

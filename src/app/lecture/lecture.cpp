@@ -115,9 +115,10 @@ const std::vector<Slide>& slides() {
        "The panel shows q q⁻¹ = (1, 0, 0, 0), the identity", [](AppState& st) { quat(st, false, {1, 0, 0}); }, 0.0},
       {"Rotating Vectors with Quaternions", "quaternion", "v' = q v q⁻¹ with v = (0, x, y, z)",
        "Bottom right: v (green) turned to v' (orange); the panel shows q v, then q v q⁻¹",
-       [](AppState& st) { quat(st, false, {0, 1, 0.5}); }, 0.0},
+       [](AppState& st) { quat(st, false, {0, 1, 0.5}); }, 0.0, kFocusRotateVector},
       {"Quaternion to Rotational Matrix", "quaternion", "Simplifying q v q⁻¹ gives R (1 − 2y² − 2z², 2xy − 2wz, …)",
-       "The panel's R v equals the vector part of q v q⁻¹", [](AppState& st) { quat(st, false, {0, 1, 0.5}); }, 0.0},
+       "The panel's R v equals the vector part of q v q⁻¹", [](AppState& st) { quat(st, false, {0, 1, 0.5}); }, 0.0,
+       kFocusRotateVector},
       {"Interpolating Rotations: matrix lerp", "interpolation", "(1 − t) M₁ + t M₂ is NOT a rotation",
        "Matrix lerp (top left) squashes the airplane: det and ‖MᵀM − I‖ at t = ½",
        [](AppState& st) { interp(st, 2, true, false, 0.5); }, 0.0},
@@ -125,7 +126,8 @@ const std::vector<Slide>& slides() {
        "In the plot NLERP (purple) is faster in the middle and slower near the ends",
        [](AppState& st) { interp(st, 0, true, true, 0.0); }, 2.0},
       {"Quaternion Interpolations: SLERP", "interpolation", "SLERP follows the great arc at constant angular speed",
-       "In the plot SLERP (blue) is flat: max/min = 1.000", [](AppState& st) { interp(st, 0, true, true, 0.0); }, 2.0},
+       "In the plot SLERP (blue) is flat: max/min = 1.000", [](AppState& st) { interp(st, 0, true, true, 0.0); }, 2.0,
+       kFocusSpeedPlot},
       {"Euler-angle interpolation", "interpolation", "Lerping Euler angles depends on the sequence and wraps badly",
        "Yaw 170° → −170°: Euler lerp (green) turns 340° the long way",
        [](AppState& st) { interp(st, 3, true, true, 0.0); }, 2.0},
@@ -154,6 +156,7 @@ void go_to_slide(AppState& st, int i) {
   h.lecture.on = true;
   h.lecture.slide = i;
   h.lecture.opened_at = st.time;
+  h.lecture.scroll_pending = true;
   select_view(st, s.view);
   s.setup(st);
   st.toast = {};  // "stored as …" from the setup: the caption says what the step is, and a toast would cover a label

@@ -24,6 +24,9 @@ struct Slide {
   // The step's figure (golden image, README picture): its animation this many seconds after the
   // step opens, advanced in fixed steps (1/60 s; at least the 2 frames ImGui needs to lay out).
   double figure_s;
+  // The panel section the captions point at (a panel_anchor id, host.hpp), scrolled into view when
+  // the step opens; nullptr: the panel opens at its top.
+  const char* focus = nullptr;
 };
 
 const std::vector<Slide>& slides();
@@ -32,6 +35,9 @@ struct Lecture {
   bool on = false;
   int slide = 0;
   double opened_at = 0;  // app time (st.time) when the step opened
+  // Set when a step opens, cleared by the next panel frame, which scrolls the panel to the
+  // slide's focus (or its top) once: afterwards the lecturer scrolls freely.
+  bool scroll_pending = false;
 };
 
 // The step shown now as a scene's "lecture" key (screenshots embed it): slide, and the time into

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/app.hpp"
+#include "app/lecture/host.hpp"
 #include "app/panel_widgets.hpp"
 #include "orient/axis_angle.hpp"
 #include "orient/convert.hpp"
@@ -153,6 +154,7 @@ void QuaternionView::panel(AppState& st) {
   quat_text("q q⁻¹", prod);
   ui::explain("For a unit quaternion q⁻¹ = (w, −v): negate the axis. Inverting is free.");
 
+  panel_anchor(st, kFocusRotateVector);  // slides "Rotating Vectors…" and "…to Rotational Matrix" point here
   ui::heading("Rotating a vector: v' = q v q⁻¹");
   float vf[3] = {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.7f);
