@@ -61,10 +61,20 @@ TEST(InterpolationModel, SlerpSpeedIsFlatWithinOnePercentNlerpIsNot) {
 }
 
 TEST(InterpolationModel, MatrixLerpSquashesTheBody) {
-  const InterpolationKeys k = preset_keys(2);  // a 170° turn
+  const InterpolationKeys k = preset_keys(2);  // pitch −65° → +65° (slide 17)
   const Squash mid = squash_at(Method::MatrixLerp, k, 0.5);
   EXPECT_LT(mid.det, 0.2);
   EXPECT_GT(mid.orthonormality_error, 0.5);
+  // A squashed airplane, not a sliver: at t = ½ the body is the level airplane (the rotations'
+  // midpoint) with the fuselage (x) and fin (z) shortened to cos 65° and the wings (y) untouched.
+  const glm::dmat3 b = glm::dmat3(body_at(Method::MatrixLerp, k, 0.5));
+  EXPECT_NEAR(glm::length(b[0]), std::cos(65 * kDeg), 1e-12) << "fuselage";
+  EXPECT_NEAR(glm::length(b[1]), 1.0, 1e-12) << "wings";
+  EXPECT_NEAR(glm::length(b[2]), std::cos(65 * kDeg), 1e-12) << "fin";
+  EXPECT_GT(std::min(glm::length(b[0]), glm::length(b[2])), 0.3) << "every axis still readable";
+  const glm::dmat3 slerp = glm::dmat3(body_at(Method::Slerp, k, 0.5));
+  for (int c = 0; c < 3; ++c)
+    EXPECT_GT(glm::dot(glm::normalize(b[c]), slerp[c]), 1 - 1e-12) << "the same pose as SLERP's, column " << c;
   const Squash end = squash_at(Method::MatrixLerp, k, 1.0);
   EXPECT_NEAR(end.det, 1.0, 1e-12);
   EXPECT_LT(end.orthonormality_error, 1e-12);

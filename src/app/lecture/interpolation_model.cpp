@@ -129,7 +129,10 @@ const std::vector<KeyPreset>& key_presets() {
   static const std::vector<KeyPreset> presets{
       {"30° about x → 150° about (0,1,1)  (compare's)", about({1, 0, 0}, 30), about({0, 1, 1}, 150)},
       {"identity → 90° about z  (the slide's example)", {1, 0, 0, 0}, about({0, 0, 1}, 90)},
-      {"identity → 170° about (1,1,0): matrix lerp collapses", {1, 0, 0, 0}, about({1, 1, 0}, 170)},
+      // Symmetric about level flight: at t = ½ the rotations pass through the identity while matrix
+      // lerp gives diag(cos 65°, 1, cos 65°) — the same level airplane, fuselage and fin squashed to
+      // 42 %, wings untouched (det 0.18): a squashed airplane, not a sliver.
+      {"pitch −65° → +65°: matrix lerp squashes the airplane", about({0, 1, 0}, -65), about({0, 1, 0}, 65)},
       {"yaw 170° → yaw −170°: Euler goes the long way", from_euler_deg(170, 20, 0), from_euler_deg(-170, 20, 0)},
       {"pitch 80° → 80° with yaw & roll 90°: near the lock", from_euler_deg(0, 80, 0), from_euler_deg(90, 80, 90)},
   };

@@ -120,7 +120,7 @@ const std::vector<Slide>& slides() {
        "The panel's R v equals the vector part of q v q⁻¹", [](AppState& st) { quat(st, false, {0, 1, 0.5}); }, 0.0,
        kFocusRotateVector},
       {"Interpolating Rotations: matrix lerp", "interpolation", "(1 − t) M₁ + t M₂ is NOT a rotation",
-       "Matrix lerp (top left) squashes the airplane: det and ‖MᵀM − I‖ at t = ½",
+       "At t = ½ matrix lerp (top left) is the level airplane squashed nose to tail: det 0.18",
        [](AppState& st) { interp(st, 2, true, false, 0.5); }, 0.0},
       {"Quaternion Interpolations: LERP", "interpolation", "Normalized LERP is a rotation, but not at constant speed",
        "In the plot NLERP (purple) is faster in the middle and slower near the ends",
