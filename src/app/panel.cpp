@@ -28,7 +28,7 @@ void numbers_row(ImFont* mono, const char* label, int count, const char* values,
   ImGui::TableNextColumn();
   if (selected) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(210, 224, 250, 255));
   ImGui::TextUnformatted(label);
-  ImGui::TextColored(ui::kMuted, "%d number%s", count, count == 1 ? "" : "s");
+  ui::text_colored(ui::kMuted, "%d number%s", count, count == 1 ? "" : "s");
   ImGui::TableNextColumn();
   ImGui::PushFont(mono);
   ImGui::TextUnformatted(values);
@@ -51,16 +51,16 @@ void all_four(AppState& st) {
   ImGui::TableSetupColumn("what", ImGuiTableColumnFlags_WidthFixed);
   ImGui::TableSetupColumn("numbers", ImGuiTableColumnFlags_WidthStretch);
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%+.3f %+.3f %+.3f\n%+.3f %+.3f %+.3f\n%+.3f %+.3f %+.3f", m[0][0], m[1][0], m[2][0],
+  ui::format(buf, sizeof buf, "%+.3f %+.3f %+.3f\n%+.3f %+.3f %+.3f\n%+.3f %+.3f %+.3f", m[0][0], m[1][0], m[2][0],
                 m[0][1], m[1][1], m[2][1], m[0][2], m[1][2], m[2][2]);
   numbers_row(st.fonts.numbers, "matrix", 9, buf, rep.rep() == Rep::Matrix);
-  std::snprintf(buf, sizeof buf, "%+.1f° %+.1f° %+.1f°", e.angles[0] * kRadToDeg, e.angles[1] * kRadToDeg,
+  ui::format(buf, sizeof buf, "%+.1f° %+.1f° %+.1f°", e.angles[0] * kRadToDeg, e.angles[1] * kRadToDeg,
                 e.angles[2] * kRadToDeg);
   const std::string euler_label = "Euler " + orient::to_string(e.seq);
   numbers_row(st.fonts.numbers, euler_label.c_str(), 3, buf, rep.rep() == Rep::Euler);
-  std::snprintf(buf, sizeof buf, "r = %+.3f %+.3f %+.3f\nθ = %.1f°", a.axis.x, a.axis.y, a.axis.z, a.angle * kRadToDeg);
+  ui::format(buf, sizeof buf, "r = %+.3f %+.3f %+.3f\nθ = %.1f°", a.axis.x, a.axis.y, a.axis.z, a.angle * kRadToDeg);
   numbers_row(st.fonts.numbers, "axis-angle", 4, buf, rep.rep() == Rep::AxisAngle);
-  std::snprintf(buf, sizeof buf, "%+.4f %+.4f\n%+.4f %+.4f", qs.w, qs.x, qs.y, qs.z);
+  ui::format(buf, sizeof buf, "%+.4f %+.4f\n%+.4f %+.4f", qs.w, qs.x, qs.y, qs.z);
   numbers_row(st.fonts.numbers, "quaternion", 4, buf, rep.rep() == Rep::Quaternion);
   ImGui::EndTable();
   ui::explain("Euler's rotation theorem: three numbers are enough. The matrix stores nine, so six "
@@ -107,13 +107,13 @@ void gimbal_section(AppState& st) {
   } else {
     char buf[160];
     if (g.locked) {
-      ImGui::TextColored(ui::kAlarm, "%s", kGimbalLockMessage);
+      ui::text_colored(ui::kAlarm, "%s", kGimbalLockMessage);
       ui::explain("The outer and inner rings are coplanar: a₁ and a₃ now turn the airplane about the same axis.");
     } else if (g.near) {
-      std::snprintf(buf, sizeof buf, "approaching gimbal lock: a₂ is %.1f° from it", g.distance_deg);
-      ImGui::TextColored(ui::kWarn, "%s", buf);
+      ui::format(buf, sizeof buf, "approaching gimbal lock: a₂ is %.1f° from it", g.distance_deg);
+      ui::text_colored(ui::kWarn, "%s", buf);
     } else {
-      ImGui::Text("a₂ is %.1f° from gimbal lock", g.distance_deg);
+      ui::text("a₂ is %.1f° from gimbal lock", g.distance_deg);
     }
     ImGui::Checkbox("gimbal rings", &st.gimbal_rings);
   }
@@ -122,8 +122,8 @@ void gimbal_section(AppState& st) {
   int n = 0;
   for (float v : st.condition_history) values[n++] = v;
   char overlay[64];
-  if (std::isfinite(g.condition)) std::snprintf(overlay, sizeof overlay, "cond E = %.3g", g.condition);
-  else std::snprintf(overlay, sizeof overlay, "cond E = ∞ (singular)");
+  if (std::isfinite(g.condition)) ui::format(overlay, sizeof overlay, "cond E = %.3g", g.condition);
+  else ui::format(overlay, sizeof overlay, "cond E = ∞ (singular)");
   ImGui::PushStyleColor(ImGuiCol_PlotLines, g.locked ? ui::kAlarm : ui::kAccent);
   ImGui::PlotLines("##cond", values, n, 0, overlay, 0.0f, 8.0f,
                    ImVec2(ImGui::GetContentRegionAvail().x, ImGui::GetFontSize() * 4.0f));
@@ -137,7 +137,7 @@ void gimbal_section(AppState& st) {
       peak = v > peak ? v : peak;
     }
     char o2[64];
-    std::snprintf(o2, sizeof o2, "angles' speed ÷ airplane's: peak %.0f×", peak);
+    ui::format(o2, sizeof o2, "angles' speed ÷ airplane's: peak %.0f×", peak);
     ImGui::PlotLines("##gain", values, n, 0, o2, 0.0f, peak * 1.1f,
                      ImVec2(ImGui::GetContentRegionAvail().x, ImGui::GetFontSize() * 3.0f));
   }

@@ -36,8 +36,8 @@ void edit_matrix(AppState& st) {
   }
   ImGui::PopFont();
   const double err = rep.orthonormality_error();
-  ImGui::Text("‖RᵀR − I‖ = %.2e    det R = %.6f", err, orient::determinant(m));
-  if (err > 1e-6) ImGui::TextColored(ui::kAlarm, "not a rotation any more: the airplane is sheared");
+  ui::text("‖RᵀR − I‖ = %.2e    det R = %.6f", err, orient::determinant(m));
+  if (err > 1e-6) ui::text_colored(ui::kAlarm, "not a rotation any more: the airplane is sheared");
   ImGui::Checkbox("re-orthonormalize after every step", &rep.reorthonormalize);
   ImGui::SameLine();
   if (ImGui::SmallButton("now##ortho")) {
@@ -64,9 +64,9 @@ void edit_quaternion(AppState& st) {
   }
   ImGui::PopFont();
   const double n = rep.quat_norm();
-  ImGui::Text("‖q‖ = %.15f", n);
-  if (std::abs(n - 1.0) > 1e-3) ImGui::TextColored(ui::kAlarm, "not a unit quaternion: the formula distorts the airplane");
-  if (q.w < 0.0) ImGui::TextColored(ui::kMuted, "w < 0: −q is the same rotation (slide \"Quaternion Negation\")");
+  ui::text("‖q‖ = %.15f", n);
+  if (std::abs(n - 1.0) > 1e-3) ui::text_colored(ui::kAlarm, "not a unit quaternion: the formula distorts the airplane");
+  if (q.w < 0.0) ui::text_colored(ui::kMuted, "w < 0: −q is the same rotation (slide \"Quaternion Negation\")");
   ImGui::Checkbox("normalize after every step", &rep.normalize_quat);
   ImGui::SameLine();
   if (ImGui::SmallButton("now##norm") && n > 0.0) q = orient::normalized(q);
@@ -81,7 +81,9 @@ void edit_axis_angle(AppState& st) {
   ImGui::PushFont(st.fonts.numbers);
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.75f);
   const double lo = -1.0, hi = 1.0;
-  if (ImGui::DragScalarN("r", ImGuiDataType_Double, &a.axis.x, 3, 0.005f, &lo, &hi, "%+.4f")) {
+  glm::dvec3 r(ui::shown(a.axis.x, "%+.4f"), ui::shown(a.axis.y, "%+.4f"), ui::shown(a.axis.z, "%+.4f"));
+  if (ImGui::DragScalarN("r", ImGuiDataType_Double, &r.x, 3, 0.005f, &lo, &hi, "%+.4f")) {
+    a.axis = r;
     const double len = glm::length(a.axis);
     a.axis = len > 1e-9 ? a.axis / len : glm::dvec3(1.0, 0.0, 0.0);
   }
@@ -98,8 +100,8 @@ void edit_euler(AppState& st) {
   char f[160];
   const char a0 = orient::axis_name(seq.axes[0], seq.intrinsic), a1 = orient::axis_name(seq.axes[1], seq.intrinsic),
              a2 = orient::axis_name(seq.axes[2], seq.intrinsic);
-  if (seq.intrinsic) std::snprintf(f, sizeof f, "R = R%c(a₁)·R%c(a₂)·R%c(a₃)", a0, a1, a2);
-  else std::snprintf(f, sizeof f, "R = R%c(a₃)·R%c(a₂)·R%c(a₁)", a2, a1, a0);
+  if (seq.intrinsic) ui::format(f, sizeof f, "R = R%c(a₁)·R%c(a₂)·R%c(a₃)", a0, a1, a2);
+  else ui::format(f, sizeof f, "R = R%c(a₃)·R%c(a₂)·R%c(a₁)", a2, a1, a0);
   ui::formula(st.fonts.numbers, f);
   ui::formula(st.fonts.numbers, "ω = E(a)·ȧ   ⇒   ȧ = E(a)⁻¹·ω");
   sequence_selector(st);
@@ -111,7 +113,7 @@ void edit_euler(AppState& st) {
   ImGui::PushFont(st.fonts.numbers);
   for (int i = 0; i < 3; ++i) {
     char label[32];
-    std::snprintf(label, sizeof label, "%s about %c", names[i], axes[i]);
+    ui::format(label, sizeof label, "%s about %c", names[i], axes[i]);
     const bool lit = (i == 0 && demo_first) || (i == 2 && demo_third);
     if (lit) ImGui::PushStyleColor(ImGuiCol_FrameBg, ImVec4(1.0f, 0.85f, 0.45f, 1.0f));
     ImGui::PushStyleColor(ImGuiCol_SliderGrab, ui::kAxis[static_cast<int>(seq.axes[static_cast<std::size_t>(i)])]);
@@ -122,8 +124,8 @@ void edit_euler(AppState& st) {
   ImGui::PopFont();
   const EulerStepInfo& step = rep.last_euler_step();
   if (step.substeps > 0) {
-    if (step.jumped) ImGui::TextColored(ui::kAlarm, "last step: E singular, the angles JUMPED");
-    else ImGui::Text("last step: the angles moved %.1f× the airplane's turn", step.rate_gain);
+    if (step.jumped) ui::text_colored(ui::kAlarm, "last step: E singular, the angles JUMPED");
+    else ui::text("last step: the angles moved %.1f× the airplane's turn", step.rate_gain);
   }
 }
 
@@ -135,7 +137,7 @@ void rep_selector(AppState& st) {
   int k = 0;
   for (Rep r : kAllReps) {
     char label[64];
-    std::snprintf(label, sizeof label, "%d  %s", k + 1,
+    ui::format(label, sizeof label, "%d  %s", k + 1,
                   r == Rep::Matrix ? "matrix" : r == Rep::Euler ? "Euler angles" : r == Rep::AxisAngle ? "axis-angle" : "quaternion");
     const bool selected = st.rep.rep() == r;
     if (selected) {

@@ -1,5 +1,11 @@
 #include "app/panel_widgets.hpp"
 
+#include <cstdio>
+#include <cstdint>
+#include <algorithm>
+#include <cstring>
+#include <vector>
+
 namespace app::ui {
 
 void heading(const char* text) {
@@ -24,14 +30,192 @@ void formula(ImFont* mono, const char* text) {
 
 bool slider_deg(const char* label, double& radians, double min_deg, double max_deg) {
   constexpr double kDeg = 3.14159265358979323846 / 180.0;
-  double deg = radians / kDeg;
+  double deg = shown(radians / kDeg, "%.1f°");
   if (!ImGui::SliderScalar(label, ImGuiDataType_Double, &deg, &min_deg, &max_deg, "%.1f°")) return false;
   radians = deg * kDeg;
   return true;
 }
 
 bool drag_double(const char* label, double& v, float speed, double min, double max, const char* fmt) {
-  return ImGui::DragScalar(label, ImGuiDataType_Double, &v, speed, &min, &max, fmt);
+  double copy = shown(v, fmt);  // the stored value itself is only written by an edit
+  if (!ImGui::DragScalar(label, ImGuiDataType_Double, &copy, speed, &min, &max, fmt)) return false;
+  v = copy;
+  return true;
+}
+
+bool drag_float3(const char* label, float v[3], float speed, float min, float max, const char* fmt) {
+  float copy[3];
+  for (int i = 0; i < 3; ++i) copy[i] = static_cast<float>(shown(v[i], fmt));
+  if (!ImGui::DragFloat3(label, copy, speed, min, max, fmt)) return false;
+  for (int i = 0; i < 3; ++i) v[i] = copy[i];
+  return true;
+}
+
+namespace {
+
+// snprintf of one conversion into a std::string, whatever its length.
+template <class T>
+std::string one(const std::string& spec, T value) {
+  char small[128];
+  const int n = std::snprintf(small, sizeof small, spec.c_str(), value);
+  if (n < 0) return {};
+  if (static_cast<std::size_t>(n) < sizeof small) return std::string(small, static_cast<std::size_t>(n));
+  std::vector<char> big(static_cast<std::size_t>(n) + 1);
+  std::snprintf(big.data(), big.size(), spec.c_str(), value);
+  return std::string(big.data(), static_cast<std::size_t>(n));
+}
+
+// "-0.000", "  -0", "-0.0e+00" (then whatever follows): a minus sign, then a number whose
+// mantissa has no non-zero digit.
+bool negative_zero(const std::string& s) {
+  std::size_t i = s.find_first_not_of(' ');
+  if (i == std::string::npos || s[i] != '-') return false;
+  bool digits = false;
+  for (++i; i < s.size() && ((s[i] >= '0' && s[i] <= '9') || s[i] == '.'); ++i) {
+    if (s[i] >= '1' && s[i] <= '9') return false;
+    digits = digits || s[i] == '0';
+  }
+  return digits;  // "-inf", "-nan": no digits
+}
+
+}  // namespace
+
+int vformat(char* out, std::size_t size, const char* fmt, va_list ap) {
+  // Each conversion is formatted on its own (so a float's text can be checked and redone), in
+  // the order and with the types printf would read them.
+  std::string r;
+  for (const char* p = fmt; *p != '\0';) {
+    if (*p != '%') {
+      r += *p++;
+      continue;
+    }
+    if (p[1] == '%') {
+      r += '%';
+      p += 2;
+      continue;
+    }
+    std::string spec = "%";
+    ++p;
+    while (*p != '\0' && std::strchr("-+ #0", *p) != nullptr) spec += *p++;
+    auto number = [&] {  // width or precision: digits, or * from the arguments
+      if (*p == '*') {
+        spec += std::to_string(va_arg(ap, int));
+        ++p;
+      }
+      while (*p >= '0' && *p <= '9') spec += *p++;
+    };
+    number();
+    if (*p == '.') {
+      spec += *p++;
+      number();
+    }
+    std::string length;
+    while (*p != '\0' && std::strchr("hljztL", *p) != nullptr) length += *p++;
+    const char conv = *p;
+    if (conv == '\0') break;
+    ++p;
+    spec += length;
+    spec += conv;
+    switch (conv) {
+      case 'd': case 'i':
+        if (length == "l") r += one(spec, va_arg(ap, long));
+        else if (length == "ll") r += one(spec, va_arg(ap, long long));
+        else if (length == "z") r += one(spec, va_arg(ap, std::size_t));
+        else if (length == "j") r += one(spec, va_arg(ap, std::intmax_t));
+        else if (length == "t") r += one(spec, va_arg(ap, std::ptrdiff_t));
+        else r += one(spec, va_arg(ap, int));
+        break;
+      case 'u': case 'o': case 'x': case 'X':
+        if (length == "l") r += one(spec, va_arg(ap, unsigned long));
+        else if (length == "ll") r += one(spec, va_arg(ap, unsigned long long));
+        else if (length == "z") r += one(spec, va_arg(ap, std::size_t));
+        else if (length == "j") r += one(spec, va_arg(ap, std::uintmax_t));
+        else if (length == "t") r += one(spec, va_arg(ap, std::ptrdiff_t));
+        else r += one(spec, va_arg(ap, unsigned));
+        break;
+      case 'c': r += one(spec, va_arg(ap, int)); break;
+      case 's': r += one(spec, va_arg(ap, const char*)); break;
+      case 'p': r += one(spec, va_arg(ap, void*)); break;
+      case 'f': case 'F': case 'e': case 'E': case 'g': case 'G': case 'a': case 'A': {
+        if (length == "L") {
+          r += one(spec, va_arg(ap, long double));
+          break;
+        }
+        const double v = va_arg(ap, double);
+        std::string t = one(spec, v);
+        if (negative_zero(t)) t = one(spec, 0.0);
+        r += t;
+        break;
+      }
+      default: r += spec; break;  // not a conversion printf knows: shown as written
+    }
+  }
+  if (size > 0) {
+    const std::size_t n = std::min(r.size(), size - 1);
+    std::memcpy(out, r.data(), n);
+    out[n] = '\0';
+  }
+  return static_cast<int>(r.size());
+}
+
+double shown(double v, const char* fmt) {
+  if (!(v < 0.0) || v < -1.0) return v;  // only a small negative can print as −0
+  char raw[64];
+  std::snprintf(raw, sizeof raw, fmt, v);
+  return negative_zero(raw + std::strcspn(raw, "-0123456789")) ? 0.0 : v;
+}
+
+int format(char* out, std::size_t size, const char* fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  const int n = vformat(out, size, fmt, ap);
+  va_end(ap);
+  return n;
+}
+
+namespace {
+std::string vstr(const char* fmt, va_list ap) {
+  va_list again;
+  va_copy(again, ap);
+  char small[256];
+  const int n = vformat(small, sizeof small, fmt, ap);
+  std::string s;
+  if (n >= 0 && static_cast<std::size_t>(n) < sizeof small) {
+    s.assign(small, static_cast<std::size_t>(n));
+  } else if (n >= 0) {
+    std::vector<char> big(static_cast<std::size_t>(n) + 1);
+    vformat(big.data(), big.size(), fmt, again);
+    s.assign(big.data(), static_cast<std::size_t>(n));
+  }
+  va_end(again);
+  return s;
+}
+}  // namespace
+
+std::string str(const char* fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  std::string s = vstr(fmt, ap);
+  va_end(ap);
+  return s;
+}
+
+void text(const char* fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  const std::string s = vstr(fmt, ap);
+  va_end(ap);
+  ImGui::TextUnformatted(s.c_str(), s.c_str() + s.size());
+}
+
+void text_colored(const ImVec4& color, const char* fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  const std::string s = vstr(fmt, ap);
+  va_end(ap);
+  ImGui::PushStyleColor(ImGuiCol_Text, color);
+  ImGui::TextUnformatted(s.c_str(), s.c_str() + s.size());
+  ImGui::PopStyleColor();
 }
 
 }  // namespace app::ui

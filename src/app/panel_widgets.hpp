@@ -1,5 +1,9 @@
 #pragma once
 // Small ImGui helpers shared by the panels: headings, explainer text, formulas, degree sliders.
+#include <cstdarg>
+#include <cstddef>
+#include <string>
+
 #include <imgui.h>
 
 namespace app::ui {
@@ -16,5 +20,21 @@ void formula(ImFont* mono, const char* text);  // a formula line in the accent c
 // A slider in degrees for an angle stored in radians; returns true when edited.
 bool slider_deg(const char* label, double& radians, double min_deg, double max_deg);
 bool drag_double(const char* label, double& v, float speed, double min, double max, const char* fmt);
+
+// The panel's number formatting: printf, except that a floating-point value that rounds to zero
+// prints without a minus sign — "0.000" (or "+0.000" under the + flag), never "-0.000", which
+// would read as a real sign on a projector (a −1e-17 from a rotation that is exactly 0 on paper).
+// Every number the panel and the tile captions show goes through these.
+#define ORIENTLAB_PRINTF(f, a) __attribute__((format(printf, f, a)))
+int vformat(char* out, std::size_t size, const char* fmt, va_list ap);
+int format(char* out, std::size_t size, const char* fmt, ...) ORIENTLAB_PRINTF(3, 4);
+std::string str(const char* fmt, ...) ORIENTLAB_PRINTF(1, 2);
+void text(const char* fmt, ...) ORIENTLAB_PRINTF(1, 2);                            // ImGui::Text
+void text_colored(const ImVec4& color, const char* fmt, ...) ORIENTLAB_PRINTF(2, 3);  // ImGui::TextColored
+// For ImGui's own widgets (sliders, drags), which format their value themselves: v, or +0 when
+// `fmt` (the widget's format, one floating-point conversion) would print v as a negative zero.
+// Show a copy and write it back only when the widget reports an edit.
+double shown(double v, const char* fmt);
+bool drag_float3(const char* label, float v[3], float speed, float min, float max, const char* fmt);  // ImGui::DragFloat3
 
 }  // namespace app::ui

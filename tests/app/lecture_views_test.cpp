@@ -492,6 +492,50 @@ TEST(RotationBetweenView, ProjectionIsTheRenderersAndOnSphereInvertsIt) {
 }
 
 // Drag near v's tip: v follows the cursor, w stays; the figures (r, θ) and the app's orientation follow.
+TEST(RotationBetweenView, TheSlidesDefaultsKeepVWRAndThetaInSight) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  go_to_slide(st, 6);  // "Axis-angle: the rotation taking v to w"
+  ASSERT_STREQ(host(st).current()->id(), "v-to-w");
+  gui.frame(st);
+  gui.frame(st);
+  const auto& view = static_cast<const RotationBetweenView&>(*host(st).current());
+  const glm::dvec3 v = view.m.v, w = view.m.w;
+  const orient::AxisAngle<double> aa = view.m.rotation();
+  const glm::dvec3 r(aa.axis);
+  const ViewProjection vp = view.projection(st);
+  const glm::dvec3 eye = vp.eye(), e = glm::normalize(eye);
+  EXPECT_LT(orient::angle_between(st.rep.rotation(), orient::quat_from_axis_angle(aa)), 1e-9) << "the airplane is turned by (r, θ)";
+  const double theta = aa.angle / kDeg;
+  EXPECT_GT(theta, 60.0);
+  EXPECT_LT(theta, 150.0);
+  const glm::dmat3 body = glm::dmat3(orient::matrix_from_quat(st.rep.rotation()));
+  for (const auto& [name, u] : {std::pair{"v", v}, std::pair{"w", w}}) {
+    EXPECT_GT(glm::dot(u, e), 0.2) << name << " leans towards the viewer, not behind the airplane";
+    // The part of the arrow outside the airplane's bounding sphere is seen: the eye's ray to each of
+    // its points passes outside the unit sphere.
+    for (double s = 1.0; s <= VToW::kTip; s += 0.05)
+      for (double k = 0.0; k < 1.0; k += 0.01) {
+        const glm::dvec3 p = eye + k * (s * u - eye);
+        ASSERT_GT(glm::length(p), 1.0 - 1e-9) << name << " at " << s << " is hidden by the airplane";
+      }
+    // Nor does it lie along one of the airplane's axes, where the fuselage, wings or fin would cover
+    // its shaft (the old default w ran along the nose).
+    for (int c = 0; c < 3; ++c) EXPECT_LT(std::abs(glm::dot(u, body[c])), std::cos(25 * kDeg)) << name << " along body axis " << c;
+  }
+  const double width = vp.width, height = vp.height;
+  EXPECT_GT(glm::length(vp.project(VToW::kTip * v) - vp.project(VToW::kTip * w)), 0.25 * width) << "the tips far apart";
+  EXPECT_GT(glm::length(vp.project(VToW::kTip * r) - vp.project(-VToW::kTip * r)), 0.3 * height) << "r is long on screen";
+  EXPECT_LT(std::abs(glm::dot(r, e)), 0.9) << "r not pointing at the viewer";
+  EXPECT_GT(std::abs(glm::dot(r, e)), 0.3) << "so the arc from v to w is not seen edge-on";
+  for (const glm::dvec3& u : {v, w})
+    for (int i = 0; i < 2; ++i) {
+      const glm::dvec2 px = vp.project(VToW::kTip * u);
+      EXPECT_GT(px[i], 0.08 * (i == 0 ? width : height));
+      EXPECT_LT(px[i], 0.92 * (i == 0 ? width : height)) << "inside the view";
+    }
+}
+
 TEST(RotationBetweenView, DragNearATipMovesThatVectorAndTheNumbersFollow) {
   HeadlessImGui gui;
   AppState st = make_state();
@@ -515,7 +559,7 @@ TEST(RotationBetweenView, DragNearATipMovesThatVectorAndTheNumbersFollow) {
     view.update(st);
   };
   const glm::dvec2 v_tip = vp.project(VToW::kTip * v0);
-  const glm::dvec2 target = v_tip + glm::dvec2(-60, 80);
+  const glm::dvec2 target = v_tip + glm::dvec2(60, 80);
   st.last_cursor = v_tip + glm::dvec2(4, -3);
   st.arcball.begin(st.last_cursor);
   view.update(st);
@@ -548,8 +592,8 @@ TEST(RotationBetweenView, DragNearATipMovesThatVectorAndTheNumbersFollow) {
 
   // Now from w's tip: w follows, v stays.
   const glm::dvec2 w_tip = vp.project(VToW::kTip * w0);
-  drag(w_tip, w_tip + glm::dvec2(90, 30));
-  EXPECT_LT(glm::length(vp.project(VToW::kTip * view.m.w) - (w_tip + glm::dvec2(90, 30))), 1e-6);
+  drag(w_tip, w_tip + glm::dvec2(-90, 30));
+  EXPECT_LT(glm::length(vp.project(VToW::kTip * view.m.w) - (w_tip + glm::dvec2(-90, 30))), 1e-6);
   EXPECT_LT(glm::length(view.m.v - v), 1e-15);
   // The toggle: "drag moves v" moves v even from w's tip.
   view.drag_target = DragTarget::V;

@@ -108,7 +108,7 @@ def test_vtow(binary, workdir):
     check(abs(sum(a * b for a, b in zip(s["v"], s["w"]))) < 0.9, "v and w start apart")
     for name, other in (("v", "w"), ("w", "v")):
         x, y = (round(c) for c in s[name + "_tip_px"])
-        dx, dy = (-70, 60) if name == "v" else (80, 40)
+        dx, dy = (70, 60) if name == "v" else (-80, 40)  # towards the middle: the tips start near the rim
         d = run_window(binary, workdir, ["--view", "v-to-w"], [lambda: drag(x + 3, y - 2, dx, dy=dy)])["view_state"]
         moved = sum((a - b) ** 2 for a, b in zip(d[name], s[name])) ** 0.5
         check(moved > 0.1, f"a drag from {name}'s tip moves {name} (by {moved:.3f})")

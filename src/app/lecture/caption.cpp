@@ -12,6 +12,7 @@
 
 #include "app/app.hpp"
 #include "app/lecture/host.hpp"
+#include "app/panel_widgets.hpp"
 
 namespace app::lecture {
 namespace {
@@ -50,7 +51,7 @@ Band band(const AppState& st) {
   const float fs = text->FontSize;
   const Slide& s = slides()[static_cast<std::size_t>(h->lecture.slide)];
   char head[240];
-  std::snprintf(head, sizeof head, "%d/%d  %s", h->lecture.slide + 1, static_cast<int>(slides().size()), s.caption1);
+  ui::format(head, sizeof head, "%d/%d  %s", h->lecture.slide + 1, static_cast<int>(slides().size()), s.caption1);
   const float hs = caption->FontSize * 0.8f;
   b.wrap = std::max(vw - fs * 2.0f, fs * 4.0f);  // inside the margins and the boxes' padding
   b.head = line(head, caption, hs, hs * 0.3f, b.wrap);

@@ -98,7 +98,7 @@ void ComparisonView::panel(AppState& st) {
               "Each bar is scaled to its row's largest value — shorter is better. ops = multiplications + "
               "additions; dev. = max |speed/mean − 1|; error = angle from the exact spin.");
   if (!result_) {
-    ImGui::TextColored(ui::kWarn, "measuring on this machine…");
+    ui::text_colored(ui::kWarn, "measuring on this machine…");
     return;
   }
   const measure::Comparison& c = *result_;
@@ -120,7 +120,7 @@ void ComparisonView::panel(AppState& st) {
         ImGui::TableNextColumn();
         const auto v = r.value(c.reps[static_cast<std::size_t>(i)]);
         if (!v || (!timed_ && std::strstr(r.name, " ns") != nullptr)) {
-          ImGui::TextColored(ui::kMuted, "—");
+          ui::text_colored(ui::kMuted, "—");
           continue;
         }
         // The bar behind the number: this criterion's value relative to its worst.
@@ -130,15 +130,15 @@ void ComparisonView::panel(AppState& st) {
         const glm::vec4 col = kRepColor[i % 4];
         ImGui::GetWindowDrawList()->AddRectFilled(p, ImVec2(p.x + w * frac, p.y + h),
                                                   ImGui::ColorConvertFloat4ToU32(ImVec4(col.r, col.g, col.b, 0.30f)));
-        ImGui::Text(r.format, *v);
+        ui::text(r.format, *v);
       }
     }
     ImGui::EndTable();
   }
   char timing[64];
-  std::snprintf(timing, sizeof timing, "Timing loops: %.2f s.", c.setup.timing_seconds);
+  ui::format(timing, sizeof timing, "Timing loops: %.2f s.", c.setup.timing_seconds);
   char buf[320];
-  std::snprintf(buf, sizeof buf,
+  ui::format(buf, sizeof buf,
                 "Interpolation: %.0f° between the keys, %d samples (quaternion: SLERP). Integration: ω = (%.1f, %.1f, %.1f) "
                 "rad/s, %d steps of %.2f s, not renormalized. %s",
                 c.setup.interpolate_angle * kRadToDeg, c.setup.speed_samples, c.setup.omega[0], c.setup.omega[1],
@@ -157,12 +157,12 @@ std::vector<Tile> ComparisonView::tiles(const AppState& st, int width, int heigh
   const orient::AxisAngle<double> a = orient::axis_angle_from_quat(q);
   const char* names[4] = {"matrix: 9 numbers", "Euler ZYX: 3 numbers", "axis-angle: 3 + 1 numbers", "quaternion: 4 numbers"};
   char notes[4][160];
-  std::snprintf(notes[0], sizeof notes[0], "u (%+.2f %+.2f %+.2f)  v (%+.2f %+.2f %+.2f)  w …", m[0][0], m[0][1], m[0][2],
+  ui::format(notes[0], sizeof notes[0], "u (%+.2f %+.2f %+.2f)  v (%+.2f %+.2f %+.2f)  w …", m[0][0], m[0][1], m[0][2],
                 m[1][0], m[1][1], m[1][2]);
-  std::snprintf(notes[1], sizeof notes[1], "(%.1f°, %.1f°, %.1f°)", e.angles[0] * kRadToDeg, e.angles[1] * kRadToDeg,
+  ui::format(notes[1], sizeof notes[1], "(%.1f°, %.1f°, %.1f°)", e.angles[0] * kRadToDeg, e.angles[1] * kRadToDeg,
                 e.angles[2] * kRadToDeg);
-  std::snprintf(notes[2], sizeof notes[2], "r (%+.2f %+.2f %+.2f)  θ %.1f°", a.axis.x, a.axis.y, a.axis.z, a.angle * kRadToDeg);
-  std::snprintf(notes[3], sizeof notes[3], "(%+.3f, %+.3f, %+.3f, %+.3f)", q.w, q.x, q.y, q.z);
+  ui::format(notes[2], sizeof notes[2], "r (%+.2f %+.2f %+.2f)  θ %.1f°", a.axis.x, a.axis.y, a.axis.z, a.angle * kRadToDeg);
+  ui::format(notes[3], sizeof notes[3], "(%+.3f, %+.3f, %+.3f, %+.3f)", q.w, q.x, q.y, q.z);
   const orient::Mat3<double> bodies[4] = {m, orient::matrix_from_euler(e), orient::matrix_from_axis_angle(a), m};
   std::vector<Tile> out(4);
   for (int i = 0; i < 4; ++i) {

@@ -116,15 +116,15 @@ void draw_panel(AppState& st) {
   const auto& ss = slides();
   char label[160];
   if (h.lecture.on)
-    std::snprintf(label, sizeof label, "%d/%d %s", h.lecture.slide + 1, static_cast<int>(ss.size()),
+    ui::format(label, sizeof label, "%d/%d %s", h.lecture.slide + 1, static_cast<int>(ss.size()),
                   ss[static_cast<std::size_t>(h.lecture.slide)].title);
   else
-    std::snprintf(label, sizeof label, "Lecture… (PgDn)");
+    ui::format(label, sizeof label, "Lecture… (PgDn)");
   ImGui::SetNextItemWidth(half);
   if (ImGui::BeginCombo("##slide", label, ImGuiComboFlags_HeightLargest)) {
     for (int i = 0; i < static_cast<int>(ss.size()); ++i) {
       char item[160];
-      std::snprintf(item, sizeof item, "%2d  %s", i + 1, ss[static_cast<std::size_t>(i)].title);
+      ui::format(item, sizeof item, "%2d  %s", i + 1, ss[static_cast<std::size_t>(i)].title);
       if (ImGui::Selectable(item, h.lecture.on && i == h.lecture.slide)) go_to_slide(st, i);
     }
     if (h.lecture.on && ImGui::Selectable("leave lecture mode  (Esc)")) stop_lecture(st);

@@ -113,7 +113,7 @@ void IntegrationView::panel(AppState& st) {
   float sps = static_cast<float>(steps_per_second);
   if (ImGui::SliderFloat("##sps", &sps, 5.0f, 400.0f, "%.0f steps/s", ImGuiSliderFlags_Logarithmic)) steps_per_second = sps;
   const glm::dvec3 wn = race.omega_now();
-  ImGui::Text("t = %.2f s   %ld steps   ω(t) = (%.2f, %.2f, %.2f)", race.time(), race.steps(), wn.x, wn.y, wn.z);
+  ui::text("t = %.2f s   %ld steps   ω(t) = (%.2f, %.2f, %.2f)", race.time(), race.steps(), wn.x, wn.y, wn.z);
 
   // Drift off the rotations (log scale) and the angle error against the exact rotation.
   std::vector<PlotSeries> drift(2), error(3);
@@ -146,11 +146,11 @@ void IntegrationView::panel(AppState& st) {
   multi_plot("error", error, pe);
   const IntegrationSample& s = race.last();
   char buf[200];
-  std::snprintf(buf, sizeof buf, "Euler %s: middle angle %.1f° from the lock now, closest %.2f°, worst error %.1f°",
+  ui::format(buf, sizeof buf, "Euler %s: middle angle %.1f° from the lock now, closest %.2f°, worst error %.1f°",
                 orient::to_string(race.seq).c_str(), s.euler_lock_distance, race.closest_lock_deg(),
                 race.max_euler_error_deg());
   ui::explain(buf);
-  if (race.euler_blew_up()) ImGui::TextColored(ui::kAlarm, "Euler integrator blew up at t = %.2f s (E singular)", race.euler_blow_up_time());
+  if (race.euler_blew_up()) ui::text_colored(ui::kAlarm, "Euler integrator blew up at t = %.2f s (E singular)", race.euler_blow_up_time());
 }
 
 // ω₀, the wobble of its rate and the precession of its axis: ω(t) = Ω + exp(tΩ)(|ω₀| + A sin 2πt/T) u.
@@ -158,13 +158,13 @@ void IntegrationView::omega_controls(AppState& st) {
   const float full = ImGui::GetContentRegionAvail().x;
   float w[3] = {static_cast<float>(race.omega.x), static_cast<float>(race.omega.y), static_cast<float>(race.omega.z)};
   ImGui::SetNextItemWidth(full * 0.7f);
-  if (ImGui::DragFloat3("ω₀ rad/s", w, 0.01f, -5.0f, 5.0f, "%.2f")) race.omega = glm::dvec3(w[0], w[1], w[2]);
+  if (ui::drag_float3("ω₀ rad/s", w, 0.01f, -5.0f, 5.0f, "%.2f")) race.omega = glm::dvec3(w[0], w[1], w[2]);
   // The time-varying part folds away for a constant ω (the panel then fits a 720-pixel screen);
   // it opens by itself whenever a preset makes ω vary.
   if (open_varying_ >= 0) ImGui::SetNextItemOpen(open_varying_ == 1, ImGuiCond_Always);
   open_varying_ = -1;
   if (!ImGui::TreeNode("varying ω(t): wobble ± A, precession Ω")) {
-    if (race.time_varying()) ImGui::TextColored(ui::kWarn, "ω varies: A = %.2f, |Ω| = %.2f", race.wobble, glm::length(race.precession));
+    if (race.time_varying()) ui::text_colored(ui::kWarn, "ω varies: A = %.2f, |Ω| = %.2f", race.wobble, glm::length(race.precession));
     ui::formula(st.fonts.numbers, race.time_varying() ? "exact: exp(tΩ)·exp(φ(t) u)" : "ω = ω₀ constant: exact = exp(ω t)");
     return;
   }
@@ -177,7 +177,7 @@ void IntegrationView::omega_controls(AppState& st) {
   float p[3] = {static_cast<float>(race.precession.x), static_cast<float>(race.precession.y),
                 static_cast<float>(race.precession.z)};
   ImGui::SetNextItemWidth(full * 0.7f);
-  if (ImGui::DragFloat3("Ω precession", p, 0.01f, -3.0f, 3.0f, "%.2f")) race.precession = glm::dvec3(p[0], p[1], p[2]);
+  if (ui::drag_float3("Ω precession", p, 0.01f, -3.0f, 3.0f, "%.2f")) race.precession = glm::dvec3(p[0], p[1], p[2]);
   if (race.time_varying()) {
     ui::formula(st.fonts.numbers, "ω(t) = Ω + exp(tΩ)(|ω₀| + A sin 2πt/T) u");
     ui::explain("u = ω₀/|ω₀|. Exact: exp(tΩ)·exp(φ(t) u), φ = |ω₀|t + (AT/2π)(1 − cos 2πt/T).");
@@ -213,13 +213,13 @@ std::vector<Tile> IntegrationView::tiles(const AppState& st, int width, int heig
                            "Euler angles  a ← a + hE⁻¹ω"};
   char notes[4][128];
   const glm::dvec3 wn = race.omega_now();
-  std::snprintf(notes[0], sizeof notes[0], "t = %.2f s   ω (purple) = (%+.1f, %+.1f, %+.1f)", race.time(), wn.x, wn.y,
+  ui::format(notes[0], sizeof notes[0], "t = %.2f s   ω (purple) = (%+.1f, %+.1f, %+.1f)", race.time(), wn.x, wn.y,
                 wn.z);
-  std::snprintf(notes[1], sizeof notes[1], "‖RᵀR − I‖ %.2e   error %.2f°%s", s.matrix_drift, s.matrix_error,
+  ui::format(notes[1], sizeof notes[1], "‖RᵀR − I‖ %.2e   error %.2f°%s", s.matrix_drift, s.matrix_error,
                 race.reorthonormalize ? "   (re-orthonormalized)" : "");
-  std::snprintf(notes[2], sizeof notes[2], "| ‖q‖ − 1 | %.2e   error %.2f°%s", s.quat_drift, s.quat_error,
+  ui::format(notes[2], sizeof notes[2], "| ‖q‖ − 1 | %.2e   error %.2f°%s", s.quat_drift, s.quat_error,
                 race.normalize ? "   (normalized)" : "");
-  std::snprintf(notes[3], sizeof notes[3], "error %.2f°   %.1f° from gimbal lock%s", s.euler_error,
+  ui::format(notes[3], sizeof notes[3], "error %.2f°   %.1f° from gimbal lock%s", s.euler_error,
                 s.euler_lock_distance, race.euler_blew_up() ? "   BLEW UP" : "");
   for (int i = 0; i < 4; ++i) {
     Tile& t = out[static_cast<std::size_t>(i)];

@@ -150,8 +150,8 @@ void InterpolationView::panel(AppState& st) {
   ImGui::Checkbox("shortest arc  (N)", &keys.shortest);
   ImGui::SameLine();
   char buf[160];
-  std::snprintf(buf, sizeof buf, "arc %.0f°%s", arc_angle(keys) * 180.0 / 3.14159265358979, keys.shortest ? "" : ": −q_B, the long way");
-  ImGui::TextColored(keys.shortest ? ui::kMuted : ui::kWarn, "%s", buf);
+  ui::format(buf, sizeof buf, "arc %.0f°%s", arc_angle(keys) * 180.0 / 3.14159265358979, keys.shortest ? "" : ": −q_B, the long way");
+  ui::text_colored(keys.shortest ? ui::kMuted : ui::kWarn, "%s", buf);
   if (ImGui::IsItemHovered() || !keys.shortest)
     ui::explain("q and −q are the same rotation. Using −q_B turns by 360° − θ the other way round "
                 "(slide \"Quaternion Negation\"): SLERP and NLERP take the long way.");
@@ -178,7 +178,7 @@ void InterpolationView::panel(AppState& st) {
   multi_plot("speed", series, po);
   // A clipped curve's flat top would read as "constant speed": say that it leaves the plot.
   const double matrix_peak = cs[static_cast<std::size_t>(Method::MatrixLerp)].max;
-  if (matrix_peak > top) ImGui::TextColored(ui::kWarn, "matrix lerp leaves the plot: peak %.0f°", matrix_peak);
+  if (matrix_peak > top) ui::text_colored(ui::kWarn, "matrix lerp leaves the plot: peak %.0f°", matrix_peak);
   if (ImGui::BeginTable("ratios", 3, ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_BordersInnerH)) {
     ImGui::TableSetupColumn("method");
     ImGui::TableSetupColumn("speed min…max");
@@ -189,17 +189,17 @@ void InterpolationView::panel(AppState& st) {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
       const glm::vec4 col = kMethodColor[static_cast<int>(m)];
-      ImGui::TextColored(ImVec4(col.r, col.g, col.b, 1), "%s", method_name(m));
+      ui::text_colored(ImVec4(col.r, col.g, col.b, 1), "%s", method_name(m));
       ImGui::TableNextColumn();
-      ImGui::Text("%.0f … %.0f °", c.min, c.max);
+      ui::text("%.0f … %.0f °", c.min, c.max);
       ImGui::TableNextColumn();
-      if (std::isfinite(c.ratio)) ImGui::Text("%.3f", c.ratio);
+      if (std::isfinite(c.ratio)) ui::text("%.3f", c.ratio);
       else ImGui::TextUnformatted("∞");
     }
     ImGui::EndTable();
   }
   const std::string seq = orient::to_string(keys.seq);
-  std::snprintf(buf, sizeof buf, "Euler lerp in %s (the sequence selected under Explore). Matrix lerp's speed is that of "
+  ui::format(buf, sizeof buf, "Euler lerp in %s (the sequence selected under Explore). Matrix lerp's speed is that of "
                 "its nearest rotation.", seq.c_str());
   ui::explain(buf);
 }
@@ -231,12 +231,12 @@ std::vector<Tile> InterpolationView::tiles(const AppState& st, int width, int he
     char buf[128];
     if (m == Method::MatrixLerp) {
       const Squash s = squash_at(m, keys, t);
-      std::snprintf(buf, sizeof buf, "det %.2f   ‖MᵀM − I‖ %.2f%s", s.det, s.orthonormality_error,
+      ui::format(buf, sizeof buf, "det %.2f   ‖MᵀM − I‖ %.2f%s", s.det, s.orthonormality_error,
                     s.orthonormality_error > 0.05 ? "  not a rotation" : "");
     } else {
       const SpeedCurve& c = cs[static_cast<std::size_t>(m)];
       const int i = std::clamp(static_cast<int>(std::lround(t * 100.0)), 0, 100);
-      std::snprintf(buf, sizeof buf, "%.0f °/t now   max/min %.2f", c.deg_per_t[static_cast<std::size_t>(i)], c.ratio);
+      ui::format(buf, sizeof buf, "%.0f °/t now   max/min %.2f", c.deg_per_t[static_cast<std::size_t>(i)], c.ratio);
     }
     tile.note = buf;
     out.push_back(std::move(tile));

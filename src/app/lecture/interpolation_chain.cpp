@@ -114,7 +114,7 @@ void InterpolationView::chain_panel(AppState& st) {
   po.cursor = static_cast<float>(t);
   po.height_em = 6.5f;
   char label[96];
-  std::snprintf(label, sizeof label, "angular speed (° per unit t); a key every %.3g of t",
+  ui::format(label, sizeof label, "angular speed (° per unit t); a key every %.3g of t",
                 1.0 / static_cast<double>(std::max<std::size_t>(chain.size(), 2) - 1));
   po.y_label = label;
   multi_plot("chain_speed", series, po);
@@ -128,11 +128,11 @@ void InterpolationView::chain_panel(AppState& st) {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
       const glm::vec4 col = kColor[i];
-      ImGui::TextColored(ImVec4(col.r, col.g, col.b, 1), "%s", spline_name(m));
+      ui::text_colored(ImVec4(col.r, col.g, col.b, 1), "%s", spline_name(m));
       ImGui::TableNextColumn();
-      ImGui::Text("%.0f … %.0f °", f.curves[i].min, f.curves[i].max);
+      ui::text("%.0f … %.0f °", f.curves[i].min, f.curves[i].max);
       ImGui::TableNextColumn();
-      ImGui::Text("up to %.1f %%", 100.0 * max_of(f.jumps[i]));
+      ui::text("up to %.1f %%", 100.0 * max_of(f.jumps[i]));
     }
     ImGui::EndTable();
   }
@@ -159,7 +159,7 @@ std::vector<Tile> InterpolationView::chain_tiles(const AppState& st, int width, 
     tile.color = col;
     const int s = std::clamp(static_cast<int>(std::lround(t * 199.0)), 0, 199);
     char buf[128];
-    std::snprintf(buf, sizeof buf, "%zu keys   %.0f °/t now   ω jumps up to %.1f %% at a key", chain.size(),
+    ui::format(buf, sizeof buf, "%zu keys   %.0f °/t now   ω jumps up to %.1f %% at a key", chain.size(),
                   f.curves[i].deg_per_t[static_cast<std::size_t>(s)], 100.0 * max_of(f.jumps[i]));
     tile.note = buf;
     out.push_back(std::move(tile));

@@ -12,6 +12,7 @@
 #include "app/lecture/integration.hpp"
 #include "app/lecture/interpolation.hpp"
 #include "app/lecture/quaternion.hpp"
+#include "app/lecture/rotation_between.hpp"
 #include "orient/axis_angle.hpp"
 #include "orient/euler.hpp"
 #include "orient/euler_sequence.hpp"
@@ -92,7 +93,8 @@ const std::vector<Slide>& slides() {
       {"Axis-angle: the rotation taking v to w", "v-to-w", "r = v × w,  θ = arccos(v · w)",
        "Drag either tip, v (green) or w (orange); the airplane turns by θ about r (purple)", [](AppState& st) {
          select_rep(st, Rep::AxisAngle);
-         set_orientation(st, orient::quat_from_axis_angle(orient::AxisAngle<double>{glm::normalize(glm::dvec3(0.2, 0.3, 1.0)), 1.75}));
+         static_cast<RotationBetweenView&>(*host(st).current()).m = VToW{};  // v, w, r, θ all in sight
+         set_orientation(st, default_v_to_w());
        }, 0.0},
       {"Quaternions", "explore", "q = w + xi + yj + zk = (w, v): a scalar and a 3D vector",
        "The orientation is stored as these four numbers; every drag is a Hamilton product",

@@ -10,7 +10,7 @@ namespace app::lecture {
 
 void multi_plot(const char* id, const std::vector<PlotSeries>& series, const PlotOptions& o) {
   ImGui::PushID(id);
-  if (o.y_label && *o.y_label) ImGui::TextColored(ui::kMuted, "%s", o.y_label);
+  if (o.y_label && *o.y_label) ui::text_colored(ui::kMuted, "%s", o.y_label);
   const float w = ImGui::GetContentRegionAvail().x;
   const float h = ImGui::GetFontSize() * o.height_em;
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
@@ -29,11 +29,11 @@ void multi_plot(const char* id, const std::vector<PlotSeries>& series, const Plo
   char buf[48];
   const ImU32 muted = ImGui::GetColorU32(ui::kMuted);
   const float small = ImGui::GetFontSize() * 0.8f;
-  if (o.log10) std::snprintf(buf, sizeof buf, "1e%+.0f", o.y_max);
-  else std::snprintf(buf, sizeof buf, "%.3g", o.y_max);
+  if (o.log10) ui::format(buf, sizeof buf, "1e%+.0f", o.y_max);
+  else ui::format(buf, sizeof buf, "%.3g", o.y_max);
   dl->AddText(ImGui::GetFont(), small, ImVec2(p0.x + 3, p0.y + 1), muted, buf);
-  if (o.log10) std::snprintf(buf, sizeof buf, "1e%+.0f", o.y_min);
-  else std::snprintf(buf, sizeof buf, "%.3g", o.y_min);
+  if (o.log10) ui::format(buf, sizeof buf, "1e%+.0f", o.y_min);
+  else ui::format(buf, sizeof buf, "%.3g", o.y_min);
   dl->AddText(ImGui::GetFont(), small, ImVec2(p0.x + 3, p1.y - small - 1), muted, buf);
   const float thick = std::max(1.5f, ImGui::GetFontSize() * 0.11f);
   for (const PlotSeries& s : series) {
@@ -54,9 +54,9 @@ void multi_plot(const char* id, const std::vector<PlotSeries>& series, const Plo
   for (const PlotSeries& s : series) {
     if (!first) ImGui::SameLine();
     first = false;
-    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(s.color), "■ %s", s.label.c_str());
+    ui::text_colored(ImGui::ColorConvertU32ToFloat4(s.color), "■ %s", s.label.c_str());
   }
-  if (o.x_label && *o.x_label) ImGui::TextColored(ui::kMuted, "%s", o.x_label);
+  if (o.x_label && *o.x_label) ui::text_colored(ui::kMuted, "%s", o.x_label);
   ImGui::PopID();
 }
 

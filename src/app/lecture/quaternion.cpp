@@ -64,7 +64,7 @@ orient::Quat<double> QuaternionView::q2() const { return about(axis2, deg2); }
 
 std::string quat_line(const char* name, const orient::Quat<double>& q) {
   char buf[128];
-  std::snprintf(buf, sizeof buf, "%s = (%+.3f, %+.3f, %+.3f, %+.3f)", name, q.w, q.x, q.y, q.z);
+  ui::format(buf, sizeof buf, "%s = (%+.3f, %+.3f, %+.3f, %+.3f)", name, q.w, q.x, q.y, q.z);
   return buf;
 }
 
@@ -81,7 +81,7 @@ CompositionFigures QuaternionView::composition() const {
   f.lines = {quat_line("q₁   ", f.q1), quat_line("q₂   ", f.q2), quat_line("q₂q₁ ", f.q2q1),
              quat_line("q₁q₂ ", f.q1q2), quat_line("R₂R₁ ", f.q2q1_matrix), quat_line("R₁R₂ ", f.q1q2_matrix)};
   char buf[96];
-  std::snprintf(buf, sizeof buf, "q₂q₁ and q₁q₂ differ by %.1f°", f.difference_deg);
+  ui::format(buf, sizeof buf, "q₂q₁ and q₁q₂ differ by %.1f°", f.difference_deg);
   f.lines.emplace_back(buf);
   return f;
 }
@@ -118,7 +118,7 @@ void QuaternionView::panel(AppState& st) {
     ImGui::PushID(k);
     int& axis = k == 0 ? axis1 : axis2;
     double& deg = k == 0 ? deg1 : deg2;
-    ImGui::TextColored(k == 0 ? ImVec4(kFirst.r, kFirst.g, kFirst.b, 1) : ImVec4(kSecond.r, kSecond.g, kSecond.b, 1),
+    ui::text_colored(k == 0 ? ImVec4(kFirst.r, kFirst.g, kFirst.b, 1) : ImVec4(kSecond.r, kSecond.g, kSecond.b, 1),
                        "q%s", k == 0 ? "₁" : "₂");
     ImGui::SameLine();
     for (int a = 0; a < 3; ++a) {
@@ -128,7 +128,8 @@ void QuaternionView::panel(AppState& st) {
     ImGui::SameLine();
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
     static const double kMin = -180, kMax = 180;
-    ImGui::SliderScalar("##deg", ImGuiDataType_Double, &deg, &kMin, &kMax, "%.0f°");
+    double shown_deg = ui::shown(deg, "%.0f°");
+    if (ImGui::SliderScalar("##deg", ImGuiDataType_Double, &shown_deg, &kMin, &kMax, "%.0f°")) deg = shown_deg;
     ImGui::PopID();
   }
   const CompositionFigures fig = composition();
@@ -138,12 +139,12 @@ void QuaternionView::panel(AppState& st) {
   ImGui::PopFont();
   ui::formula(st.fonts.numbers, "q₂q₁ = (w₁w₂ − v₁·v₂, w₁v₂ + w₂v₁ + v₂×v₁)");
   const orient::OpCounts c = orient::counted_costs()[3].compose;
-  ImGui::Text("counted: %lld multiplications, %lld additions", c.mul, c.add);
-  ImGui::TextColored(ui::kMuted, "the matrix path, R₂R₁ and R₁R₂ back to quaternions:");
+  ui::text("counted: %lld multiplications, %lld additions", c.mul, c.add);
+  ui::text_colored(ui::kMuted, "the matrix path, R₂R₁ and R₁R₂ back to quaternions:");
   ImGui::PushFont(st.fonts.numbers);
   for (std::size_t i = 4; i < 6; ++i) ImGui::TextUnformatted(fig.lines[i].c_str());
   ImGui::PopFont();
-  ImGui::TextColored(fig.difference_deg > 0.01 ? ui::kWarn : ui::kMuted, "%s", fig.lines[6].c_str());
+  ui::text_colored(fig.difference_deg > 0.01 ? ui::kWarn : ui::kMuted, "%s", fig.lines[6].c_str());
 
   ui::heading("Negation and inverse");
   quat_text("q₂q₁ ", ba);
@@ -158,7 +159,7 @@ void QuaternionView::panel(AppState& st) {
   ui::heading("Rotating a vector: v' = q v q⁻¹");
   float vf[3] = {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.7f);
-  if (ImGui::DragFloat3("v", vf, 0.01f, -2.0f, 2.0f, "%.2f")) v = glm::dvec3(vf[0], vf[1], vf[2]);
+  if (ui::drag_float3("v", vf, 0.01f, -2.0f, 2.0f, "%.2f")) v = glm::dvec3(vf[0], vf[1], vf[2]);
   const orient::Quat<double> qv{0.0, v.x, v.y, v.z};
   const orient::Quat<double> step1 = orient::hamilton(ba, qv), step2 = orient::hamilton(step1, inv);
   ImGui::PushFont(st.fonts.numbers);
@@ -167,9 +168,9 @@ void QuaternionView::panel(AppState& st) {
   quat_text("q v q⁻¹", step2);
   const orient::Mat3<double> R = orient::matrix_from_quat(ba);
   const glm::dvec3 rv = glm::dmat3(R) * v;
-  ImGui::Text("R =  %+.3f %+.3f %+.3f\n     %+.3f %+.3f %+.3f\n     %+.3f %+.3f %+.3f", R[0][0], R[1][0], R[2][0],
+  ui::text("R =  %+.3f %+.3f %+.3f\n     %+.3f %+.3f %+.3f\n     %+.3f %+.3f %+.3f", R[0][0], R[1][0], R[2][0],
               R[0][1], R[1][1], R[2][1], R[0][2], R[1][2], R[2][2]);
-  ImGui::Text("R v = (%+.3f, %+.3f, %+.3f)", rv.x, rv.y, rv.z);
+  ui::text("R v = (%+.3f, %+.3f, %+.3f)", rv.x, rv.y, rv.z);
   ImGui::PopFont();
   ui::explain("The scalar part of q v q⁻¹ is 0 and its vector part is R v, R from the slide's formula "
               "(1 − 2y² − 2z², 2xy − 2wz, …). Bottom right: v (green) and v' = q v q⁻¹.");
@@ -190,7 +191,7 @@ std::vector<Tile> QuaternionView::tiles(const AppState& st, int width, int heigh
     t.color = k == 0 ? kFirst : kSecond;
     const orient::Quat<double> final = orient::hamilton(seconds[k], firsts[k]);
     char buf[96];
-    std::snprintf(buf, sizeof buf, "= (%+.2f, %+.2f, %+.2f, %+.2f)", final.w, final.x, final.y, final.z);
+    ui::format(buf, sizeof buf, "= (%+.2f, %+.2f, %+.2f, %+.2f)", final.w, final.x, final.y, final.z);
     t.note = buf;
   }
   // 3: q and −q — one orientation, two arcs of the nose: θ about r and 360° − θ about −r.
@@ -205,7 +206,7 @@ std::vector<Tile> QuaternionView::tiles(const AppState& st, int width, int heigh
     t.label = "q and −q: the same rotation";
     t.color = kNeg;
     char buf[128];
-    std::snprintf(buf, sizeof buf, "blue %.0f° about r, purple %.0f° about −r", aa.angle / kDeg, 360.0 - aa.angle / kDeg);
+    ui::format(buf, sizeof buf, "blue %.0f° about r, purple %.0f° about −r", aa.angle / kDeg, 360.0 - aa.angle / kDeg);
     t.note = buf;
   }
   // 4: v and v' = q v q⁻¹, and v's path as q turns it.
@@ -221,7 +222,7 @@ std::vector<Tile> QuaternionView::tiles(const AppState& st, int width, int heigh
     t.label = "v' = q v q⁻¹";
     t.color = kVec;
     char buf[128];
-    std::snprintf(buf, sizeof buf, "v (%.2f, %.2f, %.2f) green → v' (%.2f, %.2f, %.2f) orange", v.x, v.y, v.z, vr.x, vr.y, vr.z);
+    ui::format(buf, sizeof buf, "v (%.2f, %.2f, %.2f) green → v' (%.2f, %.2f, %.2f) orange", v.x, v.y, v.z, vr.x, vr.y, vr.z);
     t.note = buf;
   }
   lay_out(out, width, height);

@@ -58,7 +58,7 @@ std::vector<glm::dvec3> handle_ring(const glm::dvec3& tip, const glm::dvec3& eye
 bool on_far_side(const glm::dvec3& p, const glm::dvec3& eye) { return glm::dot(p, eye) < glm::dot(p, p); }
 
 void vec_row(const char* name, const glm::dvec3& u, bool dragged = false) {
-  ImGui::Text("%s = (%+.3f, %+.3f, %+.3f)%s", name, u.x, u.y, u.z, dragged ? "  ← drag" : "");
+  ui::text("%s = (%+.3f, %+.3f, %+.3f)%s", name, u.x, u.y, u.z, dragged ? "  ← drag" : "");
 }
 
 }  // namespace
@@ -94,6 +94,11 @@ glm::dvec3 ViewProjection::on_sphere(glm::dvec2 px, double radius, bool back) co
   const double s = -half_b + (back ? 1.0 : -1.0) * std::sqrt(disc);
   return b.eye + s * dir;
 }
+
+glm::dvec3 VToW::default_v() { return glm::normalize(glm::dvec3(-0.48, -0.70, 0.53)); }
+glm::dvec3 VToW::default_w() { return glm::normalize(glm::dvec3(0.85, 0.06, 0.53)); }
+
+orient::Quat<double> default_v_to_w() { return orient::quat_from_axis_angle(VToW{}.rotation()); }
 
 orient::AxisAngle<double> VToW::rotation() const {
   return orient::rotation_between(orient::Vec3<double>(v), orient::Vec3<double>(w));
@@ -133,10 +138,12 @@ void RotationBetweenView::sync_rotation(AppState& st) {
 }
 
 void RotationBetweenView::enter(AppState& st) {
-  // Start with w a clear 100° from v, unless the orientation already moves v somewhere.
+  // Start with the default w (100° from v), unless the orientation already moves v somewhere.
   const glm::dvec3 rv = glm::dmat3(orient::matrix_from_quat(st.rep.rotation())) * m.v;
-  if (glm::length(rv - m.v) < 1e-6)
-    st.rep.set_rotation(orient::quat_from_axis_angle(orient::AxisAngle<double>{glm::normalize(glm::dvec3(0.2, 0.3, 1.0)), 1.75}));
+  if (glm::length(rv - m.v) < 1e-6) {
+    m = VToW{};
+    st.rep.set_rotation(default_v_to_w());
+  }
   m.set(1, glm::dmat3(orient::matrix_from_quat(st.rep.rotation())) * m.v);
   st.shown = st.shown_target = st.rep.rotation();
   synced_ = st.rep.rotation();
@@ -188,7 +195,7 @@ void RotationBetweenView::panel(AppState& st) {
     const glm::dvec3& u = k == 0 ? m.v : m.w;
     float f[3] = {static_cast<float>(u.x), static_cast<float>(u.y), static_cast<float>(u.z)};
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.7f);
-    if (ImGui::DragFloat3(k == 0 ? "v" : "w", f, 0.01f, -1.0f, 1.0f, "%.2f")) {
+    if (ui::drag_float3(k == 0 ? "v" : "w", f, 0.01f, -1.0f, 1.0f, "%.2f")) {
       m.set(k, glm::dvec3(f[0], f[1], f[2]));
       sync_rotation(st);
     }
@@ -200,7 +207,7 @@ void RotationBetweenView::panel(AppState& st) {
   vec_row("w     ", m.w, dragging_ == 1);
   vec_row("v × w ", cr);
   vec_row("r     ", glm::dvec3(aa.axis));
-  ImGui::Text("v · w  = %+.4f   θ = %.1f°", glm::dot(m.v, m.w), aa.angle * kRadToDeg);
+  ui::text("v · w  = %+.4f   θ = %.1f°", glm::dot(m.v, m.w), aa.angle * kRadToDeg);
   ImGui::PopFont();
   ui::explain("v and w are unit vectors. ‖v × w‖ = sin θ, so r is v × w normalized; parallel vectors (θ = 0) have no axis and "
               "opposite ones (θ = 180°) any axis perpendicular to v — orientlab handles both.");
@@ -235,7 +242,7 @@ std::vector<Tile> RotationBetweenView::tiles(const AppState& st, int width, int 
   t.label = "r = v × w,  θ = arccos(v · w)";
   t.color = kR;
   char buf[128];
-  std::snprintf(buf, sizeof buf, "drag a tip: v green, w orange; r purple: θ = %.1f°", aa.angle * kRadToDeg);
+  ui::format(buf, sizeof buf, "drag a tip: v green, w orange; r purple: θ = %.1f°", aa.angle * kRadToDeg);
   t.note = buf;
   lay_out(out, width, height);
   return out;

@@ -31,7 +31,13 @@ struct ViewProjection {
 // The view's model: the two unit vectors and what a drag does to them.
 struct VToW {
   static constexpr double kTip = 1.35;  // the tips' sphere (outside the airplane)
-  glm::dvec3 v{1.0, 0.0, 0.0}, w{0.0, 1.0, 0.0};  // unit
+  // The defaults, chosen for the default camera (yaw −60°, pitch 20°): v and w both lean up and
+  // towards the viewer, left and right of the airplane (so neither hides behind it, nor lies along
+  // one of its axes as v = x did), θ = 100° apart, and r = v × w tilts ~40° towards the viewer,
+  // so both the purple axis and the arc from v to w read. v ⟂ r, so the arc is the widest one.
+  static glm::dvec3 default_v();
+  static glm::dvec3 default_w();
+  glm::dvec3 v = default_v(), w = default_w();  // unit
 
   orient::AxisAngle<double> rotation() const;  // (r, θ) taking v to w (orient::rotation_between)
   // 0: v, 1: w — the one whose drawn tip is nearer pixel px.
@@ -40,6 +46,9 @@ struct VToW {
   void drag(int which, const ViewProjection& vp, glm::dvec2 px);
   void set(int which, const glm::dvec3& u);  // normalized; ignored if ~zero
 };
+
+// The default rotation (r, θ) taking default_v to default_w, as a quaternion: slide 7's orientation.
+orient::Quat<double> default_v_to_w();
 
 enum class DragTarget { NearestTip = 0, V = 1, W = 2 };
 
