@@ -98,7 +98,12 @@ struct AppState {
   UiFonts fonts;
   bool show_ui = true;
   Layout layout;
-  std::optional<render::FrameDesc> last_frame;  // what the renderer's framebuffer holds now
+  // What the renderer's canvas holds now: the 3D view's tiles (lecture/host.cpp draw_3d).
+  struct DrawnTile {
+    render::FrameDesc frame;
+    int x = 0, y = 0;
+  };
+  std::vector<DrawnTile> last_tiles;
 
   // Every representation switch, with the rotation before and after (tests check it does not jump).
   struct RepSwitch {

@@ -164,22 +164,47 @@ int Renderer::samples() const { return impl_->target.samples(); }
 int Renderer::max_samples() const { return RenderTarget::max_samples(); }
 GLuint Renderer::framebuffer() const { return impl_->target.draw_framebuffer(); }
 
-void Renderer::begin_frame(const FrameDesc& f) {
-  Impl& r = *impl_;
-  r.target.ensure(f.width, f.height, f.msaa_samples);
-  r.target.bind_for_drawing();
-  r.view = make_view(f);
-  glDisable(GL_SCISSOR_TEST);
+namespace {
+
+void clear_to(glm::vec4 background) {
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glDepthMask(GL_TRUE);
-  glClearColor(f.background.r, f.background.g, f.background.b, f.background.a);
+  glClearColor(background.r, background.g, background.b, background.a);
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
 }
 
-void Renderer::draw_scene(const FrameDesc& f) {
+}  // namespace
+
+void Renderer::begin_frame(const FrameDesc& f) {
+  begin_canvas(f.width, f.height, f.msaa_samples);
+  impl_->view = make_view(f);
+  clear_to(f.background);
+}
+
+void Renderer::begin_canvas(int width, int height, int samples) {
+  impl_->target.ensure(width, height, samples);
+  impl_->target.bind_for_drawing();
+  glDisable(GL_SCISSOR_TEST);
+}
+
+void Renderer::draw_tile(const FrameDesc& f, int x, int y) {
+  Impl& r = *impl_;
+  r.view = make_view(f);
+  // The scissor keeps the clear, and the labels drawn without depth test, inside the tile.
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(x, y, f.width, f.height);
+  clear_to(f.background);
+  draw_scene(f, x, y);
+  glDisable(GL_SCISSOR_TEST);
+}
+
+void Renderer::draw_scene(const FrameDesc& f) { draw_scene(f, 0, 0); }
+
+void Renderer::draw_scene(const FrameDesc& f, int x, int y) {
   Impl& r = *impl_;
   const View& v = r.view;
+  glViewport(x, y, f.width, f.height);
   const Mesh& mesh = f.mesh ? *f.mesh : r.airplane;
   const float s = std::max(f.ui_scale, 0.1f);
   glEnable(GL_DEPTH_TEST);
@@ -269,7 +294,7 @@ void Renderer::draw_scene(const FrameDesc& f) {
   glDisable(GL_BLEND);
   glBindVertexArray(0);
   glUseProgram(0);
-  r.target.bind_for_drawing();  // leave the frame's framebuffer bound for the caller's UI
+  r.target.bind_for_drawing();  // leave the frame's framebuffer bound (whole) for the caller's UI
 }
 
 void Renderer::end_frame() { impl_->target.resolve(); }

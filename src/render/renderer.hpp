@@ -9,6 +9,15 @@
 //   renderer.end_frame();         // resolves the multisampling
 //   renderer.present(0, w, h);    // window: copy to the default framebuffer; or read_rgba()
 // render(desc) does the first three in one call.
+//
+// Small multiples: several frames side by side in one multisampled canvas, resolved once —
+//   renderer.begin_canvas(w, h, samples);
+//   renderer.draw_tile(desc, x, y);   // desc.width × desc.height at (x, y) of the canvas, y from the bottom
+//   ...                               // (each tile clears only its own rectangle)
+//   renderer.end_frame();
+//   renderer.present(0, x0, y0, w, h);
+// One canvas, not one frame per tile: tiles of different sizes (a view's remainder row) would
+// re-create the multisampled buffers at every tile, and each resolve is a flush of the driver.
 #pragma once
 
 #include <cstdint>
@@ -35,6 +44,8 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   void begin_frame(const FrameDesc& frame);
+  void begin_canvas(int width, int height, int samples);  // binds it; clears nothing
+  void draw_tile(const FrameDesc& frame, int x, int y);   // clears its rectangle, draws the scene in it
   void draw_scene(const FrameDesc& frame);
   void end_frame();
   void render(const FrameDesc& frame) {
@@ -61,6 +72,8 @@ class Renderer {
   const Mesh& airplane() const;  // the built-in mesh (FrameDesc::mesh == nullptr)
 
  private:
+  void draw_scene(const FrameDesc& frame, int x, int y);  // in the viewport at (x, y), frame's size
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -29,6 +29,20 @@ float boxed(ImDrawList* dl, ImFont* font, float size, ImVec2 pos, const char* te
   return ts.y + 2 * pad;
 }
 
+// Whether the tiles cover the canvas exactly (lay_out's grid with an even count, or one tile).
+bool covers(const std::vector<Tile>& tiles, int width, int height) {
+  long long area = 0;
+  for (const Tile& t : tiles) area += static_cast<long long>(t.frame.width) * t.frame.height;
+  return area == static_cast<long long>(width) * height;
+}
+
+bool same_tiles(const std::vector<Tile>& a, const std::vector<AppState::DrawnTile>& b) {
+  if (a.size() != b.size() || a.empty()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].x != b[i].x || a[i].y != b[i].y || !same_frame(a[i].frame, b[i].frame)) return false;
+  return true;
+}
+
 void cycle_view(AppState& st, int step) {
   ViewHost& h = host(st);
   const int n = static_cast<int>(h.views.size());
@@ -179,25 +193,24 @@ void draw_overlay(AppState& st) {
 
 void draw_3d(AppState& st, render::Renderer& renderer, unsigned framebuffer) {
   const int fbw = st.layout.fb_width, fbh = st.layout.fb_height;
-  // The 3D view fills [0, view_width) — tiles that cover it exactly down to lecture mode's caption
-  // band, which ImGui paints opaque — and the opaque panel covers the rest, so no clear is needed
-  // (on llvmpipe a full-window clear costs ~1 ms).
+  const int width = st.layout.view_width, height = tiles_height(st);
+  // The 3D view fills [0, view_width) down to lecture mode's caption band (which ImGui paints
+  // opaque), and the opaque panel covers the rest, so the window needs no clear (on llvmpipe a
+  // full-window clear costs ~1 ms). The tiles are drawn into one canvas of the view's size, and
+  // drawn again only when one of them changed (frame_cache.hpp: a still airplane costs no CPU).
   std::vector<Tile> tiles = view_tiles(st);
-  if (tiles.size() == 1) {  // one frame: drawn again only when it changed
-    Tile& t = tiles.front();
-    if (!st.last_frame || !same_frame(t.frame, *st.last_frame)) {
-      renderer.render(t.frame);
-      st.last_frame = std::move(t.frame);
+  if (!same_tiles(tiles, st.last_tiles)) {
+    renderer.begin_canvas(width, height, tiles.empty() ? 4 : tiles.front().frame.msaa_samples);
+    if (!covers(tiles, width, height)) {  // an uncovered corner (an odd tile count) shows the background
+      glClearColor(st.scene.background[0], st.scene.background[1], st.scene.background[2], 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT);
     }
-    renderer.present(framebuffer, t.x, fbh - t.y - st.last_frame->height, st.last_frame->width, st.last_frame->height);
-  } else {
-    st.last_frame.reset();  // the tiles overwrite the renderer's frame
-    // Small multiples: each tile rendered (anti-aliased) at its own size, then copied into its place.
-    for (const Tile& t : tiles) {
-      renderer.render(t.frame);
-      renderer.present(framebuffer, t.x, fbh - t.y - t.frame.height, t.frame.width, t.frame.height);
-    }
+    for (const Tile& t : tiles) renderer.draw_tile(t.frame, t.x, height - t.y - t.frame.height);
+    renderer.end_frame();
+    st.last_tiles.clear();
+    for (Tile& t : tiles) st.last_tiles.push_back({std::move(t.frame), t.x, t.y});
   }
+  renderer.present(framebuffer, 0, fbh - height, width, height);
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   glViewport(0, 0, fbw, fbh);
   // Lecture mode's caption band (drawn by ImGui later) gets its colour now, so a "3D view only"

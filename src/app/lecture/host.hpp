@@ -53,9 +53,9 @@ int tiles_height(const AppState& st);
 // drawing it (ImGui background list).
 int caption_band_pixels(const AppState& st);
 void draw_caption(AppState& st);
-// window_main.cpp: the 3D view's tiles into the default framebuffer. A single tile is re-rendered
-// only when its frame changed (frame_cache.hpp: a still airplane costs no CPU); whoever renders
-// something else with the renderer must reset st.last_frame.
+// window_main.cpp: the 3D view's tiles into the default framebuffer, through one multisampled
+// canvas, re-rendered only when a tile changed (frame_cache.hpp: a still airplane costs no CPU);
+// whoever renders something else with the renderer must clear st.last_tiles.
 // The offscreen lecture frames (offscreen_panel.cpp) pass their own framebuffer.
 void draw_3d(AppState& st, render::Renderer& renderer, unsigned framebuffer = 0);
 void state(const AppState& st, nlohmann::json& out);  // state_dump.cpp
