@@ -1,7 +1,9 @@
 // orientlab golden check | update: the golden-image regression suite.
 //   check   renders every SCENES/NAME.json and compares it with GOLDEN/NAME.png (thresholds: golden_compare.hpp);
 //           exit 0 if all pass, 1 if any fails — then REPORT/ holds NAME.{expected,actual,diff}.png and index.html.
-//   update  rewrites only the goldens that are new or fail the comparison, and says which.
+//   update  rewrites only the goldens that are new or fail the comparison, and says which; the
+//           scenes named on the command line are also refreshed when they differ at all (a golden
+//           that `check` reports near its limit is refreshed that way, deliberately, after looking).
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -62,6 +64,7 @@ std::string embedded_json(scene::Scene s, const fs::path& golden_dir) {
 
 struct Outcome {
   bool pass = false;
+  bool near_limit = false;  // passes with more than half of its allowance of failing pixels used
   std::string line;  // what to print after the name
   cli::GoldenFailure failure;
 };
@@ -92,6 +95,8 @@ Outcome check_one(cli::SceneRenderer& renderer, const fs::path& file, const fs::
     verdict = cli::judge(*expected, actual);
     out.pass = verdict.pass;
     out.line = verdict.summary;
+    out.near_limit = verdict.pass && verdict.figures.n_fail * 2 > verdict.allowed_fail_pixels;
+    if (out.near_limit) out.line += "  — near the limit";
   }
   if (out.pass) return out;
 
@@ -118,7 +123,7 @@ int check(const Options& o, const fs::path& golden_dir) {
   const auto files = scene_files(o);
   cli::SceneRenderer renderer(platform::parse_backend(o.backend));
   std::vector<cli::GoldenFailure> failures;
-  std::vector<std::string> passed;
+  std::vector<std::string> passed, near_limit;
   const fs::path report_dir = o.report;
   for (std::size_t i = 0; i < files.size(); ++i) {
     const Outcome r = check_one(renderer, files[i], golden_dir, report_dir);
@@ -127,6 +132,14 @@ int check(const Options& o, const fs::path& golden_dir) {
     std::fflush(stdout);
     if (r.pass) passed.push_back(files[i].stem().string());
     else failures.push_back(r.failure);
+    if (r.near_limit) near_limit.push_back(files[i].stem().string());
+  }
+  if (!near_limit.empty()) {
+    // Still a pass — but the next small change of the renderer fails it, far from its cause.
+    std::string names;
+    for (const auto& n : near_limit) names += " " + n;
+    std::printf("golden check: %zu scene(s) pass near the limit; look at them, then refresh them deliberately: "
+                "orientlab golden update%s\n", near_limit.size(), names.c_str());
   }
   if (failures.empty()) {
     std::printf("golden check: all %zu scenes pass\n", files.size());
@@ -151,9 +164,11 @@ int update(const Options& o, const fs::path& golden_dir) {
     if (fs::exists(golden)) {
       what = "updated";
       try {
-        const auto verdict = cli::judge(image::read_png(golden).image, actual);
-        if (verdict.pass) what = "unchanged";
-        else what += " (was: " + verdict.summary + ")";
+        const image::Rgba8 expected = image::read_png(golden).image;
+        const auto verdict = cli::judge(expected, actual);
+        if (!verdict.pass) what += " (was: " + verdict.summary + ")";
+        else if (!o.names.empty() && !(expected == actual)) what = "refreshed (was: " + verdict.summary + ")";
+        else what = "unchanged";
       } catch (const image::Error& e) {
         what += std::string(" (was unreadable: ") + e.what() + ")";
       }

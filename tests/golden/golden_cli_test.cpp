@@ -72,6 +72,31 @@ TEST_F(GoldenCli, AFailureWritesTheReportAndUpdateRewritesOnlyIt) {
   EXPECT_EQ(golden("check").status, 0);
 }
 
+// A golden that still passes but uses more than half of its allowance is named in `check`, and only
+// an update that names it refreshes it (a plain update leaves passing goldens alone).
+TEST_F(GoldenCli, NearTheLimitIsReportedAndANamedUpdateRefreshesIt) {
+  ASSERT_EQ(golden("update").status, 0);
+  image::Rgba8 picture = image::read_png(png("quat_identity")).image;
+  const image::Rgba8 original = picture;
+  const std::size_t allowed = static_cast<std::size_t>(480 * 360 * 0.0005);  // 86 px
+  for (std::size_t k = 0; k < allowed * 3 / 4; ++k) picture.pixels[k * 4 * 37] ^= 0x80;  // 64 px far off
+  image::write_png(png("quat_identity"), picture, "", image::Overwrite::yes);
+
+  auto r = golden("check");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("pass  quat_identity                64 px over 0.1 (allowed 86)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("near the limit"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("orientlab golden update quat_identity\n"), std::string::npos) << r.output;
+
+  r = golden("update");
+  EXPECT_NE(r.output.find("quat_identity                unchanged"), std::string::npos) << r.output;
+  r = orientlab("golden update quat_identity --scenes " + q(dir_ / "suite" / "scenes"));
+  EXPECT_NE(r.output.find("quat_identity                refreshed (was: 64 px over"), std::string::npos) << r.output;
+  EXPECT_EQ(image::read_png(png("quat_identity")).image, original);
+  r = golden("check");
+  EXPECT_EQ(r.output.find("near the limit"), std::string::npos) << r.output;
+}
+
 TEST_F(GoldenCli, ASizeMismatchFailsWithoutComparingPixels) {
   ASSERT_EQ(golden("update").status, 0);
   image::write_png(png("quat_identity"), image::Rgba8{20, 10, std::vector<std::uint8_t>(800, 255)}, "", image::Overwrite::yes);
