@@ -105,16 +105,10 @@ void gimbal_section(AppState& st) {
   if (!g.euler) {
     ui::explain("Store the orientation as Euler angles (key 2) to see the gimbal and its lock.");
   } else {
-    char buf[160];
-    if (g.locked) {
-      ui::text_colored(ui::kAlarm, "%s", kGimbalLockMessage);
-      ui::explain("The outer and inner rings are coplanar: a₁ and a₃ now turn the airplane about the same axis.");
-    } else if (g.near) {
-      ui::format(buf, sizeof buf, "approaching gimbal lock: a₂ is %.1f° from it", g.distance_deg);
-      ui::text_colored(ui::kWarn, "%s", buf);
-    } else {
-      ui::text("a₂ is %.1f° from gimbal lock", g.distance_deg);
-    }
+    // Honest wording: "lock" only at the lock; within 1° (rings highlighted) "near gimbal lock".
+    const ui::GimbalWording w = ui::gimbal_wording(g.distance_deg, kGimbalLockDisplayDeg, kGimbalNearDeg, kGimbalLockMessage);
+    ui::text_colored(w.color, "%s", w.line.c_str());
+    if (!w.detail.empty()) ui::explain(w.detail.c_str());
     ImGui::Checkbox("gimbal rings", &st.gimbal_rings);
   }
   // The condition number of E: 1 far from lock, ∞ at it. log10 so the climb stays readable.

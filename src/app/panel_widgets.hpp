@@ -35,6 +35,17 @@ void text_colored(const ImVec4& color, const char* fmt, ...) ORIENTLAB_PRINTF(2,
 // `fmt` (the widget's format, one floating-point conversion) would print v as a negative zero.
 // Show a copy and write it back only when the widget reports an edit.
 double shown(double v, const char* fmt);
+// What the panel says about the middle angle's distance to its singular value. "gimbal lock: one
+// degree of freedom lost" only at the lock itself (closer than kAtLockDeg, which prints as 0.0°);
+// within `lock_deg` (where the rings are highlighted) "near gimbal lock (0.6° from it)"; within
+// `near_deg` "approaching"; beyond, the plain distance.
+inline constexpr double kAtLockDeg = 0.05;
+struct GimbalWording {
+  std::string line, detail;  // detail: a sentence under the line (empty far from the lock)
+  ImVec4 color;
+  bool at_lock = false;
+};
+GimbalWording gimbal_wording(double distance_deg, double lock_deg, double near_deg, const char* lock_message);
 bool drag_float3(const char* label, float v[3], float speed, float min, float max, const char* fmt);  // ImGui::DragFloat3
 
 }  // namespace app::ui

@@ -57,4 +57,24 @@ TEST(PanelFormat, WidgetValuesThatWouldShowANegativeZeroAreShownAsZero) {
   EXPECT_EQ(shown(-170.0, "%.0f°"), -170.0);
 }
 
+TEST(PanelGimbalWording, LockOnlyAtTheLockNearWithinADegree) {
+  using app::ui::gimbal_wording;
+  const char* lock = "gimbal lock: one degree of freedom lost";  // issue 4 §4, at the lock
+  const auto at = gimbal_wording(0.0, 1.0, 15.0, lock);
+  EXPECT_TRUE(at.at_lock);
+  EXPECT_EQ(at.line, lock);
+  EXPECT_EQ(gimbal_wording(1e-12, 1.0, 15.0, lock).line, lock) << "the demo's lock, up to rounding";
+  EXPECT_EQ(gimbal_wording(0.049, 1.0, 15.0, lock).line, lock) << "prints as 0.0° from it";
+  const auto near = gimbal_wording(0.6, 1.0, 15.0, lock);
+  EXPECT_FALSE(near.at_lock);
+  EXPECT_EQ(near.line, "near gimbal lock (0.6° from it)");
+  EXPECT_EQ(near.line.find("one degree of freedom lost"), std::string::npos) << "not lost yet";
+  EXPECT_NE(near.detail.find("nearly the same axis"), std::string::npos);
+  EXPECT_EQ(gimbal_wording(0.05, 1.0, 15.0, lock).line, "near gimbal lock (0.1° from it)");
+  EXPECT_EQ(gimbal_wording(1.0, 1.0, 15.0, lock).line, "near gimbal lock (1.0° from it)");
+  EXPECT_EQ(gimbal_wording(5.0, 1.0, 15.0, lock).line, "approaching gimbal lock: a₂ is 5.0° from it");
+  EXPECT_EQ(gimbal_wording(30.0, 1.0, 15.0, lock).line, "a₂ is 30.0° from gimbal lock");
+  EXPECT_TRUE(gimbal_wording(30.0, 1.0, 15.0, lock).detail.empty());
+}
+
 }  // namespace
