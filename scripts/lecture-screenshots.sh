@@ -10,7 +10,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 # name:slide:frames — slide numbers as in README "Lecture views and lecture mode".
 for shot in interpolation:18:40 matrix-lerp:17:20 negation:12:120 composition:13:70 v-to-w:7:20 \
-            integration:21:120 integration-lock:22:200 comparison:23:60; do
+            integration:22:120 integration-lock:23:200 comparison:24:60; do
   IFS=: read -r name slide frames <<<"$shot"
   xvfb-run -a -s '-screen 0 1280x720x24' build/orientlab --no-settings --slide "$slide" \
     --quit-after-frames "$frames" --screenshot-on-quit "$work/$name.png"

@@ -615,6 +615,41 @@ TEST(RotationBetweenView, DragNearATipMovesThatVectorAndTheNumbersFollow) {
 namespace app::lecture {
 namespace {
 
+// The step after SLERP shows SQUAD against piecewise SLERP through more keys (the interpolation
+// view's chain mode), and the two-key steps around it turn chain mode off again.
+TEST(LectureMode, TheStepAfterSlerpShowsSquadAgainstPiecewiseSlerp) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  int slerp = -1;
+  for (std::size_t i = 0; i < slides().size(); ++i)
+    if (std::string(slides()[i].title) == "Quaternion Interpolations: SLERP") slerp = static_cast<int>(i);
+  ASSERT_GE(slerp, 0);
+  ASSERT_LT(slerp + 2, static_cast<int>(slides().size()));
+  const Slide& squad = slides()[static_cast<std::size_t>(slerp + 1)];
+  EXPECT_NE(std::string(squad.title).find("SQUAD"), std::string::npos);
+  EXPECT_STREQ(squad.view, "interpolation");
+  EXPECT_NE(std::string(squad.caption1).find("SQUAD"), std::string::npos);
+  EXPECT_GT(std::string(squad.caption2).size(), 20u) << "a two-line caption";
+  go_to_slide(st, slerp + 1);
+  auto& v = static_cast<InterpolationView&>(*host(st).current());
+  gui.frame(st);
+  ASSERT_TRUE(v.chain_mode);
+  ASSERT_GE(v.chain.size(), 4u);
+  const auto tiles = v.tiles(st, 810, 600);
+  ASSERT_EQ(tiles.size(), 2u);
+  EXPECT_EQ(tiles[0].label, "piecewise SLERP");
+  EXPECT_EQ(tiles[1].label, "SQUAD");
+  nlohmann::json j;
+  state(st, j);
+  EXPECT_LT(j["view_state"]["chain"]["SQUAD"]["max_velocity_jump"].get<double>(), 1e-3);
+  EXPECT_GT(j["view_state"]["chain"]["piecewise SLERP"]["max_velocity_jump"].get<double>(), 0.1);
+  for (int next : {slerp, slerp + 2}) {  // PageUp / PageDown from it: two keys again
+    go_to_slide(st, slerp + 1);
+    go_to_slide(st, next);
+    EXPECT_FALSE(static_cast<InterpolationView&>(*host(st).current()).chain_mode) << slides()[static_cast<std::size_t>(next)].title;
+  }
+}
+
 // Slide "Quaternion Composition" (90° about x, then 90° about z): the figures the panel shows,
 // q₂q₁ = (½, ½, ½, ½) and q₁q₂ = (½, ½, −½, ½), 120° apart, agree with the matrix path R₂R₁ / R₁R₂;
 // the tiles end with the nose along +y (first x, then z) and along +z (first z, then x).

@@ -11,11 +11,11 @@ window, sends real keys and checks the state it prints at exit (--print-state-on
                  stays; a drag from w's tip moves w, v stays; θ and r follow.
   integration    --view integration, P × 5: the precessing-axis ω(t) runs, ω(t) ≠ ω₀.
   fixed_dt       --slide 18 --fixed-dt 0.05 --quit-after-frames 20, twice: t = 20 × 0.05 s / 4 s
-                 exactly, and the two screenshots are the same bytes; the comparison slide has its
+                 exactly, and the two screenshots are the same bytes; the comparison slide (24) has its
                  table at once (no background timing) under --fixed-dt.
-  panelfocus     --slide 19 / 15 / 16: the panel opens scrolled so the section the caption points
-                 at is in view; the mouse wheel then scrolls freely (no snap back); the next step
-                 (no focus) opens at the panel's top, PageUp back to 16 scrolls to its section again.
+  panelfocus     --slide 19 / 15 / 16 / 20: the panel opens scrolled so the section the caption
+                 points at is in view; the mouse wheel then scrolls freely (no snap back); a step
+                 with no focus opens at the panel's top, PageUp back to 16 scrolls to its section.
   allslides      PageDown through every slide, S (a screenshot with the UI) at each: every step is
                  reached in order with nothing on stderr, PageDown stops at the last, each screenshot
                  carries its step ("lecture": {"slide": N}) and `orientlab render --from-png` redraws
@@ -150,7 +150,7 @@ def test_fixed_dt(binary, workdir):
         with open(shot, "rb") as f:
             shots.append(f.read())
     check(len(shots[0]) > 1000 and shots[0] == shots[1], "the same step and frame count: the same screenshot bytes")
-    s = run_frames(binary, workdir, ["--slide", "23", "--fixed-dt", "0.05", "--quit-after-frames", "2"])
+    s = run_frames(binary, workdir, ["--slide", "24", "--fixed-dt", "0.05", "--quit-after-frames", "2"])
     check(s["view"] == "comparison" and s["view_state"]["measured"], "the comparison table is there at frame 2")
 
 
@@ -180,7 +180,11 @@ def test_panelfocus(binary, workdir):
                                                           lambda: wheel(1000, 300, "5", 1)])["panel"]
     check(0 < down["scroll"] < p["scroll"], f"and down again without snapping to the section ({down['scroll']:.0f})")
     s = run_window(binary, workdir, ["--slide", "19"], ["Next"])
-    check(s["lecture"]["slide"] == 20 and s["panel"]["scroll"] == 0, "the next step (no focus) opens at the panel's top")
+    check(s["lecture"]["slide"] == 20 and s["view_state"]["chain_mode"], "PageDown: the SQUAD step, more keys")
+    focus_in_view(s, "slide 20 (SQUAD)")
+    s = run_window(binary, workdir, ["--slide", "19"], ["Next", "Next"])
+    check(s["lecture"]["slide"] == 21 and s["panel"]["scroll"] == 0 and not s["view_state"]["chain_mode"],
+          "the next step (no focus, two keys again) opens at the panel's top")
     s = run_window(binary, workdir, ["--slide", "19"], ["Next", "Prior", "Prior", "Prior", "Prior"])
     check(s["lecture"]["slide"] == 16, "PageUp back to slide 16")
     focus_in_view(s, "slide 16 again")

@@ -53,6 +53,7 @@ void draw_panel(AppState& st);        // panel.cpp: the selector and slide list,
 void panel_anchor(AppState& st, const char* id);
 inline constexpr const char* kFocusRotateVector = "rotate-vector";  // quaternion.cpp: v' = q v q⁻¹, R v
 inline constexpr const char* kFocusSpeedPlot = "speed-plot";        // interpolation.cpp: plot and max/min table
+inline constexpr const char* kFocusChainPlot = "chain-plot";        // interpolation_chain.cpp: plot and ω jumps
 // window_main.cpp, before the app's draw_view_overlay: tile captions, the slide caption band.
 void draw_overlay(AppState& st);
 bool lecture_on(const AppState& st);  // overlay.cpp: lecture mode shows its own key help in the band

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/app.hpp"
+#include "app/lecture/host.hpp"
 #include "app/lecture/interpolation.hpp"
 #include "app/lecture/plot.hpp"
 #include "app/panel_widgets.hpp"
@@ -40,6 +41,7 @@ void InterpolationView::apply_chain_preset(int i) {
   chain_preset = i;
   chain = p[static_cast<std::size_t>(i)].keys;
   t = 0.0;
+  hold_ = 0.0;
 }
 
 const InterpolationView::ChainFigures& InterpolationView::chain_figures() const {
@@ -100,6 +102,7 @@ void InterpolationView::chain_panel(AppState& st) {
   }
   ui::explain("A drag turns the key nearest t.");
 
+  panel_anchor(st, kFocusChainPlot);  // the SQUAD step points at the plot and the ω-jump table
   const ChainFigures& f = chain_figures();
   std::vector<PlotSeries> series;
   float top = 1.0f;

@@ -60,6 +60,7 @@ void quat(AppState& st, bool playing, glm::dvec3 v) {
 
 void interp(AppState& st, int preset, bool shortest, bool playing, double t) {
   InterpolationView& v = interpolation(st);
+  v.chain_mode = false;  // two keys (the SQUAD step turns more keys on)
   v.apply_preset(preset);
   v.keys.shortest = shortest;
   v.playing = playing;
@@ -100,7 +101,7 @@ const std::vector<Slide>& slides() {
        "The orientation is stored as these four numbers; every drag is a Hamilton product",
        [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0},
       {"Unit Quaternions as Rotations", "explore", "q = (cos θ/2, sin θ/2 r) with ‖q‖ = 1",
-       "‖q‖ is live in the panel: in double precision drags move it only ~1e-15; the integration race (slide 21) drifts it visibly",
+       "‖q‖ is live in the panel: in double precision drags move it only ~1e-15; the integration race (slide 22) drifts it visibly",
        [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0},
       {"Example: 90° about z", "explore", "q = (√2/2, 0, 0, √2/2): a quarter turn about z",
        "The nose (x, red) now points along world y", [](AppState& st) {
@@ -130,6 +131,14 @@ const std::vector<Slide>& slides() {
       {"Quaternion Interpolations: SLERP", "interpolation", "SLERP follows the great arc at constant angular speed",
        "In the plot SLERP (blue) is flat: max/min = 1.000", [](AppState& st) { interp(st, 0, true, true, 0.0); }, 2.0,
        kFocusSpeedPlot},
+      {"More keys: SQUAD vs piecewise SLERP", "interpolation", "More keys: SQUAD is smooth, piecewise SLERP kinks",
+       "Blue, piecewise SLERP: a kink and a speed step at each key; orange, SQUAD: smooth",
+       [](AppState& st) {
+         InterpolationView& v = interpolation(st);
+         v.chain_mode = true;
+         v.apply_chain_preset(0);  // a loop through 5 keys
+         v.playing = true;
+       }, 6.0, kFocusChainPlot},
       {"Euler-angle interpolation", "interpolation", "Lerping Euler angles depends on the sequence and wraps badly",
        "Yaw 170° → −170°: Euler lerp (green) turns 340° the long way",
        [](AppState& st) { interp(st, 3, true, true, 0.0); }, 2.0},
