@@ -615,6 +615,49 @@ TEST(RotationBetweenView, DragNearATipMovesThatVectorAndTheNumbersFollow) {
 namespace app::lecture {
 namespace {
 
+// The integration race advances in fixed steps of simulated time: 4 s at 60 fps, at 15 fps or at an
+// uneven frame rate give the same steps, the same plot samples and the same trails — the picture.
+TEST(IntegrationView, ASlowFrameRateGivesTheSamePicture) {
+  struct Run {
+    long steps;
+    std::vector<float> drift, euler_error;
+    std::vector<std::vector<glm::dvec3>> trails;
+  };
+  auto run = [](const std::vector<double>& dts) {
+    AppState st = make_state();
+    IntegrationView v;
+    v.enter(st);
+    for (double dt : dts) {
+      st.dt = dt;
+      st.time += dt;
+      v.update(st);
+    }
+    Run r{v.race.steps(), {}, {}, {}};
+    for (const IntegrationSample& s : v.race.history()) {
+      r.drift.push_back(s.matrix_drift);
+      r.euler_error.push_back(s.euler_error);
+    }
+    for (const Tile& t : v.tiles(st, 810, 600))
+      for (const render::Trail& tr : t.frame.trails) r.trails.push_back(tr.points);
+    return r;
+  };
+  const Run fast = run(std::vector<double>(240, 1.0 / 60.0));
+  const Run slow = run(std::vector<double>(60, 1.0 / 15.0));
+  std::vector<double> uneven;
+  for (int i = 0; i < 4; ++i) uneven.insert(uneven.end(), {0.5, 0.25, 0.125, 0.0625, 0.0625});
+  const Run jerky = run(uneven);
+  EXPECT_EQ(fast.steps, 200) << "4 s × 50 steps/s";
+  for (const Run* r : {&slow, &jerky}) {
+    EXPECT_EQ(r->steps, fast.steps);
+    EXPECT_EQ(r->drift.size(), fast.drift.size()) << "one plot sample per step, not per frame";
+    EXPECT_EQ(r->drift, fast.drift);
+    EXPECT_EQ(r->euler_error, fast.euler_error);
+    ASSERT_EQ(r->trails.size(), fast.trails.size());
+    for (std::size_t i = 0; i < fast.trails.size(); ++i) EXPECT_EQ(r->trails[i], fast.trails[i]) << "trail " << i;
+  }
+  EXPECT_GT(fast.trails.front().size(), 100u);
+}
+
 // The step after SLERP shows SQUAD against piecewise SLERP through more keys (the interpolation
 // view's chain mode), and the two-key steps around it turn chain mode off again.
 TEST(LectureMode, TheStepAfterSlerpShowsSquadAgainstPiecewiseSlerp) {

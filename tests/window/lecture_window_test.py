@@ -10,6 +10,8 @@ window, sends real keys and checks the state it prints at exit (--print-state-on
   vtow           --view v-to-w: a drag from v's tip moves v (its tip ends under the cursor), w
                  stays; a drag from w's tip moves w, v stays; θ and r follow.
   integration    --view integration, P × 5: the precessing-axis ω(t) runs, ω(t) ≠ ω₀.
+  integration_rate  --view integration for 4 simulated seconds at 60 and at 15 frames per second
+                 (--fixed-dt): the same steps, plot samples and trail points, and the same picture.
   fixed_dt       --slide 18 --fixed-dt 0.05 --quit-after-frames 20, twice: t = 20 × 0.05 s / 4 s
                  exactly, and the two screenshots are the same bytes; the comparison slide (24) has its
                  table at once (no background timing) under --fixed-dt.
@@ -127,6 +129,23 @@ def test_integration(binary, workdir):
     w0, wn = s["omega"], s["omega_now"]
     check(sum((a - b) ** 2 for a, b in zip(w0, wn)) ** 0.5 > 0.05, f"ω(t) = {wn} is not ω₀ = {w0}")
     check(max(s["error_deg"].values()) < 45, "every integrator still tracks the exact answer")
+
+
+def test_integration_rate(binary, workdir):
+    states, shots = [], []
+    for fps in (60, 15):
+        shot = os.path.join(workdir, f"integration_{fps}.png")
+        s = run_frames(binary, workdir, ["--view", "integration", "--fixed-dt", repr(1 / fps),
+                                         "--quit-after-frames", str(4 * fps), "--screenshot-on-quit", shot])
+        states.append(s["view_state"])
+        shots.append(shot)
+    a, b = states
+    check(a["steps"] == b["steps"] == 200, f"4 s at 60 fps and at 15 fps: 200 steps each ({a['steps']}, {b['steps']})")
+    check(a["samples"] == b["samples"] and a["trail_points"] == b["trail_points"],
+          f"the same plot samples ({a['samples']}, {b['samples']}) and trail points ({a['trail_points']}, {b['trail_points']})")
+    check(a["matrix_drift"] == b["matrix_drift"] and a["error_deg"] == b["error_deg"], "the same figures")
+    c = subprocess.run(["compare", "-metric", "AE", *shots, "null:"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    check(float(c.stderr.split()[0]) == 0, f"the same picture ({c.stderr.strip()} pixels differ)")
 
 
 def run_frames(binary, workdir, args):
@@ -251,7 +270,7 @@ def test_allslides(binary, workdir):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("name", choices=["pagedown", "interpolation", "vtow", "integration", "fixed_dt", "allslides",
-                                     "panelfocus"])
+                                     "panelfocus", "integration_rate"])
     ap.add_argument("--orientlab", required=True)
     ap.add_argument("--inside", action="store_true")
     a = ap.parse_args()
@@ -263,7 +282,8 @@ def main():
         sys.exit(subprocess.run([*XVFB, sys.executable, __file__, a.name, "--orientlab", a.orientlab, "--inside"]).returncode)
     with tempfile.TemporaryDirectory() as d:
         tests = {"pagedown": test_pagedown, "interpolation": test_interpolation, "vtow": test_vtow, "integration": test_integration,
-                 "fixed_dt": test_fixed_dt, "allslides": test_allslides, "panelfocus": test_panelfocus}
+                 "fixed_dt": test_fixed_dt, "allslides": test_allslides, "panelfocus": test_panelfocus,
+                 "integration_rate": test_integration_rate}
         tests[a.name](os.path.abspath(a.orientlab), d)
 
 

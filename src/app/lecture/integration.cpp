@@ -55,22 +55,27 @@ void IntegrationView::enter(AppState& st) {
 void IntegrationView::update(AppState& st) {
   race.seq = st.rep.sequence();
   if (!playing) return;
+  // Fixed steps of simulated time: the frame's wall-clock dt buys steps of h (the remainder carried
+  // to the next frame), and every step — not every frame — adds its sample to the plots and its
+  // point to the trails and may end the run. So the picture after T simulated seconds is the same
+  // at 60 fps or at 10 (only how often it is drawn differs). 1e-9: 240 × (50/60) is 200 steps, not 199.
   step_debt_ += st.dt * steps_per_second;
-  const int n = std::min(static_cast<int>(step_debt_), 400);
-  step_debt_ -= n;
-  if (n <= 0) return;
-  race.step(n);
-  const glm::dvec3 tips[4] = {glm::dmat3(orient::matrix_from_quat(race.exact())) * kNose,
-                              glm::dmat3(race.matrix()) * kNose, glm::dmat3(race.quat_body()) * kNose,
-                              glm::dmat3(race.euler_body()) * kNose};
-  for (int i = 0; i < 4; ++i) {
-    trail_[i].push_back(tips[i]);
-    if (trail_[i].size() > kTrail) trail_[i].pop_front();
-  }
-  // Bounded: restart once the unnormalized matrix has grown to ~2× (the airplane would leave its tile).
-  if (race.time() >= max_time || race.last().matrix_drift > 3.0f) {
-    race.reset();  // the same settings (an edited ω or h is kept)
-    for (auto& t : trail_) t.clear();
+  const int n = std::min(static_cast<int>(step_debt_ + 1e-9), 400);
+  step_debt_ = n == 400 ? 0.0 : std::max(step_debt_ - n, 0.0);  // a stall: drop the backlog, no spiral
+  for (int k = 0; k < n; ++k) {
+    race.step(1);
+    const glm::dvec3 tips[4] = {glm::dmat3(orient::matrix_from_quat(race.exact())) * kNose,
+                                glm::dmat3(race.matrix()) * kNose, glm::dmat3(race.quat_body()) * kNose,
+                                glm::dmat3(race.euler_body()) * kNose};
+    for (int i = 0; i < 4; ++i) {
+      trail_[i].push_back(tips[i]);
+      if (trail_[i].size() > kTrail) trail_[i].pop_front();
+    }
+    // Bounded: restart once the unnormalized matrix has grown to ~2× (the airplane would leave its tile).
+    if (race.time() >= max_time || race.last().matrix_drift > 3.0f) {
+      race.reset();  // the same settings (an edited ω or h is kept)
+      for (auto& t : trail_) t.clear();
+    }
   }
 }
 
@@ -257,6 +262,8 @@ void IntegrationView::state(nlohmann::json& out) const {
   out["error_deg"] = {{"matrix", s.matrix_error}, {"quaternion", s.quat_error}, {"euler", s.euler_error}};
   out["euler_closest_lock_deg"] = race.closest_lock_deg();
   out["euler_blew_up"] = race.euler_blew_up();
+  out["samples"] = race.history().size();  // one per step (fixed steps of simulated time)
+  out["trail_points"] = trail_[0].size();
 }
 
 }  // namespace app::lecture

@@ -146,7 +146,7 @@ const std::vector<Slide>& slides() {
        "Unnormalized, the matrix grows and shears and ‖q‖ drifts; the grey ghost is exact",
        [](AppState& st) { integration(st).apply_preset(st, 1); }, 3.0},
       {"Numerical integration: Euler angles", "integration", "Euler-angle integration races near the singularity",
-       "The path passes 0.2° from gimbal lock: the Euler error jumps, the others stay small", [](AppState& st) {
+       "The path passes within 0.1° of gimbal lock: the Euler error jumps, the others stay small", [](AppState& st) {
          integration(st).apply_preset(st, 2);
          integration(st).race.normalize = integration(st).race.reorthonormalize = true;
          integration(st).steps_per_second = 40;
