@@ -89,6 +89,7 @@ struct Renderer::Impl {
   LineBatch lines;
   RenderTarget target;
   View view{};
+  glm::vec4 canvas_background{0.0f};
 
   void use_mesh_program(const FrameDesc& f) {
     mesh_program.use();
@@ -177,24 +178,28 @@ void clear_to(glm::vec4 background) {
 }  // namespace
 
 void Renderer::begin_frame(const FrameDesc& f) {
-  begin_canvas(f.width, f.height, f.msaa_samples);
+  begin_canvas(f.width, f.height, f.msaa_samples, f.background);
   impl_->view = make_view(f);
-  clear_to(f.background);
 }
 
-void Renderer::begin_canvas(int width, int height, int samples) {
+void Renderer::begin_canvas(int width, int height, int samples, glm::vec4 background) {
   impl_->target.ensure(width, height, samples);
   impl_->target.bind_for_drawing();
   glDisable(GL_SCISSOR_TEST);
+  // The whole canvas at once: on llvmpipe a full clear is a per-bin flag, a scissored one is a
+  // quad drawn over every sample (≈ 5 ms for an 810×720 view at 4×).
+  clear_to(background);
+  impl_->canvas_background = background;
 }
 
 void Renderer::draw_tile(const FrameDesc& f, int x, int y) {
   Impl& r = *impl_;
   r.view = make_view(f);
-  // The scissor keeps the clear, and the labels drawn without depth test, inside the tile.
+  // The scissor keeps everything drawn, even the labels drawn without depth test, inside the tile.
   glEnable(GL_SCISSOR_TEST);
   glScissor(x, y, f.width, f.height);
-  clear_to(f.background);
+  // Tiles do not overlap, so the canvas's clear is this tile's too — unless its background differs.
+  if (f.background != r.canvas_background) clear_to(f.background);
   draw_scene(f, x, y);
   glDisable(GL_SCISSOR_TEST);
 }
@@ -309,6 +314,14 @@ void Renderer::present(GLuint framebuffer, int x, int y, int width, int height) 
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
   const GLenum filter = (width == t.width() && height == t.height()) ? GL_NEAREST : GL_LINEAR;
   glBlitFramebuffer(0, 0, t.width(), t.height(), x, y, x + width, y + height, GL_COLOR_BUFFER_BIT, filter);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+}
+
+void Renderer::resolve_into(GLuint framebuffer, int x, int y) const {
+  const RenderTarget& t = impl_->target;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, t.draw_framebuffer());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+  glBlitFramebuffer(0, 0, t.width(), t.height(), x, y, x + t.width(), y + t.height(), GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
 }
 

@@ -11,11 +11,10 @@
 // render(desc) does the first three in one call.
 //
 // Small multiples: several frames side by side in one multisampled canvas, resolved once —
-//   renderer.begin_canvas(w, h, samples);
+//   renderer.begin_canvas(w, h, samples, background);   // clears the whole canvas
 //   renderer.draw_tile(desc, x, y);   // desc.width × desc.height at (x, y) of the canvas, y from the bottom
-//   ...                               // (each tile clears only its own rectangle)
-//   renderer.end_frame();
-//   renderer.present(0, x0, y0, w, h);
+//   ...                               // (tiles must not overlap)
+//   renderer.resolve_into(0, x0, y0);  // or end_frame() and present()
 // One canvas, not one frame per tile: tiles of different sizes (a view's remainder row) would
 // re-create the multisampled buffers at every tile, and each resolve is a flush of the driver.
 #pragma once
@@ -44,8 +43,8 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   void begin_frame(const FrameDesc& frame);
-  void begin_canvas(int width, int height, int samples);  // binds it; clears nothing
-  void draw_tile(const FrameDesc& frame, int x, int y);   // clears its rectangle, draws the scene in it
+  void begin_canvas(int width, int height, int samples, glm::vec4 background);  // binds it, clears it
+  void draw_tile(const FrameDesc& frame, int x, int y);  // draws the scene in its rectangle
   void draw_scene(const FrameDesc& frame);
   void end_frame();
   void render(const FrameDesc& frame) {
@@ -60,6 +59,10 @@ class Renderer {
   // The same into the rectangle (x, y) … (x + width, y + height) of `framebuffer`, y from the bottom
   // (GL's convention) — small multiples side by side in one window.
   void present(GLuint framebuffer, int x, int y, int width, int height) const;
+  // Resolves the multisampled frame (or canvas) straight into the rectangle (x, y) … of `framebuffer`,
+  // at its own size — no end_frame() needed: the window saves a full copy per frame. The
+  // multisampled pixels stay, so a frame that did not change can be resolved again.
+  void resolve_into(GLuint framebuffer, int x, int y) const;
   // The last resolved frame, top row first.
   Image read_rgba() const;
   // The same into `image`, reusing its buffer (frame sequences, benchmarks: no allocation).

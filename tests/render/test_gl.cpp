@@ -1,10 +1,14 @@
 // RAII GL objects, shader error messages, MSAA clamping, the two offscreen backends.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <set>
 #include <utility>
+#include <vector>
 
 #include "render/gl_types.hpp"
+#include "render/renderer.hpp"
 #include "render/shader.hpp"
 #include "test_util.hpp"
 
@@ -179,5 +183,59 @@ TEST(Readback, IntoAReusedImageEqualsAFreshOne) {
     EXPECT_EQ(reused.height, h);
     ASSERT_EQ(reused.rgba.size(), static_cast<std::size_t>(w * h * 4));
     EXPECT_TRUE(reused.rgba == fresh.rgba) << w << "x" << h;
+  }
+}
+
+namespace {
+
+// The rectangle (x, y, w, h) of the bound read framebuffer, top row first.
+std::vector<std::uint8_t> read_rect(GLuint fbo, int x, int y, int w, int h) {
+  std::vector<std::uint8_t> px(static_cast<std::size_t>(w * h * 4));
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(x, y, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  std::vector<std::uint8_t> flipped(px.size());
+  const std::size_t row = static_cast<std::size_t>(w) * 4;
+  for (int r = 0; r < h; ++r)
+    std::copy_n(px.begin() + static_cast<std::ptrdiff_t>(r * row), row,
+                flipped.begin() + static_cast<std::ptrdiff_t>((h - 1 - r) * row));
+  return flipped;
+}
+
+}  // namespace
+
+TEST(Canvas, TilesResolvedIntoAFramebufferEqualEachFrameRenderedAlone) {
+  // The window's small multiples: tiles of different sizes side by side in one multisampled canvas,
+  // resolved straight into the window's framebuffer at an offset, must be the frames `render` draws.
+  auto& o = offscreen();
+  render::Renderer& r = o.renderer();
+  render::FrameDesc a, b;
+  a.width = 121;
+  a.height = 90;
+  a.body = glm::dmat3(glm::dvec3(0, 1, 0), glm::dvec3(-1, 0, 0), glm::dvec3(0, 0, 1));
+  b.width = 120;
+  b.height = 90;
+  b.camera.yaw_deg = 20.0;
+  b.trails.push_back({glm::vec4(1, 0, 0, 1), {glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(0, 0, 1)}, 5.0f});
+  b.ghosts.push_back({a.body, glm::vec3(0.2f, 0.4f, 0.9f), 0.3f});
+  const render::Image alone_a = o.render(a), alone_b = o.render(b);
+
+  render::Renderbuffer colour;
+  glBindRenderbuffer(GL_RENDERBUFFER, colour.id());
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, 260, 100);
+  render::Framebuffer window;
+  glBindFramebuffer(GL_FRAMEBUFFER, window.id());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour.id());
+  ASSERT_EQ(glCheckFramebufferStatus(GL_FRAMEBUFFER), static_cast<GLenum>(GL_FRAMEBUFFER_COMPLETE));
+  for (int pass = 0; pass < 2; ++pass) {  // the second resolves the same samples again (a still frame)
+    if (pass == 0) {
+      r.begin_canvas(241, 90, a.msaa_samples, a.background);
+      r.draw_tile(a, 0, 0);
+      r.draw_tile(b, 121, 0);
+    }
+    r.resolve_into(window.id(), 7, 5);
+    EXPECT_EQ(read_rect(window.id(), 7, 5, 121, 90), alone_a.rgba) << "pass " << pass;
+    EXPECT_EQ(read_rect(window.id(), 7 + 121, 5, 120, 90), alone_b.rgba) << "pass " << pass;
   }
 }

@@ -30,13 +30,6 @@ float boxed(ImDrawList* dl, ImFont* font, float size, ImVec2 pos, const char* te
   return ts.y + 2 * pad;
 }
 
-// Whether the tiles cover the canvas exactly (lay_out's grid with an even count, or one tile).
-bool covers(const std::vector<Tile>& tiles, int width, int height) {
-  long long area = 0;
-  for (const Tile& t : tiles) area += static_cast<long long>(t.frame.width) * t.frame.height;
-  return area == static_cast<long long>(width) * height;
-}
-
 bool same_tiles(const std::vector<Tile>& a, const std::vector<AppState::DrawnTile>& b) {
   if (a.size() != b.size() || a.empty()) return false;
   for (std::size_t i = 0; i < a.size(); ++i)
@@ -222,18 +215,15 @@ void draw_3d(AppState& st, render::Renderer& renderer, unsigned framebuffer) {
   // full-window clear costs ~1 ms). The tiles are drawn into one canvas of the view's size, and
   // drawn again only when one of them changed (frame_cache.hpp: a still airplane costs no CPU).
   std::vector<Tile> tiles = view_tiles(st);
-  if (!same_tiles(tiles, st.last_tiles)) {
-    renderer.begin_canvas(width, height, tiles.empty() ? 4 : tiles.front().frame.msaa_samples);
-    if (!covers(tiles, width, height)) {  // an uncovered corner (an odd tile count) shows the background
-      glClearColor(st.scene.background[0], st.scene.background[1], st.scene.background[2], 1.0f);
-      glClear(GL_COLOR_BUFFER_BIT);
-    }
+  if (!tiles.empty() && !same_tiles(tiles, st.last_tiles)) {
+    // (an uncovered corner, with an odd tile count, shows the background)
+    const render::FrameDesc& first = tiles.front().frame;
+    renderer.begin_canvas(width, height, first.msaa_samples, first.background);
     for (const Tile& t : tiles) renderer.draw_tile(t.frame, t.x, height - t.y - t.frame.height);
-    renderer.end_frame();
     st.last_tiles.clear();
     for (Tile& t : tiles) st.last_tiles.push_back({std::move(t.frame), t.x, t.y});
   }
-  renderer.present(framebuffer, 0, fbh - height, width, height);
+  renderer.resolve_into(framebuffer, 0, fbh - height);  // (again, if nothing changed: the samples stay)
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   glViewport(0, 0, fbw, fbh);
   // Lecture mode's caption band (drawn by ImGui later) gets its colour now, so a "3D view only"
