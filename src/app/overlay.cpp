@@ -119,7 +119,9 @@ void draw_view_overlay(AppState& st) {
                col(ui::kAlarm, 0.92f), true, vw - fs);
     y += caption->FontSize * 1.6f;
   }
-  if (st.time < st.toast.until && !st.toast.text.empty()) {
+  // Not in a screenshot: the toast is feedback to the one at the keyboard ("saved …" of the shot
+  // before), not part of the picture.
+  if (st.time < st.toast.until && !st.toast.text.empty() && st.screenshots_with_ui == 0) {
     const float fade = static_cast<float>(std::min(1.0, (st.toast.until - st.time) / 0.5));
     boxed_text(dl, text, fs, ImVec2(vw / 2, y), st.toast.text.c_str(), col(ImVec4(1, 1, 1, 1), fade),
                col(ImVec4(0.1f, 0.1f, 0.12f, 0.85f), fade), true, vw - fs);

@@ -214,6 +214,10 @@ def test_screenshot(binary, wd):
     view_only = [st for st in states if not st["overlays"]["ui_panel"]]
     check(len(with_ui) == 2 and all(st["width"] == 1280 for st in with_ui), "S: the whole window, panel included")
     check(len(view_only) == 1 and view_only[0]["width"] < 1280, "Shift+S: the 3D view only")
+    # The second S came while the first one's "saved …" toast was showing: the toast is not in the picture.
+    first, second = [os.path.join(wd, p) for p, st in zip(shots, states) if st["overlays"]["ui_panel"]]
+    differ = subprocess.run(["compare", "-metric", "AE", first, second, "null:"], capture_output=True, text=True)
+    check(differ.stderr.strip() == "0", f"the two S screenshots are the same picture, no toast: {differ.stderr.strip()} px differ")
     # S and at once `kill` (SIGTERM): the window closes as by its close button, the PNG is finished.
     w = Window(binary, wd)
     w.key("s")
