@@ -2,6 +2,7 @@
 // the arcball's rim and the drag arc while dragging (Shoemake draws both), the constraint circle,
 // the key hints, the toast and the gimbal demo's captions.
 #include <algorithm>
+#include <string>
 #include <cmath>
 #include <cstdio>
 
@@ -127,15 +128,30 @@ void draw_view_overlay(AppState& st) {
                col(ImVec4(0.1f, 0.1f, 0.12f, 0.85f), fade), true, vw - fs);
   }
   if (st.show_ui && !lecture::lecture_on(st)) {  // lecture mode: its keys are in the caption band
-    const char* hints = "drag: turn   Shift-drag: about an axis   right-drag: camera   scroll: zoom\n"
-                        "1–4: representation   G: gimbal lock   R: reset   S: screenshot   Tab: hide panel   Ctrl ±: UI size";
+    // Wrapped at the items to the view's width, at a size still readable from the back of a hall
+    // (a projector's 1024 px at UI scale 1.5 takes four lines); smaller only if one item cannot fit.
+    static const char* const kHints[] = {"drag: turn", "Shift-drag: about an axis", "right-drag: camera",
+                                         "scroll: zoom", "1–4: representation", "G: gimbal lock", "R: reset",
+                                         "S: screenshot", "Tab: hide panel", "Ctrl ±: UI size"};
     float hs = fs * 0.8f;
-    ImVec2 ts = text->CalcTextSizeA(hs, 1e9f, 0.0f, hints);
-    if (const float fit = vw - hs * 1.4f; ts.x > fit) {  // a narrow view: smaller, never cut off
-      hs *= fit / ts.x;
-      ts = text->CalcTextSizeA(hs, 1e9f, 0.0f, hints);
+    const float fit = vw - hs * 1.4f;
+    std::string hints, line;
+    for (const char* item : kHints) {
+      const std::string wider = line.empty() ? std::string(item) : line + "   " + item;
+      if (!line.empty() && text->CalcTextSizeA(hs, 1e9f, 0.0f, wider.c_str()).x > fit) {
+        hints += (hints.empty() ? "" : "\n") + line;
+        line = item;
+      } else {
+        line = wider;
+      }
     }
-    boxed_text(dl, text, hs, ImVec2(hs * 0.6f, vh - ts.y - hs * 0.6f), hints, IM_COL32(40, 40, 48, 255),
+    hints += (hints.empty() ? "" : "\n") + line;
+    ImVec2 ts = text->CalcTextSizeA(hs, 1e9f, 0.0f, hints.c_str());
+    if (ts.x > fit) {  // a very narrow view: smaller, never cut off
+      hs *= fit / ts.x;
+      ts = text->CalcTextSizeA(hs, 1e9f, 0.0f, hints.c_str());
+    }
+    boxed_text(dl, text, hs, ImVec2(hs * 0.6f, vh - ts.y - hs * 0.6f), hints.c_str(), IM_COL32(40, 40, 48, 255),
                IM_COL32(255, 255, 255, 190), false);
   }
 }
