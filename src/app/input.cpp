@@ -160,7 +160,11 @@ void reset_orientation(AppState& st) {
 }
 
 void change_ui_scale(AppState& st, float factor) {
-  const float s = factor == 0.0f ? default_ui_scale(st.layout.fb_height) / st.content_scale : st.ui_scale * factor;
+  float s = factor == 0.0f ? default_ui_scale(st.layout.fb_height) / st.content_scale : st.ui_scale * factor;
+  // Larger only while the panel still fits beside the view: past that its widgets would be cut off.
+  const float fits = kPanelMaxFraction * static_cast<float>(st.layout.fb_width) / (kPanelFitWidthAtScale1 * st.content_scale);
+  const bool limited = st.show_ui && s > st.ui_scale && s > fits;
+  if (limited) s = std::max(st.ui_scale, fits);
   st.ui_scale = std::clamp(s, kMinUiScale, kMaxUiScale);
   st.fonts_dirty = true;
   if (!st.options.no_settings && !st.options.ui_scale) {
@@ -168,9 +172,13 @@ void change_ui_scale(AppState& st, float factor) {
     std::string error;
     if (!save_settings(st.settings_file, st.settings, &error)) show_toast(st, error);
   }
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "UI scale %.0f%%", st.ui_scale * 100.0f);
-  show_toast(st, buf, 1.5);
+  char buf[160];
+  if (limited)
+    std::snprintf(buf, sizeof buf, "UI scale %.0f%%: the largest at which the panel fits this window (Tab hides it)",
+                  st.ui_scale * 100.0f);
+  else
+    std::snprintf(buf, sizeof buf, "UI scale %.0f%%", st.ui_scale * 100.0f);
+  show_toast(st, buf, limited ? 3.0 : 1.5);
 }
 
 void handle_input(AppState& st) {

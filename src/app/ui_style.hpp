@@ -15,6 +15,13 @@ struct UiFonts {
 inline constexpr float kBaseFontPx = 19.0f;  // at UI scale 1; the default scale grows with the window
 inline constexpr float kMinUiScale = 0.5f;
 inline constexpr float kMaxUiScale = 4.0f;
+// The side panel: wide enough for a 3×3 matrix of signed numbers at UI scale 1, and at most this
+// fraction of the window (view.cpp update_layout). Ctrl + stops where the panel would be cut off.
+inline constexpr float kPanelWidthAtScale1 = 470.0f;
+inline constexpr float kPanelMaxFraction = 0.45f;
+// The narrowest panel whose rows are not cut off, at UI scale 1 (its widest fixed row, the
+// "All four, live (storage: 9 / 3 / 3+1 / 4)" header; measured: 1024 px windows clip from scale 1.25).
+inline constexpr float kPanelFitWidthAtScale1 = 385.0f;
 
 // (Re)builds the font atlas and the style for `scale` (in framebuffer pixels per 1 UI unit, i.e.
 // already multiplied by the display's content scale). Call between frames (before

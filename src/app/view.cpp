@@ -35,8 +35,8 @@ void update_layout(AppState& st, int fb_width, int fb_height, int win_width, int
   (void)win_height;
   const float scale = st.ui_scale * st.content_scale;
   // The panel: wide enough for a 3×3 matrix of signed numbers at the UI scale, at most 45% of the width.
-  const int wanted = static_cast<int>(std::lround(470.0f * scale));
-  l.panel_width = st.show_ui ? std::min(wanted, fb_width * 45 / 100) : 0;
+  const int wanted = static_cast<int>(std::lround(kPanelWidthAtScale1 * scale));
+  l.panel_width = st.show_ui ? std::min(wanted, static_cast<int>(static_cast<float>(fb_width) * kPanelMaxFraction)) : 0;
   l.view_width = std::max(fb_width - l.panel_width, 1);
   // The arcball's circle: centred on the 3D view (where the camera looks), in window coordinates.
   const double ratio = l.pixel_ratio;

@@ -278,6 +278,13 @@ def test_ui_scale(binary, wd):
     total = s2["ui"]["view_width"] + s2["ui"]["panel_width"]
     check(total == 900, f"after the resize the view and the panel fill the new width ({total} px)")
     check(s2["ui"]["panel_width"] <= 900 * 45 // 100, "the panel keeps to at most 45 % of it")
+    # A 1024 px projector: Ctrl + stops where the panel would be cut off (0.45 · 1024 / 385 ≈ 1.197).
+    w = Window(binary, wd, "--size", "1024x768", "--no-settings")
+    for _ in range(6):
+        xdo("key", "ctrl+equal")
+        time.sleep(0.2)
+    s3 = w.quit()
+    check(1.15 < s3["ui"]["scale"] <= 1.2, f"Ctrl + six times on 1024 px stops at the panel's limit (scale {s3['ui']['scale']:.3f})")
 
 
 def test_no_display(binary, wd):
