@@ -22,7 +22,8 @@
 namespace orient {
 
 // Quaternion composition: the Hamilton product q2 q1 (16 mul + 12 add). For stored double
-// quaternions the same arithmetic runs as SIMD pairs (quaternion.hpp, detail::hamilton_simd).
+// quaternions the same arithmetic runs as SIMD pairs (quaternion.hpp, detail::hamilton_simd),
+// bit-identical to hamilton(q2, q1).
 template <class T>
 inline Quat<T> compose(const Quat<T>& q2, const Quat<T>& q1) {
 #if defined(__GNUC__) && defined(__SSE2__)

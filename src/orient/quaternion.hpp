@@ -72,29 +72,57 @@ inline Quat<T> normalized(const Quat<T>& q) {
   return inv * q;
 }
 
+// Slide "Quaternion Composition": first q1, then q2 is
+//   q2 q1 = (w1 w2 − v1·v2,  w1 v2 + w2 v1 + v2 × v1)
+// with the dot and cross products written out per component (p = q2, q = q1):
+//   w = pw qw − px qx − py qy − pz qz          (w1 w2 − v1·v2)
+//   x = pw qx + px qw + py qz − pz qy          (w2 v1 + w1 v2 + (v2 × v1)_x), etc.
+// exactly the slide's 16 multiplications and 12 additions (tests/orient/op_count_test.cpp counts
+// them). Each component is summed as two pairs, (a ± b) ± (c ± d): the grouping that the SIMD
+// form below computes, so that compose() of doubles is this very arithmetic, bit for bit.
+template <class T>
+inline Quat<T> hamilton(const Quat<T>& q2, const Quat<T>& q1) {
+  const Quat<T>& p = q2;
+  const Quat<T>& q = q1;
+  return {(p.w * q.w - p.x * q.x) - (p.y * q.y + p.z * q.z),
+          (p.w * q.x - p.z * q.y) + (p.y * q.z + p.x * q.w),
+          (p.w * q.y + p.z * q.x) - (p.x * q.z - p.y * q.w),
+          (p.w * q.z + p.x * q.y) + (p.z * q.w - p.y * q.x)};
+}
+
 namespace detail {
 #if defined(__GNUC__) && defined(__SSE2__)
-// The same 16 multiplications and 12 additions for double, arranged in two 2-lane vectors
-// (w, x) and (y, z) so they run as 8 SIMD multiplies (the arrangement Eigen uses):
-//   (w, x) = pw·(qw, qx) − pz·(qz, qy) + (−1, +1)·(px·(qx, qw) + py·(qy, qz))
-//   (y, z) = pw·(qy, qz) + pz·(qx, qw) + (+1, −1)·(py·(qw, qx) − px·(qz, qy))
-// Sign flips are exclusive-ors of the sign bit. Agrees with the scalar form to rounding.
+// hamilton(p, q) for double in two 2-lane vectors (w, x) and (y, z): 8 SIMD multiplies, 6 SIMD
+// additions, 2 sign flips (exclusive-ors) and 5 shuffles — on plain SSE2 (x86-64 baseline) one
+// shuffle fewer than the usual "broadcast every p component, swap q's halves" arrangement (6) and
+// two fewer than Eigen's (7), since q's (qx, qy) pair comes from an unaligned load:
+//   (w, x) = (pw·(qw, qx) − (px, pz)·(qx, qy)) + (−, +)·(py·(qy, qz) + (pz, px)·(qz, qw))
+//   (y, z) = (pw·(qy, qz) + (pz, px)·(qx, qy)) + (−, +)·((px, pz)·(qz, qw) − py·(qw, qx))
+// Lane by lane these are hamilton()'s operations in hamilton()'s order (a + (−b) is a − b
+// exactly), so the result is bit-identical (op_count_test checks it on general inputs).
 // Only worth it for operands that sit in memory (compose() of stored rotations): an operand just
 // built from scalars (rotate_naive's (0, v), a conjugate) would stall the 16-byte loads on
 // store-to-load forwarding, so hamilton() itself stays scalar and compose() uses this.
 typedef double V2d __attribute__((vector_size(16)));
 typedef long long V2i __attribute__((vector_size(16)));
+inline V2d negate_lane0(V2d v) {
+  const V2i sign = {static_cast<long long>(0x8000000000000000ull), 0};
+  return reinterpret_cast<V2d>(reinterpret_cast<V2i>(v) ^ sign);
+}
+inline V2d load_pair(const Quat<double>& q, int offset_bytes) {
+  V2d v;
+  std::memcpy(&v, reinterpret_cast<const char*>(&q) + offset_bytes, 16);
+  return v;
+}
 inline Quat<double> hamilton_simd(const Quat<double>& p, const Quat<double>& q) {
-  const V2i sign0 = {static_cast<long long>(0x8000000000000000ull), 0};
-  const V2i sign1 = {0, static_cast<long long>(0x8000000000000000ull)};
-  const V2i swap = {1, 0};
-  V2d a, b;  // (qw, qx), (qy, qz), loaded as 16-byte pairs
-  std::memcpy(&a, reinterpret_cast<const char*>(&q), 16);
-  std::memcpy(&b, reinterpret_cast<const char*>(&q) + 16, 16);
-  const V2d as = __builtin_shuffle(a, swap), bs = __builtin_shuffle(b, swap);
-  const V2d pw = {p.w, p.w}, px = {p.x, p.x}, py = {p.y, p.y}, pz = {p.z, p.z};
-  const V2d wx = (pw * a - pz * bs) + reinterpret_cast<V2d>(reinterpret_cast<V2i>(px * as + py * b) ^ sign0);
-  const V2d yz = (pw * b + pz * as) + reinterpret_cast<V2d>(reinterpret_cast<V2i>(py * a - px * bs) ^ sign1);
+  const V2d p_wx = load_pair(p, 0), p_yz = load_pair(p, 16);
+  const V2d q_wx = load_pair(q, 0), q_xy = load_pair(q, 8), q_yz = load_pair(q, 16);
+  const V2i lo_lo = {0, 0}, hi_hi = {1, 3}, hi_lo = {1, 2};
+  const V2d pw = __builtin_shuffle(p_wx, lo_lo), py = __builtin_shuffle(p_yz, lo_lo);
+  const V2d p_xz = __builtin_shuffle(p_wx, p_yz, hi_hi), p_zx = __builtin_shuffle(p_yz, p_wx, hi_hi);
+  const V2d q_zw = __builtin_shuffle(q_yz, q_wx, hi_lo);
+  const V2d wx = (pw * q_wx - p_xz * q_xy) + negate_lane0(py * q_yz + p_zx * q_zw);
+  const V2d yz = (pw * q_yz + p_zx * q_xy) + negate_lane0(p_xz * q_zw - py * q_wx);
   Quat<double> r;
   std::memcpy(reinterpret_cast<char*>(&r), &wx, 16);
   std::memcpy(reinterpret_cast<char*>(&r) + 16, &yz, 16);
@@ -102,23 +130,6 @@ inline Quat<double> hamilton_simd(const Quat<double>& p, const Quat<double>& q) 
 }
 #endif
 }  // namespace detail
-
-// Slide "Quaternion Composition": first q1, then q2 is
-//   q2 q1 = (w1 w2 − v1·v2,  w1 v2 + w2 v1 + v2 × v1)
-// with the dot and cross products written out per component (p = q2, q = q1):
-//   w = pw qw − px qx − py qy − pz qz          (w1 w2 − v1·v2)
-//   x = pw qx + px qw + py qz − pz qy          (w2 v1 + w1 v2 + (v2 × v1)_x), etc.
-// exactly the slide's 16 multiplications and 12 additions (tests/orient/op_count_test.cpp counts
-// them); spelled out like this the compiler pairs the lanes into SIMD as well as GLM's does.
-template <class T>
-inline Quat<T> hamilton(const Quat<T>& q2, const Quat<T>& q1) {
-  const Quat<T>& p = q2;
-  const Quat<T>& q = q1;
-  return {p.w * q.w - p.x * q.x - p.y * q.y - p.z * q.z,
-          p.w * q.x + p.x * q.w + p.y * q.z - p.z * q.y,
-          p.w * q.y + p.y * q.w + p.z * q.x - p.x * q.z,
-          p.w * q.z + p.z * q.w + p.x * q.y - p.y * q.x};
-}
 
 // q2 * q1 == hamilton(q2, q1): "first q1, then q2" — order matters (slide "Quaternion Composition").
 template <class T>

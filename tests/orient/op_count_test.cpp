@@ -83,6 +83,38 @@ TEST(OpCount, DoubleMatrixComposeIsTheCountedArithmetic) {
   }
 }
 
+// compose() of double quaternions runs a SIMD arrangement (quaternion.hpp, hamilton_simd), not the
+// generic hamilton counted above: it must be the same arithmetic — every component bit-identical
+// to the counted product's, on general (non-unit, widely scaled) quaternions and on unit ones, also
+// when the result is assigned over an operand.
+TEST(OpCount, DoubleQuaternionComposeIsTheCountedArithmetic) {
+  std::mt19937_64 rng(43);
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (int t = 0; t < 40000; ++t) {
+    double c[8];
+    for (double& v : c) v = n(rng);
+    if (t % 5 == 0) c[t % 8] *= 1e150;
+    if (t % 7 == 0) c[(t / 7) % 8] *= 1e-150;
+    if (t % 11 == 0) c[(t / 11) % 8] = 0.0;
+    Quat<double> a{c[0], c[1], c[2], c[3]}, b{c[4], c[5], c[6], c[7]};
+    if (t % 2 == 1) a = normalized(a), b = normalized(b);
+    const Quat<Counted> ca{a.w, a.x, a.y, a.z}, cb{b.w, b.x, b.y, b.z};
+    Quat<Counted> counted;
+    const OpCounts ops = count_ops([&] { counted = compose(ca, cb); });
+    ASSERT_EQ(ops, (OpCounts{16, 12, 0, 0}));
+    const Quat<double> fast = compose(a, b);
+    Quat<double> over_left = a, over_right = b;
+    over_left = compose(over_left, b);
+    over_right = compose(a, over_right);
+    const double want[4] = {counted.w.value(), counted.x.value(), counted.y.value(), counted.z.value()};
+    ASSERT_EQ(std::memcmp(&fast, want, sizeof want), 0) << t;
+    ASSERT_EQ(std::memcmp(&over_left, want, sizeof want), 0) << t;
+    ASSERT_EQ(std::memcmp(&over_right, want, sizeof want), 0) << t;
+    const Quat<double> scalar = hamilton(a, b);  // the double scalar path: the same bits too
+    ASSERT_EQ(std::memcmp(&scalar, want, sizeof want), 0) << t;
+  }
+}
+
 // q v q⁻¹ as two Hamilton products costs 32 mul + 24 add; the cross-product form far less.
 TEST(OpCount, QuaternionRotateNaiveVersusOptimized) {
   const Quat<Counted> q{0.5, 0.5, 0.5, 0.5};
