@@ -6,6 +6,7 @@
 //   extrinsic abc (fixed axes):     R = R_c(a3) · R_b(a2) · R_a(a1)
 // "Composition of rotations and vector rotations resort to converting back to matrix
 // representation" — compose.hpp does exactly that.
+#include <array>
 #include <cmath>
 
 #include "orient/euler_sequence.hpp"
@@ -75,29 +76,40 @@ inline Mat3<T> times_elementary(Mat3<T> m, Axis axis, const SinCos<T>& a) {
 }
 }  // namespace detail
 
-// The product of three elementary matrices, in the order the convention defines (see top):
-// intrinsic R_A(a1)·R_B(a2)·R_C(a3), extrinsic R_c(a3)·R_b(a2)·R_a(a1), multiplied from the left
-// factor rightwards with the zero pattern of each elementary rotation skipped.
-// This and quat_from_euler are the only places the product order is written: sin_cos maps an
+// The one place a convention's product order is written (see top): which angle each of the three
+// elementary factors carries, from the left factor to the right one —
+//   intrinsic ABC:  R_A(a1)·R_B(a2)·R_C(a3)  →  {0, 1, 2}
+//   extrinsic abc:  R_c(a3)·R_b(a2)·R_a(a1)  →  {2, 1, 0}
+// The factor carrying angle n turns about seq.axes[n]. matrix_from_euler, quat_from_euler and the
+// Euler-rate matrix (gimbal.hpp) are all built from this.
+inline std::array<int, 3> euler_factor_order(const EulerSequence& seq) {
+  const int first = seq.intrinsic ? 0 : 2;
+  return {first, 1, 2 - first};
+}
+
+// The product of the three elementary matrices in euler_factor_order, multiplied from the left
+// factor rightwards with the zero pattern of each elementary rotation skipped. sin_cos maps an
 // angle to its SinCos — radians by default, exact degrees for the calculator (degrees.hpp).
 template <class T, class SinCosOf = SinCosRadians>
 inline Mat3<T> matrix_from_euler(const Euler<T>& e, SinCosOf sin_cos = {}) {
   const auto& ax = e.seq.axes;
   const Vec3<T>& a = e.angles;
-  const int first = e.seq.intrinsic ? 0 : 2, last = 2 - first;
-  const Mat3<T> m = elementary_matrix(ax[first], sin_cos(a[first]));
-  return detail::times_elementary(detail::times_elementary(m, ax[1], sin_cos(a[1])), ax[last], sin_cos(a[last]));
+  const std::array<int, 3> f = euler_factor_order(e.seq);
+  const Mat3<T> m = elementary_matrix(ax[f[0]], sin_cos(a[f[0]]));
+  return detail::times_elementary(detail::times_elementary(m, ax[f[1]], sin_cos(a[f[1]])), ax[f[2]], sin_cos(a[f[2]]));
 }
 
-// The same product with elementary quaternions (Hamilton order as on "Quaternion Composition").
+// The same product with elementary quaternions (Hamilton order as on "Quaternion Composition"),
+// multiplied from the right: F_0 (F_1 F_2).
 template <class T, class SinCosOf = SinCosRadians>
 inline Quat<T> quat_from_euler(const Euler<T>& e, SinCosOf sin_cos = {}) {
   const auto& ax = e.seq.axes;
   const Vec3<T>& a = e.angles;
-  const Quat<T> q1 = elementary_quat(ax[0], sin_cos(a[0] * T(0.5))),
-                q2 = elementary_quat(ax[1], sin_cos(a[1] * T(0.5))),
-                q3 = elementary_quat(ax[2], sin_cos(a[2] * T(0.5)));
-  return canonical(e.seq.intrinsic ? q1 * (q2 * q3) : q3 * (q2 * q1));
+  const std::array<int, 3> f = euler_factor_order(e.seq);
+  const Quat<T> q0 = elementary_quat(ax[f[0]], sin_cos(a[f[0]] * T(0.5))),
+                q1 = elementary_quat(ax[f[1]], sin_cos(a[f[1]] * T(0.5))),
+                q2 = elementary_quat(ax[f[2]], sin_cos(a[f[2]] * T(0.5)));
+  return canonical(q0 * (q1 * q2));
 }
 
 template <class T>

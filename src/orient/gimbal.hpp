@@ -5,6 +5,7 @@
 // first and third axes line up, E loses rank, and no angle rates produce a rotation about the
 // missing direction — integration through E⁻¹ blows up there (integrate.hpp).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -34,27 +35,26 @@ inline T gimbal_distance(const Euler<T>& e) {
 }
 
 // The Euler-rate matrix E with ω = E · angle_rates, for any of the 24 conventions, ω in the
-// world or the body frame. Derivation: d/dt of R_A(a1)R_B(a2)R_C(a3) gives, in the world frame,
-//   intrinsic ABC:  ω = ȧ1 e_A + ȧ2 R_A(a1) e_B + ȧ3 R_A(a1) R_B(a2) e_C
-//   extrinsic abc:  ω = ȧ1 R_c(a3) R_b(a2) e_a + ȧ2 R_c(a3) e_b + ȧ3 e_c
-// and in the body frame ω_body = Rᵀ ω_world.
+// world or the body frame. Derivation: with R = F_0 F_1 F_2 the convention's product of elementary
+// rotations (euler_factor_order, euler.hpp) and F_m turning by angle n_m about axis u_m,
+//   [ω]× = Ṙ Rᵀ = Σ_m ȧ_{n_m} (F_0⋯F_{m−1}) [u_m]× (F_0⋯F_{m−1})ᵀ,
+// so the column of angle n_m is u_m as the factors left of it have turned it: (F_0⋯F_{m−1}) u_m,
+// a column of the partial product (intrinsic ABC: e_A, R_A(a1) e_B, R_A(a1) R_B(a2) e_C;
+// extrinsic abc: R_c(a3) R_b(a2) e_a, R_c(a3) e_b, e_c). In the body frame ω_body = Rᵀ ω_world.
 template <class T>
 inline Mat3<T> euler_rate_matrix(const Euler<T>& e, Frame frame = Frame::World) {
   const auto& ax = e.seq.axes;
-  const Vec3<T>& a = e.angles;
+  const std::array<int, 3> f = euler_factor_order(e.seq);
   Mat3<T> E(T(0));
-  if (e.seq.intrinsic) {
-    const Mat3<T> r1 = elementary_matrix(ax[0], a[0]);
-    E[0] = basis_vector<T>(ax[0]);
-    E[1] = r1 * basis_vector<T>(ax[1]);
-    E[2] = r1 * (elementary_matrix(ax[1], a[1]) * basis_vector<T>(ax[2]));
-  } else {
-    const Mat3<T> r3 = elementary_matrix(ax[2], a[2]);
-    E[0] = r3 * (elementary_matrix(ax[1], a[1]) * basis_vector<T>(ax[0]));
-    E[1] = r3 * basis_vector<T>(ax[1]);
-    E[2] = basis_vector<T>(ax[2]);
+  // left = F_0⋯F_{m−1}, built as matrix_from_euler builds R (so after the loop left == R exactly).
+  Mat3<T> left(T(1));
+  for (int m = 0; m < 3; ++m) {
+    const Axis u = ax[f[m]];
+    const SinCos<T> a = SinCosRadians{}(e.angles[f[m]]);
+    E[f[m]] = left[static_cast<int>(u)];
+    left = m == 0 ? elementary_matrix(u, a) : detail::times_elementary(left, u, a);
   }
-  if (frame == Frame::Body) E = transpose(matrix_from_euler(e)) * E;
+  if (frame == Frame::Body) E = transpose(left) * E;
   return E;
 }
 
