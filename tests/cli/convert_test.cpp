@@ -122,6 +122,23 @@ TEST(Convert, StdinModeSkipsCommentsAndBlanksAndKeepsOrder) {
   expect_near_all(rows[3], {1, 0, 0, 180}, 1e-13, "x 180 from a non-unit quaternion");
 }
 
+// quat → Euler normalizes the input once (when it is read): any non-zero norm, tiny or huge, gives
+// the unit quaternion's angles, in both component orders.
+TEST(Convert, QuatOfAnyNormToEuler) {
+  const auto unit = run(convert_args("quat", "euler-ZYX"), "0.5 0.5 0.5 0.5\n");
+  ASSERT_EQ(unit.status, 0) << unit.err;
+  const std::vector<double> want = clitest::parse_lines(unit.out).at(0);
+  expect_near_all(want, {M_PI / 2, 0, M_PI / 2}, 1e-15, "120 degrees about (1, 1, 1)");
+  const auto r = run(convert_args("quat", "euler-ZYX"), "2 2 2 2\n1e-300 1e-300 1e-300 1e-300\n3e200,3e200,3e200,3e200\n");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = clitest::parse_lines(r.out);
+  ASSERT_EQ(rows.size(), 3u);
+  for (const auto& row : rows) expect_near_all(row, want, 4e-16, "scaled quaternion");
+  const auto xyzw = run(convert_args("quat-xyzw", "euler-ZYX", {"0.5", "0.5", "0.5", "0.5"}));
+  ASSERT_EQ(xyzw.status, 0) << xyzw.err;
+  expect_near_all(clitest::parse_lines(xyzw.out).at(0), want, 4e-16, "quat-xyzw");
+}
+
 TEST(Convert, CanonicalForms) {
   // w ≥ 0; w = 0: first non-zero of x, y, z positive.
   EXPECT_EQ(run(convert_args("quat", "quat", {"-1", "-1", "-1", "-1"})).out, "0.5 0.5 0.5 0.5\n");
@@ -217,6 +234,10 @@ TEST(Convert, BadLinesStopWithTheLineAndReasonAfterEarlierOutput) {
       {"quat", "quat", {}, "1e999 0 0 0", "out of the range"},
       {"quat", "quat", {}, "0 0 0 0", "the quaternion is zero"},
       {"quat-xyzw", "quat", {}, "0,0,0,0", "the quaternion is zero"},
+      {"quat", "euler-ZYX", {}, "0 0 0 0", "the quaternion is zero"},
+      {"quat-xyzw", "euler-zxz", {}, "0 0 0 0", "the quaternion is zero"},
+      {"quat", "euler-ZYX", {}, "1 nan 0 0", "field 2 'nan' is not finite"},
+      {"quat", "euler-xyz", {}, "1e999 0 0 0", "out of the range"},
       {"quat", "quat", {}, "1,,0,0", "empty field"},
       {"matrix", "quat", {}, "1 0 0 0 1 0 0 0 1.1", "matrix is not a rotation"},
       {"matrix", "quat", {}, "1 0 0 0 1 0 0 0 -1", "reflection"},
