@@ -61,10 +61,20 @@ TEST(InterpolationModel, SlerpSpeedIsFlatWithinOnePercentNlerpIsNot) {
 }
 
 TEST(InterpolationModel, MatrixLerpSquashesTheBody) {
-  const InterpolationKeys k = preset_keys(2);  // a 170° turn
+  const InterpolationKeys k = preset_keys(2);  // pitch −65° → +65° (slide 17)
   const Squash mid = squash_at(Method::MatrixLerp, k, 0.5);
   EXPECT_LT(mid.det, 0.2);
   EXPECT_GT(mid.orthonormality_error, 0.5);
+  // A squashed airplane, not a sliver: at t = ½ the body is the level airplane (the rotations'
+  // midpoint) with the fuselage (x) and fin (z) shortened to cos 65° and the wings (y) untouched.
+  const glm::dmat3 b = glm::dmat3(body_at(Method::MatrixLerp, k, 0.5));
+  EXPECT_NEAR(glm::length(b[0]), std::cos(65 * kDeg), 1e-12) << "fuselage";
+  EXPECT_NEAR(glm::length(b[1]), 1.0, 1e-12) << "wings";
+  EXPECT_NEAR(glm::length(b[2]), std::cos(65 * kDeg), 1e-12) << "fin";
+  EXPECT_GT(std::min(glm::length(b[0]), glm::length(b[2])), 0.3) << "every axis still readable";
+  const glm::dmat3 slerp = glm::dmat3(body_at(Method::Slerp, k, 0.5));
+  for (int c = 0; c < 3; ++c)
+    EXPECT_GT(glm::dot(glm::normalize(b[c]), slerp[c]), 1 - 1e-12) << "the same pose as SLERP's, column " << c;
   const Squash end = squash_at(Method::MatrixLerp, k, 1.0);
   EXPECT_NEAR(end.det, 1.0, 1e-12);
   EXPECT_LT(end.orthonormality_error, 1e-12);
@@ -482,6 +492,50 @@ TEST(RotationBetweenView, ProjectionIsTheRenderersAndOnSphereInvertsIt) {
 }
 
 // Drag near v's tip: v follows the cursor, w stays; the figures (r, θ) and the app's orientation follow.
+TEST(RotationBetweenView, TheSlidesDefaultsKeepVWRAndThetaInSight) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  go_to_slide(st, 6);  // "Axis-angle: the rotation taking v to w"
+  ASSERT_STREQ(host(st).current()->id(), "v-to-w");
+  gui.frame(st);
+  gui.frame(st);
+  const auto& view = static_cast<const RotationBetweenView&>(*host(st).current());
+  const glm::dvec3 v = view.m.v, w = view.m.w;
+  const orient::AxisAngle<double> aa = view.m.rotation();
+  const glm::dvec3 r(aa.axis);
+  const ViewProjection vp = view.projection(st);
+  const glm::dvec3 eye = vp.eye(), e = glm::normalize(eye);
+  EXPECT_LT(orient::angle_between(st.rep.rotation(), orient::quat_from_axis_angle(aa)), 1e-9) << "the airplane is turned by (r, θ)";
+  const double theta = aa.angle / kDeg;
+  EXPECT_GT(theta, 60.0);
+  EXPECT_LT(theta, 150.0);
+  const glm::dmat3 body = glm::dmat3(orient::matrix_from_quat(st.rep.rotation()));
+  for (const auto& [name, u] : {std::pair{"v", v}, std::pair{"w", w}}) {
+    EXPECT_GT(glm::dot(u, e), 0.2) << name << " leans towards the viewer, not behind the airplane";
+    // The part of the arrow outside the airplane's bounding sphere is seen: the eye's ray to each of
+    // its points passes outside the unit sphere.
+    for (double s = 1.0; s <= VToW::kTip; s += 0.05)
+      for (double k = 0.0; k < 1.0; k += 0.01) {
+        const glm::dvec3 p = eye + k * (s * u - eye);
+        ASSERT_GT(glm::length(p), 1.0 - 1e-9) << name << " at " << s << " is hidden by the airplane";
+      }
+    // Nor does it lie along one of the airplane's axes, where the fuselage, wings or fin would cover
+    // its shaft (the old default w ran along the nose).
+    for (int c = 0; c < 3; ++c) EXPECT_LT(std::abs(glm::dot(u, body[c])), std::cos(25 * kDeg)) << name << " along body axis " << c;
+  }
+  const double width = vp.width, height = vp.height;
+  EXPECT_GT(glm::length(vp.project(VToW::kTip * v) - vp.project(VToW::kTip * w)), 0.25 * width) << "the tips far apart";
+  EXPECT_GT(glm::length(vp.project(VToW::kTip * r) - vp.project(-VToW::kTip * r)), 0.3 * height) << "r is long on screen";
+  EXPECT_LT(std::abs(glm::dot(r, e)), 0.9) << "r not pointing at the viewer";
+  EXPECT_GT(std::abs(glm::dot(r, e)), 0.3) << "so the arc from v to w is not seen edge-on";
+  for (const glm::dvec3& u : {v, w})
+    for (int i = 0; i < 2; ++i) {
+      const glm::dvec2 px = vp.project(VToW::kTip * u);
+      EXPECT_GT(px[i], 0.08 * (i == 0 ? width : height));
+      EXPECT_LT(px[i], 0.92 * (i == 0 ? width : height)) << "inside the view";
+    }
+}
+
 TEST(RotationBetweenView, DragNearATipMovesThatVectorAndTheNumbersFollow) {
   HeadlessImGui gui;
   AppState st = make_state();
@@ -505,7 +559,7 @@ TEST(RotationBetweenView, DragNearATipMovesThatVectorAndTheNumbersFollow) {
     view.update(st);
   };
   const glm::dvec2 v_tip = vp.project(VToW::kTip * v0);
-  const glm::dvec2 target = v_tip + glm::dvec2(-60, 80);
+  const glm::dvec2 target = v_tip + glm::dvec2(60, 80);
   st.last_cursor = v_tip + glm::dvec2(4, -3);
   st.arcball.begin(st.last_cursor);
   view.update(st);
@@ -538,8 +592,8 @@ TEST(RotationBetweenView, DragNearATipMovesThatVectorAndTheNumbersFollow) {
 
   // Now from w's tip: w follows, v stays.
   const glm::dvec2 w_tip = vp.project(VToW::kTip * w0);
-  drag(w_tip, w_tip + glm::dvec2(90, 30));
-  EXPECT_LT(glm::length(vp.project(VToW::kTip * view.m.w) - (w_tip + glm::dvec2(90, 30))), 1e-6);
+  drag(w_tip, w_tip + glm::dvec2(-90, 30));
+  EXPECT_LT(glm::length(vp.project(VToW::kTip * view.m.w) - (w_tip + glm::dvec2(-90, 30))), 1e-6);
   EXPECT_LT(glm::length(view.m.v - v), 1e-15);
   // The toggle: "drag moves v" moves v even from w's tip.
   view.drag_target = DragTarget::V;
@@ -560,6 +614,84 @@ TEST(RotationBetweenView, DragNearATipMovesThatVectorAndTheNumbersFollow) {
 
 namespace app::lecture {
 namespace {
+
+// The integration race advances in fixed steps of simulated time: 4 s at 60 fps, at 15 fps or at an
+// uneven frame rate give the same steps, the same plot samples and the same trails — the picture.
+TEST(IntegrationView, ASlowFrameRateGivesTheSamePicture) {
+  struct Run {
+    long steps;
+    std::vector<float> drift, euler_error;
+    std::vector<std::vector<glm::dvec3>> trails;
+  };
+  auto run = [](const std::vector<double>& dts) {
+    AppState st = make_state();
+    IntegrationView v;
+    v.enter(st);
+    for (double dt : dts) {
+      st.dt = dt;
+      st.time += dt;
+      v.update(st);
+    }
+    Run r{v.race.steps(), {}, {}, {}};
+    for (const IntegrationSample& s : v.race.history()) {
+      r.drift.push_back(s.matrix_drift);
+      r.euler_error.push_back(s.euler_error);
+    }
+    for (const Tile& t : v.tiles(st, 810, 600))
+      for (const render::Trail& tr : t.frame.trails) r.trails.push_back(tr.points);
+    return r;
+  };
+  const Run fast = run(std::vector<double>(240, 1.0 / 60.0));
+  const Run slow = run(std::vector<double>(60, 1.0 / 15.0));
+  std::vector<double> uneven;
+  for (int i = 0; i < 4; ++i) uneven.insert(uneven.end(), {0.5, 0.25, 0.125, 0.0625, 0.0625});
+  const Run jerky = run(uneven);
+  EXPECT_EQ(fast.steps, 200) << "4 s × 50 steps/s";
+  for (const Run* r : {&slow, &jerky}) {
+    EXPECT_EQ(r->steps, fast.steps);
+    EXPECT_EQ(r->drift.size(), fast.drift.size()) << "one plot sample per step, not per frame";
+    EXPECT_EQ(r->drift, fast.drift);
+    EXPECT_EQ(r->euler_error, fast.euler_error);
+    ASSERT_EQ(r->trails.size(), fast.trails.size());
+    for (std::size_t i = 0; i < fast.trails.size(); ++i) EXPECT_EQ(r->trails[i], fast.trails[i]) << "trail " << i;
+  }
+  EXPECT_GT(fast.trails.front().size(), 100u);
+}
+
+// The step after SLERP shows SQUAD against piecewise SLERP through more keys (the interpolation
+// view's chain mode), and the two-key steps around it turn chain mode off again.
+TEST(LectureMode, TheStepAfterSlerpShowsSquadAgainstPiecewiseSlerp) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  int slerp = -1;
+  for (std::size_t i = 0; i < slides().size(); ++i)
+    if (std::string(slides()[i].title) == "Quaternion Interpolations: SLERP") slerp = static_cast<int>(i);
+  ASSERT_GE(slerp, 0);
+  ASSERT_LT(slerp + 2, static_cast<int>(slides().size()));
+  const Slide& squad = slides()[static_cast<std::size_t>(slerp + 1)];
+  EXPECT_NE(std::string(squad.title).find("SQUAD"), std::string::npos);
+  EXPECT_STREQ(squad.view, "interpolation");
+  EXPECT_NE(std::string(squad.caption1).find("SQUAD"), std::string::npos);
+  EXPECT_GT(std::string(squad.caption2).size(), 20u) << "a two-line caption";
+  go_to_slide(st, slerp + 1);
+  auto& v = static_cast<InterpolationView&>(*host(st).current());
+  gui.frame(st);
+  ASSERT_TRUE(v.chain_mode);
+  ASSERT_GE(v.chain.size(), 4u);
+  const auto tiles = v.tiles(st, 810, 600);
+  ASSERT_EQ(tiles.size(), 2u);
+  EXPECT_EQ(tiles[0].label, "piecewise SLERP");
+  EXPECT_EQ(tiles[1].label, "SQUAD");
+  nlohmann::json j;
+  state(st, j);
+  EXPECT_LT(j["view_state"]["chain"]["SQUAD"]["max_velocity_jump"].get<double>(), 1e-3);
+  EXPECT_GT(j["view_state"]["chain"]["piecewise SLERP"]["max_velocity_jump"].get<double>(), 0.1);
+  for (int next : {slerp, slerp + 2}) {  // PageUp / PageDown from it: two keys again
+    go_to_slide(st, slerp + 1);
+    go_to_slide(st, next);
+    EXPECT_FALSE(static_cast<InterpolationView&>(*host(st).current()).chain_mode) << slides()[static_cast<std::size_t>(next)].title;
+  }
+}
 
 // Slide "Quaternion Composition" (90° about x, then 90° about z): the figures the panel shows,
 // q₂q₁ = (½, ½, ½, ½) and q₁q₂ = (½, ½, −½, ½), 120° apart, agree with the matrix path R₂R₁ / R₁R₂;

@@ -10,9 +10,14 @@ window, sends real keys and checks the state it prints at exit (--print-state-on
   vtow           --view v-to-w: a drag from v's tip moves v (its tip ends under the cursor), w
                  stays; a drag from w's tip moves w, v stays; θ and r follow.
   integration    --view integration, P × 5: the precessing-axis ω(t) runs, ω(t) ≠ ω₀.
+  integration_rate  --view integration for 4 simulated seconds at 60 and at 15 frames per second
+                 (--fixed-dt): the same steps, plot samples and trail points, and the same picture.
   fixed_dt       --slide 18 --fixed-dt 0.05 --quit-after-frames 20, twice: t = 20 × 0.05 s / 4 s
-                 exactly, and the two screenshots are the same bytes; the comparison slide has its
+                 exactly, and the two screenshots are the same bytes; the comparison slide (24) has its
                  table at once (no background timing) under --fixed-dt.
+  panelfocus     --slide 19 / 15 / 16 / 20: the panel opens scrolled so the section the caption
+                 points at is in view; the mouse wheel then scrolls freely (no snap back); a step
+                 with no focus opens at the panel's top, PageUp back to 16 scrolls to its section.
   allslides      PageDown through every slide, S (a screenshot with the UI) at each: every step is
                  reached in order with nothing on stderr, PageDown stops at the last, each screenshot
                  carries its step ("lecture": {"slide": N}) and `orientlab render --from-png` redraws
@@ -105,7 +110,7 @@ def test_vtow(binary, workdir):
     check(abs(sum(a * b for a, b in zip(s["v"], s["w"]))) < 0.9, "v and w start apart")
     for name, other in (("v", "w"), ("w", "v")):
         x, y = (round(c) for c in s[name + "_tip_px"])
-        dx, dy = (-70, 60) if name == "v" else (80, 40)
+        dx, dy = (70, 60) if name == "v" else (-80, 40)  # towards the middle: the tips start near the rim
         d = run_window(binary, workdir, ["--view", "v-to-w"], [lambda: drag(x + 3, y - 2, dx, dy=dy)])["view_state"]
         moved = sum((a - b) ** 2 for a, b in zip(d[name], s[name])) ** 0.5
         check(moved > 0.1, f"a drag from {name}'s tip moves {name} (by {moved:.3f})")
@@ -124,6 +129,23 @@ def test_integration(binary, workdir):
     w0, wn = s["omega"], s["omega_now"]
     check(sum((a - b) ** 2 for a, b in zip(w0, wn)) ** 0.5 > 0.05, f"ω(t) = {wn} is not ω₀ = {w0}")
     check(max(s["error_deg"].values()) < 45, "every integrator still tracks the exact answer")
+
+
+def test_integration_rate(binary, workdir):
+    states, shots = [], []
+    for fps in (60, 15):
+        shot = os.path.join(workdir, f"integration_{fps}.png")
+        s = run_frames(binary, workdir, ["--view", "integration", "--fixed-dt", repr(1 / fps),
+                                         "--quit-after-frames", str(4 * fps), "--screenshot-on-quit", shot])
+        states.append(s["view_state"])
+        shots.append(shot)
+    a, b = states
+    check(a["steps"] == b["steps"] == 200, f"4 s at 60 fps and at 15 fps: 200 steps each ({a['steps']}, {b['steps']})")
+    check(a["samples"] == b["samples"] and a["trail_points"] == b["trail_points"],
+          f"the same plot samples ({a['samples']}, {b['samples']}) and trail points ({a['trail_points']}, {b['trail_points']})")
+    check(a["matrix_drift"] == b["matrix_drift"] and a["error_deg"] == b["error_deg"], "the same figures")
+    c = subprocess.run(["compare", "-metric", "AE", *shots, "null:"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    check(float(c.stderr.split()[0]) == 0, f"the same picture ({c.stderr.strip()} pixels differ)")
 
 
 def run_frames(binary, workdir, args):
@@ -147,8 +169,44 @@ def test_fixed_dt(binary, workdir):
         with open(shot, "rb") as f:
             shots.append(f.read())
     check(len(shots[0]) > 1000 and shots[0] == shots[1], "the same step and frame count: the same screenshot bytes")
-    s = run_frames(binary, workdir, ["--slide", "23", "--fixed-dt", "0.05", "--quit-after-frames", "2"])
+    s = run_frames(binary, workdir, ["--slide", "24", "--fixed-dt", "0.05", "--quit-after-frames", "2"])
     check(s["view"] == "comparison" and s["view_state"]["measured"], "the comparison table is there at frame 2")
+
+
+def wheel(x, y, button, times):
+    subprocess.run(["xdotool", "mousemove", str(x), str(y)], check=True)
+    for _ in range(times):
+        subprocess.run(["xdotool", "click", button], check=True)
+        time.sleep(0.05)
+    time.sleep(0.4)
+
+
+def test_panelfocus(binary, workdir):
+    def focus_in_view(s, what):
+        p = s["panel"]
+        check(p["focus"] != "" and 0 <= p["focus_y"] <= p["height"] * 0.55,
+              f"{what}: the '{p['focus']}' section starts in the panel's upper half (at {p['focus_y']:.0f} of "
+              f"{p['height']:.0f} px, scrolled {p['scroll']:.0f})")
+        return p
+
+    for slide in (15, 16):
+        focus_in_view(run_window(binary, workdir, ["--slide", str(slide)], []), f"slide {slide}")
+    p = focus_in_view(run_window(binary, workdir, ["--slide", "19"], []), "slide 19")
+    check(p["scroll"] > 0, "the panel is scrolled to reach it")
+    up = run_window(binary, workdir, ["--slide", "19"], [lambda: wheel(1000, 300, "4", 15)])["panel"]
+    check(up["scroll"] == 0 and up["focus_y"] > p["focus_y"], f"the wheel then scrolls up freely (scroll {up['scroll']:.0f})")
+    down = run_window(binary, workdir, ["--slide", "19"], [lambda: wheel(1000, 300, "4", 15),
+                                                          lambda: wheel(1000, 300, "5", 1)])["panel"]
+    check(0 < down["scroll"] < p["scroll"], f"and down again without snapping to the section ({down['scroll']:.0f})")
+    s = run_window(binary, workdir, ["--slide", "19"], ["Next"])
+    check(s["lecture"]["slide"] == 20 and s["view_state"]["chain_mode"], "PageDown: the SQUAD step, more keys")
+    focus_in_view(s, "slide 20 (SQUAD)")
+    s = run_window(binary, workdir, ["--slide", "19"], ["Next", "Next"])
+    check(s["lecture"]["slide"] == 21 and s["panel"]["scroll"] == 0 and not s["view_state"]["chain_mode"],
+          "the next step (no focus, two keys again) opens at the panel's top")
+    s = run_window(binary, workdir, ["--slide", "19"], ["Next", "Prior", "Prior", "Prior", "Prior"])
+    check(s["lecture"]["slide"] == 16, "PageUp back to slide 16")
+    focus_in_view(s, "slide 16 again")
 
 
 def test_allslides(binary, workdir):
@@ -211,7 +269,8 @@ def test_allslides(binary, workdir):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("name", choices=["pagedown", "interpolation", "vtow", "integration", "fixed_dt", "allslides"])
+    ap.add_argument("name", choices=["pagedown", "interpolation", "vtow", "integration", "fixed_dt", "allslides",
+                                     "panelfocus", "integration_rate"])
     ap.add_argument("--orientlab", required=True)
     ap.add_argument("--inside", action="store_true")
     a = ap.parse_args()
@@ -223,7 +282,8 @@ def main():
         sys.exit(subprocess.run([*XVFB, sys.executable, __file__, a.name, "--orientlab", a.orientlab, "--inside"]).returncode)
     with tempfile.TemporaryDirectory() as d:
         tests = {"pagedown": test_pagedown, "interpolation": test_interpolation, "vtow": test_vtow, "integration": test_integration,
-                 "fixed_dt": test_fixed_dt, "allslides": test_allslides}
+                 "fixed_dt": test_fixed_dt, "allslides": test_allslides, "panelfocus": test_panelfocus,
+                 "integration_rate": test_integration_rate}
         tests[a.name](os.path.abspath(a.orientlab), d)
 
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <string_view>
 
 #include <glad/gl.h>
 #define GLFW_INCLUDE_NONE
@@ -27,6 +28,13 @@ float boxed(ImDrawList* dl, ImFont* font, float size, ImVec2 pos, const char* te
   dl->AddRectFilled(ImVec2(pos.x - pad, pos.y - pad), ImVec2(pos.x + ts.x + pad, pos.y + ts.y + pad), bg, pad);
   dl->AddText(font, size, pos, fg, text, nullptr, wrap);
   return ts.y + 2 * pad;
+}
+
+bool same_tiles(const std::vector<Tile>& a, const std::vector<AppState::DrawnTile>& b) {
+  if (a.size() != b.size() || a.empty()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].x != b[i].x || a[i].y != b[i].y || !same_frame(a[i].frame, b[i].frame)) return false;
+  return true;
 }
 
 void cycle_view(AppState& st, int step) {
@@ -115,22 +123,44 @@ void draw_panel(AppState& st) {
   const auto& ss = slides();
   char label[160];
   if (h.lecture.on)
-    std::snprintf(label, sizeof label, "%d/%d %s", h.lecture.slide + 1, static_cast<int>(ss.size()),
+    ui::format(label, sizeof label, "%d/%d %s", h.lecture.slide + 1, static_cast<int>(ss.size()),
                   ss[static_cast<std::size_t>(h.lecture.slide)].title);
   else
-    std::snprintf(label, sizeof label, "Lecture… (PgDn)");
+    ui::format(label, sizeof label, "Lecture… (PgDn)");
   ImGui::SetNextItemWidth(half);
   if (ImGui::BeginCombo("##slide", label, ImGuiComboFlags_HeightLargest)) {
     for (int i = 0; i < static_cast<int>(ss.size()); ++i) {
       char item[160];
-      std::snprintf(item, sizeof item, "%2d  %s", i + 1, ss[static_cast<std::size_t>(i)].title);
+      ui::format(item, sizeof item, "%2d  %s", i + 1, ss[static_cast<std::size_t>(i)].title);
       if (ImGui::Selectable(item, h.lecture.on && i == h.lecture.slide)) go_to_slide(st, i);
     }
     if (h.lecture.on && ImGui::Selectable("leave lecture mode  (Esc)")) stop_lecture(st);
     ImGui::EndCombo();
   }
   ImGui::Separator();
+  const bool scroll = h.lecture.on && h.lecture.scroll_pending;
+  const char* focus = h.lecture.on ? slides()[static_cast<std::size_t>(h.lecture.slide)].focus : nullptr;
+  if (scroll && focus == nullptr) ImGui::SetScrollY(0.0f);  // a new step opens at the panel's top
+  h.panel_view.focus_y = -1;
   h.current()->panel(st);
+  if (scroll && h.lecture.scroll_pending) ImGui::SetScrollY(0.0f);  // its focus was not drawn: the top
+  h.lecture.scroll_pending = false;
+  h.panel_view.scroll = ImGui::GetScrollY();
+  h.panel_view.height = ImGui::GetWindowHeight();
+}
+
+void panel_anchor(AppState& st, const char* id) {
+  ViewHost& h = host(st);
+  if (!h.lecture.on) return;
+  const char* focus = slides()[static_cast<std::size_t>(h.lecture.slide)].focus;
+  if (focus == nullptr || std::string_view(focus) != id) return;
+  // Relative to the panel's visible top, in this frame's scroll.
+  const float y = ImGui::GetCursorScreenPos().y - ImGui::GetWindowPos().y;
+  h.panel_view.focus_y = y;
+  if (!h.lecture.scroll_pending) return;
+  // The section's top a line below the panel's top (ImGui applies the scroll at the next frame).
+  ImGui::SetScrollFromPosY(y - ImGui::GetFrameHeightWithSpacing(), 0.0f);
+  h.lecture.scroll_pending = false;
 }
 
 bool lecture_on(const AppState& st) {
@@ -179,25 +209,21 @@ void draw_overlay(AppState& st) {
 
 void draw_3d(AppState& st, render::Renderer& renderer, unsigned framebuffer) {
   const int fbw = st.layout.fb_width, fbh = st.layout.fb_height;
-  // The 3D view fills [0, view_width) — tiles that cover it exactly down to lecture mode's caption
-  // band, which ImGui paints opaque — and the opaque panel covers the rest, so no clear is needed
-  // (on llvmpipe a full-window clear costs ~1 ms).
+  const int width = st.layout.view_width, height = tiles_height(st);
+  // The 3D view fills [0, view_width) down to lecture mode's caption band (which ImGui paints
+  // opaque), and the opaque panel covers the rest, so the window needs no clear (on llvmpipe a
+  // full-window clear costs ~1 ms). The tiles are drawn into one canvas of the view's size, and
+  // drawn again only when one of them changed (frame_cache.hpp: a still airplane costs no CPU).
   std::vector<Tile> tiles = view_tiles(st);
-  if (tiles.size() == 1) {  // one frame: drawn again only when it changed
-    Tile& t = tiles.front();
-    if (!st.last_frame || !same_frame(t.frame, *st.last_frame)) {
-      renderer.render(t.frame);
-      st.last_frame = std::move(t.frame);
-    }
-    renderer.present(framebuffer, t.x, fbh - t.y - st.last_frame->height, st.last_frame->width, st.last_frame->height);
-  } else {
-    st.last_frame.reset();  // the tiles overwrite the renderer's frame
-    // Small multiples: each tile rendered (anti-aliased) at its own size, then copied into its place.
-    for (const Tile& t : tiles) {
-      renderer.render(t.frame);
-      renderer.present(framebuffer, t.x, fbh - t.y - t.frame.height, t.frame.width, t.frame.height);
-    }
+  if (!tiles.empty() && !same_tiles(tiles, st.last_tiles)) {
+    // (an uncovered corner, with an odd tile count, shows the background)
+    const render::FrameDesc& first = tiles.front().frame;
+    renderer.begin_canvas(width, height, first.msaa_samples, first.background);
+    for (const Tile& t : tiles) renderer.draw_tile(t.frame, t.x, height - t.y - t.frame.height);
+    st.last_tiles.clear();
+    for (Tile& t : tiles) st.last_tiles.push_back({std::move(t.frame), t.x, t.y});
   }
+  renderer.resolve_into(framebuffer, 0, fbh - height);  // (again, if nothing changed: the samples stay)
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   glViewport(0, 0, fbw, fbh);
   // Lecture mode's caption band (drawn by ImGui later) gets its colour now, so a "3D view only"
@@ -222,6 +248,11 @@ void state(const AppState& st, nlohmann::json& out) {
   out["lecture"] = {{"on", on}, {"slide", on ? h->lecture.slide + 1 : 0},
                     {"title", on ? slides()[static_cast<std::size_t>(h->lecture.slide)].title : ""},
                     {"slides", slides().size()}};
+  if (h) {
+    const char* focus = on ? slides()[static_cast<std::size_t>(h->lecture.slide)].focus : nullptr;
+    out["panel"] = {{"scroll", h->panel_view.scroll}, {"height", h->panel_view.height},
+                    {"focus", focus ? focus : ""}, {"focus_y", h->panel_view.focus_y}};
+  }
 }
 
 }  // namespace app::lecture

@@ -12,6 +12,7 @@
 #include "app/lecture/integration.hpp"
 #include "app/lecture/interpolation.hpp"
 #include "app/lecture/quaternion.hpp"
+#include "app/lecture/rotation_between.hpp"
 #include "orient/axis_angle.hpp"
 #include "orient/euler.hpp"
 #include "orient/euler_sequence.hpp"
@@ -59,6 +60,7 @@ void quat(AppState& st, bool playing, glm::dvec3 v) {
 
 void interp(AppState& st, int preset, bool shortest, bool playing, double t) {
   InterpolationView& v = interpolation(st);
+  v.chain_mode = false;  // two keys (the SQUAD step turns more keys on)
   v.apply_preset(preset);
   v.keys.shortest = shortest;
   v.playing = playing;
@@ -92,13 +94,14 @@ const std::vector<Slide>& slides() {
       {"Axis-angle: the rotation taking v to w", "v-to-w", "r = v × w,  θ = arccos(v · w)",
        "Drag either tip, v (green) or w (orange); the airplane turns by θ about r (purple)", [](AppState& st) {
          select_rep(st, Rep::AxisAngle);
-         set_orientation(st, orient::quat_from_axis_angle(orient::AxisAngle<double>{glm::normalize(glm::dvec3(0.2, 0.3, 1.0)), 1.75}));
+         static_cast<RotationBetweenView&>(*host(st).current()).m = VToW{};  // v, w, r, θ all in sight
+         set_orientation(st, default_v_to_w());
        }, 0.0},
       {"Quaternions", "explore", "q = w + xi + yj + zk = (w, v): a scalar and a 3D vector",
        "The orientation is stored as these four numbers; every drag is a Hamilton product",
        [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0},
       {"Unit Quaternions as Rotations", "explore", "q = (cos θ/2, sin θ/2 r) with ‖q‖ = 1",
-       "‖q‖ is live in the panel: in double precision drags move it only ~1e-15; the integration race (slide 21) drifts it visibly",
+       "‖q‖ is live in the panel: in double precision drags move it only ~1e-15; the integration race (slide 22) drifts it visibly",
        [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0},
       {"Example: 90° about z", "explore", "q = (√2/2, 0, 0, √2/2): a quarter turn about z",
        "The nose (x, red) now points along world y", [](AppState& st) {
@@ -115,17 +118,27 @@ const std::vector<Slide>& slides() {
        "The panel shows q q⁻¹ = (1, 0, 0, 0), the identity", [](AppState& st) { quat(st, false, {1, 0, 0}); }, 0.0},
       {"Rotating Vectors with Quaternions", "quaternion", "v' = q v q⁻¹ with v = (0, x, y, z)",
        "Bottom right: v (green) turned to v' (orange); the panel shows q v, then q v q⁻¹",
-       [](AppState& st) { quat(st, false, {0, 1, 0.5}); }, 0.0},
+       [](AppState& st) { quat(st, false, {0, 1, 0.5}); }, 0.0, kFocusRotateVector},
       {"Quaternion to Rotational Matrix", "quaternion", "Simplifying q v q⁻¹ gives R (1 − 2y² − 2z², 2xy − 2wz, …)",
-       "The panel's R v equals the vector part of q v q⁻¹", [](AppState& st) { quat(st, false, {0, 1, 0.5}); }, 0.0},
+       "The panel's R v equals the vector part of q v q⁻¹", [](AppState& st) { quat(st, false, {0, 1, 0.5}); }, 0.0,
+       kFocusRotateVector},
       {"Interpolating Rotations: matrix lerp", "interpolation", "(1 − t) M₁ + t M₂ is NOT a rotation",
-       "Matrix lerp (top left) squashes the airplane: det and ‖MᵀM − I‖ at t = ½",
+       "At t = ½ matrix lerp (top left) is the level airplane squashed nose to tail: det 0.18",
        [](AppState& st) { interp(st, 2, true, false, 0.5); }, 0.0},
       {"Quaternion Interpolations: LERP", "interpolation", "Normalized LERP is a rotation, but not at constant speed",
        "In the plot NLERP (purple) is faster in the middle and slower near the ends",
        [](AppState& st) { interp(st, 0, true, true, 0.0); }, 2.0},
       {"Quaternion Interpolations: SLERP", "interpolation", "SLERP follows the great arc at constant angular speed",
-       "In the plot SLERP (blue) is flat: max/min = 1.000", [](AppState& st) { interp(st, 0, true, true, 0.0); }, 2.0},
+       "In the plot SLERP (blue) is flat: max/min = 1.000", [](AppState& st) { interp(st, 0, true, true, 0.0); }, 2.0,
+       kFocusSpeedPlot},
+      {"More keys: SQUAD vs piecewise SLERP", "interpolation", "More keys: SQUAD is smooth, piecewise SLERP kinks",
+       "Blue, piecewise SLERP: a kink and a speed step at each key; orange, SQUAD: smooth",
+       [](AppState& st) {
+         InterpolationView& v = interpolation(st);
+         v.chain_mode = true;
+         v.apply_chain_preset(0);  // a loop through 5 keys
+         v.playing = true;
+       }, 6.0, kFocusChainPlot},
       {"Euler-angle interpolation", "interpolation", "Lerping Euler angles depends on the sequence and wraps badly",
        "Yaw 170° → −170°: Euler lerp (green) turns 340° the long way",
        [](AppState& st) { interp(st, 3, true, true, 0.0); }, 2.0},
@@ -133,7 +146,7 @@ const std::vector<Slide>& slides() {
        "Unnormalized, the matrix grows and shears and ‖q‖ drifts; the grey ghost is exact",
        [](AppState& st) { integration(st).apply_preset(st, 1); }, 3.0},
       {"Numerical integration: Euler angles", "integration", "Euler-angle integration races near the singularity",
-       "The path passes 0.2° from gimbal lock: the Euler error jumps, the others stay small", [](AppState& st) {
+       "The path passes within 0.1° of gimbal lock: the Euler error jumps, the others stay small", [](AppState& st) {
          integration(st).apply_preset(st, 2);
          integration(st).race.normalize = integration(st).race.reorthonormalize = true;
          integration(st).steps_per_second = 40;
@@ -154,6 +167,7 @@ void go_to_slide(AppState& st, int i) {
   h.lecture.on = true;
   h.lecture.slide = i;
   h.lecture.opened_at = st.time;
+  h.lecture.scroll_pending = true;
   select_view(st, s.view);
   s.setup(st);
   st.toast = {};  // "stored as …" from the setup: the caption says what the step is, and a toast would cover a label

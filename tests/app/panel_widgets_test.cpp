@@ -1,0 +1,80 @@
+// The panel's number formatting (panel_widgets.hpp): printf, without negative zeros.
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "app/panel_widgets.hpp"
+
+namespace {
+
+using app::ui::str;
+
+TEST(PanelFormat, ANegativeValueThatRoundsToZeroPrintsWithoutItsMinus) {
+  EXPECT_EQ(str("%.3f", -0.0), "0.000");
+  EXPECT_EQ(str("%.3f", -1e-17), "0.000");
+  EXPECT_EQ(str("%.3f", -0.0004), "0.000");
+  EXPECT_EQ(str("%+.3f", -1e-17), "+0.000") << "the + flag keeps its column: + for zero";
+  EXPECT_EQ(str("%6.2f|", -0.001), "  0.00|") << "width kept";
+  EXPECT_EQ(str("%.0f°", -0.4), "0°");
+  EXPECT_EQ(str("%g", -0.0), "0");
+  EXPECT_EQ(str("%.2e", -0.0), "0.00e+00");
+  EXPECT_EQ(str("(%+.3f, %+.3f, %+.3f)", 0.5, -0.0, -2e-16), "(+0.500, +0.000, +0.000)");
+}
+
+TEST(PanelFormat, RealNegativesAndEverythingElseAsPrintf) {
+  EXPECT_EQ(str("%.3f", -0.0005001), "-0.001");
+  EXPECT_EQ(str("%+.4f", -0.25), "-0.2500");
+  EXPECT_EQ(str("%.2e", -1e-20), "-1.00e-20") << "small but not zero in %e";
+  EXPECT_EQ(str("%.1f", -INFINITY), "-inf");
+  EXPECT_EQ(str("%d/%d %s", 3, 24, "SQUAD"), "3/24 SQUAD");
+  EXPECT_EQ(str("%lld mul, %zu keys, %u, %x", 16LL, std::size_t{4}, 7u, 255u), "16 mul, 4 keys, 7, ff");
+  EXPECT_EQ(str("%*.*f|%-5s|", 7, 2, -0.0, "ab"), "   0.00|ab   |") << "* width and precision";
+  EXPECT_EQ(str("100%% %c", 'x'), "100% x");
+  EXPECT_EQ(str("no conversions"), "no conversions");
+}
+
+TEST(PanelFormat, FormatTruncatesLikeSnprintfAndReturnsTheFullLength) {
+  char buf[6];
+  EXPECT_EQ(app::ui::format(buf, sizeof buf, "%.3f", -0.0), 5);
+  EXPECT_STREQ(buf, "0.000");
+  EXPECT_EQ(app::ui::format(buf, sizeof buf, "abc %.3f", 1.0), 9);
+  EXPECT_STREQ(buf, "abc 1");
+  const std::string long_text(1000, 'x');
+  EXPECT_EQ(str("%s!", long_text.c_str()).size(), 1001u);
+}
+
+TEST(PanelFormat, WidgetValuesThatWouldShowANegativeZeroAreShownAsZero) {
+  using app::ui::shown;
+  EXPECT_EQ(std::signbit(shown(-1e-17, "%+.5f")), false);
+  EXPECT_EQ(shown(-1e-17, "%+.5f"), 0.0);
+  EXPECT_EQ(shown(-0.004, "%.2f"), 0.0);
+  EXPECT_EQ(shown(-0.004, "t = %.2f  (← →)"), 0.0) << "text around the number";
+  EXPECT_EQ(shown(-0.006, "%.2f"), -0.006) << "prints -0.01: a real negative, kept";
+  EXPECT_EQ(shown(-0.004, "%.3f"), -0.004);
+  EXPECT_EQ(shown(0.25, "%.0f°"), 0.25);
+  EXPECT_EQ(shown(-0.4, "%.0f°"), 0.0);
+  EXPECT_EQ(shown(-170.0, "%.0f°"), -170.0);
+}
+
+TEST(PanelGimbalWording, LockOnlyAtTheLockNearWithinADegree) {
+  using app::ui::gimbal_wording;
+  const char* lock = "gimbal lock: one degree of freedom lost";  // issue 4 §4, at the lock
+  const auto at = gimbal_wording(0.0, 1.0, 15.0, lock);
+  EXPECT_TRUE(at.at_lock);
+  EXPECT_EQ(at.line, lock);
+  EXPECT_EQ(gimbal_wording(1e-12, 1.0, 15.0, lock).line, lock) << "the demo's lock, up to rounding";
+  EXPECT_EQ(gimbal_wording(0.049, 1.0, 15.0, lock).line, lock) << "prints as 0.0° from it";
+  const auto near = gimbal_wording(0.6, 1.0, 15.0, lock);
+  EXPECT_FALSE(near.at_lock);
+  EXPECT_EQ(near.line, "near gimbal lock (0.6° from it)");
+  EXPECT_EQ(near.line.find("one degree of freedom lost"), std::string::npos) << "not lost yet";
+  EXPECT_NE(near.detail.find("nearly the same axis"), std::string::npos);
+  EXPECT_EQ(gimbal_wording(0.05, 1.0, 15.0, lock).line, "near gimbal lock (0.1° from it)");
+  EXPECT_EQ(gimbal_wording(1.0, 1.0, 15.0, lock).line, "near gimbal lock (1.0° from it)");
+  EXPECT_EQ(gimbal_wording(5.0, 1.0, 15.0, lock).line, "approaching gimbal lock: a₂ is 5.0° from it");
+  EXPECT_EQ(gimbal_wording(30.0, 1.0, 15.0, lock).line, "a₂ is 30.0° from gimbal lock");
+  EXPECT_TRUE(gimbal_wording(30.0, 1.0, 15.0, lock).detail.empty());
+}
+
+}  // namespace
