@@ -115,8 +115,9 @@ void draw_view_overlay(AppState& st) {
     y += caption->FontSize * 1.6f;
   }
   const GimbalStatus g = gimbal_status(st);
-  if (g.euler && g.locked) {
-    boxed_text(dl, caption, caption->FontSize, ImVec2(vw / 2, y), kGimbalLockMessage, IM_COL32(255, 255, 255, 255),
+  if (g.euler && g.locked) {  // the panel's wording: "lock" only at the lock, "near gimbal lock (…)" within 1°
+    const ui::GimbalWording w = ui::gimbal_wording(g.distance_deg, kGimbalLockDisplayDeg, kGimbalNearDeg, kGimbalLockMessage);
+    boxed_text(dl, caption, caption->FontSize, ImVec2(vw / 2, y), w.line.c_str(), IM_COL32(255, 255, 255, 255),
                col(ui::kAlarm, 0.92f), true, vw - fs);
     y += caption->FontSize * 1.6f;
   }

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/app.hpp"
+#include "app/panel_widgets.hpp"
 #include "app/lecture/host.hpp"
 #include "orient/euler_sequence.hpp"
 #include "scene/json.hpp"
@@ -28,7 +29,9 @@ std::string state_json(const AppState& st) {
   j["gimbal"] = {{"distance_deg", g.distance_deg},
                  {"condition", std::isfinite(g.condition) ? nlohmann::json(g.condition) : nlohmann::json("inf")},
                  {"locked", g.euler && g.locked},
-                 {"panel_message", g.euler && g.locked ? kGimbalLockMessage : ""}};
+                 {"panel_message", g.euler && g.locked ? ui::gimbal_wording(g.distance_deg, kGimbalLockDisplayDeg,
+                                                                             kGimbalNearDeg, kGimbalLockMessage).line
+                                                       : std::string()}};
   const char* phases[] = {"idle", "into-lock", "turn-first", "turn-third", "locked"};
   j["gimbal_demo"] = phases[static_cast<int>(st.demo.phase)];
   j["ui"] = {{"shown", st.show_ui},

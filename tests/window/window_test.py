@@ -187,6 +187,13 @@ def test_gimbal_demo(binary, wd):
     check(g["locked"], "the state reports gimbal lock")
     check(g["panel_message"] == "gimbal lock: one degree of freedom lost", "the panel says so")
     check(g["condition"] == "inf" or g["condition"] > 1e8, "the Euler-rate matrix is singular")
+    # Half a degree from it: highlighted, but the words say "near", not "lock".
+    scene = write_json(wd, "near.json", {"format": "orientlab-scene", "version": 1,
+                                         "orientation": {"rep": "euler-ZYX", "value": [0, 89.5, 0], "degrees": True}})
+    w = Window(binary, wd, "--scene", scene)
+    g = w.quit()["gimbal"]
+    check(g["locked"] and g["panel_message"] == "near gimbal lock (0.5° from it)",
+          f"0.5° from the lock: highlighted, and the panel and the banner say near ({g['panel_message']!r})")
 
 
 def test_screenshot(binary, wd):
