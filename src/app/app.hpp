@@ -18,6 +18,8 @@ void apply_world_increment(AppState& st, const glm::dvec3& axis, double angle);
 void select_rep(AppState& st, Rep r);
 void reset_orientation(AppState& st);
 void change_ui_scale(AppState& st, float factor);  // factor 0: back to the default
+// The largest UI scale at which the panel's rows are not cut off in a window fb_width pixels wide.
+float largest_fitting_ui_scale(const AppState& st, int fb_width);
 
 // animate.cpp — lag, fling, the gimbal-lock demo, the plot histories.
 void update_animation(AppState& st);

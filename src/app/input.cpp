@@ -159,10 +159,14 @@ void reset_orientation(AppState& st) {
   st.rate_gain_history.clear();
 }
 
+float largest_fitting_ui_scale(const AppState& st, int fb_width) {
+  return kPanelMaxFraction * static_cast<float>(fb_width) / (kPanelFitWidthAtScale1 * st.content_scale);
+}
+
 void change_ui_scale(AppState& st, float factor) {
   float s = factor == 0.0f ? default_ui_scale(st.layout.fb_height) / st.content_scale : st.ui_scale * factor;
   // Larger only while the panel still fits beside the view: past that its widgets would be cut off.
-  const float fits = kPanelMaxFraction * static_cast<float>(st.layout.fb_width) / (kPanelFitWidthAtScale1 * st.content_scale);
+  const float fits = largest_fitting_ui_scale(st, st.layout.fb_width);
   const bool limited = st.show_ui && s > st.ui_scale && s > fits;
   if (limited) s = std::max(st.ui_scale, fits);
   st.ui_scale = std::clamp(s, kMinUiScale, kMaxUiScale);

@@ -105,12 +105,19 @@ void shutdown_imgui() {
 
 void choose_ui_scale(AppState& st) {
   st.content_scale = st.window->content_scale();
+  int w = 0, h = 0;
+  st.window->framebuffer_size(w, h);
   if (st.options.ui_scale) st.ui_scale = *st.options.ui_scale;
   else if (st.settings.ui_scale > 0.0f) st.ui_scale = st.settings.ui_scale;
-  else {
-    int w = 0, h = 0;
-    st.window->framebuffer_size(w, h);
-    st.ui_scale = default_ui_scale(static_cast<int>(static_cast<float>(h) / st.content_scale));
+  else st.ui_scale = default_ui_scale(static_cast<int>(static_cast<float>(h) / st.content_scale));
+  // A scale remembered from a larger screen (a laptop's, then the hall's 1024 px projector) would cut
+  // the panel's rows off: this session uses the largest that fits; the remembered one stays saved.
+  if (const float fits = largest_fitting_ui_scale(st, w); !st.options.ui_scale && st.ui_scale > fits) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "UI scale %.0f%%: %.0f%% would not fit this window (Tab hides the panel)",
+                  std::max(fits, kMinUiScale) * 100.0f, st.ui_scale * 100.0f);
+    st.ui_scale = std::max(fits, kMinUiScale);
+    show_toast(st, buf, 4.0);
   }
 }
 

@@ -292,6 +292,14 @@ def test_ui_scale(binary, wd):
         time.sleep(0.2)
     s3 = w.quit()
     check(1.15 < s3["ui"]["scale"] <= 1.2, f"Ctrl + six times on 1024 px stops at the panel's limit (scale {s3['ui']['scale']:.3f})")
+    # 150 % remembered (from a larger screen), opened at 1024 px: the largest that fits is used, 150 % stays saved.
+    with open(settings, "w") as f:
+        json.dump({"ui_scale": 1.5}, f)
+    w = Window(binary, wd, "--size", "1024x768")
+    s4 = w.quit()
+    check(1.15 < s4["ui"]["scale"] <= 1.2, f"a remembered 150 % opens at the fitting scale on 1024 px ({s4['ui']['scale']:.3f})")
+    with open(settings) as f:
+        check(json.load(f)["ui_scale"] == 1.5, "and the remembered scale is kept")
 
 
 def test_no_display(binary, wd):
