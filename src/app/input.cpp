@@ -177,7 +177,10 @@ void change_ui_scale(AppState& st, float factor) {
     if (!save_settings(st.settings_file, st.settings, &error)) show_toast(st, error);
   }
   char buf[160];
-  if (limited)
+  if (limited && st.ui_scale > fits * 1.001f)  // already past it (the window was made narrower)
+    std::snprintf(buf, sizeof buf, "UI scale %.0f%%: the panel does not fit this window at it (Ctrl − or Tab)",
+                  st.ui_scale * 100.0f);
+  else if (limited)
     std::snprintf(buf, sizeof buf, "UI scale %.0f%%: the largest at which the panel fits this window (Tab hides it)",
                   st.ui_scale * 100.0f);
   else

@@ -90,6 +90,7 @@ struct Renderer::Impl {
   RenderTarget target;
   View view{};
   glm::vec4 canvas_background{0.0f};
+  bool direct_resolve_failed = false;  // resolve_into: the driver refused the multisample blit
 
   void use_mesh_program(const FrameDesc& f) {
     mesh_program.use();
@@ -319,10 +320,22 @@ void Renderer::present(GLuint framebuffer, int x, int y, int width, int height) 
 
 void Renderer::resolve_into(GLuint framebuffer, int x, int y) const {
   const RenderTarget& t = impl_->target;
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, t.draw_framebuffer());
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
-  glBlitFramebuffer(0, 0, t.width(), t.height(), x, y, x + t.width(), y + t.height(), GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  if (!impl_->direct_resolve_failed) {
+    while (glGetError() != GL_NO_ERROR) {
+    }
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, t.draw_framebuffer());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+    glBlitFramebuffer(0, 0, t.width(), t.height(), x, y, x + t.width(), y + t.height(), GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    // GL before 4.4 forbids a multisample resolve into a framebuffer of another format, and a driver
+    // may force multisampling onto a window: then the blit is refused (nothing copied), and from
+    // now on the frame is resolved into the renderer's own buffer first and copied from there.
+    if (glGetError() == GL_NO_ERROR) return;
+    impl_->direct_resolve_failed = true;
+  }
+  impl_->target.resolve();
+  present(framebuffer, x, y, t.width(), t.height());
 }
 
 Image Renderer::read_rgba() const {

@@ -61,7 +61,9 @@ class Renderer {
   void present(GLuint framebuffer, int x, int y, int width, int height) const;
   // Resolves the multisampled frame (or canvas) straight into the rectangle (x, y) … of `framebuffer`,
   // at its own size — no end_frame() needed: the window saves a full copy per frame. The
-  // multisampled pixels stay, so a frame that did not change can be resolved again.
+  // multisampled pixels stay, so a frame that did not change can be resolved again. Where the driver
+  // refuses that blit (another format or sample count), resolves then copies, as end_frame + present.
+  // Leaves read_rgba()'s frame as it was (or, after such a fallback, this one).
   void resolve_into(GLuint framebuffer, int x, int y) const;
   // The last resolved frame, top row first.
   Image read_rgba() const;
