@@ -201,7 +201,9 @@ int loop(AppState& st) {
     if (closing && !shot_on_quit) break;
     int fbw = 0, fbh = 0;
     st.window->framebuffer_size(fbw, fbh);
-    if (fbw <= 0 || fbh <= 0) {  // minimized: nothing to draw, do not spin
+    // Minimized (0×0 on some systems; on X11 the size stays and the window is iconified): nothing
+    // to draw, do not spin.
+    if (fbw <= 0 || fbh <= 0 || st.window->iconified()) {
       if (closing) break;
       glfwWaitEventsTimeout(0.1);
       continue;

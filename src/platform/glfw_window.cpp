@@ -104,6 +104,7 @@ void GlfwWindow::make_current() {
 
 void GlfwWindow::set_vsync(bool on) { glfwSwapInterval(on ? 1 : 0); }
 bool GlfwWindow::should_close() const { return glfwWindowShouldClose(window_) != 0; }
+bool GlfwWindow::iconified() const { return glfwGetWindowAttrib(window_, GLFW_ICONIFIED) != 0; }
 void GlfwWindow::request_close() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
 void GlfwWindow::swap_buffers() { glfwSwapBuffers(window_); }
 void GlfwWindow::framebuffer_size(int& width, int& height) const { glfwGetFramebufferSize(window_, &width, &height); }

@@ -39,6 +39,7 @@ class GlfwWindow {
   void set_vsync(bool on);
 
   bool should_close() const;
+  bool iconified() const;  // minimized: on X11 its size stays, nothing is visible
   void request_close();
   void swap_buffers();
 
