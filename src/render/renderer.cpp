@@ -187,8 +187,8 @@ void Renderer::begin_canvas(int width, int height, int samples, glm::vec4 backgr
   impl_->target.ensure(width, height, samples);
   impl_->target.bind_for_drawing();
   glDisable(GL_SCISSOR_TEST);
-  // The whole canvas at once: on llvmpipe a full clear is a per-bin flag, a scissored one is a
-  // quad drawn over every sample (≈ 5 ms for an 810×720 view at 4×).
+  // The whole canvas at once: on llvmpipe a full clear is cheap, a scissored one is a quad drawn
+  // over every sample (per tile, it cost the demo milliseconds a frame).
   clear_to(background);
   impl_->canvas_background = background;
 }
@@ -320,6 +320,7 @@ void Renderer::present(GLuint framebuffer, int x, int y, int width, int height) 
 
 void Renderer::resolve_into(GLuint framebuffer, int x, int y) const {
   const RenderTarget& t = impl_->target;
+  glDisable(GL_SCISSOR_TEST);  // a blit obeys the scissor
   if (!impl_->direct_resolve_failed) {
     while (glGetError() != GL_NO_ERROR) {
     }
