@@ -783,5 +783,49 @@ TEST(InterpolationView, MoreKeysModeShowsPiecewiseSlerpBesideSquad) {
   EXPECT_EQ(v.tiles(st, 810, 720).size(), 4u) << "K again: back to the four methods";
 }
 
+// Slide "matrix lerp" (17): the squash has to read on a projector. Matrix lerp beside SLERP only,
+// each tile half the view (the camera as close as the whole race allows), no key ghost covering it,
+// the squashed airplane drawn 1.2× larger than in the four-method race; other steps keep all four.
+TEST(LectureMode, MatrixLerpStepShowsTheSquashedAirplaneLargeBesideSlerp) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  int step = -1;
+  for (std::size_t i = 0; i < slides().size(); ++i)
+    if (std::string(slides()[i].title).find("matrix lerp") != std::string::npos) step = static_cast<int>(i);
+  ASSERT_GE(step, 0);
+  go_to_slide(st, step);
+  gui.frame(st);
+  auto& v = static_cast<InterpolationView&>(*host(st).current());
+  EXPECT_NEAR(v.t, 0.5, 1e-12);
+  EXPECT_FALSE(v.playing);
+  const auto tiles = view_tiles(st);
+  ASSERT_EQ(tiles.size(), 2u);
+  EXPECT_EQ(tiles[0].label, "matrix lerp");
+  EXPECT_EQ(tiles[1].label, "SLERP");
+  // The on-screen length of the squashed fuselage (origin to its nose, 1.12 body units), in pixels.
+  const auto nose_px = [](const Tile& t) {
+    ViewProjection vp;
+    vp.camera = t.frame.camera;
+    vp.width = t.frame.width;
+    vp.height = t.frame.height;
+    return glm::length(vp.project(t.frame.body * glm::dvec3(1.12, 0, 0)) - vp.project(glm::dvec3(0.0)));
+  };
+  for (const Tile& t : tiles) {
+    EXPECT_TRUE(t.frame.ghosts.empty()) << t.label << ": no full-size key covers the squashed airplane";
+    EXPECT_GE(t.frame.width, 810 / 2 - 1);
+    EXPECT_GE(t.frame.height, tiles_height(st) - 1);
+  }
+  v.pair = false;  // the four-method race, same keys and t
+  const auto four = view_tiles(st);
+  ASSERT_EQ(four.size(), 4u);
+  EXPECT_GT(nose_px(tiles[0]), 1.2 * nose_px(four[0])) << "the squashed airplane drawn larger";
+  for (int other : {step - 1, step + 1}) {
+    go_to_slide(st, step);
+    go_to_slide(st, other);
+    if (std::string(host(st).current()->id()) != "interpolation") continue;
+    EXPECT_EQ(view_tiles(st).size(), 4u) << slides()[static_cast<std::size_t>(other)].title;
+  }
+}
+
 }  // namespace
 }  // namespace app::lecture

@@ -35,6 +35,29 @@ const glm::dvec3 kNose{1.12, 0.0, 0.0};  // just past the airplane's nose tip
 
 }  // namespace
 
+// Matrix lerp beside SLERP: the camera as close as the whole race allows — both methods' axis tips
+// and nose paths at every t inside both tiles (so playing it does not zoom, and no label leaves
+// its tile), scaled by the lecturer's zoom (the scroll wheel) like the other tiles.
+double InterpolationView::pair_distance(render::FrameDesc f, const AppState& st) const {
+  f.width /= 2;  // the narrower of the two tiles lay_out makes of the view
+  std::vector<glm::dvec3> pts;
+  for (Method m : {Method::MatrixLerp, Method::Slerp}) {
+    for (int i = 0; i <= 24; ++i) {
+      const glm::dmat3 b(body_at(m, keys, i / 24.0));
+      for (int a = 0; a < 3; ++a) pts.push_back(b[a] * 1.45);  // the renderer's body-axis length
+    }
+    const std::vector<glm::dvec3> nose = nose_path(m, keys, 1.0, 49, kNose);
+    pts.insert(pts.end(), nose.begin(), nose.end());
+  }
+  // The labels sit ~20 px beside an axis tip (renderer: 11 px offset, 11 px glyphs, at UI scale).
+  const double fit = fit_distance(f, pts, 26.0 * f.ui_scale);
+  return fit * std::clamp(st.scene.camera.distance / scene::Camera{}.distance, 0.25, 6.0);
+}
+
+namespace {
+
+}  // namespace
+
 void InterpolationView::apply_preset(int i) {
   const auto& p = key_presets();
   if (i < 0 || i >= static_cast<int>(p.size())) return;
@@ -119,6 +142,7 @@ void InterpolationView::panel(AppState& st) {
   ui::explain("Four ways from key A to key B at the same t. Matrix lerp is not a rotation (the slide's "
               "\"NO!\"), Euler lerp depends on the sequence, NLERP speeds up in the middle, SLERP keeps a "
               "constant angular speed along the great arc.");
+  ImGui::Checkbox("only matrix lerp beside SLERP, larger", &pair);
   const auto& presets = key_presets();
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
   if (ImGui::BeginCombo("##preset", preset >= 0 ? presets[static_cast<std::size_t>(preset)].name : "keys set by hand")) {
@@ -209,13 +233,19 @@ std::vector<Tile> InterpolationView::tiles(const AppState& st, int width, int he
   std::vector<Tile> out;
   const auto& cs = curves();
   for (Method m : kMethods) {
+    if (pair && m != Method::MatrixLerp && m != Method::Slerp) continue;
     Tile tile;
     tile.frame = tile_frame(st, width, height);
+    if (pair) tile.frame.camera.distance = pair_distance(tile.frame, st);  // (frame: the whole view)
     tile.frame.body = glm::dmat3(body_at(m, keys, t));
     const glm::vec4 col = kMethodColor[static_cast<int>(m)];
-    // The keys as ghosts: A greyish, B tinted with the method's colour.
-    tile.frame.ghosts.push_back({glm::dmat3(body_at(m, keys, 0.0)), glm::vec3(0.55f, 0.55f, 0.6f), 0.22f});
-    tile.frame.ghosts.push_back({glm::dmat3(body_at(m, keys, 1.0)), glm::vec3(col), 0.22f});
+    // The keys as ghosts: A greyish, B tinted with the method's colour. Not beside matrix lerp
+    // alone: the keys are full-size airplanes at the same place and would cover the squashed one;
+    // the trails' ends show the keys (matrix lerp's nose on the chord, SLERP's on the arc).
+    if (!pair) {
+      tile.frame.ghosts.push_back({glm::dmat3(body_at(m, keys, 0.0)), glm::vec3(0.55f, 0.55f, 0.6f), 0.22f});
+      tile.frame.ghosts.push_back({glm::dmat3(body_at(m, keys, 1.0)), glm::vec3(col), 0.22f});
+    }
     // The nose tip's path: the whole way faint, the part travelled bright.
     render::Trail full;
     full.points = nose_path(m, keys, 1.0, 97, kNose);
@@ -257,6 +287,7 @@ void InterpolationView::state(nlohmann::json& out) const {
     out["speed"][method_name(m)] = {{"min", c.min}, {"max", c.max}, {"max_deviation", c.max_deviation}};
   }
   out["matrix_lerp_det_now"] = squash_at(Method::MatrixLerp, keys, t).det;
+  out["pair"] = pair;
   out["chain_mode"] = chain_mode;
   if (chain_mode) chain_state(out);
 }

@@ -33,6 +33,9 @@ class InterpolationView : public View {
   double duration = 4.0;  // seconds from A to B
   int preset = -1;        // -1: keys set by hand
   int drag_key = 1;       // what a drag in the 3D view turns: 0 key A, 1 key B
+  // Matrix lerp beside SLERP only, two tiles twice the size (slide "matrix lerp": the squash must
+  // read on a projector); otherwise all four methods 2 × 2.
+  bool pair = false;
 
   // More than two keys (interpolation_chain.cpp): piecewise SLERP beside SQUAD through `chain`,
   // t ∈ [0, 1] over all of it; a drag turns the key nearest t.
@@ -47,6 +50,7 @@ class InterpolationView : public View {
   static constexpr double kHoldAtEnd = 1.0;  // seconds the race rests at B before restarting
 
  private:
+  double pair_distance(render::FrameDesc view, const AppState& st) const;
   void chain_panel(AppState& st);
   std::vector<Tile> chain_tiles(const AppState& st, int width, int height) const;
   void chain_state(nlohmann::json& out) const;

@@ -61,6 +61,7 @@ void quat(AppState& st, bool playing, glm::dvec3 v) {
 void interp(AppState& st, int preset, bool shortest, bool playing, double t) {
   InterpolationView& v = interpolation(st);
   v.chain_mode = false;  // two keys (the SQUAD step turns more keys on)
+  v.pair = false;        // all four methods (the matrix-lerp step shows two)
   v.apply_preset(preset);
   v.keys.shortest = shortest;
   v.playing = playing;
@@ -123,8 +124,11 @@ const std::vector<Slide>& slides() {
        "The panel's R v equals the vector part of q v q⁻¹", [](AppState& st) { quat(st, false, {0, 1, 0.5}); }, 0.0,
        kFocusRotateVector},
       {"Interpolating Rotations: matrix lerp", "interpolation", "(1 − t) M₁ + t M₂ is NOT a rotation",
-       "At t = ½ matrix lerp (top left) is the level airplane squashed nose to tail: det 0.18",
-       [](AppState& st) { interp(st, 2, true, false, 0.5); }, 0.0},
+       "Left: matrix lerp at t = ½, the airplane squashed nose to tail (det 0.18). Right: SLERP",
+       [](AppState& st) {
+         interp(st, 2, true, false, 0.5);
+         interpolation(st).pair = true;
+       }, 0.0},
       {"Quaternion Interpolations: LERP", "interpolation", "Normalized LERP is a rotation, but not at constant speed",
        "In the plot NLERP (purple) is faster in the middle and slower near the ends",
        [](AppState& st) { interp(st, 0, true, true, 0.0); }, 2.0},

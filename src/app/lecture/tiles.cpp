@@ -2,6 +2,7 @@
 #include <algorithm>
 
 #include "app/app.hpp"
+#include "app/lecture/rotation_between.hpp"
 #include "app/lecture/view.hpp"
 
 namespace app::lecture {
@@ -23,6 +24,32 @@ render::FrameDesc tile_frame(const AppState& st, int width, int height) {
   // A tile is a fraction of the view: move the camera in so the airplane keeps a readable size.
   f.camera.distance = std::min(f.camera.distance, 5.2);
   return f;
+}
+
+double fit_distance(const render::FrameDesc& f, const std::vector<glm::dvec3>& points, double margin_px) {
+  ViewProjection vp;
+  vp.camera = f.camera;
+  vp.width = f.width;
+  vp.height = f.height;
+  const auto fits = [&](double d) {
+    vp.camera.distance = d;
+    for (const glm::dvec3& p : points) {
+      const glm::dvec2 q = vp.project(p);
+      if (q.x < margin_px || q.x > f.width - margin_px || q.y < margin_px || q.y > f.height - margin_px) return false;
+    }
+    return true;
+  };
+  // Bisection between a distance that fits (far enough) and one that does not (inside the points).
+  double lo = 1.0, hi = 4.0;
+  for (const glm::dvec3& p : points) lo = std::max(lo, glm::length(p) * 1.01);
+  hi = std::max(hi, lo);
+  for (int i = 0; i < 40 && !fits(hi); ++i) hi *= 1.5;
+  if (fits(lo)) return lo;
+  for (int i = 0; i < 30; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (fits(mid) ? hi : lo) = mid;
+  }
+  return hi;
 }
 
 void lay_out(std::vector<Tile>& tiles, int width, int height) {

@@ -49,6 +49,9 @@ std::vector<std::unique_ptr<View>> make_views();
 // The frame every tile starts from: the app's camera, background, mesh and UI scale, no grid,
 // no world axes, no gimbal rings (small multiples stay readable), the body's own axes on.
 render::FrameDesc tile_frame(const AppState& st, int width, int height);
+// The camera distance at which every point projects inside the frame with `margin_px` to spare on
+// each side (the frame's camera otherwise; perspective makes the test exact, not a bound).
+double fit_distance(const render::FrameDesc& f, const std::vector<glm::dvec3>& points, double margin_px);
 // Splits width × height into n tiles (1, 2 side by side, 3–4 as 2 × 2), filling `tiles` positions.
 void lay_out(std::vector<Tile>& tiles, int width, int height);
 
