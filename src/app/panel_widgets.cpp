@@ -36,6 +36,24 @@ bool slider_deg(const char* label, double& radians, double min_deg, double max_d
   return true;
 }
 
+bool slider_value(const char* id, double& v, double min, double max, const char* fmt, float width,
+                  ImGuiSliderFlags flags) {
+  char text[64], widest[64];
+  std::snprintf(widest, sizeof widest, fmt, min);
+  float tw = ImGui::CalcTextSize(widest).x;
+  std::snprintf(widest, sizeof widest, fmt, max);
+  tw = std::max(tw, ImGui::CalcTextSize(widest).x);
+  const float gap = ImGui::GetStyle().ItemInnerSpacing.x;
+  ImGui::SetNextItemWidth(std::max(width - tw - gap, ImGui::GetFrameHeight() * 2.0f));
+  double copy = v;
+  const bool changed = ImGui::SliderScalar(id, ImGuiDataType_Double, &copy, &min, &max, "", flags);
+  if (changed) v = copy;
+  ImGui::SameLine(0.0f, gap);
+  std::snprintf(text, sizeof text, fmt, shown(v, fmt));
+  ImGui::TextUnformatted(text);
+  return changed;
+}
+
 bool drag_double(const char* label, double& v, float speed, double min, double max, const char* fmt) {
   double copy = shown(v, fmt);  // the stored value itself is only written by an edit
   if (!ImGui::DragScalar(label, ImGuiDataType_Double, &copy, speed, &min, &max, fmt)) return false;

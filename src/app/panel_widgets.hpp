@@ -19,6 +19,12 @@ void explain(const char* text);              // short wrapped explainer text, mu
 void formula(ImFont* mono, const char* text);  // a formula line in the accent colour
 // A slider in degrees for an angle stored in radians; returns true when edited.
 bool slider_deg(const char* label, double& radians, double min_deg, double max_deg);
+// A slider whose value is written beside it, not inside it: inside, the grab sits on the text and
+// hides a digit wherever the value puts it (the steps/s, t and h sliders on a projector). `width`
+// covers both; the slider keeps one width while the value changes (it is sized for the widest text,
+// that of min or max). `fmt` formats the value as a double.
+bool slider_value(const char* id, double& v, double min, double max, const char* fmt, float width,
+                  ImGuiSliderFlags flags = 0);
 bool drag_double(const char* label, double& v, float speed, double min, double max, const char* fmt);
 
 // The panel's number formatting: printf, except that a floating-point value that rounds to zero

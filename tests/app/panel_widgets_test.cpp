@@ -78,3 +78,39 @@ TEST(PanelGimbalWording, LockOnlyAtTheLockNearWithinADegree) {
 }
 
 }  // namespace
+
+namespace app::ui {
+namespace {
+
+// The steps/s, t and h sliders (lecture views): the value is written beside the slider, inside the
+// width given, so the grab never sits on it; the slider keeps its width whatever the value.
+TEST(PanelSliderValue, TheValueSitsBesideTheSliderNotUnderItsGrab) {
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;
+  io.DisplaySize = ImVec2(800, 600);
+  unsigned char* px = nullptr;
+  int w = 0, h = 0;
+  io.Fonts->GetTexDataAsRGBA32(&px, &w, &h);
+  float slider_w[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    io.DeltaTime = 1.0f / 60.0f;
+    ImGui::NewFrame();
+    ImGui::Begin("panel");
+    double v = k == 0 ? 5.0 : 400.0;
+    const ImVec2 start = ImGui::GetCursorScreenPos();
+    slider_value("##sps", v, 5.0, 400.0, "%.0f steps/s", 300.0f, ImGuiSliderFlags_Logarithmic);
+    const ImVec2 text_min = ImGui::GetItemRectMin(), text_max = ImGui::GetItemRectMax();
+    ImGui::End();
+    ImGui::Render();
+    slider_w[k] = text_min.x - ImGui::GetStyle().ItemInnerSpacing.x - start.x;
+    EXPECT_GT(slider_w[k], 100.0f) << "the slider takes what the text leaves";
+    EXPECT_LE(text_max.x, start.x + 300.0f + 0.5f) << "inside the width given";
+    EXPECT_NEAR(text_min.y, start.y + ImGui::GetStyle().FramePadding.y, 1.0f) << "on the slider's line";
+  }
+  EXPECT_NEAR(slider_w[0], slider_w[1], 0.5f) << "5 or 400 steps/s: the slider does not change width";
+  ImGui::DestroyContext();
+}
+
+}  // namespace
+}  // namespace app::ui

@@ -103,20 +103,19 @@ void IntegrationView::panel(AppState& st) {
     ImGui::EndCombo();
   }
   omega_controls(st);
-  float h = static_cast<float>(race.h);
-  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.7f);
-  if (ImGui::SliderFloat("step h (s)", &h, 0.001f, 0.2f, "%.3f", ImGuiSliderFlags_Logarithmic)) race.h = h;
+  ui::slider_value("##h", race.h, 0.001, 0.2, "step h = %.3f s", ImGui::GetContentRegionAvail().x,
+                   ImGuiSliderFlags_Logarithmic);
   ImGui::Checkbox("re-orthonormalize R  (M)", &race.reorthonormalize);
   ImGui::SameLine();
   ImGui::Checkbox("normalize q  (Q)", &race.normalize);
-  const float third = (ImGui::GetContentRegionAvail().x - 2 * ImGui::GetStyle().ItemSpacing.x) / 3.0f;
-  if (ImGui::Button(playing ? "pause  (Space)" : "play  (Space)", ImVec2(third, 0))) playing = !playing;
+  // The buttons as wide as their text, the rest for the steps/s slider and its value beside it.
+  const float button = ImGui::CalcTextSize("pause  (Space)").x + 2 * ImGui::GetStyle().FramePadding.x;
+  if (ImGui::Button(playing ? "pause  (Space)" : "play  (Space)", ImVec2(button, 0))) playing = !playing;
   ImGui::SameLine();
-  if (ImGui::Button("restart  (Home)", ImVec2(third, 0))) key(st, GLFW_KEY_HOME, false);
+  if (ImGui::Button("restart  (Home)")) key(st, GLFW_KEY_HOME, false);
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(third);
-  float sps = static_cast<float>(steps_per_second);
-  if (ImGui::SliderFloat("##sps", &sps, 5.0f, 400.0f, "%.0f steps/s", ImGuiSliderFlags_Logarithmic)) steps_per_second = sps;
+  ui::slider_value("##sps", steps_per_second, 5.0, 400.0, "%.0f steps/s", ImGui::GetContentRegionAvail().x,
+                   ImGuiSliderFlags_Logarithmic);
   const glm::dvec3 wn = race.omega_now();
   ui::text("t = %.2f s   %ld steps   ω(t) = (%.2f, %.2f, %.2f)", race.time(), race.steps(), wn.x, wn.y, wn.z);
 

@@ -162,15 +162,8 @@ void InterpolationView::panel(AppState& st) {
 
   if (ImGui::Button(playing ? "pause  (Space)" : "play  (Space)", ImVec2(half, 0))) playing = !playing;
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(half);
-  static const double kMinDuration = 1.0, kMaxDuration = 12.0;
-  ImGui::SliderScalar("##dur", ImGuiDataType_Double, &duration, &kMinDuration, &kMaxDuration, "%.0f s A→B");
-  float tf = static_cast<float>(t);
-  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
-  if (ImGui::SliderFloat("##t", &tf, 0.0f, 1.0f, "t = %.3f  (← →)")) {
-    t = tf;
-    playing = false;
-  }
+  ui::slider_value("##dur", duration, 1.0, 12.0, "%.0f s A→B", half);
+  if (ui::slider_value("##t", t, 0.0, 1.0, "t = %.3f  (← →)", ImGui::GetContentRegionAvail().x)) playing = false;
   ImGui::Checkbox("shortest arc  (N)", &keys.shortest);
   ImGui::SameLine();
   char buf[160];

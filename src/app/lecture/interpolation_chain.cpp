@@ -91,15 +91,8 @@ void InterpolationView::chain_panel(AppState& st) {
   const float half = (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) / 2.0f;
   if (ImGui::Button(playing ? "pause  (Space)" : "play  (Space)", ImVec2(half, 0))) playing = !playing;
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(half);
-  static const double kMinDuration = 1.0, kMaxDuration = 12.0;
-  ImGui::SliderScalar("##dur", ImGuiDataType_Double, &duration, &kMinDuration, &kMaxDuration, "%.0f s a segment");
-  float tf = static_cast<float>(t);
-  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
-  if (ImGui::SliderFloat("##t", &tf, 0.0f, 1.0f, "t = %.3f  (← →)")) {
-    t = tf;
-    playing = false;
-  }
+  ui::slider_value("##dur", duration, 1.0, 12.0, "%.0f s a segment", half);
+  if (ui::slider_value("##t", t, 0.0, 1.0, "t = %.3f  (← →)", ImGui::GetContentRegionAvail().x)) playing = false;
   ui::explain("A drag turns the key nearest t.");
 
   panel_anchor(st, kFocusChainPlot);  // the SQUAD step points at the plot and the ω-jump table
