@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <stdexcept>
 
@@ -60,9 +61,19 @@ int prepare_lecture_step(AppState& st, const scene::Scene& s, const render::Mesh
 
 }  // namespace
 
-render::Image render_with_panel(const scene::Scene& s, render::Renderer& renderer, const render::Mesh* mesh) {
-  const int width = s.width, height = s.height;
+struct OffscreenWindowFrame::Impl {
+  scene::Scene scene;
+  const render::Mesh* mesh;
   AppState st;
+  std::optional<ScopedImGui> imgui;
+};
+
+OffscreenWindowFrame::OffscreenWindowFrame(const scene::Scene& s, const render::Mesh* mesh)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.scene = s;
+  m.mesh = mesh;
+  AppState& st = m.st;
   st.scene = s;
   st.scene.lecture.reset();
   st.start_scene = st.scene;
@@ -70,34 +81,66 @@ render::Image render_with_panel(const scene::Scene& s, render::Renderer& rendere
   st.shown = st.shown_target = st.rep.rotation();
   st.gimbal_rings = s.overlays.gimbal_rings.show;
   st.options.no_settings = true;
-  st.ui_scale = default_ui_scale(height);
+  st.ui_scale = default_ui_scale(s.height);
   st.dt = 1.0 / 60.0;
   const int frames = s.lecture ? prepare_lecture_step(st, s, mesh) : 2;
   if (!s.lecture) lecture::host(st).selector = false;  // the Explore panel alone, as these goldens show it
 
-  ScopedImGui imgui;
+  m.imgui.emplace();
   ImGuiIO& io = ImGui::GetIO();
-  io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
+  io.DisplaySize = ImVec2(static_cast<float>(s.width), static_cast<float>(s.height));
   io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
   io.DeltaTime = static_cast<float>(st.dt);
   st.fonts = build_fonts_and_style(st.ui_scale, false);
-  update_layout(st, width, height, width, height);
-  for (int i = 0; i < frames; ++i) {  // the window's frame, without input; the last two lay the panel out
-    st.time = static_cast<double>(i) * st.dt;
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui::NewFrame();
-    update_animation(st);
-    if (s.lecture) {
-      lecture::update(st);
-      lecture::draw_overlay(st);
-    }
-    if (st.show_ui) draw_panel(st);
-    draw_view_overlay(st);
-    if (s.lecture) sync_scene(st);
-    ImGui::Render();
-    ++st.frame;
-  }
+  update_layout(st, s.width, s.height, s.width, s.height);
+  for (int i = 0; i < frames; ++i) advance();  // the last two lay the panel out
+}
 
+OffscreenWindowFrame::~OffscreenWindowFrame() = default;
+
+void OffscreenWindowFrame::advance() {  // the window's frame, without input
+  Impl& m = *impl_;
+  AppState& st = m.st;
+  st.time = static_cast<double>(st.frame) * st.dt;
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui::NewFrame();
+  update_animation(st);
+  if (m.scene.lecture) {
+    lecture::update(st);
+    lecture::draw_overlay(st);
+  }
+  if (st.show_ui) draw_panel(st);
+  draw_view_overlay(st);
+  if (m.scene.lecture) sync_scene(st);
+  ImGui::Render();
+  ++st.frame;
+}
+
+void OffscreenWindowFrame::draw_3d(render::Renderer& renderer, unsigned framebuffer) {
+  Impl& m = *impl_;
+  AppState& st = m.st;
+  if (m.scene.lecture) {
+    lecture::draw_3d(st, renderer, framebuffer);  // the view's tiles, as the window draws them
+    return;
+  }
+  // The 3D view at its own size, exactly as the window draws it.
+  scene::Scene view = m.scene;
+  view.width = st.layout.view_width;
+  view.overlays.ui_panel = false;
+  renderer.render(render::frame_from_scene(view, m.mesh));
+  renderer.present(framebuffer, st.layout.view_width, m.scene.height);
+}
+
+void OffscreenWindowFrame::draw_ui(unsigned framebuffer) {
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  glViewport(0, 0, impl_->scene.width, impl_->scene.height);
+  clear_panel_background(impl_->st);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+render::Image render_with_panel(const scene::Scene& s, render::Renderer& renderer, const render::Mesh* mesh) {
+  const int width = s.width, height = s.height;
+  OffscreenWindowFrame frame(s, mesh);
   render::Renderbuffer colour;
   glBindRenderbuffer(GL_RENDERBUFFER, colour.id());
   glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
@@ -110,22 +153,9 @@ render::Image render_with_panel(const scene::Scene& s, render::Renderer& rendere
   glClearColor(static_cast<float>(s.background[0]), static_cast<float>(s.background[1]),
                static_cast<float>(s.background[2]), 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
-  if (s.lecture) {
-    lecture::draw_3d(st, renderer, fbo.id());  // the view's tiles, as the window draws them
-  } else {
-    // The 3D view at its own size, exactly as the window draws it...
-    scene::Scene view = s;
-    view.width = st.layout.view_width;
-    view.overlays.ui_panel = false;
-    renderer.render(render::frame_from_scene(view, mesh));
-    renderer.present(fbo.id(), st.layout.view_width, height);
-  }
-  // ...copied into a window-sized framebuffer, and the panel drawn over it: the window's path,
-  // with this framebuffer in place of the window's.
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
-  glViewport(0, 0, width, height);
-  clear_panel_background(st);
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  // The window's path, with this framebuffer in place of the window's: the 3D view, then the UI.
+  frame.draw_3d(renderer, fbo.id());
+  frame.draw_ui(fbo.id());
   render::Image img;
   img.width = width;
   img.height = height;

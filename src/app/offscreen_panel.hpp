@@ -1,6 +1,8 @@
 #pragma once
 // The demo's frame WITH its side panel, rendered offscreen for a scene state with
 // "ui_panel": true (golden frames "with the UI panel", issue 3 §5; `orientlab render`).
+#include <memory>
+
 #include "render/renderer.hpp"
 #include "scene/scene.hpp"
 
@@ -17,5 +19,27 @@ namespace app {
 // that reach the step's moment. Throws std::invalid_argument for a slide past the lecture's end
 // ("/lecture/slide: …") or an OBJ mesh.
 render::Image render_with_panel(const scene::Scene& s, render::Renderer& renderer, const render::Mesh* mesh);
+
+// render_with_panel's engine, frame after frame: the window's frames for the scene's state, drawn
+// into a caller's framebuffer of the scene's size (the lecture-frame benchmark measures the busiest
+// views with it, no display needed). The constructor reaches the step's moment as render_with_panel
+// does; advance() builds one more frame of 1/60 s (ImGui's draw data included); draw_3d() draws
+// the 3D view (lecture tiles, or the scene) as the window does, draw_ui() the UI over it. Owns an
+// ImGui context while it lives (the caller's is restored after). A GL context must be current.
+class OffscreenWindowFrame {
+ public:
+  OffscreenWindowFrame(const scene::Scene& s, const render::Mesh* mesh);  // throws as render_with_panel
+  ~OffscreenWindowFrame();
+  OffscreenWindowFrame(const OffscreenWindowFrame&) = delete;
+  OffscreenWindowFrame& operator=(const OffscreenWindowFrame&) = delete;
+
+  void advance();
+  void draw_3d(render::Renderer& renderer, unsigned framebuffer);
+  void draw_ui(unsigned framebuffer);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace app
