@@ -30,6 +30,7 @@ struct Camera {
   double pitch_deg = 20.0;
   double distance = 6.5;
   double fov_deg = 35.0;  // vertical field of view
+  bool operator==(const Camera&) const = default;
 };
 
 // Three nested gimbal rings for an Euler sequence. axes[i] ∈ {0,1,2} (x,y,z) is the axis of the
@@ -57,6 +58,7 @@ struct Ghost {
   glm::dmat3 body{1.0};
   glm::vec3 color{0.35f, 0.55f, 0.95f};  // tint mixed into the mesh's own colours
   float alpha = 0.35f;
+  bool operator==(const Ghost&) const = default;
 };
 
 struct FrameDesc {

@@ -1,10 +1,16 @@
 #include "render/mesh.hpp"
 
+#include <atomic>
 #include <cstddef>
 
 namespace render {
 
-Mesh::Mesh(const MeshData& data) : index_count_(static_cast<GLsizei>(data.indices.size())), name_(data.name) {
+namespace {
+std::atomic<std::uint64_t> g_next_serial{1};
+}
+
+Mesh::Mesh(const MeshData& data)
+    : index_count_(static_cast<GLsizei>(data.indices.size())), name_(data.name), serial_(g_next_serial++) {
   glBindVertexArray(vao_.id());
   glBindBuffer(GL_ARRAY_BUFFER, vertices_.id());
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.vertices.size() * sizeof(Vertex)),

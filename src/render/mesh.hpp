@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 
 #include "render/gl_types.hpp"
@@ -16,6 +17,9 @@ class Mesh {
   void draw() const;  // binds its vertex array and draws all triangles
   std::size_t triangle_count() const { return static_cast<std::size_t>(index_count_) / 3; }
   const std::string& name() const { return name_; }
+  // Unique per uploaded mesh in this process (a mesh uploaded later at the same address has another):
+  // what the renderer's backdrop cache (backdrop_cache.hpp) remembers the ghosts' mesh by.
+  std::uint64_t serial() const { return serial_; }
 
  private:
   VertexArray vao_;
@@ -23,6 +27,7 @@ class Mesh {
   Buffer indices_;
   GLsizei index_count_ = 0;
   std::string name_;
+  std::uint64_t serial_;
 };
 
 }  // namespace render

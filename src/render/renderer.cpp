@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "render/backdrop_cache.hpp"
 #include "render/line_batch.hpp"
 #include "render/mesh_loader.hpp"
 #include "render/overlays.hpp"
@@ -88,8 +89,9 @@ struct Renderer::Impl {
   Mesh sphere{shapes::sphere(8, 14)};
   LineBatch lines;
   RenderTarget target;
+  BackdropCache backdrop_cache;
+  bool backdrop_reused = false;
   View view{};
-  glm::vec4 canvas_background{0.0f};
   bool direct_resolve_failed = false;  // resolve_into: the driver refused the multisample blit
 
   void use_mesh_program(const FrameDesc& f) {
@@ -162,11 +164,18 @@ Renderer::Renderer() : impl_(std::make_unique<Impl>()) {}
 Renderer::~Renderer() = default;
 
 const Mesh& Renderer::airplane() const { return impl_->airplane; }
+bool Renderer::backdrop_reused() const { return impl_->backdrop_reused; }
 int Renderer::samples() const { return impl_->target.samples(); }
 int Renderer::max_samples() const { return RenderTarget::max_samples(); }
 GLuint Renderer::framebuffer() const { return impl_->target.draw_framebuffer(); }
 
 namespace {
+
+void clear_depth() {
+  glDepthMask(GL_TRUE);
+  glClearDepth(1.0);
+  glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+}
 
 void clear_to(glm::vec4 background) {
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
@@ -178,44 +187,118 @@ void clear_to(glm::vec4 background) {
 
 }  // namespace
 
-void Renderer::begin_frame(const FrameDesc& f) {
-  begin_canvas(f.width, f.height, f.msaa_samples, f.background);
-  impl_->view = make_view(f);
+namespace {
+
+CanvasBackdrop backdrop_of(int width, int height, int samples, glm::vec4 background, const std::vector<CanvasTile>& tiles,
+                           const Mesh& airplane) {
+  CanvasBackdrop b{width, height, samples, background, {}};
+  for (const CanvasTile& t : tiles) {
+    const FrameDesc& f = *t.frame;
+    const Mesh& mesh = f.mesh ? *f.mesh : airplane;
+    b.tiles.push_back({t.x, t.y, f.width, f.height, f.background, f.camera, f.grid, f.ui_scale, f.ghosts,
+                       f.ghosts.empty() ? 0 : mesh.serial()});
+  }
+  return b;
 }
 
-void Renderer::begin_canvas(int width, int height, int samples, glm::vec4 background) {
-  impl_->target.ensure(width, height, samples);
-  impl_->target.bind_for_drawing();
-  glDisable(GL_SCISSOR_TEST);
-  // The whole canvas at once: on llvmpipe a full clear is cheap, a scissored one is a quad drawn
-  // over every sample (per tile, it cost the demo milliseconds a frame).
-  clear_to(background);
-  impl_->canvas_background = background;
-}
+}  // namespace
 
-void Renderer::draw_tile(const FrameDesc& f, int x, int y) {
+void Renderer::draw_canvas(int width, int height, int samples, glm::vec4 background, const std::vector<CanvasTile>& tiles) {
   Impl& r = *impl_;
-  r.view = make_view(f);
+  r.target.ensure(width, height, samples);
+  r.target.bind_for_drawing();
+  glDisable(GL_SCISSOR_TEST);
+  const CanvasBackdrop backdrop = backdrop_of(width, height, r.target.samples(), background, tiles, r.airplane);
+  // 1. The backdrop (backgrounds, grids, ghosts) — kept from an earlier frame if it did not change.
+  r.backdrop_reused = r.backdrop_cache.restore(backdrop, r.target.draw_framebuffer());
+  if (r.backdrop_reused) {
+    clear_depth();
+  } else {
+    // The whole canvas at once: on llvmpipe a full clear is cheap, a scissored one is a quad drawn
+    // over every sample (per tile, it cost the demo milliseconds a frame).
+    clear_to(background);
+    for (const CanvasTile& t : tiles) {
+      scissor_to(*t.frame, t.x, t.y);
+      // Tiles do not overlap, so the canvas's clear is this tile's too — unless its background differs.
+      if (t.frame->background != background) clear_to(t.frame->background);
+      draw_backdrop(*t.frame, t.x, t.y);
+    }
+    glDisable(GL_SCISSOR_TEST);
+    r.backdrop_cache.offer(backdrop, r.target.draw_framebuffer());
+  }
+  // 2. Everything else over it: in the nearer half of the depth range, so in front of every ghost
+  // (which keep the farther half) without clearing their depth — a clear is paid per sample.
+  glDepthRange(0.0, 0.5);
+  for (const CanvasTile& t : tiles) {
+    scissor_to(*t.frame, t.x, t.y);
+    draw_foreground(*t.frame, t.x, t.y);
+  }
+  glDepthRange(0.0, 1.0);
+  glDisable(GL_SCISSOR_TEST);
+  glBindVertexArray(0);
+  glUseProgram(0);
+  r.target.bind_for_drawing();  // leave the canvas's framebuffer bound (whole)
+}
+
+void Renderer::scissor_to(const FrameDesc& f, int x, int y) {
+  impl_->view = make_view(f);
   // The scissor keeps everything drawn, even the labels drawn without depth test, inside the tile.
   glEnable(GL_SCISSOR_TEST);
   glScissor(x, y, f.width, f.height);
-  // Tiles do not overlap, so the canvas's clear is this tile's too — unless its background differs.
-  if (f.background != r.canvas_background) clear_to(f.background);
-  draw_scene(f, x, y);
-  glDisable(GL_SCISSOR_TEST);
+  glViewport(x, y, f.width, f.height);
 }
 
-void Renderer::draw_scene(const FrameDesc& f) { draw_scene(f, 0, 0); }
-
-void Renderer::draw_scene(const FrameDesc& f, int x, int y) {
+void Renderer::draw_backdrop(const FrameDesc& f, int x, int y) {
+  (void)x, (void)y;
   Impl& r = *impl_;
   const View& v = r.view;
-  glViewport(x, y, f.width, f.height);
+  const Mesh& mesh = f.mesh ? *f.mesh : r.airplane;
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDisable(GL_CULL_FACE);  // a mirroring body matrix flips the winding; lighting is two-sided
+  glEnable(GL_MULTISAMPLE);
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  // The ground grid: translucent lines, no depth writes.
+  if (f.grid) {
+    r.line_program.use();
+    r.line_program.set("u_view_proj", v.view_proj);
+    r.line_program.set("u_viewport", v.viewport);
+    glDepthMask(GL_FALSE);
+    r.lines.clear();
+    overlay::add_grid(r.lines, kGroundZ, 3.0f, 0.5f, 2, contrast_gray(f.background, 0.45f));
+    r.lines.draw(r.line_program, 1.6f * std::max(f.ui_scale, 0.1f));
+    glDepthMask(GL_TRUE);
+  }
+  // The ghosts (e.g. an interpolation's keys) behind the body, as onion skins: each a depth-only
+  // pass, then its colour where it is its own front-most surface, so a ghost shows its outer skin
+  // once (no dark inner layers). The body, drawn over them later, is never veiled by its keys.
+  glDepthRange(0.5, 1.0);  // the farther half: the foreground's is the nearer (draw_canvas)
+  for (const Ghost& g : f.ghosts) {
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    r.depth_program.use();
+    r.depth_program.set("u_view_proj", v.view_proj);
+    r.depth_program.set("u_model", glm::mat4(glm::mat3(g.body)));
+    mesh.draw();
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthFunc(GL_EQUAL);
+    r.use_mesh_program(f);
+    r.draw_body(mesh, g.body, glm::vec4(g.color, std::clamp(g.alpha, 0.0f, 1.0f)), 0.55f);
+    glDepthFunc(GL_LEQUAL);
+  }
+  glDepthRange(0.0, 1.0);
+  glDisable(GL_BLEND);
+}
+
+void Renderer::draw_foreground(const FrameDesc& f, int x, int y) {
+  (void)x, (void)y;
+  Impl& r = *impl_;
+  const View& v = r.view;
   const Mesh& mesh = f.mesh ? *f.mesh : r.airplane;
   const float s = std::max(f.ui_scale, 0.1f);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
-  glDisable(GL_CULL_FACE);  // a mirroring body matrix flips the winding; lighting is two-sided
+  glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
   glEnable(GL_MULTISAMPLE);
 
@@ -241,7 +324,7 @@ void Renderer::draw_scene(const FrameDesc& f, int x, int y) {
   r.line_program.set("u_view_proj", v.view_proj);
   r.line_program.set("u_viewport", v.viewport);
 
-  // 2. Trails: opaque polylines, hidden by the body where it is in front.
+  // 2. Trails: polylines, hidden by the body where it is in front.
   for (const Trail& t : f.trails) {
     r.lines.clear();
     for (std::size_t k = 0; k + 1 < t.points.size(); ++k)
@@ -249,34 +332,8 @@ void Renderer::draw_scene(const FrameDesc& f, int x, int y) {
     r.lines.draw(r.line_program, t.width_px * s);
   }
 
-  // 3. Translucent: the grid (no depth writes), then the ghosts.
-  if (f.grid) {
-    glDepthMask(GL_FALSE);
-    r.lines.clear();
-    overlay::add_grid(r.lines, kGroundZ, 3.0f, 0.5f, 2, contrast_gray(f.background, 0.45f));
-    r.lines.draw(r.line_program, 1.6f * s);
-    glDepthMask(GL_TRUE);
-  }
-  if (!f.ghosts.empty()) {
-    // Each ghost: a depth-only pass, then its colour where it is the front-most surface, so a
-    // ghost shows its own outer skin once (no dark inner layers) and is hidden by opaque things.
-    for (const Ghost& g : f.ghosts) {
-      glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-      r.depth_program.use();
-      r.depth_program.set("u_view_proj", v.view_proj);
-      r.depth_program.set("u_model", glm::mat4(glm::mat3(g.body)));
-      mesh.draw();
-      glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-      glDepthFunc(GL_EQUAL);
-      r.use_mesh_program(f);
-      r.draw_body(mesh, g.body, glm::vec4(g.color, std::clamp(g.alpha, 0.0f, 1.0f)), 0.55f);
-      glDepthFunc(GL_LEQUAL);
-    }
-  }
-
-  // 4. Labels on top of everything.
+  // 3. Labels on top of everything.
   glDisable(GL_DEPTH_TEST);
-  r.line_program.use();
   r.lines.clear();
   if (f.world_axes)
     for (int a = 0; a < 3; ++a) {
@@ -298,9 +355,6 @@ void Renderer::draw_scene(const FrameDesc& f, int x, int y) {
 
   glEnable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
-  glBindVertexArray(0);
-  glUseProgram(0);
-  r.target.bind_for_drawing();  // leave the frame's framebuffer bound (whole) for the caller's UI
 }
 
 void Renderer::end_frame() { impl_->target.resolve(); }

@@ -2,21 +2,21 @@
 // back as RGBA8. Knows no window system: a GL 3.3 core context must be current with glad loaded
 // (platform::make_offscreen_context, or the app's GLFW window).
 //
-// Frame API, so a caller can draw its own UI (Dear ImGui) into the same anti-aliased frame:
-//   renderer.begin_frame(desc);   // binds the frame's framebuffer, clears
-//   renderer.draw_scene(desc);    // the scene; the framebuffer stays bound ...
-//   /* caller draws ImGui here (its GL3 backend draws into the bound framebuffer) */
-//   renderer.end_frame();         // resolves the multisampling
-//   renderer.present(0, w, h);    // window: copy to the default framebuffer; or read_rgba()
-// render(desc) does the first three in one call.
+// One frame:
+//   renderer.render(desc);          // draws it multisampled and resolves it
+//   renderer.read_rgba() / renderer.present(0, w, h)   // read back, or copy into a window
 //
 // Small multiples: several frames side by side in one multisampled canvas, resolved once —
-//   renderer.begin_canvas(w, h, samples, background);   // clears the whole canvas
-//   renderer.draw_tile(desc, x, y);   // desc.width × desc.height at (x, y) of the canvas, y from the bottom
-//   ...                               // (tiles must not overlap)
+//   renderer.draw_canvas(w, h, samples, background, {{&a, 0, 0}, {&b, wa, 0}});  // tiles at (x, y), y up
 //   renderer.resolve_into(0, x0, y0);  // or end_frame() and present()
 // One canvas, not one frame per tile: tiles of different sizes (a view's remainder row) would
 // re-create the multisampled buffers at every tile, and each resolve is a flush of the driver.
+//
+// Every canvas is drawn in two layers: the BACKDROP — each tile's background, ground grid and
+// ghosts — then, with the depth cleared, everything else over it (body, axes, gimbal rings,
+// trails, labels). So a ghost is never in front of the body (onion skins: the keys stay behind the
+// moving body), and a backdrop that did not change since the last canvas is copied back rather
+// than drawn again (backdrop_cache.hpp: while an interpolation plays only its bodies move).
 #pragma once
 
 #include <cstdint>
@@ -30,6 +30,11 @@
 
 namespace render {
 
+struct CanvasTile {
+  const FrameDesc* frame;
+  int x = 0, y = 0;
+};
+
 struct Image {
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgba;  // width * height * 4 bytes, rows top-down
@@ -42,14 +47,12 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  void begin_frame(const FrameDesc& frame);
-  void begin_canvas(int width, int height, int samples, glm::vec4 background);  // binds it, clears it
-  void draw_tile(const FrameDesc& frame, int x, int y);  // draws the scene in its rectangle
-  void draw_scene(const FrameDesc& frame);
-  void end_frame();
+  // Draws `tiles` (each frame at its (x, y) of the canvas, y from the bottom; they must not
+  // overlap) into the width × height canvas, cleared to `background`; leaves it bound.
+  void draw_canvas(int width, int height, int samples, glm::vec4 background, const std::vector<CanvasTile>& tiles);
+  void end_frame();  // resolves the multisampling (what read_rgba and present use)
   void render(const FrameDesc& frame) {
-    begin_frame(frame);
-    draw_scene(frame);
+    draw_canvas(frame.width, frame.height, frame.msaa_samples, frame.background, {{&frame, 0, 0}});
     end_frame();
   }
 
@@ -72,12 +75,16 @@ class Renderer {
 
   int samples() const;      // the multisampling actually used (after clamping), 0 = none
   int max_samples() const;  // GL_MAX_SAMPLES of this context
-  GLuint framebuffer() const;  // the framebuffer draw_scene draws into (valid after begin_frame)
+  GLuint framebuffer() const;  // the canvas's multisampled framebuffer (valid after draw_canvas)
 
   const Mesh& airplane() const;  // the built-in mesh (FrameDesc::mesh == nullptr)
+  // Whether the last draw_canvas copied its backdrop back instead of drawing it (tests, benchmarks).
+  bool backdrop_reused() const;
 
  private:
-  void draw_scene(const FrameDesc& frame, int x, int y);  // in the viewport at (x, y), frame's size
+  void scissor_to(const FrameDesc& frame, int x, int y);       // the tile's viewport, scissor and view
+  void draw_backdrop(const FrameDesc& frame, int x, int y);    // its grid and ghosts
+  void draw_foreground(const FrameDesc& frame, int x, int y);  // the rest
 
   struct Impl;
   std::unique_ptr<Impl> impl_;

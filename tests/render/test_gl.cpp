@@ -230,9 +230,7 @@ TEST(Canvas, TilesResolvedIntoAFramebufferEqualEachFrameRenderedAlone) {
   ASSERT_EQ(glCheckFramebufferStatus(GL_FRAMEBUFFER), static_cast<GLenum>(GL_FRAMEBUFFER_COMPLETE));
   for (int pass = 0; pass < 2; ++pass) {  // the second resolves the same samples again (a still frame)
     if (pass == 0) {
-      r.begin_canvas(241, 90, a.msaa_samples, a.background);
-      r.draw_tile(a, 0, 0);
-      r.draw_tile(b, 121, 0);
+      r.draw_canvas(241, 90, a.msaa_samples, a.background, {{&a, 0, 0}, {&b, 121, 0}});
     }
     r.resolve_into(window.id(), 7, 5);
     EXPECT_EQ(read_rect(window.id(), 7, 5, 121, 90), alone_a.rgba) << "pass " << pass;

@@ -218,8 +218,9 @@ void draw_3d(AppState& st, render::Renderer& renderer, unsigned framebuffer) {
   if (!tiles.empty() && !same_tiles(tiles, st.last_tiles)) {
     // (an uncovered corner, with an odd tile count, shows the background)
     const render::FrameDesc& first = tiles.front().frame;
-    renderer.begin_canvas(width, height, first.msaa_samples, first.background);
-    for (const Tile& t : tiles) renderer.draw_tile(t.frame, t.x, height - t.y - t.frame.height);
+    std::vector<render::CanvasTile> canvas;
+    for (const Tile& t : tiles) canvas.push_back({&t.frame, t.x, height - t.y - t.frame.height});
+    renderer.draw_canvas(width, height, first.msaa_samples, first.background, canvas);
     st.last_tiles.clear();
     for (Tile& t : tiles) st.last_tiles.push_back({std::move(t.frame), t.x, t.y});
   }

@@ -1,0 +1,59 @@
+#include "render/backdrop_cache.hpp"
+
+#include <stdexcept>
+
+namespace render {
+namespace {
+
+// Same size and sample count on both sides: a multisampled copy, sample for sample (GL 3.3 allows
+// a blit between multisampled framebuffers only as such).
+void copy_color(GLuint from, GLuint to, int width, int height) {
+  glDisable(GL_SCISSOR_TEST);  // a blit obeys the scissor
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
+  glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
+}  // namespace
+
+bool BackdropCache::restore(const CanvasBackdrop& backdrop, GLuint draw_framebuffer) const {
+  if (!valid_ || !(backdrop == kept_)) return false;
+  copy_color(fbo_.id(), draw_framebuffer, backdrop.width, backdrop.height);
+  glBindFramebuffer(GL_FRAMEBUFFER, draw_framebuffer);
+  return true;
+}
+
+void BackdropCache::offer(const CanvasBackdrop& backdrop, GLuint draw_framebuffer) {
+  const bool still = backdrop == previous_;
+  previous_ = backdrop;
+  if (!still) return;
+  ensure_storage(backdrop.width, backdrop.height, backdrop.samples);
+  copy_color(draw_framebuffer, fbo_.id(), backdrop.width, backdrop.height);
+  glBindFramebuffer(GL_FRAMEBUFFER, draw_framebuffer);
+  kept_ = backdrop;
+  valid_ = true;
+}
+
+void BackdropCache::clear() {
+  valid_ = false;
+  previous_ = CanvasBackdrop{};
+}
+
+void BackdropCache::ensure_storage(int width, int height, int samples) {
+  if (width == width_ && height == height_ && samples == samples_) return;
+  valid_ = false;
+  fbo_ = Framebuffer();
+  color_ = Renderbuffer();
+  glBindRenderbuffer(GL_RENDERBUFFER, color_.id());
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+  glBindRenderbuffer(GL_RENDERBUFFER, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_.id());
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("renderer: the backdrop cache's framebuffer is incomplete");
+  width_ = width;
+  height_ = height;
+  samples_ = samples;
+}
+
+}  // namespace render

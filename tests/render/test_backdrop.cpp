@@ -1,0 +1,121 @@
+// The canvas's two layers and the backdrop cache (renderer.hpp, backdrop_cache.hpp): a backdrop
+// that did not change is copied back — and gives exactly the pixels drawing it gives — while any
+// change of what it depends on is drawn afresh; ghosts stay behind the body.
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "render/overlays.hpp"
+#include "render/renderer.hpp"
+#include "render/shapes.hpp"
+#include "test_util.hpp"
+
+using render_test::find_pixels;
+using render_test::is_nose_orange;
+using render_test::offscreen;
+
+namespace {
+
+render::FrameDesc keys_frame() {
+  render::FrameDesc f;
+  f.width = 200;
+  f.height = 150;
+  f.body = render::overlay::axis_rotation(2, 0.4);
+  f.ghosts.push_back({render::overlay::axis_rotation(2, -0.6), {0.55f, 0.55f, 0.6f}, 0.22f});
+  f.ghosts.push_back({render::overlay::axis_rotation(1, 0.7), {0.2f, 0.4f, 0.9f}, 0.22f});
+  f.trails.push_back({glm::vec4(0.9f, 0.3f, 0.5f, 1.0f), {{1, 0, 0}, {0.7, 0.7, 0}, {0, 1, 0}}, 4.0f});
+  return f;
+}
+
+// The frame's image drawn with none of its backdrop kept: after an unrelated frame drawn twice (so
+// that one is what is kept), nothing can be copied.
+render::Image drawn_afresh(const render::FrameDesc& f) {
+  render::FrameDesc other;
+  other.width = 64;
+  other.height = 48;
+  offscreen().render(other);
+  offscreen().render(other);
+  const render::Image image = offscreen().render(f);
+  EXPECT_FALSE(offscreen().renderer().backdrop_reused());
+  return image;
+}
+
+// Draws `f` until its backdrop is kept (twice running), then checks the next frame copies it.
+void keep_backdrop_of(const render::FrameDesc& f) {
+  offscreen().render(f);
+  offscreen().render(f);
+  offscreen().render(f);
+  ASSERT_TRUE(offscreen().renderer().backdrop_reused());
+}
+
+}  // namespace
+
+TEST(Backdrop, AStillBackdropIsCopiedBackWithTheSamePixels) {
+  const render::FrameDesc f = keys_frame();
+  const render::Image fresh = drawn_afresh(f);
+  const render::Image once_more = offscreen().render(f);  // same as the last: kept now, not yet used
+  EXPECT_FALSE(offscreen().renderer().backdrop_reused());
+  const render::Image copied = offscreen().render(f);
+  EXPECT_TRUE(offscreen().renderer().backdrop_reused());
+  EXPECT_EQ(once_more.rgba, fresh.rgba);
+  EXPECT_EQ(copied.rgba, fresh.rgba);
+}
+
+TEST(Backdrop, OnlyTheBodyMovingKeepsTheBackdrop) {
+  // While an interpolation plays, the body moves over still keys: the backdrop is copied, and the
+  // frame is the one drawn from scratch.
+  render::FrameDesc moved = keys_frame();
+  moved.body = render::overlay::axis_rotation(2, 1.1);
+  moved.trails[0].points.push_back({-0.5, 0.8, 0.2});
+  const render::Image expected = drawn_afresh(moved);
+  keep_backdrop_of(keys_frame());
+  const render::Image image = offscreen().render(moved);
+  EXPECT_TRUE(offscreen().renderer().backdrop_reused());
+  EXPECT_EQ(image.rgba, expected.rgba);
+}
+
+TEST(Backdrop, AnyChangeOfTheBackdropIsDrawnAfresh) {
+  offscreen();
+  const render::Mesh& ball = offscreen().upload(render::shapes::sphere(8, 14));
+  const std::vector<std::pair<std::string, std::function<void(render::FrameDesc&)>>> changes = {
+      {"a ghost's pose", [](render::FrameDesc& f) { f.ghosts[1].body = render::overlay::axis_rotation(0, 0.5); }},
+      {"a ghost's colour", [](render::FrameDesc& f) { f.ghosts[0].color = {0.9f, 0.2f, 0.2f}; }},
+      {"a ghost's opacity", [](render::FrameDesc& f) { f.ghosts[0].alpha = 0.6f; }},
+      {"one ghost fewer", [](render::FrameDesc& f) { f.ghosts.pop_back(); }},
+      {"the camera", [](render::FrameDesc& f) { f.camera.yaw_deg += 10.0; }},
+      {"the grid", [](render::FrameDesc& f) { f.grid = false; }},
+      {"the background", [](render::FrameDesc& f) { f.background = {0.1f, 0.1f, 0.12f, 1.0f}; }},
+      {"the UI scale", [](render::FrameDesc& f) { f.ui_scale = 2.0f; }},
+      {"the ghosts' mesh", [&](render::FrameDesc& f) { f.mesh = &ball; }},
+  };
+  for (const auto& [what, change] : changes) {
+    render::FrameDesc changed = keys_frame();
+    change(changed);
+    const render::Image expected = drawn_afresh(changed);
+    keep_backdrop_of(keys_frame());
+    const render::Image image = offscreen().render(changed);
+    EXPECT_FALSE(offscreen().renderer().backdrop_reused()) << what;
+    EXPECT_EQ(image.rgba, expected.rgba) << what;
+  }
+}
+
+TEST(Backdrop, GhostsStayBehindTheBody) {
+  // A ghost enclosing the body (the same pose, 1.3× larger) is in front of it everywhere, yet the
+  // body is not veiled: its nose shows exactly as without the ghost (single-sampled, so no edge
+  // pixel mixes the ghost in).
+  render::FrameDesc f;
+  f.msaa_samples = 0;
+  f.width = 240;
+  f.height = 180;
+  f.grid = f.world_axes = f.body_axes = false;
+  f.camera.yaw_deg = -90.0;
+  f.camera.pitch_deg = 0.0;
+  const auto alone = find_pixels(offscreen().render(f), is_nose_orange);
+  f.ghosts.push_back({glm::dmat3(1.3), {0.2f, 0.4f, 0.9f}, 0.5f});
+  const auto behind = find_pixels(offscreen().render(f), is_nose_orange);
+  ASSERT_GT(alone.count, 20);
+  EXPECT_EQ(behind.count, alone.count);
+  EXPECT_DOUBLE_EQ(behind.x, alone.x);
+}
