@@ -1,6 +1,7 @@
 // The side panel: one ImGui window docked to the right of the 3D view, read top to bottom like an
 // explorable explainer — what is stored, its numbers, all four side by side, gimbal lock, the
 // arcball, screenshots.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -10,6 +11,7 @@
 #include "app/app.hpp"
 #include "app/panel_widgets.hpp"
 #include "app/panels.hpp"
+#include "app/ui_style.hpp"
 #include "app/lecture/host.hpp"
 #include "orient/convert.hpp"
 #include "orient/euler_sequence.hpp"
@@ -180,15 +182,16 @@ void screenshot_section(AppState& st) {
               "orientlab render --from-png SHOT.png --out AGAIN.png");
 }
 
-void draw_panel(AppState& st) {
-  if (st.layout.panel_width <= 0) return;
-  const float ratio = st.layout.pixel_ratio;
-  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(st.layout.view_width) / ratio, 0.0f));
-  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(st.layout.panel_width) / ratio,
-                                  static_cast<float>(st.layout.fb_height) / ratio));
+namespace {
+
+// The panel window at x (window coordinates), `width` framebuffer pixels wide.
+void panel_window(AppState& st, float x, int width, ImGuiWindowFlags extra) {
+  const float ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0f;
+  ImGui::SetNextWindowPos(ImVec2(x, 0.0f));
+  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(width) / ratio, static_cast<float>(st.layout.fb_height) / ratio));
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
                                  ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
-                                 ImGuiWindowFlags_NoBringToFrontOnFocus;
+                                 ImGuiWindowFlags_NoBringToFrontOnFocus | extra;
   ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.0f);  // square: it must cover its whole strip
   ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0, 0, 0, 0));  // clear_panel_background paints it
   ImGui::Begin("orientlab", nullptr, flags);
@@ -197,6 +200,31 @@ void draw_panel(AppState& st) {
   lecture::draw_panel(st);  // the view selector, slide list and the current view's section (lecture/host.hpp)
   screenshot_section(st);
   ImGui::End();
+}
+
+}  // namespace
+
+void draw_panel(AppState& st) {
+  const float ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0f;
+  lecture::ViewHost::PanelView& pv = lecture::host(st).panel_view;
+  if (st.layout.panel_width > 0) {
+    panel_window(st, static_cast<float>(st.layout.view_width) / ratio, st.layout.panel_width, 0);
+    if (pv.hidden) pv.scroll_when_shown = pv.scroll;
+    pv.hidden = false;
+    return;
+  }
+  pv.hidden = true;
+  // Hidden (Tab) while a lecture step waits to scroll the panel to its section: lay the panel out
+  // now, off screen (right of the window, no inputs, nothing visible), at the width it will have,
+  // so the scroll is set before the panel is shown — the first frame it appears in is scrolled,
+  // rather than showing the top and jumping a frame later.
+  const lecture::ViewHost* h = lecture::host_if_any(st);
+  if (h == nullptr || !h->lecture.on || !h->lecture.scroll_pending) return;
+  const float scale = st.ui_scale * st.content_scale;
+  const int width = std::min(static_cast<int>(std::lround(kPanelWidthAtScale1 * scale)),
+                             static_cast<int>(static_cast<float>(st.layout.fb_width) * kPanelMaxFraction));
+  if (width <= 0) return;
+  panel_window(st, static_cast<float>(st.layout.fb_width) / ratio + 16.0f, width, ImGuiWindowFlags_NoInputs);
 }
 
 void clear_panel_background(const AppState& st) {

@@ -827,5 +827,71 @@ TEST(LectureMode, MatrixLerpStepShowsTheSquashedAirplaneLargeBesideSlerp) {
   }
 }
 
+// A step opened while the panel is hidden (Tab) and then the panel shown: the very first frame the
+// panel appears in is already scrolled to the step's section (it showed the top, then jumped).
+TEST(LectureMode, AStepOpenedWithThePanelHiddenIsScrolledInTheFirstFrameThePanelShows) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  const auto frame = [&](bool shown) {
+    st.show_ui = shown;
+    update_layout(st, 1280, 300, 1280, 300);  // short: ImGui's small default font needs a scroll here
+    ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
+    ImGui::NewFrame();
+    lecture::update(st);
+    app::draw_panel(st);
+    ImGui::Render();
+  };
+  int slerp = -1;
+  for (std::size_t i = 0; i < slides().size(); ++i)
+    if (slides()[i].focus != nullptr && std::string(slides()[i].focus) == kFocusSpeedPlot) slerp = static_cast<int>(i);
+  ASSERT_GE(slerp, 0);
+  go_to_slide(st, 0);
+  for (int f = 0; f < 3; ++f) frame(true);
+  for (int f = 0; f < 2; ++f) frame(false);
+  go_to_slide(st, slerp);  // PageDown while hidden
+  for (int f = 0; f < 3; ++f) frame(false);
+  frame(true);  // Tab: the panel appears
+  const auto& p = host(st).panel_view;
+  EXPECT_GT(p.scroll, 0.0f) << "scrolled in the frame it appears in";
+  EXPECT_GE(p.focus_y, 0.0f);
+  EXPECT_LE(p.focus_y, p.height * 0.55f) << "the section in the panel's upper half";
+  const float first = p.scroll;
+  frame(true);
+  EXPECT_EQ(host(st).panel_view.scroll, first) << "and it stays (no jump a frame later)";
+}
+
+// Every lecture step with tiles, frame by frame for its first two seconds: no tile's label or note
+// box covers one of the tile's axis letters (the composition figure's top-right "z" sat under its
+// title), and the boxes stay inside their tile.
+TEST(LectureMode, NoTileCaptionHidesAnAxisLetterInAnyStep) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  int moved = 0;
+  for (int i = 0; i < static_cast<int>(slides().size()); ++i) {
+    go_to_slide(st, i);
+    for (int f = 0; f < 120; ++f) {
+      gui.frame(st);
+      const ViewHost& h = host(st);
+      const auto tiles = view_tiles(st);
+      ASSERT_EQ(h.tile_captions.size(), tiles.size());
+      for (std::size_t k = 0; k < tiles.size(); ++k) {
+        const ViewHost::TileCaption& c = h.tile_captions[k];
+        if (tiles[k].label.empty()) continue;
+        ASSERT_FALSE(c.boxes.empty());
+        moved += c.corner != 0 ? 1 : 0;
+        for (const PxRect& b : c.boxes) {
+          EXPECT_GE(b.x0, tiles[k].x - 0.5f);
+          EXPECT_GE(b.y0, tiles[k].y - 0.5f);
+          for (const PxRect& l : c.labels)
+            ASSERT_FALSE(b.overlaps(l)) << slides()[static_cast<std::size_t>(i)].title << ", frame " << f << ", tile "
+                                        << tiles[k].label << ": a box at (" << b.x0 << ", " << b.y0 << ")–(" << b.x1
+                                        << ", " << b.y1 << ") covers an axis letter at (" << l.x0 << ", " << l.y0 << ")";
+        }
+      }
+    }
+  }
+  EXPECT_GT(moved, 0) << "some captions had to leave the top left corner";
+}
+
 }  // namespace
 }  // namespace app::lecture

@@ -14,10 +14,11 @@ window, sends real keys and checks the state it prints at exit (--print-state-on
                  (--fixed-dt): the same steps, plot samples and trail points, and the same picture.
   fixed_dt       --slide 18 --fixed-dt 0.05 --quit-after-frames 20, twice: t = 20 × 0.05 s / 4 s
                  exactly, and the two screenshots are the same bytes; the comparison slide (24) has its
-                 table at once (no background timing) under --fixed-dt.
+                 table at once (no background timing) under --fixed-dt, measured ns included.
   panelfocus     --slide 19 / 15 / 16 / 20: the panel opens scrolled so the section the caption
                  points at is in view; the mouse wheel then scrolls freely (no snap back); a step
-                 with no focus opens at the panel's top, PageUp back to 16 scrolls to its section.
+                 with no focus opens at the panel's top, PageUp back to 16 scrolls to its section; a
+                 step opened while the panel is hidden (Tab) is scrolled in the panel's first frame back.
   allslides      PageDown through every slide, S (a screenshot with the UI) at each: every step is
                  reached in order with nothing on stderr, PageDown stops at the last, each screenshot
                  carries its step ("lecture": {"slide": N}) and `orientlab render --from-png` redraws
@@ -207,6 +208,12 @@ def test_panelfocus(binary, workdir):
     s = run_window(binary, workdir, ["--slide", "19"], ["Next", "Prior", "Prior", "Prior", "Prior"])
     check(s["lecture"]["slide"] == 16, "PageUp back to slide 16")
     focus_in_view(s, "slide 16 again")
+    # Opened while the panel is hidden (Tab): the first frame the panel shows again is scrolled already.
+    s = run_window(binary, workdir, ["--slide", "18"], ["Tab", "Next", "Tab"])
+    p = focus_in_view(s, "slide 19 opened with the panel hidden, then Tab")
+    check(s["lecture"]["slide"] == 19 and p["scroll_when_shown"] == p["scroll"] > 0,
+          f"the first frame the panel appears in is scrolled there (scroll {p['scroll_when_shown']:.0f}, then "
+          f"{p['scroll']:.0f})")
 
 
 def test_allslides(binary, workdir):

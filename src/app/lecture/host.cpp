@@ -21,15 +21,6 @@ namespace {
 
 ImU32 u32(glm::vec4 c, float alpha = 1.0f) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a * alpha)); }
 
-// A label in a box at pos (top left), wrapped to `wrap` (0: one line); returns its height.
-float boxed(ImDrawList* dl, ImFont* font, float size, ImVec2 pos, const char* text, ImU32 fg, ImU32 bg, float wrap) {
-  const ImVec2 ts = font->CalcTextSizeA(size, 1e9f, wrap, text);
-  const float pad = size * 0.3f;
-  dl->AddRectFilled(ImVec2(pos.x - pad, pos.y - pad), ImVec2(pos.x + ts.x + pad, pos.y + ts.y + pad), bg, pad);
-  dl->AddText(font, size, pos, fg, text, nullptr, wrap);
-  return ts.y + 2 * pad;
-}
-
 bool same_tiles(const std::vector<Tile>& a, const std::vector<AppState::DrawnTile>& b) {
   if (a.size() != b.size() || a.empty()) return false;
   for (std::size_t i = 0; i < a.size(); ++i)
@@ -176,8 +167,48 @@ std::vector<Tile> view_tiles(const AppState& st) {
   return h->current()->tiles(st, st.layout.view_width, tiles_height(st));
 }
 
+namespace {
+
+// A tile's label (boxed, in its colour) and note (boxed, wrapped) as one block; offsets from the
+// block's text origin, window coordinates.
+struct CaptionBlock {
+  float label_size = 0, note_size = 0, note_wrap = 0;
+  PxRect label, note;  // the boxes, relative to the origin
+  float width = 0, height = 0;
+  bool has_note = false;
+};
+
+CaptionBlock caption_block(const Tile& t, ImFont* caption, ImFont* text, float inner) {
+  CaptionBlock b;
+  const float fs = text->FontSize;
+  // The label shrinks to fit the tile's width (down to a readable size), the note wraps.
+  b.label_size = caption->FontSize * 0.8f;
+  const float lw = caption->CalcTextSizeA(b.label_size, 1e9f, 0.0f, t.label.c_str()).x;
+  if (lw > inner) b.label_size = std::max(b.label_size * inner / lw, fs * 0.8f);
+  const ImVec2 ls = caption->CalcTextSizeA(b.label_size, 1e9f, 0.0f, t.label.c_str());
+  const float lp = b.label_size * 0.3f;
+  b.label = {-lp, -lp, ls.x + lp, ls.y + lp};
+  b.width = ls.x + lp;
+  b.height = ls.y + lp;
+  b.has_note = !t.note.empty();
+  if (b.has_note) {
+    b.note_size = fs * 0.85f;
+    b.note_wrap = inner;
+    const ImVec2 ns = text->CalcTextSizeA(b.note_size, 1e9f, inner, t.note.c_str());
+    const float np = b.note_size * 0.3f, y = ls.y + 2 * lp + fs * 0.2f;  // the note's text, under the label's box
+    b.note = {-np, y - np, ns.x + np, y + ns.y + np};
+    b.width = std::max(b.width, ns.x + np);
+    b.height = y + ns.y + np;
+  }
+  return b;
+}
+
+PxRect moved(const PxRect& r, ImVec2 o) { return {r.x0 + o.x, r.y0 + o.y, r.x1 + o.x, r.y1 + o.y}; }
+
+}  // namespace
+
 void draw_overlay(AppState& st) {
-  host(st);
+  ViewHost& h = host(st);
   const ViewOverlayClip clip(st);
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   const float ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0f;
@@ -185,23 +216,52 @@ void draw_overlay(AppState& st) {
   ImFont* caption = st.fonts.caption ? st.fonts.caption : text;
   const float fs = text->FontSize;
   const auto tiles = view_tiles(st);
-  for (const Tile& t : tiles) {
+  if (h.captions_view != h.active || h.tile_captions.size() != tiles.size()) h.tile_captions.assign(tiles.size(), {});
+  h.captions_view = h.active;
+  for (std::size_t k = 0; k < tiles.size(); ++k) {
+    const Tile& t = tiles[k];
+    ViewHost::TileCaption& tc = h.tile_captions[k];
+    tc.boxes.clear();
+    tc.labels.clear();
     if (t.label.empty()) continue;  // explore: the app's own frame, no caption
     const ImVec2 p(static_cast<float>(t.x) / ratio, static_cast<float>(t.y) / ratio);
     const float w = static_cast<float>(t.frame.width) / ratio, hgt = static_cast<float>(t.frame.height) / ratio;
     if (tiles.size() > 1) dl->AddRect(p, ImVec2(p.x + w, p.y + hgt), IM_COL32(190, 190, 200, 255), 0.0f, 0, 1.0f);
-    // Inside its tile: the label shrinks to fit the width (down to a readable size), the note wraps;
-    // whatever still does not fit is clipped at the tile's edge, never drawn over the neighbour.
     const float inner = std::max(w - fs * 1.2f, fs * 2.0f);
-    float ls = caption->FontSize * 0.8f;
-    const float lw = caption->CalcTextSizeA(ls, 1e9f, 0.0f, t.label.c_str()).x;
-    if (lw > inner) ls = std::max(ls * inner / lw, fs * 0.8f);
+    const CaptionBlock b = caption_block(t, caption, text, inner);
+    for (const PxRect& r : axis_label_rects(t.frame))
+      tc.labels.push_back({p.x + r.x0 / ratio, p.y + r.y0 / ratio, p.x + r.x1 / ratio, p.y + r.y1 / ratio});
+    // The block's text origin in each corner, inside the tile's margins.
+    const float left = p.x + fs * 0.6f, right = std::max(left, p.x + w - fs * 0.6f - b.width);
+    const float top = p.y + fs * 0.5f, bottom = std::max(top, p.y + hgt - fs * 0.5f - b.height);
+    const ImVec2 origin[4] = {{left, top}, {right, top}, {left, bottom}, {right, bottom}};
+    const auto hidden = [&](int c) {  // axis letters the block would cover
+      int n = 0;
+      for (const PxRect& l : tc.labels)
+        n += (moved(b.label, origin[c]).overlaps(l) || (b.has_note && moved(b.note, origin[c]).overlaps(l))) ? 1 : 0;
+      return n;
+    };
+    if (hidden(tc.corner) > 0) {
+      int best = tc.corner, fewest = hidden(tc.corner);
+      for (int c = 0; c < 4 && fewest > 0; ++c)
+        if (const int n = hidden(c); n < fewest) best = c, fewest = n;
+      tc.corner = best;
+    }
+    const ImVec2 o = origin[tc.corner];
+    tc.boxes.push_back(moved(b.label, o));
+    if (b.has_note) tc.boxes.push_back(moved(b.note, o));
+    // Whatever still does not fit is clipped at the tile's edge, never drawn over the neighbour.
     dl->PushClipRect(p, ImVec2(p.x + w, p.y + hgt), true);
-    const float lh = boxed(dl, caption, ls, ImVec2(p.x + fs * 0.6f, p.y + fs * 0.5f), t.label.c_str(),
-                           IM_COL32(255, 255, 255, 255), u32(t.color, 0.92f), 0.0f);
-    if (!t.note.empty())
-      boxed(dl, text, fs * 0.85f, ImVec2(p.x + fs * 0.6f, p.y + fs * 0.7f + lh), t.note.c_str(), IM_COL32(30, 30, 36, 255),
-            IM_COL32(255, 255, 255, 200), inner);
+    const PxRect lr = tc.boxes[0];
+    dl->AddRectFilled(ImVec2(lr.x0, lr.y0), ImVec2(lr.x1, lr.y1), u32(t.color, 0.92f), b.label_size * 0.3f);
+    dl->AddText(caption, b.label_size, o, IM_COL32(255, 255, 255, 255), t.label.c_str());
+    if (b.has_note) {
+      const PxRect nr = tc.boxes[1];
+      const float np = b.note_size * 0.3f;
+      dl->AddRectFilled(ImVec2(nr.x0, nr.y0), ImVec2(nr.x1, nr.y1), IM_COL32(255, 255, 255, 200), np);
+      dl->AddText(text, b.note_size, ImVec2(nr.x0 + np, nr.y0 + np), IM_COL32(30, 30, 36, 255), t.note.c_str(), nullptr,
+                  b.note_wrap);
+    }
     dl->PopClipRect();
   }
   draw_caption(st);
@@ -252,7 +312,8 @@ void state(const AppState& st, nlohmann::json& out) {
   if (h) {
     const char* focus = on ? slides()[static_cast<std::size_t>(h->lecture.slide)].focus : nullptr;
     out["panel"] = {{"scroll", h->panel_view.scroll}, {"height", h->panel_view.height},
-                    {"focus", focus ? focus : ""}, {"focus_y", h->panel_view.focus_y}};
+                    {"focus", focus ? focus : ""}, {"focus_y", h->panel_view.focus_y},
+                    {"scroll_when_shown", h->panel_view.scroll_when_shown}};
   }
 }
 

@@ -30,7 +30,20 @@ struct ViewHost {
   // relative to the panel's top (−1: not drawn).
   struct PanelView {
     float scroll = 0, height = 0, focus_y = -1;
+    bool hidden = false;            // Tab: not drawn last frame (panel.cpp)
+    float scroll_when_shown = -1;   // the scroll of the first frame after the panel was hidden
   } panel_view;
+  // Each tile's label and note as one block in a corner of the tile, the corner chosen so that no
+  // axis letter of the tile is under it (draw_overlay): kept while it stays clear (a block does not
+  // hop about while the airplane turns), else the first clear one of top left, top right, bottom
+  // left, bottom right. As last drawn, window coordinates (tests check them).
+  struct TileCaption {
+    int corner = 0;
+    std::vector<PxRect> boxes;   // the label's and the note's
+    std::vector<PxRect> labels;  // the tile's axis letters
+  };
+  std::vector<TileCaption> tile_captions;
+  int captions_view = -1;  // the view tile_captions' corners belong to
   View* current() const { return views[static_cast<std::size_t>(active)].get(); }
   int find(std::string_view id) const;  // -1 if none
 };

@@ -51,6 +51,7 @@ class InterpolationView : public View {
 
  private:
   double pair_distance(render::FrameDesc view, const AppState& st) const;
+  double chain_distance(render::FrameDesc view, const AppState& st) const;
   void chain_panel(AppState& st);
   std::vector<Tile> chain_tiles(const AppState& st, int width, int height) const;
   void chain_state(nlohmann::json& out) const;
@@ -60,6 +61,9 @@ class InterpolationView : public View {
   int chain_drag_key_ = -1;
   mutable std::vector<orient::Quat<double>> cached_chain_;
   mutable ChainFigures chain_figures_{};
+  mutable std::array<double, 7> chain_fit_key_{};  // chain_distance's cache: size, camera
+  mutable std::vector<orient::Quat<double>> chain_fit_keys_;
+  mutable double chain_fit_ = 0.0;
   bool was_dragging_ = false;
   double hold_ = 0.0;
   mutable InterpolationKeys cached_keys_{};

@@ -52,6 +52,14 @@ render::FrameDesc tile_frame(const AppState& st, int width, int height);
 // The camera distance at which every point projects inside the frame with `margin_px` to spare on
 // each side (the frame's camera otherwise; perspective makes the test exact, not a bound).
 double fit_distance(const render::FrameDesc& f, const std::vector<glm::dvec3>& points, double margin_px);
+// A rectangle in pixels, y down.
+struct PxRect {
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool overlaps(const PxRect& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
+};
+// Where the renderer draws the frame's axis letters (render/renderer.cpp: beside each body axis tip
+// at 1.45 × its column, world axes at 1.8), in the frame's pixels (y down), a little generous.
+std::vector<PxRect> axis_label_rects(const render::FrameDesc& f);
 // Splits width × height into n tiles (1, 2 side by side, 3–4 as 2 × 2), filling `tiles` positions.
 void lay_out(std::vector<Tile>& tiles, int width, int height);
 
