@@ -3,8 +3,8 @@
 # display (Xvfb): each is a lecture-mode slide (its view, settings and caption) a fixed number of
 # frames in, written by the window itself (--screenshot-on-quit, the scene state embedded).
 # Deterministic: --fixed-dt advances every animation by exactly 1/60 s a frame (the offscreen
-# renderer's step), whatever the machine's frame rate, so a rerun gives the same pixels; under it
-# the comparison table shows the counted figures and leaves out the measured ns (they vary run to run).
+# renderer's step), whatever the machine's frame rate, so a rerun gives the same pixels — except the
+# comparison figure's measured ns, which the window measures on this machine (the goldens leave them out).
 # Usage: scripts/lecture-screenshots.sh   (builds the release preset first if build/orientlab is missing)
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -24,8 +24,8 @@ struct Options {
   std::string view;                   // --view ID: open a view (lecture/registry.cpp)
   int slide = 0;                      // --slide N: start lecture mode at slide N (1-based; 0 = off)
   // --fixed-dt S: every frame advances the animations (and ImGui) by exactly S seconds instead of the
-  // wall clock, and the comparison view shows no measured times: the same frame count gives the
-  // same pixels (README figures, tests; the offscreen lecture frames run with 1/60).
+  // wall clock: the same frame count gives the same pixels (README figures, tests; the offscreen
+  // lecture frames run with 1/60 and, unlike the window, leave the comparison's measured ns out).
   std::optional<double> fixed_dt;
   bool help_shown = false;
 };

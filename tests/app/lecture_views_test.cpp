@@ -446,7 +446,22 @@ TEST(ComparisonView, ShowsCompareOwnFiguresMeasuredInTheBackground) {
   nlohmann::json j;
   state(st, j);
   EXPECT_EQ(j["view_state"]["reps"]["quat"]["compose_mul"], 16);
+  EXPECT_TRUE(j["view_state"]["times_shown"]);
   EXPECT_EQ(v.tiles(st, 810, 720).size(), 4u);
+}
+
+// The golden frames (offscreen: --fixed-dt 1/60 and no window) leave the measured ns out, so a
+// golden is the same pixels every run; the window shows them even under --fixed-dt (window test).
+TEST(ComparisonView, ReproducibleOffscreenFramesLeaveTheMeasuredTimesOut) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  st.options.fixed_dt = 1.0 / 60.0;
+  ASSERT_TRUE(select_view(st, "comparison"));
+  gui.frame(st);
+  nlohmann::json j;
+  state(st, j);
+  EXPECT_TRUE(j["view_state"]["measured"]) << "the counted figures at once";
+  EXPECT_FALSE(j["view_state"]["times_shown"]);
 }
 
 }  // namespace

@@ -172,6 +172,9 @@ def test_fixed_dt(binary, workdir):
     check(len(shots[0]) > 1000 and shots[0] == shots[1], "the same step and frame count: the same screenshot bytes")
     s = run_frames(binary, workdir, ["--slide", "24", "--fixed-dt", "0.05", "--quit-after-frames", "2"])
     check(s["view"] == "comparison" and s["view_state"]["measured"], "the comparison table is there at frame 2")
+    ns = s["view_state"]["reps"]["quat"]["compose_ns"]
+    check(s["view_state"]["times_shown"] and ns > 0,
+          f"with its measured ns (a README figure shows real times; quat compose {ns:.1f} ns)")
 
 
 def wheel(x, y, button, times):

@@ -81,8 +81,14 @@ void ComparisonView::wait() {
 }
 
 void ComparisonView::enter(AppState& st) {
-  timed_ = !st.options.fixed_dt;
-  if (!timed_ && !result_) result_ = std::make_shared<const measure::Comparison>(measure::measure_comparison(0.0));
+  // Goldens (the offscreen lecture frames: no window, --fixed-dt 1/60) must give the same pixels
+  // every run: counted figures only, the measured ns left out. The window measures, under
+  // --fixed-dt too: a README figure (scripts/lecture-screenshots.sh) shows this machine's real
+  // times — only those digits vary run to run — and measures at once, blocking the step's first
+  // frame for the timing budget, so the table is complete at the same frame count every run.
+  timed_ = !st.options.fixed_dt || st.window != nullptr;
+  if (st.options.fixed_dt && !result_)
+    result_ = std::make_shared<const measure::Comparison>(measure::measure_comparison(timed_ ? 0.2 : 0.0));
   if (!result_) measure();
 }
 
@@ -143,7 +149,7 @@ void ComparisonView::panel(AppState& st) {
                 "rad/s, %d steps of %.2f s, not renormalized. %s",
                 c.setup.interpolate_angle * kRadToDeg, c.setup.speed_samples, c.setup.omega[0], c.setup.omega[1],
                 c.setup.omega[2], c.setup.steps, c.setup.dt,
-                timed_ ? timing : "Times: not measured in reproducible frames (--fixed-dt).");
+                timed_ ? timing : "Times: not measured in reproducible (golden) frames.");
   ui::explain(buf);
   if (timed_ && ImGui::Button("measure again")) measure();
   (void)st;
@@ -179,6 +185,7 @@ std::vector<Tile> ComparisonView::tiles(const AppState& st, int width, int heigh
 
 void ComparisonView::state(nlohmann::json& out) const {
   out["measured"] = result_ != nullptr;
+  out["times_shown"] = timed_;  // false only in the offscreen (golden) frames
   if (!result_) return;
   for (const auto& f : result_->reps)
     out["reps"][f.key] = {{"numbers", f.numbers},
