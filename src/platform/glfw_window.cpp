@@ -59,10 +59,11 @@ GlfwWindow::GlfwWindow(const WindowOptions& options) {
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
   // The renderer anti-aliases in its own multisampled framebuffer, so the window needs none,
-  // and no depth either: the scene is resolved into it as finished pixels.
+  // and no depth or stencil either: the scene is resolved into it as finished pixels and ImGui
+  // tests no depth. (With them, llvmpipe's scissored clear of the panel cost 0.6 ms, not 0.2.)
   glfwWindowHint(GLFW_SAMPLES, 0);
-  glfwWindowHint(GLFW_DEPTH_BITS, 24);
-  glfwWindowHint(GLFW_STENCIL_BITS, 8);
+  glfwWindowHint(GLFW_DEPTH_BITS, 0);
+  glfwWindowHint(GLFW_STENCIL_BITS, 0);
   glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);  // high-DPI: the window grows with the scale
 
   GLFWmonitor* monitor = nullptr;

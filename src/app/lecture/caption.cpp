@@ -85,9 +85,9 @@ void draw_caption(AppState& st) {
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   const float ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0f;
   const float vw = static_cast<float>(st.layout.view_width) / ratio, vh = static_cast<float>(st.layout.fb_height) / ratio;
-  // Opaque: nothing is rendered under the band (the tiles end above it), so it must cover the strip.
+  // The band's colour is already there: draw_3d clears the strip (the tiles end above it) before
+  // ImGui draws — an opaque rectangle here too was a second textured fill of the whole strip.
   const float top = vh - static_cast<float>(caption_band_pixels(st)) / ratio;
-  dl->AddRectFilled(ImVec2(0, top), ImVec2(vw, vh), IM_COL32(232, 235, 241, 255));
   dl->AddLine(ImVec2(0, top), ImVec2(vw, top), IM_COL32(170, 176, 190, 255), 1.0f);
   const float gap = b.body.size * 0.45f;
   float y = top + gap;
