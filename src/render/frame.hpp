@@ -53,7 +53,8 @@ struct Trail {
   float width_px = 4.0f;  // before FrameDesc::ui_scale
 };
 
-// A translucent copy of the mesh under another body matrix (e.g. an interpolation key).
+// A translucent copy of the mesh under another body matrix (e.g. an interpolation key), drawn in
+// the frame's backdrop: behind the body, its axes and the trails, whatever their depth (onion skins).
 struct Ghost {
   glm::dmat3 body{1.0};
   glm::vec3 color{0.35f, 0.55f, 0.95f};  // tint mixed into the mesh's own colours
