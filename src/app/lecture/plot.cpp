@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "app/panel_widgets.hpp"
 
@@ -35,16 +36,19 @@ void multi_plot(const char* id, const std::vector<PlotSeries>& series, const Plo
   if (o.log10) ui::format(buf, sizeof buf, "1e%+.0f", o.y_min);
   else ui::format(buf, sizeof buf, "%.3g", o.y_min);
   dl->AddText(ImGui::GetFont(), small, ImVec2(p0.x + 3, p1.y - small - 1), muted, buf);
-  const float thick = std::max(1.5f, ImGui::GetFontSize() * 0.11f);
+  // Each curve one polyline of a whole number of pixels: ImGui then anti-aliases it with its line
+  // texture, 2 triangles a segment, where a fractional width takes 6 (and separate segments overlap
+  // at every joint) — on llvmpipe the plots were about half of the panel's triangles.
+  const float thick = std::max(2.0f, std::round(ImGui::GetFontSize() * 0.11f));
+  std::vector<ImVec2> points;
   for (const PlotSeries& s : series) {
     const int n = static_cast<int>(s.values.size());
     if (n < 2) continue;
-    for (int i = 0; i + 1 < n; ++i) {
-      const float x0 = p0.x + w * static_cast<float>(i) / static_cast<float>(n - 1);
-      const float x1 = p0.x + w * static_cast<float>(i + 1) / static_cast<float>(n - 1);
-      dl->AddLine(ImVec2(x0, y_of(s.values[static_cast<std::size_t>(i)])),
-                  ImVec2(x1, y_of(s.values[static_cast<std::size_t>(i + 1)])), s.color, thick);
-    }
+    points.clear();
+    for (int i = 0; i < n; ++i)
+      points.emplace_back(p0.x + w * static_cast<float>(i) / static_cast<float>(n - 1),
+                          y_of(s.values[static_cast<std::size_t>(i)]));
+    dl->AddPolyline(points.data(), n, s.color, ImDrawFlags_None, thick);
   }
   if (o.cursor >= 0)
     dl->AddLine(ImVec2(p0.x + w * std::clamp(o.cursor, 0.0f, 1.0f), p0.y),
