@@ -155,6 +155,9 @@ void frame(AppState& st, render::Renderer& renderer, double now) {
   ImGui::Render();
 
   lecture::draw_3d(st, renderer);  // the app's frame, or the lecture view's small multiples
+  // Hand the 3D view to the driver now: llvmpipe rasterizes only at a flush, so its threads draw the
+  // view while this one submits the UI (p50 0.5–1.5 ms less on slide 18; flushing per tile was worse).
+  glFlush();
   for (; st.screenshots_view_only > 0; --st.screenshots_view_only) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
     glReadBuffer(GL_BACK);
