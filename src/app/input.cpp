@@ -163,8 +163,13 @@ float largest_fitting_ui_scale(const AppState& st, int fb_width) {
   return kPanelMaxFraction * static_cast<float>(fb_width) / (kPanelFitWidthAtScale1 * st.content_scale);
 }
 
+float default_window_ui_scale(const AppState& st, int fb_height) {
+  const float content = st.content_scale > 0.0f ? st.content_scale : 1.0f;
+  return default_ui_scale(static_cast<int>(static_cast<float>(fb_height) / content));
+}
+
 void change_ui_scale(AppState& st, float factor) {
-  float s = factor == 0.0f ? default_ui_scale(st.layout.fb_height) / st.content_scale : st.ui_scale * factor;
+  float s = factor == 0.0f ? default_window_ui_scale(st, st.layout.fb_height) : st.ui_scale * factor;
   // Larger only while the panel still fits beside the view: past that its widgets would be cut off.
   const float fits = largest_fitting_ui_scale(st, st.layout.fb_width);
   const bool limited = st.show_ui && s > st.ui_scale && s > fits;
@@ -188,9 +193,30 @@ void change_ui_scale(AppState& st, float factor) {
   show_toast(st, buf, limited ? 3.0 : 1.5);
 }
 
+namespace {
+
+// The window made narrower (or the panel shown again in a narrow one): past the largest scale at
+// which the panel fits, its rows would be cut off — this session uses that largest scale, as the
+// start-up does; the remembered scale stays saved (a wider window gets it back at the next start,
+// or with Ctrl +). Not with --ui-scale (the user's explicit choice, as at start-up).
+void fit_ui_scale_to_window(AppState& st) {
+  if (!st.show_ui || st.options.ui_scale || st.layout.fb_width <= 0) return;
+  const float fits = std::max(largest_fitting_ui_scale(st, st.layout.fb_width), kMinUiScale);
+  if (st.ui_scale <= fits * 1.001f) return;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "UI scale %.0f%%: %.0f%% would not fit this window (Tab hides the panel)",
+                fits * 100.0f, st.ui_scale * 100.0f);
+  st.ui_scale = fits;
+  st.fonts_dirty = true;
+  show_toast(st, buf, 3.0);
+}
+
+}  // namespace
+
 void handle_input(AppState& st) {
   handle_mouse(st);
   handle_keys(st);
+  fit_ui_scale_to_window(st);  // the layout of the last frame: this frame's fonts follow
 }
 
 void show_toast(AppState& st, std::string text, double seconds) {

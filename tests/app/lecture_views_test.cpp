@@ -908,5 +908,23 @@ TEST(LectureMode, NoTileCaptionHidesAnAxisLetterInAnyStep) {
   EXPECT_GT(moved, 0) << "some captions had to leave the top left corner";
 }
 
+// Ctrl 0 goes back to the scale a window starts at: one function for both, default_ui_scale of the
+// height in logical pixels. On a 1440 px screen at content scale 2.5 (576 logical px) that is 100 %;
+// Ctrl 0 computed default_ui_scale(1440) / 2.5 = 80 %, smaller than the start-up's.
+TEST(UiScale, CtrlZeroReturnsToTheStartUpScaleOnHighDpi) {
+  AppState st = make_state();
+  st.content_scale = 2.5f;
+  st.layout.fb_width = 6000;  // wide: the panel fits at any of these scales
+  st.layout.fb_height = 1440;
+  EXPECT_FLOAT_EQ(default_window_ui_scale(st, 1440), 1.0f);
+  st.ui_scale = 1.6f;
+  change_ui_scale(st, 0.0f);
+  EXPECT_FLOAT_EQ(st.ui_scale, default_window_ui_scale(st, 1440));
+  st.content_scale = 1.0f;
+  EXPECT_FLOAT_EQ(default_window_ui_scale(st, 1440), 2.0f);
+  change_ui_scale(st, 0.0f);
+  EXPECT_FLOAT_EQ(st.ui_scale, 2.0f);
+}
+
 }  // namespace
 }  // namespace app::lecture

@@ -281,7 +281,13 @@ def test_ui_scale(binary, wd):
     xdo("windowsize", win, 900, 600)
     time.sleep(1.0)
     s2 = w.quit()
-    check(abs(s2["ui"]["scale"] * 1.1 - scale) < 1e-3, f"remembered, then Ctrl − (scale {s2['ui']['scale']:.3f})")
+    with open(settings) as f:
+        saved = json.load(f)["ui_scale"]
+    check(abs(saved * 1.1 - scale) < 1e-3, f"remembered, then Ctrl − (saved {saved:.3f})")
+    # Made narrower (900 px) at 110 %: past the largest scale whose panel fits (0.45 · 900 / 385 ≈ 1.052) —
+    # that one is used, as at start-up; the chosen 110 % stays saved.
+    check(abs(s2["ui"]["scale"] - 0.45 * 900 / 385) < 1e-3,
+          f"the window made narrower: the largest fitting scale (scale {s2['ui']['scale']:.3f})")
     total = s2["ui"]["view_width"] + s2["ui"]["panel_width"]
     check(total == 900, f"after the resize the view and the panel fill the new width ({total} px)")
     check(s2["ui"]["panel_width"] <= 900 * 45 // 100, "the panel keeps to at most 45 % of it")
