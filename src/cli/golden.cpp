@@ -160,21 +160,32 @@ int update(const Options& o, const fs::path& golden_dir) {
     const scene::Scene s = scene::load_scene_file(files[i]);
     const image::Rgba8 actual = renderer.render(s);
     const fs::path golden = golden_dir / (name + ".png");
+    const std::string json = embedded_json(s, golden_dir);
     std::string what = "new";
+    const image::Rgba8* pixels = &actual;
+    image::Png old;
     if (fs::exists(golden)) {
       what = "updated";
       try {
-        const image::Rgba8 expected = image::read_png(golden).image;
-        const auto verdict = cli::judge(expected, actual);
+        old = image::read_png(golden);
+        const auto verdict = cli::judge(old.image, actual);
         if (!verdict.pass) what += " (was: " + verdict.summary + ")";
-        else if (!o.names.empty() && !(expected == actual)) what = "refreshed (was: " + verdict.summary + ")";
-        else what = "unchanged";
+        else if (!o.names.empty() && !(old.image == actual)) what = "refreshed (was: " + verdict.summary + ")";
+        else if (old.scene_json.value_or("") != json) {
+          // The scene's JSON changed but not its picture: the golden keeps its pixels and gets the new
+          // scene, so `render --from-png` of it renders today's scene (it kept the old one and said
+          // "unchanged").
+          what = "scene refreshed (pixels unchanged)";
+          pixels = &old.image;
+        } else {
+          what = "unchanged";
+        }
       } catch (const image::Error& e) {
         what += std::string(" (was unreadable: ") + e.what() + ")";
       }
     }
     if (what != "unchanged") {
-      image::write_png(golden, actual, embedded_json(s, golden_dir), image::Overwrite::yes);
+      image::write_png(golden, *pixels, json, image::Overwrite::yes);
       ++written;
     }
     std::printf("[%2zu/%zu] %-28s %s\n", i + 1, files.size(), name.c_str(), what.c_str());

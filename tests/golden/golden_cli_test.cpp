@@ -88,6 +88,10 @@ TEST_F(GoldenCli, NearTheLimitIsReportedAndANamedUpdateRefreshesIt) {
   EXPECT_NE(r.output.find("near the limit"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("orientlab golden update quat_identity\n"), std::string::npos) << r.output;
 
+  r = golden("update");  // the pixels pass: kept; the scene the write above left out is put back
+  EXPECT_NE(r.output.find("quat_identity                scene refreshed (pixels unchanged)"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(image::read_png(png("quat_identity")).image, picture);
   r = golden("update");
   EXPECT_NE(r.output.find("quat_identity                unchanged"), std::string::npos) << r.output;
   r = orientlab("golden update quat_identity --scenes " + q(dir_ / "suite" / "scenes"));
@@ -95,6 +99,30 @@ TEST_F(GoldenCli, NearTheLimitIsReportedAndANamedUpdateRefreshesIt) {
   EXPECT_EQ(image::read_png(png("quat_identity")).image, original);
   r = golden("check");
   EXPECT_EQ(r.output.find("near the limit"), std::string::npos) << r.output;
+}
+
+// A scene whose JSON changes but whose picture does not (here a rotation of 1e-12 rad): `update`
+// keeps the golden's pixels and refreshes the scene embedded in it — it said "unchanged" and left
+// the old scene there, so `render --from-png GOLDEN` rendered yesterday's scene.
+TEST_F(GoldenCli, UpdateRefreshesTheEmbeddedSceneWhenOnlyTheJsonChanged) {
+  ASSERT_EQ(golden("update").status, 0);
+  const image::Png before = image::read_png(png("quat_identity"));
+  ASSERT_TRUE(before.scene_json.has_value());
+  const fs::path scene = dir_ / "suite" / "scenes" / "quat_identity.json";
+  std::ofstream(scene) << R"({"format": "orientlab-scene", "version": 1, "width": 480, "height": 360,
+    "orientation": {"rep": "quat", "value": [1, 5e-13, 0, 0]}})";
+  auto r = golden("update");
+  EXPECT_NE(r.output.find("quat_identity                scene refreshed (pixels unchanged)"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("matrix_yaw90                 unchanged"), std::string::npos) << r.output;
+  const image::Png after = image::read_png(png("quat_identity"));
+  EXPECT_EQ(after.image, before.image);
+  ASSERT_TRUE(after.scene_json.has_value());
+  EXPECT_NE(*after.scene_json, *before.scene_json);
+  EXPECT_NE(after.scene_json->find("5e-13"), std::string::npos) << *after.scene_json;
+  r = golden("update");
+  EXPECT_NE(r.output.find("quat_identity                unchanged"), std::string::npos) << r.output;
+  EXPECT_EQ(golden("check").status, 0);
 }
 
 TEST_F(GoldenCli, ASizeMismatchFailsWithoutComparingPixels) {
