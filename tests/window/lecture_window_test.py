@@ -172,6 +172,14 @@ def test_fixed_dt(binary, workdir):
     check(len(shots[0]) > 1000 and shots[0] == shots[1], "the same step and frame count: the same screenshot bytes")
     s = run_frames(binary, workdir, ["--slide", "24", "--fixed-dt", "0.05", "--quit-after-frames", "2"])
     check(s["view"] == "comparison" and s["view_state"]["measured"], "the comparison table is there at frame 2")
+    # The tiles' titles and notes cover no axis letter with the real fonts (the composition figure's
+    # top-right z sat under its title; the integration race's letters under its notes).
+    for slide, frames in ((13, 70), (22, 120), (18, 40)):
+        c = run_frames(binary, workdir, ["--slide", str(slide), "--fixed-dt", "0.016666666666666666",
+                                         "--quit-after-frames", str(frames)])["tile_captions"]
+        covered = [(i, b, l) for i, t in enumerate(c) for b in t["boxes"] for l in t["letters"]
+                   if b[0] < l[2] and l[0] < b[2] and b[1] < l[3] and l[1] < b[3]]
+        check(len(c) >= 2 and not covered, f"slide {slide}: no tile caption over an axis letter ({covered[:2]})")
     ns = s["view_state"]["reps"]["quat"]["compose_ns"]
     check(s["view_state"]["times_shown"] and ns > 0,
           f"with its measured ns (a README figure shows real times; quat compose {ns:.1f} ns)")

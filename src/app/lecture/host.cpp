@@ -178,7 +178,7 @@ struct CaptionBlock {
   bool has_note = false;
 };
 
-CaptionBlock caption_block(const Tile& t, ImFont* caption, ImFont* text, float inner) {
+CaptionBlock caption_block(const Tile& t, ImFont* caption, ImFont* text, float inner, float note_wrap) {
   CaptionBlock b;
   const float fs = text->FontSize;
   // The label shrinks to fit the tile's width (down to a readable size), the note wraps.
@@ -193,8 +193,8 @@ CaptionBlock caption_block(const Tile& t, ImFont* caption, ImFont* text, float i
   b.has_note = !t.note.empty();
   if (b.has_note) {
     b.note_size = fs * 0.85f;
-    b.note_wrap = inner;
-    const ImVec2 ns = text->CalcTextSizeA(b.note_size, 1e9f, inner, t.note.c_str());
+    b.note_wrap = note_wrap;
+    const ImVec2 ns = text->CalcTextSizeA(b.note_size, 1e9f, note_wrap, t.note.c_str());
     const float np = b.note_size * 0.3f, y = ls.y + 2 * lp + fs * 0.2f;  // the note's text, under the label's box
     b.note = {-np, y - np, ns.x + np, y + ns.y + np};
     b.width = std::max(b.width, ns.x + np);
@@ -228,26 +228,39 @@ void draw_overlay(AppState& st) {
     const float w = static_cast<float>(t.frame.width) / ratio, hgt = static_cast<float>(t.frame.height) / ratio;
     if (tiles.size() > 1) dl->AddRect(p, ImVec2(p.x + w, p.y + hgt), IM_COL32(190, 190, 200, 255), 0.0f, 0, 1.0f);
     const float inner = std::max(w - fs * 1.2f, fs * 2.0f);
-    const CaptionBlock b = caption_block(t, caption, text, inner);
     for (const PxRect& r : axis_label_rects(t.frame))
       tc.labels.push_back({p.x + r.x0 / ratio, p.y + r.y0 / ratio, p.x + r.x1 / ratio, p.y + r.y1 / ratio});
-    // The block's text origin in each corner, inside the tile's margins.
-    const float left = p.x + fs * 0.6f, right = std::max(left, p.x + w - fs * 0.6f - b.width);
-    const float top = p.y + fs * 0.5f, bottom = std::max(top, p.y + hgt - fs * 0.5f - b.height);
-    const ImVec2 origin[4] = {{left, top}, {right, top}, {left, bottom}, {right, bottom}};
-    const auto hidden = [&](int c) {  // axis letters the block would cover
+    // The block in each corner, its note wrapped to the tile's width or, where that covers a letter
+    // everywhere (a small window, a large UI scale), narrower and taller.
+    const float wraps[3] = {inner, std::max(inner * 0.6f, fs * 8.0f), std::max(inner * 0.42f, fs * 6.0f)};
+    const auto origin = [&](const CaptionBlock& b, int c) {  // the block's text origin, inside the margins
+      const float left = p.x + fs * 0.6f, right = std::max(left, p.x + w - fs * 0.6f - b.width);
+      const float top = p.y + fs * 0.5f, bottom = std::max(top, p.y + hgt - fs * 0.5f - b.height);
+      return ImVec2(c % 2 == 0 ? left : right, c < 2 ? top : bottom);
+    };
+    const auto hidden = [&](const CaptionBlock& b, int c) {  // axis letters the block would cover
       int n = 0;
-      for (const PxRect& l : tc.labels)
-        n += (moved(b.label, origin[c]).overlaps(l) || (b.has_note && moved(b.note, origin[c]).overlaps(l))) ? 1 : 0;
+      const ImVec2 o = origin(b, c);
+      for (const PxRect& l : tc.labels) n += (moved(b.label, o).overlaps(l) || (b.has_note && moved(b.note, o).overlaps(l))) ? 1 : 0;
       return n;
     };
-    if (hidden(tc.corner) > 0) {
-      int best = tc.corner, fewest = hidden(tc.corner);
-      for (int c = 0; c < 4 && fewest > 0; ++c)
-        if (const int n = hidden(c); n < fewest) best = c, fewest = n;
-      tc.corner = best;
+    // The corner of the last frame while it stays clear (its note as wide as clear); else the first
+    // clear corner, widest note first; if none is clear, the one covering the fewest letters.
+    CaptionBlock b = caption_block(t, caption, text, inner, wraps[0]);
+    if (tc.wrap != 0 && hidden(b, tc.corner) == 0) tc.wrap = 0;  // the same corner, the note wide again
+    else b = caption_block(t, caption, text, inner, wraps[std::clamp(tc.wrap, 0, 2)]);
+    if (hidden(b, tc.corner) > 0) {
+      int fewest = hidden(b, tc.corner), best_c = tc.corner, best_w = tc.wrap;
+      for (int wi = 0; wi < 3 && fewest > 0; ++wi) {
+        const CaptionBlock cand = caption_block(t, caption, text, inner, wraps[wi]);
+        for (int c = 0; c < 4 && fewest > 0; ++c)
+          if (const int n = hidden(cand, c); n < fewest) fewest = n, best_c = c, best_w = wi;
+      }
+      tc.corner = best_c;
+      tc.wrap = best_w;
+      b = caption_block(t, caption, text, inner, wraps[std::clamp(tc.wrap, 0, 2)]);
     }
-    const ImVec2 o = origin[tc.corner];
+    const ImVec2 o = origin(b, tc.corner);
     tc.boxes.push_back(moved(b.label, o));
     if (b.has_note) tc.boxes.push_back(moved(b.note, o));
     // Whatever still does not fit is clipped at the tile's edge, never drawn over the neighbour.
@@ -314,6 +327,17 @@ void state(const AppState& st, nlohmann::json& out) {
     out["panel"] = {{"scroll", h->panel_view.scroll}, {"height", h->panel_view.height},
                     {"focus", focus ? focus : ""}, {"focus_y", h->panel_view.focus_y},
                     {"scroll_when_shown", h->panel_view.scroll_when_shown}};
+    // Each tile's caption boxes and axis letters as last drawn (window coordinates): tests check
+    // that no box covers a letter with the real fonts.
+    nlohmann::json caps = nlohmann::json::array();
+    const auto rect = [](const PxRect& r) { return nlohmann::json{r.x0, r.y0, r.x1, r.y1}; };
+    for (const ViewHost::TileCaption& c : h->tile_captions) {
+      nlohmann::json boxes = nlohmann::json::array(), letters = nlohmann::json::array();
+      for (const PxRect& r : c.boxes) boxes.push_back(rect(r));
+      for (const PxRect& r : c.labels) letters.push_back(rect(r));
+      caps.push_back({{"corner", c.corner}, {"boxes", boxes}, {"letters", letters}});
+    }
+    out["tile_captions"] = caps;
   }
 }
 

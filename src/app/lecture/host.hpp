@@ -39,6 +39,7 @@ struct ViewHost {
   // left, bottom right. As last drawn, window coordinates (tests check them).
   struct TileCaption {
     int corner = 0;
+    int wrap = 0;                // the note's width: 0 the tile's, 1 and 2 narrower
     std::vector<PxRect> boxes;   // the label's and the note's
     std::vector<PxRect> labels;  // the tile's axis letters
   };
