@@ -37,6 +37,7 @@ class ScopedImGui {
   }
   ScopedImGui(const ScopedImGui&) = delete;
   ScopedImGui& operator=(const ScopedImGui&) = delete;
+  void make_current() const { ImGui::SetCurrentContext(context_); }
 
  private:
   ImGuiContext* previous_;
@@ -100,6 +101,7 @@ OffscreenWindowFrame::~OffscreenWindowFrame() = default;
 
 void OffscreenWindowFrame::advance() {  // the window's frame, without input
   Impl& m = *impl_;
+  m.imgui->make_current();
   AppState& st = m.st;
   st.time = static_cast<double>(st.frame) * st.dt;
   ImGui_ImplOpenGL3_NewFrame();
@@ -132,6 +134,7 @@ void OffscreenWindowFrame::draw_3d(render::Renderer& renderer, unsigned framebuf
 }
 
 void OffscreenWindowFrame::draw_ui(unsigned framebuffer) {
+  impl_->imgui->make_current();
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   glViewport(0, 0, impl_->scene.width, impl_->scene.height);
   clear_panel_background(impl_->st);

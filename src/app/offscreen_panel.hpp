@@ -25,7 +25,8 @@ render::Image render_with_panel(const scene::Scene& s, render::Renderer& rendere
 // views with it, no display needed). The constructor reaches the step's moment as render_with_panel
 // does; advance() builds one more frame of 1/60 s (ImGui's draw data included); draw_3d() draws
 // the 3D view (lecture tiles, or the scene) as the window does, draw_ui() the UI over it. Owns an
-// ImGui context while it lives (the caller's is restored after). A GL context must be current.
+// ImGui context while it lives, made current by each call and left current until it is destroyed
+// (then the one current at its construction is restored). A GL context must be current.
 class OffscreenWindowFrame {
  public:
   OffscreenWindowFrame(const scene::Scene& s, const render::Mesh* mesh);  // throws as render_with_panel

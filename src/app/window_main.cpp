@@ -149,7 +149,7 @@ void frame(AppState& st, render::Renderer& renderer, double now) {
   update_animation(st);
   lecture::update(st);
   draw_panel(st);
-  lecture::draw_overlay(st);  // first: the caption band is opaque, the app's overlay goes on top
+  lecture::draw_overlay(st);  // first: the tile labels and caption, the app's overlay goes on top
   draw_view_overlay(st);
   sync_scene(st);
   ImGui::Render();

@@ -26,17 +26,16 @@ bool BackdropCache::restore(const CanvasBackdrop& backdrop, GLuint draw_framebuf
 void BackdropCache::offer(const CanvasBackdrop& backdrop, GLuint draw_framebuffer) {
   const bool still = backdrop == previous_;
   previous_ = backdrop;
-  if (!still) return;
+  if (!still || refused_) return;
   ensure_storage(backdrop.width, backdrop.height, backdrop.samples);
+  while (glGetError() != GL_NO_ERROR) {
+  }
   copy_color(draw_framebuffer, fbo_.id(), backdrop.width, backdrop.height);
   glBindFramebuffer(GL_FRAMEBUFFER, draw_framebuffer);
-  kept_ = backdrop;
-  valid_ = true;
-}
-
-void BackdropCache::clear() {
-  valid_ = false;
-  previous_ = CanvasBackdrop{};
+  // A refused copy copies nothing: restoring it would leave the last frame's pixels under this one.
+  refused_ = glGetError() != GL_NO_ERROR;
+  valid_ = !refused_;
+  if (valid_) kept_ = backdrop;
 }
 
 void BackdropCache::ensure_storage(int width, int height, int samples) {
@@ -49,8 +48,9 @@ void BackdropCache::ensure_storage(int width, int height, int samples) {
   glBindRenderbuffer(GL_RENDERBUFFER, 0);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_.id());
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error("renderer: the backdrop cache's framebuffer is incomplete");
+  const bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (!complete) throw std::runtime_error("renderer: the backdrop cache's framebuffer is incomplete");
   width_ = width;
   height_ = height;
   samples_ = samples;

@@ -6,10 +6,12 @@
 // 3D view, although only the four bodies move while t plays. A copy of the canvas's samples costs
 // about what its clear did.
 //
-// The renderer draws a canvas in two layers (renderer.hpp): the backdrop, then — the depth cleared —
-// everything else over it. So the backdrop's colour is all there is to keep: a still backdrop is
-// copied in, a changed one drawn. It is kept only once it was the same two frames running, so a
-// view whose ghosts move every frame (the integration race) pays no copy for nothing.
+// The renderer draws a canvas in two layers (renderer.hpp): the backdrop, then everything else over
+// it in the nearer half of the depth range. So the backdrop's colour is all there is to keep: a
+// still backdrop is copied in (and the depth cleared), a changed one drawn. It is kept only once it
+// was the same two frames running, so a view whose ghosts move every frame (the integration race)
+// pays no copy for nothing. A driver that refuses the multisampled copy (GL allows it only between
+// equal sample counts and formats, which these are) turns the cache off: every backdrop is drawn.
 #pragma once
 
 #include <cstdint>
@@ -49,13 +51,13 @@ class BackdropCache {
   // After drawing `backdrop` into `draw_framebuffer` (its depth cleared or not): keeps its colour
   // if the previous offer was the same backdrop.
   void offer(const CanvasBackdrop& backdrop, GLuint draw_framebuffer);
-  void clear();  // forget it (e.g. when GL objects it refers to go away)
 
  private:
   void ensure_storage(int width, int height, int samples);
 
   CanvasBackdrop kept_, previous_;
   bool valid_ = false;
+  bool refused_ = false;  // the driver refused the copy: keep nothing
   Renderbuffer color_;
   Framebuffer fbo_;
   int width_ = 0, height_ = 0, samples_ = -1;

@@ -62,6 +62,9 @@ glm::mat4 along(glm::vec3 from, glm::vec3 dir, float length, float radius) {
   return glm::mat4(glm::vec4(u * radius, 0), glm::vec4(w * radius, 0), glm::vec4(d * length, 0), glm::vec4(from, 1));
 }
 
+// The eye under the ground plane: the grid is then in front of the body, not behind it.
+bool below_ground(const View& v) { return v.eye.z < kGroundZ; }
+
 float luminance(glm::vec4 c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
 
 glm::vec3 contrast_gray(glm::vec4 background, float amount) {
@@ -139,6 +142,18 @@ struct Renderer::Impl {
     draw_shape(cone, along(dir * ((length - head) / glm::length(dir)), dir, head, head_radius), color);
   }
 
+  // The ground grid: translucent lines, no depth writes (the line program stays in use).
+  void draw_grid(const FrameDesc& f) {
+    line_program.use();
+    line_program.set("u_view_proj", view.view_proj);
+    line_program.set("u_viewport", view.viewport);
+    glDepthMask(GL_FALSE);
+    lines.clear();
+    overlay::add_grid(lines, kGroundZ, 3.0f, 0.5f, 2, contrast_gray(f.background, 0.45f));
+    lines.draw(line_program, 1.6f * std::max(f.ui_scale, 0.1f));
+    glDepthMask(GL_TRUE);
+  }
+
   void draw_gimbal(const GimbalRings& g) {
     const auto poses = overlay::gimbal_ring_poses(g);
     const bool locked = g.locked;
@@ -172,6 +187,7 @@ GLuint Renderer::framebuffer() const { return impl_->target.draw_framebuffer(); 
 namespace {
 
 void clear_depth() {
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);  // as clear_to leaves it: both paths draw alike
   glDepthMask(GL_TRUE);
   glClearDepth(1.0);
   glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
@@ -184,10 +200,6 @@ void clear_to(glm::vec4 background) {
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
 }
-
-}  // namespace
-
-namespace {
 
 CanvasBackdrop backdrop_of(int width, int height, int samples, glm::vec4 background, const std::vector<CanvasTile>& tiles,
                            const Mesh& airplane) {
@@ -218,10 +230,10 @@ void Renderer::draw_canvas(int width, int height, int samples, glm::vec4 backgro
     // over every sample (per tile, it cost the demo milliseconds a frame).
     clear_to(background);
     for (const CanvasTile& t : tiles) {
-      scissor_to(*t.frame, t.x, t.y);
+      enter_tile(*t.frame, t.x, t.y);
       // Tiles do not overlap, so the canvas's clear is this tile's too — unless its background differs.
       if (t.frame->background != background) clear_to(t.frame->background);
-      draw_backdrop(*t.frame, t.x, t.y);
+      draw_backdrop(*t.frame);
     }
     glDisable(GL_SCISSOR_TEST);
     r.backdrop_cache.offer(backdrop, r.target.draw_framebuffer());
@@ -230,8 +242,8 @@ void Renderer::draw_canvas(int width, int height, int samples, glm::vec4 backgro
   // (which keep the farther half) without clearing their depth — a clear is paid per sample.
   glDepthRange(0.0, 0.5);
   for (const CanvasTile& t : tiles) {
-    scissor_to(*t.frame, t.x, t.y);
-    draw_foreground(*t.frame, t.x, t.y);
+    enter_tile(*t.frame, t.x, t.y);
+    draw_foreground(*t.frame);
   }
   glDepthRange(0.0, 1.0);
   glDisable(GL_SCISSOR_TEST);
@@ -240,7 +252,7 @@ void Renderer::draw_canvas(int width, int height, int samples, glm::vec4 backgro
   r.target.bind_for_drawing();  // leave the canvas's framebuffer bound (whole)
 }
 
-void Renderer::scissor_to(const FrameDesc& f, int x, int y) {
+void Renderer::enter_tile(const FrameDesc& f, int x, int y) {
   impl_->view = make_view(f);
   // The scissor keeps everything drawn, even the labels drawn without depth test, inside the tile.
   glEnable(GL_SCISSOR_TEST);
@@ -248,8 +260,7 @@ void Renderer::scissor_to(const FrameDesc& f, int x, int y) {
   glViewport(x, y, f.width, f.height);
 }
 
-void Renderer::draw_backdrop(const FrameDesc& f, int x, int y) {
-  (void)x, (void)y;
+void Renderer::draw_backdrop(const FrameDesc& f) {
   Impl& r = *impl_;
   const View& v = r.view;
   const Mesh& mesh = f.mesh ? *f.mesh : r.airplane;
@@ -259,17 +270,8 @@ void Renderer::draw_backdrop(const FrameDesc& f, int x, int y) {
   glEnable(GL_MULTISAMPLE);
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  // The ground grid: translucent lines, no depth writes.
-  if (f.grid) {
-    r.line_program.use();
-    r.line_program.set("u_view_proj", v.view_proj);
-    r.line_program.set("u_viewport", v.viewport);
-    glDepthMask(GL_FALSE);
-    r.lines.clear();
-    overlay::add_grid(r.lines, kGroundZ, 3.0f, 0.5f, 2, contrast_gray(f.background, 0.45f));
-    r.lines.draw(r.line_program, 1.6f * std::max(f.ui_scale, 0.1f));
-    glDepthMask(GL_TRUE);
-  }
+  // The ground grid, seen from above: under everything (from below it is in front: draw_foreground).
+  if (f.grid && !below_ground(v)) r.draw_grid(f);
   // The ghosts (e.g. an interpolation's keys) behind the body, as onion skins: each a depth-only
   // pass, then its colour where it is its own front-most surface, so a ghost shows its outer skin
   // once (no dark inner layers). The body, drawn over them later, is never veiled by its keys.
@@ -290,8 +292,7 @@ void Renderer::draw_backdrop(const FrameDesc& f, int x, int y) {
   glDisable(GL_BLEND);
 }
 
-void Renderer::draw_foreground(const FrameDesc& f, int x, int y) {
-  (void)x, (void)y;
+void Renderer::draw_foreground(const FrameDesc& f) {
   Impl& r = *impl_;
   const View& v = r.view;
   const Mesh& mesh = f.mesh ? *f.mesh : r.airplane;
@@ -324,7 +325,9 @@ void Renderer::draw_foreground(const FrameDesc& f, int x, int y) {
   r.line_program.set("u_view_proj", v.view_proj);
   r.line_program.set("u_viewport", v.viewport);
 
-  // 2. Trails: polylines, hidden by the body where it is in front.
+  // 2. Trails: polylines, hidden by the body where it is in front; the grid seen from below, over
+  // the opaque parts as it is in front of them (translucent, no depth writes).
+  if (f.grid && below_ground(v)) r.draw_grid(f);
   for (const Trail& t : f.trails) {
     r.lines.clear();
     for (std::size_t k = 0; k + 1 < t.points.size(); ++k)

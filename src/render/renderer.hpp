@@ -12,11 +12,12 @@
 // One canvas, not one frame per tile: tiles of different sizes (a view's remainder row) would
 // re-create the multisampled buffers at every tile, and each resolve is a flush of the driver.
 //
-// Every canvas is drawn in two layers: the BACKDROP — each tile's background, ground grid and
-// ghosts — then, with the depth cleared, everything else over it (body, axes, gimbal rings,
-// trails, labels). So a ghost is never in front of the body (onion skins: the keys stay behind the
-// moving body), and a backdrop that did not change since the last canvas is copied back rather
-// than drawn again (backdrop_cache.hpp: while an interpolation plays only its bodies move).
+// Every canvas is drawn in two layers: the BACKDROP — each tile's background, ground grid (seen
+// from above) and ghosts — then, in the nearer half of the depth range, everything else over it
+// (body, axes, gimbal rings, trails, labels; the grid too when the eye is below the ground). So a
+// ghost is never in front of the body (onion skins: the keys stay behind the moving body), and a
+// backdrop that was the same two canvases running is kept and copied back rather than drawn again
+// (backdrop_cache.hpp: while an interpolation plays only its bodies move).
 #pragma once
 
 #include <cstdint>
@@ -31,7 +32,7 @@
 namespace render {
 
 struct CanvasTile {
-  const FrameDesc* frame;
+  const FrameDesc* frame = nullptr;
   int x = 0, y = 0;
 };
 
@@ -82,9 +83,9 @@ class Renderer {
   bool backdrop_reused() const;
 
  private:
-  void scissor_to(const FrameDesc& frame, int x, int y);       // the tile's viewport, scissor and view
-  void draw_backdrop(const FrameDesc& frame, int x, int y);    // its grid and ghosts
-  void draw_foreground(const FrameDesc& frame, int x, int y);  // the rest
+  void enter_tile(const FrameDesc& frame, int x, int y);  // the tile's viewport, scissor and view
+  void draw_backdrop(const FrameDesc& frame);              // its grid (seen from above) and ghosts
+  void draw_foreground(const FrameDesc& frame);            // the rest
 
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -3,9 +3,12 @@
 // change of what it depends on is drawn afresh; ghosts stay behind the body.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
+
+#include <glad/gl.h>
 
 #include "render/overlays.hpp"
 #include "render/renderer.hpp"
@@ -50,6 +53,11 @@ void keep_backdrop_of(const render::FrameDesc& f) {
   ASSERT_TRUE(offscreen().renderer().backdrop_reused());
 }
 
+render::FrameDesc f_without_ghost(render::FrameDesc f) {
+  f.ghosts.clear();
+  return f;
+}
+
 }  // namespace
 
 TEST(Backdrop, AStillBackdropIsCopiedBackWithTheSamePixels) {
@@ -89,6 +97,7 @@ TEST(Backdrop, AnyChangeOfTheBackdropIsDrawnAfresh) {
       {"the background", [](render::FrameDesc& f) { f.background = {0.1f, 0.1f, 0.12f, 1.0f}; }},
       {"the UI scale", [](render::FrameDesc& f) { f.ui_scale = 2.0f; }},
       {"the ghosts' mesh", [&](render::FrameDesc& f) { f.mesh = &ball; }},
+      {"the sample count", [](render::FrameDesc& f) { f.msaa_samples = 0; }},
   };
   for (const auto& [what, change] : changes) {
     render::FrameDesc changed = keys_frame();
@@ -118,4 +127,82 @@ TEST(Backdrop, GhostsStayBehindTheBody) {
   ASSERT_GT(alone.count, 20);
   EXPECT_EQ(behind.count, alone.count);
   EXPECT_DOUBLE_EQ(behind.x, alone.x);
+  // ...and the ghost was drawn: around the body, where only it is, the picture changed.
+  const render::Image with = offscreen().render(f), without = offscreen().render(f_without_ghost(f));
+  int changed = 0;
+  for (std::size_t i = 0; i < with.rgba.size(); i += 4)
+    changed += with.rgba[i] != without.rgba[i] || with.rgba[i + 1] != without.rgba[i + 1] || with.rgba[i + 2] != without.rgba[i + 2];
+  EXPECT_GT(changed, 300);
+}
+
+TEST(Backdrop, FromBelowTheGroundTheGridIsInFrontOfTheBody) {
+  // Seen from under the ground plane the grid is nearer than the body: it crosses the body's pixels
+  // (single-sampled, so edges do not count), as it did not from above.
+  render::FrameDesc f;
+  f.width = 240;
+  f.height = 180;
+  f.msaa_samples = 0;
+  f.world_axes = f.body_axes = false;
+  f.camera.pitch_deg = -35.0;
+  render::FrameDesc bare = f;
+  bare.grid = false;
+  const render::Image with_grid = offscreen().render(f), without = offscreen().render(bare);
+  const glm::vec4 bg = f.background;
+  int body = 0, crossed = 0;
+  for (std::size_t i = 0; i < without.rgba.size(); i += 4) {
+    const auto at = [&](const render::Image& im, int c) { return im.rgba[i + static_cast<std::size_t>(c)] / 255.0f; };
+    const bool is_body = std::abs(at(without, 0) - bg.r) + std::abs(at(without, 1) - bg.g) + std::abs(at(without, 2) - bg.b) > 0.05f;
+    if (!is_body) continue;
+    ++body;
+    if (with_grid.rgba[i] != without.rgba[i] || with_grid.rgba[i + 1] != without.rgba[i + 1]) ++crossed;
+  }
+  ASSERT_GT(body, 500);
+  EXPECT_GT(crossed, 20);
+  f.camera.pitch_deg = 35.0;  // from above: under the body
+  bare.camera.pitch_deg = 35.0;
+  const render::Image above = offscreen().render(f), above_bare = offscreen().render(bare);
+  int differ_on_body = 0;
+  for (std::size_t i = 0; i < above.rgba.size(); i += 4) {
+    const bool is_body = std::abs(above_bare.rgba[i] / 255.0f - bg.r) + std::abs(above_bare.rgba[i + 1] / 255.0f - bg.g) +
+                             std::abs(above_bare.rgba[i + 2] / 255.0f - bg.b) > 0.05f;
+    if (is_body && (above.rgba[i] != above_bare.rgba[i] || above.rgba[i + 1] != above_bare.rgba[i + 1])) ++differ_on_body;
+  }
+  EXPECT_LT(differ_on_body, crossed);
+}
+
+namespace {
+
+render::Image canvas_image(const std::vector<render::CanvasTile>& tiles, int width, int height, glm::vec4 background) {
+  render::Renderer& r = offscreen().renderer();
+  r.draw_canvas(width, height, 4, background, tiles);
+  r.end_frame();
+  return r.read_rgba();
+}
+
+}  // namespace
+
+TEST(Backdrop, ACanvasOfTilesKeepsItsBackdropAndRedrawsWhenATileMoves) {
+  offscreen();
+  const render::FrameDesc a = keys_frame();
+  render::FrameDesc b = keys_frame();
+  b.camera.yaw_deg = 10.0;
+  b.background = {0.85f, 0.9f, 0.97f, 1.0f};  // a tile of its own colour: cleared in its rectangle
+  const glm::vec4 bg = a.background;
+  const std::vector<render::CanvasTile> tiles{{&a, 0, 0}, {&b, 200, 0}}, swapped{{&b, 0, 0}, {&a, 200, 0}};
+  const render::Image drawn = canvas_image(tiles, 400, 150, bg);
+  EXPECT_FALSE(offscreen().renderer().backdrop_reused());
+  canvas_image(tiles, 400, 150, bg);
+  const render::Image copied = canvas_image(tiles, 400, 150, bg);
+  EXPECT_TRUE(offscreen().renderer().backdrop_reused());
+  EXPECT_EQ(copied.rgba, drawn.rgba);
+  // The same tiles at each other's places: another backdrop.
+  const render::Image moved = canvas_image(swapped, 400, 150, bg);
+  EXPECT_FALSE(offscreen().renderer().backdrop_reused());
+  EXPECT_NE(moved.rgba, drawn.rgba);
+  // The state the caller gets back: the whole depth range, no scissor.
+  GLfloat range[2] = {-1, -1};
+  glGetFloatv(GL_DEPTH_RANGE, range);
+  EXPECT_EQ(range[0], 0.0f);
+  EXPECT_EQ(range[1], 1.0f);
+  EXPECT_FALSE(glIsEnabled(GL_SCISSOR_TEST));
 }

@@ -210,8 +210,8 @@ void draw_overlay(AppState& st) {
 void draw_3d(AppState& st, render::Renderer& renderer, unsigned framebuffer) {
   const int fbw = st.layout.fb_width, fbh = st.layout.fb_height;
   const int width = st.layout.view_width, height = tiles_height(st);
-  // The 3D view fills [0, view_width) down to lecture mode's caption band (which ImGui paints
-  // opaque), and the opaque panel covers the rest, so the window needs no clear (on llvmpipe a
+  // The 3D view fills [0, view_width) down to lecture mode's caption band (cleared below), and the
+  // opaque panel covers the rest, so the window needs no full clear (on llvmpipe a
   // full-window clear costs ~1 ms). The tiles are drawn into one canvas of the view's size, and
   // drawn again only when one of them changed (frame_cache.hpp: a still airplane costs no CPU).
   std::vector<Tile> tiles = view_tiles(st);
@@ -227,8 +227,9 @@ void draw_3d(AppState& st, render::Renderer& renderer, unsigned framebuffer) {
   renderer.resolve_into(framebuffer, 0, fbh - height);  // (again, if nothing changed: the samples stay)
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   glViewport(0, 0, fbw, fbh);
-  // Lecture mode's caption band (drawn by ImGui later) gets its colour now, so a "3D view only"
-  // screenshot, read before the UI is drawn, has a clean strip there rather than stale pixels.
+  // Lecture mode's caption band: this clear IS its background (caption.cpp draws only the text and
+  // boxes over it), done now so that a "3D view only" screenshot, read before the UI is drawn, has
+  // a clean strip too. Without it the strip would show stale pixels.
   if (const int band = caption_band_pixels(st); band > 0) {
     glEnable(GL_SCISSOR_TEST);
     glScissor(0, 0, st.layout.view_width, band);

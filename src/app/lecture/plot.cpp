@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <vector>
 
 #include "app/panel_widgets.hpp"
 
@@ -36,19 +35,21 @@ void multi_plot(const char* id, const std::vector<PlotSeries>& series, const Plo
   if (o.log10) ui::format(buf, sizeof buf, "1e%+.0f", o.y_min);
   else ui::format(buf, sizeof buf, "%.3g", o.y_min);
   dl->AddText(ImGui::GetFont(), small, ImVec2(p0.x + 3, p1.y - small - 1), muted, buf);
-  // Each curve one polyline of a whole number of pixels: ImGui then anti-aliases it with its line
-  // texture, 2 triangles a segment, where a fractional width takes 6 (and separate segments overlap
-  // at every joint) — on llvmpipe the plots were about half of the panel's triangles.
+  // Segments of a whole number of ImGui units wide: ImGui anti-aliases those with its line texture,
+  // 2 triangles each, where a fractional width takes 6 — the plots were about half of the panel's
+  // triangles on llvmpipe. Separate segments, not one polyline: a polyline's mitred joints spike
+  // where a noisy curve (the drift plots' log scale) turns back on itself.
   const float thick = std::max(2.0f, std::round(ImGui::GetFontSize() * 0.11f));
-  std::vector<ImVec2> points;
   for (const PlotSeries& s : series) {
     const int n = static_cast<int>(s.values.size());
     if (n < 2) continue;
-    points.clear();
-    for (int i = 0; i < n; ++i)
-      points.emplace_back(p0.x + w * static_cast<float>(i) / static_cast<float>(n - 1),
-                          y_of(s.values[static_cast<std::size_t>(i)]));
-    dl->AddPolyline(points.data(), n, s.color, ImDrawFlags_None, thick);
+    ImVec2 from(p0.x, y_of(s.values[0]));
+    for (int i = 1; i < n; ++i) {
+      const ImVec2 to(p0.x + w * static_cast<float>(i) / static_cast<float>(n - 1),
+                      y_of(s.values[static_cast<std::size_t>(i)]));
+      dl->AddLine(from, to, s.color, thick);
+      from = to;
+    }
   }
   if (o.cursor >= 0)
     dl->AddLine(ImVec2(p0.x + w * std::clamp(o.cursor, 0.0f, 1.0f), p0.y),
