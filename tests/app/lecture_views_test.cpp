@@ -446,7 +446,22 @@ TEST(ComparisonView, ShowsCompareOwnFiguresMeasuredInTheBackground) {
   nlohmann::json j;
   state(st, j);
   EXPECT_EQ(j["view_state"]["reps"]["quat"]["compose_mul"], 16);
+  EXPECT_TRUE(j["view_state"]["times_shown"]);
   EXPECT_EQ(v.tiles(st, 810, 720).size(), 4u);
+}
+
+// The golden frames (offscreen: --fixed-dt 1/60 and no window) leave the measured ns out, so a
+// golden is the same pixels every run; the window shows them even under --fixed-dt (window test).
+TEST(ComparisonView, ReproducibleOffscreenFramesLeaveTheMeasuredTimesOut) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  st.options.fixed_dt = 1.0 / 60.0;
+  ASSERT_TRUE(select_view(st, "comparison"));
+  gui.frame(st);
+  nlohmann::json j;
+  state(st, j);
+  EXPECT_TRUE(j["view_state"]["measured"]) << "the counted figures at once";
+  EXPECT_FALSE(j["view_state"]["times_shown"]);
 }
 
 }  // namespace
@@ -825,6 +840,90 @@ TEST(LectureMode, MatrixLerpStepShowsTheSquashedAirplaneLargeBesideSlerp) {
     if (std::string(host(st).current()->id()) != "interpolation") continue;
     EXPECT_EQ(view_tiles(st).size(), 4u) << slides()[static_cast<std::size_t>(other)].title;
   }
+}
+
+// A step opened while the panel is hidden (Tab) and then the panel shown: the very first frame the
+// panel appears in is already scrolled to the step's section (it showed the top, then jumped).
+TEST(LectureMode, AStepOpenedWithThePanelHiddenIsScrolledInTheFirstFrameThePanelShows) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  const auto frame = [&](bool shown) {
+    st.show_ui = shown;
+    update_layout(st, 1280, 300, 1280, 300);  // short: ImGui's small default font needs a scroll here
+    ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
+    ImGui::NewFrame();
+    lecture::update(st);
+    app::draw_panel(st);
+    ImGui::Render();
+  };
+  int slerp = -1;
+  for (std::size_t i = 0; i < slides().size(); ++i)
+    if (slides()[i].focus != nullptr && std::string(slides()[i].focus) == kFocusSpeedPlot) slerp = static_cast<int>(i);
+  ASSERT_GE(slerp, 0);
+  go_to_slide(st, 0);
+  for (int f = 0; f < 3; ++f) frame(true);
+  for (int f = 0; f < 2; ++f) frame(false);
+  go_to_slide(st, slerp);  // PageDown while hidden
+  for (int f = 0; f < 3; ++f) frame(false);
+  frame(true);  // Tab: the panel appears
+  const auto& p = host(st).panel_view;
+  EXPECT_GT(p.scroll, 0.0f) << "scrolled in the frame it appears in";
+  EXPECT_GE(p.focus_y, 0.0f);
+  EXPECT_LE(p.focus_y, p.height * 0.55f) << "the section in the panel's upper half";
+  const float first = p.scroll;
+  frame(true);
+  EXPECT_EQ(host(st).panel_view.scroll, first) << "and it stays (no jump a frame later)";
+}
+
+// Every lecture step with tiles, frame by frame for its first two seconds: no tile's label or note
+// box covers one of the tile's axis letters (the composition figure's top-right "z" sat under its
+// title), and the boxes stay inside their tile.
+TEST(LectureMode, NoTileCaptionHidesAnAxisLetterInAnyStep) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  int moved = 0;
+  for (int i = 0; i < static_cast<int>(slides().size()); ++i) {
+    go_to_slide(st, i);
+    for (int f = 0; f < 120; ++f) {
+      gui.frame(st);
+      const ViewHost& h = host(st);
+      const auto tiles = view_tiles(st);
+      ASSERT_EQ(h.tile_captions.size(), tiles.size());
+      for (std::size_t k = 0; k < tiles.size(); ++k) {
+        const ViewHost::TileCaption& c = h.tile_captions[k];
+        if (tiles[k].label.empty()) continue;
+        ASSERT_FALSE(c.boxes.empty());
+        moved += c.corner != 0 ? 1 : 0;
+        for (const PxRect& b : c.boxes) {
+          EXPECT_GE(b.x0, tiles[k].x - 0.5f);
+          EXPECT_GE(b.y0, tiles[k].y - 0.5f);
+          for (const PxRect& l : c.labels)
+            ASSERT_FALSE(b.overlaps(l)) << slides()[static_cast<std::size_t>(i)].title << ", frame " << f << ", tile "
+                                        << tiles[k].label << ": a box at (" << b.x0 << ", " << b.y0 << ")–(" << b.x1
+                                        << ", " << b.y1 << ") covers an axis letter at (" << l.x0 << ", " << l.y0 << ")";
+        }
+      }
+    }
+  }
+  EXPECT_GT(moved, 0) << "some captions had to leave the top left corner";
+}
+
+// Ctrl 0 goes back to the scale a window starts at: one function for both, default_ui_scale of the
+// height in logical pixels. On a 1440 px screen at content scale 2.5 (576 logical px) that is 100 %;
+// Ctrl 0 computed default_ui_scale(1440) / 2.5 = 80 %, smaller than the start-up's.
+TEST(UiScale, CtrlZeroReturnsToTheStartUpScaleOnHighDpi) {
+  AppState st = make_state();
+  st.content_scale = 2.5f;
+  st.layout.fb_width = 6000;  // wide: the panel fits at any of these scales
+  st.layout.fb_height = 1440;
+  EXPECT_FLOAT_EQ(default_window_ui_scale(st, 1440), 1.0f);
+  st.ui_scale = 1.6f;
+  change_ui_scale(st, 0.0f);
+  EXPECT_FLOAT_EQ(st.ui_scale, default_window_ui_scale(st, 1440));
+  st.content_scale = 1.0f;
+  EXPECT_FLOAT_EQ(default_window_ui_scale(st, 1440), 2.0f);
+  change_ui_scale(st, 0.0f);
+  EXPECT_FLOAT_EQ(st.ui_scale, 2.0f);
 }
 
 }  // namespace
