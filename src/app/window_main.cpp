@@ -109,7 +109,7 @@ void choose_ui_scale(AppState& st) {
   st.window->framebuffer_size(w, h);
   if (st.options.ui_scale) st.ui_scale = *st.options.ui_scale;
   else if (st.settings.ui_scale > 0.0f) st.ui_scale = st.settings.ui_scale;
-  else st.ui_scale = default_ui_scale(static_cast<int>(static_cast<float>(h) / st.content_scale));
+  else st.ui_scale = default_window_ui_scale(st, h);  // the same as Ctrl 0's
   // A scale remembered from a larger screen (a laptop's, then the hall's 1024 px projector) would cut
   // the panel's rows off: this session uses the largest that fits; the remembered one stays saved.
   if (const float fits = largest_fitting_ui_scale(st, w); !st.options.ui_scale && st.ui_scale > fits) {
