@@ -11,7 +11,7 @@ orientlab_embed_text(${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp
 
 add_library(orientlab_render STATIC
   backdrop_cache.cpp line_batch.cpp mesh.cpp mesh_data.cpp mesh_loader.cpp overlays.cpp render_target.cpp renderer.cpp
-  shader.cpp shapes.cpp
+  resolve_regions.cpp screen_bounds.cpp shader.cpp shapes.cpp view.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp)
 target_include_directories(orientlab_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(orientlab_render PUBLIC orientlab_glad glm::glm orientlab_orient PRIVATE tinyobjloader::tinyobjloader

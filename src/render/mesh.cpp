@@ -11,6 +11,11 @@ std::atomic<std::uint64_t> g_next_serial{1};
 
 Mesh::Mesh(const MeshData& data)
     : index_count_(static_cast<GLsizei>(data.indices.size())), name_(data.name), serial_(g_next_serial++) {
+  if (!data.vertices.empty()) box_min_ = box_max_ = data.vertices.front().position;
+  for (const Vertex& v : data.vertices) {
+    box_min_ = glm::min(box_min_, v.position);
+    box_max_ = glm::max(box_max_, v.position);
+  }
   glBindVertexArray(vao_.id());
   glBindBuffer(GL_ARRAY_BUFFER, vertices_.id());
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.vertices.size() * sizeof(Vertex)),

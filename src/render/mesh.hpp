@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <string>
 
+#include <glm/glm.hpp>
+
 #include "render/gl_types.hpp"
 #include "render/mesh_data.hpp"
 
@@ -20,6 +22,10 @@ class Mesh {
   // Unique per uploaded mesh in this process (a mesh uploaded later at the same address has another):
   // what the renderer's backdrop cache (backdrop_cache.hpp) remembers the ghosts' mesh by.
   std::uint64_t serial() const { return serial_; }
+  // The axis-aligned box of its vertices (both zero for an empty mesh): what the renderer's screen
+  // bounds (screen_bounds.hpp) carry through a body matrix.
+  glm::vec3 box_min() const { return box_min_; }
+  glm::vec3 box_max() const { return box_max_; }
 
  private:
   VertexArray vao_;
@@ -28,6 +34,7 @@ class Mesh {
   GLsizei index_count_ = 0;
   std::string name_;
   std::uint64_t serial_;
+  glm::vec3 box_min_{0.0f}, box_max_{0.0f};
 };
 
 }  // namespace render

@@ -62,10 +62,12 @@ void RenderTarget::bind_for_drawing() const {
   glViewport(0, 0, width_, height_);
 }
 
-void RenderTarget::resolve() const {
+void RenderTarget::resolve() const { resolve(0, 0, width_, height_); }
+
+void RenderTarget::resolve(int x0, int y0, int x1, int y1) const {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_.id());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved_fbo_.id());
-  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 

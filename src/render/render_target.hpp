@@ -13,6 +13,7 @@ class RenderTarget {
   void ensure(int width, int height, int samples);
   void bind_for_drawing() const;
   void resolve() const;  // multisampled → single-sampled
+  void resolve(int x0, int y0, int x1, int y1) const;  // only the pixels [x0, x1) × [y0, y1)
   GLuint draw_framebuffer() const { return draw_fbo_.id(); }
   GLuint resolved_framebuffer() const { return resolved_fbo_.id(); }
   int width() const { return width_; }

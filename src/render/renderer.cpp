@@ -12,46 +12,23 @@
 #include "render/mesh_loader.hpp"
 #include "render/overlays.hpp"
 #include "render/render_target.hpp"
+#include "render/resolve_regions.hpp"
+#include "render/scene_sizes.hpp"
+#include "render/screen_bounds.hpp"
 #include "render/shapes.hpp"
+#include "render/view.hpp"
 
 namespace render {
 namespace {
+
+using namespace sizes;
 
 constexpr glm::vec3 kAxisColor[3] = {{0.90f, 0.12f, 0.10f}, {0.10f, 0.68f, 0.16f}, {0.12f, 0.32f, 0.95f}};
 // World axes: the same hues as the body's, muted so the two triads are told apart — darker on a
 // light background, lighter on a dark one.
 constexpr glm::vec3 kWorldAxisOnLight[3] = {{0.62f, 0.10f, 0.08f}, {0.08f, 0.45f, 0.10f}, {0.10f, 0.20f, 0.62f}};
 constexpr glm::vec3 kWorldAxisOnDark[3] = {{0.95f, 0.50f, 0.48f}, {0.50f, 0.88f, 0.52f}, {0.55f, 0.68f, 1.00f}};
-constexpr float kWorldAxisLength = 1.8f;
 constexpr glm::vec3 kLockColor(0.95f, 0.10f, 0.80f);  // magenta: no part of the scene uses it
-constexpr float kGroundZ = -1.15f;                   // the body fits the unit sphere: always above
-constexpr double kRingRadius[3] = {1.62, 1.46, 1.30}; // outer → inner, all outside the body
-
-struct View {
-  glm::mat4 view_proj;
-  glm::vec3 eye, right, up, forward;
-  glm::vec2 viewport;
-};
-
-View make_view(const FrameDesc& f) {
-  const double pitch = glm::radians(std::clamp(f.camera.pitch_deg, -89.9, 89.9));
-  const double yaw = glm::radians(f.camera.yaw_deg);
-  const double distance = std::max(f.camera.distance, 1e-3);
-  const glm::dvec3 eye = distance * glm::dvec3(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw),
-                                               std::sin(pitch));
-  const glm::dmat4 view = glm::lookAt(eye, glm::dvec3(0.0), glm::dvec3(0, 0, 1));
-  const double aspect = static_cast<double>(f.width) / f.height;
-  const double fov = glm::radians(std::clamp(f.camera.fov_deg, 1.0, 170.0));
-  const glm::dmat4 proj = glm::perspective(fov, aspect, std::max(0.02, distance - 4.0), distance + 12.0);
-  View v;
-  v.view_proj = glm::mat4(proj * view);
-  v.eye = glm::vec3(eye);
-  v.forward = glm::vec3(glm::normalize(-eye));
-  v.right = glm::vec3(glm::normalize(glm::cross(glm::dvec3(v.forward), glm::dvec3(0, 0, 1))));
-  v.up = glm::cross(v.right, v.forward);
-  v.viewport = glm::vec2(f.width, f.height);
-  return v;
-}
 
 // Model matrix placing a unit shape (along +z) as an arrow part from `from` along `dir`.
 glm::mat4 along(glm::vec3 from, glm::vec3 dir, float length, float radius) {
@@ -61,9 +38,6 @@ glm::mat4 along(glm::vec3 from, glm::vec3 dir, float length, float radius) {
   const glm::vec3 w = glm::cross(d, u);
   return glm::mat4(glm::vec4(u * radius, 0), glm::vec4(w * radius, 0), glm::vec4(d * length, 0), glm::vec4(from, 1));
 }
-
-// The eye under the ground plane: the grid is then in front of the body, not behind it.
-bool below_ground(const View& v) { return v.eye.z < kGroundZ; }
 
 float luminance(glm::vec4 c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
 
@@ -86,7 +60,7 @@ struct Renderer::Impl {
   Mesh airplane{builtin_airplane()};
   // Lean shapes: on llvmpipe a thin shape costs per triangle it spans, so the rings (a few pixels
   // thick) have 4 sides, the axis shafts 8 — at that size they still read as round.
-  Mesh torus{shapes::torus(0.016f, 64, 4)};
+  Mesh torus{shapes::torus(kRingTube, 64, 4)};
   Mesh cylinder{shapes::cylinder(8)};
   Mesh cone{shapes::cone(12)};
   Mesh sphere{shapes::sphere(8, 14)};
@@ -96,6 +70,18 @@ struct Renderer::Impl {
   bool backdrop_reused = false;
   View view{};
   bool direct_resolve_failed = false;  // resolve_into: the driver refused the multisample blit
+  ResolveRegions regions;              // what of the canvas the resolved copy lacks
+  long long resolved_pixels = 0;
+
+  // Resolves into the target's single-sampled copy what it lacks of the canvas.
+  void resolve_stale() {
+    resolved_pixels = 0;
+    for (const PixelRect& rect : regions.stale()) {
+      target.resolve(rect.x0, rect.y0, rect.x1, rect.y1);
+      resolved_pixels += rect.area();
+    }
+    regions.copied();
+  }
 
   void use_mesh_program(const FrameDesc& f) {
     mesh_program.use();
@@ -137,7 +123,7 @@ struct Renderer::Impl {
 
   void draw_arrow(glm::vec3 dir, float length, float radius, glm::vec3 color) {
     if (length <= 1e-6f) return;
-    const float head = std::min(0.18f, 0.5f * length), head_radius = radius * 2.6f;
+    const float head = std::min(0.18f, 0.5f * length), head_radius = radius * kHeadRadius;
     draw_shape(cylinder, along(glm::vec3(0), dir, length - head, radius), color);
     draw_shape(cone, along(dir * ((length - head) / glm::length(dir)), dir, head, head_radius), color);
   }
@@ -169,7 +155,7 @@ struct Renderer::Impl {
       const glm::vec3 color = highlight ? kLockColor : kAxisColor[p.axis];
       draw_shape(torus, glm::mat4(glm::mat3(linear)), color);
       const glm::vec3 knob = glm::vec3(linear[0]);
-      draw_shape(sphere, glm::translate(glm::mat4(1.0f), knob) * glm::scale(glm::mat4(1.0f), glm::vec3(0.055f)),
+      draw_shape(sphere, glm::translate(glm::mat4(1.0f), knob) * glm::scale(glm::mat4(1.0f), glm::vec3(kKnobRadius)),
                  color * 0.8f);
     }
   }
@@ -180,6 +166,7 @@ Renderer::~Renderer() = default;
 
 const Mesh& Renderer::airplane() const { return impl_->airplane; }
 bool Renderer::backdrop_reused() const { return impl_->backdrop_reused; }
+long long Renderer::resolved_pixels() const { return impl_->resolved_pixels; }
 int Renderer::samples() const { return impl_->target.samples(); }
 int Renderer::max_samples() const { return RenderTarget::max_samples(); }
 GLuint Renderer::framebuffer() const { return impl_->target.draw_framebuffer(); }
@@ -250,6 +237,14 @@ void Renderer::draw_canvas(int width, int height, int samples, glm::vec4 backgro
   glBindVertexArray(0);
   glUseProgram(0);
   r.target.bind_for_drawing();  // leave the canvas's framebuffer bound (whole)
+  // 3. Where it can differ from the canvas before (resolve_regions.hpp).
+  CanvasState state{backdrop, {}};
+  for (const CanvasTile& t : tiles) {
+    const Mesh& mesh = t.frame->mesh ? *t.frame->mesh : r.airplane;
+    std::vector<ScreenPart>& parts = state.parts.emplace_back(screen_parts(*t.frame, mesh));
+    for (ScreenPart& p : parts) p.rect = p.rect.moved(t.x, t.y);
+  }
+  r.regions.drawn(std::move(state));
 }
 
 void Renderer::enter_tile(const FrameDesc& f, int x, int y) {
@@ -309,13 +304,13 @@ void Renderer::draw_foreground(const FrameDesc& f) {
   if (f.body_axes)
     for (int a = 0; a < 3; ++a) {
       const glm::vec3 column(f.body[a]);  // body axis a in the world: the matrix's column a
-      r.draw_arrow(column, 1.45f * glm::length(column), 0.022f, kAxisColor[a]);
+      r.draw_arrow(column, kBodyAxisScale * glm::length(column), kBodyAxisRadius, kAxisColor[a]);
     }
   if (f.world_axes)
     for (int a = 0; a < 3; ++a) {
       glm::vec3 e(0.0f);
       e[a] = 1.0f;
-      r.draw_arrow(e, kWorldAxisLength, 0.010f, world_axis_color(f.background, a));
+      r.draw_arrow(e, kWorldAxisLength, kWorldAxisRadius, world_axis_color(f.background, a));
     }
   if (f.gimbal) r.draw_gimbal(*f.gimbal);
 
@@ -342,25 +337,25 @@ void Renderer::draw_foreground(const FrameDesc& f) {
     for (int a = 0; a < 3; ++a) {
       glm::vec3 tip(0.0f);
       tip[a] = kWorldAxisLength;  // beside the tip (right of it), so a label never leaves the frame first
-      overlay::add_label(r.lines, static_cast<char>('X' + a), tip, 15.0f * s,
-                         glm::vec4(world_axis_color(f.background, a), 1), glm::vec2(14.0f, 6.0f) * s);
+      overlay::add_label(r.lines, static_cast<char>('X' + a), tip, kWorldLabelPx * s,
+                         glm::vec4(world_axis_color(f.background, a), 1), kWorldLabelOffsetPx * s);
     }
   if (f.body_axes)
     for (int a = 0; a < 3; ++a) {
       const glm::vec3 column(f.body[a]);
       const float length = glm::length(column);
       if (length < 1e-6f) continue;
-      const glm::vec3 tip = column * 1.45f;
-      overlay::add_label(r.lines, static_cast<char>('x' + a), tip, 11.0f * s, glm::vec4(kAxisColor[a], 1),
-                         glm::vec2(11.0f, 5.0f) * s);
+      const glm::vec3 tip = column * kBodyAxisScale;
+      overlay::add_label(r.lines, static_cast<char>('x' + a), tip, kBodyLabelPx * s, glm::vec4(kAxisColor[a], 1),
+                         kBodyLabelOffsetPx * s);
     }
-  r.lines.draw(r.line_program, 2.4f * s);
+  r.lines.draw(r.line_program, kLabelStrokePx * s);
 
   glEnable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
 }
 
-void Renderer::end_frame() { impl_->target.resolve(); }
+void Renderer::end_frame() { impl_->resolve_stale(); }
 
 void Renderer::present(GLuint framebuffer, int width, int height) const {
   present(framebuffer, 0, 0, width, height);
@@ -376,9 +371,14 @@ void Renderer::present(GLuint framebuffer, int x, int y, int width, int height) 
 }
 
 void Renderer::resolve_into(GLuint framebuffer, int x, int y) const {
-  const RenderTarget& t = impl_->target;
+  Impl& r = *impl_;
+  const RenderTarget& t = r.target;
   glDisable(GL_SCISSOR_TEST);  // a blit obeys the scissor
-  if (!impl_->direct_resolve_failed) {
+  // Most of the canvas moving (a drag, a changed view): resolved straight into `framebuffer`, the
+  // cheapest then. Otherwise only what changed is resolved into the copy, which is copied whole —
+  // a single-sampled copy costs a fraction of a resolve (llvmpipe: ~0.3–0.7 ms against ~3).
+  const long long canvas = static_cast<long long>(t.width()) * t.height();
+  if (!r.direct_resolve_failed && 2 * r.regions.changed_area() > canvas) {
     while (glGetError() != GL_NO_ERROR) {
     }
     glBindFramebuffer(GL_READ_FRAMEBUFFER, t.draw_framebuffer());
@@ -389,10 +389,14 @@ void Renderer::resolve_into(GLuint framebuffer, int x, int y) const {
     // GL before 4.4 forbids a multisample resolve into a framebuffer of another format, and a driver
     // may force multisampling onto a window: then the blit is refused (nothing copied), and from
     // now on the frame is resolved into the renderer's own buffer first and copied from there.
-    if (glGetError() == GL_NO_ERROR) return;
-    impl_->direct_resolve_failed = true;
+    if (glGetError() == GL_NO_ERROR) {
+      r.regions.lost();
+      r.resolved_pixels = canvas;
+      return;
+    }
+    r.direct_resolve_failed = true;
   }
-  impl_->target.resolve();
+  r.resolve_stale();
   present(framebuffer, x, y, t.width(), t.height());
 }
 

@@ -51,7 +51,7 @@ class Renderer {
   // Draws `tiles` (each frame at its (x, y) of the canvas, y from the bottom; they must not
   // overlap) into the width × height canvas, cleared to `background`; leaves it bound.
   void draw_canvas(int width, int height, int samples, glm::vec4 background, const std::vector<CanvasTile>& tiles);
-  void end_frame();  // resolves the multisampling (what read_rgba and present use)
+  void end_frame();  // resolves the multisampling (what read_rgba and present use), where it changed
   void render(const FrameDesc& frame) {
     draw_canvas(frame.width, frame.height, frame.msaa_samples, frame.background, {{&frame, 0, 0}});
     end_frame();
@@ -63,11 +63,13 @@ class Renderer {
   // The same into the rectangle (x, y) … (x + width, y + height) of `framebuffer`, y from the bottom
   // (GL's convention) — small multiples side by side in one window.
   void present(GLuint framebuffer, int x, int y, int width, int height) const;
-  // Resolves the multisampled frame (or canvas) straight into the rectangle (x, y) … of `framebuffer`,
-  // at its own size — no end_frame() needed: the window saves a full copy per frame. The
-  // multisampled pixels stay, so a frame that did not change can be resolved again. Where the driver
-  // refuses that blit (another format or sample count), resolves then copies, as end_frame + present.
-  // Leaves read_rgba()'s frame as it was (or, after such a fallback, this one).
+  // Resolves the multisampled frame (or canvas) into the rectangle (x, y) … of `framebuffer`, at its
+  // own size — no end_frame() needed. Only what changed since the last resolve is resolved (into
+  // the renderer's single-sampled copy, which is then copied: read_rgba() shows this frame); when
+  // most of the canvas moves, all of it straight into `framebuffer` (read_rgba() is then left as it
+  // was). Either way the multisampled pixels stay, so a frame that did not change can be resolved
+  // again. Where the driver refuses the direct blit (another format or sample count), always the
+  // former.
   void resolve_into(GLuint framebuffer, int x, int y) const;
   // The last resolved frame, top row first.
   Image read_rgba() const;
@@ -81,6 +83,8 @@ class Renderer {
   const Mesh& airplane() const;  // the built-in mesh (FrameDesc::mesh == nullptr)
   // Whether the last draw_canvas copied its backdrop back instead of drawing it (tests, benchmarks).
   bool backdrop_reused() const;
+  // How many pixels the last end_frame() or resolve_into() resolved (tests, benchmarks).
+  long long resolved_pixels() const;
 
  private:
   void enter_tile(const FrameDesc& frame, int x, int y);  // the tile's viewport, scissor and view

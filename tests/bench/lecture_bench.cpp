@@ -58,12 +58,16 @@ void run(benchmark::State& state, Part part) {
   const int slide = static_cast<int>(state.range(0));
   WindowTarget target;
   app::OffscreenWindowFrame frame(lecture_step(slide), nullptr);
+  double resolved = 0.0;
   for (auto _ : state) {
     frame.advance();
     if (part != Part::ui) frame.draw_3d(o.renderer(), target.fbo.id());
     if (part != Part::view_3d) frame.draw_ui(target.fbo.id());
     glFinish();
+    resolved += static_cast<double>(o.renderer().resolved_pixels());
   }
+  // The share of the window's pixels the multisample resolve went over (renderer.hpp: only what changed).
+  if (part != Part::ui) state.counters["resolved"] = resolved / static_cast<double>(state.iterations()) / (kWidth * kHeight);
   state.SetLabel("slide " + std::to_string(slide));
 }
 

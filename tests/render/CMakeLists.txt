@@ -1,6 +1,7 @@
 # Renderer tests: everything through an offscreen context (OSMesa and EGL), no display.
 add_executable(orientlab_render_tests
-  test_backdrop.cpp test_gl.cpp test_mesh_loader.cpp test_overlays.cpp test_render_content.cpp test_util.cpp)
+  test_backdrop.cpp test_gl.cpp test_mesh_loader.cpp test_overlays.cpp test_partial_resolve.cpp test_render_content.cpp
+  test_screen_bounds.cpp test_util.cpp)
 target_link_libraries(orientlab_render_tests PRIVATE orientlab_platform GTest::gtest_main orientlab_options)
 include(GoogleTest)
 gtest_discover_tests(orientlab_render_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS render)

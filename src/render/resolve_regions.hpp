@@ -1,0 +1,43 @@
+// Which parts of a canvas the renderer must resolve again for its single-sampled copy to show it:
+// only where something changed since the canvas the copy holds (renderer.hpp's resolve_into and
+// end_frame). Why: on llvmpipe a multisample resolve is a shader fetching every sample of every
+// pixel — ~3 ms of the interpolation race's 13 ms window frame, though only its bodies move.
+//
+// A canvas is its still state — what its backdrop depends on but the ghosts (size, samples,
+// backgrounds, cameras, grids, UI scale: backdrop_cache.hpp's key) — and, per tile, its parts
+// (screen_bounds.hpp: body, axes, trail segments, ghosts …, each with where it can reach). Drawing
+// is deterministic, so while the still state is the same, a pixel can differ only where a part
+// that changed (or appeared, or went) was or is. Another still state, or a copy never made or
+// bypassed, is the whole canvas.
+#pragma once
+
+#include <vector>
+
+#include "render/backdrop_cache.hpp"
+#include "render/screen_bounds.hpp"
+
+namespace render {
+
+struct CanvasState {
+  CanvasBackdrop backdrop;                     // ghosts included (they are parts too)
+  std::vector<std::vector<ScreenPart>> parts;  // per backdrop tile, in canvas pixels
+};
+
+class ResolveRegions {
+ public:
+  void drawn(CanvasState now);  // a canvas was drawn
+  // The rectangles of the current canvas to resolve into the copy (none if nothing was drawn since).
+  std::vector<PixelRect> stale() const;
+  long long changed_area() const;  // pixels that changed from the canvas drawn before this one
+  void copied();                   // the copy now holds the current canvas
+  void lost();                     // the copy holds something else (a resolve went elsewhere)
+
+ private:
+  CanvasState before_, now_, copy_;
+  bool copy_valid_ = false, drawn_since_copy_ = false;
+};
+
+// The rectangles (one per tile at most) where canvas `b` can differ from canvas `a`.
+std::vector<PixelRect> changed_between(const CanvasState& a, const CanvasState& b);
+
+}  // namespace render

@@ -1,0 +1,213 @@
+#include "render/screen_bounds.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+
+#include "render/scene_sizes.hpp"
+#include "render/view.hpp"
+
+namespace render {
+namespace {
+
+using namespace sizes;
+
+constexpr float kMarginPx = 2.0f;  // multisample positions, the rasterizer's rounding
+constexpr float kNearW = 1e-3f;    // line.geom.glsl's: closer to the eye plane, lines are clipped
+
+// Accumulates projected points into a box of pixels; any point behind the eye makes it the frame.
+class ScreenBox {
+ public:
+  explicit ScreenBox(const FrameDesc& f) : view_(make_view(f)), width_(f.width), height_(f.height) {}
+
+  void whole() { whole_ = true; }
+
+  // A world point and the pixels [lo_px, hi_px] about where it lands.
+  void point(glm::vec3 p, glm::vec2 lo_px, glm::vec2 hi_px) {
+    const glm::vec4 clip = view_.view_proj * glm::vec4(p, 1.0f);
+    if (!(clip.w > kNearW)) {  // (NaN too)
+      whole_ = true;
+      return;
+    }
+    const glm::vec2 px = (glm::vec2(clip) / clip.w * 0.5f + 0.5f) * view_.viewport;
+    lo_ = glm::min(lo_, px + lo_px);
+    hi_ = glm::max(hi_, px + hi_px);
+  }
+  void point(glm::vec3 p, float margin_px) { point(p, glm::vec2(-margin_px), glm::vec2(margin_px)); }
+
+  // The cube of half-size `half` about `c`: holds the ball of that radius.
+  void cube(glm::vec3 c, float half) {
+    for (int k = 0; k < 8; ++k)
+      point(c + half * glm::vec3(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1), 0.0f);
+  }
+
+  // The box [lo, hi] carried through the linear map m: a parallelepiped, the hull of its corners.
+  void box(const glm::dmat3& m, glm::vec3 lo, glm::vec3 hi) {
+    const glm::mat3 mf(m);
+    for (int k = 0; k < 8; ++k)
+      point(mf * glm::vec3(k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z), 0.0f);
+  }
+
+  // An arrow from the origin along `dir`, `length` long (renderer.cpp's draw_arrow): inside the
+  // hull of two cubes as wide as its head, at its foot and at its tip.
+  void arrow(glm::vec3 dir, float length, float radius) {
+    if (!(length > 1e-6f)) return;
+    const float half = radius * kHeadRadius;
+    cube(glm::vec3(0.0f), half);
+    cube(glm::normalize(dir) * length, half);
+  }
+
+  // An axis letter (overlays.hpp's add_label): strokes in a box letter × 0.72 letter wide, its
+  // centre at `offset` pixels from the anchor, the "y" descending to 0.95 of the letter below it.
+  void label(glm::vec3 anchor, float letter_px, glm::vec2 offset_px, float stroke_px) {
+    const glm::vec2 grow(0.36f * letter_px + 0.5f * stroke_px, 0.5f * stroke_px);
+    point(anchor, offset_px - glm::vec2(grow.x, 0.95f * letter_px + grow.y),
+          offset_px + glm::vec2(grow.x, 0.5f * letter_px + grow.y));
+  }
+
+  PixelRect rect() const {
+    const PixelRect frame{0, 0, width_, height_};
+    if (whole_) return frame;
+    if (lo_.x > hi_.x || lo_.y > hi_.y) return {};
+    const PixelRect r{static_cast<int>(std::floor(std::max(lo_.x - kMarginPx, -1.0f))),
+                      static_cast<int>(std::floor(std::max(lo_.y - kMarginPx, -1.0f))),
+                      static_cast<int>(std::ceil(std::min(hi_.x + kMarginPx, width_ + 1.0f))) + 1,
+                      static_cast<int>(std::ceil(std::min(hi_.y + kMarginPx, height_ + 1.0f))) + 1};
+    return intersect(r, frame);
+  }
+
+  const View& view() const { return view_; }
+
+ private:
+  View view_;
+  int width_, height_;
+  bool whole_ = false;
+  glm::vec2 lo_{std::numeric_limits<float>::max()}, hi_{std::numeric_limits<float>::lowest()};
+};
+
+// The kinds of part, in the order draw_canvas draws them (slots sort by kind, then index).
+enum Kind : std::uint64_t { kGhost = 1, kBody, kBodyAxis, kWorldAxes, kGimbal, kTrailSegment };
+
+std::uint64_t slot(Kind kind, std::size_t i = 0, std::size_t j = 0) {
+  using U = std::uint64_t;
+  return (static_cast<U>(kind) << 56) | (static_cast<U>(i) << 32) | static_cast<U>(j);
+}
+
+// Packs numbers into a part's `what`.
+class What {
+ public:
+  explicit What(ScreenPart& p) : p_(p) {}
+  What& operator<<(double v) {
+    p_.what.at(n_++) = v;
+    return *this;
+  }
+  What& operator<<(const glm::dmat3& m) {
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 3; ++r) *this << m[c][r];
+    return *this;
+  }
+  template <int N, class T>
+  What& operator<<(const glm::vec<N, T>& v) {
+    for (int k = 0; k < N; ++k) *this << static_cast<double>(v[k]);
+    return *this;
+  }
+
+ private:
+  ScreenPart& p_;
+  std::size_t n_ = 0;
+};
+
+void add_body_parts(std::vector<ScreenPart>& parts, const FrameDesc& f, const Mesh& mesh) {
+  const float s = std::max(f.ui_scale, 0.1f);
+  ScreenBox body(f);
+  body.box(f.body, mesh.box_min(), mesh.box_max());
+  ScreenPart& b = parts.emplace_back(ScreenPart{slot(kBody), {}, body.rect()});
+  What(b) << f.body << static_cast<double>(mesh.serial());
+  if (!f.body_axes) return;
+  for (int a = 0; a < 3; ++a) {  // an arrow along column a, its letter beside the tip
+    const glm::vec3 column(f.body[a]);
+    const float length = glm::length(column);
+    ScreenBox axis(f);
+    axis.arrow(column, kBodyAxisScale * length, kBodyAxisRadius);
+    if (length >= 1e-6f)
+      axis.label(column * kBodyAxisScale, kBodyLabelPx * s, kBodyLabelOffsetPx * s, kLabelStrokePx * s);
+    ScreenPart& p = parts.emplace_back(ScreenPart{slot(kBodyAxis, static_cast<std::size_t>(a)), {}, axis.rect()});
+    What(p) << f.body[a];
+  }
+}
+
+void add_trail_parts(std::vector<ScreenPart>& parts, const FrameDesc& f) {
+  const float s = std::max(f.ui_scale, 0.1f);
+  for (std::size_t t = 0; t < f.trails.size(); ++t) {
+    const Trail& trail = f.trails[t];
+    const float half_width = 0.5f * trail.width_px * s;  // quads, extended at both ends by as much
+    for (std::size_t k = 0; k + 1 < trail.points.size(); ++k) {
+      ScreenBox seg(f);
+      seg.point(glm::vec3(trail.points[k]), half_width);
+      seg.point(glm::vec3(trail.points[k + 1]), half_width);
+      ScreenPart& p = parts.emplace_back(ScreenPart{slot(kTrailSegment, t, k), {}, seg.rect()});
+      What(p) << trail.points[k] << trail.points[k + 1] << trail.color << static_cast<double>(trail.width_px);
+    }
+  }
+}
+
+}  // namespace
+
+PixelRect unite(const PixelRect& a, const PixelRect& b) {
+  if (a.empty()) return b;
+  if (b.empty()) return a;
+  return {std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
+}
+
+PixelRect intersect(const PixelRect& a, const PixelRect& b) {
+  const PixelRect r{std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
+  return r.empty() ? PixelRect{} : r;
+}
+
+// What draw_backdrop and draw_foreground (renderer.cpp) draw, part by part. (The grid depends on
+// the still state only: not a part.)
+std::vector<ScreenPart> screen_parts(const FrameDesc& f, const Mesh& mesh) {
+  std::vector<ScreenPart> parts;
+  for (std::size_t g = 0; g < f.ghosts.size(); ++g) {
+    const Ghost& ghost = f.ghosts[g];
+    ScreenBox b(f);
+    b.box(ghost.body, mesh.box_min(), mesh.box_max());
+    ScreenPart& p = parts.emplace_back(ScreenPart{slot(kGhost, g), {}, b.rect()});
+    What(p) << ghost.body << ghost.color << static_cast<double>(ghost.alpha) << static_cast<double>(mesh.serial());
+  }
+  add_body_parts(parts, f, mesh);
+  if (f.world_axes) {  // on the unit axes, letters beside the tips: nothing but the still state
+    const float s = std::max(f.ui_scale, 0.1f);
+    ScreenBox b(f);
+    for (int a = 0; a < 3; ++a) {
+      glm::vec3 e(0.0f);
+      e[a] = 1.0f;
+      b.arrow(e, kWorldAxisLength, kWorldAxisRadius);
+      b.label(e * kWorldAxisLength, kWorldLabelPx * s, kWorldLabelOffsetPx * s, kLabelStrokePx * s);
+    }
+    parts.push_back(ScreenPart{slot(kWorldAxes), {}, b.rect()});
+  }
+  if (f.gimbal) {  // rings about the origin, a knob on each
+    ScreenBox b(f);
+    b.cube(glm::vec3(0.0f), static_cast<float>(kRingRadius[0]) * (1.0f + kRingTube) + kKnobRadius);
+    ScreenPart& p = parts.emplace_back(ScreenPart{slot(kGimbal), {}, b.rect()});
+    const GimbalRings& g = *f.gimbal;
+    What(p) << static_cast<double>(g.axes[0]) << static_cast<double>(g.axes[1]) << static_cast<double>(g.axes[2])
+            << (g.intrinsic ? 1.0 : 0.0) << g.angles_rad[0] << g.angles_rad[1] << g.angles_rad[2]
+            << (g.locked ? 1.0 : 0.0);
+  }
+  add_trail_parts(parts, f);
+  return parts;  // (appended in slot order)
+}
+
+bool is_trail_segment(std::uint64_t s) { return (s >> 56) == kTrailSegment; }
+std::uint64_t trail_of(std::uint64_t s) { return (s >> 32) & 0xFFFFFFu; }
+
+PixelRect bounds_of(const std::vector<ScreenPart>& parts) {
+  PixelRect r;
+  for (const ScreenPart& p : parts) r = unite(r, p.rect);
+  return r;
+}
+
+}  // namespace render

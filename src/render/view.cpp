@@ -1,0 +1,34 @@
+#include "render/view.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "render/scene_sizes.hpp"
+
+namespace render {
+
+View make_view(const FrameDesc& f) {
+  const double pitch = glm::radians(std::clamp(f.camera.pitch_deg, -89.9, 89.9));
+  const double yaw = glm::radians(f.camera.yaw_deg);
+  const double distance = std::max(f.camera.distance, 1e-3);
+  const glm::dvec3 eye = distance * glm::dvec3(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw),
+                                               std::sin(pitch));
+  const glm::dmat4 view = glm::lookAt(eye, glm::dvec3(0.0), glm::dvec3(0, 0, 1));
+  const double aspect = static_cast<double>(f.width) / f.height;
+  const double fov = glm::radians(std::clamp(f.camera.fov_deg, 1.0, 170.0));
+  const glm::dmat4 proj = glm::perspective(fov, aspect, std::max(0.02, distance - 4.0), distance + 12.0);
+  View v;
+  v.view_proj = glm::mat4(proj * view);
+  v.eye = glm::vec3(eye);
+  v.forward = glm::vec3(glm::normalize(-eye));
+  v.right = glm::vec3(glm::normalize(glm::cross(glm::dvec3(v.forward), glm::dvec3(0, 0, 1))));
+  v.up = glm::cross(v.right, v.forward);
+  v.viewport = glm::vec2(f.width, f.height);
+  return v;
+}
+
+bool below_ground(const View& v) { return v.eye.z < sizes::kGroundZ; }
+
+}  // namespace render

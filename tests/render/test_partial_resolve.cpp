@@ -1,0 +1,168 @@
+// The renderer resolves only what changed (resolve_regions.hpp): frame after frame of a canvas
+// whose parts move in every way the lecture's views move them, what it shows is exactly a full
+// resolve of the same samples — while it resolves much less than the canvas.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include <glad/gl.h>
+
+#include "render/gl_types.hpp"
+#include "render/overlays.hpp"
+#include "render/renderer.hpp"
+#include "render/resolve_regions.hpp"
+#include "test_util.hpp"
+
+using render_test::offscreen;
+
+namespace {
+
+constexpr int kTileW = 120, kTileH = 90, kW = 2 * kTileW, kH = 2 * kTileH;
+
+// A single-sampled colour target of its own (a window's default framebuffer, or the reference).
+struct Target {
+  render::Renderbuffer colour;
+  render::Framebuffer fbo;
+  int width, height;
+  Target(int w, int h) : width(w), height(h) {
+    glBindRenderbuffer(GL_RENDERBUFFER, colour.id());
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour.id());
+    glClearColor(1, 0, 1, 1);  // magenta: whatever is not overwritten shows
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
+  std::vector<std::uint8_t> read(int x, int y, int w, int h) const {
+    std::vector<std::uint8_t> px(static_cast<std::size_t>(w * h * 4));
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo.id());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(x, y, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    return px;
+  }
+};
+
+// The canvas's samples resolved whole, by the test itself.
+std::vector<std::uint8_t> full_resolve(const render::Renderer& r, const Target& reference) {
+  glDisable(GL_SCISSOR_TEST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, r.framebuffer());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, reference.fbo.id());
+  glBlitFramebuffer(0, 0, kW, kH, 0, 0, kW, kH, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  return reference.read(0, 0, kW, kH);
+}
+
+render::FrameDesc tile() {
+  render::FrameDesc f;
+  f.width = kTileW;
+  f.height = kTileH;
+  f.grid = true;
+  f.world_axes = false;
+  f.camera.distance = 8.0;
+  return f;
+}
+
+glm::dvec3 on_circle(double a) { return {1.2 * std::cos(a), 1.2 * std::sin(a), 0.3}; }
+
+// Frame k of four tiles: a turning body leaving a growing trail; a still body before a moving
+// ghost; a trail kept as its last ten points; a still tile whose camera turns at frame 5.
+std::vector<render::FrameDesc> frames_at(int k) {
+  std::vector<render::FrameDesc> f(4, tile());
+  f[0].body = render::overlay::axis_rotation(2, 0.06 * k);
+  f[0].trails.push_back({glm::vec4(0.9f, 0.3f, 0.5f, 1.0f), {}, 4.0f});
+  for (int i = 0; i <= k + 1; ++i) f[0].trails.back().points.push_back(on_circle(0.1 * i));
+  f[1].ghosts.push_back({render::overlay::axis_rotation(1, 0.08 * k), {0.55f, 0.55f, 0.6f}, 0.35f});
+  f[1].ghosts.push_back({render::overlay::axis_rotation(0, 0.7), {0.2f, 0.4f, 0.9f}, 0.35f});
+  f[2].trails.push_back({glm::vec4(0.2f, 0.4f, 0.9f, 1.0f), {}, 5.0f});
+  for (int i = k; i < k + 10; ++i) f[2].trails.back().points.push_back(on_circle(0.2 * i));
+  f[3].world_axes = true;
+  if (k >= 5) f[3].camera.yaw_deg = -20.0;
+  return f;
+}
+
+}  // namespace
+
+TEST(PartialResolve, ShowsWhatAFullResolveShowsAndResolvesLess) {
+  render::Renderer& r = offscreen().renderer();
+  const Target window(kW + 10, kH + 10), reference(kW, kH);
+  for (int k = 0; k < 10; ++k) {
+    const std::vector<render::FrameDesc> f = frames_at(k);
+    r.draw_canvas(kW, kH, 4, f[0].background,
+                  {{&f[0], 0, kTileH}, {&f[1], kTileW, kTileH}, {&f[2], 0, 0}, {&f[3], kTileW, 0}});
+    r.resolve_into(window.fbo.id(), 4, 6);
+    EXPECT_EQ(window.read(4, 6, kW, kH), full_resolve(r, reference)) << "frame " << k;
+    const long long resolved = r.resolved_pixels();
+    if (k == 5 || k == 6) {  // a camera turned: all of it, straight into the window; then the copy refilled
+      EXPECT_EQ(resolved, kW * kH) << "frame " << k;
+    } else if (k >= 2) {  // (frame 0 resolves all into the window, frame 1 fills the copy)
+      EXPECT_GT(resolved, 0) << "frame " << k;
+      EXPECT_LT(resolved, kW * kH / 2) << "frame " << k;
+    }
+  }
+  // Nothing drawn since: nothing resolved, the same picture.
+  const std::vector<std::uint8_t> last = window.read(4, 6, kW, kH);
+  r.resolve_into(window.fbo.id(), 4, 6);
+  EXPECT_EQ(r.resolved_pixels(), 0);
+  EXPECT_EQ(window.read(4, 6, kW, kH), last);
+}
+
+TEST(PartialResolve, EndFrameKeepsReadRgbaExact) {
+  render::Renderer& r = offscreen().renderer();
+  const Target reference(kW, kH);
+  for (int k = 0; k < 6; ++k) {
+    const std::vector<render::FrameDesc> f = frames_at(k);
+    r.draw_canvas(kW, kH, 4, f[0].background,
+                  {{&f[0], 0, kTileH}, {&f[1], kTileW, kTileH}, {&f[2], 0, 0}, {&f[3], kTileW, 0}});
+    r.end_frame();
+    const render::Image shown = r.read_rgba();
+    std::vector<std::uint8_t> expected = full_resolve(r, reference);  // bottom-up: flip
+    std::vector<std::uint8_t> flipped(expected.size());
+    const std::size_t row = kW * 4;
+    for (int y = 0; y < kH; ++y)
+      std::copy_n(expected.begin() + static_cast<std::ptrdiff_t>(y * row), row,
+                  flipped.begin() + static_cast<std::ptrdiff_t>((kH - 1 - y) * row));
+    EXPECT_EQ(shown.rgba, flipped) << "frame " << k;
+    if (k >= 2 && k != 5) {  // (at 5 a camera turned)
+      EXPECT_LT(r.resolved_pixels(), kW * kH / 2) << "frame " << k;
+    }
+  }
+}
+
+namespace {
+
+render::ScreenPart segment(std::uint64_t slot, double at, int x) {
+  render::ScreenPart p;
+  p.slot = slot;
+  p.what[0] = at;
+  p.rect = {x, 0, x + 5, 5};
+  return p;
+}
+
+render::CanvasState one_tile(std::vector<render::ScreenPart> parts) {
+  render::CanvasState s;
+  s.backdrop.width = 100;
+  s.backdrop.height = 10;
+  s.backdrop.tiles.push_back({0, 0, 100, 10, {}, {}, false, 1.0f, {}, 0});
+  s.parts.push_back(std::move(parts));
+  return s;
+}
+
+}  // namespace
+
+// A trail kept as its last points drops its first segment and gains one: only the two ends changed.
+TEST(PartialResolve, ATrailShiftedByASegmentChangedOnlyAtItsEnds) {
+  const std::uint64_t trail = std::uint64_t{6} << 56;  // screen_bounds.cpp's trail-segment kind, trail 0
+  ASSERT_TRUE(render::is_trail_segment(trail));
+  std::vector<render::ScreenPart> a, b;
+  for (int k = 0; k < 6; ++k) a.push_back(segment(trail | static_cast<std::uint64_t>(k), k, 10 * k));
+  for (int k = 0; k < 6; ++k) b.push_back(segment(trail | static_cast<std::uint64_t>(k), k + 1, 10 * (k + 1)));
+  const auto changed = render::changed_between(one_tile(a), one_tile(b));
+  ASSERT_EQ(changed.size(), 1u);
+  EXPECT_EQ(changed[0], (render::PixelRect{0, 0, 65, 5}));  // united: from the first of a to the last of b
+  // Only the last one differs: only it.
+  b = a;
+  b.back().what[0] = 42.0;
+  EXPECT_EQ(render::changed_between(one_tile(a), one_tile(b)), (std::vector<render::PixelRect>{{50, 0, 55, 5}}));
+  // Nothing differs: nothing.
+  EXPECT_TRUE(render::changed_between(one_tile(a), one_tile(a)).empty());
+}

@@ -1,0 +1,117 @@
+// screen_bounds.hpp: every pixel a frame's parts draw lies inside their rectangles (else the
+// renderer's partial resolve would leave stale pixels on screen), and the rectangles are tight
+// enough to be worth it.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "render/overlays.hpp"
+#include "render/renderer.hpp"
+#include "render/screen_bounds.hpp"
+#include "test_util.hpp"
+
+using render_test::offscreen;
+
+namespace {
+
+// The pixels of `image` (rows top-down) that are not the background, outside `rect` (y up).
+int drawn_outside(const render::Image& image, glm::vec4 background, const render::PixelRect& rect) {
+  int outside = 0;
+  for (int row = 0; row < image.height; ++row)
+    for (int x = 0; x < image.width; ++x) {
+      const int y = image.height - 1 - row;
+      const std::uint8_t* p = &image.rgba[static_cast<std::size_t>((row * image.width + x) * 4)];
+      bool bg = true;
+      for (int c = 0; c < 3; ++c) bg = bg && std::abs(p[c] - background[c] * 255.0f) < 1.5f;
+      if (!bg && !(x >= rect.x0 && x < rect.x1 && y >= rect.y0 && y < rect.y1)) ++outside;
+    }
+  return outside;
+}
+
+render::FrameDesc tile_frame() {  // as the lecture's race tiles: no grid, a light background
+  render::FrameDesc f;
+  f.width = 405;
+  f.height = 300;
+  f.grid = false;
+  f.world_axes = false;
+  return f;
+}
+
+struct Case {
+  std::string name;
+  render::FrameDesc frame;
+};
+
+std::vector<Case> foreground_cases() {
+  std::vector<Case> cases;
+  render::FrameDesc f = tile_frame();
+  cases.push_back({"airplane", f});
+  f.body = render::overlay::axis_rotation(0, 1.1) * render::overlay::axis_rotation(2, 0.7);
+  f.world_axes = true;
+  cases.push_back({"turned, world axes", f});
+  f.body = glm::dmat3(0.6, 0.1, 0.0, -0.1, 0.3, 0.2, 0.0, 0.1, 0.25);  // a matrix lerp: squashed
+  cases.push_back({"squashed", f});
+  f.body = glm::dmat3(1.5, 0.4, 0.1, 0.2, 1.4, -0.3, 0.0, 0.5, 1.6);  // unnormalized integration: grown, sheared
+  cases.push_back({"grown and sheared", f});
+  f.body = glm::dmat3(-1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0);  // mirrored
+  f.ui_scale = 2.0f;
+  cases.push_back({"mirrored, UI scale 2", f});
+  f = tile_frame();
+  f.camera.pitch_deg = 80.0;
+  f.camera.yaw_deg = 135.0;
+  f.camera.distance = 4.0;
+  f.gimbal = render::GimbalRings{{2, 1, 0}, true, {0.3, 1.2, -0.4}, false};
+  cases.push_back({"gimbal from above, close", f});
+  f = tile_frame();
+  f.camera.pitch_deg = -30.0;
+  f.trails.push_back({glm::vec4(0.8f, 0.2f, 0.5f, 1.0f), {}, 6.0f});
+  for (int k = 0; k <= 40; ++k) {
+    const double a = 0.15 * k;
+    f.trails.back().points.push_back({1.3 * std::cos(a), 1.3 * std::sin(a), 0.4 * std::sin(2 * a)});
+  }
+  f.trails.push_back({glm::vec4(0.2f, 0.3f, 0.9f, 1.0f), {{0, 0, 0}, {0.2, 1.9, 0.3}}, 8.0f});
+  cases.push_back({"trails from below", f});
+  return cases;
+}
+
+}  // namespace
+
+TEST(ScreenBounds, NothingTheForegroundDrawsLiesOutsideItsParts) {
+  for (const Case& c : foreground_cases()) {
+    const render::Image image = offscreen().render(c.frame);
+    const auto parts = render::screen_parts(c.frame, offscreen().renderer().airplane());
+    EXPECT_EQ(drawn_outside(image, c.frame.background, render::bounds_of(parts)), 0) << c.name;
+  }
+}
+
+TEST(ScreenBounds, NothingAGhostDrawsLiesOutsideItsPart) {
+  render::FrameDesc f = tile_frame();
+  f.body = glm::dmat3(0.0);  // no body (a singular map draws nothing), no axes: only the ghosts
+  f.body_axes = false;
+  f.ghosts.push_back({render::overlay::axis_rotation(2, 2.0), {0.55f, 0.55f, 0.6f}, 0.4f});
+  f.ghosts.push_back({render::overlay::axis_rotation(0, -0.9) * 1.3, {0.2f, 0.4f, 0.9f}, 0.4f});
+  const render::Image image = offscreen().render(f);
+  std::vector<render::ScreenPart> parts = render::screen_parts(f, offscreen().renderer().airplane());
+  ASSERT_EQ(parts.size(), 3u);  // the two ghosts first (in drawing order), then the body
+  parts.pop_back();
+  EXPECT_GT(parts[0].rect.area(), 0);
+  EXPECT_EQ(drawn_outside(image, f.background, render::bounds_of(parts)), 0);
+}
+
+// Worth it: the race tile's airplane with its axes is under half of the tile, each part much less.
+TEST(ScreenBounds, ARaceTilesBodyIsUnderHalfOfIt) {
+  const render::FrameDesc f = tile_frame();
+  const auto parts = render::screen_parts(f, offscreen().renderer().airplane());
+  const long long tile = static_cast<long long>(f.width) * f.height;
+  EXPECT_LT(render::bounds_of(parts).area(), tile / 2);
+  EXPECT_EQ(parts.size(), 4u);  // the body and its three axes
+}
+
+TEST(ScreenBounds, APointBehindTheEyeMakesItsPartTheWholeFrame) {
+  render::FrameDesc f = tile_frame();
+  f.camera.distance = 3.0;
+  f.trails.push_back({glm::vec4(1, 0, 0, 1), {{0, 0, 0}, glm::dvec3(5.0 * 0.5, 5.0 * -0.866, 1.8)}, 4.0f});
+  const auto parts = render::screen_parts(f, offscreen().renderer().airplane());
+  EXPECT_EQ(parts.back().rect, (render::PixelRect{0, 0, f.width, f.height}));
+}
