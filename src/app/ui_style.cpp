@@ -47,8 +47,12 @@ void apply_style(float scale) {
   ImGuiStyle style;  // fresh, so repeated scale changes do not compound
   ImGui::StyleColorsLight(&style);
   style.WindowRounding = 6.0f;
-  style.FrameRounding = 4.0f;
-  style.GrabRounding = 4.0f;
+  // Square widgets (frames, buttons, slider grabs, the scrollbar): a rounded one is a fan of thin
+  // triangles with an anti-aliased fringe, and on llvmpipe each thin triangle costs per 4×4 block
+  // it touches — rounding was ~18 % of the interpolation race's UI (lecture_bench, slide 18).
+  style.FrameRounding = 0.0f;
+  style.GrabRounding = 0.0f;
+  style.ScrollbarRounding = 0.0f;
   style.WindowBorderSize = 0.0f;
   style.FramePadding = ImVec2(7.0f, 4.0f);
   style.ItemSpacing = ImVec2(8.0f, 6.0f);
