@@ -49,7 +49,7 @@ void apply_style(float scale) {
   style.WindowRounding = 6.0f;
   // Square widgets (frames, buttons, slider grabs, the scrollbar): a rounded one is a fan of thin
   // triangles with an anti-aliased fringe, and on llvmpipe each thin triangle costs per 4×4 block
-  // it touches — rounding was ~18 % of the interpolation race's UI (lecture_bench, slide 18).
+  // it touches — slide 18's UI went from 3975 to 3335 triangles (2002 → 1469 under 20 px²).
   style.FrameRounding = 0.0f;
   style.GrabRounding = 0.0f;
   style.ScrollbarRounding = 0.0f;

@@ -7,18 +7,28 @@ namespace {
 
 // Same size and sample count on both sides: a multisampled copy, sample for sample (GL 3.3 allows
 // a blit between multisampled framebuffers only as such).
-void copy_color(GLuint from, GLuint to, int width, int height) {
+void copy_color(GLuint from, GLuint to, const PixelRect& r) {
   glDisable(GL_SCISSOR_TEST);  // a blit obeys the scissor
   glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
-  glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBlitFramebuffer(r.x0, r.y0, r.x1, r.y1, r.x0, r.y0, r.x1, r.y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
+
+void copy_color(GLuint from, GLuint to, int width, int height) { copy_color(from, to, PixelRect{0, 0, width, height}); }
 
 }  // namespace
 
 bool BackdropCache::restore(const CanvasBackdrop& backdrop, GLuint draw_framebuffer) const {
   if (!valid_ || !(backdrop == kept_)) return false;
   copy_color(fbo_.id(), draw_framebuffer, backdrop.width, backdrop.height);
+  glBindFramebuffer(GL_FRAMEBUFFER, draw_framebuffer);
+  return true;
+}
+
+bool BackdropCache::restore(const CanvasBackdrop& backdrop, GLuint draw_framebuffer,
+                            const std::vector<PixelRect>& rects) const {
+  if (!valid_ || !(backdrop == kept_)) return false;
+  for (const PixelRect& r : rects) copy_color(fbo_.id(), draw_framebuffer, r);
   glBindFramebuffer(GL_FRAMEBUFFER, draw_framebuffer);
   return true;
 }

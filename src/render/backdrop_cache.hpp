@@ -21,6 +21,7 @@
 
 #include "render/frame.hpp"
 #include "render/gl_types.hpp"
+#include "render/screen_bounds.hpp"
 
 namespace render {
 
@@ -48,6 +49,8 @@ class BackdropCache {
   // Copies the kept backdrop into the colour of `draw_framebuffer` if it is `backdrop`'s; false
   // if it is not kept (then draw it, and offer() it).
   bool restore(const CanvasBackdrop& backdrop, GLuint draw_framebuffer) const;
+  // The same, only the pixels inside `rects` (a canvas drawn only there: renderer.cpp).
+  bool restore(const CanvasBackdrop& backdrop, GLuint draw_framebuffer, const std::vector<PixelRect>& rects) const;
   // After drawing `backdrop` into `draw_framebuffer` (its depth cleared or not): keeps its colour
   // if the previous offer was the same backdrop.
   void offer(const CanvasBackdrop& backdrop, GLuint draw_framebuffer);

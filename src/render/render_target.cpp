@@ -23,12 +23,12 @@ int RenderTarget::max_samples() {
   return n;
 }
 
-void RenderTarget::ensure(int width, int height, int samples) {
+bool RenderTarget::ensure(int width, int height, int samples) {
   if (width <= 0 || height <= 0)
     throw std::invalid_argument("renderer: frame size must be positive, got " + std::to_string(width) + "x" +
                                 std::to_string(height));
   samples = samples <= 1 ? 0 : std::min(samples, max_samples());
-  if (width == width_ && height == height_ && samples == samples_) return;
+  if (width == width_ && height == height_ && samples == samples_) return false;
   // Fresh objects: storage of a renderbuffer attached to a framebuffer is best not respecified.
   draw_fbo_ = Framebuffer();
   resolved_fbo_ = Framebuffer();
@@ -55,6 +55,7 @@ void RenderTarget::ensure(int width, int height, int samples) {
   width_ = width;
   height_ = height;
   samples_ = samples;
+  return true;
 }
 
 void RenderTarget::bind_for_drawing() const {
@@ -62,9 +63,8 @@ void RenderTarget::bind_for_drawing() const {
   glViewport(0, 0, width_, height_);
 }
 
-void RenderTarget::resolve() const { resolve(0, 0, width_, height_); }
-
 void RenderTarget::resolve(int x0, int y0, int x1, int y1) const {
+  glDisable(GL_SCISSOR_TEST);  // a blit obeys the scissor
   glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_.id());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved_fbo_.id());
   glBlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);

@@ -10,10 +10,10 @@ class RenderTarget {
  public:
   // (Re)creates the buffers if the size or sample count changed. `samples` is clamped to
   // GL_MAX_SAMPLES; 0 or 1 draws single-sampled.
-  void ensure(int width, int height, int samples);
+  // Returns whether it did (the buffers' contents are then undefined).
+  bool ensure(int width, int height, int samples);
   void bind_for_drawing() const;
-  void resolve() const;  // multisampled → single-sampled
-  void resolve(int x0, int y0, int x1, int y1) const;  // only the pixels [x0, x1) × [y0, y1)
+  void resolve(int x0, int y0, int x1, int y1) const;  // multisampled → single-sampled, [x0, x1) × [y0, y1)
   GLuint draw_framebuffer() const { return draw_fbo_.id(); }
   GLuint resolved_framebuffer() const { return resolved_fbo_.id(); }
   int width() const { return width_; }

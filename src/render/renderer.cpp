@@ -72,9 +72,12 @@ struct Renderer::Impl {
   bool direct_resolve_failed = false;  // resolve_into: the driver refused the multisample blit
   ResolveRegions regions;              // what of the canvas the resolved copy lacks
   long long resolved_pixels = 0;
+  bool drawn_partly = false;  // the last canvas was drawn only where the resolved copy lacks it
+  bool drawn_since_resolve = false;
 
   // Resolves into the target's single-sampled copy what it lacks of the canvas.
   void resolve_stale() {
+    drawn_since_resolve = false;
     resolved_pixels = 0;
     for (const PixelRect& rect : regions.stale()) {
       target.resolve(rect.x0, rect.y0, rect.x1, rect.y1);
@@ -136,7 +139,7 @@ struct Renderer::Impl {
     glDepthMask(GL_FALSE);
     lines.clear();
     overlay::add_grid(lines, kGroundZ, 3.0f, 0.5f, 2, contrast_gray(f.background, 0.45f));
-    lines.draw(line_program, 1.6f * std::max(f.ui_scale, 0.1f));
+    lines.draw(line_program, 1.6f * drawn_scale(f.ui_scale));
     glDepthMask(GL_TRUE);
   }
 
@@ -200,24 +203,50 @@ CanvasBackdrop backdrop_of(int width, int height, int samples, glm::vec4 backgro
   return b;
 }
 
+// The canvas's parts, in canvas pixels (screen_bounds.hpp).
+CanvasState canvas_state(const CanvasBackdrop& backdrop, const std::vector<CanvasTile>& tiles, const Mesh& airplane) {
+  CanvasState state{backdrop, {}};
+  for (const CanvasTile& t : tiles) {
+    const Mesh& mesh = t.frame->mesh ? *t.frame->mesh : airplane;
+    std::vector<ScreenPart>& parts = state.parts.emplace_back(screen_parts(*t.frame, mesh));
+    for (ScreenPart& p : parts) p.rect = p.rect.moved(t.x, t.y);
+  }
+  return state;
+}
+
 }  // namespace
 
 void Renderer::draw_canvas(int width, int height, int samples, glm::vec4 background, const std::vector<CanvasTile>& tiles) {
   Impl& r = *impl_;
-  r.target.ensure(width, height, samples);
+  if (r.target.ensure(width, height, samples)) r.regions.lost();  // (new buffers: the copy is gone)
   r.target.bind_for_drawing();
   glDisable(GL_SCISSOR_TEST);
+  r.drawn_since_resolve = true;
   const CanvasBackdrop backdrop = backdrop_of(width, height, r.target.samples(), background, tiles, r.airplane);
+  CanvasState state = canvas_state(backdrop, tiles, r.airplane);
+  // Drawn only where it will be resolved, if the resolved copy holds the rest (resolve_regions.hpp):
+  // while the race plays, the kept backdrop's copy back is then a quarter of the canvas's samples.
+  const std::optional<std::vector<PixelRect>> only = r.regions.drawing_rects(state);
+  r.drawn_partly = only.has_value();
+  std::vector<PixelRect> clips;  // each tile's scissor: the tile, or its part of `only` (maybe none)
+  for (const CanvasTile& t : tiles) {
+    const PixelRect tile{t.x, t.y, t.x + t.frame->width, t.y + t.frame->height};
+    PixelRect clip = only ? PixelRect{} : tile;
+    if (only)
+      for (const PixelRect& o : *only) clip = unite(clip, intersect(o, tile));
+    clips.push_back(clip);
+  }
   // 1. The backdrop (backgrounds, grids, ghosts) — kept from an earlier frame if it did not change.
-  r.backdrop_reused = r.backdrop_cache.restore(backdrop, r.target.draw_framebuffer());
+  r.backdrop_reused = only ? r.backdrop_cache.restore(backdrop, r.target.draw_framebuffer(), *only)
+                           : r.backdrop_cache.restore(backdrop, r.target.draw_framebuffer());
   if (r.backdrop_reused) {
     clear_depth();
-  } else {
+  } else {  // whole, whatever is drawn of the rest: the backdrop cache keeps only whole ones
     // The whole canvas at once: on llvmpipe a full clear is cheap, a scissored one is a quad drawn
     // over every sample (per tile, it cost the demo milliseconds a frame).
     clear_to(background);
     for (const CanvasTile& t : tiles) {
-      enter_tile(*t.frame, t.x, t.y);
+      enter_tile(*t.frame, t.x, t.y, {t.x, t.y, t.x + t.frame->width, t.y + t.frame->height});
       // Tiles do not overlap, so the canvas's clear is this tile's too — unless its background differs.
       if (t.frame->background != background) clear_to(t.frame->background);
       draw_backdrop(*t.frame);
@@ -228,30 +257,25 @@ void Renderer::draw_canvas(int width, int height, int samples, glm::vec4 backgro
   // 2. Everything else over it: in the nearer half of the depth range, so in front of every ghost
   // (which keep the farther half) without clearing their depth — a clear is paid per sample.
   glDepthRange(0.0, 0.5);
-  for (const CanvasTile& t : tiles) {
-    enter_tile(*t.frame, t.x, t.y);
-    draw_foreground(*t.frame);
+  for (std::size_t i = 0; i < tiles.size(); ++i) {
+    if (clips[i].empty()) continue;
+    enter_tile(*tiles[i].frame, tiles[i].x, tiles[i].y, clips[i]);
+    draw_foreground(*tiles[i].frame);
   }
   glDepthRange(0.0, 1.0);
   glDisable(GL_SCISSOR_TEST);
   glBindVertexArray(0);
   glUseProgram(0);
   r.target.bind_for_drawing();  // leave the canvas's framebuffer bound (whole)
-  // 3. Where it can differ from the canvas before (resolve_regions.hpp).
-  CanvasState state{backdrop, {}};
-  for (const CanvasTile& t : tiles) {
-    const Mesh& mesh = t.frame->mesh ? *t.frame->mesh : r.airplane;
-    std::vector<ScreenPart>& parts = state.parts.emplace_back(screen_parts(*t.frame, mesh));
-    for (ScreenPart& p : parts) p.rect = p.rect.moved(t.x, t.y);
-  }
   r.regions.drawn(std::move(state));
 }
 
-void Renderer::enter_tile(const FrameDesc& f, int x, int y) {
+void Renderer::enter_tile(const FrameDesc& f, int x, int y, const PixelRect& clip) {
   impl_->view = make_view(f);
-  // The scissor keeps everything drawn, even the labels drawn without depth test, inside the tile.
+  // The scissor keeps everything drawn, even the labels drawn without depth test, inside the tile
+  // (or the part of it drawn).
   glEnable(GL_SCISSOR_TEST);
-  glScissor(x, y, f.width, f.height);
+  glScissor(clip.x0, clip.y0, clip.x1 - clip.x0, clip.y1 - clip.y0);
   glViewport(x, y, f.width, f.height);
 }
 
@@ -291,7 +315,7 @@ void Renderer::draw_foreground(const FrameDesc& f) {
   Impl& r = *impl_;
   const View& v = r.view;
   const Mesh& mesh = f.mesh ? *f.mesh : r.airplane;
-  const float s = std::max(f.ui_scale, 0.1f);
+  const float s = drawn_scale(f.ui_scale);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glDisable(GL_CULL_FACE);
@@ -378,7 +402,8 @@ void Renderer::resolve_into(GLuint framebuffer, int x, int y) const {
   // cheapest then. Otherwise only what changed is resolved into the copy, which is copied whole —
   // a single-sampled copy costs a fraction of a resolve (llvmpipe: ~0.3–0.7 ms against ~3).
   const long long canvas = static_cast<long long>(t.width()) * t.height();
-  if (!r.direct_resolve_failed && 2 * r.regions.changed_area() > canvas) {
+  // (Resolved again without a new drawing — a still frame after a drag —: refills the copy once.)
+  if (!r.direct_resolve_failed && !r.drawn_partly && r.drawn_since_resolve && 2 * r.regions.changed_area() > canvas) {
     while (glGetError() != GL_NO_ERROR) {
     }
     glBindFramebuffer(GL_READ_FRAMEBUFFER, t.draw_framebuffer());
@@ -391,6 +416,7 @@ void Renderer::resolve_into(GLuint framebuffer, int x, int y) const {
     // now on the frame is resolved into the renderer's own buffer first and copied from there.
     if (glGetError() == GL_NO_ERROR) {
       r.regions.lost();
+      r.drawn_since_resolve = false;
       r.resolved_pixels = canvas;
       return;
     }

@@ -27,6 +27,7 @@
 #include "render/frame.hpp"
 #include "render/gl_types.hpp"
 #include "render/mesh.hpp"
+#include "render/screen_bounds.hpp"
 #include "render/shader.hpp"
 
 namespace render {
@@ -78,7 +79,9 @@ class Renderer {
 
   int samples() const;      // the multisampling actually used (after clamping), 0 = none
   int max_samples() const;  // GL_MAX_SAMPLES of this context
-  GLuint framebuffer() const;  // the canvas's multisampled framebuffer (valid after draw_canvas)
+  // The canvas's multisampled framebuffer after draw_canvas — holding the canvas only where it was
+  // drawn: where it changed, once the resolved copy holds the rest (resolve_regions.hpp).
+  GLuint framebuffer() const;
 
   const Mesh& airplane() const;  // the built-in mesh (FrameDesc::mesh == nullptr)
   // Whether the last draw_canvas copied its backdrop back instead of drawing it (tests, benchmarks).
@@ -87,7 +90,7 @@ class Renderer {
   long long resolved_pixels() const;
 
  private:
-  void enter_tile(const FrameDesc& frame, int x, int y);  // the tile's viewport, scissor and view
+  void enter_tile(const FrameDesc& frame, int x, int y, const PixelRect& clip);  // viewport, scissor, view
   void draw_backdrop(const FrameDesc& frame);              // its grid (seen from above) and ghosts
   void draw_foreground(const FrameDesc& frame);            // the rest
 

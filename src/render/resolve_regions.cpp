@@ -80,6 +80,14 @@ std::vector<PixelRect> changed_between(const CanvasState& a, const CanvasState& 
   return rects;
 }
 
+std::optional<std::vector<PixelRect>> ResolveRegions::drawing_rects(const CanvasState& next) const {
+  if (!copy_valid_ || !same_still(copy_, next)) return std::nullopt;
+  long long changed = 0;
+  for (const PixelRect& r : changed_between(now_, next)) changed += r.area();
+  if (2 * changed > static_cast<long long>(next.backdrop.width) * next.backdrop.height) return std::nullopt;
+  return changed_between(copy_, next);
+}
+
 void ResolveRegions::drawn(CanvasState now) {
   before_ = std::move(now_);
   now_ = std::move(now);

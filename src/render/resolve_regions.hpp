@@ -11,6 +11,7 @@
 // bypassed, is the whole canvas.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "render/backdrop_cache.hpp"
@@ -23,8 +24,16 @@ struct CanvasState {
   std::vector<std::vector<ScreenPart>> parts;  // per backdrop tile, in canvas pixels
 };
 
+// Use, per canvas: drawing_rects(next) (where to draw it) → drawn(next) → stale() (what to
+// resolve into the copy) → copied() once resolved; or lost() whenever the copy's contents go
+// (its storage recreated) or a resolve went elsewhere instead.
 class ResolveRegions {
  public:
+  // Before drawing `next`: the rectangles that will be resolved into the copy for it — the only
+  // ones worth drawing — or none (draw it whole) when the copy cannot be kept up so: it holds
+  // nothing, another still state, or most of the canvas changed since the one drawn before (then
+  // resolve_into resolves straight into its target).
+  std::optional<std::vector<PixelRect>> drawing_rects(const CanvasState& next) const;
   void drawn(CanvasState now);  // a canvas was drawn
   // The rectangles of the current canvas to resolve into the copy (none if nothing was drawn since).
   std::vector<PixelRect> stale() const;

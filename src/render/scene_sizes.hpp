@@ -2,6 +2,8 @@
 // and the screen bounds that must contain it (screen_bounds.cpp) both read them.
 #pragma once
 
+#include <algorithm>
+
 #include <glm/glm.hpp>
 
 namespace render::sizes {
@@ -28,5 +30,8 @@ constexpr glm::vec2 kWorldLabelOffsetPx{14.0f, 6.0f};
 constexpr float kBodyLabelPx = 11.0f;
 constexpr glm::vec2 kBodyLabelOffsetPx{11.0f, 5.0f};
 constexpr float kLabelStrokePx = 2.4f;
+
+// The UI scale the line widths and letters are drawn at (FrameDesc::ui_scale, kept positive).
+inline float drawn_scale(float ui_scale) { return std::max(ui_scale, 0.1f); }
 
 }  // namespace render::sizes

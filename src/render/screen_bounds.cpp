@@ -13,13 +13,15 @@ namespace {
 
 using namespace sizes;
 
-constexpr float kMarginPx = 2.0f;  // multisample positions, the rasterizer's rounding
+constexpr float kMarginPx = 2.0f;  // the rasterizer's rounding, and float error in the projection
 constexpr float kNearW = 1e-3f;    // line.geom.glsl's: closer to the eye plane, lines are clipped
+constexpr float kSqrt2 = 1.41421356f;
 
-// Accumulates projected points into a box of pixels; any point behind the eye makes it the frame.
+// Accumulates projected points into a box of pixels; any point behind the eye (or not finite)
+// makes it the frame.
 class ScreenBox {
  public:
-  explicit ScreenBox(const FrameDesc& f) : view_(make_view(f)), width_(f.width), height_(f.height) {}
+  ScreenBox(const View& view, const FrameDesc& f) : view_(view), width_(f.width), height_(f.height) {}
 
   void whole() { whole_ = true; }
 
@@ -31,6 +33,10 @@ class ScreenBox {
       return;
     }
     const glm::vec2 px = (glm::vec2(clip) / clip.w * 0.5f + 0.5f) * view_.viewport;
+    if (!std::isfinite(px.x) || !std::isfinite(px.y)) {
+      whole_ = true;
+      return;
+    }
     lo_ = glm::min(lo_, px + lo_px);
     hi_ = glm::max(hi_, px + hi_px);
   }
@@ -60,8 +66,11 @@ class ScreenBox {
 
   // An axis letter (overlays.hpp's add_label): strokes in a box letter × 0.72 letter wide, its
   // centre at `offset` pixels from the anchor, the "y" descending to 0.95 of the letter below it.
+  // A stroke's quad (line.geom.glsl) reaches half its width beyond the end and to each side: its
+  // corners are √2 × that from the end, in x or y.
   void label(glm::vec3 anchor, float letter_px, glm::vec2 offset_px, float stroke_px) {
-    const glm::vec2 grow(0.36f * letter_px + 0.5f * stroke_px, 0.5f * stroke_px);
+    const float cap = 0.5f * kSqrt2 * stroke_px;
+    const glm::vec2 grow(0.36f * letter_px + cap, cap);
     point(anchor, offset_px - glm::vec2(grow.x, 0.95f * letter_px + grow.y),
           offset_px + glm::vec2(grow.x, 0.5f * letter_px + grow.y));
   }
@@ -70,17 +79,17 @@ class ScreenBox {
     const PixelRect frame{0, 0, width_, height_};
     if (whole_) return frame;
     if (lo_.x > hi_.x || lo_.y > hi_.y) return {};
-    const PixelRect r{static_cast<int>(std::floor(std::max(lo_.x - kMarginPx, -1.0f))),
-                      static_cast<int>(std::floor(std::max(lo_.y - kMarginPx, -1.0f))),
-                      static_cast<int>(std::ceil(std::min(hi_.x + kMarginPx, width_ + 1.0f))) + 1,
-                      static_cast<int>(std::ceil(std::min(hi_.y + kMarginPx, height_ + 1.0f))) + 1};
+    // (clamped to just outside the frame before the conversion: far points overflow an int)
+    const auto edge = [](float v, int size) { return std::clamp(v, -1.0f, static_cast<float>(size) + 1.0f); };
+    const PixelRect r{static_cast<int>(std::floor(edge(lo_.x - kMarginPx, width_))),
+                      static_cast<int>(std::floor(edge(lo_.y - kMarginPx, height_))),
+                      static_cast<int>(std::ceil(edge(hi_.x + kMarginPx, width_))) + 1,
+                      static_cast<int>(std::ceil(edge(hi_.y + kMarginPx, height_))) + 1};
     return intersect(r, frame);
   }
 
-  const View& view() const { return view_; }
-
  private:
-  View view_;
+  const View& view_;
   int width_, height_;
   bool whole_ = false;
   glm::vec2 lo_{std::numeric_limits<float>::max()}, hi_{std::numeric_limits<float>::lowest()};
@@ -118,9 +127,9 @@ class What {
   std::size_t n_ = 0;
 };
 
-void add_body_parts(std::vector<ScreenPart>& parts, const FrameDesc& f, const Mesh& mesh) {
-  const float s = std::max(f.ui_scale, 0.1f);
-  ScreenBox body(f);
+void add_body_parts(std::vector<ScreenPart>& parts, const View& view, const FrameDesc& f, const Mesh& mesh) {
+  const float s = drawn_scale(f.ui_scale);
+  ScreenBox body(view, f);
   body.box(f.body, mesh.box_min(), mesh.box_max());
   ScreenPart& b = parts.emplace_back(ScreenPart{slot(kBody), {}, body.rect()});
   What(b) << f.body << static_cast<double>(mesh.serial());
@@ -128,7 +137,7 @@ void add_body_parts(std::vector<ScreenPart>& parts, const FrameDesc& f, const Me
   for (int a = 0; a < 3; ++a) {  // an arrow along column a, its letter beside the tip
     const glm::vec3 column(f.body[a]);
     const float length = glm::length(column);
-    ScreenBox axis(f);
+    ScreenBox axis(view, f);
     axis.arrow(column, kBodyAxisScale * length, kBodyAxisRadius);
     if (length >= 1e-6f)
       axis.label(column * kBodyAxisScale, kBodyLabelPx * s, kBodyLabelOffsetPx * s, kLabelStrokePx * s);
@@ -137,15 +146,17 @@ void add_body_parts(std::vector<ScreenPart>& parts, const FrameDesc& f, const Me
   }
 }
 
-void add_trail_parts(std::vector<ScreenPart>& parts, const FrameDesc& f) {
-  const float s = std::max(f.ui_scale, 0.1f);
+void add_trail_parts(std::vector<ScreenPart>& parts, const View& view, const FrameDesc& f) {
+  const float s = drawn_scale(f.ui_scale);
   for (std::size_t t = 0; t < f.trails.size(); ++t) {
     const Trail& trail = f.trails[t];
-    const float half_width = 0.5f * trail.width_px * s;  // quads, extended at both ends by as much
+    // Quads (line.geom.glsl) extended half the width beyond each end and to each side: corners up
+    // to √2 × half the width from the end, in x or y.
+    const float cap = 0.5f * kSqrt2 * trail.width_px * s;
     for (std::size_t k = 0; k + 1 < trail.points.size(); ++k) {
-      ScreenBox seg(f);
-      seg.point(glm::vec3(trail.points[k]), half_width);
-      seg.point(glm::vec3(trail.points[k + 1]), half_width);
+      ScreenBox seg(view, f);
+      seg.point(glm::vec3(trail.points[k]), cap);
+      seg.point(glm::vec3(trail.points[k + 1]), cap);
       ScreenPart& p = parts.emplace_back(ScreenPart{slot(kTrailSegment, t, k), {}, seg.rect()});
       What(p) << trail.points[k] << trail.points[k + 1] << trail.color << static_cast<double>(trail.width_px);
     }
@@ -168,18 +179,19 @@ PixelRect intersect(const PixelRect& a, const PixelRect& b) {
 // What draw_backdrop and draw_foreground (renderer.cpp) draw, part by part. (The grid depends on
 // the still state only: not a part.)
 std::vector<ScreenPart> screen_parts(const FrameDesc& f, const Mesh& mesh) {
+  const View view = make_view(f);
   std::vector<ScreenPart> parts;
   for (std::size_t g = 0; g < f.ghosts.size(); ++g) {
     const Ghost& ghost = f.ghosts[g];
-    ScreenBox b(f);
+    ScreenBox b(view, f);
     b.box(ghost.body, mesh.box_min(), mesh.box_max());
     ScreenPart& p = parts.emplace_back(ScreenPart{slot(kGhost, g), {}, b.rect()});
     What(p) << ghost.body << ghost.color << static_cast<double>(ghost.alpha) << static_cast<double>(mesh.serial());
   }
-  add_body_parts(parts, f, mesh);
+  add_body_parts(parts, view, f, mesh);
   if (f.world_axes) {  // on the unit axes, letters beside the tips: nothing but the still state
-    const float s = std::max(f.ui_scale, 0.1f);
-    ScreenBox b(f);
+    const float s = drawn_scale(f.ui_scale);
+    ScreenBox b(view, f);
     for (int a = 0; a < 3; ++a) {
       glm::vec3 e(0.0f);
       e[a] = 1.0f;
@@ -189,7 +201,8 @@ std::vector<ScreenPart> screen_parts(const FrameDesc& f, const Mesh& mesh) {
     parts.push_back(ScreenPart{slot(kWorldAxes), {}, b.rect()});
   }
   if (f.gimbal) {  // rings about the origin, a knob on each
-    ScreenBox b(f);
+    ScreenBox b(view, f);
+    static_assert(kRingRadius[0] >= kRingRadius[1] && kRingRadius[0] >= kRingRadius[2], "the outer ring first");
     b.cube(glm::vec3(0.0f), static_cast<float>(kRingRadius[0]) * (1.0f + kRingTube) + kKnobRadius);
     ScreenPart& p = parts.emplace_back(ScreenPart{slot(kGimbal), {}, b.rect()});
     const GimbalRings& g = *f.gimbal;
@@ -197,7 +210,7 @@ std::vector<ScreenPart> screen_parts(const FrameDesc& f, const Mesh& mesh) {
             << (g.intrinsic ? 1.0 : 0.0) << g.angles_rad[0] << g.angles_rad[1] << g.angles_rad[2]
             << (g.locked ? 1.0 : 0.0);
   }
-  add_trail_parts(parts, f);
+  add_trail_parts(parts, view, f);
   return parts;  // (appended in slot order)
 }
 

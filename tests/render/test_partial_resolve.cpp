@@ -1,6 +1,6 @@
-// The renderer resolves only what changed (resolve_regions.hpp): frame after frame of a canvas
-// whose parts move in every way the lecture's views move them, what it shows is exactly a full
-// resolve of the same samples — while it resolves much less than the canvas.
+// The renderer draws and resolves only what changed (resolve_regions.hpp): frame after frame of a
+// canvas whose parts move in every way the lecture's views move them, what it shows is exactly
+// what a renderer drawing it afresh shows — while it resolves much less than the canvas.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -43,13 +43,26 @@ struct Target {
   }
 };
 
-// The canvas's samples resolved whole, by the test itself.
-std::vector<std::uint8_t> full_resolve(const render::Renderer& r, const Target& reference) {
-  glDisable(GL_SCISSOR_TEST);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, r.framebuffer());
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, reference.fbo.id());
-  glBlitFramebuffer(0, 0, kW, kH, 0, 0, kW, kH, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  return reference.read(0, 0, kW, kH);
+// Rows bottom-up (glReadPixels) → top-down (read_rgba).
+std::vector<std::uint8_t> flipped(const std::vector<std::uint8_t>& px, int w, int h) {
+  std::vector<std::uint8_t> out(px.size());
+  const std::size_t row = static_cast<std::size_t>(w) * 4;
+  for (int y = 0; y < h; ++y)
+    std::copy_n(px.begin() + static_cast<std::ptrdiff_t>(y * row), row,
+                out.begin() + static_cast<std::ptrdiff_t>((h - 1 - y) * row));
+  return out;
+}
+
+std::vector<render::CanvasTile> canvas_of(const std::vector<render::FrameDesc>& f) {
+  return {{&f[0], 0, kTileH}, {&f[1], kTileW, kTileH}, {&f[2], 0, 0}, {&f[3], kTileW, 0}};
+}
+
+// The same canvas drawn and resolved whole: by a renderer of its own, for which it is the first.
+std::vector<std::uint8_t> drawn_afresh(const std::vector<render::FrameDesc>& f) {
+  render::Renderer fresh;
+  fresh.draw_canvas(kW, kH, 4, f[0].background, canvas_of(f));
+  fresh.end_frame();
+  return fresh.read_rgba().rgba;
 }
 
 render::FrameDesc tile() {
@@ -65,7 +78,8 @@ render::FrameDesc tile() {
 glm::dvec3 on_circle(double a) { return {1.2 * std::cos(a), 1.2 * std::sin(a), 0.3}; }
 
 // Frame k of four tiles: a turning body leaving a growing trail; a still body before a moving
-// ghost; a trail kept as its last ten points; a still tile whose camera turns at frame 5.
+// ghost; a trail kept as its last ten points and one shifting by two; a still tile whose axes go
+// and come back, whose rings appear every fourth frame, and whose camera turns at frame 5.
 std::vector<render::FrameDesc> frames_at(int k) {
   std::vector<render::FrameDesc> f(4, tile());
   f[0].body = render::overlay::axis_rotation(2, 0.06 * k);
@@ -76,7 +90,11 @@ std::vector<render::FrameDesc> frames_at(int k) {
   f[2].trails.push_back({glm::vec4(0.2f, 0.4f, 0.9f, 1.0f), {}, 5.0f});
   for (int i = k; i < k + 10; ++i) f[2].trails.back().points.push_back(on_circle(0.2 * i));
   f[3].world_axes = true;
+  f[3].body_axes = k % 3 != 2;              // parts that go and come back
+  if (k % 4 == 3) f[3].gimbal = render::GimbalRings{{2, 1, 0}, true, {0.2 * k, 0.4, 0.1}, k == 7};
   if (k >= 5) f[3].camera.yaw_deg = -20.0;
+  f[2].trails.push_back({glm::vec4(0.1f, 0.6f, 0.3f, 1.0f), {}, 3.0f});  // a second trail, shifting by 2
+  for (int i = 2 * k; i < 2 * k + 6; ++i) f[2].trails.back().points.push_back(0.8 * on_circle(-0.25 * i));
   return f;
 }
 
@@ -84,13 +102,12 @@ std::vector<render::FrameDesc> frames_at(int k) {
 
 TEST(PartialResolve, ShowsWhatAFullResolveShowsAndResolvesLess) {
   render::Renderer& r = offscreen().renderer();
-  const Target window(kW + 10, kH + 10), reference(kW, kH);
+  const Target window(kW + 10, kH + 10);
   for (int k = 0; k < 10; ++k) {
     const std::vector<render::FrameDesc> f = frames_at(k);
-    r.draw_canvas(kW, kH, 4, f[0].background,
-                  {{&f[0], 0, kTileH}, {&f[1], kTileW, kTileH}, {&f[2], 0, 0}, {&f[3], kTileW, 0}});
+    r.draw_canvas(kW, kH, 4, f[0].background, canvas_of(f));
     r.resolve_into(window.fbo.id(), 4, 6);
-    EXPECT_EQ(window.read(4, 6, kW, kH), full_resolve(r, reference)) << "frame " << k;
+    EXPECT_EQ(flipped(window.read(4, 6, kW, kH), kW, kH), drawn_afresh(f)) << "frame " << k;
     const long long resolved = r.resolved_pixels();
     if (k == 5 || k == 6) {  // a camera turned: all of it, straight into the window; then the copy refilled
       EXPECT_EQ(resolved, kW * kH) << "frame " << k;
@@ -106,22 +123,30 @@ TEST(PartialResolve, ShowsWhatAFullResolveShowsAndResolvesLess) {
   EXPECT_EQ(window.read(4, 6, kW, kH), last);
 }
 
+// Another canvas in between (its own size: new buffers) leaves nothing of the first one's copy to
+// rely on: drawn again, it is drawn and resolved whole.
+TEST(PartialResolve, ACanvasOfAnotherSizeInBetweenStartsAfresh) {
+  render::Renderer& r = offscreen().renderer();
+  const std::vector<render::FrameDesc> f = frames_at(1), g = frames_at(2);
+  r.draw_canvas(kW, kH, 4, f[0].background, canvas_of(f));
+  r.end_frame();
+  r.draw_canvas(kW, kH, 4, f[0].background, canvas_of(f));
+  r.end_frame();
+  render::FrameDesc other = tile();
+  r.draw_canvas(64, 48, 4, other.background, {{&other, 0, 0}});  // drawn, never resolved
+  r.draw_canvas(kW, kH, 4, g[0].background, canvas_of(g));
+  r.end_frame();
+  EXPECT_EQ(r.resolved_pixels(), kW * kH);
+  EXPECT_EQ(r.read_rgba().rgba, drawn_afresh(g));
+}
+
 TEST(PartialResolve, EndFrameKeepsReadRgbaExact) {
   render::Renderer& r = offscreen().renderer();
-  const Target reference(kW, kH);
   for (int k = 0; k < 6; ++k) {
     const std::vector<render::FrameDesc> f = frames_at(k);
-    r.draw_canvas(kW, kH, 4, f[0].background,
-                  {{&f[0], 0, kTileH}, {&f[1], kTileW, kTileH}, {&f[2], 0, 0}, {&f[3], kTileW, 0}});
+    r.draw_canvas(kW, kH, 4, f[0].background, canvas_of(f));
     r.end_frame();
-    const render::Image shown = r.read_rgba();
-    std::vector<std::uint8_t> expected = full_resolve(r, reference);  // bottom-up: flip
-    std::vector<std::uint8_t> flipped(expected.size());
-    const std::size_t row = kW * 4;
-    for (int y = 0; y < kH; ++y)
-      std::copy_n(expected.begin() + static_cast<std::ptrdiff_t>(y * row), row,
-                  flipped.begin() + static_cast<std::ptrdiff_t>((kH - 1 - y) * row));
-    EXPECT_EQ(shown.rgba, flipped) << "frame " << k;
+    EXPECT_EQ(r.read_rgba().rgba, drawn_afresh(f)) << "frame " << k;
     if (k >= 2 && k != 5) {  // (at 5 a camera turned)
       EXPECT_LT(r.resolved_pixels(), kW * kH / 2) << "frame " << k;
     }

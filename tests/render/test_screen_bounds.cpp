@@ -3,11 +3,14 @@
 // enough to be worth it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "render/overlays.hpp"
 #include "render/renderer.hpp"
+#include "render/resolve_regions.hpp"
 #include "render/screen_bounds.hpp"
 #include "test_util.hpp"
 
@@ -72,6 +75,9 @@ std::vector<Case> foreground_cases() {
   }
   f.trails.push_back({glm::vec4(0.2f, 0.3f, 0.9f, 1.0f), {{0, 0, 0}, {0.2, 1.9, 0.3}}, 8.0f});
   cases.push_back({"trails from below", f});
+  f.ui_scale = 4.0f;  // the widest lines and letters: their quads' corners reach √2 × half a width
+  f.trails.push_back({glm::vec4(0.1f, 0.6f, 0.3f, 1.0f), {{0.0, 0.0, 0.0}, {1.0, -1.0, 1.0}}, 5.0f});
+  cases.push_back({"trails and letters at UI scale 4", f});
   return cases;
 }
 
@@ -106,6 +112,61 @@ TEST(ScreenBounds, ARaceTilesBodyIsUnderHalfOfIt) {
   const long long tile = static_cast<long long>(f.width) * f.height;
   EXPECT_LT(render::bounds_of(parts).area(), tile / 2);
   EXPECT_EQ(parts.size(), 4u);  // the body and its three axes
+}
+
+// Part by part: two frames that differ in one part differ only inside changed_between's rectangle
+// (which unites the part's two places) — each part's own rectangle holds its own pixels.
+TEST(ScreenBounds, AFrameDiffersOnlyWhereAPartChanged) {
+  render::FrameDesc base = tile_frame();
+  base.gimbal = render::GimbalRings{{2, 1, 0}, true, {0.3, 0.5, -0.4}, false};
+  base.trails.push_back({glm::vec4(0.8f, 0.2f, 0.5f, 1.0f), {{1.2, 0.0, 0.3}, {0.9, 0.8, 0.3}, {0.0, 1.2, 0.3}}, 5.0f});
+  base.ghosts.push_back({render::overlay::axis_rotation(2, 1.5), {0.5f, 0.5f, 0.55f}, 0.35f});
+  base.ui_scale = 2.0f;
+  std::vector<Case> changed;
+  render::FrameDesc f = base;
+  f.body = render::overlay::axis_rotation(0, 0.3);
+  changed.push_back({"body (and its axes)", f});
+  f = base;
+  f.gimbal->angles_rad[1] = 1.2;
+  changed.push_back({"gimbal angle", f});
+  f = base;
+  f.gimbal->locked = true;
+  changed.push_back({"gimbal locked", f});
+  f = base;
+  f.trails[0].points.push_back({-0.9, 0.8, 0.3});
+  changed.push_back({"trail grown", f});
+  f = base;
+  f.ghosts[0].body = render::overlay::axis_rotation(1, 0.8);
+  changed.push_back({"ghost", f});
+  f = base;
+  f.body_axes = false;
+  changed.push_back({"axes gone", f});
+  const render::Mesh& mesh = offscreen().renderer().airplane();
+  const render::Image before = offscreen().render(base);
+  render::CanvasState a;
+  a.backdrop.width = base.width;
+  a.backdrop.height = base.height;
+  a.backdrop.tiles.push_back(
+      {0, 0, base.width, base.height, base.background, base.camera, base.grid, base.ui_scale, {}, 0});
+  a.parts.push_back(render::screen_parts(base, mesh));
+  for (const Case& c : changed) {
+    const render::Image after = offscreen().render(c.frame);
+    render::CanvasState b = a;
+    b.parts[0] = render::screen_parts(c.frame, mesh);
+    const std::vector<render::PixelRect> rects = render::changed_between(a, b);
+    ASSERT_EQ(rects.size(), 1u) << c.name;
+    int outside = 0;
+    for (int row = 0; row < after.height; ++row)
+      for (int x = 0; x < after.width; ++x) {
+        const int y = after.height - 1 - row;
+        const std::size_t i = static_cast<std::size_t>((row * after.width + x) * 4);
+        const bool differs = !std::equal(&before.rgba[i], &before.rgba[i] + 4, &after.rgba[i]);
+        const render::PixelRect& r = rects[0];
+        if (differs && !(x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1)) ++outside;
+      }
+    EXPECT_EQ(outside, 0) << c.name;
+    EXPECT_LT(rects[0].area(), static_cast<long long>(base.width) * base.height) << c.name;
+  }
 }
 
 TEST(ScreenBounds, APointBehindTheEyeMakesItsPartTheWholeFrame) {

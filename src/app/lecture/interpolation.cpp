@@ -16,6 +16,7 @@
 #include "app/lecture/plot.hpp"
 #include "orient/euler_sequence.hpp"
 #include "orient/quaternion.hpp"
+#include "render/scene_sizes.hpp"
 
 namespace app::lecture {
 namespace {
@@ -44,7 +45,7 @@ double InterpolationView::pair_distance(render::FrameDesc f, const AppState& st)
   for (Method m : {Method::MatrixLerp, Method::Slerp}) {
     for (int i = 0; i <= 24; ++i) {
       const glm::dmat3 b(body_at(m, keys, i / 24.0));
-      for (int a = 0; a < 3; ++a) pts.push_back(b[a] * 1.45);  // the renderer's body-axis length
+      for (int a = 0; a < 3; ++a) pts.push_back(b[a] * double{render::sizes::kBodyAxisScale});
     }
     const std::vector<glm::dvec3> nose = nose_path(m, keys, 1.0, 49, kNose);
     pts.insert(pts.end(), nose.begin(), nose.end());

@@ -15,6 +15,7 @@
 #include "app/panel_widgets.hpp"
 #include "orient/quat_matrix.hpp"
 #include "orient/quaternion.hpp"
+#include "render/scene_sizes.hpp"
 
 namespace app::lecture {
 namespace {
@@ -145,7 +146,7 @@ double InterpolationView::chain_distance(render::FrameDesc f, const AppState& st
   for (SplineMethod m : kSplineMethods) {
     for (int i = 0; i <= 48; ++i) {
       const glm::dmat3 b(orient::matrix_from_quat(spline_at(m, chain, i / 48.0)));
-      for (int a = 0; a < 3; ++a) pts.push_back(b[a] * 1.45);  // the renderer's body-axis length
+      for (int a = 0; a < 3; ++a) pts.push_back(b[a] * double{render::sizes::kBodyAxisScale});
     }
     const std::vector<glm::dvec3> nose = spline_nose_path(m, chain, 1.0, 97, kNose);
     pts.insert(pts.end(), nose.begin(), nose.end());

@@ -25,7 +25,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kRadToDeg = 180.0 / kPi;
 constexpr glm::vec4 kV{0.15f, 0.55f, 0.20f, 1.0f}, kW{0.85f, 0.33f, 0.10f, 1.0f}, kR{0.55f, 0.20f, 0.70f, 1.0f};
 
-// The renderer's camera basis (render/renderer.cpp make_view): forward to the origin, right, up.
+// The renderer's camera basis (render/view.cpp make_view): forward to the origin, right, up.
 struct Basis {
   glm::dvec3 eye, forward, right, up;
   double tan_half, aspect;

@@ -14,7 +14,7 @@
 
 namespace app::lecture {
 
-// The renderer's projection of one frame (render/renderer.cpp make_view: orbit camera, lookAt the
+// The renderer's projection of one frame (render/view.cpp make_view: orbit camera, lookAt the
 // origin with +z up, perspective), for picking and dragging in it. Pixels: framebuffer, y down.
 struct ViewProjection {
   render::Camera camera;

@@ -4,6 +4,7 @@
 #include "app/app.hpp"
 #include "app/lecture/rotation_between.hpp"
 #include "app/lecture/view.hpp"
+#include "render/scene_sizes.hpp"
 
 namespace app::lecture {
 
@@ -57,25 +58,28 @@ std::vector<PxRect> axis_label_rects(const render::FrameDesc& f) {
   vp.camera = f.camera;
   vp.width = f.width;
   vp.height = f.height;
-  const double s = std::max(f.ui_scale, 0.1f);
+  using namespace render::sizes;
+  const double s = drawn_scale(f.ui_scale);
   std::vector<PxRect> out;
   // add_label: strokes in a box 0.72 size wide, size tall (the 'y' descends 0.45 size further),
   // centred offset px (y up) from the tip, drawn 2.4 px wide.
   const auto add = [&](const glm::dvec3& tip, double size, glm::dvec2 offset, bool descender) {
     const glm::dvec2 c = vp.project(tip) + glm::dvec2(offset.x, -offset.y) * s;
-    const double hw = 0.36 * size * s + 1.2 * s + 1.0, top = 0.5 * size * s + 1.2 * s + 1.0;
+    const double half_stroke = 0.5 * kLabelStrokePx * s;
+    const double hw = 0.36 * size * s + half_stroke + 1.0, top = 0.5 * size * s + half_stroke + 1.0;
     const double bottom = top + (descender ? 0.45 * size * s : 0.0);
     out.push_back({static_cast<float>(c.x - hw), static_cast<float>(c.y - top), static_cast<float>(c.x + hw),
                    static_cast<float>(c.y + bottom)});
   };
   if (f.body_axes)
     for (int a = 0; a < 3; ++a)
-      if (glm::length(f.body[a]) >= 1e-6) add(f.body[a] * 1.45, 11.0, {11.0, 5.0}, a == 1);  // 'y' descends
+      if (glm::length(f.body[a]) >= 1e-6)
+        add(f.body[a] * double{kBodyAxisScale}, kBodyLabelPx, glm::dvec2(kBodyLabelOffsetPx), a == 1);  // 'y' descends
   if (f.world_axes)
     for (int a = 0; a < 3; ++a) {
       glm::dvec3 e(0.0);
-      e[a] = 1.8;
-      add(e, 15.0, {14.0, 6.0}, false);
+      e[a] = kWorldAxisLength;
+      add(e, kWorldLabelPx, glm::dvec2(kWorldLabelOffsetPx), false);
     }
   return out;
 }
