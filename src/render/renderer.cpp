@@ -400,10 +400,12 @@ void Renderer::resolve_into(GLuint framebuffer, int x, int y) const {
   glDisable(GL_SCISSOR_TEST);  // a blit obeys the scissor
   // Most of the canvas moving (a drag, a changed view): resolved straight into `framebuffer`, the
   // cheapest then. Otherwise only what changed is resolved into the copy, which is copied whole —
-  // a single-sampled copy costs a fraction of a resolve (llvmpipe: ~0.3–0.7 ms against ~3).
+  // a single-sampled copy costs a fraction of a resolve (llvmpipe, slide 18: offscreen a memcpy;
+  // into an X window, of another format, a shader: ≈ 1.6 ms against ≈ 3.8 for the whole resolve).
+  // Resolved again without a new drawing (a still frame after a drag): refills the copy, once.
   const long long canvas = static_cast<long long>(t.width()) * t.height();
-  // (Resolved again without a new drawing — a still frame after a drag —: refills the copy once.)
-  if (!r.direct_resolve_failed && !r.drawn_partly && r.drawn_since_resolve && 2 * r.regions.changed_area() > canvas) {
+  const bool mostly_changed = r.drawn_since_resolve && 2 * r.regions.changed_area() > canvas;
+  if (!r.direct_resolve_failed && !r.drawn_partly && mostly_changed) {
     while (glGetError() != GL_NO_ERROR) {
     }
     glBindFramebuffer(GL_READ_FRAMEBUFFER, t.draw_framebuffer());
