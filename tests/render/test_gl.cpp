@@ -13,6 +13,7 @@
 #include "test_util.hpp"
 
 using render_test::offscreen;
+using render_test::read_rect;
 
 TEST(GlTypes, CreateOwnMoveAndDelete) {
   offscreen();
@@ -185,25 +186,6 @@ TEST(Readback, IntoAReusedImageEqualsAFreshOne) {
     EXPECT_TRUE(reused.rgba == fresh.rgba) << w << "x" << h;
   }
 }
-
-namespace {
-
-// The rectangle (x, y, w, h) of the bound read framebuffer, top row first.
-std::vector<std::uint8_t> read_rect(GLuint fbo, int x, int y, int w, int h) {
-  std::vector<std::uint8_t> px(static_cast<std::size_t>(w * h * 4));
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(x, y, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-  std::vector<std::uint8_t> flipped(px.size());
-  const std::size_t row = static_cast<std::size_t>(w) * 4;
-  for (int r = 0; r < h; ++r)
-    std::copy_n(px.begin() + static_cast<std::ptrdiff_t>(r * row), row,
-                flipped.begin() + static_cast<std::ptrdiff_t>((h - 1 - r) * row));
-  return flipped;
-}
-
-}  // namespace
 
 TEST(Canvas, TilesResolvedIntoAFramebufferEqualEachFrameRenderedAlone) {
   // The window's small multiples: tiles of different sizes side by side in one multisampled canvas,

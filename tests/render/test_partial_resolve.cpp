@@ -34,24 +34,9 @@ struct Target {
     glClear(GL_COLOR_BUFFER_BIT);
   }
   std::vector<std::uint8_t> read(int x, int y, int w, int h) const {
-    std::vector<std::uint8_t> px(static_cast<std::size_t>(w * h * 4));
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo.id());
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(x, y, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-    return px;
+    return render_test::read_rect(fbo.id(), x, y, w, h);
   }
 };
-
-// Rows bottom-up (glReadPixels) → top-down (read_rgba).
-std::vector<std::uint8_t> flipped(const std::vector<std::uint8_t>& px, int w, int h) {
-  std::vector<std::uint8_t> out(px.size());
-  const std::size_t row = static_cast<std::size_t>(w) * 4;
-  for (int y = 0; y < h; ++y)
-    std::copy_n(px.begin() + static_cast<std::ptrdiff_t>(y * row), row,
-                out.begin() + static_cast<std::ptrdiff_t>((h - 1 - y) * row));
-  return out;
-}
 
 std::vector<render::CanvasTile> canvas_of(const std::vector<render::FrameDesc>& f) {
   return {{&f[0], 0, kTileH}, {&f[1], kTileW, kTileH}, {&f[2], 0, 0}, {&f[3], kTileW, 0}};
@@ -107,7 +92,7 @@ TEST(PartialResolve, ShowsWhatAFullResolveShowsAndResolvesLess) {
     const std::vector<render::FrameDesc> f = frames_at(k);
     r.draw_canvas(kW, kH, 4, f[0].background, canvas_of(f));
     r.resolve_into(window.fbo.id(), 4, 6);
-    EXPECT_EQ(flipped(window.read(4, 6, kW, kH), kW, kH), drawn_afresh(f)) << "frame " << k;
+    EXPECT_EQ(window.read(4, 6, kW, kH), drawn_afresh(f)) << "frame " << k;
     const long long resolved = r.resolved_pixels();
     if (k == 5 || k == 6) {  // a camera turned: all of it, straight into the window; then the copy refilled
       EXPECT_EQ(resolved, kW * kH) << "frame " << k;

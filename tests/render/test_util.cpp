@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <glad/gl.h>
+
 namespace render_test {
 
 namespace {
@@ -69,6 +71,20 @@ float saturation(glm::vec3 c) {
 bool is_nose_orange(glm::vec3 c) {
   const float h = hue_deg(c);
   return h > 14.0f && h < 32.0f && saturation(c) > 0.6f && c.r > 0.4f;
+}
+
+std::vector<std::uint8_t> read_rect(unsigned fbo, int x, int y, int w, int h) {
+  std::vector<std::uint8_t> px(static_cast<std::size_t>(w * h * 4));
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(x, y, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  std::vector<std::uint8_t> flipped(px.size());
+  const std::size_t row = static_cast<std::size_t>(w) * 4;
+  for (int r = 0; r < h; ++r)
+    std::copy_n(px.begin() + static_cast<std::ptrdiff_t>(r * row), row,
+                flipped.begin() + static_cast<std::ptrdiff_t>((h - 1 - r) * row));
+  return flipped;
 }
 
 }  // namespace render_test

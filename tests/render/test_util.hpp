@@ -5,13 +5,18 @@
 #include <glm/glm.hpp>
 
 #include <functional>
+#include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "platform/offscreen_render.hpp"
 
 namespace render_test {
 
 platform::OffscreenRenderer& offscreen(platform::Backend backend = platform::Backend::osmesa);
+
+// The rectangle (x, y, w, h) of framebuffer `fbo` (y up, GL's) as RGBA8, top row first (as render::Image).
+std::vector<std::uint8_t> read_rect(unsigned fbo, int x, int y, int w, int h);
 
 struct Blob {
   int count = 0;
