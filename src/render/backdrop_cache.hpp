@@ -54,6 +54,10 @@ class BackdropCache {
   // After drawing `backdrop` into `draw_framebuffer` (its depth cleared or not): keeps its colour
   // if the previous offer was the same backdrop.
   void offer(const CanvasBackdrop& backdrop, GLuint draw_framebuffer);
+  // Whether offer(backdrop) would keep it: the same backdrop as the frame before's.
+  bool would_keep(const CanvasBackdrop& backdrop) const { return !refused_ && backdrop == previous_; }
+  // A backdrop drawn only in part, so not kept: remembered as this frame's, as offer() does.
+  void pass(const CanvasBackdrop& backdrop) { previous_ = backdrop; }
 
  private:
   void ensure_storage(int width, int height, int samples);

@@ -241,6 +241,20 @@ void Renderer::draw_canvas(int width, int height, int samples, glm::vec4 backgro
                            : r.backdrop_cache.restore(backdrop, r.target.draw_framebuffer());
   if (r.backdrop_reused) {
     clear_depth();
+  } else if (only && !r.backdrop_cache.would_keep(backdrop)) {
+    // A backdrop that changes from frame to frame (the integration race's exact ghost) would not be
+    // kept, so it is drawn only where the canvas is. Cleared whole all the same (cheap, see below):
+    // outside `only` the resolved copy holds the canvas, and these samples are not resolved there.
+    clear_to(background);
+    for (std::size_t i = 0; i < tiles.size(); ++i) {
+      if (clips[i].empty()) continue;
+      const CanvasTile& t = tiles[i];
+      enter_tile(*t.frame, t.x, t.y, clips[i]);
+      if (t.frame->background != background) clear_to(t.frame->background);  // (scissored: in the clip)
+      draw_backdrop(*t.frame);
+    }
+    glDisable(GL_SCISSOR_TEST);
+    r.backdrop_cache.pass(backdrop);
   } else {  // whole, whatever is drawn of the rest: the backdrop cache keeps only whole ones
     // The whole canvas at once: on llvmpipe a full clear is cheap, a scissored one is a quad drawn
     // over every sample (per tile, it cost the demo milliseconds a frame).
@@ -394,18 +408,34 @@ void Renderer::present(GLuint framebuffer, int x, int y, int width, int height) 
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
 }
 
+// Most of the canvas moving (a drag, a changed view): resolved straight into the target, the
+// cheapest then. Otherwise only what changed is resolved into the copy, which is copied — a
+// single-sampled copy costs a fraction of a resolve (llvmpipe, slide 18: offscreen a memcpy; into
+// an X window, of another format, a shader: ≈ 1.6 ms against ≈ 3.8 for the whole resolve).
+// Resolved again without a new drawing (a still frame after a drag): refills the copy, once.
+bool Renderer::resolves_directly() const {
+  const Impl& r = *impl_;
+  const long long canvas = static_cast<long long>(r.target.width()) * r.target.height();
+  const bool mostly_changed = r.drawn_since_resolve && 2 * r.regions.changed_area() > canvas;
+  return !r.direct_resolve_failed && !r.drawn_partly && mostly_changed;
+}
+
+std::vector<PixelRect> Renderer::changes_to_present() const {
+  if (resolves_directly()) return {PixelRect{0, 0, impl_->target.width(), impl_->target.height()}};
+  return impl_->regions.stale();
+}
+
 void Renderer::resolve_into(GLuint framebuffer, int x, int y) const {
+  const RenderTarget& t = impl_->target;
+  resolve_into(framebuffer, x, y, {PixelRect{0, 0, t.width(), t.height()}});
+}
+
+void Renderer::resolve_into(GLuint framebuffer, int x, int y, const std::vector<PixelRect>& present_only) const {
   Impl& r = *impl_;
   const RenderTarget& t = r.target;
   glDisable(GL_SCISSOR_TEST);  // a blit obeys the scissor
-  // Most of the canvas moving (a drag, a changed view): resolved straight into `framebuffer`, the
-  // cheapest then. Otherwise only what changed is resolved into the copy, which is copied whole —
-  // a single-sampled copy costs a fraction of a resolve (llvmpipe, slide 18: offscreen a memcpy;
-  // into an X window, of another format, a shader: ≈ 1.6 ms against ≈ 3.8 for the whole resolve).
-  // Resolved again without a new drawing (a still frame after a drag): refills the copy, once.
   const long long canvas = static_cast<long long>(t.width()) * t.height();
-  const bool mostly_changed = r.drawn_since_resolve && 2 * r.regions.changed_area() > canvas;
-  if (!r.direct_resolve_failed && !r.drawn_partly && mostly_changed) {
+  if (resolves_directly()) {
     while (glGetError() != GL_NO_ERROR) {
     }
     glBindFramebuffer(GL_READ_FRAMEBUFFER, t.draw_framebuffer());
@@ -425,7 +455,14 @@ void Renderer::resolve_into(GLuint framebuffer, int x, int y) const {
     r.direct_resolve_failed = true;
   }
   r.resolve_stale();
-  present(framebuffer, x, y, t.width(), t.height());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, t.resolved_framebuffer());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+  for (const PixelRect& p : present_only) {
+    const PixelRect c = intersect(p, {0, 0, t.width(), t.height()});
+    if (c.empty()) continue;
+    glBlitFramebuffer(c.x0, c.y0, c.x1, c.y1, x + c.x0, y + c.y0, x + c.x1, y + c.y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
 }
 
 Image Renderer::read_rgba() const {

@@ -72,6 +72,13 @@ class Renderer {
   // again. Where the driver refuses the direct blit (another format or sample count), always the
   // former.
   void resolve_into(GLuint framebuffer, int x, int y) const;
+  // The same, but of the copy only the rectangles `present_only` (canvas pixels, not overlapping)
+  // are copied into `framebuffer`: a window that keeps its pixels from frame to frame
+  // (app/window_damage.hpp) needs only where it is drawn again. They must hold changes_to_present().
+  void resolve_into(GLuint framebuffer, int x, int y, const std::vector<PixelRect>& present_only) const;
+  // What the next resolve_into will change in its target, in canvas pixels: the rectangles it
+  // resolves into the copy, or the whole canvas when it resolves straight into the target.
+  std::vector<PixelRect> changes_to_present() const;
   // The last resolved frame, top row first.
   Image read_rgba() const;
   // The same into `image`, reusing its buffer (frame sequences, benchmarks: no allocation).
@@ -90,6 +97,7 @@ class Renderer {
   long long resolved_pixels() const;
 
  private:
+  bool resolves_directly() const;  // resolve_into: straight into its target (most of the canvas changed)
   void enter_tile(const FrameDesc& frame, int x, int y, const PixelRect& clip);  // viewport, scissor, view
   void draw_backdrop(const FrameDesc& frame);              // its grid (seen from above) and ghosts
   void draw_foreground(const FrameDesc& frame);            // the rest
