@@ -35,6 +35,7 @@ add_library(orientlab_app STATIC
   state_dump.cpp
   ui_style.cpp
   view.cpp
+  window_damage.cpp
   window_main.cpp
   ${lecture_sources})
 target_include_directories(orientlab_app PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -4,11 +4,13 @@
 #include <ctime>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <glm/mat3x3.hpp>
 
 #include "app/app_state.hpp"
 #include "render/frame.hpp"
+#include "render/screen_bounds.hpp"
 
 namespace app {
 
@@ -43,6 +45,13 @@ void draw_panel(AppState& st);
 // ImGui's textured, blended full-strip rectangle (~1.5 ms a frame at 1280×720). Call it before
 // ImGui_ImplOpenGL3_RenderDrawData.
 void clear_panel_background(const AppState& st);
+// The same only inside `only` (GL window pixels), and where the panel is (GL window pixels; empty
+// when hidden) — window_main.cpp's partial frames.
+void clear_panel_background(const AppState& st, const std::vector<render::PixelRect>& only);
+render::PixelRect panel_rect(const AppState& st);
+// glClearColor for the opaque colour (r, g, b) in bytes, so that every clear gives exactly those
+// bytes whichever of llvmpipe's clear paths it takes (panel.cpp says why).
+void set_clear_color_8bit(unsigned r, unsigned g, unsigned b);
 // While alive, ImGui's background draw list (the 3D view's overlays: captions, toasts, the arcball)
 // is clipped to the 3D view — the panel, which draws no background of its own, does not cover them.
 class ViewOverlayClip {

@@ -121,6 +121,11 @@ struct AppState {
   // how many of the whole window with the UI, and of the 3D view alone.
   int screenshots_with_ui = 0;
   int screenshots_view_only = 0;
+  bool window_exposed = true;  // the window's pixels were lost (shown again, uncovered): draw all of it
+  // Frames drawn only where they changed (window_damage.hpp), and the share of the window drawn,
+  // summed over the frames (--print-state-on-quit, --frame-stats).
+  bool window_in_parts = false;
+  double window_drawn_share = 0.0;
   std::filesystem::path screenshot_path;  // set: exactly this file (--screenshot-on-quit), else by time
   std::string screenshots_dir;
   char screenshots_dir_edit[512] = {};

@@ -56,6 +56,7 @@ Options parse_options(int argc, char** argv) {
       ->check(CLI::IsMember(lecture::view_ids()));
   cli.add_option("--slide", o.slide, "start in lecture mode at slide N (PageDown / PageUp step)")
       ->check(CLI::Range(1, static_cast<int>(lecture::slides().size())));
+  cli.add_flag("--full-redraw", o.full_redraw, "draw the whole window every frame, not only what changed");
   double fixed_dt = 0.0;
   auto* fixed_opt = cli.add_option("--fixed-dt", fixed_dt,
                                    "every frame advances exactly S seconds (reproducible screenshots)")

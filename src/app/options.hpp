@@ -27,6 +27,9 @@ struct Options {
   // wall clock: the same frame count gives the same pixels (README figures, tests; the offscreen
   // lecture frames run with 1/60 and, unlike the window, leave the comparison's measured ns out).
   std::optional<double> fixed_dt;
+  // --full-redraw: draw and show the whole window every frame, even where a software-rendered
+  // window could draw only what changed (window_damage.hpp) — the reference the tests compare with.
+  bool full_redraw = false;
   bool help_shown = false;
 };
 

@@ -227,14 +227,34 @@ void draw_panel(AppState& st) {
   panel_window(st, static_cast<float>(st.layout.fb_width) / ratio + 16.0f, width, ImGuiWindowFlags_NoInputs);
 }
 
+void set_clear_color_8bit(unsigned r, unsigned g, unsigned b) {
+  // A quarter above each byte: llvmpipe rounds a clear's colour where it clears whole 64-pixel
+  // tiles and truncates it elsewhere, so a colour like 0.975 (248.6) came out 249 or 248 depending
+  // on which pixels a clear covered — and a window drawn in parts differed from one drawn whole.
+  const auto channel = [](unsigned v) { return (static_cast<float>(v) + 0.25f) / 255.0f; };
+  glClearColor(channel(r), channel(g), channel(b), 1.0f);
+}
+
+render::PixelRect panel_rect(const AppState& st) {
+  return {st.layout.view_width, 0, st.layout.view_width + st.layout.panel_width, st.layout.fb_height};
+}
+
 void clear_panel_background(const AppState& st) {
-  if (st.layout.panel_width <= 0) return;
+  clear_panel_background(st, {render::PixelRect{0, 0, st.layout.fb_width, st.layout.fb_height}});
+}
+
+void clear_panel_background(const AppState& st, const std::vector<render::PixelRect>& only) {
+  const render::PixelRect panel = panel_rect(st);
+  if (panel.empty()) return;
   // The style's opaque WindowBg, as ImGui would have drawn it (alpha 1: the blend is exact).
-  const ImVec4 c = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+  const ImU32 c = ImGui::ColorConvertFloat4ToU32(ImGui::GetStyle().Colors[ImGuiCol_WindowBg]);
   glEnable(GL_SCISSOR_TEST);
-  glScissor(st.layout.view_width, 0, st.layout.panel_width, st.layout.fb_height);
-  glClearColor(c.x, c.y, c.z, c.w);
-  glClear(GL_COLOR_BUFFER_BIT);
+  set_clear_color_8bit(c & 0xff, (c >> 8) & 0xff, (c >> 16) & 0xff);
+  for (const render::PixelRect& r : only)
+    if (const render::PixelRect p = render::intersect(r, panel); !p.empty()) {
+      glScissor(p.x0, p.y0, p.x1 - p.x0, p.y1 - p.y0);
+      glClear(GL_COLOR_BUFFER_BIT);
+    }
   glDisable(GL_SCISSOR_TEST);
 }
 

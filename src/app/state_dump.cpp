@@ -45,6 +45,8 @@ std::string state_json(const AppState& st) {
                         {"after", {sw.after.w, sw.after.x, sw.after.y, sw.after.z}}});
   j["rep_switches"] = switches;
   j["frames"] = st.frame;
+  j["window"] = {{"in_parts", st.window_in_parts},
+                 {"drawn_share", st.frame > 0 ? st.window_drawn_share / static_cast<double>(st.frame) : 0.0}};
   j["screenshots"] = st.screenshots_written;
   lecture::state(st, j);
   j["scene"] = nlohmann::json::parse(scene::write_scene(st.scene));

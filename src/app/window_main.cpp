@@ -1,5 +1,6 @@
 // `orientlab` (no sub-command) / `orientlab window`: the interactive demo. Start-up, the frame
 // loop and shutdown; everything else takes the one AppState (app_state.hpp).
+#include <array>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -17,6 +18,7 @@
 #include "app/scene_bridge.hpp"
 #include "app/lecture/host.hpp"
 #include "app/window.hpp"
+#include "app/window_damage.hpp"
 #include "orient/quaternion.hpp"
 #include "platform/glfw_window.hpp"
 #include "render/frame_from_scene.hpp"
@@ -86,6 +88,8 @@ void on_key(GLFWwindow* w, int key, int /*scancode*/, int action, int mods) {
   st->key_presses.push_back({key, (mods & GLFW_MOD_CONTROL) != 0, (mods & GLFW_MOD_SHIFT) != 0});
 }
 
+void on_refresh(GLFWwindow* w) { static_cast<AppState*>(glfwGetWindowUserPointer(w))->window_exposed = true; }
+
 void init_imgui(AppState& st) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -93,6 +97,7 @@ void init_imgui(AppState& st) {
   // Ours first: ImGui's GLFW backend chains to callbacks installed before it.
   glfwSetWindowUserPointer(st.window->handle(), &st);
   glfwSetKeyCallback(st.window->handle(), on_key);
+  glfwSetWindowRefreshCallback(st.window->handle(), on_refresh);
   ImGui_ImplGlfw_InitForOpenGL(st.window->handle(), true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
 }
@@ -121,8 +126,29 @@ void choose_ui_scale(AppState& st) {
   }
 }
 
-// One frame: input, animation, UI, the 3D view, the panel, screenshots, present.
-void frame(AppState& st, render::Renderer& renderer, double now) {
+// Where this frame must be drawn (GL window pixels): all of the window, or — a window that keeps
+// its pixels (present_parts) — only where it changed (window_damage.hpp). A screenshot of the 3D
+// view alone is read before the UI is drawn, so that frame is drawn whole.
+std::vector<render::PixelRect> frame_parts(AppState& st, const render::Renderer& renderer, WindowDamage& damage) {
+  const int w = st.layout.fb_width, h = st.layout.fb_height;
+  if (!st.window->can_present_parts() || st.options.full_redraw) return {render::PixelRect{0, 0, w, h}};
+  const ImDrawData& ui = *ImGui::GetDrawData();
+  damage.begin(w, h);
+  if (st.window_exposed || st.screenshots_view_only > 0 || !drawable_in_parts(ui)) damage.invalidate();
+  st.window_exposed = false;
+  // What is under the UI, and where: moving the caption band or the panel changes the cells' hashes.
+  const render::PixelRect canvas = lecture::canvas_rect(st), band = lecture::band_rect(st), panel = panel_rect(st);
+  damage.add_base(canvas, base_tag(1, canvas));
+  damage.add_base(band, base_tag(2, band));
+  damage.add_base(panel, base_tag(3, panel));
+  for (const render::PixelRect& r : renderer.changes_to_present()) damage.mark(r.moved(canvas.x0, canvas.y0));
+  damage.add_ui(ui);
+  return damage.finish();
+}
+
+// One frame: input, animation, UI, the 3D view, the panel, screenshots — drawn where `parts` says
+// (returned: what to present).
+std::vector<render::PixelRect> frame(AppState& st, render::Renderer& renderer, WindowDamage& damage, double now) {
   if (st.options.fixed_dt) {  // reproducible: frame k is at k·S whatever the machine's speed
     st.dt = *st.options.fixed_dt;
     st.time = static_cast<double>(st.frame) * st.dt;
@@ -154,22 +180,28 @@ void frame(AppState& st, render::Renderer& renderer, double now) {
   sync_scene(st);
   ImGui::Render();
 
-  lecture::draw_3d(st, renderer);  // the app's frame, or the lecture view's small multiples
+  lecture::draw_canvas(st, renderer);  // the app's frame, or the lecture view's small multiples
   // Hand the 3D view to the driver now: llvmpipe rasterizes only at a flush, so its threads draw the
   // view while this one submits the UI (p50 0.5–1.5 ms less on slide 18; flushing per tile was worse).
   glFlush();
+  const std::vector<render::PixelRect> parts = frame_parts(st, renderer, damage);
+  lecture::present_3d(st, renderer, 0, parts);
   for (; st.screenshots_view_only > 0; --st.screenshots_view_only) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
     glReadBuffer(GL_BACK);
     take_screenshot(st, false, st.screenshot_path);
   }
-  clear_panel_background(st);
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-  for (; st.screenshots_with_ui > 0; --st.screenshots_with_ui) {
+  clear_panel_background(st, parts);
+  {
+    const DrawDataClip only_parts(*ImGui::GetDrawData(), parts, st.layout.fb_height);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  }
+  for (; st.screenshots_with_ui > 0; --st.screenshots_with_ui) {  // (the back buffer holds all of the frame)
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
     glReadBuffer(GL_BACK);
     take_screenshot(st, true, st.screenshot_path);
   }
+  return parts;
 }
 
 // Whether anything moves or may still change on screen. When nothing does, the loop sleeps until
@@ -197,6 +229,7 @@ int loop(AppState& st) {
   // Measuring or testing: every frame is drawn. Otherwise the loop rests when nothing moves.
   const bool continuous = st.options.quit_after_frames >= 0 || st.options.frame_stats;
   int quiet_frames = 0;
+  WindowDamage damage;
   for (;;) {
     if (!continuous && quiet_frames >= 3) glfwWaitEventsTimeout(0.5);
     else glfwPollEvents();
@@ -217,8 +250,18 @@ int loop(AppState& st) {
       st.screenshot_path = st.options.screenshot_on_quit;
       st.toast = {};
     }
-    frame(st, renderer, seconds());
-    st.window->swap_buffers();
+    const std::vector<render::PixelRect> parts = frame(st, renderer, damage, seconds());
+    long long drawn = 0;
+    for (const render::PixelRect& r : parts) drawn += r.area();
+    st.window_drawn_share += static_cast<double>(drawn) / (static_cast<double>(fbw) * fbh);
+    st.window_in_parts = st.window->can_present_parts() && !st.options.full_redraw;
+    if (st.window_in_parts) {
+      std::vector<std::array<int, 4>> rects;
+      for (const render::PixelRect& r : parts) rects.push_back({r.x0, r.y0, r.x1, r.y1});
+      st.window->present_parts(rects);
+    } else {
+      st.window->swap_buffers();
+    }
     quiet_frames = busy(st) ? 0 : quiet_frames + 1;
     st.stats.frame_presented();
     ++st.frame;
@@ -278,6 +321,9 @@ int run_window(int argc, char** argv) {
     int w = 0, h = 0;
     window->framebuffer_size(w, h);
     std::fputs(st.stats.summary(window->description(), w, h).c_str(), stdout);
+    std::printf("frame-stats: window drawn %s, %.0f %% of it per frame on average\n",
+                st.window_in_parts ? "where it changed" : "whole",
+                st.frame > 0 ? 100.0 * st.window_drawn_share / static_cast<double>(st.frame) : 0.0);
   }
   if (st.options.print_state_on_quit) std::printf("%s\n", app::state_json(st).c_str());
   return status;

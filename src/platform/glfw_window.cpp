@@ -8,6 +8,14 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+// GLFW's native access, for GLX_MESA_copy_sub_buffer (present_parts): the X11 display and the
+// window's GLX drawable (an XID). Declared here because glfw3native.h wants Xrandr's headers.
+extern "C" {
+struct _XDisplay;
+_XDisplay* glfwGetX11Display(void);
+unsigned long glfwGetGLXWindow(GLFWwindow* window);
+}
+
 #include "platform/allocator.hpp"
 
 namespace platform {
@@ -88,6 +96,7 @@ GlfwWindow::GlfwWindow(const WindowOptions& options) {
   ++g_windows;
   make_current();
   set_vsync(options.vsync);
+  find_copy_sub_buffer();
 }
 
 GlfwWindow::~GlfwWindow() {
@@ -108,6 +117,24 @@ bool GlfwWindow::should_close() const { return glfwWindowShouldClose(window_) !=
 bool GlfwWindow::iconified() const { return glfwGetWindowAttrib(window_, GLFW_ICONIFIED) != 0; }
 void GlfwWindow::request_close() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
 void GlfwWindow::swap_buffers() { glfwSwapBuffers(window_); }
+
+void GlfwWindow::find_copy_sub_buffer() {
+  const auto* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  const std::string renderer = name ? name : "";
+  const bool software = renderer.find("llvmpipe") != std::string::npos ||
+                        renderer.find("softpipe") != std::string::npos || renderer.find("swrast") != std::string::npos;
+  if (!software || glfwExtensionSupported("GLX_MESA_copy_sub_buffer") != GLFW_TRUE) return;
+  if (glfwGetX11Display() == nullptr || glfwGetGLXWindow(window_) == 0) return;
+  copy_sub_buffer_ = reinterpret_cast<decltype(copy_sub_buffer_)>(glfwGetProcAddress("glXCopySubBufferMESA"));
+}
+
+void GlfwWindow::present_parts(const std::vector<std::array<int, 4>>& rects) {
+  _XDisplay* display = glfwGetX11Display();
+  const unsigned long drawable = glfwGetGLXWindow(window_);
+  // (each copy flushes GL first, as glXSwapBuffers does)
+  for (const auto& [x0, y0, x1, y1] : rects)
+    if (x1 > x0 && y1 > y0) copy_sub_buffer_(display, drawable, x0, y0, x1 - x0, y1 - y0);
+}
 void GlfwWindow::framebuffer_size(int& width, int& height) const { glfwGetFramebufferSize(window_, &width, &height); }
 void GlfwWindow::window_size(int& width, int& height) const { glfwGetWindowSize(window_, &width, &height); }
 

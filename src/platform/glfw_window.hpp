@@ -2,9 +2,11 @@
 // The interactive demo's GL 3.3 core context: a GLFW window. Same spirit as the offscreen contexts
 // (offscreen_context.hpp): construct it and it is current with glad loaded; destroy it and it is gone.
 // It knows nothing about what is drawn.
+#include <array>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 struct GLFWwindow;
 
@@ -42,6 +44,15 @@ class GlfwWindow {
   bool iconified() const;  // minimized: on X11 its size stays, nothing is visible
   void request_close();
   void swap_buffers();
+  // A window drawn in software (llvmpipe, softpipe) on X11 can show parts of its back buffer
+  // instead of swapping (GLX_MESA_copy_sub_buffer): the back buffer then keeps its pixels from
+  // frame to frame, so a frame need only be drawn where it changed (app/window_damage.hpp). There
+  // a swap is such a copy of the whole window anyway, without vsync. False on GPUs (a swap is cheap
+  // and synchronised there) and without the extension.
+  bool can_present_parts() const { return copy_sub_buffer_ != nullptr; }
+  // Shows the rectangles {x0, y0, x1, y1} (GL pixels, y up) of the back buffer, in place of
+  // swap_buffers(). Only when can_present_parts().
+  void present_parts(const std::vector<std::array<int, 4>>& rects);
 
   // Sizes: the framebuffer is in pixels (what GL draws), the window in screen coordinates
   // (what the cursor reports). They differ on high-DPI displays. Either may be 0 when minimized.
@@ -54,7 +65,10 @@ class GlfwWindow {
   std::string description() const;
 
  private:
+  void find_copy_sub_buffer();
+
   GLFWwindow* window_ = nullptr;
+  void (*copy_sub_buffer_)(void* display, unsigned long drawable, int x, int y, int width, int height) = nullptr;
 };
 
 // Whether a display looks reachable at all (DISPLAY or WAYLAND_DISPLAY set); a cheap check before

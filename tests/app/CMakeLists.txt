@@ -13,3 +13,8 @@ gtest_discover_tests(app_offscreen_panel_tests TEST_PREFIX "app." PROPERTIES LAB
 add_executable(app_lecture_tests lecture_views_test.cpp panel_widgets_test.cpp)
 target_link_libraries(app_lecture_tests PRIVATE orientlab_options orientlab_app GTest::gtest_main)
 gtest_discover_tests(app_lecture_tests TEST_PREFIX "app." PROPERTIES LABELS "unit")
+
+# Where the window is drawn again (window_damage.hpp): ImGui draw data by hand, no display, no GL.
+add_executable(app_window_damage_tests window_damage_test.cpp)
+target_link_libraries(app_window_damage_tests PRIVATE orientlab_options orientlab_app GTest::gtest_main)
+gtest_discover_tests(app_window_damage_tests TEST_PREFIX "app." PROPERTIES LABELS "unit")

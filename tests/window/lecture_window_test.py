@@ -24,6 +24,10 @@ window, sends real keys and checks the state it prints at exit (--print-state-on
                  carries its step ("lecture": {"slide": N}) and `orientlab render --from-png` redraws
                  one; and the window at step 3 (--fixed-dt, 2 frames) equals its offscreen golden
                  within the golden thresholds.
+  partial_frames drawn only where it changed (window_damage.hpp), slides 18, 22, 13, 3 and 10 after
+                 N frames of --fixed-dt are the same pixels as with --full-redraw, which draws the
+                 whole window; on the races less than 60 % of the window is drawn a frame; and the
+                 screen (the X server's copy of the window, paused) is the app's own screenshot.
 """
 import argparse
 import json
@@ -285,10 +289,59 @@ def test_allslides(binary, workdir):
     check(differing <= 1280 * 720 * 0.0005, f"the window's step 3 equals its golden within the thresholds ({differing:.0f} px)")
 
 
+def pixels_differing(a, b):
+    """How many pixels of two images differ at all (ImageMagick; alpha ignored: a screen grab has none)."""
+    c = subprocess.run(["compare", "-metric", "AE", "-alpha", "off", a, b, "null:"],
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    return float(c.stderr.split()[0])
+
+
+def test_partial_frames(binary, workdir):
+    # The same frames drawn only where they changed and drawn whole: the same pixels, to the bit.
+    for slide, frames in ((18, 50), (22, 130), (13, 70), (3, 40), (10, 60)):
+        shots, shares = {}, {}
+        for mode in ("parts", "whole"):
+            shots[mode] = os.path.join(workdir, f"partial_{slide}_{mode}.png")
+            s = run_frames(binary, workdir, ["--slide", str(slide), "--fixed-dt", repr(1 / 60), "--quit-after-frames",
+                                             str(frames), "--screenshot-on-quit", shots[mode]]
+                           + (["--full-redraw"] if mode == "whole" else []))
+            check(s["window"]["in_parts"] == (mode == "parts"), f"slide {slide}: {mode}")
+            shares[mode] = s["window"]["drawn_share"]
+        check(shares["whole"] == 1.0, f"slide {slide}: --full-redraw draws the whole window every frame")
+        if slide in (18, 22):
+            check(shares["parts"] < 0.6, f"slide {slide}: drawn where it changed, {100 * shares['parts']:.0f} % a frame")
+        n = pixels_differing(shots["parts"], shots["whole"])
+        check(n == 0, f"slide {slide} after {frames} frames: the same picture either way ({n:.0f} px differ)")
+    # What the screen shows is the frame: the interpolation paused (Space), the window grabbed from
+    # the X server, then S — the app's own screenshot of the same frame.
+    shots = os.path.join(workdir, "shots")
+    grab = os.path.join(workdir, "grab.png")
+
+    def grab_window():
+        subprocess.run(["xdotool", "mousemove", "5", "5"], check=True)  # (no hover anywhere)
+        time.sleep(0.8)
+        wid = subprocess.run(["xdotool", "search", "--name", "orientlab"], stdout=subprocess.PIPE, text=True,
+                             check=True).stdout.split()[0]
+        subprocess.run(["import", "-window", wid, grab], check=True)
+
+    def screenshot():
+        subprocess.run(["xdotool", "key", "s"], check=True)
+        deadline = time.time() + 15
+        while time.time() < deadline and (not os.path.isdir(shots) or not os.listdir(shots)):
+            time.sleep(0.1)
+        time.sleep(0.3)
+
+    s = run_window(binary, workdir, ["--slide", "18", "--screenshots-dir", shots], ["space", grab_window, screenshot])
+    check(s["window"]["in_parts"], "the window ran in parts")
+    shot = os.path.join(shots, os.listdir(shots)[0])
+    n = pixels_differing(grab, shot)
+    check(n == 0, f"the screen shows what the frame holds ({n:.0f} px differ)")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("name", choices=["pagedown", "interpolation", "vtow", "integration", "fixed_dt", "allslides",
-                                     "panelfocus", "integration_rate"])
+                                     "panelfocus", "integration_rate", "partial_frames"])
     ap.add_argument("--orientlab", required=True)
     ap.add_argument("--inside", action="store_true")
     a = ap.parse_args()
@@ -301,7 +354,7 @@ def main():
     with tempfile.TemporaryDirectory() as d:
         tests = {"pagedown": test_pagedown, "interpolation": test_interpolation, "vtow": test_vtow, "integration": test_integration,
                  "fixed_dt": test_fixed_dt, "allslides": test_allslides, "panelfocus": test_panelfocus,
-                 "integration_rate": test_integration_rate}
+                 "integration_rate": test_integration_rate, "partial_frames": test_partial_frames}
         tests[a.name](os.path.abspath(a.orientlab), d)
 
 

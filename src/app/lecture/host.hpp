@@ -11,6 +11,7 @@
 #include "app/app_state.hpp"
 #include "app/lecture/lecture.hpp"
 #include "app/lecture/view.hpp"
+#include "render/screen_bounds.hpp"
 
 namespace render {
 class Renderer;
@@ -84,6 +85,15 @@ void draw_caption(AppState& st);
 // whoever renders something else with the renderer must clear st.last_tiles.
 // The offscreen lecture frames (offscreen_panel.cpp) pass their own framebuffer.
 void draw_3d(AppState& st, render::Renderer& renderer, unsigned framebuffer = 0);
+// draw_3d's two halves, for a window drawn again only where it changed (window_damage.hpp): the
+// tiles into the canvas if one changed; then the canvas into `framebuffer` and the caption band's
+// clear, only inside `only` (GL window pixels, not overlapping). Between them the renderer's
+// changes_to_present() tells where the canvas will change, in canvas pixels at canvas_rect().
+void draw_canvas(AppState& st, render::Renderer& renderer);
+void present_3d(const AppState& st, render::Renderer& renderer, unsigned framebuffer,
+                const std::vector<render::PixelRect>& only);
+render::PixelRect canvas_rect(const AppState& st);  // the canvas in the window (GL pixels)
+render::PixelRect band_rect(const AppState& st);    // the caption band (empty when lecture mode is off)
 void state(const AppState& st, nlohmann::json& out);  // state_dump.cpp
 
 }  // namespace app::lecture
