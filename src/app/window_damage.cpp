@@ -1,6 +1,7 @@
 #include "app/window_damage.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 
@@ -31,6 +32,28 @@ std::uint64_t hash_clip(const render::PixelRect& s, ImTextureID texture) {
                                   static_cast<std::uint64_t>(s.x1), static_cast<std::uint64_t>(s.y1),
                                   reinterpret_cast<std::uintptr_t>(texture)};
   return hash_words(words, sizeof words, 0x5eed);
+}
+
+using Triangle = std::array<const ImDrawVert*, 3>;
+
+// Triangle i (its first index) of a command.
+Triangle triangle(const ImDrawList& list, const ImDrawCmd& cmd, unsigned i) {
+  Triangle v{};
+  for (int k = 0; k < 3; ++k)
+    v[static_cast<std::size_t>(k)] =
+        &list.VtxBuffer[static_cast<int>(cmd.VtxOffset + list.IdxBuffer[static_cast<int>(cmd.IdxOffset + i + static_cast<unsigned>(k))])];
+  return v;
+}
+
+// The pixels whose centres a triangle can cover (conservative), in GL rows of a framebuffer h tall.
+render::PixelRect reach_of(const Triangle& v, float h) {
+  float x0 = v[0]->pos.x, x1 = x0, y0 = v[0]->pos.y, y1 = y0;
+  for (const ImDrawVert* p : v) {
+    x0 = std::min(x0, p->pos.x), x1 = std::max(x1, p->pos.x);
+    y0 = std::min(y0, p->pos.y), y1 = std::max(y1, p->pos.y);
+  }
+  return {static_cast<int>(std::floor(x0)), static_cast<int>(std::floor(h - y1)), static_cast<int>(std::floor(x1)) + 1,
+          static_cast<int>(std::floor(h - y0)) + 1};
 }
 
 long long added_area(const render::PixelRect& a, const render::PixelRect& b) {
@@ -107,22 +130,15 @@ void WindowDamage::add_ui(const ImDrawData& data) {
       if (s.empty()) continue;
       const std::uint64_t clip_hash = hash_clip(s, cmd.TextureId);
       for (unsigned i = 0; i + 2 < cmd.ElemCount; i += 3) {
-        const ImDrawVert* v[3];
-        for (int k = 0; k < 3; ++k) v[k] = &list.VtxBuffer[static_cast<int>(cmd.VtxOffset + list.IdxBuffer[static_cast<int>(cmd.IdxOffset + i + k)])];
-        float x0 = v[0]->pos.x, x1 = x0, y0 = v[0]->pos.y, y1 = y0;
+        const Triangle v = triangle(list, cmd, i);
+        const render::PixelRect in = render::intersect(reach_of(v, h), render::intersect(s, {0, 0, width_, height_}));
+        if (in.empty()) continue;
         std::uint64_t t = clip_hash;
         for (const ImDrawVert* p : v) {
-          x0 = std::min(x0, p->pos.x), x1 = std::max(x1, p->pos.x);
-          y0 = std::min(y0, p->pos.y), y1 = std::max(y1, p->pos.y);
           t = hash_words(&p->pos, sizeof p->pos, t);
           t = hash_words(&p->uv, sizeof p->uv, t);
           t = mix(t ^ p->col);
         }
-        // The pixels whose centres it can cover (conservative), inside its scissor, in GL rows.
-        const render::PixelRect reach{static_cast<int>(std::floor(x0)), static_cast<int>(std::floor(h - y1)),
-                                      static_cast<int>(std::floor(x1)) + 1, static_cast<int>(std::floor(h - y0)) + 1};
-        const render::PixelRect in = render::intersect(reach, render::intersect(s, {0, 0, width_, height_}));
-        if (in.empty()) continue;
         mix_into(in.x0 / kCell, in.y0 / kCell, (in.x1 - 1) / kCell, (in.y1 - 1) / kCell, t);
       }
     }
@@ -206,6 +222,7 @@ DrawDataClip::DrawDataClip(ImDrawData& data, const std::vector<render::PixelRect
   for (int l = 0; l < data.CmdListsCount; ++l) {
     ImDrawList& list = *data.CmdLists[l];
     ImVector<ImDrawCmd> pieces;
+    ImVector<ImDrawIdx> indices;  // each piece's triangles: only those reaching its part
     for (const ImDrawCmd& cmd : list.CmdBuffer) {
       if (cmd.UserCallback != nullptr) {  // (not clipped: callers draw whole frames when there are any)
         pieces.push_back(cmd);
@@ -219,16 +236,30 @@ DrawDataClip::DrawDataClip(ImDrawData& data, const std::vector<render::PixelRect
         // Whole pixels, so the backend's truncation gives back exactly `in`.
         piece.ClipRect = ImVec4(static_cast<float>(in.x0), h - static_cast<float>(in.y1), static_cast<float>(in.x1),
                                 h - static_cast<float>(in.y0));
-        pieces.push_back(piece);
+        // Only the triangles reaching the part, in their order: one outside cannot touch its pixels,
+        // and the backend would set up every triangle of the command again for each part.
+        piece.IdxOffset = static_cast<unsigned>(indices.Size);
+        for (unsigned i = 0; i + 2 < cmd.ElemCount; i += 3)
+          if (!render::intersect(reach_of(triangle(list, cmd, i), h), in).empty())
+            for (unsigned k = 0; k < 3; ++k) indices.push_back(list.IdxBuffer[static_cast<int>(cmd.IdxOffset + i + k)]);
+        piece.ElemCount = static_cast<unsigned>(indices.Size) - piece.IdxOffset;
+        if (piece.ElemCount > 0) pieces.push_back(piece);
       }
     }
-    kept_[static_cast<std::size_t>(l)].swap(list.CmdBuffer);
+    Kept& kept = kept_[static_cast<std::size_t>(l)];
+    kept.commands.swap(list.CmdBuffer);
+    kept.indices.swap(list.IdxBuffer);
     list.CmdBuffer.swap(pieces);
+    list.IdxBuffer.swap(indices);
   }
 }
 
 DrawDataClip::~DrawDataClip() {
-  for (int l = 0; l < data_.CmdListsCount; ++l) data_.CmdLists[l]->CmdBuffer.swap(kept_[static_cast<std::size_t>(l)]);
+  for (int l = 0; l < data_.CmdListsCount; ++l) {
+    Kept& kept = kept_[static_cast<std::size_t>(l)];
+    data_.CmdLists[l]->CmdBuffer.swap(kept.commands);
+    data_.CmdLists[l]->IdxBuffer.swap(kept.indices);
+  }
 }
 
 }  // namespace app

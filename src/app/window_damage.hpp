@@ -63,9 +63,9 @@ render::PixelRect clip_as_drawn(float x0, float y0, float x1, float y1, int fb_h
 std::vector<render::PixelRect> merge_rects(std::vector<render::PixelRect> rects, std::size_t max);
 
 // While alive, `data` draws only inside `parts` (GL pixels, not overlapping): each command once per
-// part its scissor reaches, clipped to it as clip_as_drawn says the backend clips, so a pixel of a
-// part gets exactly what a whole frame gives it, and none outside gets anything. The commands
-// come back on destruction.
+// part its scissor reaches, clipped to it as clip_as_drawn says the backend clips and with only
+// its triangles that reach the part, so a pixel of a part gets exactly what a whole frame gives
+// it, and none outside gets anything. The commands and indices come back on destruction.
 class DrawDataClip {
  public:
   DrawDataClip(ImDrawData& data, const std::vector<render::PixelRect>& parts, int fb_height);
@@ -75,7 +75,11 @@ class DrawDataClip {
 
  private:
   ImDrawData& data_;
-  std::vector<ImVector<ImDrawCmd>> kept_;  // each list's own commands
+  struct Kept {
+    ImVector<ImDrawCmd> commands;
+    ImVector<ImDrawIdx> indices;
+  };
+  std::vector<Kept> kept_;  // each list's own
 };
 
 }  // namespace app

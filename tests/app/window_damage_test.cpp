@@ -143,16 +143,22 @@ TEST(WindowDamage, ClipAsDrawnTruncatesAsTheBackendDoes) {
 }
 
 TEST(WindowDamage, DrawDataClipDrawsEachCommandOncePerPartItReachesAndGivesThemBack) {
-  Ui ui({{0, 0, 10, 10}}, ImVec4(0.0f, 0.0f, 200.5f, kH));
-  const std::vector<PixelRect> parts = {{0, 0, 64, 32}, {128, 64, 160, 96}, {250, 0, 300, 10}};
+  // Two rectangles (y down): one at the bottom left, GL rows 172…191; one in the middle, rows 70…90.
+  Ui ui({{0, 0, 10, 20}, {130, 102, 150, 122}}, ImVec4(0.0f, 0.0f, 200.5f, kH));
+  const std::vector<PixelRect> parts = {{0, 160, 64, 192}, {128, 64, 160, 96}, {250, 0, 300, 10}, {64, 0, 96, 32}};
   {
     const app::DrawDataClip clip(ui.data, parts, kH);
-    ASSERT_EQ(ui.list.CmdBuffer.Size, 2);  // the third part is beyond the command's scissor (x < 200)
-    const ImVec4 a = ui.list.CmdBuffer[0].ClipRect, b = ui.list.CmdBuffer[1].ClipRect;
-    EXPECT_EQ(app::clip_as_drawn(a.x, a.y, a.z, a.w, kH), parts[0]);
-    EXPECT_EQ(app::clip_as_drawn(b.x, b.y, b.z, b.w, kH), parts[1]);
-    EXPECT_EQ(ui.list.CmdBuffer[1].ElemCount, 6u);
+    // The third part is beyond the command's scissor (x < 200); the fourth is reached by no triangle.
+    ASSERT_EQ(ui.list.CmdBuffer.Size, 2);
+    const ImDrawCmd& a = ui.list.CmdBuffer[0];
+    const ImDrawCmd& b = ui.list.CmdBuffer[1];
+    EXPECT_EQ(app::clip_as_drawn(a.ClipRect.x, a.ClipRect.y, a.ClipRect.z, a.ClipRect.w, kH), parts[0]);
+    EXPECT_EQ(app::clip_as_drawn(b.ClipRect.x, b.ClipRect.y, b.ClipRect.z, b.ClipRect.w, kH), parts[1]);
+    EXPECT_EQ(a.ElemCount, 6u);  // each part: its own rectangle's two triangles only
+    EXPECT_EQ(b.ElemCount, 6u);
+    EXPECT_EQ(ui.list.IdxBuffer[static_cast<int>(b.IdxOffset)], 4);  // the second rectangle's first vertex
   }
   ASSERT_EQ(ui.list.CmdBuffer.Size, 1);
   EXPECT_EQ(ui.list.CmdBuffer[0].ClipRect.z, 200.5f);
+  EXPECT_EQ(ui.list.IdxBuffer.Size, 12);
 }
