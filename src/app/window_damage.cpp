@@ -62,9 +62,10 @@ long long added_area(const render::PixelRect& a, const render::PixelRect& b) {
 
 }  // namespace
 
-bool drawable_in_parts(const ImDrawData& data) {
+bool drawable_in_parts(const ImDrawData& data, int width, int height) {
   if (data.FramebufferScale.x != 1.0f || data.FramebufferScale.y != 1.0f || data.DisplayPos.x != 0.0f ||
-      data.DisplayPos.y != 0.0f)
+      data.DisplayPos.y != 0.0f || data.DisplaySize.x != static_cast<float>(width) ||
+      data.DisplaySize.y != static_cast<float>(height))
     return false;
   for (int l = 0; l < data.CmdListsCount; ++l)
     for (const ImDrawCmd& cmd : data.CmdLists[l]->CmdBuffer)
@@ -72,8 +73,10 @@ bool drawable_in_parts(const ImDrawData& data) {
   return true;
 }
 
-std::uint64_t base_tag(int kind, const render::PixelRect& where) {
-  const int words[5] = {kind, where.x0, where.y0, where.x1, where.y1};
+std::uint64_t base_tag(int kind, const render::PixelRect& where, std::uint32_t colour) {
+  const std::uint32_t words[6] = {static_cast<std::uint32_t>(kind), static_cast<std::uint32_t>(where.x0),
+                                  static_cast<std::uint32_t>(where.y0), static_cast<std::uint32_t>(where.x1),
+                                  static_cast<std::uint32_t>(where.y1), colour};
   return hash_words(words, sizeof words, 0xba5e);
 }
 

@@ -48,10 +48,13 @@ class WindowDamage {
   bool all_ = true;
 };
 
-// Whether ImGui's draw data can be drawn in parts: framebuffer scale 1 at the origin, no callbacks.
-bool drawable_in_parts(const ImDrawData& data);
-// A tag for add_base: the kind of base and where it is (a region that moves changes its cells).
-std::uint64_t base_tag(int kind, const render::PixelRect& where);
+// Whether ImGui's draw data can be drawn in parts of a width × height framebuffer: framebuffer
+// scale 1 at the origin, the display that size (GLFW reads sizes apart: in a resize they can differ
+// for a frame), no callbacks.
+bool drawable_in_parts(const ImDrawData& data, int width, int height);
+// A tag for add_base: the kind of base, where it is and its colour (a region that moves or is
+// painted otherwise changes its cells).
+std::uint64_t base_tag(int kind, const render::PixelRect& where, std::uint32_t colour = 0);
 
 // The scissor ImGui's OpenGL 3 backend (1.86) sets for a clip rectangle, in GL pixels of a
 // framebuffer `fb_height` tall, with framebuffer scale 1: it truncates, so fractional clip

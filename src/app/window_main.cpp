@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include <glad/gl.h>
 #define GLFW_INCLUDE_NONE
@@ -134,13 +135,13 @@ std::vector<render::PixelRect> frame_parts(AppState& st, const render::Renderer&
   if (!st.window->can_present_parts() || st.options.full_redraw) return {render::PixelRect{0, 0, w, h}};
   const ImDrawData& ui = *ImGui::GetDrawData();
   damage.begin(w, h);
-  if (st.window_exposed || st.screenshots_view_only > 0 || !drawable_in_parts(ui)) damage.invalidate();
+  if (st.window_exposed || st.screenshots_view_only > 0 || !drawable_in_parts(ui, w, h)) damage.invalidate();
   st.window_exposed = false;
   // What is under the UI, and where: moving the caption band or the panel changes the cells' hashes.
   const render::PixelRect canvas = lecture::canvas_rect(st), band = lecture::band_rect(st), panel = panel_rect(st);
   damage.add_base(canvas, base_tag(1, canvas));
   damage.add_base(band, base_tag(2, band));
-  damage.add_base(panel, base_tag(3, panel));
+  damage.add_base(panel, base_tag(3, panel, ImGui::ColorConvertFloat4ToU32(ImGui::GetStyle().Colors[ImGuiCol_WindowBg])));
   for (const render::PixelRect& r : renderer.changes_to_present()) damage.mark(r.moved(canvas.x0, canvas.y0));
   damage.add_ui(ui);
   return damage.finish();
@@ -163,6 +164,7 @@ std::vector<render::PixelRect> frame(AppState& st, render::Renderer& renderer, W
   if (st.fonts_dirty) {
     st.fonts = build_fonts_and_style(st.ui_scale * st.content_scale, st.frame > 0);
     st.fonts_dirty = false;
+    st.window_exposed = true;  // a new atlas under the same texture name: the hashes cannot tell
     if (st.frame == 0) st.stats.milestone("fonts");
   }
   ImGui_ImplOpenGL3_NewFrame();
@@ -193,7 +195,9 @@ std::vector<render::PixelRect> frame(AppState& st, render::Renderer& renderer, W
   }
   clear_panel_background(st, parts);
   {
-    const DrawDataClip only_parts(*ImGui::GetDrawData(), parts, st.layout.fb_height);
+    std::optional<DrawDataClip> only_parts;  // (a whole frame is ImGui's own, untouched)
+    if (!(parts.size() == 1 && parts[0] == render::PixelRect{0, 0, st.layout.fb_width, st.layout.fb_height}))
+      only_parts.emplace(*ImGui::GetDrawData(), parts, st.layout.fb_height);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   }
   for (; st.screenshots_with_ui > 0; --st.screenshots_with_ui) {  // (the back buffer holds all of the frame)
@@ -250,6 +254,7 @@ int loop(AppState& st) {
       st.screenshot_path = st.options.screenshot_on_quit;
       st.toast = {};
     }
+    if (st.window->can_present_parts() && st.window->sync_back_buffer()) st.window_exposed = true;
     const std::vector<render::PixelRect> parts = frame(st, renderer, damage, seconds());
     long long drawn = 0;
     for (const render::PixelRect& r : parts) drawn += r.area();
@@ -258,7 +263,7 @@ int loop(AppState& st) {
     if (st.window_in_parts) {
       std::vector<std::array<int, 4>> rects;
       for (const render::PixelRect& r : parts) rects.push_back({r.x0, r.y0, r.x1, r.y1});
-      st.window->present_parts(rects);
+      if (!st.window->present_parts(rects)) st.window_exposed = true;
     } else {
       st.window->swap_buffers();
     }

@@ -1,5 +1,6 @@
 #include "platform/glfw_window.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <string>
 
@@ -8,13 +9,7 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
-// GLFW's native access, for GLX_MESA_copy_sub_buffer (present_parts): the X11 display and the
-// window's GLX drawable (an XID). Declared here because glfw3native.h wants Xrandr's headers.
-extern "C" {
-struct _XDisplay;
-_XDisplay* glfwGetX11Display(void);
-unsigned long glfwGetGLXWindow(GLFWwindow* window);
-}
+#include <dlfcn.h>
 
 #include "platform/allocator.hpp"
 
@@ -116,7 +111,10 @@ void GlfwWindow::set_vsync(bool on) { glfwSwapInterval(on ? 1 : 0); }
 bool GlfwWindow::should_close() const { return glfwWindowShouldClose(window_) != 0; }
 bool GlfwWindow::iconified() const { return glfwGetWindowAttrib(window_, GLFW_ICONIFIED) != 0; }
 void GlfwWindow::request_close() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
-void GlfwWindow::swap_buffers() { glfwSwapBuffers(window_); }
+void GlfwWindow::swap_buffers() {
+  glfwSwapBuffers(window_);
+  glfwGetFramebufferSize(window_, &buffer_width_, &buffer_height_);
+}
 
 void GlfwWindow::find_copy_sub_buffer() {
   const auto* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
@@ -124,16 +122,41 @@ void GlfwWindow::find_copy_sub_buffer() {
   const bool software = renderer.find("llvmpipe") != std::string::npos ||
                         renderer.find("softpipe") != std::string::npos || renderer.find("swrast") != std::string::npos;
   if (!software || glfwExtensionSupported("GLX_MESA_copy_sub_buffer") != GLFW_TRUE) return;
-  if (glfwGetX11Display() == nullptr || glfwGetGLXWindow(window_) == 0) return;
+  // GLFW's native access (glfw3native.h), looked up rather than linked: a GLFW built for Wayland
+  // only has neither, and glfw3native.h itself wants Xrandr's headers.
+  get_display_ = reinterpret_cast<decltype(get_display_)>(dlsym(RTLD_DEFAULT, "glfwGetX11Display"));
+  get_drawable_ = reinterpret_cast<decltype(get_drawable_)>(dlsym(RTLD_DEFAULT, "glfwGetGLXWindow"));
+  if (!get_display_ || !get_drawable_ || !get_display_() || get_drawable_(window_) == 0) return;
   copy_sub_buffer_ = reinterpret_cast<decltype(copy_sub_buffer_)>(glfwGetProcAddress("glXCopySubBufferMESA"));
+  glfwGetFramebufferSize(window_, &buffer_width_, &buffer_height_);
 }
 
-void GlfwWindow::present_parts(const std::vector<std::array<int, 4>>& rects) {
-  _XDisplay* display = glfwGetX11Display();
-  const unsigned long drawable = glfwGetGLXWindow(window_);
+bool GlfwWindow::sync_back_buffer() {
+  int w = 0, h = 0;
+  glfwGetFramebufferSize(window_, &w, &h);
+  if (w == buffer_width_ && h == buffer_height_) return false;
+  // Mesa's software back buffer follows the window's size only at a swap: without one, a grown
+  // window's copies reached past the old buffer (the X server refused them, BadValue) and a shrunk
+  // one's showed the frame shifted by the difference.
+  swap_buffers();
+  return true;
+}
+
+bool GlfwWindow::present_parts(const std::vector<std::array<int, 4>>& rects) {
+  int w = 0, h = 0;
+  glfwGetFramebufferSize(window_, &w, &h);
+  if (w != buffer_width_ || h != buffer_height_) {  // resized while the frame was drawn
+    swap_buffers();
+    return false;
+  }
+  void* display = get_display_();
+  const unsigned long drawable = get_drawable_(window_);
   // (each copy flushes GL first, as glXSwapBuffers does)
-  for (const auto& [x0, y0, x1, y1] : rects)
-    if (x1 > x0 && y1 > y0) copy_sub_buffer_(display, drawable, x0, y0, x1 - x0, y1 - y0);
+  for (const auto& [x0, y0, x1, y1] : rects) {
+    const int a = std::max(x0, 0), b = std::max(y0, 0), c = std::min(x1, w), d = std::min(y1, h);
+    if (c > a && d > b) copy_sub_buffer_(display, drawable, a, b, c - a, d - b);
+  }
+  return true;
 }
 void GlfwWindow::framebuffer_size(int& width, int& height) const { glfwGetFramebufferSize(window_, &width, &height); }
 void GlfwWindow::window_size(int& width, int& height) const { glfwGetWindowSize(window_, &width, &height); }

@@ -50,9 +50,14 @@ class GlfwWindow {
   // a swap is such a copy of the whole window anyway, without vsync. False on GPUs (a swap is cheap
   // and synchronised there) and without the extension.
   bool can_present_parts() const { return copy_sub_buffer_ != nullptr; }
+  // Before drawing a frame to be shown in parts: if the window changed size since the back buffer
+  // last followed it (at a swap), swaps once so that it does. True if so (the back buffer's pixels
+  // are then unknown: draw the frame whole).
+  bool sync_back_buffer();
   // Shows the rectangles {x0, y0, x1, y1} (GL pixels, y up) of the back buffer, in place of
-  // swap_buffers(). Only when can_present_parts().
-  void present_parts(const std::vector<std::array<int, 4>>& rects);
+  // swap_buffers(). Only when can_present_parts(). False if the window was resized meanwhile: then
+  // the whole back buffer was swapped in instead, and the next frame must be drawn whole.
+  bool present_parts(const std::vector<std::array<int, 4>>& rects);
 
   // Sizes: the framebuffer is in pixels (what GL draws), the window in screen coordinates
   // (what the cursor reports). They differ on high-DPI displays. Either may be 0 when minimized.
@@ -69,6 +74,9 @@ class GlfwWindow {
 
   GLFWwindow* window_ = nullptr;
   void (*copy_sub_buffer_)(void* display, unsigned long drawable, int x, int y, int width, int height) = nullptr;
+  void* (*get_display_)() = nullptr;                   // glfwGetX11Display
+  unsigned long (*get_drawable_)(GLFWwindow*) = nullptr;  // glfwGetGLXWindow
+  int buffer_width_ = 0, buffer_height_ = 0;            // the back buffer's size: the window's at the last swap
 };
 
 // Whether a display looks reachable at all (DISPLAY or WAYLAND_DISPLAY set); a cheap check before

@@ -10,7 +10,7 @@ foreach(t ${ORIENTLAB_WINDOW_TESTS})
 endforeach()
 
 # The lecture views and lecture mode (issue 5 §6).
-foreach(t pagedown interpolation vtow allslides integration fixed_dt panelfocus integration_rate partial_frames)
+foreach(t pagedown interpolation vtow allslides integration fixed_dt panelfocus integration_rate partial_frames partial_resize)
   add_test(NAME window.lecture_${t}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/lecture_window_test.py ${t} --orientlab $<TARGET_FILE:orientlab>)
   set_tests_properties(window.lecture_${t} PROPERTIES LABELS "window" TIMEOUT 90 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)

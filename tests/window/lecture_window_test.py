@@ -28,6 +28,8 @@ window, sends real keys and checks the state it prints at exit (--print-state-on
                  N frames of --fixed-dt are the same pixels as with --full-redraw, which draws the
                  whole window; on the races less than 60 % of the window is drawn a frame; and the
                  screen (the X server's copy of the window, paused) is the app's own screenshot.
+  partial_resize the window grown, shrunk and grown again (xdotool windowsize): it keeps running, and
+                 at each size the screen is the app's own screenshot.
 """
 import argparse
 import json
@@ -338,10 +340,47 @@ def test_partial_frames(binary, workdir):
     check(n == 0, f"the screen shows what the frame holds ({n:.0f} px differ)")
 
 
+def test_partial_resize(binary, workdir):
+    # Resized, a window drawn in parts shows the frame, not the old buffer's (Mesa's back buffer
+    # follows the window's size only at a swap: growing it once killed the window, shrinking it
+    # showed the frame shifted).
+    shots = os.path.join(workdir, "shots")
+    grabs = []
+
+    def wid():
+        return subprocess.run(["xdotool", "search", "--name", "orientlab"], stdout=subprocess.PIPE, text=True,
+                              check=True).stdout.split()[0]
+
+    def resize_and_compare(w, h):
+        def step():
+            subprocess.run(["xdotool", "windowsize", wid(), str(w), str(h)], check=True)
+            subprocess.run(["xdotool", "mousemove", "1", "1"], check=True)
+            time.sleep(5.0)  # (a small window says for 4 s that the UI scale was lowered; S leaves that out)
+            grab = os.path.join(workdir, f"grab_{w}x{h}.png")
+            subprocess.run(["import", "-window", wid(), grab], check=True)
+            before = len(os.listdir(shots)) if os.path.isdir(shots) else 0
+            subprocess.run(["xdotool", "key", "s"], check=True)
+            deadline = time.time() + 15
+            while time.time() < deadline and (not os.path.isdir(shots) or len(os.listdir(shots)) <= before):
+                time.sleep(0.1)
+            time.sleep(0.3)
+            grabs.append((w, h, grab))
+        return step
+
+    s = run_window(binary, workdir, ["--size", "900x500", "--screenshots-dir", shots],
+                   [resize_and_compare(1200, 700), resize_and_compare(700, 450), resize_and_compare(1000, 600)])
+    check(s["window"]["in_parts"], "the window ran in parts")
+    files = sorted(os.path.join(shots, f) for f in os.listdir(shots))
+    check(len(files) == len(grabs), f"one screenshot per size ({len(files)})")
+    for (w, h, grab), shot in zip(grabs, files):
+        n = pixels_differing(grab, shot)
+        check(n == 0, f"resized to {w}x{h}: the screen shows the frame ({n:.0f} px differ)")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("name", choices=["pagedown", "interpolation", "vtow", "integration", "fixed_dt", "allslides",
-                                     "panelfocus", "integration_rate", "partial_frames"])
+                                     "panelfocus", "integration_rate", "partial_frames", "partial_resize"])
     ap.add_argument("--orientlab", required=True)
     ap.add_argument("--inside", action="store_true")
     a = ap.parse_args()
@@ -354,7 +393,8 @@ def main():
     with tempfile.TemporaryDirectory() as d:
         tests = {"pagedown": test_pagedown, "interpolation": test_interpolation, "vtow": test_vtow, "integration": test_integration,
                  "fixed_dt": test_fixed_dt, "allslides": test_allslides, "panelfocus": test_panelfocus,
-                 "integration_rate": test_integration_rate, "partial_frames": test_partial_frames}
+                 "integration_rate": test_integration_rate, "partial_frames": test_partial_frames,
+                 "partial_resize": test_partial_resize}
         tests[a.name](os.path.abspath(a.orientlab), d)
 
 
