@@ -3,7 +3,8 @@
 # the panel shown, Euler angles with the gimbal rings, while xdotool drags the arcball the whole time.
 # Prints --frame-stats: frame-time p50/p95/p99 and start to first frame. No vsync, so the figures are the
 # cost of a frame, not the display's refresh. Usage: scripts/window-bench.sh [FRAMES] [ARGS...]
-# (default 600 frames; ARGS go to orientlab, e.g. --view interpolation).
+# (default 600 frames that drew anything — a window drawn in parts skips the still ones; ARGS go to
+# orientlab, e.g. --view interpolation).
 # The drag is ONE xdotool process reading a script of moves (every 20 ms, 50 Hz like a mouse): starting
 # an xdotool per move cost the 2-core machine several ms of CPU 50 times a second, measured as the app's.
 set -euo pipefail
@@ -23,7 +24,7 @@ trap 'rm -f "$moves"' EXIT
   done
 } > "$moves"
 xvfb-run -a -s '-screen 0 1280x720x24' bash -c '
-  build/orientlab --no-settings --no-vsync --size 1280x720 --frame-stats --quit-after-frames "$1" "${@:3}" &
+  build/orientlab --no-settings --no-vsync --size 1280x720 --frame-stats --quit-after-drawn-frames "$1" "${@:3}" &
   app=$!
   xdotool search --sync --name orientlab >/dev/null
   sleep 0.5

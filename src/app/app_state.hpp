@@ -125,6 +125,7 @@ struct AppState {
   // Frames drawn only where they changed (window_damage.hpp), and the share of the window drawn,
   // summed over the frames (--print-state-on-quit, --frame-stats).
   bool window_in_parts = false;
+  bool window_mostly_changed = false;  // the last frame changed over more than half the window
   double window_drawn_share = 0.0;
   std::filesystem::path screenshot_path;  // set: exactly this file (--screenshot-on-quit), else by time
   std::string screenshots_dir;

@@ -33,17 +33,23 @@ double ms_since_process_start() {
 
 FrameStats::FrameStats() : last_(Clock::now()) {}
 
-void FrameStats::frame_presented() {
+void FrameStats::frame_presented(bool drew) {
   const Clock::time_point now = Clock::now();
-  if (frames_ == 0) first_frame_ms_ = ms_since_process_start();
-  else times_ms_.push_back(std::chrono::duration<double, std::milli>(now - last_).count());
+  if (frames_ == 0) {
+    first_frame_ms_ = ms_since_process_start();
+  } else {
+    const double ms = std::chrono::duration<double, std::milli>(now - last_).count();
+    times_ms_.push_back(ms);
+    if (drew) drawn_times_ms_.push_back(ms);
+  }
   last_ = now;
   ++frames_;
+  if (drew) ++drawn_frames_;
 }
 
-double FrameStats::percentile_ms(double p) const {
-  if (times_ms_.size() < 2) return 0.0;
-  std::vector<double> sorted = times_ms_;
+double FrameStats::percentile_of(const std::vector<double>& times_ms, double p) {
+  if (times_ms.size() < 2) return 0.0;
+  std::vector<double> sorted = times_ms;
   std::sort(sorted.begin(), sorted.end());
   const double rank = std::ceil(p / 100.0 * static_cast<double>(sorted.size()));
   const std::size_t i = static_cast<std::size_t>(std::clamp(rank, 1.0, static_cast<double>(sorted.size()))) - 1;
@@ -54,10 +60,11 @@ std::string FrameStats::summary(const std::string& gl_description, int width, in
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "frame-stats: %ld frames at %dx%d on %s\n"
-                "frame-stats: frame time p50 %.2f ms, p95 %.2f ms, p99 %.2f ms\n"
+                "frame-stats: frame time p50 %.2f ms, p95 %.2f ms, p99 %.2f ms (the %ld frames that drew anything)\n"
+                "frame-stats: all frames: p50 %.2f ms, p95 %.2f ms\n"
                 "frame-stats: start to first frame %.0f ms\n",
                 frames_, width, height, gl_description.c_str(), percentile_ms(50), percentile_ms(95),
-                percentile_ms(99), first_frame_ms_);
+                percentile_ms(99), drawn_frames_, percentile_all_ms(50), percentile_all_ms(95), first_frame_ms_);
   std::string out = buf;
   if (!milestones_.empty()) {
     out += "frame-stats: start-up (ms since process start):";

@@ -15,11 +15,15 @@ class FrameStats {
  public:
   using Clock = std::chrono::steady_clock;
   FrameStats();
-  // Call once per presented frame (after the buffer swap).
-  void frame_presented();
+  // Call once per presented frame (after the buffer swap); `drew`: whether it drew anything (a
+  // window drawn in parts, window_damage.hpp, may have nothing to draw in a frame).
+  void frame_presented(bool drew = true);
+  long drawn_frames() const { return drawn_frames_; }
   long frames() const { return frames_; }
-  // "p" in [0, 100] of the frame times in ms (nearest-rank); 0 with fewer than 2 frames.
-  double percentile_ms(double p) const;
+  // "p" in [0, 100] of the frame times in ms (nearest-rank) of the frames that drew anything, or
+  // of all frames; 0 with fewer than 2 frames.
+  double percentile_ms(double p) const { return percentile_of(drawn_times_ms_, p); }
+  double percentile_all_ms(double p) const { return percentile_of(times_ms_, p); }
   // From process start (the kernel's start time, 10 ms resolution) to the first presented frame.
   double start_to_first_frame_ms() const { return first_frame_ms_; }
   // Start-up milestones ("window", "renderer", ...), in ms since process start, for the summary.
@@ -29,8 +33,10 @@ class FrameStats {
 
  private:
   Clock::time_point last_;
-  std::vector<double> times_ms_;
-  long frames_ = 0;
+  static double percentile_of(const std::vector<double>& times_ms, double p);
+
+  std::vector<double> times_ms_, drawn_times_ms_;
+  long frames_ = 0, drawn_frames_ = 0;
   double first_frame_ms_ = -1.0;
   std::vector<std::pair<std::string, double>> milestones_;
 };

@@ -43,6 +43,9 @@ Options parse_options(int argc, char** argv) {
   cli.add_flag("--no-vsync", no_vsync, "do not wait for the display's refresh (for --frame-stats)");
   cli.add_option("--quit-after-frames", o.quit_after_frames, "close after N frames")
       ->check(CLI::Range(0L, 1L << 40));
+  cli.add_option("--quit-after-drawn-frames", o.quit_after_drawn_frames,
+                 "close after N frames that drew anything (benchmarks; not with --screenshot-on-quit)")
+      ->check(CLI::Range(0L, 1L << 40));
   cli.add_option("--screenshot-on-quit", o.screenshot_on_quit, "write the last frame to this PNG on exit");
   cli.add_flag("--screenshot-no-ui", o.screenshot_no_ui, "... without the panels");
   cli.add_flag("--frame-stats", o.frame_stats, "print frame-time p50/p95/p99 (ms) and start-up time at exit");

@@ -14,6 +14,9 @@ struct Options {
   bool fullscreen = false;            // --fullscreen
   bool vsync = true;                  // --no-vsync turns it off (for --frame-stats)
   long quit_after_frames = -1;        // --quit-after-frames N (−1: run until closed)
+  // --quit-after-drawn-frames N: close after N frames that drew anything (benchmarks: a window drawn
+  // in parts, window_damage.hpp, has frames with nothing to draw, which cost next to nothing).
+  long quit_after_drawn_frames = -1;
   std::string screenshot_on_quit;     // --screenshot-on-quit F.png (what the window shows, UI included)
   bool screenshot_no_ui = false;      // --screenshot-no-ui: that screenshot without the panels
   bool frame_stats = false;           // --frame-stats: p50/p95/p99 frame time in ms at exit

@@ -127,16 +127,24 @@ void choose_ui_scale(AppState& st) {
   }
 }
 
-// Where this frame must be drawn (GL window pixels): all of the window, or — a window that keeps
-// its pixels (present_parts) — only where it changed (window_damage.hpp). A screenshot of the 3D
-// view alone is read before the UI is drawn, so that frame is drawn whole.
-std::vector<render::PixelRect> frame_parts(AppState& st, const render::Renderer& renderer, WindowDamage& damage) {
+// Where this frame is drawn (GL window pixels), and how it is shown.
+struct FramePlan {
+  std::vector<render::PixelRect> parts;
+  bool swap = true;  // shown by a buffer swap (whole), else by present_parts
+};
+
+// All of the window, swapped — or, in a window that can show parts of its back buffer
+// (present_parts), only where it changed (window_damage.hpp). Copying parts costs llvmpipe about
+// four times a swap per pixel, so while frames change over more than half the window (a drag) they
+// are drawn whole and swapped; after a swap the back buffer is undefined, so the next frame is drawn whole too,
+// and shown in parts (a copy keeps the back buffer) if it changed less. A screenshot of the 3D view
+// alone is read before the UI is drawn, so that frame is drawn whole.
+FramePlan plan_frame(AppState& st, const render::Renderer& renderer, WindowDamage& damage) {
   const int w = st.layout.fb_width, h = st.layout.fb_height;
-  if (!st.window->can_present_parts() || st.options.full_redraw) return {render::PixelRect{0, 0, w, h}};
+  const std::vector<render::PixelRect> whole{render::PixelRect{0, 0, w, h}};
+  if (!st.window->can_present_parts() || st.options.full_redraw) return {whole, true};
   const ImDrawData& ui = *ImGui::GetDrawData();
   damage.begin(w, h);
-  if (st.window_exposed || st.screenshots_view_only > 0 || !drawable_in_parts(ui, w, h)) damage.invalidate();
-  st.window_exposed = false;
   // What is under the UI, and where: moving the caption band or the panel changes the cells' hashes.
   const render::PixelRect canvas = lecture::canvas_rect(st), band = lecture::band_rect(st), panel = panel_rect(st);
   damage.add_base(canvas, base_tag(1, canvas));
@@ -144,12 +152,25 @@ std::vector<render::PixelRect> frame_parts(AppState& st, const render::Renderer&
   damage.add_base(panel, base_tag(3, panel, ImGui::ColorConvertFloat4ToU32(ImGui::GetStyle().Colors[ImGuiCol_WindowBg])));
   for (const render::PixelRect& r : renderer.changes_to_present()) damage.mark(r.moved(canvas.x0, canvas.y0));
   damage.add_ui(ui);
-  return damage.finish();
+  std::vector<render::PixelRect> changed = damage.finish();
+  long long area = 0;
+  for (const render::PixelRect& r : changed) area += r.area();
+  const bool unknown = st.window_exposed || st.screenshots_view_only > 0 || !drawable_in_parts(ui, w, h);
+  // Two such frames running (a drag, not a race's busier step) before swapping: a swap costs the
+  // next frame a whole drawing.
+  const bool most = 2 * area > static_cast<long long>(w) * h, most_before = st.window_mostly_changed;
+  st.window_mostly_changed = most;
+  if (most && most_before) {
+    st.window_exposed = true;  // (swapped: the back buffer is undefined)
+    return {whole, true};
+  }
+  st.window_exposed = false;
+  return {unknown ? whole : std::move(changed), false};
 }
 
 // One frame: input, animation, UI, the 3D view, the panel, screenshots — drawn where `parts` says
 // (returned: what to present).
-std::vector<render::PixelRect> frame(AppState& st, render::Renderer& renderer, WindowDamage& damage, double now) {
+FramePlan frame(AppState& st, render::Renderer& renderer, WindowDamage& damage, double now) {
   if (st.options.fixed_dt) {  // reproducible: frame k is at k·S whatever the machine's speed
     st.dt = *st.options.fixed_dt;
     st.time = static_cast<double>(st.frame) * st.dt;
@@ -186,7 +207,8 @@ std::vector<render::PixelRect> frame(AppState& st, render::Renderer& renderer, W
   // Hand the 3D view to the driver now: llvmpipe rasterizes only at a flush, so its threads draw the
   // view while this one submits the UI (p50 0.5–1.5 ms less on slide 18; flushing per tile was worse).
   glFlush();
-  const std::vector<render::PixelRect> parts = frame_parts(st, renderer, damage);
+  const FramePlan plan = plan_frame(st, renderer, damage);
+  const std::vector<render::PixelRect>& parts = plan.parts;
   lecture::present_3d(st, renderer, 0, parts);
   for (; st.screenshots_view_only > 0; --st.screenshots_view_only) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
@@ -205,7 +227,7 @@ std::vector<render::PixelRect> frame(AppState& st, render::Renderer& renderer, W
     glReadBuffer(GL_BACK);
     take_screenshot(st, true, st.screenshot_path);
   }
-  return parts;
+  return plan;
 }
 
 // Whether anything moves or may still change on screen. When nothing does, the loop sleeps until
@@ -231,7 +253,8 @@ int loop(AppState& st) {
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   const bool shot_on_quit = !st.options.screenshot_on_quit.empty();
   // Measuring or testing: every frame is drawn. Otherwise the loop rests when nothing moves.
-  const bool continuous = st.options.quit_after_frames >= 0 || st.options.frame_stats;
+  const bool continuous =
+      st.options.quit_after_frames >= 0 || st.options.quit_after_drawn_frames >= 0 || st.options.frame_stats;
   int quiet_frames = 0;
   WindowDamage damage;
   for (;;) {
@@ -255,22 +278,23 @@ int loop(AppState& st) {
       st.toast = {};
     }
     if (st.window->can_present_parts() && st.window->sync_back_buffer()) st.window_exposed = true;
-    const std::vector<render::PixelRect> parts = frame(st, renderer, damage, seconds());
+    const FramePlan plan = frame(st, renderer, damage, seconds());
     long long drawn = 0;
-    for (const render::PixelRect& r : parts) drawn += r.area();
+    for (const render::PixelRect& r : plan.parts) drawn += r.area();
     st.window_drawn_share += static_cast<double>(drawn) / (static_cast<double>(fbw) * fbh);
     st.window_in_parts = st.window->can_present_parts() && !st.options.full_redraw;
-    if (st.window_in_parts) {
+    if (!plan.swap) {
       std::vector<std::array<int, 4>> rects;
-      for (const render::PixelRect& r : parts) rects.push_back({r.x0, r.y0, r.x1, r.y1});
+      for (const render::PixelRect& r : plan.parts) rects.push_back({r.x0, r.y0, r.x1, r.y1});
       if (!st.window->present_parts(rects)) st.window_exposed = true;
     } else {
       st.window->swap_buffers();
     }
     quiet_frames = busy(st) ? 0 : quiet_frames + 1;
-    st.stats.frame_presented();
+    st.stats.frame_presented(drawn > 0);
     ++st.frame;
     if (last) break;
+    if (st.options.quit_after_drawn_frames >= 0 && st.stats.drawn_frames() >= st.options.quit_after_drawn_frames) break;
   }
   collect_screenshot_writes(st, true);  // nothing half-written is left behind
   shutdown_imgui();
