@@ -35,9 +35,9 @@ class WindowDamage {
   // framebuffer scale is 1), clipped as ImGui's OpenGL 3 backend clips them (clip_as_drawn).
   void add_ui(const ImDrawData& data);
   // Closes the frame: the rectangles to draw again, at most kMaxRects, not overlapping — the whole
-  // window after invalidate() or a new size, none if nothing changed.
+  // window in the first frame or at a new size, none if nothing changed. (A window whose pixels are
+  // lost, e.g. exposed, is drawn whole by the caller, which still needs what changed.)
   std::vector<render::PixelRect> finish();
-  void invalidate() { all_ = true; }  // the window's pixels are unknown (first frame, exposed …)
 
  private:
   void mix_into(int col0, int row0, int col1, int row1, std::uint64_t value);

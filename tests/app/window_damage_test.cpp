@@ -70,8 +70,6 @@ TEST(WindowDamage, TheFirstFrameIsAllOfItThenAnUnchangedOneIsNothing) {
   const Ui ui({{40, 40, 100, 60}});
   EXPECT_EQ(frame(d, ui), (std::vector<PixelRect>{{0, 0, kW, kH}}));
   EXPECT_TRUE(frame(d, ui).empty());
-  d.invalidate();  // the window was exposed
-  EXPECT_EQ(frame(d, ui), (std::vector<PixelRect>{{0, 0, kW, kH}}));
   d.begin(kW + 32, kH);  // another size: all of it
   d.add_ui(ui.data);
   EXPECT_EQ(d.finish(), (std::vector<PixelRect>{{0, 0, kW + 32, kH}}));
