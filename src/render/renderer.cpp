@@ -228,13 +228,16 @@ void Renderer::draw_canvas(int width, int height, int samples, glm::vec4 backgro
   // while the race plays, the kept backdrop's copy back is then a quarter of the canvas's samples.
   const std::optional<std::vector<PixelRect>> only = r.regions.drawing_rects(state);
   r.drawn_partly = only.has_value();
-  std::vector<PixelRect> clips;  // each tile's scissor: the tile, or its part of `only` (maybe none)
+  // Each tile's scissors: the tile, or its parts of `only` (maybe none). They do not overlap: a
+  // blended pixel drawn twice would blend twice.
+  std::vector<std::vector<PixelRect>> clips;
   for (const CanvasTile& t : tiles) {
     const PixelRect tile{t.x, t.y, t.x + t.frame->width, t.y + t.frame->height};
-    PixelRect clip = only ? PixelRect{} : tile;
-    if (only)
-      for (const PixelRect& o : *only) clip = unite(clip, intersect(o, tile));
-    clips.push_back(clip);
+    std::vector<PixelRect>& c = clips.emplace_back();
+    if (!only) c.push_back(tile);
+    else
+      for (const PixelRect& o : *only)
+        if (const PixelRect in = intersect(o, tile); !in.empty()) c.push_back(in);
   }
   // 1. The backdrop (backgrounds, grids, ghosts) — kept from an earlier frame if it did not change.
   r.backdrop_reused = only ? r.backdrop_cache.restore(backdrop, r.target.draw_framebuffer(), *only)
@@ -246,13 +249,13 @@ void Renderer::draw_canvas(int width, int height, int samples, glm::vec4 backgro
     // kept, so it is drawn only where the canvas is. Cleared whole all the same (cheap, see below):
     // outside `only` the resolved copy holds the canvas, and these samples are not resolved there.
     clear_to(background);
-    for (std::size_t i = 0; i < tiles.size(); ++i) {
-      if (clips[i].empty()) continue;
-      const CanvasTile& t = tiles[i];
-      enter_tile(*t.frame, t.x, t.y, clips[i]);
-      if (t.frame->background != background) clear_to(t.frame->background);  // (scissored: in the clip)
-      draw_backdrop(*t.frame);
-    }
+    for (std::size_t i = 0; i < tiles.size(); ++i)
+      for (const PixelRect& clip : clips[i]) {
+        const CanvasTile& t = tiles[i];
+        enter_tile(*t.frame, t.x, t.y, clip);
+        if (t.frame->background != background) clear_to(t.frame->background);  // (scissored: in the clip)
+        draw_backdrop(*t.frame);
+      }
     glDisable(GL_SCISSOR_TEST);
     r.backdrop_cache.pass(backdrop);
   } else {  // whole, whatever is drawn of the rest: the backdrop cache keeps only whole ones
@@ -271,11 +274,11 @@ void Renderer::draw_canvas(int width, int height, int samples, glm::vec4 backgro
   // 2. Everything else over it: in the nearer half of the depth range, so in front of every ghost
   // (which keep the farther half) without clearing their depth — a clear is paid per sample.
   glDepthRange(0.0, 0.5);
-  for (std::size_t i = 0; i < tiles.size(); ++i) {
-    if (clips[i].empty()) continue;
-    enter_tile(*tiles[i].frame, tiles[i].x, tiles[i].y, clips[i]);
-    draw_foreground(*tiles[i].frame);
-  }
+  for (std::size_t i = 0; i < tiles.size(); ++i)
+    for (const PixelRect& clip : clips[i]) {
+      enter_tile(*tiles[i].frame, tiles[i].x, tiles[i].y, clip);
+      draw_foreground(*tiles[i].frame);
+    }
   glDepthRange(0.0, 1.0);
   glDisable(GL_SCISSOR_TEST);
   glBindVertexArray(0);
@@ -415,8 +418,9 @@ void Renderer::present(GLuint framebuffer, int x, int y, int width, int height) 
 // Resolved again without a new drawing (a still frame after a drag): refills the copy, once.
 bool Renderer::resolves_directly() const {
   const Impl& r = *impl_;
-  const long long canvas = static_cast<long long>(r.target.width()) * r.target.height();
-  const bool mostly_changed = r.drawn_since_resolve && 2 * r.regions.changed_area() > canvas;
+  const double canvas = static_cast<double>(r.target.width()) * r.target.height();
+  const bool mostly_changed =
+      r.drawn_since_resolve && static_cast<double>(r.regions.changed_area()) > kMostlyChanged * canvas;
   return !r.direct_resolve_failed && !r.drawn_partly && mostly_changed;
 }
 

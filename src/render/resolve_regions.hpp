@@ -11,6 +11,7 @@
 // bypassed, is the whole canvas.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -24,6 +25,12 @@ struct CanvasState {
   std::vector<std::vector<ScreenPart>> parts;  // per backdrop tile, in canvas pixels
 };
 
+// Over this share of the canvas changed (a drag, a changed view), it is drawn whole and resolved
+// straight into its target. Below it, drawing, resolving and copying only the changed part is the
+// cheaper (llvmpipe: at 50 % the integration race's busier steps were drawn whole, and the next
+// frame too, as the copy is then gone — 7 % more work over its cycle than with 75 %).
+inline constexpr double kMostlyChanged = 0.75;
+
 // Use, per canvas: drawing_rects(next) (where to draw it) → drawn(next) → stale() (what to
 // resolve into the copy) → copied() once resolved; or lost() whenever the copy's contents go
 // (its storage recreated) or a resolve went elsewhere instead.
@@ -31,7 +38,7 @@ class ResolveRegions {
  public:
   // Before drawing `next`: the rectangles that will be resolved into the copy for it — the only
   // ones worth drawing — or none (draw it whole) when the copy cannot be kept up so: it holds
-  // nothing, another still state, or most of the canvas changed since the one drawn before (then
+  // nothing, another still state, or most of it (kMostlyChanged) changed since the one drawn before (then
   // resolve_into resolves straight into its target).
   std::optional<std::vector<PixelRect>> drawing_rects(const CanvasState& next) const;
   void drawn(CanvasState now);  // a canvas was drawn
@@ -46,7 +53,15 @@ class ResolveRegions {
   bool copy_valid_ = false, drawn_since_copy_ = false;
 };
 
-// The rectangles (one per tile at most) where canvas `b` can differ from canvas `a`.
+// The rectangles (a few per tile, none overlapping) where canvas `b` can differ from canvas `a`:
+// each changed part's places, clustered (cluster_rects) within its tile.
 std::vector<PixelRect> changed_between(const CanvasState& a, const CanvasState& b);
+
+// At most this many per tile: a body turning and its trail's two ends are three places apart.
+inline constexpr std::size_t kMaxRectsPerTile = 4;
+
+// `rects` gathered into at most `max_count` that do not overlap and hold them all: overlapping
+// ones united, and ones whose union adds fewer pixels than another rectangle would cost.
+std::vector<PixelRect> cluster_rects(const std::vector<PixelRect>& rects, std::size_t max_count);
 
 }  // namespace render

@@ -176,3 +176,80 @@ TEST(PartialResolve, ATrailShiftedByASegmentChangedOnlyAtItsEnds) {
   // Nothing differs: nothing.
   EXPECT_TRUE(render::changed_between(one_tile(a), one_tile(a)).empty());
 }
+
+// Changes far apart in one tile (a turning body, its trail's two ends) are rectangles of their own,
+// not one box holding all of them: less is drawn, resolved and shown.
+TEST(PartialResolve, ChangesFarApartInATileAreRectanglesOfTheirOwn) {
+  auto bar = [](std::uint64_t slot, double at, int x) {
+    render::ScreenPart p;
+    p.slot = slot;
+    p.what[0] = at;
+    p.rect = {x, 20, x + 10, 80};
+    return p;
+  };
+  render::CanvasState a = one_tile({bar(1, 0, 0), bar(2, 0, 30)}), b = a;
+  a.backdrop.width = b.backdrop.width = 400;
+  a.backdrop.height = b.backdrop.height = 100;
+  a.backdrop.tiles[0].width = b.backdrop.tiles[0].width = 400;
+  a.backdrop.tiles[0].height = b.backdrop.tiles[0].height = 100;
+  b.parts[0] = {bar(1, 1, 0), bar(2, 1, 300)};  // the first changed in place, the second moved far
+  const std::vector<render::PixelRect> changed = render::changed_between(a, b);
+  ASSERT_EQ(changed.size(), 2u);
+  EXPECT_EQ(changed[0], (render::PixelRect{0, 20, 40, 80}));    // 1 and 2's old place: close, united
+  EXPECT_EQ(changed[1], (render::PixelRect{300, 20, 310, 80}));  // 2's new place
+}
+
+TEST(PartialResolve, ClusteredRectanglesHoldAllAndDoNotOverlap) {
+  using render::PixelRect;
+  // Overlapping ones are united, whatever the cost; so are near ones; far ones are kept apart.
+  EXPECT_EQ(render::cluster_rects({{0, 0, 100, 100}, {90, 90, 200, 200}}, 4), (std::vector<PixelRect>{{0, 0, 200, 200}}));
+  EXPECT_EQ(render::cluster_rects({{0, 0, 10, 10}, {12, 0, 22, 10}}, 4), (std::vector<PixelRect>{{0, 0, 22, 10}}));
+  EXPECT_EQ(render::cluster_rects({{0, 0, 100, 100}, {300, 0, 400, 100}}, 4).size(), 2u);
+  EXPECT_TRUE(render::cluster_rects({{5, 5, 5, 9}}, 4).empty());  // (empty ones dropped)
+  // Many scattered ones: at most the count asked for, none overlapping, every input inside one.
+  std::vector<PixelRect> many;
+  for (int k = 0; k < 60; ++k) many.push_back({(k * 137) % 900, (k * 71) % 500, (k * 137) % 900 + 20 + k % 7, (k * 71) % 500 + 15});
+  for (std::size_t max : {1u, 2u, 4u, 9u}) {
+    const std::vector<PixelRect> out = render::cluster_rects(many, max);
+    EXPECT_LE(out.size(), max);
+    for (std::size_t i = 0; i < out.size(); ++i)
+      for (std::size_t j = i + 1; j < out.size(); ++j) EXPECT_TRUE(render::intersect(out[i], out[j]).empty()) << max;
+    for (const PixelRect& r : many) {
+      bool inside = false;
+      for (const PixelRect& o : out) inside = inside || render::intersect(r, o) == r;
+      EXPECT_TRUE(inside) << max;
+    }
+  }
+}
+
+// Drawn through several rectangles in a tile — a still body, a trail kept as its last points
+// going round it, whose two ends are far apart, and a ghost turning in the corner — the canvas is
+// what a renderer drawing it afresh shows, and less than the box holding the changes is resolved.
+TEST(PartialResolve, SeveralRectanglesInATileShowWhatAFreshDrawingShows) {
+  constexpr int w = 320, h = 160;
+  auto frame_at = [&](int k) {
+    render::FrameDesc f = tile();
+    f.width = w;
+    f.height = h;
+    f.grid = false;
+    f.camera.distance = 9.0;
+    f.trails.push_back({glm::vec4(0.9f, 0.3f, 0.5f, 1.0f), {}, 4.0f});
+    for (int i = k; i < k + 40; ++i) f.trails.back().points.push_back(2.5 * on_circle(0.11 * i));
+    f.ghosts.push_back({render::overlay::axis_rotation(2, 0.1 * k), {0.55f, 0.55f, 0.6f}, 0.35f});
+    return f;
+  };
+  render::Renderer& r = offscreen().renderer();
+  for (int k = 0; k < 6; ++k) {
+    const render::FrameDesc f = frame_at(k);
+    r.draw_canvas(w, h, 4, f.background, {{&f, 0, 0}});
+    r.end_frame();
+    render::Renderer fresh;
+    fresh.draw_canvas(w, h, 4, f.background, {{&f, 0, 0}});
+    fresh.end_frame();
+    EXPECT_EQ(r.read_rgba().rgba, fresh.read_rgba().rgba) << "frame " << k;
+    if (k >= 2) {
+      EXPECT_GT(r.resolved_pixels(), 0) << "frame " << k;
+      EXPECT_LT(r.resolved_pixels(), w * h / 2) << "frame " << k;
+    }
+  }
+}
