@@ -15,6 +15,9 @@ uniform bool u_mirrored;   // det < 0: the map flips the winding, so flip gl_Fro
 uniform bool u_ghost;      // translucent copy: more opaque towards the silhouette (an x-ray look
                            // that keeps the outline readable on a light background)
 
+uniform bool u_blend_under;  // write the result already blended (src alpha) over u_under, opaque
+uniform vec4 u_under;
+
 out vec4 frag_color;
 
 void main() {
@@ -46,5 +49,8 @@ void main() {
     alpha = mix(alpha, 1.0, 0.7 * edge * edge);
     color *= 0.9;
   }
-  frag_color = vec4(min(color, vec3(1.0)), alpha);
+  color = min(color, vec3(1.0));
+  // As glBlendFuncSeparate(SRC_ALPHA, ONE_MINUS_SRC_ALPHA, ONE, ONE_MINUS_SRC_ALPHA) over u_under.
+  frag_color = u_blend_under ? vec4(mix(u_under.rgb, color, alpha), alpha + u_under.a * (1.0 - alpha))
+                             : vec4(color, alpha);
 }

@@ -308,11 +308,29 @@ void Renderer::draw_backdrop(const FrameDesc& f) {
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   // The ground grid, seen from above: under everything (from below it is in front: draw_foreground).
   if (f.grid && !below_ground(v)) r.draw_grid(f);
-  // The ghosts (e.g. an interpolation's keys) behind the body, as onion skins: each a depth-only
-  // pass, then its colour where it is its own front-most surface, so a ghost shows its outer skin
-  // once (no dark inner layers). The body, drawn over them later, is never veiled by its keys.
+  // The ghosts (e.g. an interpolation's keys) behind the body, as onion skins: each shows its outer
+  // skin once (no dark inner layers), and the body, drawn over them later, is never veiled by them.
   glDepthRange(0.5, 1.0);  // the farther half: the foreground's is the nearer (draw_canvas)
-  for (const Ghost& g : f.ghosts) {
+  const bool grid_under = f.grid && !below_ground(v);
+  for (std::size_t k = 0; k < f.ghosts.size(); ++k) {
+    const Ghost& g = f.ghosts[k];
+    const glm::vec4 tint(g.color, std::clamp(g.alpha, 0.0f, 1.0f));
+    if (k == 0 && !grid_under) {
+      // Over the bare background: one opaque pass, each fragment its blend with the background
+      // worked out in the shader, the nearest kept by the depth test — the two passes' picture (to
+      // a level of rounding) at half their cost (the integration race draws its exact ghost, which
+      // moves every step, in three tiles: ~6 % of its frame's work).
+      glDisable(GL_BLEND);
+      r.use_mesh_program(f);
+      r.mesh_program.set("u_blend_under", 1);
+      r.mesh_program.set("u_under", f.background);
+      r.draw_body(mesh, g.body, tint, 0.55f);
+      r.mesh_program.set("u_blend_under", 0);
+      glEnable(GL_BLEND);
+      continue;
+    }
+    // Over other things: a depth-only pass, then its colour blended in where it is its own
+    // front-most surface.
     glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     r.depth_program.use();
     r.depth_program.set("u_view_proj", v.view_proj);
@@ -321,7 +339,7 @@ void Renderer::draw_backdrop(const FrameDesc& f) {
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDepthFunc(GL_EQUAL);
     r.use_mesh_program(f);
-    r.draw_body(mesh, g.body, glm::vec4(g.color, std::clamp(g.alpha, 0.0f, 1.0f)), 0.55f);
+    r.draw_body(mesh, g.body, tint, 0.55f);
     glDepthFunc(GL_LEQUAL);
   }
   glDepthRange(0.0, 1.0);

@@ -3,7 +3,9 @@
 // change of what it depends on is drawn afresh; ghosts stay behind the body.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <string>
 #include <vector>
@@ -205,4 +207,32 @@ TEST(Backdrop, ACanvasOfTilesKeepsItsBackdropAndRedrawsWhenATileMoves) {
   EXPECT_EQ(range[0], 0.0f);
   EXPECT_EQ(range[1], 1.0f);
   EXPECT_FALSE(glIsEnabled(GL_SCISSOR_TEST));
+}
+
+// The first ghost over the bare background is drawn in one pass, blended in the shader
+// (renderer.cpp draw_backdrop); any other ghost in two, blended by GL. The two ways draw the same
+// picture to a level of rounding — compared here by putting an invisible ghost first (a zero
+// matrix: no triangle has area), which sends the real one down the two-pass way.
+TEST(Backdrop, TheOnePassGhostLooksAsTheTwoPassOne) {
+  render::FrameDesc f;
+  f.width = 240;
+  f.height = 180;
+  f.grid = f.world_axes = false;
+  f.body = render::overlay::axis_rotation(2, 0.9);
+  f.ghosts.push_back({render::overlay::axis_rotation(1, 0.6), {0.5f, 0.5f, 0.55f}, 0.25f});
+  const render::Image one_pass = offscreen().render(f);
+  f.ghosts.insert(f.ghosts.begin(), render::Ghost{glm::dmat3(0.0), {1.0f, 0.0f, 0.0f}, 1.0f});
+  const render::Image two_pass = offscreen().render(f);
+  ASSERT_EQ(one_pass.rgba.size(), two_pass.rgba.size());
+  int max_difference = 0;
+  for (std::size_t i = 0; i < one_pass.rgba.size(); ++i)
+    max_difference = std::max(max_difference, std::abs(int{one_pass.rgba[i]} - int{two_pass.rgba[i]}));
+  EXPECT_LE(max_difference, 1);
+  // ...and the ghost is there at all: without it hundreds of pixels differ by more than that.
+  f.ghosts.clear();
+  const render::Image none = offscreen().render(f);
+  int veiled = 0;
+  for (std::size_t i = 0; i < none.rgba.size(); i += 4)
+    veiled += std::abs(int{none.rgba[i]} - int{one_pass.rgba[i]}) > 3;
+  EXPECT_GT(veiled, 300);
 }
