@@ -21,6 +21,7 @@
 #include "app/lecture/interpolation.hpp"
 #include "app/lecture/interpolation_model.hpp"
 #include "app/lecture/lecture.hpp"
+#include "app/lecture/plot.hpp"
 #include "app/lecture/quaternion.hpp"
 #include "app/lecture/rotation_between.hpp"
 #include <glm/gtc/matrix_transform.hpp>
@@ -928,3 +929,28 @@ TEST(UiScale, CtrlZeroReturnsToTheStartUpScaleOnHighDpi) {
 
 }  // namespace
 }  // namespace app::lecture
+
+// The integration race's plot axes grow in steps (plot.hpp): for one sample more the x axis stays
+// as it was except when it doubles, and the y top is a round number above the values.
+TEST(Plot, AxesGrowInStepsNotWithEverySample) {
+  using app::lecture::growing_span;
+  using app::lecture::nice_top;
+  EXPECT_EQ(growing_span(0, 600), 32);
+  EXPECT_EQ(growing_span(32, 600), 32);
+  EXPECT_EQ(growing_span(33, 600), 64);
+  EXPECT_EQ(growing_span(100, 600), 128);
+  EXPECT_EQ(growing_span(599, 600), 600);  // (at most the history's length)
+  EXPECT_EQ(growing_span(600, 600), 600);
+  int changes = 0;
+  for (int n = 2; n <= 600; ++n) changes += growing_span(n, 600) != growing_span(n - 1, 600);
+  EXPECT_EQ(changes, 5);  // 64, 128, 256, 512, 600
+  EXPECT_FLOAT_EQ(nice_top(29.3f), 50.0f);
+  EXPECT_FLOAT_EQ(nice_top(11.6f), 20.0f);
+  EXPECT_FLOAT_EQ(nice_top(1.0f), 1.0f);
+  EXPECT_FLOAT_EQ(nice_top(0.0031f), 0.005f);
+  EXPECT_FLOAT_EQ(nice_top(0.0f), 1.0f);
+  for (float v = 0.01f; v < 500.0f; v *= 1.37f) {
+    EXPECT_GE(nice_top(v), v);
+    EXPECT_LE(nice_top(v), 5.0f * v);
+  }
+}

@@ -135,7 +135,15 @@ void IntegrationView::panel(AppState& st) {
     error[2].values.push_back(s.euler_error);
     top = std::max({top, s.matrix_error, s.quat_error, s.euler_error});
   }
+  // Axes that stay put while the race runs (growing_span): each step then redraws only its sample.
+  const int span = growing_span(static_cast<int>(race.history().size()), static_cast<int>(IntegrationRace::kHistory));
+  char x_range[48] = "";
+  if (!race.history().empty())
+    ui::format(x_range, sizeof x_range, "%.3g … %.3g s", race.history().front().t,
+               race.history().front().t + (span - 1) * race.h);
   PlotOptions po;
+  po.x_span = span;
+  po.x_range = x_range;
   po.log10 = true;
   po.y_min = -16.0f;
   po.y_max = 1.0f;
@@ -144,7 +152,9 @@ void IntegrationView::panel(AppState& st) {
   multi_plot("drift", drift, po);
   PlotOptions pe;
   pe.y_min = 0.0f;
-  pe.y_max = std::min(top * 1.1f, 180.0f);
+  pe.x_span = span;
+  pe.x_range = x_range;
+  pe.y_max = std::min(nice_top(top * 1.05f), 180.0f);
   pe.height_em = 4.0f;
   pe.y_label = "angle from the exact rotation (°) against time";
   multi_plot("error", error, pe);

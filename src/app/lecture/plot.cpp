@@ -2,11 +2,26 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cfloat>
 #include <cstdio>
 
 #include "app/panel_widgets.hpp"
 
 namespace app::lecture {
+
+int growing_span(int n, int cap) {
+  int span = 32;
+  while (span < n && span < cap) span *= 2;
+  return std::min(span, std::max(cap, 2));
+}
+
+float nice_top(float v) {
+  if (!(v > 0.0f) || !std::isfinite(v)) return 1.0f;
+  const float decade = std::pow(10.0f, std::floor(std::log10(v)));
+  for (const float m : {1.0f, 2.0f, 5.0f, 10.0f})
+    if (m * decade >= v) return m * decade;
+  return 10.0f * decade;
+}
 
 void multi_plot(const char* id, const std::vector<PlotSeries>& series, const PlotOptions& o) {
   ImGui::PushID(id);
@@ -35,6 +50,10 @@ void multi_plot(const char* id, const std::vector<PlotSeries>& series, const Plo
   if (o.log10) ui::format(buf, sizeof buf, "1e%+.0f", o.y_min);
   else ui::format(buf, sizeof buf, "%.3g", o.y_min);
   dl->AddText(ImGui::GetFont(), small, ImVec2(p0.x + 3, p1.y - small - 1), muted, buf);
+  if (o.x_range && *o.x_range) {
+    const float tw = ImGui::GetFont()->CalcTextSizeA(small, FLT_MAX, 0.0f, o.x_range).x;
+    dl->AddText(ImGui::GetFont(), small, ImVec2(p1.x - tw - 3, p1.y - small - 1), muted, o.x_range);
+  }
   // Segments of a whole number of ImGui units wide: ImGui anti-aliases those with its line texture,
   // 2 triangles each, where a fractional width takes 6 — the plots were about half of the panel's
   // triangles on llvmpipe. Separate segments, not one polyline: a polyline's mitred joints spike
@@ -43,9 +62,10 @@ void multi_plot(const char* id, const std::vector<PlotSeries>& series, const Plo
   for (const PlotSeries& s : series) {
     const int n = static_cast<int>(s.values.size());
     if (n < 2) continue;
+    const float last = static_cast<float>(std::max(o.x_span, n) - 1);  // the x axis's last sample
     ImVec2 from(p0.x, y_of(s.values[0]));
     for (int i = 1; i < n; ++i) {
-      const ImVec2 to(p0.x + w * static_cast<float>(i) / static_cast<float>(n - 1),
+      const ImVec2 to(p0.x + w * static_cast<float>(i) / last,
                       y_of(s.values[static_cast<std::size_t>(i)]));
       dl->AddLine(from, to, s.color, thick);
       from = to;

@@ -21,7 +21,17 @@ struct PlotOptions {
   const char* x_label = "";    // under the plot, left
   const char* y_label = "";    // above the plot
   bool log10 = false;          // values are plotted as log10 (y range in log10 units)
+  int x_span = 0;              // samples the x axis holds (a series fills part of it); 0: each its own
+  const char* x_range = "";    // the x axis's extent, drawn small inside the plot's bottom right
 };
+
+// A range that grows in steps, not with every new sample: the x axis for n samples (a power of two,
+// 32 at least, at most `cap`) and a y top above v (1, 2 or 5 × 10^k). A plot whose axes stay put
+// changes only where its new sample is drawn — the window is redrawn only where it changed
+// (window_damage.hpp), and a plot rescaled every step was redrawn whole: the integration race's
+// two plots, every step.
+int growing_span(int n, int cap);
+float nice_top(float v);
 
 void multi_plot(const char* id, const std::vector<PlotSeries>& series, const PlotOptions& o);
 
