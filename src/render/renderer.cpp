@@ -70,6 +70,7 @@ struct Renderer::Impl {
   bool backdrop_reused = false;
   View view{};
   bool direct_resolve_failed = false;  // resolve_into: the driver refused the multisample blit
+  bool twin_copy_failed = false;       // draw_backdrops: the driver refused a copy within the canvas
   ResolveRegions regions;              // what of the canvas the resolved copy lacks
   long long resolved_pixels = 0;
   bool drawn_partly = false;  // the last canvas was drawn only where the resolved copy lacks it
@@ -244,32 +245,22 @@ void Renderer::draw_canvas(int width, int height, int samples, glm::vec4 backgro
                            : r.backdrop_cache.restore(backdrop, r.target.draw_framebuffer());
   if (r.backdrop_reused) {
     clear_depth();
-  } else if (only && !r.backdrop_cache.would_keep(backdrop)) {
+  } else {
+    // The whole canvas cleared at once: on llvmpipe a full clear is cheap, a scissored one is a quad
+    // drawn over every sample (per tile, it cost the demo milliseconds a frame).
+    clear_to(background);
     // A backdrop that changes from frame to frame (the integration race's exact ghost) would not be
-    // kept, so it is drawn only where the canvas is. Cleared whole all the same (cheap, see below):
-    // outside `only` the resolved copy holds the canvas, and these samples are not resolved there.
-    clear_to(background);
-    for (std::size_t i = 0; i < tiles.size(); ++i)
-      for (const PixelRect& clip : clips[i]) {
-        const CanvasTile& t = tiles[i];
-        enter_tile(*t.frame, t.x, t.y, clip);
-        if (t.frame->background != background) clear_to(t.frame->background);  // (scissored: in the clip)
-        draw_backdrop(*t.frame);
-      }
-    glDisable(GL_SCISSOR_TEST);
-    r.backdrop_cache.pass(backdrop);
-  } else {  // whole, whatever is drawn of the rest: the backdrop cache keeps only whole ones
-    // The whole canvas at once: on llvmpipe a full clear is cheap, a scissored one is a quad drawn
-    // over every sample (per tile, it cost the demo milliseconds a frame).
-    clear_to(background);
-    for (const CanvasTile& t : tiles) {
-      enter_tile(*t.frame, t.x, t.y, {t.x, t.y, t.x + t.frame->width, t.y + t.frame->height});
-      // Tiles do not overlap, so the canvas's clear is this tile's too — unless its background differs.
-      if (t.frame->background != background) clear_to(t.frame->background);
-      draw_backdrop(*t.frame);
-    }
-    glDisable(GL_SCISSOR_TEST);
-    r.backdrop_cache.offer(backdrop, r.target.draw_framebuffer());
+    // kept, so it is drawn only where the canvas is: outside `only` the resolved copy holds the
+    // canvas, and these samples are not resolved there. Any other is drawn whole, whatever is drawn
+    // of the rest: the backdrop cache keeps only whole ones.
+    const bool in_part = only && !r.backdrop_cache.would_keep(backdrop);
+    std::vector<std::vector<PixelRect>> where = clips;
+    if (!in_part)
+      for (std::size_t i = 0; i < tiles.size(); ++i)
+        where[i] = {{tiles[i].x, tiles[i].y, tiles[i].x + tiles[i].frame->width, tiles[i].y + tiles[i].frame->height}};
+    draw_backdrops(backdrop, tiles, where, background);
+    if (in_part) r.backdrop_cache.pass(backdrop);
+    else r.backdrop_cache.offer(backdrop, r.target.draw_framebuffer());
   }
   // 2. Everything else over it: in the nearer half of the depth range, so in front of every ghost
   // (which keep the farther half) without clearing their depth — a clear is paid per sample.
@@ -285,6 +276,84 @@ void Renderer::draw_canvas(int width, int height, int samples, glm::vec4 backgro
   glUseProgram(0);
   r.target.bind_for_drawing();  // leave the canvas's framebuffer bound (whole)
   r.regions.drawn(std::move(state));
+}
+
+namespace {
+
+bool same_but_place(const TileBackdrop& a, const TileBackdrop& b) {
+  return a.width == b.width && a.height == b.height && a.background == b.background && a.camera == b.camera &&
+         a.grid == b.grid && a.ui_scale == b.ui_scale && a.ghosts == b.ghosts && a.ghost_mesh == b.ghost_mesh;
+}
+
+// For each tile with ghosts, an earlier tile whose backdrop is the same but for its place, or -1.
+std::vector<int> twins_of(const CanvasBackdrop& b) {
+  std::vector<int> twin(b.tiles.size(), -1);
+  for (std::size_t i = 0; i < b.tiles.size(); ++i)
+    for (std::size_t j = 0; j < i && twin[i] < 0; ++j)
+      if (twin[j] < 0 && !b.tiles[i].ghosts.empty() && same_but_place(b.tiles[i], b.tiles[j]))
+        twin[i] = static_cast<int>(j);
+  return twin;
+}
+
+}  // namespace
+
+// Tiles with the same backdrop but for its place (the integration race's three tiles behind its
+// exact ghost, which moves every step) are drawn once: the first of them, also where the others
+// need it, and its samples copied into theirs — on llvmpipe a copy of samples costs a fraction of
+// drawing a ghost into them. (The copy's depth is not needed: the foreground is nearer than any
+// ghost, draw_canvas.)
+void Renderer::draw_backdrops(const CanvasBackdrop& backdrop, const std::vector<CanvasTile>& tiles,
+                              const std::vector<std::vector<PixelRect>>& clips, glm::vec4 background) {
+  Impl& r = *impl_;
+  const std::vector<int> twin = r.twin_copy_failed ? std::vector<int>(tiles.size(), -1) : twins_of(backdrop);
+  const auto offset = [&](std::size_t i) {
+    const CanvasTile &from = tiles[static_cast<std::size_t>(twin[i])], &to = tiles[i];
+    return glm::ivec2(from.x - to.x, from.y - to.y);
+  };
+  std::vector<std::vector<PixelRect>> drawn = clips;
+  for (std::size_t i = 0; i < tiles.size(); ++i) {
+    if (twin[i] < 0) continue;
+    const glm::ivec2 d = offset(i);
+    for (const PixelRect& c : clips[i]) drawn[static_cast<std::size_t>(twin[i])].push_back(c.moved(d.x, d.y));
+  }
+  for (std::size_t i = 0; i < tiles.size(); ++i) {
+    if (twin[i] >= 0) continue;
+    // (drawn once each: a blended pixel drawn twice would blend twice)
+    if (drawn[i].size() != clips[i].size()) drawn[i] = cluster_rects(drawn[i], 4 * kMaxRectsPerTile);
+    for (const PixelRect& clip : drawn[i]) {
+      const CanvasTile& t = tiles[i];
+      enter_tile(*t.frame, t.x, t.y, clip);
+      if (t.frame->background != background) clear_to(t.frame->background);  // (scissored: in the clip)
+      draw_backdrop(*t.frame);
+    }
+  }
+  glDisable(GL_SCISSOR_TEST);  // (a blit obeys the scissor)
+  while (glGetError() != GL_NO_ERROR) {
+  }
+  const GLuint fb = r.target.draw_framebuffer();
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fb);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fb);
+  for (std::size_t i = 0; i < tiles.size(); ++i) {
+    if (twin[i] < 0) continue;
+    const glm::ivec2 d = offset(i);
+    for (const PixelRect& c : clips[i]) {
+      const PixelRect s = c.moved(d.x, d.y);
+      glBlitFramebuffer(s.x0, s.y0, s.x1, s.y1, c.x0, c.y0, c.x1, c.y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, fb);
+  if (glGetError() == GL_NO_ERROR) return;
+  // A driver refusing a copy of samples within a framebuffer: each tile drawn, from now on.
+  r.twin_copy_failed = true;
+  for (std::size_t i = 0; i < tiles.size(); ++i) {
+    if (twin[i] < 0) continue;
+    for (const PixelRect& clip : clips[i]) {
+      enter_tile(*tiles[i].frame, tiles[i].x, tiles[i].y, clip);
+      clear_to(tiles[i].frame->background);
+      draw_backdrop(*tiles[i].frame);
+    }
+  }
+  glDisable(GL_SCISSOR_TEST);
 }
 
 void Renderer::enter_tile(const FrameDesc& f, int x, int y, const PixelRect& clip) {

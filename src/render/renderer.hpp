@@ -32,6 +32,8 @@
 
 namespace render {
 
+struct CanvasBackdrop;  // backdrop_cache.hpp
+
 struct CanvasTile {
   const FrameDesc* frame = nullptr;
   int x = 0, y = 0;
@@ -100,6 +102,9 @@ class Renderer {
   bool resolves_directly() const;  // resolve_into: straight into its target (most of the canvas changed)
   void enter_tile(const FrameDesc& frame, int x, int y, const PixelRect& clip);  // viewport, scissor, view
   void draw_backdrop(const FrameDesc& frame);              // its grid (seen from above) and ghosts
+  // Each tile's backdrop inside its `clips` (the canvas cleared to `background` before).
+  void draw_backdrops(const CanvasBackdrop& backdrop, const std::vector<CanvasTile>& tiles,
+                      const std::vector<std::vector<PixelRect>>& clips, glm::vec4 background);
   void draw_foreground(const FrameDesc& frame);            // the rest
 
   struct Impl;

@@ -253,3 +253,34 @@ TEST(PartialResolve, SeveralRectanglesInATileShowWhatAFreshDrawingShows) {
     }
   }
 }
+
+// Three tiles behind the same moving ghost (the integration race's exact one) have their backdrop
+// drawn once and copied (renderer.cpp draw_backdrops). Frame after frame, drawn in part or whole,
+// the canvas is what it is with each tile's backdrop drawn on its own — here forced by giving two
+// of them each another, invisible ghost (a zero matrix: no triangle has area), so they are no
+// longer the same.
+TEST(PartialResolve, TilesBehindTheSameGhostShowWhatEachDrawnAloneShows) {
+  auto frames = [](int k, bool each_alone) {
+    std::vector<render::FrameDesc> f(4, tile());
+    for (int i = 0; i < 4; ++i) {
+      f[static_cast<std::size_t>(i)].grid = false;
+      f[static_cast<std::size_t>(i)].body = render::overlay::axis_rotation(i % 3, 0.05 * k * (i + 1));
+    }
+    for (int i = 1; i < 4; ++i) {
+      render::FrameDesc& t = f[static_cast<std::size_t>(i)];
+      t.ghosts.push_back({render::overlay::axis_rotation(2, 0.09 * k), {0.5f, 0.5f, 0.55f}, 0.25f});
+      t.trails.push_back({glm::vec4(0.2f, 0.4f, 0.9f, 1.0f), {}, 4.0f});
+      for (int p = k; p < k + 8; ++p) t.trails.back().points.push_back(on_circle(0.3 * p + i));
+      if (each_alone && i > 1) t.ghosts.push_back({glm::dmat3(0.0), {0.1f * i, 0.0f, 0.0f}, 1.0f});
+    }
+    return f;
+  };
+  render::Renderer& r = offscreen().renderer();
+  for (int k = 0; k < 6; ++k) {
+    const std::vector<render::FrameDesc> shared = frames(k, false), alone = frames(k, true);
+    r.draw_canvas(kW, kH, 4, shared[0].background, canvas_of(shared));
+    r.end_frame();
+    EXPECT_EQ(r.read_rgba().rgba, drawn_afresh(alone)) << "frame " << k;
+    EXPECT_EQ(drawn_afresh(shared), drawn_afresh(alone)) << "frame " << k;
+  }
+}
