@@ -1,7 +1,10 @@
 #include "render/mesh.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cstddef>
+#include <map>
+#include <tuple>
 
 namespace render {
 
@@ -16,6 +19,7 @@ Mesh::Mesh(const MeshData& data)
     box_min_ = glm::min(box_min_, v.position);
     box_max_ = glm::max(box_max_, v.position);
   }
+  hull_points_ = bounding_points(data.vertices);
   glBindVertexArray(vao_.id());
   glBindBuffer(GL_ARRAY_BUFFER, vertices_.id());
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.vertices.size() * sizeof(Vertex)),
@@ -37,6 +41,35 @@ void Mesh::draw() const {
   glBindVertexArray(vao_.id());
   glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
   glBindVertexArray(0);
+}
+
+std::vector<glm::vec3> bounding_points(const std::vector<Vertex>& vertices) {
+  const auto less = [](const glm::vec3& a, const glm::vec3& b) { return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z); };
+  std::vector<glm::vec3> points;
+  for (const Vertex& v : vertices) points.push_back(v.position);
+  std::sort(points.begin(), points.end(), less);
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  if (points.size() <= kMaxHullPoints) return points;
+  // Many: the vertices' boxes per cell of an 8 × 8 × 8 grid (at most 4096 corners, fewer where empty).
+  constexpr int kCells = 8;
+  glm::vec3 lo = points.front(), hi = points.front();
+  for (const glm::vec3& p : points) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  const glm::vec3 cell = glm::max((hi - lo) / static_cast<float>(kCells), glm::vec3(1e-30f));
+  std::map<std::tuple<int, int, int>, std::pair<glm::vec3, glm::vec3>> boxes;
+  for (const glm::vec3& p : points) {
+    const glm::ivec3 c = glm::clamp(glm::ivec3((p - lo) / cell), glm::ivec3(0), glm::ivec3(kCells - 1));
+    const auto [it, fresh] = boxes.try_emplace({c.x, c.y, c.z}, p, p);
+    if (!fresh) it->second = {glm::min(it->second.first, p), glm::max(it->second.second, p)};
+  }
+  std::vector<glm::vec3> corners;
+  for (const auto& [key, box] : boxes)
+    for (int k = 0; k < 8; ++k)
+      corners.push_back({k & 1 ? box.second.x : box.first.x, k & 2 ? box.second.y : box.first.y,
+                         k & 4 ? box.second.z : box.first.z});
+  return corners;
 }
 
 }  // namespace render

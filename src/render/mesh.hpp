@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -26,6 +27,9 @@ class Mesh {
   // bounds (screen_bounds.hpp) carry through a body matrix.
   glm::vec3 box_min() const { return box_min_; }
   glm::vec3 box_max() const { return box_max_; }
+  // Points whose convex hull holds every vertex (bounding_points): what the screen bounds carry
+  // through a body matrix — the box's corners reached far beyond a turned airplane's silhouette.
+  const std::vector<glm::vec3>& hull_points() const { return hull_points_; }
 
  private:
   VertexArray vao_;
@@ -35,6 +39,13 @@ class Mesh {
   std::string name_;
   std::uint64_t serial_;
   glm::vec3 box_min_{0.0f}, box_max_{0.0f};
+  std::vector<glm::vec3> hull_points_;
 };
+
+// The vertices' positions when there are few (at most kMaxHullPoints distinct ones); else the
+// corners of the box of the vertices in each cell of a grid over their box. Either way every
+// vertex lies in the points' convex hull, so every triangle does too.
+inline constexpr std::size_t kMaxHullPoints = 2048;
+std::vector<glm::vec3> bounding_points(const std::vector<Vertex>& vertices);
 
 }  // namespace render

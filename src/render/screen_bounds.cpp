@@ -48,11 +48,10 @@ class ScreenBox {
       point(c + half * glm::vec3(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1), 0.0f);
   }
 
-  // The box [lo, hi] carried through the linear map m: a parallelepiped, the hull of its corners.
-  void box(const glm::dmat3& m, glm::vec3 lo, glm::vec3 hi) {
+  // A mesh carried through the linear map m: inside the hull of its hull points carried so.
+  void mesh(const glm::dmat3& m, const Mesh& mesh) {
     const glm::mat3 mf(m);
-    for (int k = 0; k < 8; ++k)
-      point(mf * glm::vec3(k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z), 0.0f);
+    for (const glm::vec3& p : mesh.hull_points()) point(mf * p, 0.0f);
   }
 
   // An arrow from the origin along `dir`, `length` long (renderer.cpp's draw_arrow): inside the
@@ -130,7 +129,7 @@ class What {
 void add_body_parts(std::vector<ScreenPart>& parts, const View& view, const FrameDesc& f, const Mesh& mesh) {
   const float s = drawn_scale(f.ui_scale);
   ScreenBox body(view, f);
-  body.box(f.body, mesh.box_min(), mesh.box_max());
+  body.mesh(f.body, mesh);
   ScreenPart& b = parts.emplace_back(ScreenPart{slot(kBody), {}, body.rect()});
   What(b) << f.body << static_cast<double>(mesh.serial());
   if (!f.body_axes) return;
@@ -184,7 +183,7 @@ std::vector<ScreenPart> screen_parts(const FrameDesc& f, const Mesh& mesh) {
   for (std::size_t g = 0; g < f.ghosts.size(); ++g) {
     const Ghost& ghost = f.ghosts[g];
     ScreenBox b(view, f);
-    b.box(ghost.body, mesh.box_min(), mesh.box_max());
+    b.mesh(ghost.body, mesh);
     ScreenPart& p = parts.emplace_back(ScreenPart{slot(kGhost, g), {}, b.rect()});
     What(p) << ghost.body << ghost.color << static_cast<double>(ghost.alpha) << static_cast<double>(mesh.serial());
   }

@@ -6,7 +6,7 @@
 // frame before (resolve_regions.hpp) — on llvmpipe the resolve was the largest single cost of the
 // interpolation race's window frame (~3 ms of 13), though only its four bodies move. A rectangle
 // too small would leave stale pixels on screen, so every bound errs outwards: each part's convex
-// hull in the world (the mesh's box carried through the body matrix, cubes around the arrows'
+// hull in the world (the mesh's hull points carried through the body matrix, cubes around the arrows'
 // ends) projected, widened by its widths in pixels, plus 2 pixels for multisampling and rounding;
 // a point behind the eye gives the whole frame. tests/render/test_screen_bounds.cpp draws frames
 // and checks that no drawn pixel lies outside.

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "render/mesh.hpp"
 #include "render/overlays.hpp"
 #include "render/renderer.hpp"
 #include "render/resolve_regions.hpp"
@@ -175,4 +176,68 @@ TEST(ScreenBounds, APointBehindTheEyeMakesItsPartTheWholeFrame) {
   f.trails.push_back({glm::vec4(1, 0, 0, 1), {{0, 0, 0}, glm::dvec3(5.0 * 0.5, 5.0 * -0.866, 1.8)}, 4.0f});
   const auto parts = render::screen_parts(f, offscreen().renderer().airplane());
   EXPECT_EQ(parts.back().rect, (render::PixelRect{0, 0, f.width, f.height}));
+}
+
+namespace {
+
+// The box of the pixels not of the background (empty if none), in GL's pixels (y up).
+render::PixelRect drawn_box(const render::Image& image, glm::vec4 background) {
+  render::PixelRect box;
+  for (int row = 0; row < image.height; ++row)
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint8_t* p = &image.rgba[static_cast<std::size_t>((row * image.width + x) * 4)];
+      bool bg = true;
+      for (int c = 0; c < 3; ++c) bg = bg && std::abs(p[c] - background[c] * 255.0f) < 1.5f;
+      const int y = image.height - 1 - row;
+      if (!bg) box = render::unite(box, {x, y, x + 1, y + 1});
+    }
+  return box;
+}
+
+}  // namespace
+
+// The body's rectangle follows its silhouette, not its box's corners carried through the turn:
+// however it is turned, a few pixels more than what it draws on each side.
+TEST(ScreenBounds, ATurnedBodysRectangleIsCloseToWhatItDraws) {
+  render::FrameDesc f = tile_frame();
+  f.body_axes = false;
+  for (int k = 0; k < 6; ++k) {
+    f.body = render::overlay::axis_rotation(k % 3, 0.4 + 0.5 * k) * render::overlay::axis_rotation((k + 1) % 3, 0.7);
+    const render::Image image = offscreen().render(f);
+    const render::PixelRect drawn = drawn_box(image, f.background);
+    const auto parts = render::screen_parts(f, offscreen().renderer().airplane());
+    ASSERT_EQ(parts.size(), 1u);
+    const render::PixelRect& r = parts[0].rect;
+    EXPECT_EQ(render::intersect(r, drawn), drawn) << k;  // holds it
+    EXPECT_LE(drawn.x0 - r.x0, 5) << k;
+    EXPECT_LE(drawn.y0 - r.y0, 5) << k;
+    EXPECT_LE(r.x1 - drawn.x1, 5) << k;
+    EXPECT_LE(r.y1 - drawn.y1, 5) << k;
+  }
+}
+
+// Many vertices: the corners of each grid cell's box, and still every vertex inside their hull —
+// for any direction, no vertex is further along it than the furthest point.
+TEST(ScreenBounds, AManyVertexMeshsHullPointsHoldEveryVertex) {
+  std::vector<render::Vertex> vertices;
+  for (int i = 0; i < 5000; ++i) {
+    render::Vertex v{};
+    const float a = 0.013f * i, b = 0.0071f * i;
+    v.position = {2.0f * std::cos(a) * std::sin(b), 0.5f * std::sin(a) * std::sin(b), 0.8f * std::cos(b)};
+    vertices.push_back(v);
+  }
+  const std::vector<glm::vec3> points = render::bounding_points(vertices);
+  EXPECT_LE(points.size(), 8u * 512u);
+  EXPECT_LT(points.size(), vertices.size());
+  for (int d = 0; d < 200; ++d) {
+    const glm::vec3 dir(std::cos(0.37f * d) * std::sin(0.11f * d), std::sin(0.37f * d) * std::sin(0.11f * d), std::cos(0.11f * d));
+    float vmax = -1e30f, pmax = -1e30f;
+    for (const render::Vertex& v : vertices) vmax = std::max(vmax, glm::dot(dir, v.position));
+    for (const glm::vec3& p : points) pmax = std::max(pmax, glm::dot(dir, p));
+    EXPECT_LE(vmax, pmax + 1e-5f) << d;
+  }
+  // Few: the distinct positions themselves.
+  vertices.resize(10);
+  vertices[9] = vertices[8];
+  EXPECT_EQ(render::bounding_points(vertices).size(), 9u);
 }
