@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
-#include <map>
 #include <tuple>
 
 namespace render {
@@ -50,25 +49,35 @@ std::vector<glm::vec3> bounding_points(const std::vector<Vertex>& vertices) {
   std::sort(points.begin(), points.end(), less);
   points.erase(std::unique(points.begin(), points.end()), points.end());
   if (points.size() <= kMaxHullPoints) return points;
-  // Many: the vertices' boxes per cell of an 8 × 8 × 8 grid (at most 4096 corners, fewer where empty).
-  constexpr int kCells = 8;
-  glm::vec3 lo = points.front(), hi = points.front();
+  // Many: the corners of the vertices' box in each cell of a 4 × 4 × 4 grid (at most 512, fewer
+  // than the points). The cell is found in double: huge coordinates must not overflow an int.
+  constexpr int kCells = 4;
+  glm::dvec3 lo(points.front()), hi(points.front());
   for (const glm::vec3& p : points) {
-    lo = glm::min(lo, p);
-    hi = glm::max(hi, p);
+    lo = glm::min(lo, glm::dvec3(p));
+    hi = glm::max(hi, glm::dvec3(p));
   }
-  const glm::vec3 cell = glm::max((hi - lo) / static_cast<float>(kCells), glm::vec3(1e-30f));
-  std::map<std::tuple<int, int, int>, std::pair<glm::vec3, glm::vec3>> boxes;
+  const glm::dvec3 extent = glm::max(hi - lo, glm::dvec3(1e-300));
+  std::vector<std::pair<glm::vec3, glm::vec3>> boxes(kCells * kCells * kCells, {points.front(), points.front()});
+  std::vector<char> used(boxes.size(), 0);
   for (const glm::vec3& p : points) {
-    const glm::ivec3 c = glm::clamp(glm::ivec3((p - lo) / cell), glm::ivec3(0), glm::ivec3(kCells - 1));
-    const auto [it, fresh] = boxes.try_emplace({c.x, c.y, c.z}, p, p);
-    if (!fresh) it->second = {glm::min(it->second.first, p), glm::max(it->second.second, p)};
+    const glm::ivec3 c = glm::clamp(glm::ivec3((glm::dvec3(p) - lo) / extent * static_cast<double>(kCells)),
+                                    glm::ivec3(0), glm::ivec3(kCells - 1));
+    const std::size_t i = static_cast<std::size_t>((c.z * kCells + c.y) * kCells + c.x);
+    auto& [bmin, bmax] = boxes[i];
+    if (!used[i]) bmin = bmax = p;
+    bmin = glm::min(bmin, p);
+    bmax = glm::max(bmax, p);
+    used[i] = 1;
   }
   std::vector<glm::vec3> corners;
-  for (const auto& [key, box] : boxes)
-    for (int k = 0; k < 8; ++k)
-      corners.push_back({k & 1 ? box.second.x : box.first.x, k & 2 ? box.second.y : box.first.y,
-                         k & 4 ? box.second.z : box.first.z});
+  for (std::size_t i = 0; i < boxes.size(); ++i)
+    if (used[i])
+      for (int k = 0; k < 8; ++k)
+        corners.push_back({k & 1 ? boxes[i].second.x : boxes[i].first.x, k & 2 ? boxes[i].second.y : boxes[i].first.y,
+                           k & 4 ? boxes[i].second.z : boxes[i].first.z});
+  std::sort(corners.begin(), corners.end(), less);
+  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
   return corners;
 }
 

@@ -23,8 +23,7 @@ class Mesh {
   // Unique per uploaded mesh in this process (a mesh uploaded later at the same address has another):
   // what the renderer's backdrop cache (backdrop_cache.hpp) remembers the ghosts' mesh by.
   std::uint64_t serial() const { return serial_; }
-  // The axis-aligned box of its vertices (both zero for an empty mesh): what the renderer's screen
-  // bounds (screen_bounds.hpp) carry through a body matrix.
+  // The axis-aligned box of its vertices (both zero for an empty mesh).
   glm::vec3 box_min() const { return box_min_; }
   glm::vec3 box_max() const { return box_max_; }
   // Points whose convex hull holds every vertex (bounding_points): what the screen bounds carry
@@ -43,7 +42,7 @@ class Mesh {
 };
 
 // The vertices' positions when there are few (at most kMaxHullPoints distinct ones); else the
-// corners of the box of the vertices in each cell of a grid over their box. Either way every
+// corners of the box of the vertices in each cell of a 4 × 4 × 4 grid over their box. Either way every
 // vertex lies in the points' convex hull, so every triangle does too.
 inline constexpr std::size_t kMaxHullPoints = 2048;
 std::vector<glm::vec3> bounding_points(const std::vector<Vertex>& vertices);

@@ -71,6 +71,7 @@ struct Renderer::Impl {
   View view{};
   bool direct_resolve_failed = false;  // resolve_into: the driver refused the multisample blit
   bool twin_copy_failed = false;       // draw_backdrops: the driver refused a copy within the canvas
+  int backdrops_copied = 0;
   ResolveRegions regions;              // what of the canvas the resolved copy lacks
   long long resolved_pixels = 0;
   bool drawn_partly = false;  // the last canvas was drawn only where the resolved copy lacks it
@@ -171,6 +172,7 @@ Renderer::~Renderer() = default;
 const Mesh& Renderer::airplane() const { return impl_->airplane; }
 bool Renderer::backdrop_reused() const { return impl_->backdrop_reused; }
 long long Renderer::resolved_pixels() const { return impl_->resolved_pixels; }
+int Renderer::backdrops_copied() const { return impl_->backdrops_copied; }
 int Renderer::samples() const { return impl_->target.samples(); }
 int Renderer::max_samples() const { return RenderTarget::max_samples(); }
 GLuint Renderer::framebuffer() const { return impl_->target.draw_framebuffer(); }
@@ -223,6 +225,7 @@ void Renderer::draw_canvas(int width, int height, int samples, glm::vec4 backgro
   r.target.bind_for_drawing();
   glDisable(GL_SCISSOR_TEST);
   r.drawn_since_resolve = true;
+  r.backdrops_copied = 0;
   const CanvasBackdrop backdrop = backdrop_of(width, height, r.target.samples(), background, tiles, r.airplane);
   CanvasState state = canvas_state(backdrop, tiles, r.airplane);
   // Drawn only where it will be resolved, if the resolved copy holds the rest (resolve_regions.hpp):
@@ -290,7 +293,8 @@ std::vector<int> twins_of(const CanvasBackdrop& b) {
   std::vector<int> twin(b.tiles.size(), -1);
   for (std::size_t i = 0; i < b.tiles.size(); ++i)
     for (std::size_t j = 0; j < i && twin[i] < 0; ++j)
-      if (twin[j] < 0 && !b.tiles[i].ghosts.empty() && same_but_place(b.tiles[i], b.tiles[j]))
+      if (twin[j] < 0 && !b.tiles[i].ghosts.empty() && same_but_place(b.tiles[i], b.tiles[j]) &&
+          (b.tiles[i].x != b.tiles[j].x || b.tiles[i].y != b.tiles[j].y))  // (not onto itself)
         twin[i] = static_cast<int>(j);
   return twin;
 }
@@ -318,7 +322,8 @@ void Renderer::draw_backdrops(const CanvasBackdrop& backdrop, const std::vector<
   }
   for (std::size_t i = 0; i < tiles.size(); ++i) {
     if (twin[i] >= 0) continue;
-    // (drawn once each: a blended pixel drawn twice would blend twice)
+    // (drawn once each: a blended pixel drawn twice would blend twice; up to its own rectangles and
+    // those of three twins, the integration race's)
     if (drawn[i].size() != clips[i].size()) drawn[i] = cluster_rects(drawn[i], 4 * kMaxRectsPerTile);
     for (const PixelRect& clip : drawn[i]) {
       const CanvasTile& t = tiles[i];
@@ -328,6 +333,8 @@ void Renderer::draw_backdrops(const CanvasBackdrop& backdrop, const std::vector<
     }
   }
   glDisable(GL_SCISSOR_TEST);  // (a blit obeys the scissor)
+  r.backdrops_copied = static_cast<int>(std::count_if(twin.begin(), twin.end(), [](int t) { return t >= 0; }));
+  if (r.backdrops_copied == 0) return;
   while (glGetError() != GL_NO_ERROR) {
   }
   const GLuint fb = r.target.draw_framebuffer();
@@ -345,6 +352,7 @@ void Renderer::draw_backdrops(const CanvasBackdrop& backdrop, const std::vector<
   if (glGetError() == GL_NO_ERROR) return;
   // A driver refusing a copy of samples within a framebuffer: each tile drawn, from now on.
   r.twin_copy_failed = true;
+  r.backdrops_copied = 0;
   for (std::size_t i = 0; i < tiles.size(); ++i) {
     if (twin[i] < 0) continue;
     for (const PixelRect& clip : clips[i]) {
@@ -376,11 +384,11 @@ void Renderer::draw_backdrop(const FrameDesc& f) {
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   // The ground grid, seen from above: under everything (from below it is in front: draw_foreground).
-  if (f.grid && !below_ground(v)) r.draw_grid(f);
+  const bool grid_under = f.grid && !below_ground(v);
+  if (grid_under) r.draw_grid(f);
   // The ghosts (e.g. an interpolation's keys) behind the body, as onion skins: each shows its outer
   // skin once (no dark inner layers), and the body, drawn over them later, is never veiled by them.
   glDepthRange(0.5, 1.0);  // the farther half: the foreground's is the nearer (draw_canvas)
-  const bool grid_under = f.grid && !below_ground(v);
   for (std::size_t k = 0; k < f.ghosts.size(); ++k) {
     const Ghost& g = f.ghosts[k];
     const glm::vec4 tint(g.color, std::clamp(g.alpha, 0.0f, 1.0f));

@@ -34,6 +34,8 @@ namespace render {
 
 struct CanvasBackdrop;  // backdrop_cache.hpp
 
+// A tile of a canvas, at (x, y) in its pixels. Tiles do not overlap: each is drawn in its own
+// scissor, and a tile's backdrop may be copied from another's (draw_backdrops).
 struct CanvasTile {
   const FrameDesc* frame = nullptr;
   int x = 0, y = 0;
@@ -97,6 +99,8 @@ class Renderer {
   bool backdrop_reused() const;
   // How many pixels the last end_frame() or resolve_into() resolved (tests, benchmarks).
   long long resolved_pixels() const;
+  // How many tiles the last draw_canvas copied their backdrop into from a twin (tests, benchmarks).
+  int backdrops_copied() const;
 
  private:
   bool resolves_directly() const;  // resolve_into: straight into its target (most of the canvas changed)

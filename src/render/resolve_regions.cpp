@@ -85,6 +85,7 @@ std::vector<PixelRect> changed_between(const CanvasState& a, const CanvasState& 
 }
 
 std::vector<PixelRect> cluster_rects(const std::vector<PixelRect>& rects, std::size_t max_count) {
+  max_count = std::max<std::size_t>(max_count, 1);
   // Uniting two costs the pixels the union adds; one rectangle more costs another pass over the
   // tile's geometry and a few blits — on llvmpipe about as much as this many pixels (slide 22).
   constexpr long long kRectCostPx = 48 * 48;

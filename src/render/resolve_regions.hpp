@@ -61,7 +61,7 @@ std::vector<PixelRect> changed_between(const CanvasState& a, const CanvasState& 
 inline constexpr std::size_t kMaxRectsPerTile = 4;
 
 // `rects` gathered into at most `max_count` that do not overlap and hold them all: overlapping
-// ones united, and ones whose union adds fewer pixels than another rectangle would cost.
+// ones united, and ones whose union adds no more pixels than another rectangle would cost.
 std::vector<PixelRect> cluster_rects(const std::vector<PixelRect>& rects, std::size_t max_count);
 
 }  // namespace render

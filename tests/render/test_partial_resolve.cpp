@@ -223,22 +223,32 @@ TEST(PartialResolve, ClusteredRectanglesHoldAllAndDoNotOverlap) {
 }
 
 // Drawn through several rectangles in a tile — a still body, a trail kept as its last points
-// going round it, whose two ends are far apart, and a ghost turning in the corner — the canvas is
-// what a renderer drawing it afresh shows, and less than the box holding the changes is resolved.
+// going round it, whose two ends are far apart, a ghost turning, over a grid (blended: a pixel
+// drawn through two overlapping rectangles would show it) — the canvas is what a renderer drawing
+// it afresh shows, and only the rectangles are resolved, less than the box holding them.
 TEST(PartialResolve, SeveralRectanglesInATileShowWhatAFreshDrawingShows) {
   constexpr int w = 320, h = 160;
   auto frame_at = [&](int k) {
     render::FrameDesc f = tile();
     f.width = w;
     f.height = h;
-    f.grid = false;
+    f.grid = true;
     f.camera.distance = 9.0;
     f.trails.push_back({glm::vec4(0.9f, 0.3f, 0.5f, 1.0f), {}, 4.0f});
     for (int i = k; i < k + 40; ++i) f.trails.back().points.push_back(2.5 * on_circle(0.11 * i));
     f.ghosts.push_back({render::overlay::axis_rotation(2, 0.1 * k), {0.55f, 0.55f, 0.6f}, 0.35f});
     return f;
   };
+  const auto state_of = [](const render::FrameDesc& f) {
+    render::CanvasState s;
+    s.backdrop.width = f.width;
+    s.backdrop.height = f.height;
+    s.backdrop.tiles.push_back({0, 0, f.width, f.height, f.background, f.camera, f.grid, f.ui_scale, {}, 0});
+    s.parts.push_back(render::screen_parts(f, offscreen().renderer().airplane()));
+    return s;
+  };
   render::Renderer& r = offscreen().renderer();
+  int several = 0;
   for (int k = 0; k < 6; ++k) {
     const render::FrameDesc f = frame_at(k);
     r.draw_canvas(w, h, 4, f.background, {{&f, 0, 0}});
@@ -248,10 +258,18 @@ TEST(PartialResolve, SeveralRectanglesInATileShowWhatAFreshDrawingShows) {
     fresh.end_frame();
     EXPECT_EQ(r.read_rgba().rgba, fresh.read_rgba().rgba) << "frame " << k;
     if (k >= 2) {
-      EXPECT_GT(r.resolved_pixels(), 0) << "frame " << k;
-      EXPECT_LT(r.resolved_pixels(), w * h / 2) << "frame " << k;
+      const std::vector<render::PixelRect> rects = render::changed_between(state_of(frame_at(k - 1)), state_of(f));
+      long long area = 0;
+      render::PixelRect box;
+      for (const render::PixelRect& c : rects) area += c.area(), box = render::unite(box, c);
+      EXPECT_EQ(r.resolved_pixels(), area) << "frame " << k;
+      if (rects.size() >= 2) {
+        ++several;
+        EXPECT_LT(area, box.area()) << "frame " << k;
+      }
     }
   }
+  EXPECT_GE(several, 2);
 }
 
 // Three tiles behind the same moving ghost (the integration race's exact one) have their backdrop
@@ -263,7 +281,7 @@ TEST(PartialResolve, TilesBehindTheSameGhostShowWhatEachDrawnAloneShows) {
   auto frames = [](int k, bool each_alone) {
     std::vector<render::FrameDesc> f(4, tile());
     for (int i = 0; i < 4; ++i) {
-      f[static_cast<std::size_t>(i)].grid = false;
+      f[static_cast<std::size_t>(i)].grid = true;  // (blended lines, and the ghost in two passes)
       f[static_cast<std::size_t>(i)].body = render::overlay::axis_rotation(i % 3, 0.05 * k * (i + 1));
     }
     for (int i = 1; i < 4; ++i) {
@@ -279,7 +297,11 @@ TEST(PartialResolve, TilesBehindTheSameGhostShowWhatEachDrawnAloneShows) {
   for (int k = 0; k < 6; ++k) {
     const std::vector<render::FrameDesc> shared = frames(k, false), alone = frames(k, true);
     r.draw_canvas(kW, kH, 4, shared[0].background, canvas_of(shared));
+    EXPECT_EQ(r.backdrops_copied(), 2) << "frame " << k;  // tiles 2 and 3 from tile 1
     r.end_frame();
+    if (k >= 2) {
+      EXPECT_LT(r.resolved_pixels(), kW * kH) << "frame " << k;  // drawn in part
+    }
     EXPECT_EQ(r.read_rgba().rgba, drawn_afresh(alone)) << "frame " << k;
     EXPECT_EQ(drawn_afresh(shared), drawn_afresh(alone)) << "frame " << k;
   }

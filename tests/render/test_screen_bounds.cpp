@@ -227,7 +227,7 @@ TEST(ScreenBounds, AManyVertexMeshsHullPointsHoldEveryVertex) {
     vertices.push_back(v);
   }
   const std::vector<glm::vec3> points = render::bounding_points(vertices);
-  EXPECT_LE(points.size(), 8u * 512u);
+  EXPECT_LE(points.size(), 8u * 64u);
   EXPECT_LT(points.size(), vertices.size());
   for (int d = 0; d < 200; ++d) {
     const glm::vec3 dir(std::cos(0.37f * d) * std::sin(0.11f * d), std::sin(0.37f * d) * std::sin(0.11f * d), std::cos(0.11f * d));

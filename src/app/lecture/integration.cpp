@@ -135,12 +135,14 @@ void IntegrationView::panel(AppState& st) {
     error[2].values.push_back(s.euler_error);
     top = std::max({top, s.matrix_error, s.quat_error, s.euler_error});
   }
-  // Axes that stay put while the race runs (growing_span): each step then redraws only its sample.
+  // Axes that stay put while the race runs (growing_span; a full history drops a quarter at once):
+  // a step then redraws only its sample, but when an axis moves.
   const int span = growing_span(static_cast<int>(race.history().size()), static_cast<int>(IntegrationRace::kHistory));
   char x_range[48] = "";
-  if (!race.history().empty())
-    ui::format(x_range, sizeof x_range, "%.3g … %.3g s", race.history().front().t,
-               race.history().front().t + (span - 1) * race.h);
+  if (const auto& hist = race.history(); hist.size() >= 2) {  // (spaced as recorded: h may have been edited)
+    const double spacing = (hist.back().t - hist.front().t) / static_cast<double>(hist.size() - 1);
+    ui::format(x_range, sizeof x_range, "%.3g … %.3g s", hist.front().t, hist.front().t + (span - 1) * spacing);
+  }
   PlotOptions po;
   po.x_span = span;
   po.x_range = x_range;

@@ -118,7 +118,9 @@ void IntegrationRace::record() {
   for (int i = 0; i < 3; ++i) s.omega[i] = static_cast<float>(w[i]);
   max_euler_error_deg_ = std::max(max_euler_error_deg_, static_cast<double>(s.euler_error));
   history_.push_back(s);
-  if (history_.size() > kHistory) history_.pop_front();
+  // Full: the oldest quarter goes at once, so the plots' x axis moves in steps too (plot.hpp:
+  // a plot scrolling by one sample a step is redrawn whole every step).
+  if (history_.size() > kHistory) history_.erase(history_.begin(), history_.begin() + kHistory / 4);
 }
 
 }  // namespace app::lecture

@@ -50,10 +50,6 @@ void multi_plot(const char* id, const std::vector<PlotSeries>& series, const Plo
   if (o.log10) ui::format(buf, sizeof buf, "1e%+.0f", o.y_min);
   else ui::format(buf, sizeof buf, "%.3g", o.y_min);
   dl->AddText(ImGui::GetFont(), small, ImVec2(p0.x + 3, p1.y - small - 1), muted, buf);
-  if (o.x_range && *o.x_range) {
-    const float tw = ImGui::GetFont()->CalcTextSizeA(small, FLT_MAX, 0.0f, o.x_range).x;
-    dl->AddText(ImGui::GetFont(), small, ImVec2(p1.x - tw - 3, p1.y - small - 1), muted, o.x_range);
-  }
   // Segments of a whole number of ImGui units wide: ImGui anti-aliases those with its line texture,
   // 2 triangles each, where a fractional width takes 6 — the plots were about half of the panel's
   // triangles on llvmpipe. Separate segments, not one polyline: a polyline's mitred joints spike
@@ -70,6 +66,10 @@ void multi_plot(const char* id, const std::vector<PlotSeries>& series, const Plo
       dl->AddLine(from, to, s.color, thick);
       from = to;
     }
+  }
+  if (o.x_range && *o.x_range) {  // (over the curves: one lying along the bottom would hide it)
+    const float tw = ImGui::GetFont()->CalcTextSizeA(small, FLT_MAX, 0.0f, o.x_range).x;
+    dl->AddText(ImGui::GetFont(), small, ImVec2(p1.x - tw - 3, p1.y - small - 1), muted, o.x_range);
   }
   if (o.cursor >= 0)
     dl->AddLine(ImVec2(p0.x + w * std::clamp(o.cursor, 0.0f, 1.0f), p0.y),
