@@ -954,3 +954,32 @@ TEST(Plot, AxesGrowInStepsNotWithEverySample) {
     EXPECT_LE(nice_top(v), 5.0f * v);
   }
 }
+
+namespace app::lecture {
+
+// Each integration slide is the same whichever way it is reached: back from the next slide with
+// PageUp, the toggles that slide set are undone (slide 22 says "unnormalized").
+TEST(LectureMode, AnIntegrationSlideReachedBackwardsIsAsReachedForwards) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  const int n = static_cast<int>(slides().size());
+  for (int i = 0; i + 1 < n; ++i) {
+    if (std::string(slides()[static_cast<std::size_t>(i)].view) != "integration") continue;
+    go_to_slide(st, i);
+    gui.frame(st);
+    nlohmann::json forwards, backwards;
+    state(st, forwards);
+    go_to_slide(st, i + 1);
+    gui.frame(st);
+    handle_key(st, GLFW_KEY_PAGE_UP, false);
+    gui.frame(st);
+    state(st, backwards);
+    ASSERT_EQ(host(st).lecture.slide, i);
+    for (const char* key : {"normalize", "reorthonormalize", "steps_per_second", "h"}) {
+      ASSERT_TRUE(forwards["view_state"].contains(key)) << key;
+      EXPECT_EQ(forwards["view_state"][key], backwards["view_state"][key]) << slides()[static_cast<std::size_t>(i)].title << " " << key;
+    }
+  }
+}
+
+}  // namespace app::lecture

@@ -261,6 +261,9 @@ void IntegrationView::state(nlohmann::json& out) const {
   out["t"] = race.time();
   out["steps"] = race.steps();
   out["h"] = race.h;
+  out["normalize"] = race.normalize;
+  out["reorthonormalize"] = race.reorthonormalize;
+  out["steps_per_second"] = steps_per_second;
   out["omega"] = {race.omega.x, race.omega.y, race.omega.z};
   out["wobble"] = race.wobble;
   out["period"] = race.period;

@@ -148,7 +148,11 @@ const std::vector<Slide>& slides() {
        [](AppState& st) { interp(st, 3, true, true, 0.0); }, 2.0},
       {"Numerical integration: drift", "integration", "First-order steps drift off the rotations",
        "Unnormalized, the matrix grows and shears and ‖q‖ drifts; the grey ghost is exact",
-       [](AppState& st) { integration(st).apply_preset(st, 1); }, 3.0},
+       [](AppState& st) {  // (all set: coming back from the next slide must undo its toggles)
+         integration(st).apply_preset(st, 1);
+         integration(st).race.normalize = integration(st).race.reorthonormalize = false;
+         integration(st).steps_per_second = 50;
+       }, 3.0},
       {"Numerical integration: Euler angles", "integration", "Euler-angle integration races near the singularity",
        "The path passes within 0.1° of gimbal lock: the Euler error jumps, the others stay small", [](AppState& st) {
          integration(st).apply_preset(st, 2);
