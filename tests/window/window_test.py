@@ -187,6 +187,16 @@ def test_gimbal_demo(binary, wd):
     check(g["locked"], "the state reports gimbal lock")
     check(g["panel_message"] == "gimbal lock: one degree of freedom lost", "the panel says so")
     check(g["condition"] == "inf" or g["condition"] > 1e8, "the Euler-rate matrix is singular")
+    # Esc stops it where it is: a second later the middle angle has not reached the lock.
+    w = Window(binary, wd)
+    w.key("g")
+    time.sleep(1.0)
+    w.key("Escape")
+    time.sleep(2.5)
+    s = w.quit()
+    print("after Esc:", s["gimbal"], "demo phase:", s["gimbal_demo"])
+    check(s["gimbal_demo"] == "idle", "Esc stopped the gimbal demo")
+    check(s["gimbal"]["distance_deg"] > 5.0, "stopped before the lock, it did not go on into it")
     # Half a degree from it: highlighted, but the words say "near", not "lock".
     scene = write_json(wd, "near.json", {"format": "orientlab-scene", "version": 1,
                                          "orientation": {"rep": "euler-ZYX", "value": [0, 89.5, 0], "degrees": True}})

@@ -78,9 +78,11 @@ bool handle_key(AppState& st, int key, bool shift) {
     case GLFW_KEY_PAGE_UP:
       go_to_slide(st, h.lecture.on ? std::max(h.lecture.slide - 1, 0) : h.lecture.slide);
       return true;
-    case GLFW_KEY_ESCAPE:
+    case GLFW_KEY_ESCAPE:  // "stop": out of lecture mode, and whatever moves on its own stops
       stop_lecture(st);
       select_view(st, "explore");
+      stop_gimbal_demo(st);
+      st.spin = glm::dvec3(0.0);
       return true;
     case GLFW_KEY_V: cycle_view(st, shift ? -1 : 1); return true;
     default: break;
