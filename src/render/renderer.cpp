@@ -472,9 +472,10 @@ void Renderer::draw_foreground(const FrameDesc& f) {
   if (f.world_axes)
     for (int a = 0; a < 3; ++a) {
       glm::vec3 tip(0.0f);
-      tip[a] = kWorldAxisLength;  // beside the tip (right of it), so a label never leaves the frame first
+      tip[a] = kWorldAxisLength;  // beside the tip (right of it), kept in the frame
       overlay::add_label(r.lines, static_cast<char>('X' + a), tip, kWorldLabelPx * s,
-                         glm::vec4(world_axis_color(f.background, a), 1), kWorldLabelOffsetPx * s);
+                         glm::vec4(world_axis_color(f.background, a), 1),
+                         label_offset_in_frame(v, tip, kWorldLabelPx * s, kWorldLabelOffsetPx * s, kLabelStrokePx * s));
     }
   if (f.body_axes)
     for (int a = 0; a < 3; ++a) {
@@ -483,7 +484,7 @@ void Renderer::draw_foreground(const FrameDesc& f) {
       if (length < 1e-6f) continue;
       const glm::vec3 tip = column * kBodyAxisScale;
       overlay::add_label(r.lines, static_cast<char>('x' + a), tip, kBodyLabelPx * s, glm::vec4(kAxisColor[a], 1),
-                         kBodyLabelOffsetPx * s);
+                         label_offset_in_frame(v, tip, kBodyLabelPx * s, kBodyLabelOffsetPx * s, kLabelStrokePx * s));
     }
   r.lines.draw(r.line_program, kLabelStrokePx * s);
 

@@ -29,6 +29,21 @@ View make_view(const FrameDesc& f) {
   return v;
 }
 
+glm::vec2 label_offset_in_frame(const View& v, glm::vec3 anchor, float letter_px, glm::vec2 offset_px, float stroke_px) {
+  const glm::vec4 clip = v.view_proj * glm::vec4(anchor, 1.0f);
+  if (!(clip.w > 1e-3f)) return offset_px;  // (line.geom.glsl's near limit; NaN too)
+  const glm::vec2 at = (glm::vec2(clip) / clip.w * 0.5f + 0.5f) * v.viewport;
+  if (!std::isfinite(at.x) || !std::isfinite(at.y)) return offset_px;
+  // The letter's reach from its centre (as screen_bounds.cpp's ScreenBox::label), and a pixel more.
+  const float cap = 0.5f * 1.41421356f * stroke_px + 1.0f;
+  const glm::vec2 below(0.36f * letter_px + cap, 0.95f * letter_px + cap);
+  const glm::vec2 above(0.36f * letter_px + cap, 0.5f * letter_px + cap);
+  glm::vec2 centre = at + offset_px;
+  for (int k = 0; k < 2; ++k)  // (a frame too small for the letter: its low edge wins)
+    centre[k] = std::max(std::min(centre[k], v.viewport[k] - above[k]), below[k]);
+  return centre - at;
+}
+
 bool below_ground(const View& v) { return v.eye.z < sizes::kGroundZ; }
 
 }  // namespace render

@@ -13,6 +13,7 @@
 #include "render/renderer.hpp"
 #include "render/resolve_regions.hpp"
 #include "render/screen_bounds.hpp"
+#include "render/view.hpp"
 #include "test_util.hpp"
 
 using render_test::offscreen;
@@ -58,6 +59,8 @@ std::vector<Case> foreground_cases() {
   cases.push_back({"squashed", f});
   f.body = glm::dmat3(1.5, 0.4, 0.1, 0.2, 1.4, -0.3, 0.0, 0.5, 1.6);  // unnormalized integration: grown, sheared
   cases.push_back({"grown and sheared", f});
+  f.body = glm::dmat3(0.3, 0.0, 2.4, 0.0, 1.0, 0.0, -2.4, 0.0, 0.3);  // its x axis out of the top: letters moved in
+  cases.push_back({"grown out of the frame", f});
   f.body = glm::dmat3(-1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0);  // mirrored
   f.ui_scale = 2.0f;
   cases.push_back({"mirrored, UI scale 2", f});
@@ -241,3 +244,32 @@ TEST(ScreenBounds, AManyVertexMeshsHullPointsHoldEveryVertex) {
   vertices[9] = vertices[8];
   EXPECT_EQ(render::bounding_points(vertices).size(), 9u);
 }
+
+// A letter stays in the frame (view.hpp): where its anchor is well inside, beside it as asked; where
+// the axis reaches out of the top (slide 22's growing matrix), moved down until the whole letter —
+// the "y"'s descender and the strokes' width too — is inside, and no further; behind the eye, as asked.
+TEST(ScreenBounds, AnAxisLetterStaysInsideTheFrame) {
+  const render::FrameDesc f = tile_frame();
+  const render::View v = render::make_view(f);
+  const glm::vec2 asked(11.0f, 5.0f);
+  const float letter = 11.0f, stroke = 2.4f;
+  EXPECT_EQ(render::label_offset_in_frame(v, glm::vec3(0.0f), letter, asked, stroke), asked);
+  const auto pixel = [&](glm::vec3 p) {
+    const glm::vec4 c = v.view_proj * glm::vec4(p, 1.0f);
+    return (glm::vec2(c) / c.w * 0.5f + 0.5f) * v.viewport;
+  };
+  const glm::vec3 high(0.0f, 0.0f, 3.0f);  // above the frame's top
+  ASSERT_GT(pixel(high).y, static_cast<float>(f.height));
+  const glm::vec2 moved = render::label_offset_in_frame(v, high, letter, asked, stroke);
+  const glm::vec2 centre = pixel(high) + moved;
+  EXPECT_FLOAT_EQ(moved.x, asked.x);                    // only down
+  const float above = 0.5f * letter + 0.5f * 1.41421356f * stroke;  // the letter's reach above its centre
+  EXPECT_LE(centre.y + above, static_cast<float>(f.height));
+  EXPECT_GT(centre.y + above, static_cast<float>(f.height) - 3.0f);  // (no further than needed)
+  const glm::vec3 low(0.0f, 0.0f, -3.0f);  // below the bottom: the descender kept in too
+  const glm::vec2 up = render::label_offset_in_frame(v, low, letter, asked, stroke);
+  EXPECT_GE(pixel(low).y + up.y - (0.95f * letter + 0.5f * 1.41421356f * stroke), 0.0f);
+  const glm::vec3 behind = 2.0f * v.eye;  // behind the eye
+  EXPECT_EQ(render::label_offset_in_frame(v, behind, letter, asked, stroke), asked);
+}
+
