@@ -63,7 +63,7 @@ void step_demo(AppState& st) {
 
 void push(std::deque<float>& h, float v) {
   h.push_back(v);
-  if (h.size() > 240) h.pop_front();
+  if (h.size() > kConditionSamples) h.pop_front();
 }
 
 }  // namespace
@@ -115,9 +115,15 @@ void update_animation(AppState& st) {
     st.shown = orient::slerp(st.shown, st.shown_target, 1.0 - keep);
   }
 
-  // Plot history: the Euler-rate condition number (log10, ∞ drawn at the top of the plot).
+  // Plot history: the Euler-rate condition number (log10, ∞ drawn at the top of the plot), sampled in
+  // time, not per frame: the plot spans the same seconds at 60 Hz, 144 Hz or resting (a frame every
+  // 0.5 s while nothing moves: the value held meanwhile).
   const GimbalStatus g = gimbal_status(st);
-  push(st.condition_history, static_cast<float>(std::isfinite(g.condition) ? std::log10(g.condition) : 17.0));
+  const float v = static_cast<float>(std::isfinite(g.condition) ? std::log10(g.condition) : 17.0);
+  const double span = kConditionSamples * kConditionSampleS;
+  if (st.time - st.condition_sampled_until > span) st.condition_sampled_until = st.time - span;
+  for (; st.condition_sampled_until <= st.time; st.condition_sampled_until += kConditionSampleS)
+    push(st.condition_history, v);
 }
 
 }  // namespace app

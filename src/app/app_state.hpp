@@ -2,6 +2,7 @@
 // The demo's one state struct (like a Dear ImGui backend's: init, per-frame functions, shutdown
 // all take it). Input writes it, the panels read and edit it, the frame is drawn from it, and its
 // scene part is what screenshots embed and `orientlab render` reproduces.
+#include <cstddef>
 #include <deque>
 #include <filesystem>
 #include <future>
@@ -113,7 +114,8 @@ struct AppState {
   std::vector<RepSwitch> rep_switches;
 
   GimbalDemo demo;
-  std::deque<float> condition_history;  // log10 of the Euler-rate condition number, per frame
+  std::deque<float> condition_history;  // log10 of the Euler-rate condition number, every kConditionSampleS
+  double condition_sampled_until = 0.0;  // the time of its next sample
   std::deque<float> rate_gain_history;  // how fast the angles moved relative to the airplane
   Toast toast;
 
@@ -160,6 +162,8 @@ struct AppState {
 inline constexpr const char* kGimbalLockMessage = "gimbal lock: one degree of freedom lost";
 inline constexpr double kGimbalLockDisplayDeg = render::kRingsLockedWithinDeg;  // "locked": rings and panel
 inline constexpr double kGimbalNearDeg = 15.0;         // "approaching" warning
+inline constexpr std::size_t kConditionSamples = 240;  // the panel's cond E plot: the last 8 s,
+inline constexpr double kConditionSampleS = 1.0 / 30.0;  // a sample every 1/30 s
 
 void show_toast(AppState& st, std::string text, double seconds = 4.0);
 

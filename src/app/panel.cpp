@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include <glad/gl.h>
 
@@ -114,27 +115,22 @@ void gimbal_section(AppState& st) {
     ImGui::Checkbox("gimbal rings", &st.gimbal_rings);
   }
   // The condition number of E: 1 far from lock, ∞ at it. log10 so the climb stays readable.
-  float values[240];
-  int n = 0;
-  for (float v : st.condition_history) values[n++] = v;
+  std::vector<float> values(st.condition_history.begin(), st.condition_history.end());
+  if (values.size() == 1) values.push_back(values.front());  // (a line needs two: the first 1/30 s)
   char overlay[64];
   if (std::isfinite(g.condition)) ui::format(overlay, sizeof overlay, "cond E = %.3g", g.condition);
   else ui::format(overlay, sizeof overlay, "cond E = ∞ (singular)");
   ImGui::PushStyleColor(ImGuiCol_PlotLines, g.locked ? ui::kAlarm : ui::kAccent);
-  ImGui::PlotLines("##cond", values, n, 0, overlay, 0.0f, 8.0f,
+  ImGui::PlotLines("##cond", values.data(), static_cast<int>(values.size()), 0, overlay, 0.0f, 8.0f,
                    ImVec2(ImGui::GetContentRegionAvail().x, ImGui::GetFontSize() * 4.0f));
   ImGui::PopStyleColor();
-  ui::explain("cond E, the Euler-rate condition number, plotted as log₁₀: 1 far from the lock, ∞ at it");
+  ui::explain("cond E, the Euler-rate condition number, plotted as log₁₀ over the last 8 s: 1 far from the lock, ∞ at it");
   if (!st.rate_gain_history.empty()) {
-    n = 0;
-    float peak = 1.0f;
-    for (float v : st.rate_gain_history) {
-      values[n++] = v;
-      peak = v > peak ? v : peak;
-    }
+    const std::vector<float> gains(st.rate_gain_history.begin(), st.rate_gain_history.end());
+    const float peak = std::max(1.0f, *std::max_element(gains.begin(), gains.end()));
     char o2[64];
     ui::format(o2, sizeof o2, "angles' speed ÷ airplane's: peak %.0f×", peak);
-    ImGui::PlotLines("##gain", values, n, 0, o2, 0.0f, peak * 1.1f,
+    ImGui::PlotLines("##gain", gains.data(), static_cast<int>(gains.size()), 0, o2, 0.0f, peak * 1.1f,
                      ImVec2(ImGui::GetContentRegionAvail().x, ImGui::GetFontSize() * 3.0f));
   }
   const bool running = st.demo.phase != GimbalDemo::Phase::Idle && st.demo.phase != GimbalDemo::Phase::Locked;
