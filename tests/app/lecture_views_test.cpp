@@ -318,6 +318,25 @@ TEST(LectureMode, StepsThroughEverySlideWithPageDown) {
   EXPECT_STREQ(host(st).current()->id(), "explore");
 }
 
+// V chooses another view by hand: out of lecture mode, or the caption band would go on describing
+// the slide left (slide 17's "NOT a rotation" over the integration race); PageDown comes back.
+TEST(LectureMode, VLeavesLectureModeAndPageDownComesBack) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  go_to_slide(st, 16);
+  gui.frame(st);
+  ASSERT_TRUE(host(st).lecture.on);
+  const std::string at = host(st).current()->id();
+  EXPECT_TRUE(handle_key(st, GLFW_KEY_V, false));
+  EXPECT_STRNE(host(st).current()->id(), at.c_str());
+  EXPECT_FALSE(host(st).lecture.on);
+  EXPECT_FALSE(current_step(st).has_value());  // no caption band: no step
+  gui.frame(st);
+  handle_key(st, GLFW_KEY_PAGE_DOWN, false);
+  EXPECT_TRUE(host(st).lecture.on);
+  EXPECT_EQ(host(st).lecture.slide, 16);
+}
+
 TEST(LectureMode, TheCaptionBandIsReservedBelowTheTilesAndWrapsOnANarrowView) {
   HeadlessImGui gui;
   AppState st = make_state();

@@ -28,10 +28,17 @@ bool same_tiles(const std::vector<Tile>& a, const std::vector<AppState::DrawnTil
   return true;
 }
 
+// Another view chosen by hand (V, the view list) leaves lecture mode: the caption band would
+// otherwise go on describing the slide left (PageDown comes back to it).
+void choose_view(AppState& st, std::string_view id) {
+  stop_lecture(st);
+  select_view(st, id);
+}
+
 void cycle_view(AppState& st, int step) {
   ViewHost& h = host(st);
   const int n = static_cast<int>(h.views.size());
-  select_view(st, h.views[static_cast<std::size_t>(((h.active + step) % n + n) % n)]->id());
+  choose_view(st, h.views[static_cast<std::size_t>(((h.active + step) % n + n) % n)]->id());
 }
 
 }  // namespace
@@ -107,7 +114,7 @@ void draw_panel(AppState& st) {
   View* cur = h.current();
   if (ImGui::BeginCombo("##view", cur->title())) {
     for (const auto& v : h.views)
-      if (ImGui::Selectable(v->title(), v.get() == cur)) select_view(st, v->id());
+      if (ImGui::Selectable(v->title(), v.get() == cur)) choose_view(st, v->id());
     ImGui::EndCombo();
   }
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("V / Shift+V: next / previous view");
