@@ -51,6 +51,7 @@ FrameDesc frame_from_scene(const scene::Scene& s, const scene::Resolved& resolve
     f.ghosts.push_back(ghost);
   }
   f.msaa_samples = s.msaa;
+  f.ui_scale = static_cast<float>(s.line_scale);
   return f;
 }
 

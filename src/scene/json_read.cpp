@@ -286,6 +286,7 @@ Scene scene_from(const json& j, const Context& ctx) {
       if (!(c >= 0 && c <= 1)) ctx.fail(r.path("background"), "expected colour components in [0, 1]");
   }
   read(r, "msaa", s.msaa, 0, 16);
+  read(r, "line_scale", s.line_scale, 0.25, 8.0);
   read(r, "mesh", s.mesh);
   if (s.mesh.empty()) ctx.fail("/mesh", "expected \"airplane\" or the path of an OBJ file, got \"\"");
   if (const json* c = r.get("camera")) s.camera = camera(*c, "/camera", ctx);

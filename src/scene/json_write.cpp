@@ -81,7 +81,7 @@ void print(const ojson& j, int indent, std::string& out) {
 
 std::string write_scene(const Scene& s) {
   ojson j{{"format", kFormatName}, {"version", kFormatVersion}, {"width", s.width}, {"height", s.height},
-          {"background", to_json(s.background)}, {"msaa", s.msaa}, {"mesh", s.mesh},
+          {"background", to_json(s.background)}, {"msaa", s.msaa}, {"line_scale", s.line_scale}, {"mesh", s.mesh},
           {"camera", ojson{{"yaw", s.camera.yaw}, {"pitch", s.camera.pitch}, {"distance", s.camera.distance},
                            {"fov", s.camera.fov}}}};
   const auto* o = std::get_if<Orientation>(&s.body);

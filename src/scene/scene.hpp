@@ -106,6 +106,9 @@ struct Scene {
   int height = 480;
   Vec3 background{0.96, 0.96, 0.95};  // RGB in [0, 1]: a light grey that reads well on projectors
   int msaa = 4;                    // samples; the renderer clamps to GL_MAX_SAMPLES
+  // Line widths and axis letters scaled by this (render::FrameDesc::ui_scale): the window's UI scale
+  // times the display's, so a screenshot's scene renders offscreen as the window drew it.
+  double line_scale = 1.0;
   std::string mesh = "airplane";   // "airplane" (built in) or an OBJ file (relative to the scene file)
   Camera camera;
   Body body;  // JSON: exactly one of "orientation" (default: identity), "interpolation", "integration"

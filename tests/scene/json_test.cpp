@@ -111,6 +111,7 @@ TEST(SceneJson, OutOfRangeNumbers) {
   EXPECT_ERROR(with(R"("width": 0)"), "scene.json: /width: expected an integer in [16, 8192], got 0");
   EXPECT_ERROR(with(R"("height": 100000)"), "scene.json: /height: expected an integer in [16, 8192], got 100000");
   EXPECT_ERROR(with(R"("msaa": 32)"), "scene.json: /msaa: expected an integer in [0, 16], got 32");
+  EXPECT_ERROR(with(R"("line_scale": 0)"), "scene.json: /line_scale: expected a number in [0.25, 8], got 0");
   EXPECT_ERROR(with(R"("background": [1, 2, 1])"), "scene.json: /background: expected colour components in [0, 1]");
   EXPECT_ERROR(with(R"("camera": {"pitch": 90})"), "scene.json: /camera/pitch: expected a number in [-89.9, 89.9], got 90");
   EXPECT_ERROR(with(R"("camera": {"distance": 1})"), "scene.json: /camera/distance: expected a number in [1.05, 1000], got 1");
@@ -235,6 +236,7 @@ TEST(SceneJson, WriterRoundTrips) {
   EXPECT_EQ(parse_scene(scene::write_scene(busy), "w"), busy);
   scene::Scene integrating;
   integrating.body = scene::Integration{"euler-ZXZ", {1, 2, 3}, false, 0.001, 5000, true, "body"};
+  integrating.line_scale = 0.9574;  // (a window at UI scale 95.74 %)
   EXPECT_EQ(parse_scene(scene::write_scene(integrating), "w"), integrating);
   // Writing is canonical: the text of a parsed, rewritten scene is a fixed point.
   const std::string text = scene::write_scene(busy);
