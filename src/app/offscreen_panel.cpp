@@ -10,6 +10,7 @@
 #include <glad/gl.h>
 #include <imgui.h>
 #include <imgui_impl_opengl3.h>
+#include <imgui_internal.h>  // (panel_overflow: the window's content size)
 
 #include "app/app.hpp"
 #include "app/lecture/host.hpp"
@@ -69,7 +70,7 @@ struct OffscreenWindowFrame::Impl {
   std::optional<ScopedImGui> imgui;
 };
 
-OffscreenWindowFrame::OffscreenWindowFrame(const scene::Scene& s, const render::Mesh* mesh)
+OffscreenWindowFrame::OffscreenWindowFrame(const scene::Scene& s, const render::Mesh* mesh, float ui_scale)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.scene = s;
@@ -82,7 +83,7 @@ OffscreenWindowFrame::OffscreenWindowFrame(const scene::Scene& s, const render::
   st.shown = st.shown_target = st.rep.rotation();
   st.gimbal_rings = s.overlays.gimbal_rings.show;
   st.options.no_settings = true;
-  st.ui_scale = default_ui_scale(s.height);
+  st.ui_scale = ui_scale > 0.0f ? ui_scale : default_ui_scale(s.height);
   st.dt = 1.0 / 60.0;
   const int frames = s.lecture ? prepare_lecture_step(st, s, mesh) : 2;
   if (!s.lecture) lecture::host(st).selector = false;  // the Explore panel alone, as these goldens show it
@@ -116,6 +117,14 @@ void OffscreenWindowFrame::advance() {  // the window's frame, without input
   if (m.scene.lecture) sync_scene(st);
   ImGui::Render();
   ++st.frame;
+}
+
+float OffscreenWindowFrame::panel_overflow() const {
+  impl_->imgui->make_current();
+  const ImGuiWindow* w = ImGui::FindWindowByName("orientlab");
+  if (!w) return 0.0f;
+  // (the ideal content size: as wide as the rows want, from the frame before)
+  return std::max(0.0f, w->ContentSizeIdeal.x - w->ContentRegionRect.GetWidth());
 }
 
 void OffscreenWindowFrame::draw_3d(render::Renderer& renderer, unsigned framebuffer) {

@@ -29,7 +29,8 @@ render::Image render_with_panel(const scene::Scene& s, render::Renderer& rendere
 // (then the one current at its construction is restored). A GL context must be current.
 class OffscreenWindowFrame {
  public:
-  OffscreenWindowFrame(const scene::Scene& s, const render::Mesh* mesh);  // throws as render_with_panel
+  // (ui_scale 0: the window's default for the scene's height.)
+  OffscreenWindowFrame(const scene::Scene& s, const render::Mesh* mesh, float ui_scale = 0.0f);  // throws as render_with_panel
   ~OffscreenWindowFrame();
   OffscreenWindowFrame(const OffscreenWindowFrame&) = delete;
   OffscreenWindowFrame& operator=(const OffscreenWindowFrame&) = delete;
@@ -37,6 +38,9 @@ class OffscreenWindowFrame {
   void advance();
   void draw_3d(render::Renderer& renderer, unsigned framebuffer);
   void draw_ui(unsigned framebuffer);
+  // How far (window pixels) the panel's widest row reached past the panel's inner width in the last
+  // frame: 0 when every row fits (what largest_fitting_ui_scale promises; table cells not counted).
+  float panel_overflow() const;
 
  private:
   struct Impl;

@@ -6,6 +6,7 @@
 
 #include <cstdlib>
 
+#include "app/ui_style.hpp"
 #include "image/image.hpp"
 #include "platform/offscreen_render.hpp"
 
@@ -54,6 +55,25 @@ TEST(OffscreenPanel, IsDeterministic) {
   const render::Image a = app::render_with_panel(euler_scene(), off.renderer(), nullptr);
   const render::Image b = app::render_with_panel(euler_scene(), off.renderer(), nullptr);
   EXPECT_EQ(a.rgba, b.rgba);
+}
+
+// A 1024 px projector at the largest UI scale Ctrl + allows (the panel "fits"): no row of any
+// slide's panel reaches past the panel (a lecturer trial found the quaternion algebra's q rows, the
+// integration toggles and the interpolation legend cut off at the scale the old limit allowed).
+TEST(OffscreenPanel, NoSlidesPanelRowIsCutOffAtTheLargestFittingScale) {
+  platform::OffscreenRenderer off(platform::Backend::osmesa);
+  const float scale = app::kPanelMaxFraction * 1024.0f / app::kPanelFitWidthAtScale1;
+  ASSERT_GT(scale, 1.0f) << "a 1024 px window allows at least 100 %";
+  for (int slide = 1; slide <= 24; ++slide) {
+    scene::Scene s;
+    s.width = 1024;
+    s.height = 768;
+    s.overlays.ui_panel = true;
+    s.lecture = scene::LectureStep{slide, 1.0};
+    app::OffscreenWindowFrame frame(s, nullptr, scale);
+    frame.advance();
+    EXPECT_LE(frame.panel_overflow(), 0.5f) << "slide " << slide;
+  }
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 // The panel's number formatting (panel_widgets.hpp): printf, without negative zeros.
+#include <cfloat>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -114,3 +116,59 @@ TEST(PanelSliderValue, TheValueSitsBesideTheSliderNotUnderItsGrab) {
 
 }  // namespace
 }  // namespace app::ui
+
+namespace {
+
+// Lines of `s`, split at '\n'.
+std::vector<std::string> lines_of(const std::string& s) {
+  std::vector<std::string> out(1);
+  for (char c : s)
+    if (c == '\n') out.emplace_back();
+    else out.back().push_back(c);
+  return out;
+}
+
+struct FontContext {  // ImGui's default font, no display
+  FontContext() {
+    ImGui::CreateContext();
+    unsigned char* px = nullptr;
+    int w = 0, h = 0;
+    ImGui::GetIO().Fonts->GetTexDataAsRGBA32(&px, &w, &h);
+  }
+  ~FontContext() { ImGui::DestroyContext(); }
+  ImFont* font() const { return ImGui::GetIO().Fonts->Fonts[0]; }
+};
+
+// A projector's narrow tile broke "(+0.50, +0.50, +0.50, +0.50)" as "… +0." / "50)" (ImGui also
+// breaks after '.' and ','): broken at spaces only, each line a run of whole words within the width.
+TEST(PanelWrap, LinesBreakAtSpacesOnlyNeverInsideANumber) {
+  const FontContext ctx;
+  const std::string text = "q2 q1 = (+0.50, +0.50, +0.50, +0.50)   error 0.54°";
+  const float size = 13.0f;
+  const float full = ctx.font()->CalcTextSizeA(size, FLT_MAX, 0.0f, text.c_str()).x;
+  for (float width : {full * 0.9f, full * 0.6f, full * 0.3f}) {
+    const std::string wrapped = app::ui::wrap_at_spaces(ctx.font(), size, width, text);
+    const std::vector<std::string> lines = lines_of(wrapped);
+    EXPECT_GT(lines.size(), 1u) << width;
+    std::string joined;
+    for (const std::string& l : lines) {
+      EXPECT_FALSE(l.empty());
+      EXPECT_NE(l.front(), ' ') << "a break drops its spaces";
+      EXPECT_LE(ctx.font()->CalcTextSizeA(size, FLT_MAX, 0.0f, l.c_str()).x, width) << l;
+      joined += (joined.empty() ? "" : " ") + l;
+    }
+    // Nothing lost or split: the words are the text's, in order.
+    std::string words_in, words_out;
+    for (char c : text) words_in += c == ' ' ? "" : std::string(1, c);
+    for (char c : joined) words_out += c == ' ' ? "" : std::string(1, c);
+    EXPECT_EQ(words_out, words_in);
+    for (const std::string& l : lines) EXPECT_NE(l.back(), '.') << "no line ends inside a number: " << l;
+  }
+  // Wide enough: unchanged, its runs of spaces kept; given line breaks kept.
+  EXPECT_EQ(app::ui::wrap_at_spaces(ctx.font(), size, full + 1.0f, text), text);
+  EXPECT_EQ(app::ui::wrap_at_spaces(ctx.font(), size, 1e6f, "a\nb  c"), "a\nb  c");
+  // A no-break space holds a formula; a word wider than the width stays whole.
+  EXPECT_EQ(app::ui::wrap_at_spaces(ctx.font(), size, 1.0f, "‖q‖\u00A0=\u00A01 x"), "‖q‖\u00A0=\u00A01\nx");
+}
+
+}  // namespace

@@ -294,26 +294,26 @@ def test_ui_scale(binary, wd):
     with open(settings) as f:
         saved = json.load(f)["ui_scale"]
     check(abs(saved * 1.1 - scale) < 1e-3, f"remembered, then Ctrl − (saved {saved:.3f})")
-    # Made narrower (900 px) at 110 %: past the largest scale whose panel fits (0.45 · 900 / 385 ≈ 1.052) —
+    # Made narrower (900 px) at 110 %: past the largest scale whose panel fits (0.45 · 900 / 426 ≈ 0.951) —
     # that one is used, as at start-up; the chosen 110 % stays saved.
-    check(abs(s2["ui"]["scale"] - 0.45 * 900 / 385) < 1e-3,
+    check(abs(s2["ui"]["scale"] - 0.45 * 900 / 426) < 1e-3,
           f"the window made narrower: the largest fitting scale (scale {s2['ui']['scale']:.3f})")
     total = s2["ui"]["view_width"] + s2["ui"]["panel_width"]
     check(total == 900, f"after the resize the view and the panel fill the new width ({total} px)")
     check(s2["ui"]["panel_width"] <= 900 * 45 // 100, "the panel keeps to at most 45 % of it")
-    # A 1024 px projector: Ctrl + stops where the panel would be cut off (0.45 · 1024 / 385 ≈ 1.197).
+    # A 1024 px projector: Ctrl + stops where the panel would be cut off (0.45 · 1024 / 426 ≈ 1.082).
     w = Window(binary, wd, "--size", "1024x768", "--no-settings")
     for _ in range(6):
         xdo("key", "ctrl+equal")
         time.sleep(0.2)
     s3 = w.quit()
-    check(1.15 < s3["ui"]["scale"] <= 1.2, f"Ctrl + six times on 1024 px stops at the panel's limit (scale {s3['ui']['scale']:.3f})")
+    check(1.07 < s3["ui"]["scale"] <= 1.085, f"Ctrl + six times on 1024 px stops at the panel's limit (scale {s3['ui']['scale']:.3f})")
     # 150 % remembered (from a larger screen), opened at 1024 px: the largest that fits is used, 150 % stays saved.
     with open(settings, "w") as f:
         json.dump({"ui_scale": 1.5}, f)
     w = Window(binary, wd, "--size", "1024x768")
     s4 = w.quit()
-    check(1.15 < s4["ui"]["scale"] <= 1.2, f"a remembered 150 % opens at the fitting scale on 1024 px ({s4['ui']['scale']:.3f})")
+    check(1.07 < s4["ui"]["scale"] <= 1.085, f"a remembered 150 % opens at the fitting scale on 1024 px ({s4['ui']['scale']:.3f})")
     with open(settings) as f:
         check(json.load(f)["ui_scale"] == 1.5, "and the remembered scale is kept")
 

@@ -17,8 +17,19 @@
 namespace app::lecture {
 namespace {
 
-constexpr const char* kKeys = "PgDn / PgUp: next / previous slide    Esc: leave the lecture    V: next view    "
-                              "Tab: hide the panel";
+// The lecture's keys, 4 spaces apart; each item held together by no-break spaces (keys_line), so
+// a narrow view breaks the line between items only ("V:" / "next view" was a 1024 px projector's).
+constexpr const char* kKeyItems[] = {"PgDn / PgUp: next / previous slide", "Esc: leave the lecture", "V: next view",
+                                     "Tab: hide the panel"};
+
+std::string keys_line() {
+  std::string out;
+  for (const char* item : kKeyItems) {
+    if (!out.empty()) out += "    ";
+    for (const char* c = item; *c; ++c) out += *c == ' ' ? std::string("\u00a0") : std::string(1, *c);
+  }
+  return out;
+}
 
 struct Line {
   std::string text;
@@ -32,9 +43,9 @@ struct Band {
   Line head, body, keys;
 };
 
-Line line(std::string text, ImFont* font, float size, float pad, float wrap) {
-  Line l{std::move(text), font, size, pad, {}};
-  l.box = font->CalcTextSizeA(size, FLT_MAX, wrap, l.text.c_str());
+Line line(const std::string& text, ImFont* font, float size, float pad, float wrap) {
+  Line l{ui::wrap_at_spaces(font, size, wrap, text), font, size, pad, {}};  // (never inside a number)
+  l.box = font->CalcTextSizeA(size, FLT_MAX, 0.0f, l.text.c_str());
   return l;
 }
 
@@ -56,7 +67,7 @@ Band band(const AppState& st) {
   b.wrap = std::max(vw - fs * 2.0f, fs * 4.0f);  // inside the margins and the boxes' padding
   b.head = line(head, caption, hs, hs * 0.3f, b.wrap);
   b.body = line(s.caption2, text, fs, fs * 0.3f, b.wrap);
-  if (st.show_ui) b.keys = line(kKeys, text, fs * 0.8f, 0.0f, b.wrap);
+  if (st.show_ui) b.keys = line(keys_line(), text, fs * 0.8f, 0.0f, b.wrap);
   const float gap = fs * 0.45f;
   b.height = gap + b.head.box.y + 2 * b.head.pad + gap + b.body.box.y + 2 * b.body.pad + gap;
   if (!b.keys.text.empty()) b.height += b.keys.box.y + gap * 0.5f;
@@ -64,11 +75,11 @@ Band band(const AppState& st) {
   return b;
 }
 
-void boxed(ImDrawList* dl, const Line& l, float centre_x, float y, ImU32 fg, ImU32 bg, float wrap) {
+void boxed(ImDrawList* dl, const Line& l, float centre_x, float y, ImU32 fg, ImU32 bg) {
   const ImVec2 p(centre_x - l.box.x / 2, y + l.pad);
   if (bg != 0)
     dl->AddRectFilled(ImVec2(p.x - l.pad, p.y - l.pad), ImVec2(p.x + l.box.x + l.pad, p.y + l.box.y + l.pad), bg, l.pad);
-  dl->AddText(l.font, l.size, p, fg, l.text.c_str(), nullptr, wrap);
+  dl->AddText(l.font, l.size, p, fg, l.text.c_str());  // (wrapped already: line())
 }
 
 }  // namespace
@@ -91,11 +102,11 @@ void draw_caption(AppState& st) {
   dl->AddLine(ImVec2(0, top), ImVec2(vw, top), IM_COL32(170, 176, 190, 255), 1.0f);
   const float gap = b.body.size * 0.45f;
   float y = top + gap;
-  boxed(dl, b.head, vw / 2, y, IM_COL32(255, 255, 255, 255), IM_COL32(26, 82, 191, 240), b.wrap);
+  boxed(dl, b.head, vw / 2, y, IM_COL32(255, 255, 255, 255), IM_COL32(26, 82, 191, 240));
   y += b.head.box.y + 2 * b.head.pad + gap;
-  boxed(dl, b.body, vw / 2, y, IM_COL32(25, 25, 30, 255), IM_COL32(255, 255, 255, 255), b.wrap);
+  boxed(dl, b.body, vw / 2, y, IM_COL32(25, 25, 30, 255), IM_COL32(255, 255, 255, 255));
   y += b.body.box.y + 2 * b.body.pad + gap * 0.5f;
-  if (!b.keys.text.empty()) boxed(dl, b.keys, vw / 2, y, IM_COL32(70, 74, 88, 255), 0, b.wrap);
+  if (!b.keys.text.empty()) boxed(dl, b.keys, vw / 2, y, IM_COL32(70, 74, 88, 255), 0);
 }
 
 }  // namespace app::lecture

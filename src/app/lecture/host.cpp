@@ -181,7 +181,8 @@ namespace {
 // A tile's label (boxed, in its colour) and note (boxed, wrapped) as one block; offsets from the
 // block's text origin, window coordinates.
 struct CaptionBlock {
-  float label_size = 0, note_size = 0, note_wrap = 0;
+  float label_size = 0, note_size = 0;
+  std::string note_text;  // wrapped at spaces (a number never split)
   PxRect label, note;  // the boxes, relative to the origin
   float width = 0, height = 0;
   bool has_note = false;
@@ -202,8 +203,8 @@ CaptionBlock caption_block(const Tile& t, ImFont* caption, ImFont* text, float i
   b.has_note = !t.note.empty();
   if (b.has_note) {
     b.note_size = fs * 0.85f;
-    b.note_wrap = note_wrap;
-    const ImVec2 ns = text->CalcTextSizeA(b.note_size, 1e9f, note_wrap, t.note.c_str());
+    b.note_text = ui::wrap_at_spaces(text, b.note_size, note_wrap, t.note);
+    const ImVec2 ns = text->CalcTextSizeA(b.note_size, 1e9f, 0.0f, b.note_text.c_str());
     const float np = b.note_size * 0.3f, y = ls.y + 2 * lp + fs * 0.2f;  // the note's text, under the label's box
     b.note = {-np, y - np, ns.x + np, y + ns.y + np};
     b.width = std::max(b.width, ns.x + np);
@@ -281,8 +282,7 @@ void draw_overlay(AppState& st) {
       const PxRect nr = tc.boxes[1];
       const float np = b.note_size * 0.3f;
       dl->AddRectFilled(ImVec2(nr.x0, nr.y0), ImVec2(nr.x1, nr.y1), IM_COL32(255, 255, 255, 200), np);
-      dl->AddText(text, b.note_size, ImVec2(nr.x0 + np, nr.y0 + np), IM_COL32(30, 30, 36, 255), t.note.c_str(), nullptr,
-                  b.note_wrap);
+      dl->AddText(text, b.note_size, ImVec2(nr.x0 + np, nr.y0 + np), IM_COL32(30, 30, 36, 255), b.note_text.c_str());
     }
     dl->PopClipRect();
   }

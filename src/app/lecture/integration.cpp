@@ -106,18 +106,23 @@ void IntegrationView::panel(AppState& st) {
   ui::slider_value("##h", race.h, 0.001, 0.2, "step h = %.3f s", ImGui::GetContentRegionAvail().x,
                    ImGuiSliderFlags_Logarithmic);
   ImGui::Checkbox("re-orthonormalize R  (M)", &race.reorthonormalize);
-  ImGui::SameLine();
+  ui::same_line_if_fits(ui::checkbox_width("normalize q  (Q)"));
   ImGui::Checkbox("normalize q  (Q)", &race.normalize);
   // The buttons as wide as their text, the rest for the steps/s slider and its value beside it.
   const float button = ImGui::CalcTextSize("pause  (Space)").x + 2 * ImGui::GetStyle().FramePadding.x;
   if (ImGui::Button(playing ? "pause  (Space)" : "play  (Space)", ImVec2(button, 0))) playing = !playing;
   ImGui::SameLine();
   if (ImGui::Button("restart  (Home)")) key(st, GLFW_KEY_HOME, false);
-  ImGui::SameLine();
+  // (below if the slider and its value, at the slider's narrowest, do not fit beside the buttons)
+  const float sps_text = ImGui::CalcTextSize(ui::str("%.0f steps/s", steps_per_second).c_str()).x;
+  ui::same_line_if_fits(sps_text + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::GetFrameHeight() * 2.0f);
   ui::slider_value("##sps", steps_per_second, 5.0, 400.0, "%.0f steps/s", ImGui::GetContentRegionAvail().x,
                    ImGuiSliderFlags_Logarithmic);
   const glm::dvec3 wn = race.omega_now();
-  ui::text("t = %.2f s   %ld steps   ω(t) = (%.2f, %.2f, %.2f)", race.time(), race.steps(), wn.x, wn.y, wn.z);
+  ui::text("t = %.2f s   %ld steps", race.time(), race.steps());
+  const std::string omega_now = ui::str("ω(t) = (%.2f, %.2f, %.2f)", wn.x, wn.y, wn.z);
+  ui::same_line_if_fits(ImGui::CalcTextSize(omega_now.c_str()).x, ImGui::CalcTextSize("   ").x);
+  ImGui::TextUnformatted(omega_now.c_str());
 
   // Drift off the rotations (log scale) and the angle error against the exact rotation.
   std::vector<PlotSeries> drift(2), error(3);

@@ -166,9 +166,9 @@ void InterpolationView::panel(AppState& st) {
   ui::slider_value("##dur", duration, 1.0, 12.0, "%.0f s A→B", half);
   if (ui::slider_value("##t", t, 0.0, 1.0, "t = %.3f  (← →)", ImGui::GetContentRegionAvail().x)) playing = false;
   ImGui::Checkbox("shortest arc  (N)", &keys.shortest);
-  ImGui::SameLine();
   char buf[160];
   ui::format(buf, sizeof buf, "arc %.0f°%s", arc_angle(keys) * 180.0 / 3.14159265358979, keys.shortest ? "" : ": −q_B, the long way");
+  ui::same_line_if_fits(ImGui::CalcTextSize(buf).x);
   ui::text_colored(keys.shortest ? ui::kMuted : ui::kWarn, "%s", buf);
   if (ImGui::IsItemHovered() || !keys.shortest)
     ui::explain("q and −q are the same rotation. Using −q_B turns by 360° − θ the other way round "

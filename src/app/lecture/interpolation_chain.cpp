@@ -117,8 +117,8 @@ void InterpolationView::chain_panel(AppState& st) {
   multi_plot("chain_speed", series, po);
   if (ImGui::BeginTable("chain_ratios", 3, ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_BordersInnerH)) {
     ImGui::TableSetupColumn("method");
-    ImGui::TableSetupColumn("speed min…max");
-    ImGui::TableSetupColumn("ω jump at a key");
+    ImGui::TableSetupColumn("speed °/t");  // (short: a 1024 px projector's panel clipped the cells)
+    ImGui::TableSetupColumn("ω jump");
     ImGui::TableHeadersRow();
     for (SplineMethod m : kSplineMethods) {
       const std::size_t i = static_cast<std::size_t>(m);
@@ -127,13 +127,14 @@ void InterpolationView::chain_panel(AppState& st) {
       const glm::vec4 col = kColor[i];
       ui::text_colored(ImVec4(col.r, col.g, col.b, 1), "%s", spline_name(m));
       ImGui::TableNextColumn();
-      ui::text("%.0f … %.0f °", f.curves[i].min, f.curves[i].max);
+      ui::text("%.0f … %.0f", f.curves[i].min, f.curves[i].max);
       ImGui::TableNextColumn();
-      ui::text("up to %.1f %%", 100.0 * max_of(f.jumps[i]));
+      ui::text("≤ %.1f %%", 100.0 * max_of(f.jumps[i]));
     }
     ImGui::EndTable();
   }
-  ui::explain("ω jump: |ω after − ω before| at a key over the mean speed; 0: continuous (C¹).");
+  ui::explain("speed: min … max in ° per unit t. ω jump: |ω\u00a0after\u00a0−\u00a0ω\u00a0before| at a key over the mean "
+              "speed; 0: continuous (C¹).");
 }
 
 double InterpolationView::chain_distance(render::FrameDesc f, const AppState& st) const {

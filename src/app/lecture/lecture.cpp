@@ -72,6 +72,7 @@ const orient::Quat<double> kPose = zyx_deg(35, -20, 15);  // a pose that reads w
 
 }  // namespace
 
+// (In captions "\u00a0" is a no-break space: it holds a formula together where the band wraps.)
 const std::vector<Slide>& slides() {
   static const std::vector<Slide> s{
       {"Objectives", "explore", "Four orientation formats: matrix, Euler angles, axis-angle, quaternion",
@@ -101,16 +102,16 @@ const std::vector<Slide>& slides() {
       {"Quaternions", "explore", "q = w + xi + yj + zk = (w, v): a scalar and a 3D vector",
        "The orientation is stored as these four numbers; every drag is a Hamilton product",
        [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0},
-      {"Unit Quaternions as Rotations", "explore", "q = (cos θ/2, sin θ/2 r) with ‖q‖ = 1",
+      {"Unit Quaternions as Rotations", "explore", "q = (cos θ/2, sin θ/2 r) with ‖q‖\u00a0=\u00a01",
        "‖q‖ is live in the panel: in double precision drags move it only ~1e-15; the integration race (slide 22) drifts it visibly",
        [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0},
       {"Example: 90° about z", "explore", "q = (√2/2, 0, 0, √2/2): a quarter turn about z",
        "The nose (x, red) now points along world y", [](AppState& st) {
          explore(st, Rep::Quaternion, orient::quat_from_axis_angle(orient::AxisAngle<double>{{0, 0, 1}, 90 * kDeg}));
        }, 0.0},
-      {"Quaternion Operations", "explore", "Added and scaled like 4-vectors: a(w, x, y, z) = (aw, ax, ay, az)",
+      {"Quaternion Operations", "explore", "Added and scaled like 4-vectors: a(w,\u00a0x,\u00a0y,\u00a0z) = (aw,\u00a0ax,\u00a0ay,\u00a0az)",
        "Given q, what is −q? Next slide", [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0},
-      {"Quaternion Negation", "interpolation", "−q is the same rotation: 360° − θ about −r",
+      {"Quaternion Negation", "interpolation", "−q is the same rotation: 360°\u00a0−\u00a0θ about −r",
        "SLERP and NLERP to −q_B take the long way round (270° instead of 90°)",
        [](AppState& st) { interp(st, 1, false, true, 0.0); }, 2.0},
       {"Quaternion Composition", "quaternion", "First q₁, then q₂ is q₂q₁: 16 multiplications, 12 additions",

@@ -25,7 +25,7 @@ float nice_top(float v) {
 
 void multi_plot(const char* id, const std::vector<PlotSeries>& series, const PlotOptions& o) {
   ImGui::PushID(id);
-  if (o.y_label && *o.y_label) ui::text_colored(ui::kMuted, "%s", o.y_label);
+  if (o.y_label && *o.y_label) ui::explain(o.y_label);  // (muted, wrapped on a narrow panel)
   const float w = ImGui::GetContentRegionAvail().x;
   const float h = ImGui::GetFontSize() * o.height_em;
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
@@ -81,7 +81,7 @@ void multi_plot(const char* id, const std::vector<PlotSeries>& series, const Plo
     first = false;
     ui::text_colored(ImGui::ColorConvertU32ToFloat4(s.color), "■ %s", s.label.c_str());
   }
-  if (o.x_label && *o.x_label) ui::text_colored(ui::kMuted, "%s", o.x_label);
+  if (o.x_label && *o.x_label) ui::explain(o.x_label);
   ImGui::PopID();
 }
 

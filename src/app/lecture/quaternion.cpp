@@ -35,7 +35,7 @@ orient::Quat<double> about(int axis, double deg) {
   return orient::quat_from_axis_angle(orient::AxisAngle<double>{a, deg * kDeg});
 }
 
-void quat_text(const char* name, const orient::Quat<double>& q) { ImGui::TextUnformatted(quat_line(name, q).c_str()); }
+void quat_text(const char* name, const orient::Quat<double>& q) { ui::text_fitted(quat_line(name, q), " ="); }
 
 // The rotation about a coordinate axis as a matrix, independently of the quaternion path.
 orient::Mat3<double> matrix_about(int axis, double deg) {
@@ -135,14 +135,14 @@ void QuaternionView::panel(AppState& st) {
   const CompositionFigures fig = composition();
   const orient::Quat<double> ba = fig.q2q1;
   ImGui::PushFont(st.fonts.numbers);
-  for (std::size_t i = 0; i < 4; ++i) ImGui::TextUnformatted(fig.lines[i].c_str());
+  for (std::size_t i = 0; i < 4; ++i) ui::text_fitted(fig.lines[i], " =");
   ImGui::PopFont();
   ui::formula(st.fonts.numbers, "q₂q₁ = (w₁w₂ − v₁·v₂, w₁v₂ + w₂v₁ + v₂×v₁)");
   const orient::OpCounts c = orient::counted_costs()[3].compose;
   ui::text("counted: %lld multiplications, %lld additions", c.mul, c.add);
-  ui::text_colored(ui::kMuted, "the matrix path, R₂R₁ and R₁R₂ back to quaternions:");
+  ui::explain("the matrix path, R₂R₁ and R₁R₂ back to quaternions:");
   ImGui::PushFont(st.fonts.numbers);
-  for (std::size_t i = 4; i < 6; ++i) ImGui::TextUnformatted(fig.lines[i].c_str());
+  for (std::size_t i = 4; i < 6; ++i) ui::text_fitted(fig.lines[i], " =");
   ImGui::PopFont();
   ui::text_colored(fig.difference_deg > 0.01 ? ui::kWarn : ui::kMuted, "%s", fig.lines[6].c_str());
 
@@ -170,7 +170,7 @@ void QuaternionView::panel(AppState& st) {
   const glm::dvec3 rv = glm::dmat3(R) * v;
   ui::text("R =  %+.3f %+.3f %+.3f\n     %+.3f %+.3f %+.3f\n     %+.3f %+.3f %+.3f", R[0][0], R[1][0], R[2][0],
               R[0][1], R[1][1], R[2][1], R[0][2], R[1][2], R[2][2]);
-  ui::text("R v = (%+.3f, %+.3f, %+.3f)", rv.x, rv.y, rv.z);
+  ui::text_fitted(ui::str("R v = (%+.3f, %+.3f, %+.3f)", rv.x, rv.y, rv.z), " =");
   ImGui::PopFont();
   ui::explain("The scalar part of q v q⁻¹ is 0 and its vector part is R v, R from the slide's formula "
               "(1 − 2y² − 2z², 2xy − 2wz, …). Bottom right: v (green) and v' = q v q⁻¹.");
