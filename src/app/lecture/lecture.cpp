@@ -82,7 +82,7 @@ const std::vector<Slide>& slides() {
       {"Rotation Matrices", "explore", "The columns u, v, w are the body's orthonormal axes",
        "x red = nose, y green = left wing, z blue = fin; drag and watch ‖RᵀR − I‖",
        [](AppState& st) { explore(st, Rep::Matrix, kPose); }, 0.0},
-      {"Euler Angles", "explore", "Three rotations about fixed axes, in some order (ZYX here)",
+      {"Euler Angles", "explore", "Three rotations about coordinate axes, one after another (ZYX)",
        "The rings are the three rotations; sliders turn one angle each", [](AppState& st) { explore(st, Rep::Euler, kPose); }, 0.0},
       {"Euler Angles: gimbal lock", "explore", "At the middle angle's singular value one degree of freedom is lost",
        "Watch the outer and inner rings become coplanar; then a₁ and a₃ turn about the same axis",
