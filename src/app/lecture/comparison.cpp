@@ -163,11 +163,13 @@ std::vector<Tile> ComparisonView::tiles(const AppState& st, int width, int heigh
   const orient::AxisAngle<double> a = orient::axis_angle_from_quat(q);
   const char* names[4] = {"matrix: 9 numbers", "Euler ZYX: 3 numbers", "axis-angle: 3 + 1 numbers", "quaternion: 4 numbers"};
   char notes[4][160];
-  ui::format(notes[0], sizeof notes[0], "u (%+.2f %+.2f %+.2f)  v (%+.2f %+.2f %+.2f)  w …", m[0][0], m[0][1], m[0][2],
-                m[1][0], m[1][1], m[1][2]);
+  // (the three columns, each held together by no-break spaces: the note wraps between them)
+  ui::format(notes[0], sizeof notes[0],
+             "u\u00a0(%+.2f\u00a0%+.2f\u00a0%+.2f)  v\u00a0(%+.2f\u00a0%+.2f\u00a0%+.2f)  w\u00a0(%+.2f\u00a0%+.2f\u00a0%+.2f)",
+             m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2]);
   ui::format(notes[1], sizeof notes[1], "(%.1f°, %.1f°, %.1f°)", e.angles[0] * kRadToDeg, e.angles[1] * kRadToDeg,
                 e.angles[2] * kRadToDeg);
-  ui::format(notes[2], sizeof notes[2], "r (%+.2f %+.2f %+.2f)  θ %.1f°", a.axis.x, a.axis.y, a.axis.z, a.angle * kRadToDeg);
+  ui::format(notes[2], sizeof notes[2], "r\u00a0(%+.2f\u00a0%+.2f\u00a0%+.2f)  θ\u00a0%.1f°", a.axis.x, a.axis.y, a.axis.z, a.angle * kRadToDeg);
   ui::format(notes[3], sizeof notes[3], "(%+.3f, %+.3f, %+.3f, %+.3f)", q.w, q.x, q.y, q.z);
   const orient::Mat3<double> bodies[4] = {m, orient::matrix_from_euler(e), orient::matrix_from_axis_angle(a), m};
   std::vector<Tile> out(4);
