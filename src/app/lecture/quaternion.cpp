@@ -50,6 +50,30 @@ orient::Quat<double> signed_like(const orient::Quat<double>& q, const orient::Qu
 }
 
 // An arc of rotations from the identity to q along slerp (shortest or not), applied to `p`.
+// The camera for v and v': halfway between the other tiles' and the normal of the plane v, v' span
+// (from the usual camera the two arrows can lie on one line on screen: slides 15/16), at the
+// distance that keeps `keep` inside the tile. The normal's sign faces the usual eye, so the view
+// turns smoothly as v is edited; parallel vectors keep the usual direction.
+render::Camera vector_camera(const render::FrameDesc& f, const glm::dvec3& v, const glm::dvec3& w,
+                             const std::vector<glm::dvec3>& keep) {
+  constexpr double kRad = 3.14159265358979323846 / 180.0;
+  render::Camera c = f.camera;
+  const double p = c.pitch_deg * kRad, y = c.yaw_deg * kRad;
+  const glm::dvec3 eye0(std::cos(p) * std::cos(y), std::cos(p) * std::sin(y), std::sin(p));
+  glm::dvec3 n = glm::cross(v, w);
+  if (glm::length(n) > 1e-6 * glm::length(v) * glm::length(w)) {
+    n = glm::normalize(n);
+    if (glm::dot(n, eye0) < 0.0) n = -n;
+    const glm::dvec3 eye = glm::normalize(n + eye0);
+    c.pitch_deg = std::clamp(std::asin(std::clamp(eye.z, -1.0, 1.0)) / kRad, -75.0, 75.0);
+    c.yaw_deg = std::atan2(eye.y, eye.x) / kRad;
+  }
+  render::FrameDesc g = f;
+  g.camera = c;
+  c.distance = fit_distance(g, keep, 26.0 * f.ui_scale, 72.0 * f.ui_scale);  // (under the tile's caption)
+  return c;
+}
+
 std::vector<glm::dvec3> arc(const orient::Quat<double>& q, bool shortest, const glm::dvec3& p) {
   std::vector<glm::dvec3> out;
   for (int i = 0; i <= 64; ++i)
@@ -210,6 +234,8 @@ std::vector<Tile> QuaternionView::tiles(const AppState& st, int width, int heigh
     t.note = buf;
   }
   // 4: v and v' = q v q⁻¹, and v's path as q turns it.
+  std::vector<glm::dvec3> keep;
+  glm::dvec3 v_rotated(0.0);
   {
     Tile& t = out[3];
     t.frame = tile_frame(st, width, height);
@@ -218,14 +244,21 @@ std::vector<Tile> QuaternionView::tiles(const AppState& st, int width, int heigh
     const glm::dvec3 vr = orient::rotate(ba, orient::Vec3<double>(v));
     t.frame.trails.push_back({kVec, {glm::dvec3(0.0), 1.5 * v}, 7.0f});
     t.frame.trails.push_back({kFirst, {glm::dvec3(0.0), 1.5 * vr}, 7.0f});
-    t.frame.trails.push_back({glm::vec4(0.3f, 0.3f, 0.35f, 0.6f), arc(ba, true, 1.5 * v), 3.0f});
+    const std::vector<glm::dvec3> path = arc(ba, true, 1.5 * v);
+    t.frame.trails.push_back({glm::vec4(0.3f, 0.3f, 0.35f, 0.6f), path, 3.0f});
+    keep = path;  // the arrows, their path and the airplane (in the unit ball): fitted once laid out
+    keep.push_back(1.5 * vr);
+    for (int a = 0; a < 3; ++a)
+      for (double sgn : {-1.0, 1.0}) keep.push_back(sgn * t.frame.body[a]);
+    v_rotated = vr;
     t.label = "v' = q v q⁻¹";
     t.color = kVec;
     char buf[128];
-    ui::format(buf, sizeof buf, "v (%.2f, %.2f, %.2f) green → v' (%.2f, %.2f, %.2f) orange", v.x, v.y, v.z, vr.x, vr.y, vr.z);
+    ui::format(buf, sizeof buf, "v (%.1f, %.1f, %.1f) green → v' (%.1f, %.1f, %.1f) orange", v.x, v.y, v.z, vr.x, vr.y, vr.z);
     t.note = buf;
   }
   lay_out(out, width, height);
+  out[3].frame.camera = vector_camera(out[3].frame, v, v_rotated, keep);  // (at the tile's own size)
   return out;
 }
 

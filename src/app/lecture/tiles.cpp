@@ -27,7 +27,9 @@ render::FrameDesc tile_frame(const AppState& st, int width, int height) {
   return f;
 }
 
-double fit_distance(const render::FrameDesc& f, const std::vector<glm::dvec3>& points, double margin_px) {
+double fit_distance(const render::FrameDesc& f, const std::vector<glm::dvec3>& points, double margin_px,
+                    double top_margin_px) {
+  const double top = top_margin_px < 0.0 ? margin_px : top_margin_px;
   ViewProjection vp;
   vp.camera = f.camera;
   vp.width = f.width;
@@ -36,7 +38,7 @@ double fit_distance(const render::FrameDesc& f, const std::vector<glm::dvec3>& p
     vp.camera.distance = d;
     for (const glm::dvec3& p : points) {
       const glm::dvec2 q = vp.project(p);
-      if (q.x < margin_px || q.x > f.width - margin_px || q.y < margin_px || q.y > f.height - margin_px) return false;
+      if (q.x < margin_px || q.x > f.width - margin_px || q.y < top || q.y > f.height - margin_px) return false;
     }
     return true;
   };

@@ -51,7 +51,8 @@ std::vector<std::unique_ptr<View>> make_views();
 render::FrameDesc tile_frame(const AppState& st, int width, int height);
 // The camera distance at which every point projects inside the frame with `margin_px` to spare on
 // each side (the frame's camera otherwise; perspective makes the test exact, not a bound).
-double fit_distance(const render::FrameDesc& f, const std::vector<glm::dvec3>& points, double margin_px);
+double fit_distance(const render::FrameDesc& f, const std::vector<glm::dvec3>& points, double margin_px,
+                    double top_margin_px = -1.0);  // (-1: margin_px; more leaves room for a caption)
 // A rectangle in pixels, y down.
 struct PxRect {
   float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
