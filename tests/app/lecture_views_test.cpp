@@ -928,6 +928,23 @@ TEST(LectureMode, NoTileCaptionHidesAnAxisLetterInAnyStep) {
   EXPECT_GT(moved, 0) << "some captions had to leave the top left corner";
 }
 
+// The letters the captions avoid are where the renderer draws them: one moved in from the frame's
+// top (slide 22's growing matrix) is inside the frame, not above it where no caption could cover it.
+TEST(LectureMode, ALetterMovedInFromTheTopIsWhereTheCaptionsAvoidIt) {
+  render::FrameDesc f;
+  f.width = 405;
+  f.height = 302;
+  f.world_axes = false;
+  f.body = glm::dmat3(0.3, 0.0, 2.4, 0.0, 1.0, 0.0, -2.4, 0.0, 0.3);  // x axis grown out of the top
+  const std::vector<PxRect> boxes = axis_label_rects(f);
+  ASSERT_EQ(boxes.size(), 3u);
+  for (const PxRect& b : boxes) {
+    EXPECT_GE(b.y0, 0.0f) << "inside the frame's top (y down)";
+    EXPECT_LE(b.x1, static_cast<float>(f.width));
+  }
+  EXPECT_LT(boxes[0].y0, 12.0f) << "the x letter, moved in, sits at the top edge";
+}
+
 // Ctrl 0 goes back to the scale a window starts at: one function for both, default_ui_scale of the
 // height in logical pixels. On a 1440 px screen at content scale 2.5 (576 logical px) that is 100 %;
 // Ctrl 0 computed default_ui_scale(1440) / 2.5 = 80 %, smaller than the start-up's.

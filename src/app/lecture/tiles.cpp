@@ -5,6 +5,7 @@
 #include "app/lecture/rotation_between.hpp"
 #include "app/lecture/view.hpp"
 #include "render/scene_sizes.hpp"
+#include "render/view.hpp"
 
 namespace app::lecture {
 
@@ -65,8 +66,12 @@ std::vector<PxRect> axis_label_rects(const render::FrameDesc& f) {
   std::vector<PxRect> out;
   // add_label: strokes in a box 0.72 size wide, size tall (the 'y' descends 0.45 size further),
   // centred offset px (y up) from the tip, drawn 2.4 px wide.
-  const auto add = [&](const glm::dvec3& tip, double size, glm::dvec2 offset, bool descender) {
-    const glm::dvec2 c = vp.project(tip) + glm::dvec2(offset.x, -offset.y) * s;
+  // The letter where the renderer puts it: moved in from the frame's edge (render::label_offset_in_frame).
+  const render::View view = render::make_view(f);
+  const auto add = [&](const glm::dvec3& tip, double size, glm::dvec2 asked, bool descender) {
+    const glm::vec2 offset = render::label_offset_in_frame(view, glm::vec3(tip), static_cast<float>(size * s),
+                                                           glm::vec2(asked * s), static_cast<float>(kLabelStrokePx * s));
+    const glm::dvec2 c = vp.project(tip) + glm::dvec2(offset.x, -offset.y);
     const double half_stroke = 0.5 * kLabelStrokePx * s;
     const double hw = 0.36 * size * s + half_stroke + 1.0, top = 0.5 * size * s + half_stroke + 1.0;
     const double bottom = top + (descender ? 0.45 * size * s : 0.0);
