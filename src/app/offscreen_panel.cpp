@@ -122,7 +122,7 @@ void OffscreenWindowFrame::advance() {  // the window's frame, without input
 float OffscreenWindowFrame::panel_overflow() const {
   impl_->imgui->make_current();
   const ImGuiWindow* w = ImGui::FindWindowByName("orientlab");
-  if (!w) return 0.0f;
+  if (!w) return -1.0f;  // (no panel window: the caller's test must not pass on nothing)
   // (the ideal content size: as wide as the rows want, from the frame before)
   return std::max(0.0f, w->ContentSizeIdeal.x - w->ContentRegionRect.GetWidth());
 }

@@ -39,7 +39,8 @@ class OffscreenWindowFrame {
   void draw_3d(render::Renderer& renderer, unsigned framebuffer);
   void draw_ui(unsigned framebuffer);
   // How far (window pixels) the panel's widest row reached past the panel's inner width in the last
-  // frame: 0 when every row fits (what largest_fitting_ui_scale promises; table cells not counted).
+  // frame: 0 when every row fits (what largest_fitting_ui_scale promises; table cells not counted);
+  // −1 without a panel window.
   float panel_overflow() const;
 
  private:

@@ -278,9 +278,13 @@ void text_fitted(const std::string& line, std::string_view after) {
     ImGui::TextUnformatted(line.c_str());
     return;
   }
-  const std::size_t cut = at + after.size();
+  const std::size_t cut = at + after.size(), rest = line.find_first_not_of(' ', cut);
+  if (rest == std::string::npos) {  // (nothing after it to move down)
+    ImGui::TextUnformatted(line.c_str());
+    return;
+  }
   ImGui::TextUnformatted(line.c_str(), line.c_str() + cut);
-  ImGui::TextUnformatted(("  " + line.substr(line.find_first_not_of(' ', cut))).c_str());
+  ImGui::TextUnformatted(("  " + line.substr(rest)).c_str());
 }
 
 std::string wrap_at_spaces(const ImFont* font, float size, float width, std::string_view text) {
@@ -294,7 +298,7 @@ std::string wrap_at_spaces(const ImFont* font, float size, float width, std::str
       const std::string_view spaces = given.substr(k, w - k), word = given.substr(w, e - w);
       std::string candidate = line;
       candidate.append(spaces).append(word);
-      if (!line.empty() && !word.empty() && wide(candidate)) {
+      if (line.find_first_not_of(' ') != std::string::npos && !word.empty() && wide(candidate)) {
         out.append(line).append("\n");
         line.assign(word);
       } else {

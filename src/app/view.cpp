@@ -50,7 +50,8 @@ void sync_scene(AppState& st) {
   st.scene.body = orientation_of(st.rep, &note);
   st.scene.width = st.layout.view_width;
   st.scene.height = std::max(st.layout.fb_height, 1);
-  st.scene.line_scale = st.ui_scale * st.content_scale;  // (a screenshot's scene draws as the window did)
+  // (a screenshot's scene draws as the window did; within what a scene file accepts)
+  st.scene.line_scale = std::clamp(static_cast<double>(st.ui_scale * st.content_scale), 0.25, 8.0);
   const bool rings = st.rep.rep() == Rep::Euler && st.gimbal_rings;
   st.scene.overlays.gimbal_rings.show = rings;
   st.scene.overlays.gimbal_rings.sequence = rings ? orient::to_string(st.rep.sequence()) : std::string();

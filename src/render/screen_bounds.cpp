@@ -68,8 +68,7 @@ class ScreenBox {
   // A stroke's quad (line.geom.glsl) reaches half its width beyond the end and to each side: its
   // corners are √2 × that from the end, in x or y.
   void label(glm::vec3 anchor, float letter_px, glm::vec2 offset_px, float stroke_px) {
-    // Where the renderer puts it (moved in from the frame's edge: then still between the arrow and
-    // where it was asked to be, so inside the box either way — said here so the two stay one rule).
+    // Where the renderer puts it: moved in from the frame's edge (the same function, so one rule).
     offset_px = label_offset_in_frame(view_, anchor, letter_px, offset_px, stroke_px);
     const float cap = 0.5f * kSqrt2 * stroke_px;
     const glm::vec2 grow(0.36f * letter_px + cap, cap);

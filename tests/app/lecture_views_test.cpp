@@ -731,6 +731,31 @@ TEST(LectureMode, TheStepAfterSlerpShowsSquadAgainstPiecewiseSlerp) {
 // Slide "Quaternion Composition" (90° about x, then 90° about z): the figures the panel shows,
 // q₂q₁ = (½, ½, ½, ½) and q₁q₂ = (½, ½, −½, ½), 120° apart, agree with the matrix path R₂R₁ / R₁R₂;
 // the tiles end with the nose along +y (first x, then z) and along +z (first z, then x).
+// The v' tile shows v and v' apart (its camera turned towards the normal of their plane) and keeps
+// that direction while v is edited: near v' on v's line on screen a fresh choice swung it by 90°
+// between v.x = −0.18 and −0.20 (review). Another q chooses again.
+TEST(QuaternionView, TheVectorTilesCameraHoldsStillWhileVIsEdited) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  go_to_slide(st, 14);  // "Rotating Vectors with Quaternions"
+  auto& view = static_cast<QuaternionView&>(*host(st).current());
+  ASSERT_STREQ(view.id(), "quaternion");
+  gui.frame(st);
+  const auto camera = [&] { return view.tiles(st, 810, 604)[3].frame.camera; };
+  const render::Camera usual = view.tiles(st, 810, 604)[0].frame.camera;
+  view.v = {-0.18, 1.0, 0.5};
+  const render::Camera a = camera();
+  EXPECT_TRUE(a.yaw_deg != usual.yaw_deg || a.pitch_deg != usual.pitch_deg) << "turned from the usual camera";
+  view.v = {-0.20, 1.0, 0.5};
+  const render::Camera b = camera();
+  EXPECT_EQ(a.yaw_deg, b.yaw_deg);
+  EXPECT_EQ(a.pitch_deg, b.pitch_deg);
+  view.axis1 = 1;  // another q₁: chosen again
+  const render::Camera c = camera();
+  EXPECT_TRUE(c.yaw_deg != b.yaw_deg || c.pitch_deg != b.pitch_deg);
+  EXPECT_LT(c.distance, 50.0) << "a fitted distance";
+}
+
 TEST(QuaternionView, CompositionOrderFiguresForTheSlidesSetup) {
   HeadlessImGui gui;
   AppState st = make_state();

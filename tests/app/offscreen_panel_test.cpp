@@ -73,6 +73,7 @@ TEST(OffscreenPanel, NoSlidesPanelRowIsCutOffAtTheLargestFittingScale) {
     app::OffscreenWindowFrame frame(s, nullptr, scale);
     frame.advance();
     EXPECT_LE(frame.panel_overflow(), 0.5f) << "slide " << slide;
+    EXPECT_GE(frame.panel_overflow(), 0.0f) << "slide " << slide << ": the panel was drawn";
   }
 }
 

@@ -114,7 +114,7 @@ void draw_panel(AppState& st) {
   View* cur = h.current();
   if (ImGui::BeginCombo("##view", cur->title())) {
     for (const auto& v : h.views)
-      if (ImGui::Selectable(v->title(), v.get() == cur)) choose_view(st, v->id());
+      if (ImGui::Selectable(v->title(), v.get() == cur) && v.get() != cur) choose_view(st, v->id());  // (the same: stays)
     ImGui::EndCombo();
   }
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("V / Shift+V: next / previous view");

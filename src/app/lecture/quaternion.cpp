@@ -49,15 +49,12 @@ orient::Quat<double> signed_like(const orient::Quat<double>& q, const orient::Qu
   return orient::dot(q, like) < 0 ? orient::negate(q) : q;
 }
 
-// An arc of rotations from the identity to q along slerp (shortest or not), applied to `p`.
-// The camera for v and v': halfway between the other tiles' and the normal of the plane v, v' span
-// (from the usual camera the two arrows can lie on one line on screen: slides 15/16), at the
-// distance that keeps `keep` inside the tile. The normal's sign faces the usual eye, so the view
-// turns smoothly as v is edited; parallel vectors keep the usual direction.
-render::Camera vector_camera(const render::FrameDesc& f, const glm::dvec3& v, const glm::dvec3& w,
-                             const std::vector<glm::dvec3>& keep) {
+// The camera to look at v and v' from: halfway between the other tiles' (`usual`) and the normal of
+// the plane v, v' span (from the usual camera the two arrows can lie on one line on screen: slides
+// 15/16), the normal's sign facing the usual eye; parallel vectors keep the usual direction.
+render::Camera vector_direction(const render::Camera& usual, const glm::dvec3& v, const glm::dvec3& w) {
   constexpr double kRad = 3.14159265358979323846 / 180.0;
-  render::Camera c = f.camera;
+  render::Camera c = usual;
   const double p = c.pitch_deg * kRad, y = c.yaw_deg * kRad;
   const glm::dvec3 eye0(std::cos(p) * std::cos(y), std::cos(p) * std::sin(y), std::sin(p));
   glm::dvec3 n = glm::cross(v, w);
@@ -68,12 +65,10 @@ render::Camera vector_camera(const render::FrameDesc& f, const glm::dvec3& v, co
     c.pitch_deg = std::clamp(std::asin(std::clamp(eye.z, -1.0, 1.0)) / kRad, -75.0, 75.0);
     c.yaw_deg = std::atan2(eye.y, eye.x) / kRad;
   }
-  render::FrameDesc g = f;
-  g.camera = c;
-  c.distance = fit_distance(g, keep, 26.0 * f.ui_scale, 72.0 * f.ui_scale);  // (under the tile's caption)
   return c;
 }
 
+// An arc of rotations from the identity to q along slerp (shortest or not), applied to `p`.
 std::vector<glm::dvec3> arc(const orient::Quat<double>& q, bool shortest, const glm::dvec3& p) {
   std::vector<glm::dvec3> out;
   for (int i = 0; i <= 64; ++i)
@@ -258,7 +253,16 @@ std::vector<Tile> QuaternionView::tiles(const AppState& st, int width, int heigh
     t.note = buf;
   }
   lay_out(out, width, height);
-  out[3].frame.camera = vector_camera(out[3].frame, v, v_rotated, keep);  // (at the tile's own size)
+  // The v' tile's direction, chosen for q₂q₁ (and the usual camera) with the v it had then, is kept
+  // while v is edited: chosen afresh for each v it swings by 90° where v' lies near v's line on
+  // screen. Its distance keeps both arrows, their arc and the airplane under the tile's caption.
+  const render::Camera usual = out[3].frame.camera;
+  const bool same_q = vector_view_ && vector_view_->q.w == ba.w && vector_view_->q.x == ba.x &&
+                      vector_view_->q.y == ba.y && vector_view_->q.z == ba.z && vector_view_->usual == usual;
+  if (!same_q) vector_view_ = VectorView{ba, usual, vector_direction(usual, v, v_rotated)};
+  render::FrameDesc& f4 = out[3].frame;
+  f4.camera = vector_view_->camera;
+  f4.camera.distance = fit_distance(f4, keep, 26.0 * f4.ui_scale, 72.0 * f4.ui_scale);
   return out;
 }
 

@@ -3,11 +3,13 @@
 // "Quaternion Negation" (q and −q: the same rotation, reached the short and the long way),
 // "Quaternion Inverse" (q⁻¹ = (w, −v)), "Rotating Vectors with Quaternions" (v' = q v q⁻¹ step by
 // step) and "Quaternion to Rotational Matrix" (the formula with live numbers).
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "app/lecture/view.hpp"
 #include "orient/types.hpp"
+#include "render/frame.hpp"
 
 namespace app::lecture {
 
@@ -44,6 +46,13 @@ class QuaternionView : public View {
   CompositionFigures composition() const;
   // The body after s of the sequence "first a, then b".
   static orient::Quat<double> partial(const orient::Quat<double>& a, const orient::Quat<double>& b, double s);
+
+ private:
+  struct VectorView {  // the v' tile's camera direction, and what it was chosen for (tiles())
+    orient::Quat<double> q;
+    render::Camera usual, camera;
+  };
+  mutable std::optional<VectorView> vector_view_;  // (a cache: tiles() is const)
 };
 
 }  // namespace app::lecture

@@ -30,7 +30,9 @@ render::FrameDesc tile_frame(const AppState& st, int width, int height) {
 
 double fit_distance(const render::FrameDesc& f, const std::vector<glm::dvec3>& points, double margin_px,
                     double top_margin_px) {
-  const double top = top_margin_px < 0.0 ? margin_px : top_margin_px;
+  // (margins capped to a share of the frame: on a small tile nothing would fit, and the distance grow without end)
+  margin_px = std::min(margin_px, 0.25 * std::min(f.width, f.height));
+  const double top = std::min(top_margin_px < 0.0 ? margin_px : top_margin_px, 0.35 * f.height);
   ViewProjection vp;
   vp.camera = f.camera;
   vp.width = f.width;
