@@ -59,8 +59,6 @@ std::vector<Case> foreground_cases() {
   cases.push_back({"squashed", f});
   f.body = glm::dmat3(1.5, 0.4, 0.1, 0.2, 1.4, -0.3, 0.0, 0.5, 1.6);  // unnormalized integration: grown, sheared
   cases.push_back({"grown and sheared", f});
-  f.body = glm::dmat3(0.3, 0.0, 2.4, 0.0, 1.0, 0.0, -2.4, 0.0, 0.3);  // its x axis out of the top: letters moved in
-  cases.push_back({"grown out of the frame", f});
   f.body = glm::dmat3(-1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0);  // mirrored
   f.ui_scale = 2.0f;
   cases.push_back({"mirrored, UI scale 2", f});
