@@ -157,12 +157,17 @@ TEST(PanelWrap, LinesBreakAtSpacesOnlyNeverInsideANumber) {
       EXPECT_LE(ctx.font()->CalcTextSizeA(size, FLT_MAX, 0.0f, l.c_str()).x, width) << l;
       joined += (joined.empty() ? "" : " ") + l;
     }
-    // Nothing lost or split: the words are the text's, in order.
-    std::string words_in, words_out;
-    for (char c : text) words_in += c == ' ' ? "" : std::string(1, c);
-    for (char c : joined) words_out += c == ' ' ? "" : std::string(1, c);
-    EXPECT_EQ(words_out, words_in);
-    for (const std::string& l : lines) EXPECT_NE(l.back(), '.') << "no line ends inside a number: " << l;
+    // Nothing lost, nothing split: the lines' words are the text's words, in order (a break inside
+    // "+0.50," would give the words "+0." and "50,").
+    const auto words = [](const std::string& s) {
+      std::vector<std::string> out;
+      std::string w;
+      for (char c : s + ' ')
+        if (c != ' ') w += c;
+        else if (!w.empty()) out.push_back(std::move(w)), w.clear();
+      return out;
+    };
+    EXPECT_EQ(words(joined), words(text));
   }
   // Wide enough: unchanged, its runs of spaces kept; given line breaks kept.
   EXPECT_EQ(app::ui::wrap_at_spaces(ctx.font(), size, full + 1.0f, text), text);
