@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates screenshots/lecture-*.png, the README's pictures of the lecture views, under a virtual
+# Regenerates screenshots/lecture-*.png, the docs' pictures of the lecture views, under a virtual
 # display (Xvfb): each is a lecture-mode slide (its view, settings and caption) a fixed number of
 # frames in, written by the window itself (--screenshot-on-quit, the scene state embedded).
 # Deterministic: --fixed-dt advances every animation by exactly 1/60 s a frame (the offscreen
@@ -12,7 +12,7 @@ cd "$(dirname "$0")/.."
 dt=0.016666666666666666  # 1/60 s
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-# name:slide:frames — slide numbers as in README "Lecture views and lecture mode"; frame k shows the
+# name:slide:frames — slide numbers as in docs/demo-and-lecture.md; frame k shows the
 # step's animation (k + 1)/60 s after it opened.
 for shot in interpolation:18:40 matrix-lerp:17:20 negation:12:120 composition:13:70 v-to-w:7:20 \
             squad:20:360 integration:22:120 integration-lock:23:200 comparison:24:60; do

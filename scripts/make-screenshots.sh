@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates the README's figures in screenshots/ offscreen (no display needed), from golden scenes at a larger
+# Regenerates the docs' figures in screenshots/ offscreen (no display needed), from golden scenes at a larger
 # size. Each PNG carries its scene: `build/orientlab render --from-png screenshots/NAME.png --out again.png`.
 # Usage: scripts/make-screenshots.sh   (builds the release preset first if build/orientlab is missing)
 set -euo pipefail

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The interactive demo's frame-time benchmark (issue 4 §6; a benchmark, not a test): 1280×720, MSAA 4,
+# The interactive demo's frame-time benchmark (a benchmark, not a test): 1280×720, MSAA 4,
 # the panel shown, Euler angles with the gimbal rings, while xdotool drags the arcball the whole time.
 # Prints --frame-stats: frame-time p50/p95/p99 and start to first frame. No vsync, so the figures are the
 # cost of a frame, not the display's refresh. Usage: scripts/window-bench.sh [FRAMES] [ARGS...]

@@ -1,4 +1,4 @@
-# orientlab_app — the interactive demo (issue 4): GLFW window, arcball, the representation the
+# orientlab_app — the interactive demo: GLFW window, arcball, the representation the
 # orientation is stored in, ImGui panels, screenshots. `orientlab` with no sub-command runs it.
 include(${CMAKE_CURRENT_SOURCE_DIR}/imgui_backend.cmake)
 

@@ -37,7 +37,7 @@ struct ViewHost;  // the lecture views and lecture mode (lecture/host.hpp)
 
 namespace app {
 
-// Shoemake's constraint sets for shift-drag (issue 4 §2).
+// Shoemake's constraint sets for shift-drag.
 enum class ConstraintSet { Body = 0, World = 1, Camera = 2 };
 
 struct ArcballPrefs {
@@ -47,7 +47,7 @@ struct ArcballPrefs {
   bool fling = false;   // keep spinning after a release with motion (off: a lecture needs stillness)
 };
 
-// The one-click gimbal-lock demonstration (issue 4 §4).
+// The one-click gimbal-lock demonstration.
 struct GimbalDemo {
   enum class Phase { Idle, IntoLock, TurnFirst, TurnThird, Locked };
   Phase phase = Phase::Idle;

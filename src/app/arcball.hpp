@@ -2,7 +2,7 @@
 // Shoemake's arcball (Graphics Interface '92): the mesh sits in a glass ball drawn on the screen;
 // a drag from point v to point w on the ball turns it about r = v̂ × ŵ.
 //
-// Angle choice (issue 4 §2, README "The interactive demo"): the lecture's rotation taking v to w
+// Angle choice (docs/demo-and-lecture.md): the lecture's rotation taking v to w
 // (slide "Axis-Angle Representation": r = v̂ × ŵ, θ = acos v̂·ŵ) rotates by θ; Shoemake rotates by
 // 2θ — the quaternion q = w v⁻¹ = (v̂·ŵ, v̂ × ŵ). We default to Shoemake's doubled angle because
 // those quaternions *telescope*: the increments of a drag v0→v1→…→vn multiply to vn v0⁻¹, so the

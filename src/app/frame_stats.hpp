@@ -1,5 +1,5 @@
 #pragma once
-// --frame-stats (issue 4 §6): frame-time percentiles and the start-up time, measured in the real
+// --frame-stats: frame-time percentiles and the start-up time, measured in the real
 // loop. A benchmark figure printed at exit, never a timed assertion in a test.
 #include <chrono>
 #include <string>

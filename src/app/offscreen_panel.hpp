@@ -1,6 +1,6 @@
 #pragma once
 // The demo's frame WITH its side panel, rendered offscreen for a scene state with
-// "ui_panel": true (golden frames "with the UI panel", issue 3 §5; `orientlab render`).
+// "ui_panel": true (golden frames "with the UI panel"; `orientlab render`).
 #include <memory>
 
 #include "render/renderer.hpp"

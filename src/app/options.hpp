@@ -1,5 +1,5 @@
 #pragma once
-// The window's start-up options (issue 4 §1 and §6). parse_options never exits: it returns the
+// The window's start-up options. parse_options never exits: it returns the
 // options, or throws OptionsError with CLI11's message (exit 2), or sets help_shown.
 #include <optional>
 #include <stdexcept>
@@ -27,7 +27,7 @@ struct Options {
   std::string view;                   // --view ID: open a view (lecture/registry.cpp)
   int slide = 0;                      // --slide N: start lecture mode at slide N (1-based; 0 = off)
   // --fixed-dt S: every frame advances the animations (and ImGui) by exactly S seconds instead of the
-  // wall clock: the same frame count gives the same pixels (README figures, tests; the offscreen
+  // wall clock: the same frame count gives the same pixels (docs figures, tests; the offscreen
   // lecture frames run with 1/60 and, unlike the window, leave the comparison's measured ns out).
   std::optional<double> fixed_dt;
   // --full-redraw: draw and show the whole window every frame, even where a software-rendered

@@ -1,5 +1,5 @@
 #pragma once
-// The orientation, stored IN the representation the user selected (issue 4 §3; slides "Criteria
+// The orientation, stored IN the representation the user selected (slides "Criteria
 // for Orientation Formats", "Rotation Matrices", "Euler Angles", "Axis-Angle Representation",
 // "Quaternion Composition"). Every arcball increment is composed with that representation's own
 // arithmetic, so what the lecture says about each one shows up live:
@@ -49,7 +49,7 @@ class RepState {
   // Replaces the orientation with a rotation (e.g. R reset, a scene file, the slerp lag target).
   void set_rotation(const orient::Quat<double>& q);
 
-  // Toggles (issue 4 §3): re-orthonormalize R after every step (polar / nearest rotation);
+  // Toggles: re-orthonormalize R after every step (polar / nearest rotation);
   // normalize q after every step.
   bool reorthonormalize = false;
   bool normalize_quat = false;

@@ -1,4 +1,4 @@
-// Screenshots (issue 4 §5): the current frame — the whole window with the panel, or the 3D view
+// Screenshots: the current frame — the whole window with the panel, or the 3D view
 // alone — as a PNG named by time, never overwriting, with the scene state embedded so
 // `orientlab render --from-png SHOT.png` re-renders it.
 #include <algorithm>

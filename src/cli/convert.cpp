@@ -1,4 +1,4 @@
-// orientlab convert: one rotation from one representation to another (issue 2, §3).
+// orientlab convert: one rotation from one representation to another.
 #include <cstdio>
 #include <string>
 #include <unistd.h>

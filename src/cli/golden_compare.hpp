@@ -1,6 +1,6 @@
 #pragma once
-// The golden-image verdict: what "the same picture" means for `orientlab golden check` (README "Offscreen
-// rendering and golden images"). llvmpipe renders bit-identically run to run, so the thresholds only have to
+// The golden-image verdict: what "the same picture" means for `orientlab golden check`
+// (docs/rendering-and-goldens.md). llvmpipe renders bit-identically run to run, so the thresholds only have to
 // absorb what another Mesa/LLVM build may do at anti-aliased edges — and must still catch a 0.5° turn of the body
 // (tests/golden/sensitivity_test.cpp proves they do).
 #include <cstdint>

@@ -97,7 +97,7 @@ int render_all(const Options& o) {
 int run_render(int argc, char** argv) {
   CLI::App app{"Render a scene offscreen to PNG (no display needed).", "orientlab render"};
   Options o;
-  auto* scene_opt = app.add_option("--scene", o.scene_file, "scene file (JSON, README \"Scene files\")");
+  auto* scene_opt = app.add_option("--scene", o.scene_file, "scene file (JSON, docs/scene-format.md)");
   auto* png_opt = app.add_option("--from-png", o.from_png, "re-render the scene embedded in an orientlab PNG");
   scene_opt->excludes(png_opt);
   app.add_option("--out", o.out, "PNG to write (with --frames: the pattern, F.png -> F_000.png ...)")->required();

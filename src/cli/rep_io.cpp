@@ -45,7 +45,7 @@ Mat3 matrix_from_row_major(const double* v) {
   return m;
 }
 
-// The canonical quaternion: w ≥ 0, and if w = 0 the first non-zero of x, y, z positive.
+// The canonical quaternion: w ≥ 0, and if w = 0 the first non-zero of x, y, z positive.
 Quat canonical_quat(const Rotation& r) { return orient::canonical(r.quat()); }
 
 }  // namespace

@@ -3,7 +3,7 @@
 //   quat (w x y z) · quat-xyzw (x y z w) · matrix (9 numbers, row-major) · axis-angle (ax ay az angle)
 //   · rotvec (unit axis × angle) · euler-SEQ (a1 a2 a3 about the axes of SEQ, e.g. euler-ZYX).
 // All the rotation mathematics is orient's; this file only maps numbers to orient's types and back,
-// with the calculator's input rules and canonical output forms (issue 2, §3).
+// with the calculator's input rules and canonical output forms.
 #include <cstddef>
 #include <optional>
 #include <string>

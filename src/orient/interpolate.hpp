@@ -126,7 +126,7 @@ inline Quat<T> slerp(const Quat<T>& qa_in, const Quat<T>& qb_in, T t, bool short
   return cos(t * theta) * qa + sin(t * theta) * u;
 }
 
-// More than two keys (issue 5 §1, optional): piecewise SLERP is continuous but its angular
+// More than two keys: piecewise SLERP is continuous but its angular
 // velocity jumps at every interior key; Shoemake's SQUAD (SIGGRAPH '85; C¹ as shown by Dam, Koch
 // and Lillholm, "Quaternions, Interpolation and Animation", 1998) bends through the keys with a
 // continuous angular velocity. One unit of the parameter u per segment, keys q_0 … q_{n−1}:

@@ -1,5 +1,5 @@
 #pragma once
-// The scene's JSON form: {"format": "orientlab-scene", "version": 1, ...} (README "## Scene files").
+// The scene's JSON form: {"format": "orientlab-scene", "version": 1, ...} (docs/scene-format.md).
 // Strict: an unknown key, a wrong type, a wrong format/version, an out-of-range number or an invalid rotation is a
 // ParseError naming the source and the key path (`scene.json: /orientation/value: expected 3 numbers for
 // euler-ZYX, got 4`); a JSON syntax error names line and column. Missing keys take the defaults of scene.hpp.

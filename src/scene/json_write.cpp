@@ -1,4 +1,4 @@
-// The scene writer: every key, in the README's order, numbers in shortest round-trip form, short arrays
+// The scene writer: every key, in the order of docs/scene-format.md, numbers in shortest round-trip form, short arrays
 // on one line so an embedded scene stays readable (`oiiotool --info -v SHOT.png`).
 #include <nlohmann/json.hpp>
 

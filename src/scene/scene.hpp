@@ -1,7 +1,7 @@
 #pragma once
 // The scene state shared by the window, `orientlab render`, the golden tests and screenshots: what is drawn
 // (mesh, overlays), from where (camera, size) and the body's transform (one orientation, an interpolation
-// between two, or an integration run). Its JSON form is in scene/json.hpp; README "## Scene files" documents
+// between two, or an integration run). Its JSON form is in scene/json.hpp; docs/scene-format.md documents
 // every key and default. Plain data: resolving it into the body's 3×3 map is scene/resolve.hpp.
 #include <array>
 #include <optional>
@@ -92,7 +92,7 @@ struct Trails {
   bool operator==(const Trails&) const = default;
 };
 
-// A step of the demo's lecture mode (README "Lecture views and lecture mode"): the window's frame
+// A step of the demo's lecture mode (docs/demo-and-lecture.md): the window's frame
 // at that slide — its view's tiles, the caption band and (with "ui_panel") the panel — drawn by the
 // demo's own code offscreen. The slide sets the body, so a scene with one has no body keys.
 struct LectureStep {

@@ -1,4 +1,4 @@
-// The lecture views' logic without a display (issue 5 §6): what each view claims to show is what
+// The lecture views' logic without a display: what each view claims to show is what
 // its numbers say — SLERP's angular speed is flat, NLERP's is not, matrix lerp squashes, −q goes
 // the long way; the unnormalized matrix drifts more and more, the Euler integrator breaks near the
 // lock; lecture mode steps through every slide, panel and captions drawn in a headless ImGui frame.
@@ -189,7 +189,7 @@ TEST(InterpolationModel, SquadThroughMoreKeysIsC1PiecewiseSlerpIsNot) {
     EXPECT_LT(orient::angle_between(spline_at(SplineMethod::Squad, even.keys, t), spline_at(SplineMethod::PiecewiseSlerp, even.keys, t)), 1e-12);
 }
 
-// A time-varying ω (issue 5 §2): the exact ghost is the closed form, not a stepped approximation,
+// A time-varying ω: the exact ghost is the closed form, not a stepped approximation,
 // and every integrator is fed the same ω(tₙ) — the race equals orient's integrators run on it.
 TEST(IntegrationModel, TimeVaryingOmegaHasAnExactReferenceAndFeedsAllThree) {
   for (int preset : {4, 5}) {

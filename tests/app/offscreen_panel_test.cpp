@@ -58,8 +58,8 @@ TEST(OffscreenPanel, IsDeterministic) {
 }
 
 // A 1024 px projector at the largest UI scale Ctrl + allows (the panel "fits"): no row of any
-// slide's panel reaches past the panel (a lecturer trial found the quaternion algebra's q rows, the
-// integration toggles and the interpolation legend cut off at the scale the old limit allowed).
+// slide's panel reaches past the panel (the quaternion algebra's q rows, the integration toggles and
+// the interpolation legend are the widest).
 TEST(OffscreenPanel, NoSlidesPanelRowIsCutOffAtTheLargestFittingScale) {
   platform::OffscreenRenderer off(platform::Backend::osmesa);
   const float scale = app::kPanelMaxFraction * 1024.0f / app::kPanelFitWidthAtScale1;

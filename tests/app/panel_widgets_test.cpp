@@ -61,7 +61,7 @@ TEST(PanelFormat, WidgetValuesThatWouldShowANegativeZeroAreShownAsZero) {
 
 TEST(PanelGimbalWording, LockOnlyAtTheLockNearWithinADegree) {
   using app::ui::gimbal_wording;
-  const char* lock = "gimbal lock: one degree of freedom lost";  // issue 4 §4, at the lock
+  const char* lock = "gimbal lock: one degree of freedom lost";  // at the lock
   const auto at = gimbal_wording(0.0, 1.0, 15.0, lock);
   EXPECT_TRUE(at.at_lock);
   EXPECT_EQ(at.line, lock);

@@ -3,7 +3,7 @@
 // either can be measured apart: the 3D view (the view's tiles into one 4× multisampled canvas,
 // resolved into a window-sized framebuffer) and the UI drawn over it (caption band, tile labels,
 // panel). Each iteration advances the view by a frame of 1/60 s, as the window does while playing.
-// Not a test: the budget is measured in the window (scripts/window-bench.sh); this is where
+// Not a test: the frame budget is measured in the window (scripts/window-bench.sh); this is where
 // its parts are compared. Real time and the process's CPU time (llvmpipe's threads included: less
 // sensitive to other load) are both reported.
 //   cmake --build build --target orientlab_lecture_bench && ./build/orientlab_lecture_bench

@@ -1,5 +1,5 @@
 // `orientlab convert` driven as a user would: known values for every REP pair, stdin mode,
-// canonical forms, gimbal-lock warnings, --degrees, and every bad input of issue 2 §3.
+// canonical forms, gimbal-lock warnings, --degrees, and every bad input the calculator rejects.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // The calculator against an independent implementation (Eigen) on thousands of rotations, every
-// REP pair's direction covered, the issue's edge cases included: identity, 180° turns, angles of
+// REP pair's direction covered, the edge cases included: identity, 180° turns, angles of
 // 1e-9 and π − 1e-9, every Euler sequence at and near gimbal lock, non-unit quaternions.
 // Rotations are compared as matrices (Eigen's eulerAngles is not scipy-canonical, angles would not
 // compare), to 1e-12; canonical ranges are checked on the printed numbers.
@@ -61,7 +61,7 @@ Matrix3d reference_matrix(const std::string& rep, const std::vector<double>& v, 
   return std::isupper(static_cast<unsigned char>(seq[0])) ? Matrix3d(r1 * r2 * r3) : Matrix3d(r3 * r2 * r1);
 }
 
-// The canonical ranges of issue 2 §3, on printed numbers.
+// The canonical ranges (docs/calculator.md), on printed numbers.
 void expect_canonical(const std::string& rep, const std::vector<double>& v, bool degrees, const std::string& where) {
   const double pi = degrees ? 180 : M_PI, eps = 1e-12 * pi;
   if (rep == "quat" || rep == "quat-xyzw") {

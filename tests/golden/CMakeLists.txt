@@ -1,4 +1,4 @@
-# Golden-image regression (README "Offscreen rendering and golden images"):
+# Golden-image regression (docs/rendering-and-goldens.md):
 #   golden.check            `orientlab golden check` over scenes/*.json against *.png
 #   golden_tests (gtest)    determinism, the 0.5° sensitivity proof, `orientlab render` driven as a user would
 include(GoogleTest)

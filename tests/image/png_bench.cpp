@@ -1,5 +1,5 @@
 // Benchmark (not a test): PNG write / read through the OIIO plugin and the golden comparison, at golden-image
-// and lecture-figure sizes. Run: build/image_bench  (README "Performance" has the figures).
+// and lecture-figure sizes. Run: build/image_bench  (docs/performance.md has the figures).
 #include <benchmark/benchmark.h>
 
 #include <unistd.h>

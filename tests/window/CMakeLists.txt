@@ -1,7 +1,7 @@
-# The real window under Xvfb, driven with xdotool (issue 4 §6). Each test starts its own
+# The real window under Xvfb, driven with xdotool. Each test starts its own
 # `xvfb-run -a` display; the test script needs only /usr/bin/python3's standard library.
 # RUN_SERIAL: a window test drives real input with xdotool and waits for frames; with llvmpipe and
-# other tests competing for the 2 cores its waits were seen to run out (window.drag, window.keys).
+# other tests competing for 2 cores its waits could run out.
 set(ORIENTLAB_WINDOW_TESTS drag keys gimbal_demo screenshot parity no_display ui_scale)
 foreach(t ${ORIENTLAB_WINDOW_TESTS})
   add_test(NAME window.${t}
@@ -9,7 +9,7 @@ foreach(t ${ORIENTLAB_WINDOW_TESTS})
   set_tests_properties(window.${t} PROPERTIES LABELS "window" TIMEOUT 90 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 endforeach()
 
-# The lecture views and lecture mode (issue 5 §6).
+# The lecture views and lecture mode.
 foreach(t pagedown interpolation vtow allslides integration fixed_dt panelfocus integration_rate partial_frames partial_resize)
   add_test(NAME window.lecture_${t}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/lecture_window_test.py ${t} --orientlab $<TARGET_FILE:orientlab>)

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The lecture views in the real window under Xvfb (issue 5 §6), driven with xdotool.
+"""The lecture views in the real window under Xvfb, driven with xdotool.
 
 `lecture_window_test.py NAME --orientlab BIN` re-runs itself inside `xvfb-run -a`, starts the
 window, sends real keys and checks the state it prints at exit (--print-state-on-quit).
@@ -188,7 +188,7 @@ def test_fixed_dt(binary, workdir):
         check(len(c) >= 2 and not covered, f"slide {slide}: no tile caption over an axis letter ({covered[:2]})")
     ns = s["view_state"]["reps"]["quat"]["compose_ns"]
     check(s["view_state"]["times_shown"] and ns > 0,
-          f"with its measured ns (a README figure shows real times; quat compose {ns:.1f} ns)")
+          f"with its measured ns (a docs figure shows real times; quat compose {ns:.1f} ns)")
 
 
 def wheel(x, y, button, times):

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Tests of the real orientlab window under Xvfb, driven with xdotool (issue 4 §6).
+"""Tests of the real orientlab window under Xvfb, driven with xdotool.
 
 Each test starts its own virtual display: `window_test.py NAME --orientlab BIN` re-runs itself
 inside `xvfb-run -a -s '-screen 0 1280x720x24'`, starts the window, sends real input (mouse drags,

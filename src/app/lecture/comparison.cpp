@@ -83,7 +83,7 @@ void ComparisonView::wait() {
 void ComparisonView::enter(AppState& st) {
   // Goldens (the offscreen lecture frames: no window, --fixed-dt 1/60) must give the same pixels
   // every run: counted figures only, the measured ns left out. The window measures, under
-  // --fixed-dt too: a README figure (scripts/lecture-screenshots.sh) shows this machine's real
+  // --fixed-dt too: a docs figure (scripts/lecture-screenshots.sh) shows this machine's real
   // times — only those digits vary run to run — and measures at once, blocking the step's first
   // frame for the timing budget, so the table is complete at the same frame count every run.
   timed_ = !st.options.fixed_dt || st.window != nullptr;

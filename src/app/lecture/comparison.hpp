@@ -1,5 +1,5 @@
 #pragma once
-// The comparison view (issue 5 §3; slide "Criteria for Orientation Formats"): the table of
+// The comparison view (slide "Criteria for Orientation Formats"): the table of
 // `orientlab compare`, measured live on this machine by the calculator's own code
 // (measure/criteria.hpp — not measured a second way here), each cell with a bar scaled to its
 // criterion's worst value. Measuring takes ~0.3 s, so it runs in the background.

@@ -1,5 +1,5 @@
 #pragma once
-// "Explore" (issue 4): the demo itself as a view — the representation the orientation is stored
+// "Explore": the demo itself as a view — the representation the orientation is stored
 // in, all four live, gimbal lock, the arcball; the 3D view is the app's own single frame
 // (app::make_frame: grid, world axes, gimbal rings), and the app's keys (1–4, G, …) stay the app's.
 #include "app/lecture/view.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// The integration race (issue 5 §2): exact, matrix, quaternion and Euler integrators side by side
+// The integration race: exact, matrix, quaternion and Euler integrators side by side
 // (2 × 2 small multiples, the exact rotation as a ghost in each), the same ω and step h, the
 // renormalize toggles, and the drift and angle-error plots. ω may vary in time (a wobbling rate,
 // a precessing axis); the exact tile draws ω(t) as a purple line with the path of its tip.

@@ -1,5 +1,5 @@
 #pragma once
-// The integration race (issue 5 §2; slide "Criteria for Orientation Formats": "How suitable for
+// The integration race (slide "Criteria for Orientation Formats": "How suitable for
 // numeric integration?"). One angular velocity ω(t) (world frame; constant, or time-varying: a
 // wobbling rate and/or a precessing axis, orient::PrecessingSpin), one step h, three first-order
 // integrators from orient/integrate.hpp fed the same ω(t_n) side by side, and the exact answer —

@@ -1,5 +1,5 @@
 #pragma once
-// The interpolation race (issue 5 §1): keys A and B, t played / paused / scrubbed, the four
+// The interpolation race: keys A and B, t played / paused / scrubbed, the four
 // methods of interpolation_model.hpp side by side (2 × 2 small multiples, keys as ghosts, the
 // nose tip's trail), and a plot of angular speed against t with each method's max/min ratio.
 // With more keys (chain_mode): piecewise SLERP beside SQUAD, and their angular velocity at the keys.

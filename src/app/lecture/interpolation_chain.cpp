@@ -1,5 +1,5 @@
-// The interpolation race with more than two keys: piecewise SLERP beside SQUAD (issue 5 §1,
-// optional), the same t over the whole chain, and their angular speed and velocity at the keys.
+// The interpolation race with more than two keys: piecewise SLERP beside SQUAD, the same t
+// over the whole chain, and their angular speed and velocity at the keys.
 // The maths is in interpolation_model.cpp and orient/interpolate.hpp (squad_keys).
 #include <algorithm>
 #include <cmath>

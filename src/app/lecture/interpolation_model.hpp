@@ -1,5 +1,5 @@
 #pragma once
-// The interpolation race (issue 5 §1; slides "Interpolating Rotations" and "Quaternion
+// The interpolation race (slides "Interpolating Rotations" and "Quaternion
 // Interpolations"): four ways from key A to key B, computed for the same t.
 //   matrix lerp   (1 − t) M_A + t M_B            — the slide's "NO!": not a rotation (squashes)
 //   Euler lerp    angles (1 − t) a_A + t a_B     — in the chosen sequence; wraps the long way
@@ -65,7 +65,7 @@ struct KeyPreset {
 };
 const std::vector<KeyPreset>& key_presets();
 
-// More than two keys (issue 5 §1, optional): piecewise SLERP against SQUAD (orient/interpolate.hpp)
+// More than two keys: piecewise SLERP against SQUAD (orient/interpolate.hpp)
 // through keys q_0 … q_{n−1}, each segment an equal share of t ∈ [0, 1]. Piecewise SLERP's angular
 // velocity jumps at every interior key; SQUAD's is continuous there (C¹).
 enum class SplineMethod { PiecewiseSlerp = 0, Squad = 1 };

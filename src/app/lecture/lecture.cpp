@@ -1,5 +1,5 @@
 // The lecture's slides in order (shared/lecture/orientation-representation.md), each with the view
-// that shows it and a two-line caption. README "Lecture views and lecture mode" lists the mapping.
+// that shows it and a two-line caption. docs/demo-and-lecture.md lists the mapping.
 #include "app/lecture/lecture.hpp"
 
 #include <algorithm>

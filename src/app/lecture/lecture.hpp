@@ -1,5 +1,5 @@
 #pragma once
-// Lecture mode (issue 5 §5): the lecture (/shared/lecture/orientation-representation.md) in its
+// Lecture mode: the lecture (Orientation Representation) in its
 // order, one step per slide. PageDown / PageUp step; the panel's slide list jumps (two clicks
 // reach any slide). Each step sets up the view, the orientation and overlays, and shows a
 // two-line caption over the 3D view.
@@ -21,7 +21,7 @@ struct Slide {
   const char* caption1;  // the claim, as the slide makes it
   const char* caption2;  // what to look at on the screen
   void (*setup)(AppState& st);  // orientation, representation, the view's settings
-  // The step's figure (golden image, README picture): its animation this many seconds after the
+  // The step's figure (golden image, docs picture): its animation this many seconds after the
   // step opens, advanced in fixed steps (1/60 s; at least the 2 frames ImGui needs to lay out).
   double figure_s;
   // The panel section the captions point at (a panel_anchor id, host.hpp), scrolled into view when

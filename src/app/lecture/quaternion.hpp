@@ -1,5 +1,5 @@
 #pragma once
-// The quaternion slides (issue 5 §4): "Quaternion Composition" (order matters: q₂q₁ beside q₁q₂),
+// The quaternion slides: "Quaternion Composition" (order matters: q₂q₁ beside q₁q₂),
 // "Quaternion Negation" (q and −q: the same rotation, reached the short and the long way),
 // "Quaternion Inverse" (q⁻¹ = (w, −v)), "Rotating Vectors with Quaternions" (v' = q v q⁻¹ step by
 // step) and "Quaternion to Rotational Matrix" (the formula with live numbers).

@@ -1,5 +1,5 @@
 #pragma once
-// "The rotation taking v to w" (issue 5 §4; slide "Axis-Angle Representation"):
+// "The rotation taking v to w" (slide "Axis-Angle Representation"):
 //   r = v × w,  θ = arccos(v · w)
 // Both v and w are draggable: press near a tip (or pick "drag moves v / w" in the panel) and that
 // tip follows the cursor over the sphere the tips lie on; r and θ are drawn, the numbers follow

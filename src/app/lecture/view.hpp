@@ -1,5 +1,5 @@
 #pragma once
-// A view (issues 4 and 5): a self-contained unit that reads the app state and draws — its panel
+// A view: a self-contained unit that reads the app state and draws — its panel
 // section, and the 3D view as one or more tiles (small multiples side by side, each a full
 // render::FrameDesc: body, ghosts, trails). Explore (the demo, explore.hpp) is the first view; the
 // lecture views follow. Adding a view = its files in this folder + one line in registry.cpp (the
