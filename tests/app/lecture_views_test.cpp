@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 #include <imgui.h>
+#include <imgui_internal.h>
 #include <nlohmann/json.hpp>
 
 #define GLFW_INCLUDE_NONE
@@ -408,11 +409,62 @@ TEST(Views, OneRegistryExploreFirstIdsUnique) {
   for (const Slide& s : slides()) EXPECT_GE(h.find(s.view), 0) << s.title;
 }
 
+// The mouse in the headless frame: moved there, pressed, released, a frame each (as ImGui sees a click).
+void click(HeadlessImGui& gui, AppState& st, ImVec2 at) {
+  ImGuiIO& io = ImGui::GetIO();
+  io.MousePos = at;
+  gui.frame(st);
+  io.MouseDown[0] = true;
+  gui.frame(st);
+  io.MouseDown[0] = false;
+  gui.frame(st);
+}
+
+void wheel(HeadlessImGui& gui, AppState& st, ImVec2 at, float notches) {
+  ImGuiIO& io = ImGui::GetIO();
+  io.MousePos = at;
+  io.MouseWheel = notches;
+  gui.frame(st);
+  io.MouseWheel = 0;
+}
+
+// Where the panel's slide list sits: the right half of the panel's first row, beside the view list
+// (host.cpp's draw_panel lays the two out as two halves of the row).
+ImVec2 slide_list_button(const ImGuiWindow& panel) {
+  const float spacing = ImGui::GetStyle().ItemSpacing.x;
+  const float half = (panel.ContentRegionRect.Max.x - panel.DC.CursorStartPos.x - spacing) / 2.0f;
+  return {panel.DC.CursorStartPos.x + half + spacing + half / 2.0f,
+          panel.DC.CursorStartPos.y + ImGui::GetFrameHeight() / 2.0f};
+}
+
+// Two clicks reach any slide: the first opens the panel's slide list, the second picks the slide's
+// row — the real list, driven with the mouse, from the last slide back to the first.
 TEST(LectureMode, EverySlideIsReachableFromTheSlideList) {
+  HeadlessImGui gui;
   AppState st = make_state();
-  for (int i = static_cast<int>(slides().size()) - 1; i >= 0; --i) {
-    go_to_slide(st, i);  // one click opens the list, one picks the slide
-    EXPECT_EQ(host(st).lecture.slide, i);
+  gui.frame(st);
+  // The panel where the window puts it, right of the 3D view (clear of the tiles' labels and caption).
+  ImGui::SetWindowPos("panel", ImVec2(810, 0));
+  ImGui::SetWindowSize("panel", ImVec2(470, 720));
+  const int n = static_cast<int>(slides().size());
+  for (int i = n - 1; i >= 0; --i) {
+    ImGuiWindow* panel = ImGui::FindWindowByName("panel");
+    ASSERT_NE(panel, nullptr);
+    wheel(gui, st, ImVec2(panel->Pos.x + 20, panel->Pos.y + 40), 1000.0f);  // the panel back at its top
+    click(gui, st, slide_list_button(*panel));
+    gui.frame(st);  // a popup takes its size from its contents in the frame after it opens
+    ImGuiWindow* list = ImGui::FindWindowByName("##Combo_00");
+    ASSERT_TRUE(list != nullptr && list->Active) << "the first click opens the slide list (before slide " << i + 1 << ")";
+    const float pitch = ImGui::GetFontSize() + ImGui::GetStyle().ItemSpacing.y;
+    auto row_y = [&] { return list->DC.CursorStartPos.y + i * pitch + ImGui::GetFontSize() / 2.0f; };
+    const float x = list->Pos.x + list->Size.x / 2.0f;
+    for (int k = 0; k < 100 && row_y() > list->InnerClipRect.Max.y - pitch; ++k)
+      wheel(gui, st, ImVec2(x, list->Pos.y + list->Size.y / 2.0f), -1.0f);  // scroll the list down to the row
+    ASSERT_LT(row_y(), list->InnerClipRect.Max.y) << "slide " << i + 1 << "'s row is in view";
+    click(gui, st, ImVec2(x, row_y()));
+    EXPECT_TRUE(host(st).lecture.on);
+    EXPECT_EQ(host(st).lecture.slide, i) << "the second click opens the row's slide";
+    EXPECT_STREQ(host(st).current()->id(), slides()[static_cast<std::size_t>(i)].view);
   }
 }
 

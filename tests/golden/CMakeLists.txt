@@ -15,7 +15,7 @@ target_link_libraries(golden_tests PRIVATE orientlab_cli orientlab_scene orientl
 target_compile_definitions(golden_tests PRIVATE ORIENTLAB_EXE="$<TARGET_FILE:orientlab>"
                            ORIENTLAB_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_dependencies(golden_tests orientlab)
-gtest_discover_tests(golden_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS golden)
+gtest_discover_tests(golden_tests DISCOVERY_TIMEOUT 30 TEST_PREFIX "golden." PROPERTIES LABELS golden)
 
 # The EGL surfaceless context must give the same pixels as OSMesa (both llvmpipe).
 add_test(NAME golden.check.egl

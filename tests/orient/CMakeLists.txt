@@ -15,5 +15,5 @@ set(ORIENT_TESTS
 foreach(t ${ORIENT_TESTS})
   add_executable(orient_${t} ${t}.cpp)
   target_link_libraries(orient_${t} PRIVATE orientlab_orient Eigen3::Eigen GTest::gtest_main)
-  gtest_discover_tests(orient_${t} DISCOVERY_TIMEOUT 30)
+  gtest_discover_tests(orient_${t} DISCOVERY_TIMEOUT 30 TEST_PREFIX "orient." PROPERTIES LABELS unit)
 endforeach()

@@ -1,10 +1,12 @@
 # Renderer tests: everything through an offscreen context (OSMesa and EGL), no display.
-add_executable(orientlab_render_tests
-  test_backdrop.cpp test_gl.cpp test_mesh_loader.cpp test_overlays.cpp test_partial_resolve.cpp test_render_content.cpp
-  test_screen_bounds.cpp test_util.cpp)
-target_link_libraries(orientlab_render_tests PRIVATE orientlab_platform GTest::gtest_main orientlab_options)
+add_executable(render_tests
+  backdrop_test.cpp gl_test.cpp mesh_loader_test.cpp overlays_test.cpp partial_resolve_test.cpp render_content_test.cpp
+  screen_bounds_test.cpp render_test_util.cpp)
+target_link_libraries(render_tests PRIVATE orientlab_platform GTest::gtest_main orientlab_options)
+# gl_test checks that every file in shaders/ is embedded and compiles.
+target_compile_definitions(render_tests PRIVATE ORIENTLAB_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 include(GoogleTest)
-gtest_discover_tests(orientlab_render_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS render)
+gtest_discover_tests(render_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "render." PROPERTIES LABELS render)
 
 # Test-only tool: dumps reference frames as raw RGBA for a developer to look at.
 add_executable(orientlab_render_dump render_dump.cpp)

@@ -8,7 +8,7 @@
 
 #include "render/mesh.hpp"
 #include "render/mesh_loader.hpp"
-#include "test_util.hpp"
+#include "render_test_util.hpp"
 
 namespace fs = std::filesystem;
 

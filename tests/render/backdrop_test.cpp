@@ -15,7 +15,7 @@
 #include "render/overlays.hpp"
 #include "render/renderer.hpp"
 #include "render/shapes.hpp"
-#include "test_util.hpp"
+#include "render_test_util.hpp"
 
 using render_test::find_pixels;
 using render_test::is_nose_orange;

@@ -12,7 +12,7 @@
 #include "render/overlays.hpp"
 #include "render/renderer.hpp"
 #include "render/resolve_regions.hpp"
-#include "test_util.hpp"
+#include "render_test_util.hpp"
 
 using render_test::offscreen;
 

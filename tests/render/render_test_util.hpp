@@ -1,4 +1,4 @@
-// Helpers shared by the renderer tests: one offscreen renderer per backend for the whole run,
+// Helpers shared by the renderer tests (render_test_util): one offscreen renderer per backend for the whole run,
 // and pixel classification by colour.
 #pragma once
 

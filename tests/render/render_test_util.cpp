@@ -1,4 +1,4 @@
-#include "test_util.hpp"
+#include "render_test_util.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 #include <glm/gtc/constants.hpp>
 
 #include "render/overlays.hpp"
-#include "test_util.hpp"
+#include "render_test_util.hpp"
 
 using render_test::find_pixels;
 using render_test::is_nose_orange;

@@ -14,7 +14,7 @@
 #include "render/resolve_regions.hpp"
 #include "render/screen_bounds.hpp"
 #include "render/view.hpp"
-#include "test_util.hpp"
+#include "render_test_util.hpp"
 
 using render_test::offscreen;
 

@@ -3,14 +3,17 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <filesystem>
 #include <set>
+#include <string>
 #include <utility>
 #include <vector>
 
+#include "render/embedded.hpp"
 #include "render/gl_types.hpp"
 #include "render/renderer.hpp"
 #include "render/shader.hpp"
-#include "test_util.hpp"
+#include "render_test_util.hpp"
 
 using render_test::offscreen;
 using render_test::read_rect;
@@ -99,10 +102,23 @@ TEST(Shader, EmbeddedShadersAreNamedByTheirSourceFile) {
   EXPECT_EQ(render::embedded_shader("line.geom.glsl").stage, static_cast<GLenum>(GL_GEOMETRY_SHADER));
 }
 
+// Every file in shaders/ is embedded, compiles on its own, and links into the renderer's programs.
 TEST(Shader, EmbeddedShadersAllCompile) {
   offscreen();
-  EXPECT_NO_THROW(render::Program({render::embedded_shader("mesh.vert.glsl"),
-                                   render::embedded_shader("mesh.frag.glsl")}));
+  std::set<std::string> on_disk, embedded;
+  for (const auto& e : std::filesystem::directory_iterator(ORIENTLAB_SHADER_DIR))
+    if (e.path().extension() == ".glsl") on_disk.insert(e.path().filename().string());
+  for (const render::EmbeddedFile& f : render::embedded::shader_files()) embedded.emplace(f.name);
+  ASSERT_EQ(embedded, on_disk) << "every shader in shaders/ is embedded, and nothing else";
+  ASSERT_GE(embedded.size(), 6u);
+  for (const std::string& name : embedded)
+    EXPECT_NO_THROW(render::Shader{render::embedded_shader(name)}) << name;
+  // The programs the renderer links (renderer.cpp): mesh, depth-only, and the thick lines.
+  using render::embedded_shader;
+  EXPECT_NO_THROW(render::Program({embedded_shader("mesh.vert.glsl"), embedded_shader("mesh.frag.glsl")}));
+  EXPECT_NO_THROW(render::Program({embedded_shader("mesh.vert.glsl"), embedded_shader("depth.frag.glsl")}));
+  EXPECT_NO_THROW(render::Program({embedded_shader("line.vert.glsl"), embedded_shader("line.geom.glsl"),
+                                   embedded_shader("line.frag.glsl")}));
   EXPECT_THROW(render::embedded_shader("no-such.frag.glsl"), std::runtime_error);
 }
 
