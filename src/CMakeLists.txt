@@ -4,22 +4,15 @@
 #   measure  — the comparison criteria measured on the spot (compare and the comparison view)
 #   scene    — scene state and its strict JSON form
 #   render   — GL 3.3 core renderer (glad generated at build time), no window system
-#   platform — GL contexts: OSMesa (dlopened), EGL surfaceless, GLFW window
+#   platform — GL contexts: OSMesa (dlopened), EGL surfaceless; the GLFW window (its own target)
 #   image    — PNG I/O through OpenImageIO, in a plugin loaded only when images are written
 #   app      — the interactive demo
 #   cli      — the sub-commands
 foreach(layer sys orient measure scene render platform image app cli)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
-    add_subdirectory(${layer})
-  endif()
+  add_subdirectory(${layer})
 endforeach()
 
 add_executable(orientlab main.cpp)
 target_include_directories(orientlab PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(orientlab PRIVATE ORIENTLAB_VERSION="${PROJECT_VERSION}")
-target_link_libraries(orientlab PRIVATE orientlab_options)
-foreach(lib orientlab_cli orientlab_app)
-  if(TARGET ${lib})
-    target_link_libraries(orientlab PRIVATE ${lib})
-  endif()
-endforeach()
+target_link_libraries(orientlab PRIVATE orientlab_options orientlab_cli orientlab_app)

@@ -1,6 +1,4 @@
 # Each area adds its own tests; `ctest` (through scripts/test.sh) runs them all.
 foreach(area sys orient cli scene render image golden app window bench)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-    add_subdirectory(${area})
-  endif()
+  add_subdirectory(${area})
 endforeach()

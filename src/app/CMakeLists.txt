@@ -20,7 +20,6 @@ file(GLOB lecture_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lecture/
 list(FILTER lecture_sources EXCLUDE REGEX "_model\\.cpp$")
 
 add_library(orientlab_app STATIC
-  ../platform/glfw_window.cpp
   animate.cpp
   frame_cache.cpp
   frame_stats.cpp
@@ -40,6 +39,6 @@ add_library(orientlab_app STATIC
   ${lecture_sources})
 target_include_directories(orientlab_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(orientlab_app PUBLIC orientlab_options orientlab_app_core orientlab_imgui_backend
-  orientlab_platform orientlab_render orientlab_render_scene orientlab_image orientlab_scene
+  orientlab_platform orientlab_platform_window orientlab_render orientlab_render_scene orientlab_image orientlab_scene
   orientlab_measure  # the comparison view shows `orientlab compare`'s own figures
   glfw nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)

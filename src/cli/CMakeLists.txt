@@ -13,18 +13,11 @@ add_library(orientlab_cli STATIC
   compare.cpp
 )
 target_include_directories(orientlab_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(orientlab_cli PUBLIC orientlab_options PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
-if(TARGET orientlab_orient)
-  target_link_libraries(orientlab_cli PUBLIC orientlab_orient orientlab_measure)
-endif()
+target_link_libraries(orientlab_cli PUBLIC orientlab_options orientlab_orient orientlab_measure
+                      PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # `render` and `golden` (offscreen images): scene, renderer, offscreen contexts and the image-plugin loader.
 # Still nothing that costs start-up time: OSMesa and OpenImageIO are dlopened on first use (EGL is cheap).
 target_sources(orientlab_cli PRIVATE render.cpp golden.cpp golden_compare.cpp golden_report.cpp scene_render.cpp)
-target_link_libraries(orientlab_cli PUBLIC orientlab_scene orientlab_render_scene orientlab_platform orientlab_image)
-if(TARGET orientlab_app)  # scenes with "ui_panel": true are drawn with the demo's own panel (app::render_with_panel)
-  target_link_libraries(orientlab_cli PRIVATE orientlab_app)
-  target_compile_definitions(orientlab_cli PRIVATE ORIENTLAB_HAVE_APP_PANEL=1)
-else()
-  target_compile_definitions(orientlab_cli PRIVATE ORIENTLAB_HAVE_APP_PANEL=0)
-endif()
+target_link_libraries(orientlab_cli PUBLIC orientlab_scene orientlab_render_scene orientlab_platform orientlab_image
+                      PRIVATE orientlab_app)  # scenes with "ui_panel" or "lecture" are drawn by app::render_with_panel

@@ -1,18 +1,11 @@
 #include "cli/scene_render.hpp"
 
-#include <stdexcept>
-
+#include "app/offscreen_panel.hpp"
 #include "platform/offscreen_render.hpp"
 #include "render/frame_from_scene.hpp"
 #include "render/mesh.hpp"
 
-#if ORIENTLAB_HAVE_APP_PANEL
-#include "app/offscreen_panel.hpp"
-#endif
-
 namespace cli {
-
-bool can_render_ui_panel() { return ORIENTLAB_HAVE_APP_PANEL != 0; }
 
 struct SceneRenderer::Impl {
   explicit Impl(platform::Backend backend) : offscreen(backend) {}
@@ -25,12 +18,6 @@ SceneRenderer::SceneRenderer(platform::Backend backend) : impl_(std::make_unique
 SceneRenderer::~SceneRenderer() = default;
 
 image::Rgba8 SceneRenderer::render(const scene::Scene& s) {
-  if (s.overlays.ui_panel && !can_render_ui_panel())
-    throw std::invalid_argument("/overlays/ui_panel: the UI panel is drawn by the interactive demo, which this build "
-                                "does not have");
-  if (s.lecture && !can_render_ui_panel())
-    throw std::invalid_argument("/lecture: lecture steps are drawn by the interactive demo, which this build does not "
-                                "have");
   const render::Mesh* mesh = nullptr;
   if (s.mesh != scene::kBuiltinAirplane) {
     if (impl_->mesh_name != s.mesh) {  // consecutive scenes with one OBJ load it once
@@ -40,13 +27,11 @@ image::Rgba8 SceneRenderer::render(const scene::Scene& s) {
     mesh = impl_->mesh;
   }
   render::Image img;
-#if ORIENTLAB_HAVE_APP_PANEL
-  if (s.overlays.ui_panel || s.lecture) {
+  if (s.overlays.ui_panel || s.lecture) {  // the demo's own panel and lecture views draw these
     impl_->offscreen.context().make_current();
     img = app::render_with_panel(s, impl_->offscreen.renderer(), mesh);
     return image::Rgba8{img.width, img.height, std::move(img.rgba)};
   }
-#endif
   img = impl_->offscreen.render(render::frame_from_scene(s, mesh));
   return image::Rgba8{img.width, img.height, std::move(img.rgba)};
 }

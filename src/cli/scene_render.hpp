@@ -10,10 +10,8 @@
 
 namespace cli {
 
-// Scenes with "ui_panel": true or a "lecture" step are drawn by the interactive demo's app::render_with_panel (the window's own
-// ImGui panel, offscreen) when the build has the demo; otherwise they are refused with a clear error.
-bool can_render_ui_panel();
-
+// Scenes with "ui_panel": true or a "lecture" step are drawn by the interactive demo's app::render_with_panel (the
+// window's own ImGui panel and lecture views, offscreen).
 // One offscreen context for many scenes (the shaders are compiled once). Not thread-safe.
 class SceneRenderer {
  public:
@@ -22,8 +20,8 @@ class SceneRenderer {
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
-  // Throws render::MeshError (bad OBJ), orient::InvalidRotation or std::invalid_argument (ui_panel in a build
-  // without the demo), std::runtime_error (GL).
+  // Throws render::MeshError (bad OBJ), orient::InvalidRotation or std::invalid_argument (a lecture slide past
+  // the end, an OBJ in a lecture step), std::runtime_error (GL).
   image::Rgba8 render(const scene::Scene& s);
 
  private:

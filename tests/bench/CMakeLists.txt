@@ -11,14 +11,14 @@ endif()
 
 # Render frame time at 512² with readback (OSMesa and EGL), run by hand, not in ctest:
 #   cmake --build build --target orientlab_render_bench && ./build/orientlab_render_bench
-if(ORIENTLAB_BUILD_BENCHMARKS AND TARGET orientlab_platform)
+if(ORIENTLAB_BUILD_BENCHMARKS)
   add_executable(orientlab_render_bench render_bench.cpp)
   target_link_libraries(orientlab_render_bench PRIVATE orientlab_platform benchmark::benchmark orientlab_options)
 endif()
 
 # The window's frame for the lecture's busiest views, offscreen, its 3D view and UI apart (run by hand):
 #   cmake --build build --target orientlab_lecture_bench && ./build/orientlab_lecture_bench
-if(ORIENTLAB_BUILD_BENCHMARKS AND TARGET orientlab_platform AND TARGET orientlab_app)
+if(ORIENTLAB_BUILD_BENCHMARKS)
   add_executable(orientlab_lecture_bench lecture_bench.cpp)
   target_link_libraries(orientlab_lecture_bench PRIVATE orientlab_app orientlab_platform benchmark::benchmark
                                                         orientlab_options)
