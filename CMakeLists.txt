@@ -28,6 +28,7 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(dependencies)
+include(version)
 
 # Everything the program produces sits at the top of the build tree: build/orientlab
 # and the image plugin beside it.

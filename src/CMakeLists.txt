@@ -16,7 +16,8 @@ endforeach()
 
 add_executable(orientlab main.cpp)
 target_include_directories(orientlab PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(orientlab PRIVATE ORIENTLAB_VERSION="${PROJECT_VERSION}")
+# --version: the project version and the commit (cmake/version.cmake writes the header).
+target_include_directories(orientlab PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(orientlab PRIVATE orientlab_options)
 foreach(lib orientlab_cli orientlab_app)
   if(TARGET ${lib})

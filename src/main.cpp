@@ -5,6 +5,7 @@
 #include "app/window.hpp"
 #include "cli/command.hpp"
 #include "cli/commands.hpp"
+#include "orientlab_version.h"
 
 namespace {
 
@@ -44,7 +45,7 @@ int main(int argc, char** argv) {
   }
   const char* name = argv[1];
   if (std::strcmp(name, "--version") == 0 || std::strcmp(name, "version") == 0) {
-    std::printf("orientlab %s\n", ORIENTLAB_VERSION);
+    std::printf("orientlab %s (commit %s)\n", ORIENTLAB_VERSION, ORIENTLAB_GIT_COMMIT);
     return cli::kExitOk;
   }
   if (std::strcmp(name, "--help") == 0 || std::strcmp(name, "-h") == 0 || std::strcmp(name, "help") == 0)
