@@ -1,5 +1,6 @@
 // Finds and dlopens build/orientlab-image.so the first time an image function is called.
-// Look-up order: beside the running executable (/proc/self/exe), then $ORIENTLAB_IMAGE_PLUGIN.
+// Look-up order: the module folders of sys::module_candidates (beside the executable, then
+// <exe dir>/../lib/orientlab/), then $ORIENTLAB_IMAGE_PLUGIN.
 #include <algorithm>
 #include <cstdlib>
 #include <memory>
@@ -8,6 +9,7 @@
 #include "image/image.hpp"
 #include "image/plugin_api.h"
 #include "sys/dynamic_library.hpp"
+#include "sys/module_path.hpp"
 
 namespace image {
 namespace {
@@ -43,8 +45,8 @@ Plugin load_plugin() {
       tried += "\n  " + candidate.string() + ": " + e.what();
     }
   }
-  throw Error("cannot load the image plugin orientlab-image.so (it is built beside orientlab; "
-              "or set ORIENTLAB_IMAGE_PLUGIN to its path). Tried:" + tried);
+  throw Error("cannot load the image plugin orientlab-image.so (it is built beside orientlab and installed "
+              "in lib/orientlab/; or set ORIENTLAB_IMAGE_PLUGIN to its path). Tried:" + tried);
 }
 
 const Plugin& plugin() {
@@ -65,10 +67,7 @@ void check_size(const Rgba8& img, const std::string& what) {
 }  // namespace
 
 std::vector<std::filesystem::path> plugin_candidates() {
-  std::vector<std::filesystem::path> out;
-  std::error_code ec;
-  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec) out.push_back(exe.parent_path() / "orientlab-image.so");
+  std::vector<std::filesystem::path> out = sys::module_candidates("orientlab-image.so");
   if (const char* env = std::getenv("ORIENTLAB_IMAGE_PLUGIN"); env != nullptr && *env != '\0') out.emplace_back(env);
   return out;
 }
