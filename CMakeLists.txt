@@ -35,7 +35,10 @@ include(version)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+# Loadable modules install here; src/sys/module_path.cpp finds them at <exe dir>/../lib/orientlab/.
+set(ORIENTLAB_MODULE_INSTALL_DIR lib/orientlab)
 add_subdirectory(src)
+include(install)
 
 if(ORIENTLAB_BUILD_TESTS)
   enable_testing()

@@ -6,6 +6,7 @@ set_target_properties(orientlab-image PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET
 target_compile_definitions(orientlab-image PRIVATE "ORIENTLAB_IMAGE_EXPORT")
 target_include_directories(orientlab-image PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(orientlab-image PRIVATE orientlab_options OpenImageIO::OpenImageIO)
+install(TARGETS orientlab-image LIBRARY DESTINATION ${ORIENTLAB_MODULE_INSTALL_DIR})
 
 add_library(orientlab_image STATIC loader.cpp)
 target_include_directories(orientlab_image PUBLIC ${PROJECT_SOURCE_DIR}/src)
