@@ -39,6 +39,7 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 set(ORIENTLAB_MODULE_INSTALL_DIR lib/orientlab)
 add_subdirectory(src)
 include(install)
+include(package)
 
 if(ORIENTLAB_BUILD_TESTS)
   enable_testing()

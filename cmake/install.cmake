@@ -2,7 +2,8 @@
 #   P/bin/orientlab                      P/lib/orientlab/*.so (found relative to the executable: src/sys/module_path)
 #   P/share/orientlab/scenes, meshes     example scenes (the golden-image scenes and their OBJ)
 #   P/share/applications/orientlab.desktop, P/share/icons/hicolor/SIZE/apps/orientlab.png (rendered by orientlab)
-#   P/share/man/man1/orientlab.1         (help2man, from the --help texts)
+#   P/share/man/man1/orientlab.1.gz      (help2man, from the --help texts)
+#   P/share/doc/orientlab/copyright, changelog.gz, P/share/lintian/overrides/orientlab (for the Debian package)
 #   P/share/bash-completion/completions/orientlab   (from the --help texts)
 # The icon, man page and completion are made at build time by the built binary, so they follow its sub-commands.
 option(ORIENTLAB_INSTALL_FILES "Generate the icon, man page and bash completion at build time" ON)
@@ -49,5 +50,13 @@ add_custom_command(OUTPUT ${_h2m} ${_completion} ${_man}
   DEPENDS orientlab ${PROJECT_SOURCE_DIR}/packaging/help_files.py
   COMMENT "Writing the man page and the bash completion from the --help texts" VERBATIM)
 add_custom_target(orientlab_install_files ALL DEPENDS ${_icons} ${_man} ${_completion})
-install(FILES ${_man} DESTINATION share/man/man1)
+# Debian policy: manual pages and the changelog compressed (gzip -n: no name or time stamp inside).
+add_custom_command(OUTPUT ${_man}.gz COMMAND gzip -9nkf ${_man} DEPENDS ${_man} VERBATIM)
+set(_changelog ${_gen}/changelog)
+configure_file(${PROJECT_SOURCE_DIR}/packaging/changelog.in ${_changelog} @ONLY)
+add_custom_command(OUTPUT ${_changelog}.gz COMMAND gzip -9nkf ${_changelog} DEPENDS ${_changelog} VERBATIM)
+add_custom_target(orientlab_compressed_docs ALL DEPENDS ${_man}.gz ${_changelog}.gz)
+install(FILES ${_man}.gz DESTINATION share/man/man1)
+install(FILES ${_changelog}.gz DESTINATION share/doc/orientlab)
+install(FILES ${PROJECT_SOURCE_DIR}/packaging/lintian-overrides DESTINATION share/lintian/overrides RENAME orientlab)
 install(FILES ${_completion} DESTINATION share/bash-completion/completions)
