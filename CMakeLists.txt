@@ -15,11 +15,15 @@ endif()
 option(ORIENTLAB_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(ORIENTLAB_BUILD_TESTS "Build the test suite" ON)
 option(ORIENTLAB_BUILD_BENCHMARKS "Build the Google Benchmark harness" ON)
+option(ORIENTLAB_WERROR "Treat warnings as errors (the ci preset)" OFF)
 
 # Every target of ours links this: warnings are errors of taste, not build breakers,
 # but the tree is kept clean at -Wall -Wextra -Wpedantic.
 add_library(orientlab_options INTERFACE)
 target_compile_options(orientlab_options INTERFACE -Wall -Wextra -Wpedantic)
+if(ORIENTLAB_WERROR)  # CI builds this way, so a new warning fails it (the tree stays warning-clean)
+  target_compile_options(orientlab_options INTERFACE -Werror)
+endif()
 if(ORIENTLAB_SANITIZE)
   target_compile_options(orientlab_options INTERFACE
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the missing Debian packages, then configures and builds one preset
-# (default: release, into build/). Usage: scripts/build.sh [release|debug|asan]
+# (default: release, into build/). Usage: scripts/build.sh [release|debug|ci|asan]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 preset=${1:-release}
