@@ -20,7 +20,7 @@ endif()
 
 # `render` and `golden` (offscreen images): scene, renderer, offscreen contexts and the image-plugin loader.
 # Still nothing that costs start-up time: OSMesa and OpenImageIO are dlopened on first use (EGL is cheap).
-target_sources(orientlab_cli PRIVATE render.cpp golden.cpp golden_compare.cpp golden_report.cpp scene_render.cpp)
+target_sources(orientlab_cli PRIVATE render.cpp figures.cpp golden.cpp golden_compare.cpp golden_report.cpp scene_render.cpp)
 target_link_libraries(orientlab_cli PUBLIC orientlab_scene orientlab_render_scene orientlab_platform orientlab_image)
 if(TARGET orientlab_app)  # scenes with "ui_panel": true are drawn with the demo's own panel (app::render_with_panel)
   target_link_libraries(orientlab_cli PRIVATE orientlab_app)

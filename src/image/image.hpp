@@ -36,6 +36,20 @@ void write_png(const std::filesystem::path& path, const Rgba8& img, const std::s
                Overwrite overwrite);
 Png read_png(const std::filesystem::path& path);
 
+// An animated GIF: its frames (all one size), frame rate and loop count (0: forever; -1: none given; written
+// GIFs always loop forever: OpenImageIO 2.4's writer knows no other count).
+struct Animation {
+  std::vector<Rgba8> frames;
+  double fps = 0;
+  int loops = -1;  // read only
+};
+// One GIF through OpenImageIO's GIF writer (a palette per frame, dithered), atomic and with `overwrite` as
+// write_png. A GIF keeps no scene, so a non-empty scene_json goes to scene_path beside it, atomically as well.
+// fps: 1 ... 100 (GIF keeps a delay in 1/100 s). Throws Error (frames of different sizes, none, a failed write).
+void write_gif(const std::filesystem::path& path, const Animation& animation, const std::string& scene_json,
+               const std::filesystem::path& scene_path, Overwrite overwrite);
+Animation read_gif(const std::filesystem::path& path);
+
 struct Comparison {
   double mean_error = 0, rms_error = 0, psnr = 0, max_error = 0;  // per channel value, 0..1
   int max_x = 0, max_y = 0, max_c = 0;

@@ -20,6 +20,8 @@ struct Plugin {
   decltype(&orientlab_image_read_png) read_png = nullptr;
   decltype(&orientlab_image_free) free = nullptr;
   decltype(&orientlab_image_compare) compare = nullptr;
+  decltype(&orientlab_image_write_gif) write_gif = nullptr;
+  decltype(&orientlab_image_read_gif) read_gif = nullptr;
 };
 
 Plugin load_plugin() {
@@ -30,7 +32,8 @@ Plugin load_plugin() {
       Plugin p;
       if (!lib.bind("orientlab_image_abi", p.abi) || !lib.bind("orientlab_image_write_png", p.write_png) ||
           !lib.bind("orientlab_image_read_png", p.read_png) || !lib.bind("orientlab_image_free", p.free) ||
-          !lib.bind("orientlab_image_compare", p.compare)) {
+          !lib.bind("orientlab_image_compare", p.compare) || !lib.bind("orientlab_image_write_gif", p.write_gif) ||
+          !lib.bind("orientlab_image_read_gif", p.read_gif)) {
         tried += "\n  " + candidate.string() + ": not an orientlab image plugin (missing symbols)";
         continue;  // closed by lib's destructor
       }
@@ -97,6 +100,43 @@ Png read_png(const std::filesystem::path& path) {
   if (json != nullptr) out.scene_json = std::string(json);
   p.free(rgba);
   p.free(json);
+  return out;
+}
+
+void write_gif(const std::filesystem::path& path, const Animation& animation, const std::string& scene_json,
+               const std::filesystem::path& scene_path, Overwrite overwrite) {
+  if (animation.frames.empty()) throw Error(path.string() + ": an animation needs at least one frame");
+  if (!(animation.fps >= 1 && animation.fps <= 100))
+    throw Error(path.string() + ": frame rate " + std::to_string(animation.fps) + " is outside 1 ... 100");
+  const Rgba8& first = animation.frames.front();
+  std::vector<std::uint8_t> all;
+  all.reserve(first.pixels.size() * animation.frames.size());
+  for (const Rgba8& f : animation.frames) {
+    check_size(f, path.string());
+    if (f.width != first.width || f.height != first.height)
+      throw Error(path.string() + ": the animation's frames differ in size");
+    all.insert(all.end(), f.pixels.begin(), f.pixels.end());
+  }
+  char err[1024] = {};
+  const bool with_scene = !scene_json.empty();
+  if (!plugin().write_gif(path.c_str(), first.width, first.height, int(animation.frames.size()), all.data(),
+                          int(animation.fps), with_scene ? scene_json.c_str() : nullptr,
+                          with_scene ? scene_path.c_str() : nullptr, overwrite == Overwrite::yes ? 1 : 0, err,
+                          sizeof err))
+    throw Error(err);
+}
+
+Animation read_gif(const std::filesystem::path& path) {
+  const Plugin& p = plugin();
+  char err[1024] = {};
+  int w = 0, h = 0, n = 0;
+  unsigned char* rgba = nullptr;
+  Animation out;
+  if (!p.read_gif(path.c_str(), &w, &h, &n, &rgba, &out.fps, &out.loops, err, sizeof err)) throw Error(err);
+  const std::size_t frame_bytes = std::size_t(w) * std::size_t(h) * 4;
+  for (int i = 0; i < n; ++i)
+    out.frames.push_back(Rgba8{w, h, std::vector<std::uint8_t>(rgba + frame_bytes * i, rgba + frame_bytes * (i + 1))});
+  p.free(rgba);
   return out;
 }
 

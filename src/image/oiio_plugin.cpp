@@ -64,6 +64,48 @@ bool write_to(const std::string& file, int w, int h, const unsigned char* rgba, 
   return true;
 }
 
+// Puts the finished temporary `tmp` in place as `final_path`, atomically. Without overwrite, link(2) fails with
+// EEXIST instead of replacing a file that appeared meanwhile; rename(2) replaces atomically. `tmp` is gone after.
+bool put_in_place(const std::string& tmp, const std::string& final_path, int overwrite, std::string& error) {
+  const int rc = overwrite ? ::rename(tmp.c_str(), final_path.c_str()) : ::link(tmp.c_str(), final_path.c_str());
+  const int saved = errno;
+  if (rc != 0 || !overwrite) ::unlink(tmp.c_str());
+  if (rc != 0)
+    error = final_path + (saved == EEXIST ? ": already exists (not overwritten)"
+                                          : std::string(": cannot put the file in place: ") + std::strerror(saved));
+  return rc == 0;
+}
+
+// An animated GIF through OpenImageIO's GIF writer: one subimage per frame and FramesPerSecond (GIF keeps a delay
+// in 1/100 s, so the rate read back is 100 / floor(100 / fps)). The writer (OIIO 2.4) always loops forever.
+bool write_gif_to(const std::string& file, int w, int h, int n, const unsigned char* rgba, int fps,
+                  std::string& error) {
+  auto out = OIIO::ImageOutput::create("gif");  // by format name: the temporary has no .gif extension
+  if (!out) {
+    error = "OpenImageIO has no GIF writer: " + trimmed(OIIO::geterror());
+    return false;
+  }
+  OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::UINT8);
+  const int rate[2] = {fps, 1};
+  spec.attribute("FramesPerSecond", OIIO::TypeRational, rate);
+  spec.attribute("oiio:Movie", 1);
+  std::vector<OIIO::ImageSpec> specs(size_t(n), spec);
+  const size_t frame_bytes = size_t(w) * size_t(h) * 4;
+  bool ok = out->open(file, n, specs.data());
+  for (int i = 0; ok && i < n; ++i) {
+    if (i > 0) ok = out->open(file, spec, OIIO::ImageOutput::AppendSubimage);
+    if (ok) ok = out->write_image(OIIO::TypeDesc::UINT8, rgba + frame_bytes * size_t(i));
+  }
+  const std::string write_error = ok ? std::string() : trimmed(out->geterror());
+  const bool closed = out->close();
+  if (!ok || !closed) {
+    error = !ok ? write_error : trimmed(out->geterror());
+    if (error.empty()) error = "write failed";
+    return false;
+  }
+  return true;
+}
+
 // libpng reports a truncated file through a longjmp that skips OIIO's destructors (a leak ASan sees, OIIO 2.4),
 // so a PNG's chunk structure is walked here first: signature, then length/type/data/CRC chunks up to IEND, all
 // inside the file. Returns "" if sound (or not a PNG at all: OIIO then names what it is), else the problem.
@@ -120,15 +162,8 @@ int orientlab_image_write_png(const char* path, int w, int h, const unsigned cha
       set_error(err, errlen, final_path + ": cannot write PNG: " + error);
       return 0;
     }
-    // Put it in place atomically. Without overwrite, link(2) fails with EEXIST instead of replacing a file
-    // that appeared meanwhile; rename(2) replaces atomically.
-    const int rc = overwrite ? ::rename(tmp.c_str(), final_path.c_str()) : ::link(tmp.c_str(), final_path.c_str());
-    const int saved = errno;
-    if (rc != 0 || !overwrite) ::unlink(tmp.c_str());
-    if (rc != 0) {
-      set_error(err, errlen,
-                final_path + (saved == EEXIST ? ": already exists (not overwritten)"
-                                              : std::string(": cannot put the file in place: ") + std::strerror(saved)));
+    if (!put_in_place(tmp, final_path, overwrite, error)) {
+      set_error(err, errlen, error);
       return 0;
     }
     return 1;
@@ -219,4 +254,105 @@ int orientlab_image_compare(int w, int h, const unsigned char* a, const unsigned
   }
 }
 
+int orientlab_image_write_gif(const char* path, int w, int h, int n, const unsigned char* rgba, int fps,
+                              const char* scene_json, const char* scene_path, int overwrite, char* err,
+                              size_t errlen) {
+  try {
+    if (w <= 0 || h <= 0 || n <= 0 || rgba == nullptr || fps <= 0) {
+      set_error(err, errlen, std::string(path) + ": nothing to write (no frames)");
+      return 0;
+    }
+    const std::string final_path = path;
+    const std::string tmp = temporary_beside(final_path);
+    std::string error;
+    if (!write_gif_to(tmp, w, h, n, rgba, fps, error)) {
+      ::unlink(tmp.c_str());
+      set_error(err, errlen, final_path + ": cannot write GIF: " + error);
+      return 0;
+    }
+    // The scene beside it (a GIF has no room for it: OIIO writes no comment block), put in place first so a
+    // GIF never stands without its scene; removed again if the GIF cannot follow it.
+    if (scene_json != nullptr && scene_path != nullptr) {
+      const std::string json_tmp = temporary_beside(scene_path);
+      std::FILE* f = std::fopen(json_tmp.c_str(), "wb");
+      const std::size_t len = std::strlen(scene_json);
+      const bool wrote = f != nullptr && std::fwrite(scene_json, 1, len, f) == len;
+      const bool closed = f != nullptr && std::fclose(f) == 0;
+      if (!wrote || !closed) {
+        const int saved = errno;
+        ::unlink(json_tmp.c_str());
+        ::unlink(tmp.c_str());
+        set_error(err, errlen, std::string(scene_path) + ": cannot write the scene: " + std::strerror(saved));
+        return 0;
+      }
+      if (!put_in_place(json_tmp, scene_path, overwrite, error)) {
+        ::unlink(tmp.c_str());
+        set_error(err, errlen, error);
+        return 0;
+      }
+    }
+    if (!put_in_place(tmp, final_path, overwrite, error)) {
+      if (scene_path != nullptr) ::unlink(scene_path);
+      set_error(err, errlen, error);
+      return 0;
+    }
+    return 1;
+  } catch (const std::exception& e) {
+    set_error(err, errlen, std::string(path) + ": " + e.what());
+    return 0;
+  }
+}
+
+int orientlab_image_read_gif(const char* path, int* w, int* h, int* n, unsigned char** rgba, double* fps, int* loops,
+                             char* err, size_t errlen) {
+  try {
+    *rgba = nullptr;
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) {
+      set_error(err, errlen, std::string(path) + ": cannot read image: " + trimmed(OIIO::geterror()));
+      return 0;
+    }
+    if (std::strcmp(in->format_name(), "gif") != 0) {
+      set_error(err, errlen, std::string(path) + ": not a GIF file (it is " + in->format_name() + ")");
+      return 0;
+    }
+    const OIIO::ImageSpec first = in->spec();
+    const size_t frame_bytes = size_t(first.width) * size_t(first.height) * 4;
+    std::vector<unsigned char> all;
+    int count = 0;
+    for (; in->seek_subimage(count, 0); ++count) {
+      const OIIO::ImageSpec& spec = in->spec();
+      if (spec.width != first.width || spec.height != first.height || spec.nchannels != 4) {
+        set_error(err, errlen, std::string(path) + ": frame " + std::to_string(count) + " differs in size or layout");
+        return 0;
+      }
+      all.resize(frame_bytes * size_t(count + 1));
+      if (!in->read_image(count, 0, 0, 4, OIIO::TypeDesc::UINT8, all.data() + frame_bytes * size_t(count))) {
+        set_error(err, errlen, std::string(path) + ": corrupt GIF: " + trimmed(in->geterror()));
+        return 0;
+      }
+    }
+    auto* out = static_cast<unsigned char*>(std::malloc(all.empty() ? 1 : all.size()));
+    if (out == nullptr) {
+      set_error(err, errlen, std::string(path) + ": out of memory");
+      return 0;
+    }
+    std::memcpy(out, all.data(), all.size());
+    const int rate[2] = {0, 1};
+    const OIIO::ParamValue* p = first.find_attribute("FramesPerSecond", OIIO::TypeRational);
+    const int* r = p != nullptr ? static_cast<const int*>(p->data()) : rate;
+    *fps = r[1] != 0 ? double(r[0]) / double(r[1]) : 0.0;
+    *loops = first.get_int_attribute("oiio:LoopCount", first.get_int_attribute("gif:LoopCount", -1));
+    *w = first.width;
+    *h = first.height;
+    *n = count;
+    *rgba = out;
+    return 1;
+  } catch (const std::exception& e) {
+    set_error(err, errlen, std::string(path) + ": " + e.what());
+    return 0;
+  }
+}
+
 }  // extern "C"
+

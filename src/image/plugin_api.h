@@ -12,7 +12,7 @@
 extern "C" {
 #endif
 
-#define ORIENTLAB_IMAGE_ABI 1
+#define ORIENTLAB_IMAGE_ABI 2
 
 #if defined(ORIENTLAB_IMAGE_EXPORT)
 #define ORIENTLAB_IMAGE_API __attribute__((visibility("default")))
@@ -45,6 +45,18 @@ ORIENTLAB_IMAGE_API void orientlab_image_free(void* p);
 // ImageBufAlgo::compare of two w×h RGBA8 images (the caller has checked that the sizes agree).
 ORIENTLAB_IMAGE_API int orientlab_image_compare(int w, int h, const unsigned char* a, const unsigned char* b, float failthresh,
                             float warnthresh, orientlab_compare_result* out, char* err, size_t errlen);
+
+// Writes n frames (each w×h RGBA8, top row first, back to back in rgba) as one animated GIF of fps frames per
+// second, looping forever. With scene_json and scene_path, the scene is written to scene_path too (a GIF has
+// no room for it). Atomic and overwrite as for write_png, for both files.
+ORIENTLAB_IMAGE_API int orientlab_image_write_gif(const char* path, int w, int h, int n, const unsigned char* rgba, int fps,
+                              const char* scene_json, const char* scene_path, int overwrite, char* err,
+                              size_t errlen);
+
+// Reads a GIF: *n frames of *w×*h RGBA8 back to back in *rgba (malloc'ed; free with orientlab_image_free), its
+// frame rate (0 if it has none) and loop count (-1 if it has none).
+ORIENTLAB_IMAGE_API int orientlab_image_read_gif(const char* path, int* w, int* h, int* n, unsigned char** rgba, double* fps,
+                             int* loops, char* err, size_t errlen);
 
 #ifdef __cplusplus
 }

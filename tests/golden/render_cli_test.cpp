@@ -89,7 +89,7 @@ TEST_F(RenderCli, FramesRenderTheMotionAsNumberedPngs) {
 
   const auto still = orientlab("render --scene " + q(write_scene("still.json", "")) + " --out " + q(dir_ / "x.png") + " --frames 4");
   EXPECT_EQ(still.status, 2);
-  EXPECT_NE(still.output.find("--frames needs a scene with an \"interpolation\" or \"integration\""), std::string::npos)
+  EXPECT_NE(still.output.find("--frames needs a scene with an \"interpolation\", an \"integration\" or a \"lecture\" step"), std::string::npos)
       << still.output;
 }
 

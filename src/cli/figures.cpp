@@ -1,0 +1,124 @@
+#include "cli/figures.hpp"
+
+#include <cctype>
+#include <cstdio>
+#include <stdexcept>
+#include <vector>
+
+#include "scene/json.hpp"
+#include "scene/resolve.hpp"
+
+#if ORIENTLAB_HAVE_APP_PANEL
+#include "app/lecture/lecture.hpp"
+#endif
+
+namespace cli {
+
+namespace fs = std::filesystem;
+
+bool has_motion(const scene::Scene& s) {
+  return s.lecture.has_value() || !std::holds_alternative<scene::Orientation>(s.body);
+}
+
+scene::Scene moment_of(const scene::Scene& s, int i, int n, int fps) {
+  if (!s.lecture) return scene::frame_of(s, i, n);
+  scene::Scene out = s;
+  out.lecture->time = double(i) / double(fps);
+  return out;
+}
+
+fs::path scene_beside(const fs::path& gif) {
+  fs::path p = gif;
+  return p.replace_filename(gif.stem().string() + ".scene.json");
+}
+
+void write_animation(SceneRenderer& renderer, const scene::Scene& s, const fs::path& gif, const AnimationOptions& a,
+                     image::Overwrite overwrite) {
+  if (!has_motion(s))
+    throw std::invalid_argument("--animation needs a scene with an \"interpolation\", an \"integration\" or a "
+                                "\"lecture\" step to animate");
+  image::Animation animation;
+  animation.fps = a.fps;
+  for (int i = 0; i < a.frames; ++i) animation.frames.push_back(renderer.render(moment_of(s, i, a.frames, a.fps)));
+  image::write_gif(gif, animation, scene::write_scene(moment_of(s, 0, a.frames, a.fps)), scene_beside(gif), overwrite);
+}
+
+std::string slug(const std::string& title) {
+  std::string out;
+  for (const char c : title) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 128 && std::isalnum(u)) {
+      out += char(std::tolower(u));
+    } else if (!out.empty() && out.back() != '-') {
+      out += '-';
+    }
+  }
+  while (!out.empty() && out.back() == '-') out.pop_back();
+  return out;
+}
+
+#if ORIENTLAB_HAVE_APP_PANEL
+namespace {
+
+// The views whose figure moves (the race of interpolation and integration methods); the others are still.
+bool view_animates(const std::string& view) { return view == "interpolation" || view == "integration"; }
+
+std::string two_digits(int n) {
+  std::string s = std::to_string(n);
+  if (s.size() < 2) s.insert(0, 1, '0');
+  return s;
+}
+
+}  // namespace
+
+void write_lecture_figures(SceneRenderer& renderer, const LectureFiguresOptions& o) {
+  const auto& slides = app::lecture::slides();
+  const auto overwrite = o.force ? image::Overwrite::yes : image::Overwrite::no;
+  std::error_code ec;
+  fs::create_directories(o.dir, ec);
+  if (ec) throw image::Error(o.dir.string() + ": cannot create the folder: " + ec.message());
+  const int n = int(slides.size());
+  const auto stem_of = [&](int i) { return o.dir / (two_digits(i + 1) + "-" + slug(slides[size_t(i)].title)); };
+  if (!o.force)  // refuse before drawing anything, so a folder of figures is never left half-replaced
+    for (int i = 0; i < n; ++i)
+      for (const char* ext : {".png", ".gif", ".scene.json"}) {
+        fs::path p = stem_of(i);
+        p += ext;
+        if (fs::exists(p)) throw image::Error(p.string() + ": already exists (use --force to overwrite)");
+      }
+  for (int i = 0; i < n; ++i) {
+    scene::Scene s;
+    s.width = o.width;
+    s.height = o.height;
+    s.overlays.ui_panel = o.panel;
+    s.lecture = scene::LectureStep{i + 1, std::nullopt};
+    const fs::path stem = stem_of(i);
+    fs::path png = stem;
+    png += ".png";
+    image::write_png(png, renderer.render(s), scene::write_scene(s), overwrite);
+    // Built up with += : GCC 12 warns falsely (-Wrestrict) on "literal" + std::string&&.
+    std::string line = "[";
+    line += std::to_string(i + 1);
+    line += "/";
+    line += std::to_string(n);
+    line += "] ";
+    line += png.string();
+    if (o.animated && view_animates(slides[size_t(i)].view)) {
+      fs::path gif = stem;
+      gif += ".gif";
+      write_animation(renderer, s, gif, o.animation, overwrite);
+      line += " ";
+      line += gif.string();
+    }
+    std::printf("%s\n", line.c_str());
+    std::fflush(stdout);
+  }
+}
+#else
+void write_lecture_figures(SceneRenderer&, const LectureFiguresOptions&) {
+  throw std::invalid_argument("--lecture-figures: the lecture is drawn by the interactive demo, which this build "
+                              "does not have");
+}
+#endif
+
+}  // namespace cli
