@@ -15,11 +15,15 @@ endif()
 option(ORIENTLAB_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(ORIENTLAB_BUILD_TESTS "Build the test suite" ON)
 option(ORIENTLAB_BUILD_BENCHMARKS "Build the Google Benchmark harness" ON)
+option(ORIENTLAB_WERROR "Treat warnings as errors (the ci preset)" OFF)
 
 # Every target of ours links this: warnings are errors of taste, not build breakers,
 # but the tree is kept clean at -Wall -Wextra -Wpedantic.
 add_library(orientlab_options INTERFACE)
 target_compile_options(orientlab_options INTERFACE -Wall -Wextra -Wpedantic)
+if(ORIENTLAB_WERROR)  # CI builds this way, so a new warning fails it (the tree stays warning-clean)
+  target_compile_options(orientlab_options INTERFACE -Werror)
+endif()
 if(ORIENTLAB_SANITIZE)
   target_compile_options(orientlab_options INTERFACE
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -28,13 +32,18 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(dependencies)
+include(version)
 
 # Everything the program produces sits at the top of the build tree: build/orientlab
 # and the image plugin beside it.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+# Loadable modules install here; src/sys/module_path.cpp finds them at <exe dir>/../lib/orientlab/.
+set(ORIENTLAB_MODULE_INSTALL_DIR lib/orientlab)
 add_subdirectory(src)
+include(install)
+include(package)
 
 if(ORIENTLAB_BUILD_TESTS)
   enable_testing()

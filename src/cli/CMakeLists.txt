@@ -18,6 +18,6 @@ target_link_libraries(orientlab_cli PUBLIC orientlab_options orientlab_orient or
 
 # `render` and `golden` (offscreen images): scene, renderer, offscreen contexts and the image-plugin loader.
 # Still nothing that costs start-up time: OSMesa and OpenImageIO are dlopened on first use (EGL is cheap).
-target_sources(orientlab_cli PRIVATE render.cpp golden.cpp golden_compare.cpp golden_report.cpp scene_render.cpp)
+target_sources(orientlab_cli PRIVATE render.cpp figures.cpp golden.cpp golden_compare.cpp golden_report.cpp scene_render.cpp)
 target_link_libraries(orientlab_cli PUBLIC orientlab_scene orientlab_render_scene orientlab_platform orientlab_image
                       PRIVATE orientlab_app)  # scenes with "ui_panel" or "lecture" are drawn by app::render_with_panel
