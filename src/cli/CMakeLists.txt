@@ -1,4 +1,5 @@
-# orientlab_cli — the headless calculator's sub-commands (convert, interpolate, integrate, compare)
+# orientlab_cli — the headless calculator's sub-commands (convert, interpolate, integrate, compare,
+# compose, rotate, inverse, between, mean, align)
 # and their shared I/O helpers. Links only the math (orientlab_orient) and CLI11: nothing that
 # costs start-up time (no GL, no OpenImageIO, no OSMesa), so a one-shot `convert` stays in ~ms.
 add_library(orientlab_cli STATIC
@@ -11,6 +12,14 @@ add_library(orientlab_cli STATIC
   interpolate.cpp
   integrate.cpp
   compare.cpp
+  output_options.cpp
+  answer.cpp
+  compose.cpp
+  rotate.cpp
+  inverse.cpp
+  between.cpp
+  mean.cpp
+  align.cpp
 )
 target_include_directories(orientlab_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(orientlab_cli PUBLIC orientlab_options PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)

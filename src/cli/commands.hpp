@@ -7,6 +7,13 @@ int run_convert(int argc, char** argv);
 int run_interpolate(int argc, char** argv);
 int run_integrate(int argc, char** argv);
 int run_compare(int argc, char** argv);
+// The lecture's operations: src/cli/{compose,rotate,inverse,between,mean,align}.cpp
+int run_compose(int argc, char** argv);
+int run_rotate(int argc, char** argv);
+int run_inverse(int argc, char** argv);
+int run_between(int argc, char** argv);
+int run_mean(int argc, char** argv);
+int run_align(int argc, char** argv);
 
 // Offscreen images, no display needed: src/cli/render.cpp, src/cli/golden.cpp
 int run_render(int argc, char** argv);

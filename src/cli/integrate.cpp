@@ -10,13 +10,14 @@
 #include "cli/command.hpp"
 #include "cli/commands.hpp"
 #include "cli/number_io.hpp"
+#include "cli/output_options.hpp"
 #include "cli/rep_io.hpp"
 
 namespace {
 
 const std::string kSynopsis =
     "orientlab integrate --rep quat|matrix|euler-SEQ --omega WX WY WZ --dt DT --steps N [--frame world|body] "
-    "[--renormalize] [--degrees]";
+    "[--renormalize] [--degrees] [--header] [--precision N | --decimals N]";
 
 const char* const kDetails =
     "Starts at the identity and takes N explicit first-order (forward Euler) steps of the constant\n"
@@ -26,7 +27,8 @@ const char* const kDetails =
     "  euler-SEQ  angles <- angles + dt E(angles)^-1 omega   (E: the Euler-rate matrix)\n"
     "--renormalize normalizes the quaternion / re-orthonormalizes the matrix after every step\n"
     "(Euler angles are always a rotation: nothing to renormalize).\n"
-    "Prints one line: w x y z angle_error drift\n"
+    "Prints one line: w x y z angle_error drift (--header: after a line naming the columns,\n"
+    "'# w x y z angle_error drift')\n"
     "  w x y z      the final orientation as a unit quaternion, w >= 0\n"
     "  angle_error  the angle in radians between it and the exact exp(N dt omega)\n"
     "  drift        how far the raw state left the rotations: | |q| - 1 | for quat,\n"
@@ -55,7 +57,11 @@ int run_integrate(int argc, char** argv) {
       ->check(CLI::IsMember({"world", "body"}));
   app.add_flag("--renormalize", renormalize, "normalize / re-orthonormalize after every step");
   app.add_flag("--degrees", degrees, "omega in degrees per second");
-  app.footer(kDetails);
+  bool header = false;
+  app.add_flag("--header", header, "first print the line '# w x y z angle_error drift'");
+  cli::NumberFormat format;
+  cli::add_output_options(app, format);
+  app.footer(std::string(kDetails) + "\n" + cli::kOutputHelp);
   if (auto status = cli::parse_command_line(app, kSynopsis, argc, argv)) return *status;
 
   const auto rep = cli::parse_rep(rep_name);
@@ -101,6 +107,13 @@ int run_integrate(int argc, char** argv) {
   const cli::Quat q = orient::canonical(result.orientation);
   const double line[6] = {q.w, q.x, q.y, q.z, orient::angle_between(q, exact), result.drift};
   cli::OutBuffer out;
+  out.set_format(format);
+  if (header) out.text("# w x y z angle_error drift\n");
   out.line(line, 6);
+  out.flush();
+  if (out.failed()) {
+    std::perror("writing standard output");
+    return cli::kExitFailure;
+  }
   return cli::kExitOk;
 }

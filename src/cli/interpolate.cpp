@@ -12,6 +12,7 @@
 #include "cli/command.hpp"
 #include "cli/commands.hpp"
 #include "cli/number_io.hpp"
+#include "cli/output_options.hpp"
 #include "cli/record_input.hpp"
 #include "cli/rep_io.hpp"
 
@@ -19,15 +20,15 @@ namespace {
 
 const std::string kSynopsis =
     "orientlab interpolate --method slerp|nlerp|lerp|matrix-lerp|euler-lerp [--seq SEQ] [--no-shortest] "
-    "[--to REP] [--degrees]";
+    "[--to REP] [--degrees] [--precision N | --decimals N]";
 
 const char* const kDetails =
     "Reads standard input: one line per interpolation, 'wA xA yA zA wB xB yB zB t' (quaternions of any\n"
     "non-zero norm, normalized first; t in [0, 1]); writes one line each.\n"
     "  slerp        spherical linear interpolation: the great arc, constant angular speed\n"
     "  nlerp        (1-t)A + tB normalized: the same path, speed faster in the middle\n"
-    "  lerp         (1-t)A + tB raw, not normalized (4 numbers, w x y z; --to ignored)\n"
-    "  matrix-lerp  (1-t)M_A + tM_B raw: 9 numbers row-major, not a rotation (the slide's \"NO!\"; --to ignored)\n"
+    "  lerp         (1-t)A + tB raw, not normalized (4 numbers, w x y z; no --to)\n"
+    "  matrix-lerp  (1-t)M_A + tM_B raw: 9 numbers row-major, not a rotation (the slide's \"NO!\"; no --to)\n"
     "  euler-lerp   lerp of the canonical Euler angles of --seq (default ZYX)\n"
     "slerp and nlerp take the shorter arc (flip B if A.B < 0) unless --no-shortest.\n\n"
     "Example:\n"
@@ -53,7 +54,9 @@ int run_interpolate(int argc, char** argv) {
   app.add_flag("--no-shortest", no_shortest, "slerp/nlerp: do not flip B to the shorter arc");
   app.add_option("--to", to_name, "representation of the output (default quat)")->type_name("REP");
   app.add_flag("--degrees", degrees, "output angles in degrees (for --to axis-angle, rotvec, euler-SEQ)");
-  app.footer(std::string(kDetails) + "\n" + cli::kRepHelp);
+  cli::NumberFormat format;
+  cli::add_output_options(app, format);
+  app.footer(std::string(kDetails) + "\n" + cli::kOutputHelp + "\n" + cli::kRepHelp);
   if (auto status = cli::parse_command_line(app, kSynopsis, argc, argv)) return *status;
 
   std::string lower = method_name;  // SLERP or slerp, as the slides write it
@@ -64,6 +67,11 @@ int run_interpolate(int argc, char** argv) {
                             "unknown method '" + method_name + "' for --method (slerp, nlerp, lerp, matrix-lerp or "
                             "euler-lerp)");
   const Method method = found->second;
+  // lerp and matrix-lerp print raw numbers (not a rotation), which no REP can stand for.
+  if ((method == Method::kLerp || method == Method::kMatrixLerp) && app.count("--to"))
+    return cli::usage_error(app, kSynopsis,
+                            "--to cannot be used with --method " + lower + ": its result is not a rotation, so it "
+                            "is printed raw (" + (method == Method::kLerp ? "w x y z" : "9 numbers, row-major") + ")");
   const auto seq = orient::parse_euler_sequence(seq_name);
   if (!seq) return cli::usage_error(app, kSynopsis, "unknown Euler sequence '" + seq_name + "' for --seq");
   const auto to = cli::parse_rep(to_name);
@@ -71,6 +79,7 @@ int run_interpolate(int argc, char** argv) {
   const bool shortest = !no_shortest;
 
   cli::OutBuffer out;
+  out.set_format(format);
   const cli::Reporter report("orientlab interpolate", out);
   if (isatty(STDIN_FILENO))
     std::fputs("orientlab interpolate: reading 'wA xA yA zA wB xB yB zB t' lines from standard input; Ctrl-D ends\n",

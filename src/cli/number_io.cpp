@@ -186,13 +186,47 @@ std::string format_number(double x) {
   return std::string(buf, format_number(buf, buf + sizeof buf, x));
 }
 
+namespace {
+
+// "-0", "-0.000" (a negative number rounded to zero) → "0"; "1.500" → "1.5", "2.000" → "2".
+char* tidy_fixed(char* first, char* p) {
+  if (std::memchr(first, '.', static_cast<std::size_t>(p - first))) {
+    while (p[-1] == '0') --p;
+    if (p[-1] == '.') --p;
+  }
+  if (p - first == 2 && first[0] == '-' && first[1] == '0') {
+    first[0] = '0';
+    return first + 1;
+  }
+  return p;
+}
+}  // namespace
+
+char* format_number(char* first, char* last, double x, const NumberFormat& format) {
+  if (format.is_default()) return format_number(first, last, x);
+  if (x == 0) {
+    *first = '0';
+    return first + 1;
+  }
+  if (format.decimals >= 0)
+    return tidy_fixed(first, std::to_chars(first, last, x, std::chars_format::fixed, format.decimals).ptr);
+  return std::to_chars(first, last, x, std::chars_format::general, format.precision).ptr;
+}
+
+std::string format_number(double x, const NumberFormat& format) {
+  char buf[kMaxFormattedChars];
+  return std::string(buf, format_number(buf, buf + sizeof buf, x, format));
+}
+
 void OutBuffer::line(const double* values, std::size_t n) {
-  reserve(n * (kMaxNumberChars + 1) + 1);
+  const bool fast = format_.is_default();
+  const std::size_t per_number = fast ? kMaxNumberChars : kMaxFormattedChars;
+  reserve(n * (per_number + 1) + 1);
   char* p = buf_ + size_;
   char* const end = buf_ + kSize;
   for (std::size_t i = 0; i < n; ++i) {
     if (i) *p++ = ' ';
-    p = format_number(p, end, values[i]);
+    p = fast ? format_number(p, end, values[i]) : format_number(p, end, values[i], format_);
   }
   *p++ = '\n';
   size_ = static_cast<std::size_t>(p - buf_);

@@ -16,7 +16,7 @@ const char* parse_number(std::string_view token, double& out);
 // The fields of one input line: numbers separated by spaces, tabs or single commas.
 // Everything from '#' to the end of the line is a comment.
 struct Fields {
-  static constexpr std::size_t kMax = 16;  // more than any record needs; the rest are only counted
+  static constexpr std::size_t kMax = 64;  // the longest record (compose, rotate); the rest only counted
   double values[kMax];
   std::size_t count = 0;       // how many fields the line had (may exceed kMax)
   std::string error;           // non-empty: why the line is not a list of numbers
@@ -32,12 +32,28 @@ inline constexpr std::size_t kMaxNumberChars = 32;
 char* format_number(char* first, char* last, double x);
 std::string format_number(double x);
 
+// How the calculator prints its answers (--precision N / --decimals N): `precision` significant
+// digits (1…17; 17 is the exact round trip), or, when decimals ≥ 0, fixed point rounded to that
+// many digits after the point with trailing zeros dropped. Either way a number that prints as
+// zero prints as "0", never "-0".
+struct NumberFormat {
+  int precision = 17;
+  int decimals = -1;
+  bool is_default() const { return precision == 17 && decimals < 0; }
+};
+// Needs at most kMaxFormattedChars bytes (fixed point of 1e308 has 309 digits).
+inline constexpr std::size_t kMaxFormattedChars = 360;
+char* format_number(char* first, char* last, double x, const NumberFormat& format);
+std::string format_number(double x, const NumberFormat& format);
+
 // All standard output goes through one big buffer and raw write(2): one system call per
 // ~64 KiB instead of one per number. flush() before anything goes to stderr, so that the
 // order on a terminal is the order of the input lines.
 class OutBuffer {
  public:
   explicit OutBuffer(int fd = STDOUT_FILENO) : fd_(fd) {}
+  void set_format(const NumberFormat& format) { format_ = format; }
+  const NumberFormat& format() const { return format_; }
   OutBuffer(const OutBuffer&) = delete;
   OutBuffer& operator=(const OutBuffer&) = delete;
   ~OutBuffer() { flush(); }
@@ -54,6 +70,7 @@ class OutBuffer {
   }
   static constexpr std::size_t kSize = 1 << 16;
   int fd_;
+  NumberFormat format_;
   std::size_t size_ = 0;
   bool failed_ = false;
   char buf_[kSize];

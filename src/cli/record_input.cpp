@@ -14,6 +14,17 @@ void Reporter::warning(const Where& where, const std::string& message) const {
   std::fprintf(stderr, "%s: %s: warning: %s\n", command_.c_str(), where.str().c_str(), message.c_str());
 }
 
+void Reporter::warning(const std::string& message) const {
+  out_.flush();
+  std::fprintf(stderr, "%s: warning: %s\n", command_.c_str(), message.c_str());
+}
+
+int Reporter::error(const std::string& message) const {
+  out_.flush();
+  std::fprintf(stderr, "%s: %s\n", command_.c_str(), message.c_str());
+  return kExitUsage;
+}
+
 int Reporter::error(const Where& where, const std::string& message) const {
   out_.flush();
   std::fprintf(stderr, "%s: %s: %s\n", command_.c_str(), where.str().c_str(), message.c_str());
@@ -22,16 +33,26 @@ int Reporter::error(const Where& where, const std::string& message) const {
 
 namespace {
 
+// Why a record of `count` numbers does not fit `format`, or empty.
+std::string count_error(const RecordFormat& format, std::size_t count) {
+  const std::string got = ", got " + std::to_string(count);
+  if (format.repeat == 0)
+    return count == format.count ? "" : "expected " + std::to_string(format.count) + " numbers (" + format.layout + ")" + got;
+  if (count > Fields::kMax)
+    return "too many numbers on one line (at most " + std::to_string(Fields::kMax) + ")" + got;
+  if (count >= format.count && (count - format.count) % format.repeat == 0) return "";
+  return "expected " + std::to_string(format.count) + ", " + std::to_string(format.count + format.repeat) + ", " +
+         std::to_string(format.count + 2 * format.repeat) + ", ... numbers (" + format.layout + ")" + got;
+}
+
 // Parses one record and runs the handler on it; an error message, or empty.
 std::string handle_record(std::string_view text, const RecordFormat& format, const Where& where,
-                          const RecordHandler& handle, Fields& fields) {
+                          const VariableRecordHandler& handle, Fields& fields) {
   parse_fields(text, fields);
   if (!fields.error.empty()) return fields.error;
-  if (fields.count != format.count)
-    return "expected " + std::to_string(format.count) + " numbers (" + format.layout + "), got " +
-           std::to_string(fields.count);
+  if (std::string error = count_error(format, fields.count); !error.empty()) return error;
   try {
-    handle(fields.values, where);
+    handle(fields.values, fields.count, where);
   } catch (const InputError& e) {
     return e.what();
   } catch (const std::invalid_argument& e) {  // orient::InvalidRotation
@@ -44,6 +65,14 @@ std::string handle_record(std::string_view text, const RecordFormat& format, con
 
 int for_each_record(const std::vector<std::string>& positionals, const RecordFormat& format,
                     const Reporter& report, OutBuffer& out, const RecordHandler& handle) {
+  return for_each_variable_record(positionals, format, report, out,
+                                  [&handle](const double* values, std::size_t, const Where& where) {
+                                    handle(values, where);
+                                  });
+}
+
+int for_each_variable_record(const std::vector<std::string>& positionals, const RecordFormat& format,
+                             const Reporter& report, OutBuffer& out, const VariableRecordHandler& handle) {
   Fields fields;
   if (!positionals.empty()) {
     std::string joined;

@@ -10,6 +10,9 @@
 //   convert.hpp           every remaining pair
 //   compose.hpp           compose / inverse / rotate for every representation
 //   rotation_between.hpp  the rotation taking v to w
+//   mean.hpp              the chordal L2 mean of rotations (Markley 2007)
+//   align.hpp             Wahba's problem: the rotation taking vectors a onto b (SVD)
+//   sym_eigen4.hpp        symmetric 4×4 eigensolver (Jacobi)
 //   interpolate.hpp       matrix lerp, Euler lerp, lerp, nlerp, slerp, angular speed
 //   integrate.hpp         explicit steps for ω, the exact exponential map, drift
 //   gimbal.hpp            distance to lock, Euler-rate matrix, condition number
@@ -27,6 +30,8 @@
 #include "orient/glm_interop.hpp"
 #include "orient/integrate.hpp"
 #include "orient/interpolate.hpp"
+#include "orient/mean.hpp"
+#include "orient/align.hpp"
 #include "orient/quat_matrix.hpp"
 #include "orient/quaternion.hpp"
 #include "orient/rotation_between.hpp"

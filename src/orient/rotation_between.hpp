@@ -3,9 +3,14 @@
 //   r = v̂ × ŵ,  θ = arccos(v̂ · ŵ)
 // made robust:
 //   * θ = atan2(‖v̂ × ŵ‖, v̂ · ŵ): arccos loses ~1e-8 rad for nearly parallel vectors;
-//   * parallel → the identity (axis (1,0,0), angle 0), since v̂ × ŵ = 0 has no direction;
-//   * antiparallel or within ~1e-14 of it → θ = π about an axis perpendicular to v̂ built from
-//     the coordinate axis least aligned with v̂ (v̂ × ŵ there is rounding noise);
+//   * v̂ × ŵ computed as v̂ × (ŵ − v̂) (or v̂ × (ŵ + v̂) when v̂ · ŵ < 0): the same vector, but the
+//     difference (sum) of nearly (anti)parallel unit vectors is exact (Sterbenz), so the axis keeps
+//     full relative accuracy where the plain cross product would be mostly rounding noise;
+//   * parallel, or within 64 ulps of it (‖v̂ × ŵ‖ ≤ 64 ε) → the identity (axis (1,0,0), angle 0),
+//     since v̂ × ŵ = 0 has no direction (and within rounding of it, only noise's direction);
+//   * antiparallel, or within 64 ulps of it (‖v̂ × ŵ‖ ≤ 64 ε) → θ = π about the documented
+//     perpendicular axis: v̂ × e normalized, e the coordinate axis of v̂'s smallest |component|
+//     (x before y before z on ties), its sign then made canonical (first non-zero component > 0);
 //   * inputs of any non-zero length (normalized); zero or non-finite → InvalidRotation.
 #include <cmath>
 #include <limits>
@@ -30,19 +35,36 @@ inline Vec3<T> any_perpendicular(const Vec3<T>& u) {
 }  // namespace detail
 
 template <class T>
-inline AxisAngle<T> rotation_between(const Vec3<T>& v, const Vec3<T>& w) {
+struct Between {
+  AxisAngle<T> rotation;      // canonical: angle in [0, π]
+  bool antiparallel = false;  // θ = π about the documented perpendicular axis (not unique)
+};
+
+template <class T>
+inline Between<T> between(const Vec3<T>& v, const Vec3<T>& w) {
   using std::atan2;
   using std::isfinite;
   const T lv = detail::length3(v), lw = detail::length3(w);
   if (!isfinite(lv) || !isfinite(lw)) throw InvalidRotation("rotation_between: non-finite vector");
   if (lv == T(0) || lw == T(0)) throw InvalidRotation("rotation_between: zero-length vector has no direction");
   const Vec3<T> vh = v / lv, wh = w / lw;
-  const Vec3<T> r = detail::cross3(vh, wh);
-  const T s = detail::length3(r), c = detail::dot3(vh, wh);
+  const T c = detail::dot3(vh, wh);
+  const Vec3<T> r = detail::cross3(vh, c < T(0) ? wh + vh : wh - vh);
+  const T s = detail::length3(r);
   const T tiny = T(64) * std::numeric_limits<T>::epsilon();
-  if (s <= tiny && c < T(0)) return {detail::any_perpendicular(vh), kPi<T>};
-  if (s == T(0)) return {Vec3<T>(T(1), T(0), T(0)), T(0)};
-  return {r / s, atan2(s, c)};
+  if (s <= tiny && c < T(0)) {
+    // Canonical for θ = π (as the canonical quaternion (0, axis)): first non-zero component > 0.
+    Vec3<T> axis = detail::any_perpendicular(vh);
+    if (axis.x < T(0) || (axis.x == T(0) && (axis.y < T(0) || (axis.y == T(0) && axis.z < T(0))))) axis = -axis;
+    return {{axis, kPi<T>}, true};
+  }
+  if (s <= tiny) return {{Vec3<T>(T(1), T(0), T(0)), T(0)}, false};
+  return {{r / s, atan2(s, c)}, false};
+}
+
+template <class T>
+inline AxisAngle<T> rotation_between(const Vec3<T>& v, const Vec3<T>& w) {
+  return between(v, w).rotation;
 }
 
 // The same rotation as a canonical unit quaternion.

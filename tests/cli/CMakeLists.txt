@@ -13,6 +13,8 @@ add_executable(cli_binary_test
   integrate_test.cpp
   compare_test.cpp
   reference_test.cpp
+  operations_test.cpp
+  operations_reference_test.cpp
 )
 target_link_libraries(cli_binary_test PRIVATE orientlab_options Eigen3::Eigen nlohmann_json::nlohmann_json
                                               GTest::gtest_main)

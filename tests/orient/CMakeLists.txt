@@ -7,6 +7,9 @@ set(ORIENT_TESTS
   matrix_test
   property_test
   rotation_between_test
+  operations_test
+  mean_test
+  align_test
   interpolate_test
   integrate_test
   gimbal_test

@@ -1,0 +1,72 @@
+// orientlab compose: "first r₁, then r₂, …" = r_k ⋯ r₂ r₁ (slide "Quaternion Composition": q₂q₁).
+#include <string>
+#include <vector>
+
+#include "cli/answer.hpp"
+#include "cli/args.hpp"
+#include "cli/command.hpp"
+#include "cli/commands.hpp"
+#include "cli/output_options.hpp"
+
+namespace {
+
+const std::string kSynopsis =
+    "orientlab compose --from REP [--to REP] [--degrees] [--orthonormalize] [--precision N | --decimals N] "
+    "[NUMBERS...]";
+
+const char* const kDetails =
+    "Each line holds k >= 2 rotations of --from, in the order they are applied; prints the rotation\n"
+    "'first r1, then r2, ...' = rk ... r2 r1 as --to (default: --from). Quaternions multiply as\n"
+    "q2 q1 (Hamilton product), matrices as R2 R1 (used when --to is matrix, so exact matrices stay exact).\n"
+    "With NUMBERS, composes that one line; without, reads standard input (blank lines and '#'\n"
+    "comments skipped, numbers separated by spaces, tabs or commas). A bad line stops the run with a\n"
+    "message naming it and exit status 2; the lines before it have been written.\n\n"
+    "Example (the slide's q2 q1: first 90 deg about x, then 90 deg about y):\n"
+    "  orientlab compose --from axis-angle --degrees 1 0 0 90  0 1 0 90\n"
+    "      0.57735026918962584 0.57735026918962584 -0.57735026918962584 120\n";
+
+}  // namespace
+
+int run_compose(int argc, char** argv) {
+  CLI::App app{"Compose rotations: first r1, then r2, ...", "orientlab compose"};
+  std::string from_name, to_name;
+  cli::ReadOptions read;
+  cli::NumberFormat format;
+  std::vector<std::string> numbers;
+  app.add_option("--from", from_name, "representation of the inputs (see REP below)")->required()->type_name("REP");
+  app.add_option("--to", to_name, "representation of the output (default: --from)")->type_name("REP");
+  app.add_flag("--degrees", read.degrees, "angles in degrees, in and out (also the rotvec length)");
+  app.add_flag("--orthonormalize", read.orthonormalize, "matrix input: take the nearest rotation (polar factor)");
+  cli::add_output_options(app, format);
+  app.add_option("NUMBERS", numbers, "one line's numbers (otherwise: read standard input)")->type_name("NUMBER");
+  app.footer(std::string(kDetails) + "\n" + cli::kOutputHelp + "\n" + cli::kRepHelp);
+  if (auto status = cli::parse_command_line(app, kSynopsis, argc, argv)) return *status;
+
+  int status = 0;
+  const auto from = cli::rep_option(app, kSynopsis, from_name, "--from", status);
+  if (!from) return status;
+  const auto to = to_name.empty() ? from : cli::rep_option(app, kSynopsis, to_name, "--to", status);
+  if (!to) return status;
+
+  cli::OutBuffer out;
+  out.set_format(format);
+  const cli::Reporter report("orientlab compose", out);
+  const std::size_t n = cli::number_count(*from);
+  const std::string layout = cli::number_layout(*from);
+  cli::prompt_if_terminal(numbers, "compose", "lines of rotations (" + layout + " each)");
+  const bool by_matrix = to->kind == cli::RepKind::kMatrix;
+  return cli::for_each_variable_record(
+      numbers, {2 * n, "two or more rotations of " + layout, n}, report, out,
+      [&](const double* values, std::size_t count, const cli::Where& where) {
+        const cli::Rotation first = cli::read_rotation(*from, values, read);
+        if (by_matrix) {
+          cli::Mat3 m = first.matrix();
+          for (std::size_t i = n; i < count; i += n) m = cli::read_rotation(*from, values + i, read).matrix() * m;
+          cli::write_answer(*to, cli::Rotation(m), read.degrees, where, report, out);
+        } else {
+          cli::Quat q = first.quat();
+          for (std::size_t i = n; i < count; i += n) q = orient::compose(cli::read_rotation(*from, values + i, read).quat(), q);
+          cli::write_answer(*to, cli::Rotation(q), read.degrees, where, report, out);
+        }
+      });
+}
