@@ -69,7 +69,7 @@ int run_between(int argc, char** argv) {
           const double line[3] = {r.x, r.y, r.z};
           out.line(line, 3);
         } else {
-          cli::write_answer(*to, cli::Rotation(orient::quat_from_axis_angle(aa)), degrees, where, report, out);
+          cli::write_answer(*to, cli::Rotation(b.quat), degrees, where, report, out);
         }
       });
 }

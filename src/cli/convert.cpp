@@ -76,7 +76,9 @@ int run_convert(int argc, char** argv) {
   cli::NumberFormat format;
   app.add_option("--from", from_name, "representation of the input (see REP below)")->required()->type_name("REP");
   app.add_option("--to", to_name, "representation of the output, or all")->required()->type_name("REP");
-  app.add_option("--seq", seq_names, "--to all: one more Euler sequence (repeatable)")->type_name("SEQ");
+  app.add_option("--seq", seq_names, "--to all: one more Euler sequence (repeatable)")
+      ->type_name("SEQ")
+      ->allow_extra_args(false);  // one SEQ per --seq: the numbers after it stay NUMBERS
   app.add_flag("--degrees", read.degrees, "angles in degrees, in and out (also the rotvec length)");
   app.add_flag("--orthonormalize", read.orthonormalize,
                "matrix input: take the nearest rotation (polar factor); det < 0 stays an error");

@@ -1,13 +1,14 @@
 #pragma once
 // Wahba's problem: the rotation R minimizing Σ wᵢ ‖bᵢ − R aᵢ‖² (R takes the a's onto the b's;
 // scipy's align_vectors(b, a)). With B = Σ wᵢ bᵢ aᵢᵀ = U S Vᵀ (svd3.hpp) the answer is
-//   R = U diag(1, 1, d) Vᵀ,  d = det U · det V,
+//   R = U diag(1, 1, d) Vᵀ,  d = det U · det V  (singular values in decreasing order),
 // the determinant correction d flipping the direction of the smallest singular value so that R
 // is a rotation, not a reflection (Markley 1988, "Attitude determination using vector
 // observations and the singular value decomposition"). R is unique unless B has rank < 2 (fewer
 // than two non-parallel pairs) or d = −1 with the two smallest singular values equal.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "orient/rotation_between.hpp"
 #include "orient/rotation_matrix.hpp"
@@ -40,38 +41,32 @@ class WahbaSolver {
   T total_ = T(0);
 };
 
-namespace detail {
-// svd3 leaves U's column zero where σ = 0: complete U to an orthonormal basis (any completion is
-// an SVD, since those columns multiply σ = 0).
-template <class T>
-inline void complete_basis(Svd3<T>& s) {
-  int order[3] = {0, 1, 2};
-  std::sort(order, order + 3, [&](int i, int j) { return s.sigma[i] > s.sigma[j]; });
-  const int i0 = order[0], i1 = order[1], i2 = order[2];
-  if (!(s.sigma[i0] > T(0))) s.u = Mat3<T>(T(1));  // B = 0: nothing is known, U = I
-  if (!(s.sigma[i1] > T(0))) s.u[i1] = any_perpendicular(s.u[i0]);
-  if (!(s.sigma[i2] > T(0))) {
-    const Vec3<T> c = cross3(s.u[i0], s.u[i1]);
-    s.u[i2] = c / length3(c);
-  }
-}
-}  // namespace detail
-
 template <class T>
 inline Alignment<T> WahbaSolver<T>::solve() const {
   using std::abs;
   if (!(total_ > T(0))) throw InvalidRotation("align needs at least one pair of non-zero weight");
-  Svd3<T> s = svd3(b_);
-  detail::complete_basis(s);
-  int order[3] = {0, 1, 2};
-  std::sort(order, order + 3, [&](int i, int j) { return s.sigma[i] > s.sigma[j]; });
-  const T d = determinant(s.u) * determinant(s.v) < T(0) ? T(-1) : T(1);
-  Mat3<T> ud = s.u;
-  ud[order[2]] = d * ud[order[2]];
-  Alignment<T> out{ud * transpose(s.v), true};
+  const Svd3<T> s = svd3(b_);
+  int o[3] = {0, 1, 2};
+  std::sort(o, o + 3, [&](int i, int j) { return s.sigma[i] > s.sigma[j]; });
+  const T s0 = s.sigma[o[0]], s1 = s.sigma[o[1]], s2 = s.sigma[o[2]];
+  const T tol = T(4) * std::numeric_limits<T>::epsilon() * s0;
+  // U's columns in σ order. svd3 leaves a column zero where σ = 0, and where σ is rounding noise
+  // its direction is noise too: u1 is then any unit vector ⊥ u0 (those columns multiply σ ≈ 0, so
+  // any completion is an SVD). The last column is always u0 × u1: then det U = +1 and the
+  // determinant correction d = det U · det V is det V alone — the same R, never a noisy u2.
+  const Vec3<T> u0 = s0 > T(0) ? s.u[o[0]] : Vec3<T>(T(1), T(0), T(0));
+  Vec3<T> u1 = s1 > tol ? s.u[o[1]] : detail::any_perpendicular(u0);
+  u1 = u1 - detail::dot3(u0, u1) * u0;
+  u1 = u1 / detail::length3(u1);
+  const Vec3<T> u2 = detail::cross3(u0, u1);
+  const Vec3<T> v0 = s.v[o[0]], v1 = s.v[o[1]], v2 = s.v[o[2]];
+  const T d = detail::dot3(detail::cross3(v0, v1), v2) < T(0) ? T(-1) : T(1);
+  Mat3<T> r(T(0));
+  for (int c = 0; c < 3; ++c) r[c] = u0 * v0[c] + u1 * v1[c] + (d * v2[c]) * u2;  // R = U diag(1,1,d) Vᵀ
+  Alignment<T> out{r, true};
   // Not unique: rank < 2, or a reflection to undo with two equal smallest singular values.
-  const T tol = T(1e-10) * s.sigma[order[0]];
-  out.unique = s.sigma[order[1]] > tol && !(d < T(0) && abs(s.sigma[order[1]] - s.sigma[order[2]]) <= tol);
+  const T loose = T(1e-10) * s0;
+  out.unique = s1 > loose && !(d < T(0) && abs(s1 - s2) <= loose);
   return out;
 }
 

@@ -16,6 +16,7 @@
 #include <limits>
 
 #include "orient/axis_angle.hpp"
+#include "orient/quaternion.hpp"
 #include "orient/scalar.hpp"
 #include "orient/types.hpp"
 
@@ -37,6 +38,7 @@ inline Vec3<T> any_perpendicular(const Vec3<T>& u) {
 template <class T>
 struct Between {
   AxisAngle<T> rotation;      // canonical: angle in [0, π]
+  Quat<T> quat;               // the same rotation, canonical
   bool antiparallel = false;  // θ = π about the documented perpendicular axis (not unique)
 };
 
@@ -49,17 +51,22 @@ inline Between<T> between(const Vec3<T>& v, const Vec3<T>& w) {
   if (lv == T(0) || lw == T(0)) throw InvalidRotation("rotation_between: zero-length vector has no direction");
   const Vec3<T> vh = v / lv, wh = w / lw;
   const T c = detail::dot3(vh, wh);
-  const Vec3<T> r = detail::cross3(vh, c < T(0) ? wh + vh : wh - vh);
+  const Vec3<T> sum = wh + vh, diff = wh - vh;
+  const Vec3<T> r = detail::cross3(vh, c < T(0) ? sum : diff);
   const T s = detail::length3(r);
   const T tiny = T(64) * std::numeric_limits<T>::epsilon();
   if (s <= tiny && c < T(0)) {
     // Canonical for θ = π (as the canonical quaternion (0, axis)): first non-zero component > 0.
     Vec3<T> axis = detail::any_perpendicular(vh);
     if (axis.x < T(0) || (axis.x == T(0) && (axis.y < T(0) || (axis.y == T(0) && axis.z < T(0))))) axis = -axis;
-    return {{axis, kPi<T>}, true};
+    return {{axis, kPi<T>}, {T(0), axis.x, axis.y, axis.z}, true};
   }
-  if (s <= tiny) return {{Vec3<T>(T(1), T(0), T(0)), T(0)}, false};
-  return {{r / s, atan2(s, c)}, false};
+  if (s <= tiny) return {{Vec3<T>(T(1), T(0), T(0)), T(0)}, identity_quat<T>(), false};
+  // Half-angle from the same vectors: cos θ/2 = ‖ŵ + v̂‖/2, sin θ/2 = ‖ŵ − v̂‖/2 (unit v̂, ŵ), each
+  // accurate to a few ulps at every angle (1 ± cos θ would cancel), and exactly equal at 90°.
+  const Vec3<T> axis = r / s;
+  const T half_cos = detail::length3(sum) * T(0.5), half_sin = detail::length3(diff) * T(0.5);
+  return {{axis, atan2(s, c)}, {half_cos, half_sin * axis.x, half_sin * axis.y, half_sin * axis.z}, false};
 }
 
 template <class T>
@@ -70,7 +77,7 @@ inline AxisAngle<T> rotation_between(const Vec3<T>& v, const Vec3<T>& w) {
 // The same rotation as a canonical unit quaternion.
 template <class T>
 inline Quat<T> quat_rotation_between(const Vec3<T>& v, const Vec3<T>& w) {
-  return quat_from_axis_angle(rotation_between(v, w));
+  return between(v, w).quat;
 }
 
 }  // namespace orient

@@ -52,7 +52,10 @@ std::vector<double> random_rotation(const std::string& rep, std::mt19937_64& rng
 std::string join(const Lines& rows) {
   std::string s;
   for (const auto& r : rows) {
-    for (std::size_t i = 0; i < r.size(); ++i) s += (i ? " " : "") + clitest::format17(r[i]);
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      if (i) s += ' ';
+      s += clitest::format17(r[i]);
+    }
     s += '\n';
   }
   return s;
@@ -133,8 +136,8 @@ TEST(OperationsReference, RotateAndInverseAgreeWithEigen) {
   }
 }
 
-// Eigen's FromTwoVectors is the same minimal rotation; near antiparallel (within 1e-6) the axis
-// is ill-conditioned, so there only R v̂ = ŵ is compared.
+// Eigen's FromTwoVectors is the same minimal rotation; within ~1e-3 of antiparallel it loses
+// digits (it normalizes (1 + v̂·ŵ, v̂ × ŵ)), so there only R v̂ = ŵ is compared.
 TEST(OperationsReference, BetweenAgreesWithEigen) {
   std::mt19937_64 rng(1803);
   Lines in;
@@ -151,8 +154,9 @@ TEST(OperationsReference, BetweenAgreesWithEigen) {
     const Vector3d w = Vector3d(in[i][3], in[i][4], in[i][5]).normalized();
     const Matrix3d got = reference_matrix("matrix", out[i], false);
     ASSERT_LT((got * v - w).norm(), 1e-13) << "line " << i + 1;
-    if (v.cross(w).norm() > 1e-6)
+    if (v.dot(w) > 0 || v.cross(w).norm() > 1e-3) {
       ASSERT_LT(max_diff(got, Quaterniond::FromTwoVectors(v, w).toRotationMatrix()), 1e-12) << "line " << i + 1;
+    }
   }
 }
 

@@ -60,7 +60,7 @@ TEST(Compose, BadInputs) {
   expect_bad(args, "1 0 0 0 1 0 0 x\n", "line 1", "'x' is not a number");
   std::string seventeen;
   for (int i = 0; i < 17; ++i) seventeen += "1 0 0 0 ";
-  expect_bad(args, seventeen + "\n", "line 1", "too many numbers (at most 64), got 68");
+  expect_bad(args, seventeen + "\n", "line 1", "too many numbers on one line (at most 64), got 68");
   expect_bad({"compose", "--from", "quaternion"}, "", "compose", "unknown REP 'quaternion'");
   expect_bad({"compose", "--from", "quat", "--to", "eul"}, "", "compose", "unknown REP 'eul'");
   expect_bad({"compose"}, "", "compose", "--from is required");

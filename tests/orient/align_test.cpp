@@ -12,23 +12,29 @@
 using namespace orient;
 using orient::test::RandomRotations;
 
-// Noise-free pairs b = R a: align recovers R (2 to 6 pairs of random lengths).
+// Noise-free pairs b = R a: align recovers R (2 to 6 pairs of random lengths). The problem's own
+// condition is σ₁/σ₂ of B (rounding in B moves R by ~ε σ₁/σ₂), so the error is measured in it.
 TEST(Align, RecoversKnownRotationFromNoiseFreePairs) {
   RandomRotations rr(301);
   double worst = 0;
   for (int n = 0; n < 100000; ++n) {
     const Mat3<double> r = matrix_from_quat(rr.quat());
     WahbaSolver<double> solver;
+    Eigen::Matrix3d b = Eigen::Matrix3d::Zero();
     const int pairs = 2 + n % 5;
     for (int i = 0; i < pairs; ++i) {
-      const Vec3<double> a = rr.vec() * rr.uniform(0.1, 10);
-      solver.add(a, r * a, rr.uniform(0.1, 2));
+      const Vec3<double> a = rr.vec() * rr.uniform(0.1, 10), ra = r * a;
+      const double w = rr.uniform(0.1, 2);
+      solver.add(a, ra, w);
+      b += w * Eigen::Vector3d(ra.x, ra.y, ra.z) * Eigen::Vector3d(a.x, a.y, a.z).transpose();
     }
+    const Eigen::Vector3d sigma = Eigen::JacobiSVD<Eigen::Matrix3d>(b).singularValues();
     const Alignment<double> got = solver.solve();
     ASSERT_TRUE(got.unique) << n;
-    worst = std::max(worst, test::max_abs_diff(got.rotation, r));
+    worst = std::max(worst, test::max_abs_diff(got.rotation, r) / (sigma(0) / sigma(1)));
   }
-  EXPECT_LT(worst, 1e-12);
+  EXPECT_LT(worst, 1e-14);
+  RecordProperty("worst_error_per_condition", std::to_string(worst));
 }
 
 // Noisy pairs: the same rotation as Eigen's Kabsch solution (JacobiSVD with the sign fix), and a

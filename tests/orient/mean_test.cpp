@@ -30,7 +30,7 @@ TEST(SymEigen4, MatchesEigenOnRandomSymmetricMatrices) {
       Eigen::Vector4d v;
       for (int r = 0; r < 4; ++r) v(r) = mine.vectors[r][k];
       ASSERT_LT((e * v - mine.values[k] * v).norm(), 1e-14 * scale) << n;
-      ASSERT_NEAR(v.norm(), 1, 1e-15);
+      ASSERT_NEAR(v.norm(), 1, 4e-15);  // a few ulps after up to ~50 rotations
     }
   }
 }

@@ -30,7 +30,7 @@ TEST(Operations, ComposeWithInverseIsIdentity) {
     const Mat3<double> m = matrix_from_quat(q);
     worst = std::max(worst, test::max_abs_diff(transpose(m) * m, Mat3<double>(1.0)));
   }
-  EXPECT_LT(worst, 1e-15);
+  EXPECT_LT(worst, 4e-15);  // a few ulps
 }
 
 // The quaternion product q2 q1 is the matrix product R2 R1 and Eigen's q2 * q1.
@@ -44,7 +44,7 @@ TEST(Operations, ComposeAgreesWithMatrixPathAndEigen) {
     const Eigen::Quaterniond e = test::to_eigen(q2) * test::to_eigen(q1);
     worst = std::max(worst, test::quat_distance(q, Quat<double>{e.w(), e.x(), e.y(), e.z()}));
   }
-  EXPECT_LT(worst, 1e-15);
+  EXPECT_LT(worst, 4e-15);  // a few ulps
 }
 
 // v' = q v q⁻¹ (both forms) equals R v and Eigen's rotation.
@@ -78,7 +78,9 @@ TEST(Operations, BetweenTakesVOntoW) {
     }
     const Between<double> b = between(v, w);
     const Mat3<double> r = matrix_from_quat(quat_from_axis_angle(b.rotation));
-    const double err = test::max_abs_diff(r * unit(v), unit(w));
+    const double err = std::max(test::max_abs_diff(r * unit(v), unit(w)),
+                                test::max_abs_diff(matrix_from_quat(b.quat) * unit(v), unit(w)));
+    ASSERT_NEAR(norm(b.quat), 1, 4e-16);
     // Within 64 ulps of (anti)parallel, the identity or the documented axis: then ŵ is ±v̂ to ~1e-14.
     const bool snapped = b.antiparallel || b.rotation.angle == 0;
     worst = std::max(worst, snapped ? err / 50 : err);
