@@ -109,6 +109,18 @@ inline V2d negate_lane0(V2d v) {
   const V2i sign = {static_cast<long long>(0x8000000000000000ull), 0};
   return reinterpret_cast<V2d>(reinterpret_cast<V2i>(v) ^ sign);
 }
+// Lanes i and j of (a, b): __builtin_shufflevector compiles in Clang and in GCC ≥ 12 (one shuffle
+// instruction either way); older GCC has only __builtin_shuffle with a mask vector.
+#if defined(__has_builtin)
+#if __has_builtin(__builtin_shufflevector)
+#define ORIENT_HAS_SHUFFLEVECTOR 1
+#endif
+#endif
+#ifdef ORIENT_HAS_SHUFFLEVECTOR
+#define ORIENT_SHUFFLE(a, b, i, j) __builtin_shufflevector(a, b, i, j)
+#else
+#define ORIENT_SHUFFLE(a, b, i, j) __builtin_shuffle(a, b, V2i{i, j})
+#endif
 inline V2d load_pair(const Quat<double>& q, int offset_bytes) {
   V2d v;
   std::memcpy(&v, reinterpret_cast<const char*>(&q) + offset_bytes, 16);
@@ -117,10 +129,10 @@ inline V2d load_pair(const Quat<double>& q, int offset_bytes) {
 inline Quat<double> hamilton_simd(const Quat<double>& p, const Quat<double>& q) {
   const V2d p_wx = load_pair(p, 0), p_yz = load_pair(p, 16);
   const V2d q_wx = load_pair(q, 0), q_xy = load_pair(q, 8), q_yz = load_pair(q, 16);
-  const V2i lo_lo = {0, 0}, hi_hi = {1, 3}, hi_lo = {1, 2};
-  const V2d pw = __builtin_shuffle(p_wx, lo_lo), py = __builtin_shuffle(p_yz, lo_lo);
-  const V2d p_xz = __builtin_shuffle(p_wx, p_yz, hi_hi), p_zx = __builtin_shuffle(p_yz, p_wx, hi_hi);
-  const V2d q_zw = __builtin_shuffle(q_yz, q_wx, hi_lo);
+  // Lanes numbered across both operands: (a0, a1, b0, b1).
+  const V2d pw = ORIENT_SHUFFLE(p_wx, p_wx, 0, 0), py = ORIENT_SHUFFLE(p_yz, p_yz, 0, 0);
+  const V2d p_xz = ORIENT_SHUFFLE(p_wx, p_yz, 1, 3), p_zx = ORIENT_SHUFFLE(p_yz, p_wx, 1, 3);
+  const V2d q_zw = ORIENT_SHUFFLE(q_yz, q_wx, 1, 2);
   const V2d wx = (pw * q_wx - p_xz * q_xy) + negate_lane0(py * q_yz + p_zx * q_zw);
   const V2d yz = (pw * q_yz + p_zx * q_xy) + negate_lane0(p_xz * q_zw - py * q_wx);
   Quat<double> r;
@@ -128,6 +140,8 @@ inline Quat<double> hamilton_simd(const Quat<double>& p, const Quat<double>& q) 
   std::memcpy(reinterpret_cast<char*>(&r) + 16, &yz, 16);
   return r;
 }
+#undef ORIENT_SHUFFLE
+#undef ORIENT_HAS_SHUFFLEVECTOR
 #endif
 }  // namespace detail
 
