@@ -149,6 +149,15 @@ struct AppState {
     bool ctrl = false, shift = false;
   };
   std::vector<KeyPress> key_presses;
+  // What the window has taken in, for tests that wait on --state-file rather than sleep: key presses
+  // counted as GLFW delivers them (modifiers included), and the cursor (window coordinates) and the
+  // mouse buttons as the last frame's input handling saw them.
+  struct InputSeen {
+    long key_presses = 0;
+    float cursor_x = 0.0f, cursor_y = 0.0f;
+    bool buttons[3] = {};
+  };
+  InputSeen input_seen;
 
   std::shared_ptr<lecture::ViewHost> lecture_host;  // the lecture views, created on first use (lecture/host.hpp)
 

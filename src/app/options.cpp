@@ -50,6 +50,7 @@ Options parse_options(int argc, char** argv) {
   cli.add_flag("--screenshot-no-ui", o.screenshot_no_ui, "... without the panels");
   cli.add_flag("--frame-stats", o.frame_stats, "print frame-time p50/p95/p99 (ms) and start-up time at exit");
   cli.add_flag("--print-state-on-quit", o.print_state_on_quit, "print the final state as JSON on stdout");
+  cli.add_option("--state-file", o.state_file, "after every frame, write the state JSON to this file (for tests)");
   cli.add_option("--screenshots-dir", o.screenshots_dir, "folder for S / F12 screenshots (default screenshots/)");
   float scale = 0.0f;
   auto* scale_opt = cli.add_option("--ui-scale", scale, "UI scale for this run (0.5…4; Ctrl +/- to change)")

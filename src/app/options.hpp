@@ -21,6 +21,9 @@ struct Options {
   bool screenshot_no_ui = false;      // --screenshot-no-ui: that screenshot without the panels
   bool frame_stats = false;           // --frame-stats: p50/p95/p99 frame time in ms at exit
   bool print_state_on_quit = false;   // --print-state-on-quit: the state as JSON on stdout (for tests)
+  // --state-file F: the same JSON rewritten (atomically) after every frame, so that a test can wait
+  // for the state it needs (a key handled, the cursor seen, the demo at the lock) instead of sleeping.
+  std::string state_file;
   std::string screenshots_dir = "screenshots";  // --screenshots-dir DIR (S / F12 / the button)
   std::optional<float> ui_scale;      // --ui-scale S (overrides the remembered one, not saved)
   bool no_settings = false;           // --no-settings: neither read nor write ~/.config/orientlab

@@ -1,6 +1,11 @@
 // --print-state-on-quit: the final state as one JSON object on stdout — what the window tests
 // check (the representation, its numbers, the body's axes, the gimbal status and the panel's
 // message, the screenshots written), plus the scene state itself.
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
 #include <nlohmann/json.hpp>
 
 #include "app/app.hpp"
@@ -45,12 +50,33 @@ std::string state_json(const AppState& st) {
                         {"after", {sw.after.w, sw.after.x, sw.after.y, sw.after.z}}});
   j["rep_switches"] = switches;
   j["frames"] = st.frame;
+  const AppState::InputSeen& in = st.input_seen;
+  j["input"] = {{"key_presses", in.key_presses},
+                {"cursor", {in.cursor_x, in.cursor_y}},
+                {"buttons", {in.buttons[0], in.buttons[1], in.buttons[2]}}};
   j["window"] = {{"in_parts", st.window_in_parts},
                  {"drawn_share", st.frame > 0 ? st.window_drawn_share / static_cast<double>(st.frame) : 0.0}};
   j["screenshots"] = st.screenshots_written;
+  j["toast"] = st.time < st.toast.until ? st.toast.text : std::string();  // what the overlay shows now
   lecture::state(st, j);
   j["scene"] = nlohmann::json::parse(scene::write_scene(st.scene));
   return j.dump(2);
+}
+
+void write_state_file(const AppState& st) {
+  const std::string& path = st.options.state_file;
+  const std::string tmp = path + ".tmp";
+  const std::string text = state_json(st) + "\n";
+  auto fail = [&](const std::string& what) {
+    const int err = errno;
+    std::remove(tmp.c_str());
+    throw std::runtime_error("--state-file: cannot " + what + ": " + std::strerror(err));
+  };
+  std::FILE* f = std::fopen(tmp.c_str(), "w");
+  if (f == nullptr) fail("create " + tmp);
+  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  if (std::fclose(f) != 0 || !written) fail("write " + tmp);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) fail("rename " + tmp + " to " + path);
 }
 
 }  // namespace app

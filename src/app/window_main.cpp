@@ -86,6 +86,7 @@ bool load_inputs(AppState& st) {
 void on_key(GLFWwindow* w, int key, int /*scancode*/, int action, int mods) {
   if (action != GLFW_PRESS) return;
   auto* st = static_cast<AppState*>(glfwGetWindowUserPointer(w));
+  ++st->input_seen.key_presses;
   st->key_presses.push_back({key, (mods & GLFW_MOD_CONTROL) != 0, (mods & GLFW_MOD_SHIFT) != 0});
 }
 
@@ -230,6 +231,13 @@ FramePlan frame(AppState& st, render::Renderer& renderer, WindowDamage& damage, 
   return plan;
 }
 
+void note_input_seen(AppState& st) {
+  const ImGuiIO& io = ImGui::GetIO();
+  st.input_seen.cursor_x = io.MousePos.x;
+  st.input_seen.cursor_y = io.MousePos.y;
+  for (int i = 0; i < 3; ++i) st.input_seen.buttons[i] = io.MouseDown[i];
+}
+
 // Whether anything moves or may still change on screen. When nothing does, the loop sleeps until
 // the next event instead of drawing the same frame again (a lecture laptop on battery).
 bool busy(const AppState& st) {
@@ -293,6 +301,8 @@ int loop(AppState& st) {
     quiet_frames = busy(st) ? 0 : quiet_frames + 1;
     st.stats.frame_presented(drawn > 0);
     ++st.frame;
+    note_input_seen(st);
+    if (!st.options.state_file.empty()) write_state_file(st);
     if (last) break;
     if (st.options.quit_after_drawn_frames >= 0 && st.stats.drawn_frames() >= st.options.quit_after_drawn_frames) break;
   }

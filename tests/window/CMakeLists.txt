@@ -1,17 +1,18 @@
-# The real window under Xvfb, driven with xdotool (issue 4 §6). Each test starts its own
-# `xvfb-run -a` display; the test script needs only /usr/bin/python3's standard library.
-# RUN_SERIAL: a window test drives real input with xdotool and waits for frames; with llvmpipe and
-# other tests competing for the 2 cores its waits were seen to run out (window.drag, window.keys).
+# The real window under Xvfb, driven with xdotool. Each test starts its own `xvfb-run -a` display;
+# the scripts need only /usr/bin/python3's standard library. They never sleep a fixed time: each step
+# waits for the window's own state (--state-file, driver.py), each wait up to 120 s, so TIMEOUT is
+# only for a window that hangs. RUN_SERIAL: a loaded machine only makes them slower, but several
+# software-rendered windows at once would make the suite take far longer.
 set(ORIENTLAB_WINDOW_TESTS drag keys gimbal_demo screenshot parity no_display ui_scale)
 foreach(t ${ORIENTLAB_WINDOW_TESTS})
   add_test(NAME window.${t}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/window_test.py ${t} --orientlab $<TARGET_FILE:orientlab>)
-  set_tests_properties(window.${t} PROPERTIES LABELS "window" TIMEOUT 90 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+  set_tests_properties(window.${t} PROPERTIES LABELS "window" TIMEOUT 900 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 endforeach()
 
 # The lecture views and lecture mode (issue 5 §6).
 foreach(t pagedown interpolation vtow allslides integration fixed_dt panelfocus integration_rate partial_frames partial_resize)
   add_test(NAME window.lecture_${t}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/lecture_window_test.py ${t} --orientlab $<TARGET_FILE:orientlab>)
-  set_tests_properties(window.lecture_${t} PROPERTIES LABELS "window" TIMEOUT 90 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+  set_tests_properties(window.lecture_${t} PROPERTIES LABELS "window" TIMEOUT 900 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 endforeach()

@@ -2,7 +2,8 @@
 """The lecture views in the real window under Xvfb (issue 5 §6), driven with xdotool.
 
 `lecture_window_test.py NAME --orientlab BIN` re-runs itself inside `xvfb-run -a`, starts the
-window, sends real keys and checks the state it prints at exit (--print-state-on-quit).
+window, sends real keys and checks the state it prints at exit (--print-state-on-quit). No fixed
+sleeps: each step waits for the window's own state (driver.py).
   pagedown       PageDown x3 from the start: lecture mode on, slide 3, its view; PageUp back one.
   interpolation  --view interpolation: SLERP's measured speed is flat within 1 %, NLERP's is not;
                  Space pauses; V switches to the next view; a drag turns key B; K shows more keys
@@ -38,9 +39,9 @@ import os
 import subprocess
 import sys
 import tempfile
-import time
 
-XVFB = ["xvfb-run", "-a", "-s", "-screen 0 1280x720x24"]
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from driver import TIMEOUT, XVFB, Window, xdo  # noqa: E402
 
 
 def check(cond, msg):
@@ -51,34 +52,22 @@ def check(cond, msg):
 
 
 def drag(x0, y0, dx, steps=10, dy=0):
-    subprocess.run(["xdotool", "mousemove", str(x0), str(y0), "mousedown", "1"], check=True)
-    for i in range(1, steps + 1):
-        subprocess.run(["xdotool", "mousemove", str(x0 + i * dx // steps), str(y0 + i * dy // steps)], check=True)
-        time.sleep(0.05)
-    subprocess.run(["xdotool", "mouseup", "1"], check=True)
-    time.sleep(0.4)
+    """A step of run_window: a left drag by (dx, dy) from (x0, y0), each position handled in turn."""
+    return lambda w: w.drag(x0, y0, x0 + dx, y0 + dy, steps)
 
 
 def run_window(binary, workdir, args, keys):
-    env = dict(os.environ, XDG_CONFIG_HOME=os.path.join(workdir, "config"))
-    with open(os.path.join(workdir, "out.txt"), "w+") as out, open(os.path.join(workdir, "err.txt"), "w+") as err:
-        proc = subprocess.Popen([binary, "--no-settings", "--print-state-on-quit", *args], cwd=workdir, env=env,
-                                stdout=out, stderr=err)
-        subprocess.run(["xdotool", "search", "--sync", "--name", "orientlab"], check=True,
-                       stdout=subprocess.DEVNULL, timeout=20)
-        time.sleep(1.0)
-        for k in keys:
-            if callable(k):
-                k()
-            else:
-                subprocess.run(["xdotool", "key", k], check=True)
-                time.sleep(0.4)
-        subprocess.run(["xdotool", "keydown", "ctrl", "key", "q", "keyup", "ctrl"], check=True)
-        code = proc.wait(timeout=30)
-        out.seek(0)
-        err.seek(0)
-        check(code == 0, f"window exits 0 (stderr: {err.read().strip()})")
-        return json.loads(out.read())
+    """The window with ARGS; each of KEYS is a key chord or a function of the Window; then Ctrl+Q.
+    Returns the state printed at exit (the window exits 0)."""
+    w = Window(binary, workdir, ["--no-settings", *args])
+    for k in keys:
+        if callable(k):
+            k(w)
+        else:
+            w.key(k)
+    s = w.quit()
+    print(f"ok: window exits 0 (stderr: {w.stderr.strip()})")
+    return s
 
 
 def test_pagedown(binary, workdir):
@@ -100,7 +89,7 @@ def test_interpolation(binary, workdir):
     check(s["view"] == "integration", "V switches to the next view")
     # A drag in the 3D view turns key B (the default), starting from the preset's B.
     preset_b = v["keys"]["b"]
-    s = run_window(binary, workdir, ["--view", "interpolation"], [lambda: drag(400, 360, 120)])
+    s = run_window(binary, workdir, ["--view", "interpolation"], [drag(400, 360, 120)])
     b = s["view_state"]["keys"]["b"]
     dot = abs(sum(x * y for x, y in zip(b, preset_b)))
     check(dot < 0.99, f"dragging turns key B (|q_B·q_B'| = {dot:.3f})")
@@ -118,7 +107,7 @@ def test_vtow(binary, workdir):
     for name, other in (("v", "w"), ("w", "v")):
         x, y = (round(c) for c in s[name + "_tip_px"])
         dx, dy = (70, 60) if name == "v" else (-80, 40)  # towards the middle: the tips start near the rim
-        d = run_window(binary, workdir, ["--view", "v-to-w"], [lambda: drag(x + 3, y - 2, dx, dy=dy)])["view_state"]
+        d = run_window(binary, workdir, ["--view", "v-to-w"], [drag(x + 3, y - 2, dx, dy=dy)])["view_state"]
         moved = sum((a - b) ** 2 for a, b in zip(d[name], s[name])) ** 0.5
         check(moved > 0.1, f"a drag from {name}'s tip moves {name} (by {moved:.3f})")
         check(d[other] == s[other], f"{other} stays")
@@ -130,7 +119,13 @@ def test_vtow(binary, workdir):
 
 
 def test_integration(binary, workdir):
-    s = run_window(binary, workdir, ["--view", "integration"], ["p", "p", "p", "p", "p"])["view_state"]
+    def omega_moved(v):
+        return v["steps"] > 0 and sum((a - b) ** 2 for a, b in zip(v["omega"], v["omega_now"])) ** 0.5 > 0.05
+
+    s = run_window(binary, workdir, ["--view", "integration"],
+                   ["p", "p", "p", "p", "p",
+                    lambda w: w.wait("the integration running, ω(t) away from ω₀", lambda s: omega_moved(s["view_state"]))]
+                   )["view_state"]
     check(s["time_varying"] and s["precession"] == [0.0, 0.0, 0.7], "P × 5: the precessing-axis preset")
     check(s["steps"] > 0, f"it runs ({s['steps']} steps)")
     w0, wn = s["omega"], s["omega_now"]
@@ -159,7 +154,7 @@ def run_frames(binary, workdir, args):
     """The window for a fixed number of frames (it quits by itself); its printed state."""
     env = dict(os.environ, XDG_CONFIG_HOME=os.path.join(workdir, "config"))
     p = subprocess.run([binary, "--no-settings", "--print-state-on-quit", *args], cwd=workdir, env=env,
-                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=60)
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=TIMEOUT)
     check(p.returncode == 0, f"{' '.join(args)}: exit 0 (stderr: {p.stderr.strip()})")
     return json.loads(p.stdout)
 
@@ -192,11 +187,15 @@ def test_fixed_dt(binary, workdir):
 
 
 def wheel(x, y, button, times):
-    subprocess.run(["xdotool", "mousemove", str(x), str(y)], check=True)
-    for _ in range(times):
-        subprocess.run(["xdotool", "click", button], check=True)
-        time.sleep(0.05)
-    time.sleep(0.4)
+    """A step of run_window: the mouse wheel clicked TIMES at (x, y), and scrolled (two frames after
+    the clicks are taken in: ImGui sets the scroll target in one frame, the window scrolls in the next)."""
+    def step(w):
+        w.move(x, y)
+        for _ in range(times):
+            xdo("click", button)
+        w.sync()
+        w.wait_frames(2)
+    return step
 
 
 def test_panelfocus(binary, workdir):
@@ -211,10 +210,10 @@ def test_panelfocus(binary, workdir):
         focus_in_view(run_window(binary, workdir, ["--slide", str(slide)], []), f"slide {slide}")
     p = focus_in_view(run_window(binary, workdir, ["--slide", "19"], []), "slide 19")
     check(p["scroll"] > 0, "the panel is scrolled to reach it")
-    up = run_window(binary, workdir, ["--slide", "19"], [lambda: wheel(1000, 300, "4", 15)])["panel"]
+    up = run_window(binary, workdir, ["--slide", "19"], [wheel(1000, 300, "4", 15)])["panel"]
     check(up["scroll"] == 0 and up["focus_y"] > p["focus_y"], f"the wheel then scrolls up freely (scroll {up['scroll']:.0f})")
-    down = run_window(binary, workdir, ["--slide", "19"], [lambda: wheel(1000, 300, "4", 15),
-                                                          lambda: wheel(1000, 300, "5", 1)])["panel"]
+    down = run_window(binary, workdir, ["--slide", "19"], [wheel(1000, 300, "4", 15),
+                                                          wheel(1000, 300, "5", 1)])["panel"]
     check(0 < down["scroll"] < p["scroll"], f"and down again without snapping to the section ({down['scroll']:.0f})")
     s = run_window(binary, workdir, ["--slide", "19"], ["Next"])
     check(s["lecture"]["slide"] == 20 and s["view_state"]["chain_mode"], "PageDown: the SQUAD step, more keys")
@@ -241,31 +240,15 @@ def test_allslides(binary, workdir):
     # The lecture's length, from the window itself (a one-frame run, before the real one opens).
     total = run_frames(binary, workdir, ["--quit-after-frames", "1"])["lecture"]["slides"]
     check(total >= 12, f"the lecture has {total} slides")
-    with open(os.path.join(workdir, "out.txt"), "w+") as out, open(os.path.join(workdir, "err.txt"), "w+") as err:
-        proc = subprocess.Popen([binary, "--no-settings", "--print-state-on-quit", "--screenshots-dir", shots],
-                                cwd=workdir, env=env, stdout=out, stderr=err)
-        subprocess.run(["xdotool", "search", "--sync", "--name", "orientlab"], check=True,
-                       stdout=subprocess.DEVNULL, timeout=20)
-        time.sleep(1.0)
-        for i in range(total):
-            subprocess.run(["xdotool", "key", "Next"], check=True)
-            time.sleep(0.3)
-            subprocess.run(["xdotool", "key", "s"], check=True)
-            # The next PageDown only once this step's screenshot is written (a loaded machine may
-            # otherwise deliver S and the next PageDown in one frame).
-            deadline = time.time() + 15
-            while time.time() < deadline and (not os.path.isdir(shots) or len(os.listdir(shots)) <= i):
-                time.sleep(0.1)
-        subprocess.run(["xdotool", "key", "Next"], check=True)  # past the last slide: stays there
-        time.sleep(0.35)
-        subprocess.run(["xdotool", "keydown", "ctrl", "key", "q", "keyup", "ctrl"], check=True)
-        code = proc.wait(timeout=30)
-        out.seek(0)
-        err.seek(0)
-        errors = err.read().strip()
-        check(code == 0, "the window exits 0")
-        check(errors == "", f"nothing on stderr through the whole lecture ({errors!r})")
-        s = json.loads(out.read())
+    w = Window(binary, workdir, ["--no-settings", "--screenshots-dir", shots])
+    for i in range(total):
+        w.key("Next", "s")
+        # The next PageDown only once this step's screenshot is written.
+        w.wait(f"step {i + 1}'s screenshot written", lambda s: len(s["screenshots"]) == i + 1)
+    w.key("Next")  # past the last slide: stays there
+    s = w.quit()
+    errors = w.stderr.strip()
+    check(errors == "", f"nothing on stderr through the whole lecture ({errors!r})")
     check(s["lecture"]["slides"] == total, "the same lecture")
     check(s["lecture"]["on"] and s["lecture"]["slide"] == total, f"PageDown stops at the last slide ({s['lecture']['slide']})")
     files = sorted(os.listdir(shots))
@@ -319,19 +302,15 @@ def test_partial_frames(binary, workdir):
     shots = os.path.join(workdir, "shots")
     grab = os.path.join(workdir, "grab.png")
 
-    def grab_window():
-        subprocess.run(["xdotool", "mousemove", "5", "5"], check=True)  # (no hover anywhere)
-        time.sleep(0.8)
-        wid = subprocess.run(["xdotool", "search", "--name", "orientlab"], stdout=subprocess.PIPE, text=True,
-                             check=True).stdout.split()[0]
-        subprocess.run(["import", "-window", wid, grab], check=True)
+    def grab_window(w):
+        w.move(5, 5)  # (no hover anywhere)
+        w.wait("no toast", lambda s: s["toast"] == "")
+        w.wait_frames(2)  # the frame without hover or toast drawn and shown
+        subprocess.run(["import", "-window", w.window_id(), grab], check=True)
 
-    def screenshot():
-        subprocess.run(["xdotool", "key", "s"], check=True)
-        deadline = time.time() + 15
-        while time.time() < deadline and (not os.path.isdir(shots) or not os.listdir(shots)):
-            time.sleep(0.1)
-        time.sleep(0.3)
+    def screenshot(w):
+        w.key("s")
+        w.wait("the screenshot written", lambda s: len(s["screenshots"]) == 1)
 
     s = run_window(binary, workdir, ["--slide", "18", "--screenshots-dir", shots], ["space", grab_window, screenshot])
     check(s["window"]["in_parts"], "the window ran in parts")
@@ -347,23 +326,20 @@ def test_partial_resize(binary, workdir):
     shots = os.path.join(workdir, "shots")
     grabs = []
 
-    def wid():
-        return subprocess.run(["xdotool", "search", "--name", "orientlab"], stdout=subprocess.PIPE, text=True,
-                              check=True).stdout.split()[0]
-
     def resize_and_compare(w, h):
-        def step():
-            subprocess.run(["xdotool", "windowsize", wid(), str(w), str(h)], check=True)
-            subprocess.run(["xdotool", "mousemove", "1", "1"], check=True)
-            time.sleep(5.0)  # (a small window says for 4 s that the UI scale was lowered; S leaves that out)
+        def step(win):
+            xdo("windowsize", win.window_id(), w, h)
+            win.move(1, 1)
+            # Laid out at the new size, and no toast (a small window says for 4 s that the UI scale
+            # was lowered; S leaves the toast out, the screen grab would not): then the frame after.
+            win.wait(f"the window laid out at {w}x{h} without a toast",
+                     lambda s: s["ui"]["view_width"] + s["ui"]["panel_width"] == w and s["toast"] == "")
+            win.wait_frames(2)
             grab = os.path.join(workdir, f"grab_{w}x{h}.png")
-            subprocess.run(["import", "-window", wid(), grab], check=True)
-            before = len(os.listdir(shots)) if os.path.isdir(shots) else 0
-            subprocess.run(["xdotool", "key", "s"], check=True)
-            deadline = time.time() + 15
-            while time.time() < deadline and (not os.path.isdir(shots) or len(os.listdir(shots)) <= before):
-                time.sleep(0.1)
-            time.sleep(0.3)
+            subprocess.run(["import", "-window", win.window_id(), grab], check=True)
+            before = len(win.state()["screenshots"])
+            win.key("s")
+            win.wait("the screenshot written", lambda s: len(s["screenshots"]) > before)
             grabs.append((w, h, grab))
         return step
 

@@ -2,9 +2,10 @@
 """Tests of the real orientlab window under Xvfb, driven with xdotool (issue 4 §6).
 
 Each test starts its own virtual display: `window_test.py NAME --orientlab BIN` re-runs itself
-inside `xvfb-run -a -s '-screen 0 1280x720x24'`, starts the window, sends real input (mouse drags,
-keys), quits with Ctrl+Q and checks the state the window prints (--print-state-on-quit) or the
-files it wrote. Only the standard library: the CI image has no numpy.
+inside `xvfb-run -a -s '-screen 0 1280x720x24 -noreset'`, starts the window, sends real input
+(mouse drags, keys), quits with Ctrl+Q and checks the state the window prints
+(--print-state-on-quit) or the files it wrote. No fixed sleeps: every step waits for the window's
+own state (driver.py). Only the standard library: the CI image has no numpy.
 """
 import argparse
 import json
@@ -14,10 +15,10 @@ import signal
 import subprocess
 import sys
 import tempfile
-import time
 import zlib
 
-XVFB = ["xvfb-run", "-a", "-s", "-screen 0 1280x720x24"]
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from driver import TIMEOUT, XVFB, Window, fail, xdo  # noqa: E402
 
 # The airplane's nose (+x) pointing at the viewer: an orbit camera on the +x axis, level.
 FRONT_SCENE = {"format": "orientlab-scene", "version": 1, "camera": {"yaw": 0, "pitch": 0, "distance": 6}}
@@ -27,69 +28,10 @@ PARITY_SCENE = {"format": "orientlab-scene", "version": 1,
                 "orientation": {"rep": "euler-ZYX", "value": [30, 20, 10], "degrees": True}}
 
 
-def fail(msg):
-    print("FAIL:", msg)
-    sys.exit(1)
-
-
 def check(cond, msg):
     if not cond:
         fail(msg)
     print("ok:", msg)
-
-
-def xdo(*args):
-    subprocess.run(["xdotool", *map(str, args)], check=True)
-
-
-class Window:
-    """The orientlab window as a subprocess, with its stdout (the final state) captured."""
-
-    def __init__(self, binary, workdir, *args):
-        self.out = open(os.path.join(workdir, "stdout.txt"), "w+")
-        self.err = open(os.path.join(workdir, "stderr.txt"), "w+")
-        env = dict(os.environ, XDG_CONFIG_HOME=os.path.join(workdir, "config"))
-        self.proc = subprocess.Popen([binary, "--print-state-on-quit", *args], cwd=workdir, env=env,
-                                     stdout=self.out, stderr=self.err)
-        # Wait for the window, then for a few frames to have been drawn.
-        subprocess.run(["xdotool", "search", "--sync", "--name", "orientlab"], check=True,
-                       stdout=subprocess.DEVNULL, timeout=20)
-        time.sleep(1.0)
-
-    def key(self, *keys):
-        for k in keys:
-            xdo("key", k)
-            time.sleep(0.15)
-
-    def drag(self, x0, y0, x1, y1, steps=10, button=1, modifier=None):
-        xdo("mousemove", x0, y0)
-        time.sleep(0.15)
-        if modifier:
-            xdo("keydown", modifier)
-        xdo("mousedown", button)
-        time.sleep(0.1)
-        for i in range(1, steps + 1):
-            xdo("mousemove", round(x0 + (x1 - x0) * i / steps), round(y0 + (y1 - y0) * i / steps))
-            time.sleep(0.04)
-        time.sleep(0.2)
-        xdo("mouseup", button)
-        if modifier:
-            xdo("keyup", modifier)
-        time.sleep(0.2)
-
-    def quit(self):
-        xdo("keydown", "ctrl")
-        time.sleep(0.05)
-        xdo("key", "q")
-        time.sleep(0.05)
-        xdo("keyup", "ctrl")
-        self.proc.wait(timeout=20)
-        self.out.seek(0)
-        self.err.seek(0)
-        text = self.out.read()
-        if self.proc.returncode != 0:
-            fail(f"orientlab exited with {self.proc.returncode}: {self.err.read()}")
-        return json.loads(text)
 
 
 def png_text_chunks(path):
@@ -141,7 +83,7 @@ def test_drag(binary, wd):
     """Dragging right turns the near side right: with the nose pointing at the viewer, a drag to
     the right brings the nose toward the viewer's right (world +y for a camera on +x)."""
     scene = write_json(wd, "front.json", FRONT_SCENE)
-    w = Window(binary, wd, "--scene", scene, "--size", "1280x720")
+    w = Window(binary, wd, ["--scene", scene, "--size", "1280x720"])
     view_w = 1280 - min(470, 1280 * 45 // 100)
     cx, cy = view_w // 2, 360
     w.drag(cx, cy, cx + 120, cy)
@@ -152,7 +94,7 @@ def test_drag(binary, wd):
     check(abs(nose[2]) < 0.05, "a horizontal drag did not tilt the nose up or down")
     check(nose[0] > 0.0, "the nose still faces the viewer's side")
     # Dragging up from the centre lifts the nose toward the viewer's up (+z).
-    w = Window(binary, wd, "--scene", scene, "--size", "1280x720")
+    w = Window(binary, wd, ["--scene", scene, "--size", "1280x720"])
     w.drag(cx, cy, cx, cy - 120)
     nose = w.quit()["body_axes"]["nose"]
     check(nose[2] > 0.3, "dragging up lifts the nose (+z)")
@@ -160,7 +102,7 @@ def test_drag(binary, wd):
 
 def test_keys(binary, wd):
     """Keys 1–4 select matrix / Euler / axis-angle / quaternion, each without a jump."""
-    w = Window(binary, wd)
+    w = Window(binary, wd, [])
     view_w = 1280 - min(470, 1280 * 45 // 100)
     w.drag(view_w // 2 - 60, 300, view_w // 2 + 80, 420)  # somewhere general first
     w.key("1", "2", "3", "4")
@@ -176,9 +118,9 @@ def test_keys(binary, wd):
 
 def test_gimbal_demo(binary, wd):
     """G runs the gimbal-lock demo: the middle angle reaches the lock and the panel says so."""
-    w = Window(binary, wd)
+    w = Window(binary, wd, [])
     w.key("g")
-    time.sleep(3.5)  # into the lock takes 2.5 s
+    w.wait("the demo at the lock", lambda s: s["gimbal_demo"] in ("turn-first", "turn-third", "locked"))
     s = w.quit()
     check(s["rep"] == "euler", "the demo stores the orientation as Euler angles")
     g = s["gimbal"]
@@ -187,12 +129,15 @@ def test_gimbal_demo(binary, wd):
     check(g["locked"], "the state reports gimbal lock")
     check(g["panel_message"] == "gimbal lock: one degree of freedom lost", "the panel says so")
     check(g["condition"] == "inf" or g["condition"] > 1e8, "the Euler-rate matrix is singular")
-    # Esc stops it where it is: a second later the middle angle has not reached the lock.
-    w = Window(binary, wd)
+    # Esc stops it where it is, and it stays there. Frame-timed (--fixed-dt: 2.5 s into the lock is
+    # 625 frames) so that Esc lands on the way however slow the machine is.
+    w = Window(binary, wd, ["--fixed-dt", "0.004"])
     w.key("g")
-    time.sleep(1.0)
+    w.wait("the demo on its way into the lock", lambda s: s["gimbal_demo"] == "into-lock" and s["gimbal"]["distance_deg"] < 85)
     w.key("Escape")
-    time.sleep(2.5)
+    stopped = w.wait("the demo stopped", lambda s: s["gimbal_demo"] == "idle")
+    later = w.wait_frames(5)
+    check(later["gimbal"]["distance_deg"] == stopped["gimbal"]["distance_deg"], "five frames later it has not moved on")
     s = w.quit()
     print("after Esc:", s["gimbal"], "demo phase:", s["gimbal_demo"])
     check(s["gimbal_demo"] == "idle", "Esc stopped the gimbal demo")
@@ -200,7 +145,7 @@ def test_gimbal_demo(binary, wd):
     # Half a degree from it: highlighted, but the words say "near", not "lock".
     scene = write_json(wd, "near.json", {"format": "orientlab-scene", "version": 1,
                                          "orientation": {"rep": "euler-ZYX", "value": [0, 89.5, 0], "degrees": True}})
-    w = Window(binary, wd, "--scene", scene)
+    w = Window(binary, wd, ["--scene", scene])
     g = w.quit()["gimbal"]
     check(g["locked"] and g["panel_message"] == "near gimbal lock (0.5° from it)",
           f"0.5° from the lock: highlighted, and the panel and the banner say near ({g['panel_message']!r})")
@@ -208,13 +153,9 @@ def test_gimbal_demo(binary, wd):
 
 def test_screenshot(binary, wd):
     """S writes a new PNG into screenshots/ with the scene state inside; a second never overwrites."""
-    w = Window(binary, wd)
-    w.key("s")
-    time.sleep(0.4)
-    w.key("s")
-    time.sleep(0.4)
-    w.key("shift+s")
-    time.sleep(0.4)
+    w = Window(binary, wd, [])
+    w.key("s", "s", "shift+s")  # (the second while the first one's "saved …" toast shows)
+    w.wait("three screenshots written", lambda s: len(s["screenshots"]) == 3)
     s = w.quit()
     shots = s["screenshots"]
     print("screenshots:", shots)
@@ -236,11 +177,11 @@ def test_screenshot(binary, wd):
     differ = subprocess.run(["compare", "-metric", "AE", first, second, "null:"], capture_output=True, text=True)
     check(differ.stderr.strip() == "0", f"the two S screenshots are the same picture, no toast: {differ.stderr.strip()} px differ")
     # S and at once `kill` (SIGTERM): the window closes as by its close button, the PNG is finished.
-    w = Window(binary, wd)
-    w.key("s")
+    w = Window(binary, wd, [])
+    w.key("s")  # handled: the frame is read back, its PNG still being encoded
     w.proc.send_signal(signal.SIGTERM)
-    w.proc.wait(timeout=20)
-    check(w.proc.returncode == 0, f"SIGTERM closes the window cleanly (exit {w.proc.returncode})")
+    w.finish()
+    print("SIGTERM closes the window cleanly (exit 0)")
     files = sorted(os.listdir(os.path.join(wd, "screenshots")))
     check(len(files) == 4 and all(f.endswith(".png") for f in files),
           f"the screenshot taken just before SIGTERM was written, nothing half-written: {files}")
@@ -252,7 +193,7 @@ def test_parity(binary, wd):
     shot = os.path.join(wd, "window.png")
     proc = subprocess.run([binary, "--scene", scene, "--size", "900x600", "--quit-after-frames", "20",
                            "--screenshot-on-quit", shot, "--screenshot-no-ui", "--no-settings"],
-                          cwd=wd, capture_output=True, text=True, timeout=60)
+                          cwd=wd, capture_output=True, text=True, timeout=TIMEOUT)
     check(proc.returncode == 0, f"the window ran 20 frames and quit ({proc.stderr.strip()})")
     again = os.path.join(wd, "offscreen.png")
     probe = subprocess.run([binary, "render", "--help"], capture_output=True, text=True)
@@ -260,7 +201,7 @@ def test_parity(binary, wd):
         print("SKIP: this build has no `orientlab render` yet")
         sys.exit(77)
     proc = subprocess.run([binary, "render", "--from-png", shot, "--out", again], cwd=wd,
-                          capture_output=True, text=True, timeout=60, env=dict(os.environ, DISPLAY=""))
+                          capture_output=True, text=True, timeout=TIMEOUT, env=dict(os.environ, DISPLAY=""))
     check(proc.returncode == 0, f"orientlab render --from-png re-rendered it ({proc.stderr.strip()})")
     check(png_size(shot) == png_size(again), f"same size {png_size(shot)}")
     # The golden thresholds (tests/golden): no pixel off by more than 2/255 … counted by ImageMagick.
@@ -274,22 +215,18 @@ def test_parity(binary, wd):
 
 def test_ui_scale(binary, wd):
     """Ctrl + / Ctrl − change the UI scale, which is remembered; resizing re-lays the window out."""
-    w = Window(binary, wd)
-    for _ in range(2):
-        xdo("key", "ctrl+equal")
-        time.sleep(0.3)
+    w = Window(binary, wd, [])
+    w.key("ctrl+equal", "ctrl+equal")
     s = w.quit()
     scale = s["ui"]["scale"]
     check(scale > 1.15, f"Ctrl + twice made the UI larger (scale {scale:.3f})")
     settings = os.path.join(wd, "config", "orientlab", "settings.json")
     check(os.path.exists(settings), "the scale was written to the settings file")
     # A new start remembers it, then Ctrl − brings it back down; a resize re-lays the panel and the view.
-    w = Window(binary, wd)
-    xdo("key", "ctrl+minus")
-    time.sleep(0.3)
-    win = subprocess.run(["xdotool", "search", "--name", "orientlab"], capture_output=True, text=True).stdout.split()[0]
-    xdo("windowsize", win, 900, 600)
-    time.sleep(1.0)
+    w = Window(binary, wd, [])
+    w.key("ctrl+minus")
+    xdo("windowsize", w.window_id(), 900, 600)
+    w.wait("the window laid out at 900 px", lambda s: s["ui"]["view_width"] + s["ui"]["panel_width"] == 900)
     s2 = w.quit()
     with open(settings) as f:
         saved = json.load(f)["ui_scale"]
@@ -302,16 +239,14 @@ def test_ui_scale(binary, wd):
     check(total == 900, f"after the resize the view and the panel fill the new width ({total} px)")
     check(s2["ui"]["panel_width"] <= 900 * 45 // 100, "the panel keeps to at most 45 % of it")
     # A 1024 px projector: Ctrl + stops where the panel would be cut off (0.45 · 1024 / 426 ≈ 1.082).
-    w = Window(binary, wd, "--size", "1024x768", "--no-settings")
-    for _ in range(6):
-        xdo("key", "ctrl+equal")
-        time.sleep(0.2)
+    w = Window(binary, wd, ["--size", "1024x768", "--no-settings"])
+    w.key(*["ctrl+equal"] * 6)
     s3 = w.quit()
     check(1.07 < s3["ui"]["scale"] <= 1.085, f"Ctrl + six times on 1024 px stops at the panel's limit (scale {s3['ui']['scale']:.3f})")
     # 150 % remembered (from a larger screen), opened at 1024 px: the largest that fits is used, 150 % stays saved.
     with open(settings, "w") as f:
         json.dump({"ui_scale": 1.5}, f)
-    w = Window(binary, wd, "--size", "1024x768")
+    w = Window(binary, wd, ["--size", "1024x768"])
     s4 = w.quit()
     check(1.07 < s4["ui"]["scale"] <= 1.085, f"a remembered 150 % opens at the fitting scale on 1024 px ({s4['ui']['scale']:.3f})")
     with open(settings) as f:
@@ -321,7 +256,7 @@ def test_ui_scale(binary, wd):
 def test_no_display(binary, wd):
     """No display: one clear line naming the cause and the ways out, exit status 2."""
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
-    proc = subprocess.run([binary], cwd=wd, env=env, capture_output=True, text=True, timeout=20)
+    proc = subprocess.run([binary], cwd=wd, env=env, capture_output=True, text=True, timeout=TIMEOUT)
     err = proc.stderr.strip()
     print("stderr:", err)
     check(proc.returncode == 2, f"exit status 2 (got {proc.returncode})")
