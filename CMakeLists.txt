@@ -15,6 +15,7 @@ endif()
 option(ORIENTLAB_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(ORIENTLAB_BUILD_TESTS "Build the test suite" ON)
 option(ORIENTLAB_BUILD_BENCHMARKS "Build the Google Benchmark harness" ON)
+option(ORIENTLAB_FUZZ "Build only the libFuzzer harnesses of tests/fuzz (the fuzz preset, Clang)" OFF)
 
 # Every target of ours links this: warnings are errors of taste, not build breakers,
 # but the tree is kept clean at -Wall -Wextra -Wpedantic.
@@ -23,6 +24,11 @@ target_compile_options(orientlab_options INTERFACE -Wall -Wextra -Wpedantic)
 if(ORIENTLAB_SANITIZE)
   target_compile_options(orientlab_options INTERFACE
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(orientlab_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(ORIENTLAB_FUZZ)  # coverage for libFuzzer in every library; the harnesses link its runtime
+  target_compile_options(orientlab_options INTERFACE -g
+    -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(orientlab_options INTERFACE -fsanitize=address,undefined)
 endif()
 
@@ -34,6 +40,10 @@ include(dependencies)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+if(ORIENTLAB_FUZZ)
+  add_subdirectory(tests/fuzz)  # with the few layers the harnesses need
+  return()
+endif()
 add_subdirectory(src)
 
 if(ORIENTLAB_BUILD_TESTS)

@@ -10,7 +10,7 @@ orientlab_embed_text(${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp
   FILES ${PROJECT_SOURCE_DIR}/assets/airplane.obj ${PROJECT_SOURCE_DIR}/assets/airplane.mtl)
 
 add_library(orientlab_render STATIC
-  backdrop_cache.cpp line_batch.cpp mesh.cpp mesh_data.cpp mesh_loader.cpp overlays.cpp render_target.cpp renderer.cpp
+  backdrop_cache.cpp embedded.cpp line_batch.cpp mesh.cpp mesh_data.cpp mesh_loader.cpp overlays.cpp render_target.cpp renderer.cpp
   resolve_regions.cpp screen_bounds.cpp shader.cpp shapes.cpp view.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp)
 target_include_directories(orientlab_render PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -36,12 +36,6 @@ std::string program_log(GLuint program) {
 
 }  // namespace
 
-std::string_view find_embedded(std::span<const EmbeddedFile> files, std::string_view name) {
-  for (const EmbeddedFile& f : files)
-    if (f.name == name) return f.text;
-  throw std::runtime_error("no embedded file named '" + std::string(name) + "'");
-}
-
 ShaderSource embedded_shader(std::string_view name) {
   GLenum stage = GL_FRAGMENT_SHADER;
   if (ends_with(name, ".vert.glsl")) stage = GL_VERTEX_SHADER;
