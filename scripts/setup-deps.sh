@@ -10,6 +10,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev python3-glad
   libgtest-dev libbenchmark-dev libeigen3-dev
   xvfb xauth xdotool imagemagick
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()

@@ -7,6 +7,7 @@
 # New inputs that reach new code go to build-fuzz/corpus/NAME/, never into the committed seeds.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
+scripts/setup-deps.sh  # (Clang 14 and its libFuzzer runtime are among them)
 seconds=${1:-60}
 shift || true
 names=("$@")
