@@ -16,6 +16,7 @@ option(ORIENTLAB_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSaniti
 option(ORIENTLAB_BUILD_TESTS "Build the test suite" ON)
 option(ORIENTLAB_BUILD_BENCHMARKS "Build the Google Benchmark harness" ON)
 option(ORIENTLAB_WERROR "Treat warnings as errors (the ci preset)" OFF)
+option(ORIENTLAB_FUZZ "Build only the libFuzzer harnesses of tests/fuzz (the fuzz preset, Clang)" OFF)
 
 # Every target of ours links this: warnings are errors of taste, not build breakers,
 # but the tree is kept clean at -Wall -Wextra -Wpedantic.
@@ -27,6 +28,11 @@ endif()
 if(ORIENTLAB_SANITIZE)
   target_compile_options(orientlab_options INTERFACE
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(orientlab_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(ORIENTLAB_FUZZ)  # coverage for libFuzzer in every library; the harnesses link its runtime
+  target_compile_options(orientlab_options INTERFACE -g
+    -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(orientlab_options INTERFACE -fsanitize=address,undefined)
 endif()
 
@@ -41,6 +47,10 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # Loadable modules install here; src/sys/module_path.cpp finds them at <exe dir>/../lib/orientlab/.
 set(ORIENTLAB_MODULE_INSTALL_DIR lib/orientlab)
+if(ORIENTLAB_FUZZ)
+  add_subdirectory(tests/fuzz)  # with the few layers the harnesses need
+  return()
+endif()
 add_subdirectory(src)
 include(install)
 include(package)

@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libbenchmark-dev libeigen3-dev
   xvfb xauth xdotool imagemagick
   help2man man-db lintian
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()
