@@ -16,6 +16,7 @@ namespace app {
 
 // input.cpp — keys, mouse and scroll (through ImGui's IO, so the panels get first claim).
 void handle_input(AppState& st);
+std::vector<std::string> app_key_hints();  // the hint bar's words for the keys of every view
 void apply_world_increment(AppState& st, const glm::dvec3& axis, double angle);
 void select_rep(AppState& st, Rep r);
 void reset_orientation(AppState& st);
@@ -33,6 +34,7 @@ void stop_gimbal_demo(AppState& st);
 
 // view.cpp — the camera and the frame the renderer draws.
 glm::dmat3 camera_to_world(const scene::Camera& c);  // columns: camera right, up, toward the viewer
+glm::dmat3 camera_to_world(const render::Camera& c);  // (a tile's camera: the same, from its yaw and pitch)
 void update_layout(AppState& st, int fb_width, int fb_height, int win_width, int win_height);
 void sync_scene(AppState& st);  // the live representation → st.scene (body, size, overlays)
 render::FrameDesc make_frame(const AppState& st);  // the 3D view's frame (view_width × fb_height)

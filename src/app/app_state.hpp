@@ -87,6 +87,21 @@ struct AppState {
 
   Arcball arcball;
   ArcballPrefs arc_prefs;
+  // The tile a drag began in (a view's small multiples; Explore's one frame): its ball, drawn only
+  // inside it, and its camera, which turns the ball's increments into the world (lecture/tile_ball.cpp).
+  struct BallTile {
+    int index = -1;                      // in the view's tiles; −1: the whole 3D view
+    float x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // window coordinates
+    render::Camera camera;               // the tile's (camera_to_world: its right, up, toward the viewer)
+  } ball_tile;
+  // Every finished drag (tests check a drag right turned the near side right in its tile).
+  struct DragRecord {
+    BallTile tile;
+    orient::Quat<double> before, after;  // the stored rotation before its first increment, at release
+    bool turned = false;                 // it has had an increment (before is set)
+  };
+  DragRecord drag_now;
+  std::vector<DragRecord> drags;
   orient::Quat<double> shown{1.0, 0.0, 0.0, 0.0};  // the lagged rotation actually drawn
   orient::Quat<double> shown_target{1.0, 0.0, 0.0, 0.0};
   glm::dvec3 spin{0.0};  // world rad/s, for fling

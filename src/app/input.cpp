@@ -20,7 +20,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 // Shoemake's constraint sets, as axes in camera coordinates.
 std::array<glm::dvec3, 3> constraint_axes(const AppState& st) {
-  const glm::dmat3 cam = camera_to_world(st.scene.camera);
+  const glm::dmat3 cam = camera_to_world(st.ball_tile.camera);  // the camera of the tile pressed in
   const glm::dmat3 world_to_cam = glm::transpose(cam);
   std::array<glm::dvec3, 3> axes{};
   for (int i = 0; i < 3; ++i) {
@@ -54,6 +54,8 @@ void handle_mouse(AppState& st) {
   if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && over_view) {
     stop_gimbal_demo(st);
     st.spin = glm::dvec3(0.0);
+    lecture::aim_arcball(st, cursor);  // the ball of the tile under the cursor
+    st.drag_now = {st.ball_tile, {}, {}, false};
     if (io.KeyShift) {
       const auto axes = constraint_axes(st);
       st.arcball.begin(cursor, &axes);
@@ -66,7 +68,12 @@ void handle_mouse(AppState& st) {
   if (st.arcball.dragging()) {
     if (cursor != st.last_cursor) {
       const BallRotation inc = st.arcball.drag(cursor);
-      const glm::dvec3 axis_world = camera_to_world(st.scene.camera) * inc.axis;
+      const glm::dvec3 axis_world = camera_to_world(st.ball_tile.camera) * inc.axis;
+      // (at the first increment: a view sets what the drag turns in the frame of the press)
+      if (!st.drag_now.turned) {
+        st.drag_now.before = st.rep.rotation();
+        st.drag_now.turned = true;
+      }
       apply_world_increment(st, axis_world, inc.angle);
       // The release velocity for fling: this increment over the time it took.
       const double elapsed = std::max(st.time - st.last_drag_time, 1e-3);
@@ -76,6 +83,10 @@ void handle_mouse(AppState& st) {
     }
     if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
       st.arcball.end();
+      if (st.drag_now.turned) {
+        st.drag_now.after = st.rep.rotation();
+        st.drags.push_back(st.drag_now);
+      }
       // No fling unless asked; and only if the cursor was still moving at the release.
       if (!st.arc_prefs.fling || st.time - st.last_drag_time > 0.08) st.spin = glm::dvec3(0.0);
     }
@@ -91,6 +102,14 @@ void handle_mouse(AppState& st) {
     st.scene.camera.distance = std::clamp(st.scene.camera.distance * std::pow(0.9, io.MouseWheel), 1.5, 40.0);
 }
 
+// The keys of every view (the view's own come first, lecture::handle_key): one table for the key
+// and its hint (app_key_hints).
+std::vector<lecture::KeyBinding> app_bindings() {
+  return {{{GLFW_KEY_S, GLFW_KEY_F12}, "S: screenshot",
+           [](AppState& st, bool shift) { ++(shift ? st.screenshots_view_only : st.screenshots_with_ui); }},  // Shift: the 3D view only
+          {{GLFW_KEY_TAB, GLFW_KEY_H}, "Tab: hide panel", [](AppState& st, bool) { st.show_ui = !st.show_ui; }}};
+}
+
 void handle_key(AppState& st, const AppState::KeyPress& k) {
   if (k.ctrl) {
     switch (k.key) {
@@ -103,20 +122,8 @@ void handle_key(AppState& st, const AppState::KeyPress& k) {
     return;
   }
   if (lecture::handle_key(st, k.key, k.shift)) return;  // views and lecture mode first
-  switch (k.key) {
-    case GLFW_KEY_1: select_rep(st, Rep::Matrix); break;
-    case GLFW_KEY_2: select_rep(st, Rep::Euler); break;
-    case GLFW_KEY_3: select_rep(st, Rep::AxisAngle); break;
-    case GLFW_KEY_4: select_rep(st, Rep::Quaternion); break;
-    case GLFW_KEY_R: reset_orientation(st); break;
-    case GLFW_KEY_G: start_gimbal_demo(st); break;
-    case GLFW_KEY_TAB: case GLFW_KEY_H: st.show_ui = !st.show_ui; break;
-    case GLFW_KEY_SPACE: st.spin = glm::dvec3(0.0); break;
-    case GLFW_KEY_S: case GLFW_KEY_F12:
-      ++(k.shift ? st.screenshots_view_only : st.screenshots_with_ui);  // Shift: the 3D view only
-      break;
-    default: break;
-  }
+  for (const lecture::KeyBinding& b : app_bindings())
+    if (std::find(b.keys.begin(), b.keys.end(), k.key) != b.keys.end()) return b.run(st, k.shift);
 }
 
 void handle_keys(AppState& st) {
@@ -127,6 +134,13 @@ void handle_keys(AppState& st) {
 }
 
 }  // namespace
+
+std::vector<std::string> app_key_hints() {
+  std::vector<std::string> out;
+  for (const lecture::KeyBinding& b : app_bindings()) out.push_back(b.hint);
+  out.emplace_back("Ctrl ±: UI size");  // (handle_key's Ctrl chords)
+  return out;
+}
 
 void apply_world_increment(AppState& st, const glm::dvec3& axis, double angle) {
   st.rep.apply_world_increment(axis, angle);
@@ -140,10 +154,18 @@ void select_rep(AppState& st, Rep r) {
   if (st.rep.rep() == r) return;
   stop_gimbal_demo(st);
   const orient::Quat<double> before = st.rep.rotation();
+  // A matrix that is no rotation (an edited entry, drift) or a non-unit quaternion has no exact
+  // counterpart in the other formats: the switch keeps its nearest rotation, and says so.
+  const bool off = (st.rep.rep() == Rep::Matrix && st.rep.orthonormality_error() > 1e-6) ||
+                   (st.rep.rep() == Rep::Quaternion && std::abs(st.rep.quat_norm() - 1.0) > 1e-6);
+  const std::string from = st.rep.rep() == Rep::Quaternion ? "quaternion" : "matrix";
   st.rep.select(r);
   st.rep_switches.push_back({r, before, st.rep.rotation()});
   st.rate_gain_history.clear();
-  show_toast(st, std::string("stored as ") + std::string(rep_name(r)), 2.0);
+  std::string msg = std::string("stored as ") + std::string(rep_name(r));
+  if (off) msg += from == "quaternion" ? " — ‖q‖ ≠ 1: the rotation of q/‖q‖ is kept"
+                                       : " — the matrix was not a rotation: its nearest rotation is kept";
+  show_toast(st, msg, off ? 4.0 : 2.0);
 }
 
 void reset_orientation(AppState& st) {

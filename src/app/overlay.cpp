@@ -3,6 +3,8 @@
 // the key hints, the toast and the gimbal demo's captions.
 #include <algorithm>
 #include <string>
+#include <utility>
+#include <vector>
 #include <cmath>
 #include <cstdio>
 
@@ -10,6 +12,8 @@
 
 #include "app/app.hpp"
 #include "app/lecture/host.hpp"
+#include "app/lecture/rotation_between.hpp"
+#include "render/scene_sizes.hpp"
 #include "app/panel_widgets.hpp"
 #include "orient/euler_sequence.hpp"
 
@@ -39,6 +43,9 @@ void draw_arc(ImDrawList* dl, const Arcball& b, glm::dvec3 a, glm::dvec3 c, ImU3
 void draw_arcball(AppState& st, ImDrawList* dl, float s) {
   const Arcball& b = st.arcball;
   if (!b.dragging()) return;
+  // Only inside the tile the drag started in: each tile is a ball of its own (lecture/tile_ball.cpp).
+  const AppState::BallTile& t = st.ball_tile;
+  dl->PushClipRect(ImVec2(t.x0, t.y0), ImVec2(t.x1, t.y1), true);
   const ImVec2 c(static_cast<float>(b.center().x), static_cast<float>(b.center().y));
   dl->AddCircle(c, static_cast<float>(b.radius()), col(ui::kAccent, 0.55f), 96, 2.0f * s);
   if (auto axis = b.constraint_axis()) {
@@ -58,6 +65,7 @@ void draw_arcball(AppState& st, ImDrawList* dl, float s) {
   draw_arc(dl, b, b.start_point(), b.current_point(), arc, 4.0f * s);
   dl->AddCircleFilled(to_screen(b, b.start_point()), 6.0f * s, arc);
   dl->AddCircle(to_screen(b, b.current_point()), 8.0f * s, arc, 24, 3.0f * s);
+  dl->PopClipRect();
 }
 
 // fit > 0: the text shrinks to that width if it is wider (a small window, a large UI scale).
@@ -72,6 +80,31 @@ void boxed_text(ImDrawList* dl, ImFont* font, float size, ImVec2 pos, const char
   if (centre) pos.x -= ts.x / 2;
   dl->AddRectFilled(ImVec2(pos.x - pad, pos.y - pad), ImVec2(pos.x + ts.x + pad, pos.y + ts.y + pad), bg, pad);
   dl->AddText(font, size, pos, fg, text);
+}
+
+// Where Explore's frame has its axis letters and body axes, window coordinates: what a banner over
+// the 3D view must not cover. (Only Explore has the gimbal demo; another view has no obstacles here.)
+std::vector<lecture::PxRect> explore_obstacles(const AppState& st) {
+  const lecture::ViewHost* h = lecture::host_if_any(st);
+  if (h && h->active != 0) return {};
+  const float ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0f;
+  render::FrameDesc f = make_frame(st);
+  f.width = std::max(st.layout.view_width, 1);
+  f.height = lecture::tiles_height(st);
+  std::vector<lecture::PxRect> out;
+  for (const lecture::PxRect& r : lecture::axis_label_rects(f)) out.push_back({r.x0 / ratio, r.y0 / ratio, r.x1 / ratio, r.y1 / ratio});
+  lecture::ViewProjection vp;
+  vp.camera = f.camera;
+  vp.width = f.width;
+  vp.height = f.height;
+  const float half = 6.0f * f.ui_scale;  // the arrow's width and head, generously
+  for (int a = 0; a < 3; ++a)
+    for (int i = 1; i <= 8; ++i) {
+      const glm::dvec2 p = vp.project(f.body[a] * (render::sizes::kBodyAxisScale * i / 8.0)) / static_cast<double>(ratio);
+      out.push_back({static_cast<float>(p.x) - half, static_cast<float>(p.y) - half, static_cast<float>(p.x) + half,
+                     static_cast<float>(p.y) + half});
+    }
+  return out;
 }
 
 const char* demo_caption(const AppState& st, char* buf, std::size_t n) {
@@ -107,19 +140,39 @@ void draw_view_overlay(AppState& st) {
 
   draw_arcball(st, dl, s);
 
-  float y = fs * 0.8f;
+  // The gimbal demo's banners: at the top, centred, or left or right where centred they would cover
+  // an axis letter or a body axis (at the lock the nose arrow and the world Z point up the middle).
   char buf[160];
-  if (const char* c = demo_caption(st, buf, sizeof buf)) {
-    boxed_text(dl, caption, caption->FontSize, ImVec2(vw / 2, y), c, IM_COL32(255, 255, 255, 255),
-               col(ui::kAccent, 0.92f), true, vw - fs);
-    y += caption->FontSize * 1.6f;
-  }
+  std::vector<std::pair<std::string, ImU32>> banners;
+  if (const char* c = demo_caption(st, buf, sizeof buf)) banners.emplace_back(c, col(ui::kAccent, 0.92f));
   const GimbalStatus g = gimbal_status(st);
   if (g.euler && g.locked) {  // the panel's wording: "lock" only at the lock, "near gimbal lock (…)" within 1°
     const ui::GimbalWording w = ui::gimbal_wording(g.distance_deg, kGimbalLockDisplayDeg, kGimbalNearDeg, kGimbalLockMessage);
-    boxed_text(dl, caption, caption->FontSize, ImVec2(vw / 2, y), w.line.c_str(), IM_COL32(255, 255, 255, 255),
-               col(ui::kAlarm, 0.92f), true, vw - fs);
-    y += caption->FontSize * 1.6f;
+    banners.emplace_back(w.line, col(ui::kAlarm, 0.92f));
+  }
+  float y = fs * 0.8f;
+  if (!banners.empty()) {
+    const float cs = caption->FontSize, pad = cs * 0.35f;
+    float bw = 0.0f;
+    for (const auto& b : banners) bw = std::max(bw, std::min(caption->CalcTextSizeA(cs, 1e9f, 0.0f, b.first.c_str()).x, vw - fs));
+    const float bh = cs * 1.6f * static_cast<float>(banners.size());
+    const std::vector<lecture::PxRect> busy = explore_obstacles(st);
+    const auto clear = [&](float x0) {
+      const lecture::PxRect r{x0 - pad, y - pad, x0 + bw + pad, y + bh};
+      return std::none_of(busy.begin(), busy.end(), [&](const lecture::PxRect& o) { return r.overlaps(o); });
+    };
+    const float xs[3] = {(vw - bw) / 2, fs * 0.6f, vw - bw - fs * 0.6f};
+    float x0 = xs[0];
+    for (const float x : xs)
+      if (clear(x)) {
+        x0 = x;
+        break;
+      }
+    for (const auto& b : banners) {
+      boxed_text(dl, caption, cs, ImVec2(x0 + bw / 2, y), b.first.c_str(), IM_COL32(255, 255, 255, 255), b.second, true,
+                 vw - fs);
+      y += cs * 1.6f;
+    }
   }
   // Not in a screenshot: the toast is feedback to the one at the keyboard ("saved …" of the shot
   // before), not part of the picture.
@@ -129,15 +182,13 @@ void draw_view_overlay(AppState& st) {
                col(ImVec4(0.1f, 0.1f, 0.12f, 0.85f), fade), true, vw - fs);
   }
   if (st.show_ui && !lecture::lecture_on(st)) {  // lecture mode: its keys are in the caption band
+    // The current view's own keys and mouse (lecture::key_hints: from the tables that handle them).
     // Wrapped at the items to the view's width, at a size still readable from the back of a hall
     // (a projector's 1024 px at UI scale 1.5 takes four lines); smaller only if one item cannot fit.
-    static const char* const kHints[] = {"drag: turn", "Shift-drag: about an axis", "right-drag: camera",
-                                         "scroll: zoom", "1–4: representation", "G: gimbal lock", "R: reset",
-                                         "S: screenshot", "Tab: hide panel", "Ctrl ±: UI size"};
     float hs = fs * 0.8f;
     const float fit = vw - hs * 1.4f;
     std::string hints, line;
-    for (const char* item : kHints) {
+    for (const std::string& item : lecture::key_hints(st)) {
       const std::string wider = line.empty() ? std::string(item) : line + "   " + item;
       if (!line.empty() && text->CalcTextSizeA(hs, 1e9f, 0.0f, wider.c_str()).x > fit) {
         hints += (hints.empty() ? "" : "\n") + line;

@@ -27,6 +27,13 @@ glm::dmat3 camera_to_world(const scene::Camera& c) {
   return glm::dmat3(right, up, back);
 }
 
+glm::dmat3 camera_to_world(const render::Camera& c) {
+  scene::Camera s;
+  s.yaw = c.yaw_deg;
+  s.pitch = c.pitch_deg;
+  return camera_to_world(s);
+}
+
 void update_layout(AppState& st, int fb_width, int fb_height, int win_width, int win_height) {
   Layout& l = st.layout;
   l.fb_width = fb_width;
@@ -42,7 +49,8 @@ void update_layout(AppState& st, int fb_width, int fb_height, int win_width, int
   const double ratio = l.pixel_ratio;
   // (lecture mode: the frame ends above its caption band, lecture/caption.cpp)
   const double w = l.view_width / ratio, h = lecture::tiles_height(st) / ratio;
-  st.arcball.set_circle({w / 2.0, h / 2.0}, 0.42 * std::min(w, h));
+  // (during a drag the ball stays the one of the tile it started in: lecture/tile_ball.cpp)
+  if (!st.arcball.dragging()) st.arcball.set_circle({w / 2.0, h / 2.0}, 0.42 * std::min(w, h));
 }
 
 void sync_scene(AppState& st) {

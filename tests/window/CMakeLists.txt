@@ -15,3 +15,10 @@ foreach(t pagedown interpolation vtow allslides integration fixed_dt panelfocus 
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/lecture_window_test.py ${t} --orientlab $<TARGET_FILE:orientlab>)
   set_tests_properties(window.lecture_${t} PROPERTIES LABELS "window" TIMEOUT 90 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 endforeach()
+
+# The lecture hall: the arcball of each tile, in every tiled view.
+foreach(t tile_arcball)
+  add_test(NAME window.hall_${t}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hall_window_test.py ${t} --orientlab $<TARGET_FILE:orientlab>)
+  set_tests_properties(window.hall_${t} PROPERTIES LABELS "window" TIMEOUT 240 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+endforeach()

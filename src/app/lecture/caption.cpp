@@ -17,16 +17,14 @@
 namespace app::lecture {
 namespace {
 
-// The lecture's keys, 4 spaces apart; each item held together by no-break spaces (keys_line), so
-// a narrow view breaks the line between items only ("V:" / "next view" was a 1024 px projector's).
-constexpr const char* kKeyItems[] = {"PgDn / PgUp: next / previous slide", "Esc: leave the lecture", "V: next view",
-                                     "Tab: hide the panel"};
-
-std::string keys_line() {
+// The lecture's keys and the step's view's (key_hints: the tables the keys are handled by), 4
+// spaces apart; each item held together by no-break spaces, so a narrow view breaks the line
+// between items only ("V:" / "next view" was a 1024 px projector's).
+std::string keys_line(const AppState& st) {
   std::string out;
-  for (const char* item : kKeyItems) {
+  for (const std::string& item : key_hints(st, HintSet::Band)) {
     if (!out.empty()) out += "    ";
-    for (const char* c = item; *c; ++c) out += *c == ' ' ? std::string("\u00a0") : std::string(1, *c);
+    for (const char c : item) out += c == ' ' ? std::string("\u00a0") : std::string(1, c);
   }
   return out;
 }
@@ -67,7 +65,7 @@ Band band(const AppState& st) {
   b.wrap = std::max(vw - fs * 2.0f, fs * 4.0f);  // inside the margins and the boxes' padding
   b.head = line(head, caption, hs, hs * 0.3f, b.wrap);
   b.body = line(s.caption2, text, fs, fs * 0.3f, b.wrap);
-  if (st.show_ui) b.keys = line(keys_line(), text, fs * 0.8f, 0.0f, b.wrap);
+  if (st.show_ui) b.keys = line(keys_line(st), text, fs * 0.8f, 0.0f, b.wrap);
   const float gap = fs * 0.45f;
   b.height = gap + b.head.box.y + 2 * b.head.pad + gap + b.body.box.y + 2 * b.body.pad + gap;
   if (!b.keys.text.empty()) b.height += b.keys.box.y + gap * 0.5f;

@@ -110,7 +110,11 @@ void ComparisonView::panel(AppState& st) {
   const measure::Comparison& c = *result_;
   const int n = static_cast<int>(c.reps.size());
   if (ImGui::BeginTable("compare", n + 1, ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_SizingStretchProp)) {
-    ImGui::TableSetupColumn("criterion", ImGuiTableColumnFlags_WidthStretch, 1.5f);
+    // The criteria's column as wide as its longest name (stretched, a 1024 px projector's panel cut
+    // them: "interp. dev. 9", "axis-a…"); the four value columns share the rest.
+    float names = ImGui::CalcTextSize("criterion").x;
+    for (const Row& r : rows()) names = std::max(names, ImGui::CalcTextSize(r.name).x);
+    ImGui::TableSetupColumn("criterion", ImGuiTableColumnFlags_WidthFixed, names);
     static const char* kShort[4] = {"matrix", "Euler", "axis-ang.", "quat"};  // compare's order
     for (int i = 0; i < n; ++i)
       ImGui::TableSetupColumn(n == 4 ? kShort[i] : c.reps[static_cast<std::size_t>(i)].title.c_str(), 0, 1.0f);
@@ -129,14 +133,16 @@ void ComparisonView::panel(AppState& st) {
           ui::text_colored(ui::kMuted, "—");
           continue;
         }
-        // The bar behind the number: this criterion's value relative to its worst.
+        // The bar under the number (behind it, it hid digits): this criterion's value relative to its worst.
         const ImVec2 p = ImGui::GetCursorScreenPos();
         const float w = ImGui::GetContentRegionAvail().x, h = ImGui::GetTextLineHeight();
         const float frac = top > 0 ? static_cast<float>(std::abs(*v) / top) : 0.0f;
         const glm::vec4 col = kRepColor[i % 4];
-        ImGui::GetWindowDrawList()->AddRectFilled(p, ImVec2(p.x + w * frac, p.y + h),
-                                                  ImGui::ColorConvertFloat4ToU32(ImVec4(col.r, col.g, col.b, 0.30f)));
+        const float bar = std::max(2.0f, h * 0.16f);
         ui::text(r.format, *v);
+        ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(p.x, p.y + h), ImVec2(p.x + w * frac, p.y + h + bar),
+                                                  ImGui::ColorConvertFloat4ToU32(ImVec4(col.r, col.g, col.b, 0.85f)));
+        ImGui::Dummy(ImVec2(0.0f, bar));
       }
     }
     ImGui::EndTable();
@@ -153,6 +159,12 @@ void ComparisonView::panel(AppState& st) {
   ui::explain(buf);
   if (timed_ && ImGui::Button("measure again")) measure();
   (void)st;
+}
+
+std::vector<std::string> ComparisonView::mouse_hints() const {
+  std::vector<std::string> m = View::mouse_hints();
+  m.insert(m.begin(), "drag: turn");
+  return m;
 }
 
 std::vector<Tile> ComparisonView::tiles(const AppState& st, int width, int height) const {

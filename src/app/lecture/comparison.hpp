@@ -19,6 +19,7 @@ class ComparisonView : public View {
   void update(AppState& st) override;
   void panel(AppState& st) override;
   std::vector<Tile> tiles(const AppState& st, int width, int height) const override;
+  std::vector<std::string> mouse_hints() const override;  // a drag turns the one orientation shown
   void state(nlohmann::json& out) const override;
 
   void measure();                        // starts a measurement (if none is running)

@@ -1,7 +1,8 @@
 #pragma once
 // "Explore" (issue 4): the demo itself as a view — the representation the orientation is stored
 // in, all four live, gimbal lock, the arcball; the 3D view is the app's own single frame
-// (app::make_frame: grid, world axes, gimbal rings), and the app's keys (1–4, G, …) stay the app's.
+// (app::make_frame: grid, world axes, gimbal rings). Its keys (1–4, G, R, Space) are its own: in
+// another view they would turn an orientation no tile shows.
 #include "app/lecture/view.hpp"
 
 namespace app::lecture {
@@ -11,7 +12,10 @@ class ExploreView : public View {
   const char* id() const override { return "explore"; }
   const char* title() const override { return "Explore (1–4, G)"; }
   void panel(AppState& st) override;
+  std::vector<KeyBinding> bindings() override;
+  std::vector<std::string> mouse_hints() const override;
   std::vector<Tile> tiles(const AppState& st, int width, int height) const override;
+  bool tiled() const override { return false; }
 };
 
 }  // namespace app::lecture

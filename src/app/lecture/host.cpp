@@ -65,6 +65,7 @@ bool select_view(AppState& st, std::string_view id) {
   const int i = h.find(id.empty() ? std::string_view("explore") : id);
   if (i < 0) return false;
   h.active = i;
+  h.enlarged = -1;
   h.views[static_cast<std::size_t>(i)]->enter(st);
   return true;
 }
@@ -75,27 +76,84 @@ std::vector<std::string> view_ids() {
   return ids;
 }
 
+namespace {
+
+// E: the tile under the cursor (or the first) to the whole 3D view, or back to all of them.
+void toggle_enlarged(AppState& st) {
+  ViewHost& h = host(st);
+  if (h.enlarged >= 0) {
+    h.enlarged = -1;
+    return;
+  }
+  const ImVec2 m = ImGui::GetCurrentContext() ? ImGui::GetIO().MousePos : ImVec2(-1, -1);
+  const float ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0f;
+  const std::vector<Tile> tiles = view_tiles(st);
+  h.enlarged = 0;
+  for (std::size_t i = 0; i < tiles.size(); ++i) {
+    const Tile& t = tiles[i];
+    const float x = m.x * ratio, y = m.y * ratio;
+    if (x >= t.x && x < t.x + t.frame.width && y >= t.y && y < t.y + t.frame.height) h.enlarged = static_cast<int>(i);
+  }
+}
+
+// The host's keys, in every view (before the view's own): one table for the key and its hint.
+std::vector<KeyBinding> host_bindings(const AppState& /*st*/, const ViewHost& h) {
+  const int n = static_cast<int>(slides().size());
+  std::vector<KeyBinding> b{{{GLFW_KEY_PAGE_DOWN}, h.lecture.on ? "PgDn / PgUp: next / previous slide" : "PgDn: lecture",
+           [n](AppState& st, bool) {
+             const ViewHost& hh = host(st);
+             go_to_slide(st, hh.lecture.on ? std::min(hh.lecture.slide + 1, n - 1) : hh.lecture.slide);
+           }},
+          {{GLFW_KEY_PAGE_UP}, "",
+           [](AppState& st, bool) {
+             const ViewHost& hh = host(st);
+             go_to_slide(st, hh.lecture.on ? std::max(hh.lecture.slide - 1, 0) : hh.lecture.slide);
+           }},
+          {{GLFW_KEY_ESCAPE}, h.lecture.on ? "Esc: leave the lecture" : h.active != 0 ? "Esc: back to Explore" : "",
+           [](AppState& st, bool) {  // "stop": out of lecture mode, and whatever moves on its own stops
+             stop_lecture(st);
+             select_view(st, "explore");
+             stop_gimbal_demo(st);
+             st.spin = glm::dvec3(0.0);
+           }},
+          {{GLFW_KEY_V}, "V: next view", [](AppState& st, bool shift) { cycle_view(st, shift ? -1 : 1); }}};
+  // (only where there are tiles to enlarge: a view of one frame has nothing to do with E)
+  if (h.enlarged >= 0 || h.current()->tiled())
+    b.push_back({{GLFW_KEY_E}, h.enlarged >= 0 ? "E: all tiles" : "E: enlarge a tile",
+                 [](AppState& st, bool) { toggle_enlarged(st); }});
+  return b;
+}
+
+}  // namespace
+
 bool handle_key(AppState& st, int key, bool shift) {
   ViewHost& h = host(st);
-  const int n = static_cast<int>(slides().size());
-  switch (key) {
-    case GLFW_KEY_PAGE_DOWN:
-      go_to_slide(st, h.lecture.on ? std::min(h.lecture.slide + 1, n - 1) : h.lecture.slide);
-      return true;
-    case GLFW_KEY_PAGE_UP:
-      go_to_slide(st, h.lecture.on ? std::max(h.lecture.slide - 1, 0) : h.lecture.slide);
-      return true;
-    case GLFW_KEY_ESCAPE:  // "stop": out of lecture mode, and whatever moves on its own stops
-      stop_lecture(st);
-      select_view(st, "explore");
-      stop_gimbal_demo(st);
-      st.spin = glm::dvec3(0.0);
-      return true;
-    case GLFW_KEY_V: cycle_view(st, shift ? -1 : 1); return true;
-    default: break;
-  }
+  for (const KeyBinding& b : host_bindings(st, h))
+    for (const int k : b.keys)
+      if (k == key) {
+        b.run(st, shift);
+        return true;
+      }
   if (View* v = h.current()) return v->key(st, key, shift);
   return false;
+}
+
+std::vector<std::string> key_hints(const AppState& st, HintSet set) {
+  const ViewHost* h = host_if_any(st);
+  if (!h) return {};
+  std::vector<std::string> out;
+  if (set == HintSet::All) out = h->current()->mouse_hints();
+  if (set == HintSet::Band)  // the lecture's own keys first
+    for (const KeyBinding& b : host_bindings(st, *h)) out.push_back(b.hint);
+  for (const KeyBinding& b : h->current()->bindings()) out.push_back(b.hint);
+  if (set == HintSet::All) {
+    for (const KeyBinding& b : host_bindings(st, *h)) out.push_back(b.hint);
+    for (std::string& s : app_key_hints()) out.push_back(std::move(s));
+  } else {
+    out.emplace_back("Tab: hide the panel");
+  }
+  out.erase(std::remove(out.begin(), out.end(), std::string()), out.end());  // (keys that share a hint)
+  return out;
 }
 
 void update(AppState& st) {
@@ -104,10 +162,6 @@ void update(AppState& st) {
 
 void draw_panel(AppState& st) {
   ViewHost& h = host(st);
-  if (!h.selector) {
-    h.current()->panel(st);
-    return;
-  }
   const float half = (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) / 2.0f;
   // The view selector: explore (the app's own panel) and every registered view.
   ImGui::SetNextItemWidth(half);
@@ -173,7 +227,16 @@ int tiles_height(const AppState& st) { return std::max(st.layout.fb_height - cap
 std::vector<Tile> view_tiles(const AppState& st) {
   const ViewHost* h = host_if_any(st);
   if (!h) return {};
-  return h->current()->tiles(st, st.layout.view_width, tiles_height(st));
+  const int width = st.layout.view_width, height = tiles_height(st);
+  std::vector<Tile> tiles = h->current()->tiles(st, width, height);
+  const auto e = static_cast<std::size_t>(h->enlarged);
+  if (h->enlarged < 0 || e >= tiles.size() || tiles.size() < 2) return tiles;
+  // Enlarged: that tile alone, the whole view (its camera as it was: the airplane grows with the tile).
+  Tile t = std::move(tiles[e]);
+  t.x = t.y = 0;
+  t.frame.width = std::max(width, 1);
+  t.frame.height = height;
+  return {std::move(t)};
 }
 
 namespace {
@@ -240,6 +303,10 @@ void draw_overlay(AppState& st) {
     const float inner = std::max(w - fs * 1.2f, fs * 2.0f);
     for (const PxRect& r : axis_label_rects(t.frame))
       tc.labels.push_back({p.x + r.x0 / ratio, p.y + r.y0 / ratio, p.x + r.x1 / ratio, p.y + r.y1 / ratio});
+    {  // the airplane itself: a caption on its wing or fin hides the step's point (counted as a letter)
+      const PxRect r = body_rect(t.frame);
+      tc.body = {p.x + r.x0 / ratio, p.y + r.y0 / ratio, p.x + r.x1 / ratio, p.y + r.y1 / ratio};
+    }
     // The block in each corner, its note wrapped to the tile's width or, where that covers a letter
     // everywhere (a small window, a large UI scale), narrower and taller.
     const float wraps[3] = {inner, std::max(inner * 0.6f, fs * 8.0f), std::max(inner * 0.42f, fs * 6.0f)};
@@ -252,6 +319,7 @@ void draw_overlay(AppState& st) {
       int n = 0;
       const ImVec2 o = origin(b, c);
       for (const PxRect& l : tc.labels) n += (moved(b.label, o).overlaps(l) || (b.has_note && moved(b.note, o).overlaps(l))) ? 1 : 0;
+      n += (moved(b.label, o).overlaps(tc.body) || (b.has_note && moved(b.note, o).overlaps(tc.body))) ? 1 : 0;
       return n;
     };
     // The corner of the last frame while it stays clear (its note as wide as clear); else the first
@@ -367,10 +435,16 @@ void state(const AppState& st, nlohmann::json& out) {
       nlohmann::json boxes = nlohmann::json::array(), letters = nlohmann::json::array();
       for (const PxRect& r : c.boxes) boxes.push_back(rect(r));
       for (const PxRect& r : c.labels) letters.push_back(rect(r));
-      caps.push_back({{"corner", c.corner}, {"boxes", boxes}, {"letters", letters}});
+      caps.push_back({{"corner", c.corner}, {"boxes", boxes}, {"letters", letters}, {"body", rect(c.body)}});
     }
     out["tile_captions"] = caps;
   }
+  nlohmann::json tiles = nlohmann::json::array();  // where each tile was last drawn, window coordinates
+  const float ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0f;
+  for (const AppState::DrawnTile& t : st.last_tiles)
+    tiles.push_back({t.x / ratio, t.y / ratio, (t.x + t.frame.width) / ratio, (t.y + t.frame.height) / ratio});
+  out["tiles"] = tiles;
+  ball_state(st, out);
 }
 
 }  // namespace app::lecture

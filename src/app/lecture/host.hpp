@@ -22,9 +22,8 @@ namespace app::lecture {
 struct ViewHost {
   std::vector<std::unique_ptr<View>> views = make_views();
   int active = 0;  // index into views; 0: explore
-  // The view selector and slide list at the panel's top. Off only for the offscreen frames of plain
-  // scenes (offscreen_panel.cpp), whose goldens show the Explore panel alone.
-  bool selector = true;
+  // E: one tile of a tiled view enlarged to the whole 3D view (−1: all tiles); a view chosen goes back.
+  int enlarged = -1;
   Lecture lecture;
   // The panel as last drawn (state(): tests check what a slide scrolled into view), window
   // coordinates: its scroll, visible height, and where the current slide's focus section starts
@@ -43,6 +42,7 @@ struct ViewHost {
     int wrap = 0;                // the note's width: 0 the tile's, 1 and 2 narrower
     std::vector<PxRect> boxes;   // the label's and the note's
     std::vector<PxRect> labels;  // the tile's axis letters
+    PxRect body;                 // the airplane (body_rect)
   };
   std::vector<TileCaption> tile_captions;
   int captions_view = -1;  // the view tile_captions' corners belong to
@@ -61,6 +61,11 @@ std::vector<std::string> view_ids();
 
 // The hooks.
 bool handle_key(AppState& st, int key, bool shift);  // input.cpp: true = consumed
+// The hint bar's items for the current view, from the same tables the keys are handled by: what
+// the mouse does, the view's keys, the views' and the lecture's, and the app's (All); or, for
+// lecture mode's caption band, the lecture's keys, the view's and Tab (Band).
+enum class HintSet { All, Band };
+std::vector<std::string> key_hints(const AppState& st, HintSet set = HintSet::All);
 void update(AppState& st);                           // window_main.cpp, after update_animation
 void draw_panel(AppState& st);        // panel.cpp: the selector and slide list, then the view's section
 // Views call this where a section a slide's caption points at begins (Slide::focus): when that
@@ -95,5 +100,10 @@ void present_3d(const AppState& st, render::Renderer& renderer, unsigned framebu
 render::PixelRect canvas_rect(const AppState& st);  // the canvas in the window (GL pixels)
 render::PixelRect band_rect(const AppState& st);    // the caption band (empty when lecture mode is off)
 void state(const AppState& st, nlohmann::json& out);  // state_dump.cpp
+// tile_ball.cpp: a drag pressed at `cursor` (window coordinates) takes the ball of the tile under
+// it — centre and radius of that tile, its camera (st.ball_tile) — input.cpp; and the drags and the
+// ball as last set, for the state JSON.
+void aim_arcball(AppState& st, glm::dvec2 cursor);
+void ball_state(const AppState& st, nlohmann::json& out);
 
 }  // namespace app::lecture

@@ -2,6 +2,8 @@
 #include "app/lecture/integration.hpp"
 
 #include <algorithm>
+#include <string>
+#include <string_view>
 #include <cmath>
 #include <cstdio>
 
@@ -79,16 +81,20 @@ void IntegrationView::update(AppState& st) {
   }
 }
 
-bool IntegrationView::key(AppState& st, int k, bool shift) {
-  const int n = static_cast<int>(omega_presets().size());
-  switch (k) {
-    case GLFW_KEY_P: apply_preset(st, (preset + (shift ? n - 1 : 1)) % n); return true;
-    case GLFW_KEY_SPACE: playing = !playing; return true;
-    case GLFW_KEY_HOME: race.reset(); for (auto& t : trail_) t.clear(); return true;
-    case GLFW_KEY_M: race.reorthonormalize = !race.reorthonormalize; return true;
-    case GLFW_KEY_Q: race.normalize = !race.normalize; return true;
-    default: return false;
-  }
+std::vector<KeyBinding> IntegrationView::bindings() {
+  return {{{GLFW_KEY_SPACE}, playing ? "Space: pause" : "Space: play", [this](AppState&, bool) { playing = !playing; }},
+          {{GLFW_KEY_HOME}, "Home: restart", [this](AppState&, bool) {
+             race.reset();
+             for (auto& t : trail_) t.clear();
+           }},
+          {{GLFW_KEY_M}, race.reorthonormalize ? "M: matrix unrenormalized" : "M: re-orthonormalize matrix",
+           [this](AppState&, bool) { race.reorthonormalize = !race.reorthonormalize; }},
+          {{GLFW_KEY_Q}, race.normalize ? "Q: quaternion unnormalized" : "Q: normalize quaternion",
+           [this](AppState&, bool) { race.normalize = !race.normalize; }},
+          {{GLFW_KEY_P}, "P / Shift+P: next / previous ω", [this](AppState& st, bool shift) {
+             const int n = static_cast<int>(omega_presets().size());
+             apply_preset(st, (preset + (shift ? n - 1 : 1)) % n);
+           }}};
 }
 
 void IntegrationView::panel(AppState& st) {
@@ -96,12 +102,18 @@ void IntegrationView::panel(AppState& st) {
   ui::explain("First-order steps of h, all three fed the same ω(t). Matrix and quaternion drift off the "
               "rotations unless renormalized; Euler angles blow up near the singularity. Grey ghost: exact.");
   const auto& presets = omega_presets();
+  // The preset's name in the box, its figures on the line below: whole, the two cut the name off in
+  // a 1024 px projector's panel ("past the singularity  ω = (0.05, 1…").
+  const std::string_view name = presets[static_cast<std::size_t>(preset)].name;
+  const std::size_t split = name.find("  ");
+  const std::string title(name.substr(0, split));
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
-  if (ImGui::BeginCombo("##omega_preset", presets[static_cast<std::size_t>(preset)].name)) {
+  if (ImGui::BeginCombo("##omega_preset", title.c_str())) {
     for (int i = 0; i < static_cast<int>(presets.size()); ++i)
       if (ImGui::Selectable(presets[static_cast<std::size_t>(i)].name, i == preset)) apply_preset(st, i);
     ImGui::EndCombo();
   }
+  if (split != std::string_view::npos) ui::text("%s", std::string(name.substr(split + 2)).c_str());
   omega_controls(st);
   ui::slider_value("##h", race.h, 0.001, 0.2, "step h = %.3f s", ImGui::GetContentRegionAvail().x,
                    ImGuiSliderFlags_Logarithmic);

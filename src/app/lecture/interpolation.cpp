@@ -119,18 +119,30 @@ void InterpolationView::update(AppState& st) {
   t = std::min(1.0, t + st.dt / std::max(span, 0.1));
 }
 
-bool InterpolationView::key(AppState& st, int k, bool /*shift*/) {
-  switch (k) {
-    case GLFW_KEY_SPACE: playing = !playing; return true;
-    case GLFW_KEY_LEFT: playing = false; t = std::max(0.0, t - 0.05); return true;
-    case GLFW_KEY_RIGHT: playing = false; t = std::min(1.0, t + 0.05); return true;
-    case GLFW_KEY_HOME: t = 0.0; hold_ = 0.0; return true;
-    case GLFW_KEY_A: keys.a = st.rep.rotation(); preset = -1; return true;
-    case GLFW_KEY_B: keys.b = st.rep.rotation(); preset = -1; return true;
-    case GLFW_KEY_N: keys.shortest = !keys.shortest; return true;
-    case GLFW_KEY_K: chain_mode = !chain_mode; t = 0.0; hold_ = 0.0; return true;
-    default: return false;
+std::vector<KeyBinding> InterpolationView::bindings() {
+  std::vector<KeyBinding> b{
+      {{GLFW_KEY_SPACE}, playing ? "Space: pause" : "Space: play", [this](AppState&, bool) { playing = !playing; }},
+      {{GLFW_KEY_LEFT}, "", [this](AppState&, bool) { playing = false; t = std::max(0.0, t - 0.05); }},
+      {{GLFW_KEY_RIGHT}, "← →: step t", [this](AppState&, bool) { playing = false; t = std::min(1.0, t + 0.05); }},
+      {{GLFW_KEY_HOME}, "Home: t = 0", [this](AppState&, bool) { t = 0.0; hold_ = 0.0; }}};
+  if (!chain_mode) {  // (the chain's keys are turned by dragging)
+    b.push_back({{GLFW_KEY_A}, "", [this](AppState& st, bool) { keys.a = st.rep.rotation(); preset = -1; }});
+    b.push_back({{GLFW_KEY_B}, "A / B: key ← current", [this](AppState& st, bool) { keys.b = st.rep.rotation(); preset = -1; }});
+    b.push_back({{GLFW_KEY_N}, keys.shortest ? "N: the long way" : "N: shortest arc",
+                 [this](AppState&, bool) { keys.shortest = !keys.shortest; }});
   }
+  b.push_back({{GLFW_KEY_K}, chain_mode ? "K: two keys" : "K: more keys", [this](AppState&, bool) {
+                 chain_mode = !chain_mode;
+                 t = 0.0;
+                 hold_ = 0.0;
+               }});
+  return b;
+}
+
+std::vector<std::string> InterpolationView::mouse_hints() const {
+  std::vector<std::string> m = View::mouse_hints();
+  m.insert(m.begin(), chain_mode ? "drag: turn the key nearest t" : drag_key == 0 ? "drag: turn key A" : "drag: turn key B");
+  return m;
 }
 
 void InterpolationView::panel(AppState& st) {

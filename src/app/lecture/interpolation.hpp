@@ -18,7 +18,8 @@ class InterpolationView : public View {
   void enter(AppState& st) override;
   void update(AppState& st) override;
   void panel(AppState& st) override;
-  bool key(AppState& st, int key, bool shift) override;
+  std::vector<KeyBinding> bindings() override;
+  std::vector<std::string> mouse_hints() const override;
   std::vector<Tile> tiles(const AppState& st, int width, int height) const override;
   void state(nlohmann::json& out) const override;
 

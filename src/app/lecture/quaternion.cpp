@@ -117,16 +117,9 @@ void QuaternionView::update(AppState& st) {
   if (s > 2.0 + kRest / 1.5) s = 0.0;
 }
 
-bool QuaternionView::key(AppState& /*st*/, int k, bool /*shift*/) {
-  if (k == GLFW_KEY_SPACE) {
-    playing = !playing;
-    return true;
-  }
-  if (k == GLFW_KEY_HOME) {
-    s = 0.0;
-    return true;
-  }
-  return false;
+std::vector<KeyBinding> QuaternionView::bindings() {
+  return {{{GLFW_KEY_SPACE}, playing ? "Space: pause" : "Space: play", [this](AppState&, bool) { playing = !playing; }},
+          {{GLFW_KEY_HOME}, "Home: from the start", [this](AppState&, bool) { s = 0.0; }}};
 }
 
 void QuaternionView::panel(AppState& st) {

@@ -30,7 +30,7 @@ class QuaternionView : public View {
   const char* title() const override { return "Quaternion algebra"; }
   void update(AppState& st) override;
   void panel(AppState& st) override;
-  bool key(AppState& st, int key, bool shift) override;
+  std::vector<KeyBinding> bindings() override;
   std::vector<Tile> tiles(const AppState& st, int width, int height) const override;
   void state(nlohmann::json& out) const override;
 

@@ -177,11 +177,18 @@ void RotationBetweenView::update(AppState& st) {
   }
 }
 
+std::vector<std::string> RotationBetweenView::mouse_hints() const {
+  std::vector<std::string> m = View::mouse_hints();
+  m.insert(m.begin(), "drag a tip: move v or w");
+  return m;
+}
+
 void RotationBetweenView::panel(AppState& st) {
   ui::heading("The rotation taking v to w");
   ui::explain("Press near a tip and drag: v (green) or w (orange) follows the cursor over the sphere. "
               "The axis is r = v × w (purple), the angle θ = arccos(v · w), and the airplane turns by "
-              "(r, θ) from the grey ghost — the arcball turns about such an r at every mouse step.");
+              "(r, θ) from the grey ghost. The arcball turns about such an r at every mouse step, but "
+              "by 2θ (Shoemake's w v⁻¹): so a drag's turn depends only on where it started and where it is.");
   ImGui::TextUnformatted("drag moves");
   int target = static_cast<int>(drag_target);
   ImGui::SameLine();

@@ -60,6 +60,8 @@ class RotationBetweenView : public View {
   void update(AppState& st) override;
   void panel(AppState& st) override;
   std::vector<Tile> tiles(const AppState& st, int width, int height) const override;
+  bool tiled() const override { return false; }
+  std::vector<std::string> mouse_hints() const override;
   void state(nlohmann::json& out) const override;
 
   // The single tile's projection (the whole 3D view) and the cursor in its pixels.

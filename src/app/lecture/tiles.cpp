@@ -1,15 +1,27 @@
 // Helpers shared by the views' tiles: the common starting frame and the small-multiples layout.
 #include <algorithm>
+#include <array>
 
 #include "app/app.hpp"
 #include "app/lecture/rotation_between.hpp"
 #include "app/lecture/view.hpp"
+#include "render/mesh_loader.hpp"
 #include "render/scene_sizes.hpp"
 #include "render/view.hpp"
 
 namespace app::lecture {
 
 void View::state(nlohmann::json& /*out*/) const {}
+
+bool View::key(AppState& st, int key, bool shift) {
+  for (const KeyBinding& b : bindings())
+    for (const int k : b.keys)
+      if (k == key) {
+        b.run(st, shift);
+        return true;
+      }
+  return false;
+}
 
 render::FrameDesc tile_frame(const AppState& st, int width, int height) {
   render::FrameDesc f = make_frame(st);
@@ -91,6 +103,29 @@ std::vector<PxRect> axis_label_rects(const render::FrameDesc& f) {
       add(e, kWorldLabelPx, glm::dvec2(kWorldLabelOffsetPx), false);
     }
   return out;
+}
+
+PxRect body_rect(const render::FrameDesc& f) {
+  static const std::array<glm::dvec3, 2> box = [] {  // the built-in airplane's extent (what the views draw)
+    glm::dvec3 lo(1e9), hi(-1e9);
+    for (const render::Vertex& v : render::builtin_airplane().vertices) {
+      lo = glm::min(lo, glm::dvec3(v.position));
+      hi = glm::max(hi, glm::dvec3(v.position));
+    }
+    return std::array<glm::dvec3, 2>{lo, hi};
+  }();
+  ViewProjection vp;
+  vp.camera = f.camera;
+  vp.width = f.width;
+  vp.height = f.height;
+  PxRect r{1e9f, 1e9f, -1e9f, -1e9f};
+  for (int c = 0; c < 8; ++c) {
+    const glm::dvec3 corner(box[c & 1].x, box[(c >> 1) & 1].y, box[(c >> 2) & 1].z);
+    const glm::dvec2 p = vp.project(f.body * corner);
+    r = {std::min(r.x0, static_cast<float>(p.x)), std::min(r.y0, static_cast<float>(p.y)),
+         std::max(r.x1, static_cast<float>(p.x)), std::max(r.y1, static_cast<float>(p.y))};
+  }
+  return r;
 }
 
 void lay_out(std::vector<Tile>& tiles, int width, int height) {

@@ -5,6 +5,7 @@
 // lecture views follow. Adding a view = its files in this folder + one line in registry.cpp (the
 // build picks the folder's .cpp files up). The host (host.hpp) owns the views, the selector and
 // lecture mode.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,6 +27,14 @@ struct Tile {
   glm::vec4 color{0.1f, 0.1f, 0.12f, 1.0f};
 };
 
+// A key a view answers, and the hint bar's words for it. One table (View::bindings) both handles
+// the key and writes the bar, so the bar cannot show a key that does nothing in that view.
+struct KeyBinding {
+  std::vector<int> keys;  // GLFW key codes (any of them)
+  std::string hint;       // "Space: play / pause"
+  std::function<void(AppState&, bool shift)> run;
+};
+
 class View {
  public:
   virtual ~View() = default;
@@ -34,10 +43,15 @@ class View {
   virtual void enter(AppState& /*st*/) {}  // selected (by the selector, a key or a slide)
   virtual void update(AppState& /*st*/) {}  // every frame, after the app's animation (st.dt)
   virtual void panel(AppState& st) = 0;     // its panel section (ImGui)
-  // A key the view uses (GLFW key code); true: consumed, the app does not see it.
-  virtual bool key(AppState& /*st*/, int /*key*/, bool /*shift*/) { return false; }
+  // The keys the view answers (bindings: handled by key(), listed by the hint bar), and what the
+  // mouse does in its 3D view (the hint bar; every view has the camera's right-drag and scroll).
+  virtual std::vector<KeyBinding> bindings() { return {}; }
+  virtual std::vector<std::string> mouse_hints() const { return {"right-drag: camera", "scroll: zoom"}; }
+  // A key (GLFW key code) through bindings(); true: consumed, the app does not see it.
+  bool key(AppState& st, int key, bool shift);
   // The 3D view, width × height framebuffer pixels. No GL here: pure description.
   virtual std::vector<Tile> tiles(const AppState& st, int width, int height) const = 0;
+  virtual bool tiled() const { return true; }  // more than one tile (E enlarges one of them)
   // What tests read from --print-state-on-quit (the view's live figures).
   virtual void state(nlohmann::json& out) const;
 };
@@ -61,6 +75,9 @@ struct PxRect {
 // Where the renderer draws the frame's axis letters (render/renderer.cpp: beside each body axis tip
 // at 1.45 × its column, world axes at 1.8), in the frame's pixels (y down), a little generous.
 std::vector<PxRect> axis_label_rects(const render::FrameDesc& f);
+// The rectangle the airplane covers in the frame (its bounding box's corners carried through the
+// body matrix and projected), in the frame's pixels (y down): where a caption would hide the body.
+PxRect body_rect(const render::FrameDesc& f);
 // Splits width × height into n tiles (1, 2 side by side, 3–4 as 2 × 2), filling `tiles` positions.
 void lay_out(std::vector<Tile>& tiles, int width, int height);
 
