@@ -86,7 +86,7 @@ OffscreenWindowFrame::OffscreenWindowFrame(const scene::Scene& s, const render::
   st.ui_scale = ui_scale > 0.0f ? ui_scale : default_ui_scale(s.height);
   st.dt = 1.0 / 60.0;
   const int frames = s.lecture ? prepare_lecture_step(st, s, mesh) : 2;
-  if (!s.lecture) lecture::host(st).selector = false;  // the Explore panel alone, as these goldens show it
+  // (the panel with its selector row, as the window draws it: a screenshot's --from-png is the same picture)
 
   m.imgui.emplace();
   ImGuiIO& io = ImGui::GetIO();

@@ -1,8 +1,10 @@
 // "Stored as": the selected representation — what it is, its formula, its numbers (editable),
 // and its arithmetic's drift (slides "Rotation Matrices", "Euler Angles", "Axis-Angle
 // Representation", "Quaternions" … "Quaternion Composition").
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "app/app.hpp"
 #include "app/panel_widgets.hpp"
@@ -14,6 +16,34 @@
 
 namespace app {
 namespace {
+
+// What a matrix that is not a rotation does to the airplane, measured on its columns u, v, w (the
+// body axes' images, slide "Rotation Matrices"): their lengths (≠ 1: stretched or squashed along
+// that axis), the angles between them (≠ 90°: sheared) and det R (< 0: mirrored).
+std::string matrix_distortion(const orient::Mat3<double>& m) {
+  static const char* const kAxis[] = {"u (nose)", "v (wing)", "w (fin)"};
+  const auto dot = [&](int a, int b) { return m[a][0] * m[b][0] + m[a][1] * m[b][1] + m[a][2] * m[b][2]; };
+  std::string out;
+  char buf[96];
+  for (int c = 0; c < 3; ++c)
+    if (const double len = std::sqrt(dot(c, c)); std::abs(len - 1.0) > 1e-4) {
+      std::snprintf(buf, sizeof buf, "%s%s %s ×%.3g", out.empty() ? "" : ", ", kAxis[c],
+                    len > 1.0 ? "stretched" : "squashed", len);
+      out += buf;
+    }
+  for (int a = 0; a < 3; ++a) {
+    const int b = (a + 1) % 3;
+    const double cosang = dot(a, b) / std::sqrt(std::max(dot(a, a) * dot(b, b), 1e-300));
+    if (const double deg = std::acos(std::clamp(cosang, -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
+        std::abs(deg - 90.0) > 0.01) {
+      std::snprintf(buf, sizeof buf, "%ssheared: %c and %c at %.2f°", out.empty() ? "" : ", ", "uvw"[std::min(a, b)],
+                    "uvw"[std::max(a, b)], deg);
+      out += buf;
+    }
+  }
+  if (orient::determinant(m) < 0.0) out += out.empty() ? "mirrored (det R < 0)" : ", mirrored (det R < 0)";
+  return out;
+}
 
 void edit_matrix(AppState& st) {
   RepState& rep = st.rep;
@@ -37,7 +67,10 @@ void edit_matrix(AppState& st) {
   ImGui::PopFont();
   const double err = rep.orthonormality_error();
   ui::text("‖RᵀR − I‖ = %.2e    det R = %.6f", err, orient::determinant(m));
-  if (err > 1e-6) ui::text_colored(ui::kAlarm, "not a rotation any more: the airplane is sheared");
+  if (err > 1e-6) {
+    const std::string what = matrix_distortion(m);
+    ui::text_colored(ui::kAlarm, "not a rotation any more: %s", what.empty() ? "RᵀR ≠ I" : what.c_str());
+  }
   ImGui::Checkbox("re-orthonormalize after every step", &rep.reorthonormalize);
   ImGui::SameLine();
   if (ImGui::SmallButton("now##ortho")) {

@@ -33,11 +33,20 @@ void formula(ImFont* mono, const char* text) {
 }
 
 bool slider_deg(const char* label, double& radians, double min_deg, double max_deg) {
+  // The value beside the slider (slider_value: inside, the coloured grab hid a digit), then the label.
   constexpr double kDeg = 3.14159265358979323846 / 180.0;
-  double deg = shown(radians / kDeg, "%.1f°");
-  if (!ImGui::SliderScalar(label, ImGuiDataType_Double, &deg, &min_deg, &max_deg, "%.1f°")) return false;
-  radians = deg * kDeg;
-  return true;
+  const float width = ImGui::CalcItemWidth();  // (SetNextItemWidth's, as for any widget)
+  double deg = radians / kDeg;
+  char id[80];
+  std::snprintf(id, sizeof id, "##%s", label);
+  const bool changed = slider_value(id, deg, min_deg, max_deg, "%+7.1f°", width);
+  const char* hidden = std::strstr(label, "##");  // (ImGui's: what follows ## is not shown)
+  if (const char* end = hidden ? hidden : label + std::strlen(label); end != label) {
+    ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
+    ImGui::TextUnformatted(label, end);
+  }
+  if (changed) radians = deg * kDeg;
+  return changed;
 }
 
 bool slider_value(const char* id, double& v, double min, double max, const char* fmt, float width,

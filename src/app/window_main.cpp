@@ -95,6 +95,7 @@ void init_imgui(AppState& st) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // the layout is ours; nothing to remember per machine
+  ImGui::GetIO().ConfigDragClickToInputText = true;  // a click on a number types into it (a drag still drags)
   // Ours first: ImGui's GLFW backend chains to callbacks installed before it.
   glfwSetWindowUserPointer(st.window->handle(), &st);
   glfwSetKeyCallback(st.window->handle(), on_key);
