@@ -126,6 +126,37 @@ const char* demo_caption(const AppState& st, char* buf, std::size_t n) {
   return buf;
 }
 
+// The hint bar at the bottom left of the 3D view (not in lecture mode: its keys are in the caption
+// band); returns its top, window coordinates (vh when it is not drawn).
+float draw_hint_bar(AppState& st, ImDrawList* dl, ImFont* text, float vw, float vh) {
+  const float fs = text->FontSize;
+  if (!st.show_ui || lecture::lecture_on(st)) return vh;
+  // The current view's own keys and mouse (lecture::key_hints: from the tables that handle them).
+  // Wrapped at the items to the view's width, at a size still readable from the back of a hall
+  // (a projector's 1024 px at UI scale 1.5 takes four lines); smaller only if one item cannot fit.
+  float hs = fs * 0.8f;
+  const float fit = vw - hs * 1.4f;
+  std::string hints, line;
+  for (const std::string& item : lecture::key_hints(st)) {
+    const std::string wider = line.empty() ? std::string(item) : line + "   " + item;
+    if (!line.empty() && text->CalcTextSizeA(hs, 1e9f, 0.0f, wider.c_str()).x > fit) {
+      hints += (hints.empty() ? "" : "\n") + line;
+      line = item;
+    } else {
+      line = wider;
+    }
+  }
+  hints += (hints.empty() ? "" : "\n") + line;
+  ImVec2 ts = text->CalcTextSizeA(hs, 1e9f, 0.0f, hints.c_str());
+  if (ts.x > fit) {  // a very narrow view: smaller, never cut off
+    hs *= fit / ts.x;
+    ts = text->CalcTextSizeA(hs, 1e9f, 0.0f, hints.c_str());
+  }
+  boxed_text(dl, text, hs, ImVec2(hs * 0.6f, vh - ts.y - hs * 0.6f), hints.c_str(), IM_COL32(40, 40, 48, 255),
+             IM_COL32(255, 255, 255, 190), false);
+  return vh - ts.y - hs * 0.95f;
+}
+
 }  // namespace
 
 void draw_view_overlay(AppState& st) {
@@ -150,6 +181,7 @@ void draw_view_overlay(AppState& st) {
     const ui::GimbalWording w = ui::gimbal_wording(g.distance_deg, kGimbalLockDisplayDeg, kGimbalNearDeg, kGimbalLockMessage);
     banners.emplace_back(w.line, col(ui::kAlarm, 0.92f));
   }
+  const float hint_top = draw_hint_bar(st, dl, text, vw, vh);
   float y = fs * 0.8f;
   if (!banners.empty()) {
     const float cs = caption->FontSize, pad = cs * 0.35f;
@@ -157,17 +189,22 @@ void draw_view_overlay(AppState& st) {
     for (const auto& b : banners) bw = std::max(bw, std::min(caption->CalcTextSizeA(cs, 1e9f, 0.0f, b.first.c_str()).x, vw - fs));
     const float bh = cs * 1.6f * static_cast<float>(banners.size());
     const std::vector<lecture::PxRect> busy = explore_obstacles(st);
-    const auto clear = [&](float x0) {
-      const lecture::PxRect r{x0 - pad, y - pad, x0 + bw + pad, y + bh};
+    const auto clear = [&](float x0, float y0) {
+      const lecture::PxRect r{x0 - pad, y0 - pad, x0 + bw + pad, y0 + bh};
       return std::none_of(busy.begin(), busy.end(), [&](const lecture::PxRect& o) { return r.overlaps(o); });
     };
+    // At the top (centred, left, right), else at the bottom above the hint bar.
+    const float bottom = std::min(hint_top, static_cast<float>(lecture::tiles_height(st)) / ratio) - bh - fs * 0.3f;
     const float xs[3] = {(vw - bw) / 2, fs * 0.6f, vw - bw - fs * 0.6f};
     float x0 = xs[0];
-    for (const float x : xs)
-      if (clear(x)) {
-        x0 = x;
-        break;
-      }
+    bool found = false;
+    for (const float yy : {y, bottom})
+      for (const float x : xs)
+        if (!found && clear(x, yy)) {
+          x0 = x;
+          y = yy;
+          found = true;
+        }
     for (const auto& b : banners) {
       boxed_text(dl, caption, cs, ImVec2(x0 + bw / 2, y), b.first.c_str(), IM_COL32(255, 255, 255, 255), b.second, true,
                  vw - fs);
@@ -181,31 +218,7 @@ void draw_view_overlay(AppState& st) {
     boxed_text(dl, text, fs, ImVec2(vw / 2, y), st.toast.text.c_str(), col(ImVec4(1, 1, 1, 1), fade),
                col(ImVec4(0.1f, 0.1f, 0.12f, 0.85f), fade), true, vw - fs);
   }
-  if (st.show_ui && !lecture::lecture_on(st)) {  // lecture mode: its keys are in the caption band
-    // The current view's own keys and mouse (lecture::key_hints: from the tables that handle them).
-    // Wrapped at the items to the view's width, at a size still readable from the back of a hall
-    // (a projector's 1024 px at UI scale 1.5 takes four lines); smaller only if one item cannot fit.
-    float hs = fs * 0.8f;
-    const float fit = vw - hs * 1.4f;
-    std::string hints, line;
-    for (const std::string& item : lecture::key_hints(st)) {
-      const std::string wider = line.empty() ? std::string(item) : line + "   " + item;
-      if (!line.empty() && text->CalcTextSizeA(hs, 1e9f, 0.0f, wider.c_str()).x > fit) {
-        hints += (hints.empty() ? "" : "\n") + line;
-        line = item;
-      } else {
-        line = wider;
-      }
-    }
-    hints += (hints.empty() ? "" : "\n") + line;
-    ImVec2 ts = text->CalcTextSizeA(hs, 1e9f, 0.0f, hints.c_str());
-    if (ts.x > fit) {  // a very narrow view: smaller, never cut off
-      hs *= fit / ts.x;
-      ts = text->CalcTextSizeA(hs, 1e9f, 0.0f, hints.c_str());
-    }
-    boxed_text(dl, text, hs, ImVec2(hs * 0.6f, vh - ts.y - hs * 0.6f), hints.c_str(), IM_COL32(40, 40, 48, 255),
-               IM_COL32(255, 255, 255, 190), false);
-  }
+
 }
 
 }  // namespace app
