@@ -4,7 +4,8 @@
 Body convention (documented in src/render/frame.hpp): x = nose (forward), y = left wing (port),
 z = up (the fin). Low-poly, flat-shaded (one normal per face), closed parts, colours by material:
   nose cone orange, fuselage off-white, canopy dark glass, wings slate blue,
-  wing tips red (port, +y) and green (starboard, -y) like navigation lights, tail group gold.
+  the left wing's tip (port, +y) green as the y axis is everywhere else, the right one's (starboard,
+  -y) dark grey (navigation lights' red would read as the x axis), tail group gold.
 No rotation of the airplane looks like another one: the fin says up, the nose says forward.
 
 Usage: scripts/make_airplane.py [OUT_DIR]   (default: assets/ next to this script's parent)
@@ -19,8 +20,8 @@ MATERIALS = {
     "nose": (1.00, 0.45, 0.08),
     "canopy": (0.16, 0.22, 0.34),
     "wing": (0.30, 0.44, 0.66),
-    "tip_port": (0.86, 0.10, 0.10),
-    "tip_starboard": (0.10, 0.68, 0.22),
+    "tip_port": (0.10, 0.68, 0.22),
+    "tip_starboard": (0.22, 0.22, 0.25),
     "tail": (0.96, 0.74, 0.12),
 }
 
