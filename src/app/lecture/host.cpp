@@ -320,6 +320,7 @@ void draw_overlay(AppState& st) {
       const ImVec2 o = origin(b, c);
       for (const PxRect& l : tc.labels) n += (moved(b.label, o).overlaps(l) || (b.has_note && moved(b.note, o).overlaps(l))) ? 1 : 0;
       n += (moved(b.label, o).overlaps(tc.body) || (b.has_note && moved(b.note, o).overlaps(tc.body))) ? 1 : 0;
+      n += (moved(b.label, o).overlaps(h.hint_bar) || (b.has_note && moved(b.note, o).overlaps(h.hint_bar))) ? 1 : 0;
       return n;
     };
     // The corner of the last frame while it stays clear (its note as wide as clear); else the first

@@ -45,6 +45,9 @@ struct ViewHost {
     PxRect body;                 // the airplane (body_rect)
   };
   std::vector<TileCaption> tile_captions;
+  // The app's hint bar as last drawn (overlay.cpp; window coordinates, empty when not drawn): a tile's
+  // caption keeps off it as off an axis letter.
+  PxRect hint_bar;
   int captions_view = -1;  // the view tile_captions' corners belong to
   View* current() const { return views[static_cast<std::size_t>(active)].get(); }
   int find(std::string_view id) const;  // -1 if none
