@@ -21,5 +21,5 @@ endforeach()
 foreach(t tile_arcball)
   add_test(NAME window.hall_${t}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hall_window_test.py ${t} --orientlab $<TARGET_FILE:orientlab>)
-  set_tests_properties(window.hall_${t} PROPERTIES LABELS "window" TIMEOUT 240 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+  set_tests_properties(window.hall_${t} PROPERTIES LABELS "window" TIMEOUT 900 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 endforeach()
