@@ -1,4 +1,5 @@
-# orientlab_sys — operating-system helpers below every layer (no GL, no maths): run-time library loading.
-add_library(orientlab_sys STATIC dynamic_library.cpp)
+# orientlab_sys — operating-system helpers below every layer (no GL, no maths): run-time library loading,
+# checked reading and atomic writing of files, quoting untrusted text in messages.
+add_library(orientlab_sys STATIC dynamic_library.cpp files.cpp text.cpp)
 target_include_directories(orientlab_sys PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(orientlab_sys PUBLIC orientlab_options PRIVATE ${CMAKE_DL_LIBS})

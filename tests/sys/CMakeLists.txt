@@ -1,4 +1,4 @@
 include(GoogleTest)
-add_executable(sys_tests dynamic_library_test.cpp)
+add_executable(sys_tests dynamic_library_test.cpp files_test.cpp)
 target_link_libraries(sys_tests PRIVATE orientlab_sys GTest::gtest_main)
 gtest_discover_tests(sys_tests PROPERTIES LABELS unit)

@@ -1,0 +1,210 @@
+#include "sys/files.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <array>
+#include <atomic>
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+#include <mutex>
+
+#include "sys/text.hpp"
+
+namespace sys {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string os_reason(int error) { return std::strerror(error); }
+
+[[noreturn]] void fail(const fs::path& path, const std::string& why) {
+  throw FileError(escaped(path.string()) + ": " + why);
+}
+
+const char* file_kind(mode_t mode) {
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
+struct Fd {
+  int fd = -1;
+  ~Fd() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+// --- temporaries in flight, for the signal handler ---------------------------------------------------------
+// A fixed table of slots (no allocation in the handler): a writer claims a slot, copies its temporary's name
+// in, then marks it live; the handler unlinks every live name, then re-raises the signal with its previous
+// disposition.
+constexpr int kSlots = 32;
+constexpr std::size_t kNameMax = 4096;
+struct Slot {
+  std::atomic<int> state{0};  // 0 free, 1 being filled, 2 live
+  char name[kNameMax];
+};
+std::array<Slot, kSlots> g_slots;
+struct sigaction g_previous[2];
+constexpr int kSignals[2] = {SIGTERM, SIGINT};
+
+void remove_temporaries_and_reraise(int sig) {
+  for (auto& s : g_slots)
+    if (s.state.load() == 2) ::unlink(s.name);
+  for (int i = 0; i < 2; ++i)
+    if (kSignals[i] == sig) ::sigaction(sig, &g_previous[i], nullptr);
+  ::raise(sig);
+}
+
+// Installed once, and only over the default disposition: a program that handles or ignores these signals
+// itself keeps its own behaviour.
+void install_signal_handlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    for (int i = 0; i < 2; ++i) {
+      struct sigaction current {};
+      if (::sigaction(kSignals[i], nullptr, &current) != 0 || current.sa_handler != SIG_DFL) continue;
+      struct sigaction ours {};
+      ours.sa_handler = remove_temporaries_and_reraise;
+      sigemptyset(&ours.sa_mask);
+      ours.sa_flags = SA_RESETHAND;
+      g_previous[i] = current;
+      ::sigaction(kSignals[i], &ours, nullptr);
+    }
+  });
+}
+
+int claim_slot(const std::string& name) {
+  if (name.size() >= kNameMax) return -1;
+  for (int i = 0; i < kSlots; ++i) {
+    int expected = 0;
+    if (!g_slots[std::size_t(i)].state.compare_exchange_strong(expected, 1)) continue;
+    std::memcpy(g_slots[std::size_t(i)].name, name.c_str(), name.size() + 1);
+    g_slots[std::size_t(i)].state.store(2);
+    return i;
+  }
+  return -1;  // more writes at once than slots: that temporary is then not removed on a signal
+}
+
+void release_slot(int& slot) {
+  if (slot >= 0) g_slots[std::size_t(slot)].state.store(0);
+  slot = -1;
+}
+
+std::string temporary_beside(const fs::path& path) {
+  static std::atomic<unsigned> counter{0};
+  fs::path tmp = path;
+  std::string name(".");  // built by appending: GCC 12 warns (-Wrestrict, wrongly) on "." + std::string
+  name += path.filename().string();
+  name += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(++counter);
+  tmp.replace_filename(name);
+  return tmp.string();
+}
+
+}  // namespace
+
+std::string read_regular_file(const fs::path& path, std::uintmax_t max_bytes, std::string_view what) {
+  Fd f;
+  f.fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+  if (f.fd < 0) fail(path, "cannot open " + std::string(what) + ": " + os_reason(errno));
+  struct stat st {};
+  if (::fstat(f.fd, &st) != 0) fail(path, "cannot read " + std::string(what) + ": " + os_reason(errno));
+  if (!S_ISREG(st.st_mode))
+    fail(path, "is " + std::string(file_kind(st.st_mode)) + ", not a regular file (" + std::string(what) + ")");
+  if (std::uintmax_t(st.st_size) > max_bytes)
+    fail(path, std::to_string(st.st_size) + " bytes is larger than the limit for " + std::string(what) + " (" +
+                   std::to_string(max_bytes) + " bytes)");
+  std::string text;
+  text.resize(std::size_t(st.st_size));
+  std::size_t done = 0;
+  while (true) {
+    if (done == text.size()) {  // the file may have grown since fstat: read on, up to the limit
+      if (text.size() > max_bytes) fail(path, "grew past the limit for " + std::string(what));
+      text.resize(text.size() + 4096);
+    }
+    const ssize_t n = ::read(f.fd, text.data() + done, text.size() - done);
+    if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
+    if (n < 0) fail(path, "cannot read " + std::string(what) + ": " + os_reason(errno));
+    if (n == 0) break;
+    done += std::size_t(n);
+  }
+  text.resize(done);
+  if (text.size() > max_bytes) fail(path, "grew past the limit for " + std::string(what));
+  return text;
+}
+
+AtomicFile::AtomicFile(const fs::path& path, Replace replace) : path_(path), replace_(replace) {
+  install_signal_handlers();
+  tmp_ = temporary_beside(path);
+  slot_ = claim_slot(tmp_);
+  fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd_ < 0) {
+    const int error = errno;
+    finished_ = true;
+    release_slot(slot_);
+    fail(path_, "cannot create a temporary file beside it: " + os_reason(error));
+  }
+}
+
+AtomicFile::~AtomicFile() {
+  if (fd_ >= 0) ::close(fd_);
+  if (!finished_) ::unlink(tmp_.c_str());
+  release_slot(slot_);
+}
+
+void AtomicFile::abandon(const std::string& why) {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  ::unlink(tmp_.c_str());
+  finished_ = true;
+  release_slot(slot_);
+  fail(path_, why);
+}
+
+void AtomicFile::write(std::string_view bytes) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) abandon("cannot write: " + os_reason(n < 0 ? errno : ENOSPC));
+    done += std::size_t(n);
+  }
+}
+
+// Flushed to the disk and closed, each step checked (a full disk may show only at fsync or close on some file
+// systems), then put in place.
+void AtomicFile::commit() {
+  if (::fsync(fd_) != 0 && errno != EINVAL) abandon("cannot write: " + os_reason(errno));  // EINVAL: no fsync here
+  const int closed = ::close(fd_);
+  fd_ = -1;
+  if (closed != 0 && errno != EINTR) abandon("cannot write: " + os_reason(errno));
+  // Without replacing, link(2) fails with EEXIST instead of replacing a file that appeared meanwhile;
+  // rename(2) replaces atomically.
+  const int rc = replace_ == Replace::yes ? ::rename(tmp_.c_str(), path_.c_str()) : ::link(tmp_.c_str(), path_.c_str());
+  const int saved = errno;
+  if (rc != 0 || replace_ == Replace::no) ::unlink(tmp_.c_str());
+  finished_ = true;
+  release_slot(slot_);
+  if (rc != 0)
+    fail(path_, saved == EEXIST ? "already exists (not overwritten)" : "cannot put the file in place: " + os_reason(saved));
+}
+
+void write_file_atomically(const fs::path& path, std::string_view bytes, Replace replace) {
+  AtomicFile file(path, replace);
+  file.write(bytes);
+  file.commit();
+}
+
+int temporaries_in_flight() {
+  int n = 0;
+  for (const auto& s : g_slots) n += s.state.load() == 2 ? 1 : 0;
+  return n;
+}
+
+}  // namespace sys
