@@ -7,6 +7,7 @@
 #include "cli/number_io.hpp"
 #include "cli/record_input.hpp"
 #include "orient/degrees.hpp"
+#include "orient/unit_quaternion.hpp"
 
 namespace cli {
 
@@ -27,15 +28,10 @@ double max_abs(const double* v, std::size_t n) {
   return m;
 }
 
-// Input quaternions may have any non-zero norm: scale by the largest component first, so that
-// neither 1e-200 nor 1e200 under/overflows on the way to unit length.
+// Input quaternions may have any non-zero norm (orient::unit_quaternion, the scene's rule too).
 Quat unit_quat(double w, double x, double y, double z) {
-  const double n2 = w * w + x * x + y * y + z * z;
-  if (n2 > 1e-200 && n2 < 1e200) return orient::normalized(Quat{w, x, y, z});  // the usual case
-  const double v[4] = {w, x, y, z};
-  const double m = max_abs(v, 4);
-  if (m == 0) throw InputError("the quaternion is zero, it represents no rotation");
-  return orient::normalized(Quat{w / m, x / m, y / m, z / m});
+  if (w == 0 && x == 0 && y == 0 && z == 0) throw InputError("the quaternion is zero, it represents no rotation");
+  return orient::unit_quaternion(Quat{w, x, y, z});
 }
 
 Mat3 matrix_from_row_major(const double* v) {

@@ -4,11 +4,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <cstring>
 #include <sstream>
+#include <unordered_set>
 
 #include "scene/json.hpp"
+#include "scene/limits.hpp"
 #include "scene/orientation.hpp"
+#include "scene/resolve.hpp"
+#include "sys/files.hpp"
+#include "sys/text.hpp"
 
 namespace scene {
 namespace {
@@ -24,11 +29,21 @@ std::string type_name(const json& j) {
   return "null";
 }
 
+// A string from the file, as messages quote it: short, escaped, in quotes.
+std::string quote_token(std::string_view text) {
+  std::string out(1, '"');  // appended, not "\"" + ...: GCC 12 warns wrongly (-Wrestrict) on that form
+  out += sys::short_token(text);
+  out += '"';
+  return out;
+}
+
 class Context {
  public:
   explicit Context(std::string source) : source_(std::move(source)) {}
+  // Every message is escaped as a whole: keys, values and file names from the input never reach the terminal
+  // as control characters.
   [[noreturn]] void fail(const std::string& path, const std::string& message) const {
-    throw ParseError(source_ + ": " + (path.empty() ? "/" : path) + ": " + message);
+    throw ParseError(sys::escaped(source_ + ": " + (path.empty() ? "/" : path) + ": " + message));
   }
 
  private:
@@ -53,7 +68,7 @@ class ObjectReader {
       if (std::find(known_.begin(), known_.end(), key) != known_.end()) continue;
       std::string list;
       for (const auto& k : known_) list += (list.empty() ? "" : ", ") + k;
-      ctx_.fail(path(key), "unknown key (known here: " + list + ")");
+      ctx_.fail(path(sys::short_token(key)), "unknown key (known here: " + list + ")");
     }
   }
 
@@ -126,13 +141,13 @@ void read_choice(ObjectReader& r, const std::string& key, std::string& out, std:
     if (out == o) return;
     list += (list.empty() ? "" : ", ") + std::string(o);
   }
-  r.ctx().fail(r.path(key), "expected one of " + list + ", got \"" + out + "\"");
+  r.ctx().fail(r.path(key), "expected one of " + list + ", got " + quote_token(out));
 }
 
 void read_sequence(ObjectReader& r, const std::string& key, std::string& out) {
   read(r, key, out);
   if (!is_euler_sequence(out))
-    r.ctx().fail(r.path(key), "\"" + out + "\" is not an Euler sequence (one of xyz xzy yxz yzx zxy zyx xyx xzx yxy "
+    r.ctx().fail(r.path(key), quote_token(out) + " is not an Euler sequence (one of xyz xzy yxz yzx zxy zyx xyx xzx yxy "
                                "yzy zxz zyz; upper case intrinsic, lower case extrinsic)");
 }
 
@@ -145,8 +160,8 @@ Orientation orientation(const json& j, const std::string& path, const Context& c
   o.rep = rep->get<std::string>();
   const std::size_t count = value_count(o.rep);
   if (count == 0)
-    ctx.fail(r.path("rep"), "unknown representation \"" + o.rep +
-                                "\" (quat, quat-xyzw, matrix, axis-angle, rotvec or euler-SEQ with SEQ e.g. ZYX, zxz)");
+    ctx.fail(r.path("rep"), "unknown representation " + quote_token(o.rep) +
+                                " (quat, quat-xyzw, matrix, axis-angle, rotvec or euler-SEQ with SEQ e.g. ZYX, zxz)");
   const json* value = r.get("value");
   if (value == nullptr) ctx.fail(path, "missing \"value\" (" + std::to_string(count) + " numbers for " + o.rep + ")");
   o.value = numbers(*value, r.path("value"), ctx);
@@ -180,7 +195,7 @@ Integration integration(const json& j, const std::string& path, const Context& c
   Integration in;
   read(r, "rep", in.rep);
   if (in.rep != "matrix" && in.rep != "quat" && !(in.rep.rfind("euler-", 0) == 0 && is_euler_sequence(in.rep.substr(6))))
-    ctx.fail(r.path("rep"), "expected matrix, quat or euler-SEQ, got \"" + in.rep + "\"");
+    ctx.fail(r.path("rep"), "expected matrix, quat or euler-SEQ, got " + quote_token(in.rep));
   if (const json* w = r.get("omega")) in.omega = vec3(*w, r.path("omega"), ctx);
   read(r, "degrees", in.degrees);
   read(r, "dt", in.dt, 0.0, 1e6);
@@ -225,10 +240,16 @@ Ghosts ghosts(const json& j, const std::string& path, const Context& ctx) {
   Ghosts g;
   if (const json* list = r.get("orientations")) {
     if (!list->is_array()) ctx.fail(r.path("orientations"), "expected an array of orientations, got " + type_name(*list));
+    if (list->size() > kMaxGhosts)
+      ctx.fail(r.path("orientations"), std::to_string(list->size()) + " ghosts, over the limit of " +
+                                           std::to_string(kMaxGhosts));
     for (std::size_t i = 0; i < list->size(); ++i)
       g.orientations.push_back(orientation((*list)[i], r.path("orientations") + "/" + std::to_string(i), ctx));
   }
   if (const json* t = r.get("t")) {
+    if (t->is_array() && t->size() + g.orientations.size() > kMaxGhosts)
+      ctx.fail(r.path("t"), std::to_string(t->size() + g.orientations.size()) +
+                                " ghosts (orientations and t together), over the limit of " + std::to_string(kMaxGhosts));
     g.t = numbers(*t, r.path("t"), ctx);
     for (std::size_t i = 0; i < g.t.size(); ++i)
       if (!(g.t[i] >= 0 && g.t[i] <= 1)) ctx.fail(r.path("t") + "/" + std::to_string(i), "expected t in [0, 1]");
@@ -244,11 +265,18 @@ Trails trails(const json& j, const std::string& path, const Context& ctx) {
   Trails t;
   if (const json* points = r.get("points")) {
     if (!points->is_array()) ctx.fail(r.path("points"), "expected an array of [x, y, z] points, got " + type_name(*points));
+    if (points->size() > kMaxTrailPoints)
+      ctx.fail(r.path("points"), std::to_string(points->size()) + " trail points, over the limit of " +
+                                     std::to_string(kMaxTrailPoints));
     for (std::size_t i = 0; i < points->size(); ++i)
       t.points.push_back(vec3((*points)[i], r.path("points") + "/" + std::to_string(i), ctx));
   }
   read(r, "samples", t.samples, 2, 100000);
   r.finish();
+  if (t.points.size() * std::size_t(t.samples) > kMaxTrailSamples)
+    ctx.fail(r.path("samples"), std::to_string(t.points.size()) + " points x " + std::to_string(t.samples) +
+                                    " samples, over the limit of " + std::to_string(kMaxTrailSamples) +
+                                    " trail samples in all");
   return t;
 }
 
@@ -271,11 +299,11 @@ Scene scene_from(const json& j, const Context& ctx) {
   const json* format = r.get("format");
   if (format == nullptr) ctx.fail("/format", "missing (an orientlab scene starts with \"format\": \"orientlab-scene\")");
   if (!format->is_string() || format->get<std::string>() != kFormatName)
-    ctx.fail("/format", "expected \"orientlab-scene\", got " + format->dump());
+    ctx.fail("/format", "expected \"orientlab-scene\", got " + sys::short_token(format->dump()));
   const json* version = r.get("version");
   if (version == nullptr) ctx.fail("/version", "missing (this orientlab reads version 1)");
   if (!version->is_number_integer() || version->get<long long>() != kFormatVersion)
-    ctx.fail("/version", "unsupported version " + version->dump() + " (this orientlab reads version 1)");
+    ctx.fail("/version", "unsupported version " + sys::short_token(version->dump()) + " (this orientlab reads version 1)");
 
   Scene s;
   read(r, "width", s.width, 16, 8192);
@@ -286,6 +314,7 @@ Scene scene_from(const json& j, const Context& ctx) {
       if (!(c >= 0 && c <= 1)) ctx.fail(r.path("background"), "expected colour components in [0, 1]");
   }
   read(r, "msaa", s.msaa, 0, 16);
+  if (const std::string why = size_problem(s); !why.empty()) ctx.fail("/width", why);
   read(r, "line_scale", s.line_scale, 0.25, 8.0);
   read(r, "mesh", s.mesh);
   if (s.mesh.empty()) ctx.fail("/mesh", "expected \"airplane\" or the path of an OBJ file, got \"\"");
@@ -322,15 +351,32 @@ Scene scene_from(const json& j, const Context& ctx) {
     ctx.fail("/ghosts/keys", "key ghosts need an \"interpolation\"");
   if (!s.trails.points.empty() && !has_motion(s))
     ctx.fail("/trails/points", "trails need an \"interpolation\" or \"integration\" to follow");
+  if (const auto* ig = std::get_if<Integration>(&s.body)) {
+    // Finite numbers can still overflow over the run: the body would be drawn as nothing. (A run that stops
+    // at gimbal lock throws here; the renderer reports that itself.)
+    orient::Mat3<double> m{1.0};
+    try {
+      m = body_matrix(s.body);
+    } catch (const std::invalid_argument&) {
+    }
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 3; ++r)
+        if (!std::isfinite(m[c][r]))
+          ctx.fail("/integration", "the run overflows: after " + std::to_string(ig->steps) +
+                                       " steps the body's map is not finite (take a smaller omega or dt)");
+  }
   return s;
 }
 
 // nlohmann keeps the last of duplicated keys silently; a scene file with two "orientation"s is a mistake, so
-// a parser callback tracks the path and rejects the second occurrence.
-struct DuplicateKeyCheck {
+// a parser callback tracks the path and rejects the second occurrence (a hash set per open object: linear in
+// the number of keys). The same callback limits the nesting depth before the parser descends, so no deeper
+// structure is ever built, walked or destroyed by recursion.
+struct StructureCheck {
   struct Level {
     bool object;
-    std::vector<std::string> keys;
+    std::unordered_set<std::string> keys;
+    std::string last_key;
     std::size_t index = 0;
   };
   std::vector<Level> levels;
@@ -338,9 +384,9 @@ struct DuplicateKeyCheck {
     std::string p;
     for (const auto& l : levels) {
       if (l.object) {
-        if (!l.keys.empty()) p += "/" + l.keys.back();
+        if (!l.keys.empty()) (p += '/') += sys::short_token(l.last_key);
       } else {
-        p += "/" + std::to_string(l.index);
+        (p += '/') += std::to_string(l.index);
       }
     }
     return p;
@@ -348,64 +394,128 @@ struct DuplicateKeyCheck {
   void element_done() {
     if (!levels.empty() && !levels.back().object) ++levels.back().index;
   }
+  void open(bool object, const Context& ctx) {
+    if (levels.size() >= std::size_t(kMaxJsonDepth))
+      ctx.fail(path(), "nested deeper than the limit of " + std::to_string(kMaxJsonDepth) + " arrays and objects");
+    levels.push_back({object, {}, {}, 0});
+  }
+  void key(const std::string& key, const Context& ctx) {
+    Level& l = levels.back();
+    l.last_key = key;
+    if (!l.keys.insert(key).second) ctx.fail(path(), "duplicate key");
+  }
 };
 
-}  // namespace
+// nlohmann stops at a NUL byte as at the end of the text, so "{...}\0anything" would parse: the text must
+// hold the document and nothing else.
+void check_text(std::string_view text, const Context& ctx) {
+  if (text.size() > kMaxSceneBytes)
+    ctx.fail("", std::to_string(text.size()) + " bytes, over the limit of " + std::to_string(kMaxSceneBytes) +
+                     " bytes for a scene");
+  if (const auto nul = text.find('\0'); nul != std::string_view::npos)
+    ctx.fail("", "a NUL byte at byte " + std::to_string(nul) + " (a scene is JSON text, nothing after it)");
+}
 
-Scene parse_scene(std::string_view text, const std::string& source) {
-  const Context ctx(source);
-  DuplicateKeyCheck dup;
+json parse_json(std::string_view text, const std::string& source, const Context& ctx) {
+  check_text(text, ctx);
+  StructureCheck check;
   const json::parser_callback_t callback = [&](int, json::parse_event_t event, json& parsed) {
     switch (event) {
-      case json::parse_event_t::object_start: dup.levels.push_back({true, {}}); break;
-      case json::parse_event_t::array_start: dup.levels.push_back({false, {}}); break;
+      case json::parse_event_t::object_start: check.open(true, ctx); break;
+      case json::parse_event_t::array_start: check.open(false, ctx); break;
       case json::parse_event_t::object_end:
       case json::parse_event_t::array_end:
-        dup.levels.pop_back();
-        dup.element_done();
+        check.levels.pop_back();
+        check.element_done();
         break;
-      case json::parse_event_t::key: {
-        auto& keys = dup.levels.back().keys;
-        const auto key = parsed.get<std::string>();
-        if (std::find(keys.begin(), keys.end(), key) != keys.end()) {
-          keys.push_back(key);
-          ctx.fail(dup.path(), "duplicate key");
-        }
-        keys.push_back(key);
-        break;
-      }
-      case json::parse_event_t::value: dup.element_done(); break;
+      case json::parse_event_t::key: check.key(parsed.get<std::string>(), ctx); break;
+      case json::parse_event_t::value: check.element_done(); break;
     }
     return true;
   };
-  json j;
   try {
-    j = json::parse(text.begin(), text.end(), callback);
+    return json::parse(text.begin(), text.end(), callback);
   } catch (const json::parse_error& e) {
     // nlohmann's message: "[json.exception.parse_error.101] parse error at line L, column C: REASON"
     std::string what = e.what();
     if (const auto at = what.find("parse error at "); at != std::string::npos) what = what.substr(at + 15);
-    throw ParseError(source + ": JSON syntax error at " + what);
+    throw ParseError(sys::escaped(source) + ": JSON syntax error at " + sys::short_token(what, 160));
+  } catch (const json::out_of_range&) {  // a number beyond a double's range, e.g. 1e309 (nlohmann's 406)
+    ctx.fail(check.path(), "a number out of the range of a double (at most about 1.8e308)");
   }
-  return scene_from(j, ctx);
+}
+
+std::filesystem::path absolute_mesh(const std::string& mesh, const std::filesystem::path& base_dir) {
+  std::filesystem::path p = mesh;
+  if (p.is_relative()) p = base_dir / p;
+  return p.lexically_normal();
+}
+
+// A relative path with no ".." part: it cannot leave the folder it is resolved in.
+bool stays_below(const std::filesystem::path& p) {
+  if (p.empty() || p.is_absolute() || p.has_root_name() || p.has_root_directory()) return false;
+  for (const auto& part : p)
+    if (part == "..") return false;
+  return true;
+}
+
+}  // namespace
+
+std::string size_problem(const Scene& s) {
+  const long long pixels = 1LL * s.width * s.height;
+  if (pixels > kMaxPixels)
+    return std::to_string(s.width) + " x " + std::to_string(s.height) + " pixels, over the limit of " +
+           std::to_string(kMaxPixels) + " pixels (width x height)";
+  if (pixels * std::max(1, s.msaa) > kMaxSamples)
+    return std::to_string(s.width) + " x " + std::to_string(s.height) + " pixels x " + std::to_string(s.msaa) +
+           " msaa samples, over the limit of " + std::to_string(kMaxSamples) + " samples (width x height x msaa)";
+  return {};
+}
+
+Scene parse_scene(std::string_view text, const std::string& source) {
+  const Context ctx(source);
+  return scene_from(parse_json(text, source, ctx), ctx);
 }
 
 Scene load_scene_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(path.string() + ": cannot open the scene file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ParseError(path.string() + ": cannot read the scene file");
-  Scene s = parse_scene(text.str(), path.string());
+  std::string text;
+  try {
+    text = sys::read_regular_file(path, kMaxSceneBytes, "the scene file");
+  } catch (const sys::FileError& e) {
+    throw ParseError(e.what());
+  }
+  Scene s = parse_scene(text, path.string());
   if (s.mesh != kBuiltinAirplane) {
-    std::filesystem::path mesh = s.mesh;
-    if (mesh.is_relative()) mesh = std::filesystem::absolute(path).parent_path() / mesh;
-    mesh = mesh.lexically_normal();
+    const std::filesystem::path mesh = absolute_mesh(s.mesh, std::filesystem::absolute(path).parent_path());
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(mesh, ec))
-      throw ParseError(path.string() + ": /mesh: no such OBJ file " + mesh.string());
+    if (!std::filesystem::exists(mesh, ec))
+      throw ParseError(sys::escaped(path.string() + ": /mesh: no such OBJ file " + mesh.string()));
+    if (!std::filesystem::is_regular_file(mesh, ec))  // a FIFO would block, a device never end
+      throw ParseError(sys::escaped(path.string() + ": /mesh: " + mesh.string() + " is not a regular file"));
     s.mesh = mesh.string();
   }
+  return s;
+}
+
+Scene parse_embedded_scene(std::string_view text, const std::filesystem::path& png) {
+  const std::string source = png.string() + " (embedded scene)";
+  Scene s = parse_scene(text, source);
+  if (s.mesh == kBuiltinAirplane) return s;
+  const Context ctx(source);
+  if (!stays_below(s.mesh))
+    ctx.fail("/mesh", quote_token(s.mesh) + ": a scene from a PNG may name only \"airplane\" or an OBJ file in the "
+                      "PNG's own folder or below (a relative path without \"..\")");
+  const std::filesystem::path dir = std::filesystem::absolute(png).parent_path();
+  const std::filesystem::path mesh = absolute_mesh(s.mesh, dir);
+  // A symbolic link inside the folder could still point out of it: the real path must stay below too.
+  std::error_code mesh_error, dir_error, ec;
+  const auto real_mesh = std::filesystem::canonical(mesh, mesh_error);
+  const auto real_dir = std::filesystem::canonical(dir, dir_error);
+  if (mesh_error || dir_error || !stays_below(real_mesh.lexically_relative(real_dir)))
+    ctx.fail("/mesh", quote_token(s.mesh) + ": no such OBJ file in the PNG's folder or below");
+  if (!std::filesystem::is_regular_file(real_mesh, ec))
+    ctx.fail("/mesh", quote_token(s.mesh) + ": not a regular file");
+  s.mesh = mesh.string();
   return s;
 }
 

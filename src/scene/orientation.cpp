@@ -6,6 +6,7 @@
 #include "orient/euler_sequence.hpp"
 #include "orient/quaternion.hpp"
 #include "orient/rotation_matrix.hpp"
+#include "orient/unit_quaternion.hpp"
 
 namespace scene {
 namespace {
@@ -51,8 +52,9 @@ orient::EulerSequence euler_sequence(std::string_view seq) {
 Quat<double> to_quat(const Orientation& o) {
   check_count(o);
   const auto& v = o.value;
-  if (o.rep == "quat") return orient::normalized(Quat<double>{v[0], v[1], v[2], v[3]});
-  if (o.rep == "quat-xyzw") return orient::normalized(Quat<double>{v[3], v[0], v[1], v[2]});
+  // Any non-zero norm, as the calculator's input (orient::unit_quaternion is the one rule for both).
+  if (o.rep == "quat") return orient::unit_quaternion(Quat<double>{v[0], v[1], v[2], v[3]});
+  if (o.rep == "quat-xyzw") return orient::unit_quaternion(Quat<double>{v[3], v[0], v[1], v[2]});
   if (o.rep == "matrix") {
     const Mat3<double> m = matrix_from_rows(v);
     orient::validate_rotation_matrix(m);
