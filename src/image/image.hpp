@@ -14,6 +14,10 @@ namespace image {
 struct Error : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+// A write that failed (a full disk, no permission, a file that appeared meanwhile): not bad input.
+struct WriteError : Error {
+  using Error::Error;
+};
 
 // 8-bit RGBA, top row first (PNG order).
 struct Rgba8 {
@@ -30,8 +34,15 @@ struct Png {
 
 enum class Overwrite { no, yes };
 
-// Atomic: written to a temporary file beside `path`, then renamed. With Overwrite::no an existing `path` is an
-// error and stays untouched. An empty scene_json writes no "orientlab:scene" attribute.
+// The largest PNG file read_png reads; its header may claim at most ORIENTLAB_IMAGE_MAX_PIXELS (4096 x 4096).
+inline constexpr std::uintmax_t kMaxPngBytes = std::uintmax_t(256) << 20;
+
+// The PNG file's bytes (scene_json as in write_png), for writers of their own (sys::write_file_atomically).
+std::string encode_png(const Rgba8& img, const std::string& scene_json);
+
+// Atomic and checked (sys::write_file_atomically; a failed write of the file is a WriteError): a temporary file beside `path`, fsync'ed, then put in
+// place; a full disk or a signal leaves nothing behind. With Overwrite::no an existing `path` is an error and
+// stays untouched. An empty scene_json writes no "orientlab:scene" attribute. Only regular files are read.
 void write_png(const std::filesystem::path& path, const Rgba8& img, const std::string& scene_json,
                Overwrite overwrite);
 Png read_png(const std::filesystem::path& path);

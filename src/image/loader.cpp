@@ -8,13 +8,15 @@
 #include "image/image.hpp"
 #include "image/plugin_api.h"
 #include "sys/dynamic_library.hpp"
+#include "sys/files.hpp"
+#include "sys/text.hpp"
 
 namespace image {
 namespace {
 
 struct Plugin {
   decltype(&orientlab_image_abi) abi = nullptr;
-  decltype(&orientlab_image_write_png) write_png = nullptr;
+  decltype(&orientlab_image_encode_png) encode_png = nullptr;
   decltype(&orientlab_image_read_png) read_png = nullptr;
   decltype(&orientlab_image_free) free = nullptr;
   decltype(&orientlab_image_compare) compare = nullptr;
@@ -26,7 +28,7 @@ Plugin load_plugin() {
     try {
       sys::DynamicLibrary lib = sys::DynamicLibrary::open(candidate.string());
       Plugin p;
-      if (!lib.bind("orientlab_image_abi", p.abi) || !lib.bind("orientlab_image_write_png", p.write_png) ||
+      if (!lib.bind("orientlab_image_abi", p.abi) || !lib.bind("orientlab_image_encode_png", p.encode_png) ||
           !lib.bind("orientlab_image_read_png", p.read_png) || !lib.bind("orientlab_image_free", p.free) ||
           !lib.bind("orientlab_image_compare", p.compare)) {
         tried += "\n  " + candidate.string() + ": not an orientlab image plugin (missing symbols)";
@@ -73,24 +75,55 @@ std::vector<std::filesystem::path> plugin_candidates() {
   return out;
 }
 
+std::string encode_png(const Rgba8& img, const std::string& scene_json) {
+  const Plugin& p = plugin();
+  char err[1024] = {};
+  unsigned char* bytes = nullptr;
+  std::size_t size = 0;
+  // An empty scene means none: the PNG then has no "orientlab:scene" attribute at all.
+  if (!p.encode_png(img.width, img.height, img.pixels.data(), scene_json.empty() ? nullptr : scene_json.c_str(),
+                    &bytes, &size, err, sizeof err))
+    throw Error(err);
+  std::string out(reinterpret_cast<const char*>(bytes), size);
+  p.free(bytes);
+  return out;
+}
+
 void write_png(const std::filesystem::path& path, const Rgba8& img, const std::string& scene_json,
                Overwrite overwrite) {
   check_size(img, path.string());
-  char err[1024] = {};
-  // An empty scene means none: the PNG then has no "orientlab:scene" attribute at all.
-  if (!plugin().write_png(path.c_str(), img.width, img.height, img.pixels.data(),
-                          scene_json.empty() ? nullptr : scene_json.c_str(),
-                          overwrite == Overwrite::yes ? 1 : 0, err, sizeof err))
-    throw Error(err);
+  std::string bytes;
+  try {
+    bytes = encode_png(img, scene_json);
+  } catch (const Error& e) {  // no plugin, or it cannot encode: not the file system's doing
+    throw Error(sys::escaped(path.string()) + ": " + e.what());
+  }
+  try {
+    sys::write_file_atomically(path, bytes, overwrite == Overwrite::yes ? sys::Replace::yes : sys::Replace::no);
+  } catch (const sys::FileError& e) {
+    throw WriteError(e.what());
+  }
 }
 
 Png read_png(const std::filesystem::path& path) {
+  // Only a regular file: a FIFO would block the reader, a device never ends.
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  // Missing or unreadable: the plugin says why.
+  const bool missing = ec || status.type() == std::filesystem::file_type::not_found;
+  if (!missing && status.type() != std::filesystem::file_type::regular)
+    throw Error(sys::escaped(path.string()) + ": " +
+                (status.type() == std::filesystem::file_type::directory ? "is a directory" : "is not a regular file") +
+                ", not a PNG");
+  if (!missing && std::filesystem::file_size(path, ec) > kMaxPngBytes && !ec)
+    throw Error(sys::escaped(path.string()) + ": larger than the limit of " + std::to_string(kMaxPngBytes) +
+                " bytes for a PNG");
   const Plugin& p = plugin();
   char err[1024] = {};
   int w = 0, h = 0;
   unsigned char* rgba = nullptr;
   char* json = nullptr;
-  if (!p.read_png(path.c_str(), &w, &h, &rgba, &json, err, sizeof err)) throw Error(err);
+  if (!p.read_png(path.c_str(), &w, &h, &rgba, &json, err, sizeof err)) throw Error(sys::escaped(err));
   Png out;
   out.image.width = w;
   out.image.height = h;

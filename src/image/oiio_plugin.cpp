@@ -4,9 +4,8 @@
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
-
-#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -30,26 +29,22 @@ std::string trimmed(std::string s) {
   return s;
 }
 
-// A unique temporary name beside `path`, so the final rename never crosses a file system.
-std::string temporary_beside(const std::string& path) {
-  const auto slash = path.rfind('/');
-  const std::string dir = slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
-  const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
-  static unsigned counter = 0;
-  return dir + "." + base + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(++counter);
-}
-
-bool write_to(const std::string& file, int w, int h, const unsigned char* rgba, const char* scene_json,
-              std::string& error) {
-  auto out = OIIO::ImageOutput::create("png");  // by format name: the temporary has no .png extension
+bool encode(int w, int h, const unsigned char* rgba, const char* scene_json, std::vector<unsigned char>& png,
+            std::string& error) {
+  auto out = OIIO::ImageOutput::create("png");
   if (!out) {
     error = "OpenImageIO has no PNG writer: " + trimmed(OIIO::geterror());
+    return false;
+  }
+  OIIO::Filesystem::IOVecOutput memory(png);
+  if (!out->set_ioproxy(&memory)) {
+    error = "OpenImageIO's PNG writer cannot write to memory";
     return false;
   }
   OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::UINT8);
   if (scene_json != nullptr) spec.attribute(kSceneAttribute, scene_json);
   spec.attribute("oiio:UnassociatedAlpha", 1);  // our pixels are straight alpha: store them as they are
-  if (!out->open(file, spec)) {
+  if (!out->open("memory.png", spec)) {
     error = trimmed(out->geterror());
     return false;
   }
@@ -58,7 +53,7 @@ bool write_to(const std::string& file, int w, int h, const unsigned char* rgba, 
   const bool closed = out->close();
   if (!wrote || !closed) {
     error = wrote ? trimmed(out->geterror()) : write_error;
-    if (error.empty()) error = "write failed";
+    if (error.empty()) error = "encoding failed";
     return false;
   }
   return true;
@@ -105,35 +100,31 @@ extern "C" {
 
 int orientlab_image_abi(void) { return ORIENTLAB_IMAGE_ABI; }
 
-int orientlab_image_write_png(const char* path, int w, int h, const unsigned char* rgba, const char* scene_json,
-                              int overwrite, char* err, size_t errlen) {
+int orientlab_image_encode_png(int w, int h, const unsigned char* rgba, const char* scene_json, unsigned char** png,
+                               size_t* size, char* err, size_t errlen) {
   try {
+    *png = nullptr;
+    *size = 0;
     if (w <= 0 || h <= 0 || rgba == nullptr) {
-      set_error(err, errlen, std::string(path) + ": nothing to write (empty image)");
+      set_error(err, errlen, "nothing to write (empty image)");
       return 0;
     }
-    const std::string final_path = path;
-    const std::string tmp = temporary_beside(final_path);
+    std::vector<unsigned char> bytes;
     std::string error;
-    if (!write_to(tmp, w, h, rgba, scene_json, error)) {
-      ::unlink(tmp.c_str());
-      set_error(err, errlen, final_path + ": cannot write PNG: " + error);
+    if (!encode(w, h, rgba, scene_json, bytes, error)) {
+      set_error(err, errlen, "cannot encode PNG: " + error);
       return 0;
     }
-    // Put it in place atomically. Without overwrite, link(2) fails with EEXIST instead of replacing a file
-    // that appeared meanwhile; rename(2) replaces atomically.
-    const int rc = overwrite ? ::rename(tmp.c_str(), final_path.c_str()) : ::link(tmp.c_str(), final_path.c_str());
-    const int saved = errno;
-    if (rc != 0 || !overwrite) ::unlink(tmp.c_str());
-    if (rc != 0) {
-      set_error(err, errlen,
-                final_path + (saved == EEXIST ? ": already exists (not overwritten)"
-                                              : std::string(": cannot put the file in place: ") + std::strerror(saved)));
+    *png = static_cast<unsigned char*>(std::malloc(bytes.size()));
+    if (*png == nullptr) {
+      set_error(err, errlen, "out of memory");
       return 0;
     }
+    std::memcpy(*png, bytes.data(), bytes.size());
+    *size = bytes.size();
     return 1;
   } catch (const std::exception& e) {
-    set_error(err, errlen, std::string(path) + ": " + e.what());
+    set_error(err, errlen, std::string("cannot encode PNG: ") + e.what());
     return 0;
   }
 }
@@ -162,6 +153,14 @@ int orientlab_image_read_png(const char* path, int* w, int* h, unsigned char** r
     const int nc = spec.nchannels;
     if (spec.width <= 0 || spec.height <= 0 || nc < 1 || nc > 4) {
       set_error(err, errlen, std::string(path) + ": unsupported PNG layout");
+      return 0;
+    }
+    // The header's size is the file's claim: refuse a huge one before allocating for it (a 300-byte PNG can
+    // claim 30000 x 30000 pixels).
+    if (1LL * spec.width * spec.height > ORIENTLAB_IMAGE_MAX_PIXELS) {
+      set_error(err, errlen, std::string(path) + ": " + std::to_string(spec.width) + " x " +
+                                 std::to_string(spec.height) + " pixels, over the limit of " +
+                                 std::to_string(ORIENTLAB_IMAGE_MAX_PIXELS) + " pixels (width x height)");
       return 0;
     }
     const size_t npix = size_t(spec.width) * size_t(spec.height);

@@ -12,7 +12,7 @@
 extern "C" {
 #endif
 
-#define ORIENTLAB_IMAGE_ABI 1
+#define ORIENTLAB_IMAGE_ABI 2
 
 #if defined(ORIENTLAB_IMAGE_EXPORT)
 #define ORIENTLAB_IMAGE_API __attribute__((visibility("default")))
@@ -29,13 +29,17 @@ typedef struct orientlab_compare_result {
 // ABI version of the plugin; the loader refuses a plugin whose version differs.
 ORIENTLAB_IMAGE_API int orientlab_image_abi(void);
 
-// Writes w×h RGBA8 pixels (top row first) as a PNG with scene_json (may be NULL) stored in the string
-// attribute "orientlab:scene". Atomic: a temporary file in the same directory, then renamed into place.
-// With overwrite == 0 an existing file is an error (checked atomically: link(2), not test-then-rename).
-ORIENTLAB_IMAGE_API int orientlab_image_write_png(const char* path, int w, int h, const unsigned char* rgba, const char* scene_json,
-                              int overwrite, char* err, size_t errlen);
+// Encodes w×h RGBA8 pixels (top row first) as a PNG in memory, with scene_json (may be NULL) stored in the
+// string attribute "orientlab:scene". *png is malloc'ed (*size bytes); free it with orientlab_image_free. The
+// caller writes the bytes (atomically, checked: sys::write_file_atomically), so no file is written here.
+ORIENTLAB_IMAGE_API int orientlab_image_encode_png(int w, int h, const unsigned char* rgba, const char* scene_json,
+                                                   unsigned char** png, size_t* size, char* err, size_t errlen);
 
-// Reads a PNG as RGBA8 (grey and RGB are expanded, alpha 255), top row first. *rgba is malloc'ed; *scene_json
+// Largest image orientlab_image_read_png decodes (width × height), checked from the header before any pixel
+// memory is allocated.
+#define ORIENTLAB_IMAGE_MAX_PIXELS (4096LL * 4096LL)
+
+// Reads a PNG (a regular file) as RGBA8 (grey and RGB are expanded, alpha 255), top row first. *rgba is malloc'ed; *scene_json
 // is a malloc'ed copy of the "orientlab:scene" attribute or NULL if the file has none. Free both with
 // orientlab_image_free.
 ORIENTLAB_IMAGE_API int orientlab_image_read_png(const char* path, int* w, int* h, unsigned char** rgba, char** scene_json, char* err,

@@ -2,7 +2,12 @@
 // errors for bad files, and the comparison the golden tests rely on.
 #include <gtest/gtest.h>
 
+#include <sys/mount.h>
+#include <sys/stat.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <filesystem>
 #include <fstream>
@@ -89,7 +94,10 @@ TEST_F(Png, ExistingFileIsNeverOverwrittenSilently) {
 TEST_F(Png, FailedWritesLeaveNothingHalfWritten) {
   // Into a missing directory: no file at all.
   const std::string e = error_of([&] { image::write_png(dir_ / "no" / "a.png", gradient(4, 4), "", image::Overwrite::yes); });
-  EXPECT_NE(e.find((dir_ / "no" / "a.png").string() + ": cannot write PNG"), std::string::npos) << e;
+  EXPECT_NE(e.find((dir_ / "no" / "a.png").string() + ": cannot create a temporary file beside it: No such file or "
+                   "directory"),
+            std::string::npos)
+      << e;
   // Onto a directory: the PNG is complete in its temporary, the rename fails, the temporary is removed.
   fs::create_directories(dir_ / "taken.png");
   const std::string e2 = error_of([&] { image::write_png(dir_ / "taken.png", gradient(4, 4), "", image::Overwrite::yes); });
@@ -122,6 +130,62 @@ TEST_F(Png, BadFilesAreClearErrorsNamingTheFile) {
   EXPECT_NE(c.find((dir_ / "cut.png").string() + ": truncated PNG (chunk "), std::string::npos) << c;
 }
 
+
+// PNG's CRC-32 (ISO 3309), to forge a valid header.
+std::uint32_t crc32(const std::string& bytes) {
+  std::uint32_t c = 0xFFFFFFFFu;
+  for (unsigned char b : bytes) {
+    c ^= b;
+    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
+  }
+  return ~c;
+}
+
+void put_be32(std::string& s, std::size_t at, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) s[at + std::size_t(i)] = char((v >> (24 - 8 * i)) & 0xFF);
+}
+
+TEST_F(Png, AHeaderClaimingAHugeImageIsRefusedBeforeDecoding) {
+  // A 300-byte PNG whose header claims 30000 x 30000 cost 3.6 GB before it failed.
+  image::write_png(dir_ / "small.png", gradient(4, 4), "", image::Overwrite::no);
+  std::string bytes = slurp(dir_ / "small.png");
+  ASSERT_EQ(bytes.substr(12, 4), "IHDR");
+  put_be32(bytes, 16, 30000);
+  put_be32(bytes, 20, 30000);
+  put_be32(bytes, 29, crc32(bytes.substr(12, 17)));
+  std::ofstream(dir_ / "bomb.png", std::ios::binary) << bytes;
+  EXPECT_EQ(error_of([&] { image::read_png(dir_ / "bomb.png"); }),
+            (dir_ / "bomb.png").string() + ": 30000 x 30000 pixels, over the limit of 16777216 pixels (width x height)");
+}
+
+TEST_F(Png, OnlyRegularFilesAreRead) {
+  ASSERT_EQ(::mkfifo((dir_ / "fifo.png").c_str(), 0600), 0);  // reading it would block: ctest's timeout fails it
+  EXPECT_NE(error_of([&] { image::read_png(dir_ / "fifo.png"); }).find("is not a regular file"), std::string::npos);
+  EXPECT_NE(error_of([&] { image::read_png("/dev/zero"); }).find("is not a regular file"), std::string::npos);
+  EXPECT_NE(error_of([&] { image::read_png(dir_); }).find("is a directory"), std::string::npos);
+}
+
+// A small tmpfs: a real "No space left on device" (it linked a truncated PNG into place). Needs root to mount
+// (CI runs as root); skipped otherwise.
+TEST_F(Png, AFullDiskFailsTheWriteAndLeavesNothing) {
+  const fs::path mnt = dir_ / "small";
+  fs::create_directories(mnt);
+  if (::mount("tmpfs", mnt.c_str(), "tmpfs", 0, "size=16k") != 0)
+    GTEST_SKIP() << "cannot mount a tmpfs here (needs root): " << std::strerror(errno);
+  std::string e;
+  try {
+    image::Rgba8 noise = gradient(256, 256);  // 256 KiB that do not compress into 16 KiB
+    std::uint32_t x = 12345;
+    for (auto& p : noise.pixels) p = std::uint8_t((x = x * 1664525u + 1013904223u) >> 24);
+    image::write_png(mnt / "shot.png", noise, "", image::Overwrite::no);
+  } catch (const image::WriteError& w) {
+    e = w.what();
+  }
+  const auto left = entries(mnt);
+  ::umount(mnt.c_str());
+  EXPECT_NE(e.find("shot.png: cannot write: No space left on device"), std::string::npos) << e;
+  EXPECT_TRUE(left.empty()) << left.front();
+}
 
 TEST(Compare, CountsFailingPixelsAndChecksSizes) {
   const auto a = gradient(16, 16);
