@@ -14,7 +14,7 @@ add_library(orientlab_render STATIC
   resolve_regions.cpp screen_bounds.cpp shader.cpp shapes.cpp view.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp)
 target_include_directories(orientlab_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(orientlab_render PUBLIC orientlab_glad glm::glm orientlab_orient PRIVATE tinyobjloader::tinyobjloader
+target_link_libraries(orientlab_render PUBLIC orientlab_glad glm::glm orientlab_orient PRIVATE tinyobjloader::tinyobjloader orientlab_sys
                       orientlab_options)
 
 # The scene → FrameDesc mapping (render may know the scene layer; the scene layer knows no GL). Its own small

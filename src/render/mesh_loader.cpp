@@ -4,24 +4,42 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
+#include <limits>
 #include <sstream>
 #include <string_view>
 #include <unordered_map>
 
 #include "render/embedded.hpp"
+#include "sys/files.hpp"
+#include "sys/text.hpp"
 
 namespace render {
 namespace {
 
 constexpr glm::vec3 kDefaultColor(0.72f, 0.76f, 0.82f);  // a mesh with no colours: light steel grey
 
-[[noreturn]] void fail(const std::string& where, const std::string& what) { throw MeshError(where + ": " + what); }
+// The whole message escaped: file names and tokens from the file never reach the terminal as control codes.
+[[noreturn]] void fail(const std::string& where, const std::string& what) {
+  throw MeshError(sys::escaped(where + ": " + what));
+}
 
+// A token of the file as a message quotes it: only a short one (a number, a face corner), escaped, and never a
+// whole line — the file may be another file's content, e.g. a planted "v API_KEY=..." line.
+std::string quote_token(std::string_view token) {
+  constexpr std::size_t kQuoted = 16;
+  if (token.size() > kQuoted) return "(a token of " + std::to_string(token.size()) + " bytes)";
+  std::string out(1, '\'');  // appended: GCC 12 warns wrongly (-Wrestrict) on "'" + std::string
+  out += sys::escaped(token);
+  out += '\'';
+  return out;
+}
+
+// Finite as a float (the mesh is stored in floats: 1e300 would become inf and draw nothing).
 bool is_number(std::string_view token) {
   double value = 0.0;
   const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-  return ec == std::errc() && end == token.data() + token.size() && std::isfinite(value);
+  return ec == std::errc() && end == token.data() + token.size() &&
+         std::abs(value) <= double(std::numeric_limits<float>::max());
 }
 
 bool is_face_corner(std::string_view token) {  // v, v/t, v//n or v/t/n with non-zero integers
@@ -66,14 +84,14 @@ void validate_obj(std::string_view text, const std::string& name) {
     const std::size_t args = tokens.size() - 1;
     if (key == "v" || key == "vn" || key == "vt") {
       const std::size_t need = key == "vt" ? 1 : 3;
-      if (args < need || args > 7) fail(where, "'" + std::string(key) + "' needs " + std::to_string(need) +
-                                                   " numbers: '" + std::string(line) + "'");
+      if (args < need || args > 7)
+        fail(where, quote_token(key) + " needs " + std::to_string(need) + " numbers, got " + std::to_string(args));
       for (std::size_t k = 1; k < tokens.size(); ++k)
-        if (!is_number(tokens[k])) fail(where, "not a number: '" + std::string(tokens[k]) + "'");
+        if (!is_number(tokens[k])) fail(where, "not a number within a float's range: " + quote_token(tokens[k]));
     } else if (key == "f") {
-      if (args < 3) fail(where, "a face needs at least 3 corners: '" + std::string(line) + "'");
+      if (args < 3) fail(where, "a face needs at least 3 corners, got " + std::to_string(args));
       for (std::size_t k = 1; k < tokens.size(); ++k)
-        if (!is_face_corner(tokens[k])) fail(where, "bad face corner '" + std::string(tokens[k]) + "'");
+        if (!is_face_corner(tokens[k])) fail(where, "bad face corner " + quote_token(tokens[k]));
     }
   }
 }
@@ -99,8 +117,9 @@ MeshData build_mesh(const std::string& obj_text, tinyobj::MaterialReader& materi
   std::string warn, err;
   std::istringstream in(obj_text);
   if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &in, &materials_reader, true, false))
-    fail(name, err.empty() ? "cannot parse" : err);
-  if (!err.empty() && err.find("not found") == std::string::npos) fail(name, err);  // missing .mtl: grey, not fatal
+    fail(name, err.empty() ? "cannot parse" : sys::short_token(err, 80));
+  if (!err.empty() && err.find("not found") == std::string::npos)  // missing .mtl: grey, not fatal
+    fail(name, sys::short_token(err, 80));
   const std::size_t n_positions = attrib.vertices.size() / 3, n_normals = attrib.normals.size() / 3;
   const bool vertex_colors = attrib.colors.size() == attrib.vertices.size() && !attrib.colors.empty();
 
@@ -148,23 +167,67 @@ MeshData build_mesh(const std::string& obj_text, tinyobj::MaterialReader& materi
   }
   if (mesh.indices.empty()) fail(name, "no faces (an OBJ mesh needs 'f' lines)");
   if (mesh.vertices.size() > 0xFFFFFFFFull) fail(name, "too many vertices");
+  fit_unit_sphere(mesh);  // first: normals of huge (float-range) coordinates would overflow
   if (missing_normals) compute_vertex_normals(mesh);
-  fit_unit_sphere(mesh);
+  for (const Vertex& v : mesh.vertices)
+    if (!std::isfinite(v.position.x + v.position.y + v.position.z + v.normal.x + v.normal.y + v.normal.z))
+      fail(name, "coordinates that cannot be drawn (not finite once fit to the unit sphere)");
   return mesh;
 }
+
+// A relative path with no ".." part: it cannot leave the folder it is resolved in.
+bool stays_below(const std::filesystem::path& p) {
+  if (p.empty() || p.is_absolute() || p.has_root_directory()) return false;
+  for (const auto& part : p)
+    if (part == "..") return false;
+  return true;
+}
+
+// `mtllib` only from the OBJ's own folder or below: an OBJ (perhaps named by a shared PNG's scene) must not
+// read files elsewhere. A missing library leaves the mesh grey, as tinyobjloader's own reader does.
+class FolderMaterialReader : public tinyobj::MaterialReader {
+ public:
+  FolderMaterialReader(std::filesystem::path dir, std::string obj_name)
+      : dir_(std::move(dir)), obj_name_(std::move(obj_name)) {}
+  bool operator()(const std::string& mat_id, std::vector<tinyobj::material_t>* materials,
+                  std::map<std::string, int>* mat_map, std::string* warn, std::string* err) override {
+    if (!stays_below(mat_id))
+      fail(obj_name_, "mtllib " + quote_token(mat_id) + " is outside the OBJ's folder (materials are read only from "
+                      "its folder or below)");
+    const std::filesystem::path file = dir_ / mat_id;
+    std::error_code ec;
+    if (!std::filesystem::exists(file, ec)) {
+      if (err != nullptr) *err += "Material file not found\n";
+      return false;
+    }
+    std::string text;
+    try {
+      text = sys::read_regular_file(file, kMaxMeshFileBytes, "a material library");
+    } catch (const sys::FileError& e) {
+      throw MeshError(e.what());
+    }
+    std::istringstream in(text);
+    tinyobj::LoadMtl(mat_map, materials, &in, warn, err);
+    return true;
+  }
+
+ private:
+  std::filesystem::path dir_;
+  std::string obj_name_;
+};
 
 }  // namespace
 
 MeshData load_obj(const std::filesystem::path& file) {
   const std::string name = file.string();
-  std::ifstream in(file, std::ios::binary);
-  if (!in) fail(name, "cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) fail(name, "cannot read the file");
-  const std::string dir = file.has_parent_path() ? file.parent_path().string() + "/" : std::string();
-  tinyobj::MaterialFileReader materials(dir);
-  return build_mesh(text.str(), materials, name);
+  std::string text;
+  try {
+    text = sys::read_regular_file(file, kMaxMeshFileBytes, "a mesh file");
+  } catch (const sys::FileError& e) {
+    throw MeshError(e.what());
+  }
+  FolderMaterialReader materials(file.has_parent_path() ? file.parent_path() : std::filesystem::path("."), name);
+  return build_mesh(text, materials, name);
 }
 
 MeshData parse_obj(const std::string& obj_text, const std::string& mtl_text, const std::string& name) {

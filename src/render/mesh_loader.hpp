@@ -3,6 +3,7 @@
 // neutral grey; normals are computed when the file has none; the result is fit to the unit sphere.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -17,7 +18,12 @@ struct MeshError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-MeshData load_obj(const std::filesystem::path& file);  // .mtl files are looked up beside it
+// The largest OBJ (and .mtl) file read: 64 MiB.
+inline constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t(64) << 20;
+
+// Reads a regular file of at most kMaxMeshFileBytes; its `mtllib` files only from its own folder or below.
+// Messages quote at most a short, escaped token of the file, never a line.
+MeshData load_obj(const std::filesystem::path& file);
 
 // Parses OBJ text (and the text of its one material library, may be empty); `name` is used in
 // error messages in place of a file name.

@@ -6,6 +6,10 @@
 #include <fstream>
 #include <sstream>
 
+#include <sys/stat.h>
+#include <unistd.h>
+#include <cmath>
+
 #include "render/mesh.hpp"
 #include "render/mesh_loader.hpp"
 #include "test_util.hpp"
@@ -155,3 +159,66 @@ TEST(MeshLoader, MillionTrianglesLoadAndRender) {
   const auto drawn = render_test::find_pixels(image, [](glm::vec3 c) { return c != glm::vec3(1.0f); });
   EXPECT_GT(drawn.count, 128 * 128 / 10) << "the mesh covers part of the picture";
 }
+
+namespace {
+
+std::string load_error(const fs::path& p) {
+  try {
+    render::load_obj(p);
+  } catch (const render::MeshError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(MeshLoaderHostile, OnlyRegularFilesWithinTheLimitAreRead) {
+  EXPECT_NE(load_error("/dev/zero").find("/dev/zero: is a character device, not a regular file (a mesh file)"),
+            std::string::npos)
+      << load_error("/dev/zero");
+  const fs::path fifo = scratch_dir() / "fifo.obj";
+  fs::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);  // nobody writes: a blocking read would hang (ctest's timeout)
+  EXPECT_NE(load_error(fifo).find("is a FIFO"), std::string::npos) << load_error(fifo);
+  EXPECT_NE(load_error(scratch_dir()).find("is a directory"), std::string::npos);
+}
+
+TEST(MeshLoaderHostile, MessagesQuoteNoLinesAndNoLongTokens) {
+  const std::string planted = load_error(write_file("planted.obj", "v API_KEY=sk-0123456789abcdef 0 0\nf 1 1 1\n"));
+  EXPECT_EQ(planted.find("sk-0123"), std::string::npos) << planted;
+  EXPECT_NE(planted.find("planted.obj:1: not a number within a float's range: (a token of 27 bytes)"),
+            std::string::npos)
+      << planted;
+  const std::string short_line = load_error(write_file("short.obj", "v 1 2\n"));
+  EXPECT_NE(short_line.find("short.obj:1: 'v' needs 3 numbers, got 2"), std::string::npos) << short_line;
+  const std::string esc = load_error(write_file("esc.obj", "v 1 2 \x1b[2J\n"));
+  EXPECT_EQ(esc.find('\x1b'), std::string::npos) << esc;
+  EXPECT_NE(esc.find("'\\x1b[2J'"), std::string::npos) << esc;
+}
+
+TEST(MeshLoaderHostile, MaterialsOnlyFromTheObjsFolder) {
+  const fs::path dir = scratch_dir() / "mtl";
+  fs::create_directories(dir / "sub");
+  std::ofstream(scratch_dir() / "secret.mtl") << "newmtl red\nKd 1 0 0\n";
+  std::ofstream(dir / "sub" / "ok.mtl") << "newmtl red\nKd 1 0 0\n";
+  const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\n";
+  std::ofstream(dir / "up.obj") << "mtllib ../secret.mtl\n" << tri;
+  std::ofstream(dir / "abs.obj") << "mtllib " << (scratch_dir() / "secret.mtl").string() << "\n" << tri;
+  std::ofstream(dir / "below.obj") << "mtllib sub/ok.mtl\n" << tri;
+  EXPECT_NE(load_error(dir / "up.obj").find("mtllib '../secret.mtl' is outside the OBJ's folder"), std::string::npos)
+      << load_error(dir / "up.obj");
+  EXPECT_NE(load_error(dir / "abs.obj").find("is outside the OBJ's folder"), std::string::npos);
+  const render::MeshData below = render::load_obj(dir / "below.obj");
+  ASSERT_FALSE(below.vertices.empty());
+  EXPECT_FLOAT_EQ(below.vertices[0].color.r, 1.0f);  // its material was read
+}
+
+TEST(MeshLoaderHostile, CoordinatesBeyondAFloatAreRefused) {
+  // 1e300 is a double but inf as a float: the mesh would be drawn as nothing.
+  const std::string e = load_error(write_file("huge.obj", "v 1e300 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+  EXPECT_NE(e.find("huge.obj:1: not a number within a float's range: '1e300'"), std::string::npos) << e;
+  // Large but finite floats are fit to the unit sphere and drawn.
+  const render::MeshData big = render::load_obj(write_file("big.obj", "v 3e38 0 0\nv -3e38 0 0\nv 0 3e38 0\nf 1 2 3\n"));
+  for (const auto& v : big.vertices) EXPECT_TRUE(std::isfinite(v.position.x) && std::isfinite(v.normal.z));
+}
+
+}  // namespace
