@@ -1,6 +1,8 @@
 // orientlab: sub-command dispatch only. Each sub-command lives in src/cli/ (or src/app/ for the window).
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <new>
 
 #include "app/window.hpp"
 #include "cli/command.hpp"
@@ -34,12 +36,33 @@ const cli::Command* find_command(const char* name) {
   return nullptr;
 }
 
+// Output that never arrived is a failure that says why (`orientlab convert ... > /dev/full`, a closed stdout),
+// not a silent exit status.
+int checked_output(int status) {
+  errno = 0;
+  const bool flushed = std::fflush(stdout) == 0;
+  const int reason = errno;
+  if (flushed && !std::ferror(stdout)) return status;
+  std::fprintf(stderr, "orientlab: cannot write the output to standard output%s%s\n", reason != 0 ? ": " : "",
+               reason != 0 ? std::strerror(reason) : "");
+  return status == cli::kExitOk ? cli::kExitFailure : status;
+}
+
+int run(const cli::Command& c, int argc, char** argv) {
+  try {
+    return checked_output(c.run(argc, argv));
+  } catch (const std::bad_alloc&) {  // never the bare "std::bad_alloc": inputs are bounded, so this is the machine
+    std::fprintf(stderr, "orientlab: out of memory\n");
+    return cli::kExitFailure;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 2) {
     // No sub-command: the interactive demo once it exists ("window" in the table).
-    if (const cli::Command* window = find_command("window")) return window->run(argc, argv);
+    if (const cli::Command* window = find_command("window")) return run(*window, argc, argv);
     return print_usage(stdout);
   }
   const char* name = argv[1];
@@ -49,10 +72,10 @@ int main(int argc, char** argv) {
   }
   if (std::strcmp(name, "--help") == 0 || std::strcmp(name, "-h") == 0 || std::strcmp(name, "help") == 0)
     return print_usage(stdout);
-  if (const cli::Command* c = find_command(name)) return c->run(argc - 1, argv + 1);
+  if (const cli::Command* c = find_command(name)) return run(*c, argc - 1, argv + 1);
   // Options without a sub-command (e.g. `orientlab --scene F.json`) go to the window.
   if (name[0] == '-')
-    if (const cli::Command* window = find_command("window")) return window->run(argc, argv);
+    if (const cli::Command* window = find_command("window")) return run(*window, argc, argv);
   std::fprintf(stderr, "orientlab: unknown sub-command '%s'\n\n", name);
   return print_usage(stderr);
 }

@@ -12,7 +12,7 @@ add_library(orientlab_app_core STATIC
   lecture/interpolation_model.cpp)
 target_include_directories(orientlab_app_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(orientlab_app_core PUBLIC orientlab_options orientlab_orient orientlab_scene glm::glm
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json orientlab_sys)
 
 # The views (src/app/lecture/, one registration line in registry.cpp): every .cpp in the folder,
 # so adding a view touches only that folder. The *_model.cpp files are pure logic in app_core.

@@ -133,6 +133,7 @@ struct AppState {
   std::string screenshots_dir;
   char screenshots_dir_edit[512] = {};
   std::vector<std::string> screenshots_written;
+  int screenshot_failures = 0;  // writes that failed: the window then exits 1
   // PNG encoding (and loading OpenImageIO for the first one, ~1 s) runs in the background so the
   // lecture never freezes; each future yields "" or the error. Names are reserved when taken.
   struct PendingWrite {

@@ -74,7 +74,7 @@ void take_screenshot(AppState& st, bool with_ui, const std::filesystem::path& ex
     path = next_screenshot_path(dir, std::time(nullptr), st.reserved_names);
   }
   st.reserved_names.insert(path);
-  const image::Overwrite overwrite = explicit_path.empty() ? image::Overwrite::no : image::Overwrite::yes;
+  const image::Overwrite overwrite = image::Overwrite::no;  // never replace a file, named or not
   std::string json = scene::write_scene(s);
   st.pending_writes.push_back(
       {path.string(), std::async(std::launch::async, [path, img = std::move(img), json = std::move(json), overwrite] {
@@ -101,6 +101,7 @@ void collect_screenshot_writes(AppState& st, bool wait) {
     } else {
       show_toast(st, "screenshot failed: " + error, 6.0);
       std::fprintf(stderr, "orientlab: screenshot failed: %s\n", error.c_str());
+      ++st.screenshot_failures;
     }
     st.reserved_names.erase(it->path);
     it = st.pending_writes.erase(it);

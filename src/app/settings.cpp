@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sys/files.hpp"
+
 namespace app {
 
 std::filesystem::path settings_path() {
@@ -42,20 +44,10 @@ bool save_settings(const std::filesystem::path& path, const Settings& s, std::st
   nlohmann::json j;
   j["ui_scale"] = s.ui_scale;
   if (!s.screenshots_dir.empty()) j["screenshots_dir"] = s.screenshots_dir;
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << j.dump(2) << '\n';
-    if (!out) {
-      if (error) *error = "cannot write " + tmp.string();
-      std::filesystem::remove(tmp, ec);
-      return false;
-    }
-  }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    if (error) *error = "cannot replace " + path.string() + ": " + ec.message();
-    std::filesystem::remove(tmp, ec);
+  try {
+    sys::write_file_atomically(path, j.dump(2) + "\n", sys::Replace::yes);
+  } catch (const sys::FileError& e) {
+    if (error) *error = e.what();
     return false;
   }
   return true;

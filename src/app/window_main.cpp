@@ -55,6 +55,13 @@ bool load_inputs(AppState& st) {
     return false;
   }
   if (!o.mesh_path.empty()) st.scene.mesh = std::filesystem::absolute(o.mesh_path).string();
+  // As `render` without --force: never replace a file (checked again atomically when it is written).
+  std::error_code exists_error;
+  if (!o.screenshot_on_quit.empty() && std::filesystem::exists(o.screenshot_on_quit, exists_error)) {
+    std::fprintf(stderr, "orientlab: --screenshot-on-quit %s: already exists (not overwritten)\n",
+                 o.screenshot_on_quit.c_str());
+    return false;
+  }
   try {
     st.mesh_data = render::load_scene_mesh(st.scene);  // a bad OBJ is bad input: say so before any window
   } catch (const std::exception& e) {
@@ -300,7 +307,7 @@ int loop(AppState& st) {
   shutdown_imgui();
   st.user_mesh.reset();
   st.renderer = nullptr;
-  return 0;
+  return st.screenshot_failures > 0 ? 1 : 0;  // each failure was reported on stderr
 }
 
 }  // namespace

@@ -13,7 +13,7 @@ add_library(orientlab_cli STATIC
   compare.cpp
 )
 target_include_directories(orientlab_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(orientlab_cli PUBLIC orientlab_options PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(orientlab_cli PUBLIC orientlab_options PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json orientlab_sys)
 if(TARGET orientlab_orient)
   target_link_libraries(orientlab_cli PUBLIC orientlab_orient orientlab_measure)
 endif()

@@ -145,6 +145,7 @@ int check(const Options& o, const fs::path& golden_dir) {
     std::printf("golden check: all %zu scenes pass\n", files.size());
     return cli::kExitOk;
   }
+  fs::create_directories(report_dir);  // also when no scene could even be rendered
   write_golden_report(report_dir, failures, passed);
   std::printf("golden check: %zu of %zu scenes FAIL — report: %s\n", failures.size(), files.size(),
               (report_dir / "index.html").c_str());

@@ -1,9 +1,10 @@
 #include "cli/golden_report.hpp"
 
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "sys/files.hpp"
 
 namespace cli {
 namespace {
@@ -68,14 +69,11 @@ void write_golden_report(const std::filesystem::path& report_dir, const std::vec
   }
   html << "</body></html>\n";
 
-  const auto target = report_dir / "index.html";
-  const auto tmp = report_dir / ".index.html.tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << html.str();
-    if (!out) throw std::runtime_error(tmp.string() + ": cannot write the report");
+  try {
+    sys::write_file_atomically(report_dir / "index.html", html.str(), sys::Replace::yes);
+  } catch (const sys::FileError& e) {
+    throw std::runtime_error(std::string("cannot write the report: ") + e.what());
   }
-  std::filesystem::rename(tmp, target);
 }
 
 }  // namespace cli

@@ -10,6 +10,7 @@
 #include "cli/command.hpp"
 #include "cli/commands.hpp"
 #include "cli/number_io.hpp"
+#include "cli/option_checks.hpp"
 #include "cli/rep_io.hpp"
 
 namespace {
@@ -50,7 +51,9 @@ int run_integrate(int argc, char** argv) {
       ->expected(3)
       ->type_name("W");
   app.add_option("--dt", dt_text, "time step (s)")->required()->type_name("DT");
-  app.add_option("--steps", steps, "number of steps N (>= 0)")->required()->check(CLI::NonNegativeNumber);
+  app.add_option("--steps", steps, "number of steps N (>= 0)")
+      ->required()
+      ->check(cli::integer_in(0, std::numeric_limits<int>::max()));
   app.add_option("--frame", frame_name, "omega in the world (fixed) or body (moving) frame")
       ->check(CLI::IsMember({"world", "body"}));
   app.add_flag("--renormalize", renormalize, "normalize / re-orthonormalize after every step");

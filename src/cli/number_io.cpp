@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <system_error>
 
@@ -206,7 +207,7 @@ void OutBuffer::text(std::string_view s) {
     while (done < s.size() && !failed_) {
       const ssize_t w = ::write(fd_, s.data() + done, s.size() - done);
       if (w < 0 && errno == EINTR) continue;
-      if (w <= 0) failed_ = true; else done += static_cast<std::size_t>(w);
+      if (w <= 0) fail(w < 0 ? errno : ENOSPC); else done += static_cast<std::size_t>(w);
     }
     return;
   }
@@ -220,9 +221,16 @@ void OutBuffer::flush() {
   while (done < size_ && !failed_) {
     const ssize_t w = ::write(fd_, buf_ + done, size_ - done);
     if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) failed_ = true; else done += static_cast<std::size_t>(w);
+    if (w <= 0) fail(w < 0 ? errno : ENOSPC); else done += static_cast<std::size_t>(w);
   }
   size_ = 0;
+}
+
+void OutBuffer::fail(int error) {
+  if (!failed_)
+    std::fprintf(stderr, "orientlab: cannot write the output to %s: %s\n",
+                 fd_ == STDOUT_FILENO ? "standard output" : "its file", std::strerror(error));
+  failed_ = true;
 }
 
 }  // namespace cli

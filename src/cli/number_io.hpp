@@ -46,9 +46,12 @@ class OutBuffer {
   void line(const double* values, std::size_t n);
   void text(std::string_view s);
   void flush();
+  // A failed write is reported once on stderr with the OS's reason ("No space left on device", a closed
+  // stdout's "Bad file descriptor"); the command then exits 1.
   bool failed() const { return failed_; }
 
  private:
+  void fail(int error);
   void reserve(std::size_t n) {
     if (size_ + n > kSize) flush();
   }

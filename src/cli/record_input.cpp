@@ -68,11 +68,7 @@ int for_each_record(const std::vector<std::string>& positionals, const RecordFor
     return report.error(Where{reader.line_number() + 1}, e.what());
   }
   out.flush();
-  if (out.failed()) {
-    std::perror("writing standard output");
-    return kExitFailure;
-  }
-  return kExitOk;
+  return out.failed() ? kExitFailure : kExitOk;  // the buffer has said why
 }
 
 }  // namespace cli

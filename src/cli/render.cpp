@@ -10,6 +10,7 @@
 #include "cli/args.hpp"
 #include "cli/command.hpp"
 #include "cli/commands.hpp"
+#include "cli/option_checks.hpp"
 #include "cli/scene_render.hpp"
 #include "image/image.hpp"
 #include "render/mesh_loader.hpp"
@@ -57,17 +58,16 @@ scene::Scene load_input(const Options& o) {
   if (!png.scene_json)
     throw image::Error(o.from_png + ": has no embedded scene (attribute \"orientlab:scene\"): it was not written by "
                        "orientlab");
-  scene::Scene s = scene::parse_scene(*png.scene_json, o.from_png + " (embedded scene)");
-  // Goldens store their OBJ relative to their own folder (so they do not depend on the checkout's location).
-  if (s.mesh != scene::kBuiltinAirplane && fs::path(s.mesh).is_relative())
-    s.mesh = (fs::absolute(o.from_png).parent_path() / s.mesh).lexically_normal().string();
-  return s;
+  // Untrusted (PNGs are shared): its mesh only from the PNG's own folder or below. Goldens store their OBJ
+  // relative to their own folder, so they do not depend on the checkout's location.
+  return scene::parse_embedded_scene(*png.scene_json, o.from_png);
 }
 
 int render_all(const Options& o) {
   scene::Scene s = load_input(o);
   if (o.width > 0) s.width = o.width;
   if (o.height > 0) s.height = o.height;
+  if (const std::string why = scene::size_problem(s); !why.empty()) throw std::invalid_argument("--width/--height: " + why);
 
   std::vector<std::pair<fs::path, scene::Scene>> jobs;
   if (o.frames > 0) {
@@ -101,11 +101,11 @@ int run_render(int argc, char** argv) {
   auto* png_opt = app.add_option("--from-png", o.from_png, "re-render the scene embedded in an orientlab PNG");
   scene_opt->excludes(png_opt);
   app.add_option("--out", o.out, "PNG to write (with --frames: the pattern, F.png -> F_000.png ...)")->required();
-  app.add_option("--width", o.width, "image width in pixels (overrides the scene's)")->check(CLI::Range(16, 8192));
-  app.add_option("--height", o.height, "image height in pixels (overrides the scene's)")->check(CLI::Range(16, 8192));
+  app.add_option("--width", o.width, "image width in pixels (overrides the scene's)")->check(cli::integer_in(16, 8192));
+  app.add_option("--height", o.height, "image height in pixels (overrides the scene's)")->check(cli::integer_in(16, 8192));
   app.add_option("--backend", o.backend, "offscreen GL context: osmesa (default) or egl")
       ->check(CLI::IsMember({"osmesa", "egl"}));
-  app.add_option("--frames", o.frames, "render the scene's motion as N >= 2 numbered PNGs")->check(CLI::Range(2, 100000));
+  app.add_option("--frames", o.frames, "render the scene's motion as N >= 2 numbered PNGs")->check(cli::integer_in(2, 100000));
   app.add_flag("--force", o.force, "overwrite existing output files");
   app.footer(kDetails);
   if (auto status = cli::parse_command_line(app, kSynopsis, argc, argv)) return *status;
@@ -116,6 +116,9 @@ int run_render(int argc, char** argv) {
   } catch (const scene::ParseError& e) {
     std::fprintf(stderr, "orientlab render: %s\n", e.what());
     return cli::kExitUsage;
+  } catch (const image::WriteError& e) {  // a full disk, no permission: not bad input
+    std::fprintf(stderr, "orientlab render: %s\n", e.what());
+    return cli::kExitFailure;
   } catch (const image::Error& e) {
     std::fprintf(stderr, "orientlab render: %s\n", e.what());
     return cli::kExitUsage;
@@ -125,7 +128,10 @@ int run_render(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {  // --frames on a still, a path through the zero quaternion, ui_panel
     std::fprintf(stderr, "orientlab render: %s\n", e.what());
     return cli::kExitUsage;
-  } catch (const std::exception& e) {  // no GL context, shader errors
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "orientlab render: out of memory\n");
+    return cli::kExitFailure;
+  } catch (const std::exception& e) {  // no GL context, shader errors, a failed write
     std::fprintf(stderr, "orientlab render: %s\n", e.what());
     return cli::kExitFailure;
   }

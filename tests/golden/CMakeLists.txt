@@ -8,7 +8,8 @@ add_test(NAME golden.check
                  --golden ${CMAKE_CURRENT_SOURCE_DIR} --report ${CMAKE_BINARY_DIR}/golden-report)
 set_tests_properties(golden.check PROPERTIES LABELS golden)
 
-add_executable(golden_tests determinism_test.cpp sensitivity_test.cpp render_cli_test.cpp golden_cli_test.cpp)
+add_executable(golden_tests determinism_test.cpp sensitivity_test.cpp render_cli_test.cpp golden_cli_test.cpp
+               hostile_cli_test.cpp)
 target_include_directories(golden_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(golden_tests PRIVATE orientlab_cli orientlab_scene orientlab_image orientlab_platform
                       orientlab_options GTest::gtest_main)
