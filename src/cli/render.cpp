@@ -69,25 +69,28 @@ int render_all(const Options& o) {
   if (o.height > 0) s.height = o.height;
   if (const std::string why = scene::size_problem(s); !why.empty()) throw std::invalid_argument("--width/--height: " + why);
 
-  std::vector<std::pair<fs::path, scene::Scene>> jobs;
+  // Only the paths up front: each frame's scene is made when it is drawn (a copy per frame of a scene with
+  // 256 ghosts, for 100,000 frames, would take gigabytes).
+  std::vector<fs::path> paths;
   if (o.frames > 0) {
     if (std::holds_alternative<scene::Orientation>(s.body))
       throw std::invalid_argument("--frames needs a scene with an \"interpolation\" or \"integration\" to animate");
-    for (int i = 0; i < o.frames; ++i) jobs.emplace_back(numbered(o.out, i, o.frames), scene::frame_of(s, i, o.frames));
+    for (int i = 0; i < o.frames; ++i) paths.push_back(numbered(o.out, i, o.frames));
   } else {
-    jobs.emplace_back(o.out, s);
+    paths.push_back(o.out);
   }
   // Refuse before rendering anything, so a sequence is never left half-replaced; the write itself checks again
   // atomically (link(2)) in case a file appears meanwhile.
   if (!o.force)
-    for (const auto& [path, _] : jobs)
+    for (const auto& path : paths)
       if (fs::exists(path)) throw image::Error(path.string() + ": already exists (use --force to overwrite)");
 
   cli::SceneRenderer renderer(platform::parse_backend(o.backend));
-  for (const auto& [path, frame] : jobs) {
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    const scene::Scene frame = o.frames > 0 ? scene::frame_of(s, int(i), o.frames) : s;
     const image::Rgba8 pixels = renderer.render(frame);
-    image::write_png(path, pixels, scene::write_scene(frame), o.force ? image::Overwrite::yes : image::Overwrite::no);
-    std::printf("%s\n", path.c_str());
+    image::write_png(paths[i], pixels, scene::write_scene(frame), o.force ? image::Overwrite::yes : image::Overwrite::no);
+    std::printf("%s\n", paths[i].c_str());
   }
   return cli::kExitOk;
 }
