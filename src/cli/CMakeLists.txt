@@ -23,7 +23,7 @@ add_library(orientlab_cli STATIC
 )
 target_include_directories(orientlab_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(orientlab_cli PUBLIC orientlab_options orientlab_orient orientlab_measure
-                      PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+                      PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json orientlab_sys)
 
 # `render` and `golden` (offscreen images): scene, renderer, offscreen contexts and the image-plugin loader.
 # Still nothing that costs start-up time: OSMesa and OpenImageIO are dlopened on first use (EGL is cheap).

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cstdio>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "scene/json.hpp"
@@ -35,6 +36,12 @@ void write_animation(SceneRenderer& renderer, const scene::Scene& s, const fs::p
   if (!has_motion(s))
     throw std::invalid_argument("--animation needs a scene with an \"interpolation\", an \"integration\" or a "
                                 "\"lecture\" step to animate");
+  // The frames are held in memory until the GIF is encoded: bound their total before drawing any.
+  constexpr long long kMaxAnimationPixels = 1LL << 28;  // 1 GiB of RGBA
+  if (1LL * a.frames * s.width * s.height > kMaxAnimationPixels)
+    throw std::invalid_argument("--frames " + std::to_string(a.frames) + " at " + std::to_string(s.width) + " x " +
+                                std::to_string(s.height) + ": an animation holds at most " +
+                                std::to_string(kMaxAnimationPixels) + " pixels (frames x width x height)");
   image::Animation animation;
   animation.fps = a.fps;
   for (int i = 0; i < a.frames; ++i) animation.frames.push_back(renderer.render(moment_of(s, i, a.frames, a.fps)));

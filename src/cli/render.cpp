@@ -13,6 +13,7 @@
 #include "cli/command.hpp"
 #include "cli/commands.hpp"
 #include "cli/figures.hpp"
+#include "cli/option_checks.hpp"
 #include "cli/scene_render.hpp"
 #include "image/image.hpp"
 #include "render/mesh_loader.hpp"
@@ -69,11 +70,9 @@ scene::Scene load_input(const Options& o) {
   if (!png.scene_json)
     throw image::Error(o.from_png + ": has no embedded scene (attribute \"orientlab:scene\"): it was not written by "
                        "orientlab");
-  scene::Scene s = scene::parse_scene(*png.scene_json, o.from_png + " (embedded scene)");
-  // Goldens store their OBJ relative to their own folder (so they do not depend on the checkout's location).
-  if (s.mesh != scene::kBuiltinAirplane && fs::path(s.mesh).is_relative())
-    s.mesh = (fs::absolute(o.from_png).parent_path() / s.mesh).lexically_normal().string();
-  return s;
+  // Untrusted (PNGs are shared): its mesh only from the PNG's own folder or below. Goldens store their OBJ
+  // relative to their own folder, so they do not depend on the checkout's location.
+  return scene::parse_embedded_scene(*png.scene_json, o.from_png);
 }
 
 image::Overwrite overwrite_of(const Options& o) { return o.force ? image::Overwrite::yes : image::Overwrite::no; }
@@ -82,16 +81,18 @@ int render_all(const Options& o) {
   scene::Scene s = load_input(o);
   if (o.width > 0) s.width = o.width;
   if (o.height > 0) s.height = o.height;
+  if (const std::string why = scene::size_problem(s); !why.empty()) throw std::invalid_argument("--width/--height: " + why);
 
-  std::vector<std::pair<fs::path, scene::Scene>> jobs;
+  // Only the paths up front: each frame's scene is made when it is drawn (a copy per frame of a scene with
+  // 256 ghosts, for 100,000 frames, would take gigabytes).
+  std::vector<fs::path> paths;
   if (o.frames > 0 && !o.out.empty()) {
     if (!cli::has_motion(s))
       throw std::invalid_argument("--frames needs a scene with an \"interpolation\", an \"integration\" or a "
                                   "\"lecture\" step to animate");
-    for (int i = 0; i < o.frames; ++i)
-      jobs.emplace_back(numbered(o.out, i, o.frames), cli::moment_of(s, i, o.frames, o.fps));
+    for (int i = 0; i < o.frames; ++i) paths.push_back(numbered(o.out, i, o.frames));
   } else if (!o.out.empty()) {
-    jobs.emplace_back(o.out, s);
+    paths.push_back(o.out);
   }
   if (!o.animation.empty() && !o.force)
     for (const fs::path& p : {fs::path(o.animation), cli::scene_beside(o.animation)})
@@ -99,14 +100,15 @@ int render_all(const Options& o) {
   // Refuse before rendering anything, so a sequence is never left half-replaced; the write itself checks again
   // atomically (link(2)) in case a file appears meanwhile.
   if (!o.force)
-    for (const auto& [path, _] : jobs)
+    for (const auto& path : paths)
       if (fs::exists(path)) throw image::Error(path.string() + ": already exists (use --force to overwrite)");
 
   cli::SceneRenderer renderer(platform::parse_backend(o.backend));
-  for (const auto& [path, frame] : jobs) {
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    const scene::Scene frame = o.frames > 0 ? cli::moment_of(s, int(i), o.frames, o.fps) : s;
     const image::Rgba8 pixels = renderer.render(frame);
-    image::write_png(path, pixels, scene::write_scene(frame), o.force ? image::Overwrite::yes : image::Overwrite::no);
-    std::printf("%s\n", path.c_str());
+    image::write_png(paths[i], pixels, scene::write_scene(frame), o.force ? image::Overwrite::yes : image::Overwrite::no);
+    std::printf("%s\n", paths[i].c_str());
   }
   if (!o.animation.empty()) {
     cli::write_animation(renderer, s, o.animation, {o.frames, o.fps}, overwrite_of(o));
@@ -140,17 +142,17 @@ int run_render(int argc, char** argv) {
   scene_opt->excludes(png_opt);
   app.add_option("--out", o.out, "PNG to write (with --frames: the pattern, F.png -> F_000.png ...)");
   app.add_option("--animation", o.animation, "with --frames: the motion as one animated GIF");
-  app.add_option("--fps", o.fps, "the GIF's frames per second (default 10)")->check(CLI::Range(1, 100));
+  app.add_option("--fps", o.fps, "the GIF's frames per second (default 10)")->check(cli::integer_in(1, 100));
   auto* figures_opt = app.add_option("--lecture-figures", o.lecture_figures,
                                      "write every lecture step as DIR/NN-slug.png");
   figures_opt->excludes(scene_opt)->excludes(png_opt);
   app.add_flag("--panel", o.panel, "with --lecture-figures: the window's side panel beside the view");
   app.add_flag("--animated", o.animated, "with --lecture-figures: the animated steps as GIF too (--frames, default 40)");
-  app.add_option("--width", o.width, "image width in pixels (overrides the scene's)")->check(CLI::Range(16, 8192));
-  app.add_option("--height", o.height, "image height in pixels (overrides the scene's)")->check(CLI::Range(16, 8192));
+  app.add_option("--width", o.width, "image width in pixels (overrides the scene's)")->check(cli::integer_in(16, 8192));
+  app.add_option("--height", o.height, "image height in pixels (overrides the scene's)")->check(cli::integer_in(16, 8192));
   app.add_option("--backend", o.backend, "offscreen GL context: osmesa (default) or egl")
       ->check(CLI::IsMember({"osmesa", "egl"}));
-  app.add_option("--frames", o.frames, "render the scene's motion as N >= 2 numbered PNGs")->check(CLI::Range(2, 100000));
+  app.add_option("--frames", o.frames, "render the scene's motion as N >= 2 numbered PNGs")->check(cli::integer_in(2, 100000));
   app.add_flag("--force", o.force, "overwrite existing output files");
   app.footer(kDetails);
   if (auto status = cli::parse_command_line(app, kSynopsis, argc, argv)) return *status;
@@ -171,6 +173,9 @@ int run_render(int argc, char** argv) {
   } catch (const scene::ParseError& e) {
     std::fprintf(stderr, "orientlab render: %s\n", e.what());
     return cli::kExitUsage;
+  } catch (const image::WriteError& e) {  // a full disk, no permission: not bad input
+    std::fprintf(stderr, "orientlab render: %s\n", e.what());
+    return cli::kExitFailure;
   } catch (const image::Error& e) {
     std::fprintf(stderr, "orientlab render: %s\n", e.what());
     return cli::kExitUsage;
@@ -180,7 +185,10 @@ int run_render(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {  // --frames on a still, a path through the zero quaternion, ui_panel
     std::fprintf(stderr, "orientlab render: %s\n", e.what());
     return cli::kExitUsage;
-  } catch (const std::exception& e) {  // no GL context, shader errors
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "orientlab render: out of memory\n");
+    return cli::kExitFailure;
+  } catch (const std::exception& e) {  // no GL context, shader errors, a failed write
     std::fprintf(stderr, "orientlab render: %s\n", e.what());
     return cli::kExitFailure;
   }

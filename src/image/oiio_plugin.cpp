@@ -4,17 +4,20 @@
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
-
-#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 namespace {
 
@@ -30,26 +33,22 @@ std::string trimmed(std::string s) {
   return s;
 }
 
-// A unique temporary name beside `path`, so the final rename never crosses a file system.
-std::string temporary_beside(const std::string& path) {
-  const auto slash = path.rfind('/');
-  const std::string dir = slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
-  const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
-  static unsigned counter = 0;
-  return dir + "." + base + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(++counter);
-}
-
-bool write_to(const std::string& file, int w, int h, const unsigned char* rgba, const char* scene_json,
-              std::string& error) {
-  auto out = OIIO::ImageOutput::create("png");  // by format name: the temporary has no .png extension
+bool encode(int w, int h, const unsigned char* rgba, const char* scene_json, std::vector<unsigned char>& png,
+            std::string& error) {
+  auto out = OIIO::ImageOutput::create("png");
   if (!out) {
     error = "OpenImageIO has no PNG writer: " + trimmed(OIIO::geterror());
+    return false;
+  }
+  OIIO::Filesystem::IOVecOutput memory(png);
+  if (!out->set_ioproxy(&memory)) {
+    error = "OpenImageIO's PNG writer cannot write to memory";
     return false;
   }
   OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::UINT8);
   if (scene_json != nullptr) spec.attribute(kSceneAttribute, scene_json);
   spec.attribute("oiio:UnassociatedAlpha", 1);  // our pixels are straight alpha: store them as they are
-  if (!out->open(file, spec)) {
+  if (!out->open("memory.png", spec)) {
     error = trimmed(out->geterror());
     return false;
   }
@@ -58,49 +57,7 @@ bool write_to(const std::string& file, int w, int h, const unsigned char* rgba, 
   const bool closed = out->close();
   if (!wrote || !closed) {
     error = wrote ? trimmed(out->geterror()) : write_error;
-    if (error.empty()) error = "write failed";
-    return false;
-  }
-  return true;
-}
-
-// Puts the finished temporary `tmp` in place as `final_path`, atomically. Without overwrite, link(2) fails with
-// EEXIST instead of replacing a file that appeared meanwhile; rename(2) replaces atomically. `tmp` is gone after.
-bool put_in_place(const std::string& tmp, const std::string& final_path, int overwrite, std::string& error) {
-  const int rc = overwrite ? ::rename(tmp.c_str(), final_path.c_str()) : ::link(tmp.c_str(), final_path.c_str());
-  const int saved = errno;
-  if (rc != 0 || !overwrite) ::unlink(tmp.c_str());
-  if (rc != 0)
-    error = final_path + (saved == EEXIST ? ": already exists (not overwritten)"
-                                          : std::string(": cannot put the file in place: ") + std::strerror(saved));
-  return rc == 0;
-}
-
-// An animated GIF through OpenImageIO's GIF writer: one subimage per frame and FramesPerSecond (GIF keeps a delay
-// in 1/100 s, so the rate read back is 100 / floor(100 / fps)). The writer (OIIO 2.4) always loops forever.
-bool write_gif_to(const std::string& file, int w, int h, int n, const unsigned char* rgba, int fps,
-                  std::string& error) {
-  auto out = OIIO::ImageOutput::create("gif");  // by format name: the temporary has no .gif extension
-  if (!out) {
-    error = "OpenImageIO has no GIF writer: " + trimmed(OIIO::geterror());
-    return false;
-  }
-  OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::UINT8);
-  const int rate[2] = {fps, 1};
-  spec.attribute("FramesPerSecond", OIIO::TypeRational, rate);
-  spec.attribute("oiio:Movie", 1);
-  std::vector<OIIO::ImageSpec> specs(size_t(n), spec);
-  const size_t frame_bytes = size_t(w) * size_t(h) * 4;
-  bool ok = out->open(file, n, specs.data());
-  for (int i = 0; ok && i < n; ++i) {
-    if (i > 0) ok = out->open(file, spec, OIIO::ImageOutput::AppendSubimage);
-    if (ok) ok = out->write_image(OIIO::TypeDesc::UINT8, rgba + frame_bytes * size_t(i));
-  }
-  const std::string write_error = ok ? std::string() : trimmed(out->geterror());
-  const bool closed = out->close();
-  if (!ok || !closed) {
-    error = !ok ? write_error : trimmed(out->geterror());
-    if (error.empty()) error = "write failed";
+    if (error.empty()) error = "encoding failed";
     return false;
   }
   return true;
@@ -141,34 +98,89 @@ std::string png_structure_problem(const char* path) {
   return problem;
 }
 
+// An animated GIF through OpenImageIO's GIF writer: one subimage per frame and FramesPerSecond (GIF keeps a delay
+// in 1/100 s, so the rate read back is 100 / floor(100 / fps)). The writer (OIIO 2.4) always loops forever.
+bool write_gif_to(const std::string& file, int w, int h, int n, const unsigned char* rgba, int fps,
+                  std::string& error) {
+  auto out = OIIO::ImageOutput::create("gif");  // by format name: the scratch file has no .gif extension
+  if (!out) {
+    error = "OpenImageIO has no GIF writer: " + trimmed(OIIO::geterror());
+    return false;
+  }
+  OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::UINT8);
+  const int rate[2] = {fps, 1};
+  spec.attribute("FramesPerSecond", OIIO::TypeRational, rate);
+  spec.attribute("oiio:Movie", 1);
+  std::vector<OIIO::ImageSpec> specs(size_t(n), spec);
+  const size_t frame_bytes = size_t(w) * size_t(h) * 4;
+  bool ok = out->open(file, n, specs.data());
+  for (int i = 0; ok && i < n; ++i) {
+    if (i > 0) ok = out->open(file, spec, OIIO::ImageOutput::AppendSubimage);
+    if (ok) ok = out->write_image(OIIO::TypeDesc::UINT8, rgba + frame_bytes * size_t(i));
+  }
+  const std::string write_error = ok ? std::string() : trimmed(out->geterror());
+  const bool closed = out->close();
+  if (!ok || !closed) {
+    error = !ok ? write_error : trimmed(out->geterror());
+    if (error.empty()) error = "encoding failed";
+    return false;
+  }
+  return true;
+}
+
+// OIIO 2.4's GIF writer writes only to a named file, so the GIF is encoded into a private scratch file
+// (mkstemp in TMPDIR, removed at once) and handed back as bytes: the caller writes the target atomically.
+bool encode_gif(int w, int h, int n, const unsigned char* rgba, int fps, std::string& bytes, std::string& error) {
+  const char* dir = std::getenv("TMPDIR");
+  std::string scratch = std::string(dir != nullptr && *dir != '\0' ? dir : "/tmp") + "/orientlab-gif-XXXXXX";
+  const int fd = ::mkstemp(scratch.data());
+  if (fd < 0) {
+    error = "cannot make a scratch file in " + scratch.substr(0, scratch.rfind('/')) + ": " + std::strerror(errno);
+    return false;
+  }
+  ::close(fd);
+  bool ok = write_gif_to(scratch, w, h, n, rgba, fps, error);
+  if (ok) {
+    std::ifstream in(scratch, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    ok = !in.bad();
+    if (!ok) error = "cannot read back the encoded GIF";
+  }
+  ::unlink(scratch.c_str());
+  return ok;
+}
+
 }  // namespace
 
 extern "C" {
 
 int orientlab_image_abi(void) { return ORIENTLAB_IMAGE_ABI; }
 
-int orientlab_image_write_png(const char* path, int w, int h, const unsigned char* rgba, const char* scene_json,
-                              int overwrite, char* err, size_t errlen) {
+int orientlab_image_encode_png(int w, int h, const unsigned char* rgba, const char* scene_json, unsigned char** png,
+                               size_t* size, char* err, size_t errlen) {
   try {
+    *png = nullptr;
+    *size = 0;
     if (w <= 0 || h <= 0 || rgba == nullptr) {
-      set_error(err, errlen, std::string(path) + ": nothing to write (empty image)");
+      set_error(err, errlen, "nothing to write (empty image)");
       return 0;
     }
-    const std::string final_path = path;
-    const std::string tmp = temporary_beside(final_path);
+    std::vector<unsigned char> bytes;
     std::string error;
-    if (!write_to(tmp, w, h, rgba, scene_json, error)) {
-      ::unlink(tmp.c_str());
-      set_error(err, errlen, final_path + ": cannot write PNG: " + error);
+    if (!encode(w, h, rgba, scene_json, bytes, error)) {
+      set_error(err, errlen, "cannot encode PNG: " + error);
       return 0;
     }
-    if (!put_in_place(tmp, final_path, overwrite, error)) {
-      set_error(err, errlen, error);
+    *png = static_cast<unsigned char*>(std::malloc(bytes.size()));
+    if (*png == nullptr) {
+      set_error(err, errlen, "out of memory");
       return 0;
     }
+    std::memcpy(*png, bytes.data(), bytes.size());
+    *size = bytes.size();
     return 1;
   } catch (const std::exception& e) {
-    set_error(err, errlen, std::string(path) + ": " + e.what());
+    set_error(err, errlen, std::string("cannot encode PNG: ") + e.what());
     return 0;
   }
 }
@@ -197,6 +209,14 @@ int orientlab_image_read_png(const char* path, int* w, int* h, unsigned char** r
     const int nc = spec.nchannels;
     if (spec.width <= 0 || spec.height <= 0 || nc < 1 || nc > 4) {
       set_error(err, errlen, std::string(path) + ": unsupported PNG layout");
+      return 0;
+    }
+    // The header's size is the file's claim: refuse a huge one before allocating for it (a 300-byte PNG can
+    // claim 30000 x 30000 pixels).
+    if (1LL * spec.width * spec.height > ORIENTLAB_IMAGE_MAX_PIXELS) {
+      set_error(err, errlen, std::string(path) + ": " + std::to_string(spec.width) + " x " +
+                                 std::to_string(spec.height) + " pixels, over the limit of " +
+                                 std::to_string(ORIENTLAB_IMAGE_MAX_PIXELS) + " pixels (width x height)");
       return 0;
     }
     const size_t npix = size_t(spec.width) * size_t(spec.height);
@@ -254,51 +274,30 @@ int orientlab_image_compare(int w, int h, const unsigned char* a, const unsigned
   }
 }
 
-int orientlab_image_write_gif(const char* path, int w, int h, int n, const unsigned char* rgba, int fps,
-                              const char* scene_json, const char* scene_path, int overwrite, char* err,
-                              size_t errlen) {
+int orientlab_image_encode_gif(int w, int h, int n, const unsigned char* rgba, int fps, unsigned char** gif,
+                               size_t* size, char* err, size_t errlen) {
   try {
+    *gif = nullptr;
+    *size = 0;
     if (w <= 0 || h <= 0 || n <= 0 || rgba == nullptr || fps <= 0) {
-      set_error(err, errlen, std::string(path) + ": nothing to write (no frames)");
+      set_error(err, errlen, "nothing to write (no frames)");
       return 0;
     }
-    const std::string final_path = path;
-    const std::string tmp = temporary_beside(final_path);
-    std::string error;
-    if (!write_gif_to(tmp, w, h, n, rgba, fps, error)) {
-      ::unlink(tmp.c_str());
-      set_error(err, errlen, final_path + ": cannot write GIF: " + error);
+    std::string bytes, error;
+    if (!encode_gif(w, h, n, rgba, fps, bytes, error)) {
+      set_error(err, errlen, "cannot encode GIF: " + error);
       return 0;
     }
-    // The scene beside it (a GIF has no room for it: OIIO writes no comment block), put in place first so a
-    // GIF never stands without its scene; removed again if the GIF cannot follow it.
-    if (scene_json != nullptr && scene_path != nullptr) {
-      const std::string json_tmp = temporary_beside(scene_path);
-      std::FILE* f = std::fopen(json_tmp.c_str(), "wb");
-      const std::size_t len = std::strlen(scene_json);
-      const bool wrote = f != nullptr && std::fwrite(scene_json, 1, len, f) == len;
-      const bool closed = f != nullptr && std::fclose(f) == 0;
-      if (!wrote || !closed) {
-        const int saved = errno;
-        ::unlink(json_tmp.c_str());
-        ::unlink(tmp.c_str());
-        set_error(err, errlen, std::string(scene_path) + ": cannot write the scene: " + std::strerror(saved));
-        return 0;
-      }
-      if (!put_in_place(json_tmp, scene_path, overwrite, error)) {
-        ::unlink(tmp.c_str());
-        set_error(err, errlen, error);
-        return 0;
-      }
-    }
-    if (!put_in_place(tmp, final_path, overwrite, error)) {
-      if (scene_path != nullptr) ::unlink(scene_path);
-      set_error(err, errlen, error);
+    *gif = static_cast<unsigned char*>(std::malloc(bytes.empty() ? 1 : bytes.size()));
+    if (*gif == nullptr) {
+      set_error(err, errlen, "out of memory");
       return 0;
     }
+    std::memcpy(*gif, bytes.data(), bytes.size());
+    *size = bytes.size();
     return 1;
   } catch (const std::exception& e) {
-    set_error(err, errlen, std::string(path) + ": " + e.what());
+    set_error(err, errlen, std::string("cannot encode GIF: ") + e.what());
     return 0;
   }
 }
@@ -317,6 +316,11 @@ int orientlab_image_read_gif(const char* path, int* w, int* h, int* n, unsigned 
       return 0;
     }
     const OIIO::ImageSpec first = in->spec();
+    if (1LL * first.width * first.height > ORIENTLAB_IMAGE_MAX_PIXELS) {
+      set_error(err, errlen, std::string(path) + ": frames over the limit of " +
+                                 std::to_string(ORIENTLAB_IMAGE_MAX_PIXELS) + " pixels (width x height)");
+      return 0;
+    }
     const size_t frame_bytes = size_t(first.width) * size_t(first.height) * 4;
     std::vector<unsigned char> all;
     int count = 0;
@@ -355,4 +359,3 @@ int orientlab_image_read_gif(const char* path, int* w, int* h, int* n, unsigned 
 }
 
 }  // extern "C"
-
