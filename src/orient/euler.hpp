@@ -139,7 +139,7 @@ template <class T>
 inline EulerExtraction<T> euler_from_quat(const Quat<T>& q_in, const EulerSequence& seq) {
   using std::atan2;
   using std::sqrt;
-  const Quat<T> q = normalized(q_in);
+  const Quat<T> q = detail::as_unit(q_in);
   const bool extrinsic = !seq.intrinsic;
   // The method is written for extrinsic sequences; intrinsic ABC is extrinsic cba reversed.
   int i = static_cast<int>(seq.axes[extrinsic ? 0 : 2]);

@@ -40,16 +40,6 @@ inline Quat<T> lerp(const Quat<T>& qa, const Quat<T>& qb, T t) {
 }
 
 namespace detail {
-// q / ‖q‖, skipping the square root and division when q is already unit to rounding (the usual
-// case): interpolation inputs of any norm are accepted, unit ones cost nothing extra.
-template <class T>
-inline Quat<T> as_unit(const Quat<T>& q) {
-  using std::abs;
-  const T n2 = dot(q, q);
-  if (abs(n2 - T(1)) <= T(4) * T(std::numeric_limits<double>::epsilon())) return q;
-  return normalized(q);
-}
-
 // sin(x)/x, with its Taylor series where the quotient would be 0/0 or lose digits.
 template <class T>
 inline T sinc(T x) {
@@ -100,10 +90,17 @@ inline Quat<T> slerp(const Quat<T>& qa_in, const Quat<T>& qb_in, T t, bool short
   using std::atan2;
   using std::cos;
   using std::sin;
+  using std::sqrt;
   const Quat<T> qa = detail::as_unit(qa_in);
   Quat<T> qb = detail::as_unit(qb_in);
   if (shortest && dot(qa, qb) < T(0)) qb = negate(qb);
-  const T theta = T(2) * atan2(norm(qa - qb), norm(qa + qb));
+  // θ/2 = atan2(‖qA − qB‖, ‖qA + qB‖), written with one square root: for unit inputs
+  // ‖qA − qB‖² + ‖qA + qB‖² = 4, so ‖qA − qB‖ ‖qA + qB‖ = 2 sin(θ/2) · 2 cos(θ/2) = 2 sin θ, and
+  // θ/2 = atan2(‖qA − qB‖ ‖qA + qB‖, ‖qA + qB‖²) (both arguments scaled by ‖qA + qB‖ > 0).
+  const Quat<T> d = qa - qb, p = qa + qb;
+  const T d2 = dot(d, d), p2 = dot(p, p);
+  const T dp = sqrt(d2 * p2);  // 2 sin θ
+  const T theta = p2 > T(0) ? T(2) * atan2(dp, p2) : kPi<T>;
   if (theta <= kPi<T> * T(0.5)) {
     if (theta < T(1e-4)) {  // sinc series: no 0/0, and exact to rounding
       const T inv_s = T(1) / detail::sinc(theta);
@@ -111,7 +108,7 @@ inline Quat<T> slerp(const Quat<T>& qa_in, const Quat<T>& qb_in, T t, bool short
       const T wb = t * detail::sinc(t * theta) * inv_s;
       return wa * qa + wb * qb;
     }
-    const T inv_s = T(1) / sin(theta);  // the slide's weights, one division
+    const T inv_s = T(2) / dp;  // 1 / sin θ: the slide's weights, one division, no third sine
     return (sin((T(1) - t) * theta) * inv_s) * qa + (sin(t * theta) * inv_s) * qb;
   }
   // Gram–Schmidt twice: near θ = π the first pass leaves u only roughly orthogonal to qA.

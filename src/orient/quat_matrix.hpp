@@ -38,23 +38,24 @@ inline Quat<T> quat_from_matrix(const Mat3<T>& m) {
   auto e = [&m](int r, int c) { return m[c][r]; };
   const T tr = e(0, 0) + e(1, 1) + e(2, 2);
   Quat<T> q{};
-  // Each branch: t = 4c² for the chosen component c, so c = ½√t and the others are sums or
-  // differences of off-diagonal pairs divided by 4c = 2√t (one reciprocal, three products).
+  // Each branch: t² = 4c² for the chosen component c, so c = ½t and the others are sums or
+  // differences of off-diagonal pairs divided by 4c = 2t (one reciprocal, three products).
   if (tr >= e(0, 0) && tr >= e(1, 1) && tr >= e(2, 2)) {
-    const T r = T(0.5) / sqrt(T(1) + tr);  // 1/(4w)
-    q = {T(0.25) / r, (e(2, 1) - e(1, 2)) * r, (e(0, 2) - e(2, 0)) * r, (e(1, 0) - e(0, 1)) * r};
+    const T t = sqrt(T(1) + tr), r = T(0.5) / t;  // t = 2w, r = 1/(4w)
+    q = {T(0.5) * t, (e(2, 1) - e(1, 2)) * r, (e(0, 2) - e(2, 0)) * r, (e(1, 0) - e(0, 1)) * r};
   } else if (e(0, 0) >= e(1, 1) && e(0, 0) >= e(2, 2)) {
-    const T r = T(0.5) / sqrt(T(1) + e(0, 0) - e(1, 1) - e(2, 2));  // 1/(4x)
-    q = {(e(2, 1) - e(1, 2)) * r, T(0.25) / r, (e(0, 1) + e(1, 0)) * r, (e(0, 2) + e(2, 0)) * r};
+    const T t = sqrt(T(1) + e(0, 0) - e(1, 1) - e(2, 2)), r = T(0.5) / t;  // t = 2x, r = 1/(4x)
+    q = {(e(2, 1) - e(1, 2)) * r, T(0.5) * t, (e(0, 1) + e(1, 0)) * r, (e(0, 2) + e(2, 0)) * r};
   } else if (e(1, 1) >= e(2, 2)) {
-    const T r = T(0.5) / sqrt(T(1) - e(0, 0) + e(1, 1) - e(2, 2));  // 1/(4y)
-    q = {(e(0, 2) - e(2, 0)) * r, (e(0, 1) + e(1, 0)) * r, T(0.25) / r, (e(1, 2) + e(2, 1)) * r};
+    const T t = sqrt(T(1) - e(0, 0) + e(1, 1) - e(2, 2)), r = T(0.5) / t;  // t = 2y, r = 1/(4y)
+    q = {(e(0, 2) - e(2, 0)) * r, (e(0, 1) + e(1, 0)) * r, T(0.5) * t, (e(1, 2) + e(2, 1)) * r};
   } else {
-    const T r = T(0.5) / sqrt(T(1) - e(0, 0) - e(1, 1) + e(2, 2));  // 1/(4z)
-    q = {(e(1, 0) - e(0, 1)) * r, (e(0, 2) + e(2, 0)) * r, (e(1, 2) + e(2, 1)) * r, T(0.25) / r};
+    const T t = sqrt(T(1) - e(0, 0) - e(1, 1) + e(2, 2)), r = T(0.5) / t;  // t = 2z, r = 1/(4z)
+    q = {(e(1, 0) - e(0, 1)) * r, (e(0, 2) + e(2, 0)) * r, (e(1, 2) + e(2, 1)) * r, T(0.5) * t};
   }
-  // Normalizing absorbs the ~1e-6 non-orthonormality a validated input may still have.
-  return canonical(normalized(q));
+  // A rotation to rounding gives a unit q to rounding: the square root and division of a
+  // normalization are only spent on the ~1e-6 non-orthonormality a validated input may still have.
+  return canonical(detail::as_unit(q));
 }
 
 }  // namespace orient

@@ -3,6 +3,7 @@
 // functions that need a unit input say so, and normalized() throws InvalidRotation for zero.
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <type_traits>
 
@@ -71,6 +72,18 @@ inline Quat<T> normalized(const Quat<T>& q) {
   const T inv = T(1) / n;
   return inv * q;
 }
+
+namespace detail {
+// q / ‖q‖, skipping the square root and division when q is already unit to rounding (the usual
+// case): inputs of any norm are accepted, unit ones cost one dot product.
+template <class T>
+inline Quat<T> as_unit(const Quat<T>& q) {
+  using std::abs;
+  const T n2 = dot(q, q);
+  if (abs(n2 - T(1)) <= T(4) * T(std::numeric_limits<double>::epsilon())) return q;
+  return normalized(q);
+}
+}  // namespace detail
 
 // Slide "Quaternion Composition": first q1, then q2 is
 //   q2 q1 = (w1 w2 − v1·v2,  w1 v2 + w2 v1 + v2 × v1)

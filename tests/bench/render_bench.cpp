@@ -40,13 +40,28 @@ render::FrameDesc typical_frame(int detail) {
   return f;
 }
 
+// Every benchmarked frame differs from the one before: the body turns by a small angle back and
+// forth, as while it is dragged. An identical frame would let the renderer's "draw only what
+// changed" path skip the drawing and measure nothing.
+class MovingBody {
+ public:
+  explicit MovingBody(const render::FrameDesc& f) : base_(f.body) {}
+  void next(render::FrameDesc& f) { f.body = render::overlay::axis_rotation(2, (odd_ = !odd_) ? 0.01 : -0.01) * base_; }
+
+ private:
+  glm::dmat3 base_;
+  bool odd_ = false;
+};
+
 // detail 0: airplane + grid + axes; 1: + gimbal rings; 2: + trail + 3 ghosts.
 void BM_RenderFrame(benchmark::State& state) {
   const auto backend = state.range(0) == 0 ? platform::Backend::osmesa : platform::Backend::egl;
   platform::OffscreenRenderer& o = offscreen(backend);
-  const render::FrameDesc f = typical_frame(static_cast<int>(state.range(1)));
+  render::FrameDesc f = typical_frame(static_cast<int>(state.range(1)));
+  MovingBody moving(f);
   render::Image image;  // reused, as a frame sequence or the golden check reuses it
   for (auto _ : state) {
+    moving.next(f);
     o.render(f, image);
     benchmark::DoNotOptimize(image.rgba.data());
   }
@@ -64,7 +79,9 @@ void BM_WindowSizedFrame(benchmark::State& state) {
   f.width = 1280;
   f.height = 720;
   f.msaa_samples = static_cast<int>(state.range(0));
+  MovingBody moving(f);
   for (auto _ : state) {
+    moving.next(f);
     o.renderer().render(f);
     glFinish();
   }
@@ -76,8 +93,10 @@ void BM_NoLines(benchmark::State& state) {
   render::FrameDesc f = typical_frame(0);
   f.grid = state.range(0) != 0;
   f.world_axes = f.body_axes = false;
+  MovingBody moving(f);
   render::Image image;
   for (auto _ : state) {
+    moving.next(f);
     o.render(f, image);
     benchmark::DoNotOptimize(image.rgba.data());
   }
@@ -112,7 +131,9 @@ void BM_Parts(benchmark::State& state) {
   if (part >= 3) f.world_axes = false;
   if (part >= 4) f.body_axes = false;
   if (part >= 5) f.body = glm::dmat3(0.0);
+  MovingBody moving(f);  // part 5 has no body: its frames stay identical (clear + resolve)
   for (auto _ : state) {
+    if (part < 5) moving.next(f);
     o.renderer().render(f);
     glFinish();
   }

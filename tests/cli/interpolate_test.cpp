@@ -47,7 +47,7 @@ TEST(Interpolate, LerpIsRawAndMatrixLerpIsNotARotation) {
   const auto l = one({"interpolate", "--method", "lerp"}, kHalfZ);
   expect_near_all(l, {(1 + kS) / 2, 0, 0, kS / 2}, 2e-16);
   EXPECT_LT(std::hypot(l[0], l[3]), 0.93);  // not unit
-  const auto m = one({"interpolate", "--method", "matrix-lerp", "--to", "euler-ZYX"}, kHalfZ);  // --to ignored
+  const auto m = one({"interpolate", "--method", "matrix-lerp"}, kHalfZ);  // raw: no --to (operations_test)
   expect_near_all(m, {0.5, -0.5, 0, 0.5, 0.5, 0, 0, 0, 1}, 2e-16);  // det 0.5: the slide's "NO!"
 }
 

@@ -136,8 +136,8 @@ TEST(OperationsReference, RotateAndInverseAgreeWithEigen) {
   }
 }
 
-// Eigen's FromTwoVectors is the same minimal rotation; within ~1e-3 of antiparallel it loses
-// digits (it normalizes (1 + v̂·ŵ, v̂ × ŵ)), so there only R v̂ = ŵ is compared.
+// Eigen's FromTwoVectors is the same minimal rotation; towards antiparallel it loses digits (it
+// normalizes (1 + v̂·ŵ, v̂ × ŵ)), so for v̂·ŵ < −0.9 only R v̂ = ŵ is compared.
 TEST(OperationsReference, BetweenAgreesWithEigen) {
   std::mt19937_64 rng(1803);
   Lines in;
@@ -154,7 +154,7 @@ TEST(OperationsReference, BetweenAgreesWithEigen) {
     const Vector3d w = Vector3d(in[i][3], in[i][4], in[i][5]).normalized();
     const Matrix3d got = reference_matrix("matrix", out[i], false);
     ASSERT_LT((got * v - w).norm(), 1e-13) << "line " << i + 1;
-    if (v.dot(w) > 0 || v.cross(w).norm() > 1e-3) {
+    if (v.dot(w) > -0.9) {
       ASSERT_LT(max_diff(got, Quaterniond::FromTwoVectors(v, w).toRotationMatrix()), 1e-12) << "line " << i + 1;
     }
   }

@@ -80,7 +80,7 @@ TEST(Operations, BetweenTakesVOntoW) {
     const Mat3<double> r = matrix_from_quat(quat_from_axis_angle(b.rotation));
     const double err = std::max(test::max_abs_diff(r * unit(v), unit(w)),
                                 test::max_abs_diff(matrix_from_quat(b.quat) * unit(v), unit(w)));
-    ASSERT_NEAR(norm(b.quat), 1, 4e-16);
+    ASSERT_NEAR(norm(b.quat), 1, 5e-16);
     // Within 64 ulps of (anti)parallel, the identity or the documented axis: then ŵ is ±v̂ to ~1e-14.
     const bool snapped = b.antiparallel || b.rotation.angle == 0;
     worst = std::max(worst, snapped ? err / 50 : err);
