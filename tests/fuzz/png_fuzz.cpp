@@ -22,6 +22,16 @@ const std::string& input_path() {  // one file per process, rewritten for each i
 
 }  // namespace
 
+// The OpenImageIO plugin is loaded here, not by the first input: its dlopen takes seconds on a loaded
+// machine, which libFuzzer would count against that input as a timeout.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  try {
+    (void)image::read_png("/nonexistent/orientlab-fuzz.png");
+  } catch (const image::Error&) {
+  }
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::FILE* f = std::fopen(input_path().c_str(), "wb");
   if (f == nullptr) fuzz::fail("cannot create " + input_path());

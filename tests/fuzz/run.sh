@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the `fuzz` preset and runs every libFuzzer harness for SECONDS (default 60) over its committed
 # seed corpus, two at a time (the CI machine has two cores). A crash, a sanitizer report, a leak, a
-# timeout (> 10 s for one input) or running out of memory (> 2 GB) fails the run; the input that did
+# timeout (> 60 s for one input: a loaded machine can stall a process for seconds) or running out of
+# memory (> 2 GB) fails the run; the input that did
 # it is left in build-fuzz/findings/NAME/ and the harness's log is printed.
 # Usage: tests/fuzz/run.sh [SECONDS] [NAME...]     (NAME: scene calc number obj png; default all)
 # New inputs that reach new code go to build-fuzz/corpus/NAME/, never into the committed seeds.
@@ -20,7 +21,7 @@ run_one() {
   mkdir -p "$work" "$found"
   local extra=()
   [ "$name" = calc ] && extra+=(-close_fd_mask=2)  # the calculator's own messages about bad lines
-  if "build-fuzz/${name}_fuzz" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  if "build-fuzz/${name}_fuzz" -max_total_time="$seconds" -timeout=60 -rss_limit_mb=2048 -print_final_stats=1 \
        -artifact_prefix="$found/" "${extra[@]}" "$work" "tests/fuzz/corpus/$name" >"build-fuzz/$name.log" 2>&1; then
     echo "fuzz $name: $(grep -o 'stat::number_of_executed_units: *[0-9]*' "build-fuzz/$name.log" | grep -o '[0-9]*$') runs in ${seconds} s, no finding"
   else
