@@ -32,11 +32,20 @@ fs::path scene_beside(const fs::path& gif) {
   return p.replace_filename(gif.stem().string() + ".scene.json");
 }
 
-void write_animation(SceneRenderer& renderer, const scene::Scene& s, const fs::path& gif, const AnimationOptions& a,
-                     image::Overwrite overwrite) {
+void check_animation(const scene::Scene& s, const AnimationOptions& a) {
   if (!has_motion(s))
     throw std::invalid_argument("--animation needs a scene with an \"interpolation\", an \"integration\" or a "
                                 "\"lecture\" step to animate");
+  // Every frame is held until the GIF is written: refuse up front what memory could not hold.
+  constexpr double kMaxBytes = 2.0 * 1024 * 1024 * 1024;
+  if (double(s.width) * double(s.height) * 4.0 * double(a.frames) > kMaxBytes)
+    throw std::invalid_argument("--animation: " + std::to_string(a.frames) + " frames of " + std::to_string(s.width) +
+                                "x" + std::to_string(s.height) + " exceed the 2 GiB an animation may hold");
+}
+
+void write_animation(SceneRenderer& renderer, const scene::Scene& s, const fs::path& gif, const AnimationOptions& a,
+                     image::Overwrite overwrite) {
+  check_animation(s, a);
   image::Animation animation;
   animation.fps = a.fps;
   for (int i = 0; i < a.frames; ++i) animation.frames.push_back(renderer.render(moment_of(s, i, a.frames, a.fps)));

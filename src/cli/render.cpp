@@ -93,6 +93,7 @@ int render_all(const Options& o) {
   } else if (!o.out.empty()) {
     jobs.emplace_back(o.out, s);
   }
+  if (!o.animation.empty()) cli::check_animation(s, {o.frames, o.fps});
   if (!o.animation.empty() && !o.force)
     for (const fs::path& p : {fs::path(o.animation), cli::scene_beside(o.animation)})
       if (fs::exists(p)) throw image::Error(p.string() + ": already exists (use --force to overwrite)");
