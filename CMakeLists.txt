@@ -1,6 +1,7 @@
 # orientlab — orientation representation, shown live and tested offscreen.
 # Layers (each knows only the ones below it): orient (math) → scene (state + JSON)
-# → render (GL 3.3 core) → front ends (window, offscreen, CLI), one binary build/orientlab.
+# → render (GL 3.3 core) → front ends (window, offscreen, CLI): one command build/orientlab, whose
+# GL front ends live in the module build/orientlab-gl.so.
 cmake_minimum_required(VERSION 3.25)
 project(orientlab VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -8,6 +9,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The static libraries are linked into the modules (orientlab-gl.so) as well as into executables.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -30,7 +33,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(dependencies)
 
 # Everything the program produces sits at the top of the build tree: build/orientlab
-# and the image plugin beside it.
+# and its modules beside it (orientlab-gl.so, orientlab-image.so).
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

@@ -7,12 +7,17 @@
 #   platform — GL contexts: OSMesa (dlopened), EGL surfaceless; the GLFW window (its own target)
 #   image    — PNG I/O through OpenImageIO, in a plugin loaded only when images are written
 #   app      — the interactive demo
-#   cli      — the sub-commands
-foreach(layer sys orient measure scene render platform image app cli)
+#   cli      — the sub-commands: the calculator (orientlab_cli), render and golden (orientlab_cli_offscreen)
+#   gl_module — the module orientlab-gl.so (window, render, golden) and the executable's loader for it
+foreach(layer sys orient measure scene render platform image app cli gl_module)
   add_subdirectory(${layer})
 endforeach()
 
 add_executable(orientlab main.cpp)
 target_include_directories(orientlab PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(orientlab PRIVATE ORIENTLAB_VERSION="${PROJECT_VERSION}")
-target_link_libraries(orientlab PRIVATE orientlab_options orientlab_cli orientlab_app)
+# The calculator and the module loader only: `ldd build/orientlab` lists the C/C++ runtime and nothing else
+# (tests/cli: cli.runtime_libraries_linked). --as-needed drops libdl, whose dlopen is in libc since glibc 2.34.
+target_link_libraries(orientlab PRIVATE orientlab_options orientlab_cli orientlab_gl_loader)
+target_link_options(orientlab PRIVATE -Wl,--as-needed)
+add_dependencies(orientlab orientlab-gl orientlab-image)

@@ -1,10 +1,11 @@
-// orientlab: sub-command dispatch only. Each sub-command lives in src/cli/ (or src/app/ for the window).
+// orientlab: sub-command dispatch only. Each sub-command lives in src/cli/ (or src/app/ for the window);
+// the window, render and golden run inside the module orientlab-gl.so (src/gl_module), loaded when used.
 #include <cstdio>
 #include <cstring>
 
-#include "app/window.hpp"
 #include "cli/command.hpp"
 #include "cli/commands.hpp"
+#include "gl_module/loader.hpp"
 
 namespace {
 
@@ -15,9 +16,9 @@ constexpr cli::Command kCommands[] = {
     {"interpolate", "slerp, nlerp, lerp, matrix-lerp, euler-lerp between two rotations", run_interpolate},
     {"integrate", "integrate a constant angular velocity step by step, with its error", run_integrate},
     {"compare", "the lecture's comparison table of the four representations", run_compare},
-    {"render", "render a scene offscreen to PNG (no display needed)", run_render},
-    {"golden", "golden-image regression: check or update against tests/golden", run_golden},
-    {"window", "the interactive demo (the default): drag the airplane, pick the representation", run_window},
+    {"render", "render a scene offscreen to PNG (no display needed)", gl_module::run_render},
+    {"golden", "golden-image regression: check or update against tests/golden", gl_module::run_golden},
+    {"window", "the interactive demo (the default): drag the airplane, pick the representation", gl_module::run_window},
 };
 
 int print_usage(std::FILE* out) {

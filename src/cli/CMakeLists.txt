@@ -1,6 +1,6 @@
-# orientlab_cli — the headless calculator's sub-commands (convert, interpolate, integrate, compare)
-# and their shared I/O helpers. Links only the math (orientlab_orient) and CLI11: nothing that
-# costs start-up time (no GL, no OpenImageIO, no OSMesa), so a one-shot `convert` stays in ~ms.
+# orientlab_cli — the headless calculator's sub-commands (convert, interpolate, integrate, compare) and their
+# shared I/O helpers. Only the math (orient, measure) and header-only CLI11 / nlohmann_json: build/orientlab
+# links this and nothing that costs start-up time, so a one-shot `convert` stays in a few ms.
 add_library(orientlab_cli STATIC
   args.cpp
   number_io.cpp
@@ -16,8 +16,10 @@ target_include_directories(orientlab_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(orientlab_cli PUBLIC orientlab_options orientlab_orient orientlab_measure
                       PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 
-# `render` and `golden` (offscreen images): scene, renderer, offscreen contexts and the image-plugin loader.
-# Still nothing that costs start-up time: OSMesa and OpenImageIO are dlopened on first use (EGL is cheap).
-target_sources(orientlab_cli PRIVATE render.cpp golden.cpp golden_compare.cpp golden_report.cpp scene_render.cpp)
-target_link_libraries(orientlab_cli PUBLIC orientlab_scene orientlab_render_scene orientlab_platform orientlab_image
-                      PRIVATE orientlab_app)  # scenes with "ui_panel" or "lecture" are drawn by app::render_with_panel
+# orientlab_cli_offscreen — `render` and `golden` (offscreen images): scene, renderer, offscreen contexts, the
+# image-plugin loader, and the demo's code for scenes with "ui_panel" or "lecture" (app::render_with_panel).
+# Linked into the module orientlab-gl.so (src/gl_module), not into build/orientlab.
+add_library(orientlab_cli_offscreen STATIC render.cpp golden.cpp golden_compare.cpp golden_report.cpp scene_render.cpp)
+target_include_directories(orientlab_cli_offscreen PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(orientlab_cli_offscreen PUBLIC orientlab_cli orientlab_scene orientlab_render_scene
+                      orientlab_platform orientlab_image PRIVATE orientlab_app CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -8,6 +8,7 @@ int run_interpolate(int argc, char** argv);
 int run_integrate(int argc, char** argv);
 int run_compare(int argc, char** argv);
 
-// Offscreen images, no display needed: src/cli/render.cpp, src/cli/golden.cpp
+// Offscreen images, no display needed: src/cli/render.cpp, src/cli/golden.cpp. Built into the module
+// orientlab-gl.so, which build/orientlab runs them through (src/gl_module).
 int run_render(int argc, char** argv);
 int run_golden(int argc, char** argv);

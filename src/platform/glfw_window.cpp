@@ -30,6 +30,14 @@ void on_glfw_error(int code, const char* description) {
   last_glfw_error() = {code, description ? description : "unknown error"};
 }
 
+// The handle of the library GLFW's functions are in (found from one of them), or nullptr. The reference
+// dlopen adds is kept: GLFW stays loaded as long as the process uses it.
+void* glfw_library() {
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&glfwInit), &info) == 0 || info.dli_fname == nullptr) return nullptr;
+  return dlopen(info.dli_fname, RTLD_NOW | RTLD_NOLOAD);
+}
+
 // GLFW is initialised once per process and terminated with the last window.
 int g_windows = 0;
 
@@ -123,9 +131,12 @@ void GlfwWindow::find_copy_sub_buffer() {
                         renderer.find("softpipe") != std::string::npos || renderer.find("swrast") != std::string::npos;
   if (!software || glfwExtensionSupported("GLX_MESA_copy_sub_buffer") != GLFW_TRUE) return;
   // GLFW's native access (glfw3native.h), looked up rather than linked: a GLFW built for Wayland
-  // only has neither, and glfw3native.h itself wants Xrandr's headers.
-  get_display_ = reinterpret_cast<decltype(get_display_)>(dlsym(RTLD_DEFAULT, "glfwGetX11Display"));
-  get_drawable_ = reinterpret_cast<decltype(get_drawable_)>(dlsym(RTLD_DEFAULT, "glfwGetGLXWindow"));
+  // only has neither, and glfw3native.h itself wants Xrandr's headers. Looked up in GLFW's own
+  // library: inside a module opened RTLD_LOCAL (orientlab-gl.so) it is not in the global scope.
+  void* glfw = glfw_library();
+  if (glfw == nullptr) return;
+  get_display_ = reinterpret_cast<decltype(get_display_)>(dlsym(glfw, "glfwGetX11Display"));
+  get_drawable_ = reinterpret_cast<decltype(get_drawable_)>(dlsym(glfw, "glfwGetGLXWindow"));
   if (!get_display_ || !get_drawable_ || !get_display_() || get_drawable_(window_) == 0) return;
   copy_sub_buffer_ = reinterpret_cast<decltype(copy_sub_buffer_)>(glfwGetProcAddress("glXCopySubBufferMESA"));
   glfwGetFramebufferSize(window_, &buffer_width_, &buffer_height_);

@@ -10,7 +10,7 @@ set_tests_properties(golden.check PROPERTIES LABELS golden)
 
 add_executable(golden_tests determinism_test.cpp sensitivity_test.cpp render_cli_test.cpp golden_cli_test.cpp)
 target_include_directories(golden_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(golden_tests PRIVATE orientlab_cli orientlab_scene orientlab_image orientlab_platform
+target_link_libraries(golden_tests PRIVATE orientlab_cli_offscreen orientlab_scene orientlab_image orientlab_platform
                       orientlab_options GTest::gtest_main)
 target_compile_definitions(golden_tests PRIVATE ORIENTLAB_EXE="$<TARGET_FILE:orientlab>"
                            ORIENTLAB_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
