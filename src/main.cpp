@@ -1,12 +1,13 @@
-// orientlab: sub-command dispatch only. Each sub-command lives in src/cli/ (or src/app/ for the window).
+// orientlab: sub-command dispatch only. Each sub-command lives in src/cli/ (or src/app/ for the window);
+// the window, render and golden run inside the module orientlab-gl.so (src/gl_module), loaded when used.
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <new>
 
-#include "app/window.hpp"
 #include "cli/command.hpp"
 #include "cli/commands.hpp"
+#include "gl_module/loader.hpp"
 #include "orientlab_version.h"
 
 namespace {
@@ -24,9 +25,9 @@ constexpr cli::Command kCommands[] = {
     {"between", "the rotation taking direction v to direction w", run_between},
     {"mean", "the mean of rotations (chordal L2, Markley 2007)", run_mean},
     {"align", "the rotation taking vectors a onto b (Wahba's problem, SVD)", run_align},
-    {"render", "render a scene offscreen to PNG (no display needed)", run_render},
-    {"golden", "golden-image regression: check or update against tests/golden", run_golden},
-    {"window", "the interactive demo (the default): drag the airplane, pick the representation", run_window},
+    {"render", "render a scene offscreen to PNG (no display needed)", gl_module::run_render},
+    {"golden", "golden-image regression: check or update against tests/golden", gl_module::run_golden},
+    {"window", "the interactive demo (the default): drag the airplane, pick the representation", gl_module::run_window},
 };
 
 int print_usage(std::FILE* out) {
