@@ -129,9 +129,10 @@ TEST_F(RenderCli, BadInputIsAClearErrorAndWritesNothing) {
 }
 
 TEST_F(RenderCli, MissingImagePluginIsAClearError) {
-  // A copy of the binary in a folder without orientlab-image.so beside it.
+  // A copy of the binary and its GL module in a folder without orientlab-image.so beside them.
   fs::copy_file(kExe, dir_ / "orientlab");
   fs::permissions(dir_ / "orientlab", fs::perms::owner_all);
+  fs::copy_file(fs::path(kExe).parent_path() / "orientlab-gl.so", dir_ / "orientlab-gl.so");
   const std::string cmd = "env -u ORIENTLAB_IMAGE_PLUGIN " + q(dir_ / "orientlab") + " render --scene " +
                           q(write_scene("s.json", "")) + " --out " + q(dir_ / "o.png") + " 2>&1";
   FILE* p = ::popen(cmd.c_str(), "r");
