@@ -9,9 +9,10 @@ endforeach()
 set(cli_dir ${PROJECT_SOURCE_DIR}/src/cli)
 add_library(orientlab_fuzz_calc STATIC
   ${cli_dir}/args.cpp ${cli_dir}/number_io.cpp ${cli_dir}/line_input.cpp ${cli_dir}/record_input.cpp
-  ${cli_dir}/rep_io.cpp ${cli_dir}/convert.cpp ${cli_dir}/interpolate.cpp ${cli_dir}/integrate.cpp)
+  ${cli_dir}/rep_io.cpp ${cli_dir}/output_options.cpp ${cli_dir}/answer.cpp ${cli_dir}/convert.cpp
+  ${cli_dir}/interpolate.cpp ${cli_dir}/integrate.cpp)
 target_include_directories(orientlab_fuzz_calc PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(orientlab_fuzz_calc PUBLIC orientlab_orient orientlab_options PRIVATE CLI11::CLI11)
+target_link_libraries(orientlab_fuzz_calc PUBLIC orientlab_orient orientlab_options PRIVATE CLI11::CLI11 orientlab_sys)
 
 # The OBJ loader alone (src/render links glad and the renderer).
 include(embed)
@@ -22,7 +23,7 @@ add_library(orientlab_fuzz_mesh STATIC ${PROJECT_SOURCE_DIR}/src/render/mesh_loa
   ${PROJECT_SOURCE_DIR}/src/render/mesh_data.cpp ${PROJECT_SOURCE_DIR}/src/render/embedded.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp)
 target_include_directories(orientlab_fuzz_mesh PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(orientlab_fuzz_mesh PUBLIC glm::glm orientlab_options PRIVATE tinyobjloader::tinyobjloader)
+target_link_libraries(orientlab_fuzz_mesh PUBLIC glm::glm orientlab_options PRIVATE tinyobjloader::tinyobjloader orientlab_sys)
 
 function(orientlab_fuzzer name)
   add_executable(${name}_fuzz ${name}_fuzz.cpp)
