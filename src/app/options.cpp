@@ -6,7 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/lecture/host.hpp"
-#include "cli/option_checks.hpp"
+#include "sys/option_checks.hpp"
 
 namespace app {
 
@@ -43,10 +43,10 @@ Options parse_options(int argc, char** argv) {
   cli.add_flag("--fullscreen", o.fullscreen, "fullscreen on the primary monitor");
   cli.add_flag("--no-vsync", no_vsync, "do not wait for the display's refresh (for --frame-stats)");
   cli.add_option("--quit-after-frames", o.quit_after_frames, "close after N frames")
-      ->check(cli::integer_in(0, 1LL << 40));
+      ->check(sys::integer_in(0, 1LL << 40));
   cli.add_option("--quit-after-drawn-frames", o.quit_after_drawn_frames,
                  "close after N frames that drew anything (benchmarks; not with --screenshot-on-quit)")
-      ->check(cli::integer_in(0, 1LL << 40));
+      ->check(sys::integer_in(0, 1LL << 40));
   cli.add_option("--screenshot-on-quit", o.screenshot_on_quit, "write the last frame to this PNG on exit");
   cli.add_flag("--screenshot-no-ui", o.screenshot_no_ui, "... without the panels");
   cli.add_flag("--frame-stats", o.frame_stats, "print frame-time p50/p95/p99 (ms) and start-up time at exit");
@@ -55,17 +55,17 @@ Options parse_options(int argc, char** argv) {
   cli.add_option("--screenshots-dir", o.screenshots_dir, "folder for S / F12 screenshots (default screenshots/)");
   float scale = 0.0f;
   auto* scale_opt = cli.add_option("--ui-scale", scale, "UI scale for this run (0.5…4; Ctrl +/- to change)")
-                        ->check(cli::number_in(0.5, 4.0));
+                        ->check(sys::number_in(0.5, 4.0));
   cli.add_flag("--no-settings", o.no_settings, "neither read nor write ~/.config/orientlab/settings.json");
   cli.add_option("--view", o.view, "open this view: explore, interpolation, integration, ...")
       ->check(CLI::IsMember(lecture::view_ids()));
   cli.add_option("--slide", o.slide, "start in lecture mode at slide N (PageDown / PageUp step)")
-      ->check(cli::integer_in(1, static_cast<long long>(lecture::slides().size())));
+      ->check(sys::integer_in(1, static_cast<long long>(lecture::slides().size())));
   cli.add_flag("--full-redraw", o.full_redraw, "draw the whole window every frame, not only what changed");
   double fixed_dt = 0.0;
   auto* fixed_opt = cli.add_option("--fixed-dt", fixed_dt,
                                    "every frame advances exactly S seconds (reproducible screenshots)")
-                        ->check(cli::number_in(1e-4, 1.0));
+                        ->check(sys::number_in(1e-4, 1.0));
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

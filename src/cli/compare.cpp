@@ -13,7 +13,7 @@
 #include "cli/commands.hpp"
 #include "measure/criteria.hpp"
 #include "cli/number_io.hpp"
-#include "cli/option_checks.hpp"
+#include "sys/option_checks.hpp"
 
 namespace {
 
@@ -227,7 +227,7 @@ int run_compare(int argc, char** argv) {
   double seconds = 0.2;
   app.add_flag("--json", json, "machine-readable output");
   app.add_option("--time", seconds, "seconds to spend in the timing loops (default 0.2)")
-      ->check(cli::number_in(0.0, 60.0));
+      ->check(sys::number_in(0.0, 60.0));
   if (auto status = cli::parse_command_line(app, kSynopsis, argc, argv)) return *status;
   const measure::Comparison c = measure::measure_comparison(seconds);
   cli::OutBuffer out;

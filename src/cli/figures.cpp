@@ -35,11 +35,12 @@ void check_animation(const scene::Scene& s, const AnimationOptions& a) {
   if (!has_motion(s))
     throw std::invalid_argument("--animation needs a scene with an \"interpolation\", an \"integration\" or a "
                                 "\"lecture\" step to animate");
-  // Every frame is held until the GIF is written: refuse up front what memory could not hold.
-  constexpr double kMaxBytes = 2.0 * 1024 * 1024 * 1024;
+  // Every frame is held until the GIF is written, and once more while it is encoded: refuse up front what
+  // memory could not hold (1 GiB of frames, so about 2 GiB at the peak).
+  constexpr double kMaxBytes = 1.0 * 1024 * 1024 * 1024;
   if (double(s.width) * double(s.height) * 4.0 * double(a.frames) > kMaxBytes)
     throw std::invalid_argument("--animation: " + std::to_string(a.frames) + " frames of " + std::to_string(s.width) +
-                                "x" + std::to_string(s.height) + " exceed the 2 GiB an animation may hold");
+                                "x" + std::to_string(s.height) + " exceed the 1 GiB an animation may hold");
 }
 
 void write_animation(SceneRenderer& renderer, const scene::Scene& s, const fs::path& gif, const AnimationOptions& a,
@@ -86,6 +87,20 @@ void write_lecture_figures(SceneRenderer& renderer, const LectureFiguresOptions&
   if (ec) throw image::Error(o.dir.string() + ": cannot create the folder: " + ec.message());
   const int n = int(slides.size());
   const auto stem_of = [&](int i) { return o.dir / (two_digits(i + 1) + "-" + slug(slides[size_t(i)].title)); };
+  const auto step_scene = [&](int i) {
+    scene::Scene s;
+    s.width = o.width;
+    s.height = o.height;
+    s.overlays.ui_panel = o.panel;
+    s.lecture = scene::LectureStep{i + 1, std::nullopt};
+    return s;
+  };
+  // Sizes and animations checked before anything is drawn, so a bad request leaves no folder half-filled.
+  if (const std::string why = scene::size_problem(step_scene(0)); !why.empty())
+    throw std::invalid_argument("--width/--height: " + why);
+  if (o.animated)
+    for (int i = 0; i < n; ++i)
+      if (view_animates(slides[size_t(i)].view)) check_animation(step_scene(i), o.animation);
   if (!o.force)  // refuse before drawing anything, so a folder of figures is never left half-replaced
     for (int i = 0; i < n; ++i)
       for (const char* ext : {".png", ".gif", ".scene.json"}) {
@@ -94,11 +109,7 @@ void write_lecture_figures(SceneRenderer& renderer, const LectureFiguresOptions&
         if (fs::exists(p)) throw image::Error(p.string() + ": already exists (use --force to overwrite)");
       }
   for (int i = 0; i < n; ++i) {
-    scene::Scene s;
-    s.width = o.width;
-    s.height = o.height;
-    s.overlays.ui_panel = o.panel;
-    s.lecture = scene::LectureStep{i + 1, std::nullopt};
+    const scene::Scene s = step_scene(i);
     const fs::path stem = stem_of(i);
     fs::path png = stem;
     png += ".png";

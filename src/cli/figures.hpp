@@ -25,7 +25,7 @@ scene::Scene moment_of(const scene::Scene& s, int i, int n, int fps);
 // OUT.gif → OUT.scene.json: where a GIF's first frame's scene is written (a GIF has no room for it).
 std::filesystem::path scene_beside(const std::filesystem::path& gif);
 
-// std::invalid_argument if the scene has no motion, or its frames would not fit in memory (2 GiB in all).
+// std::invalid_argument if the scene has no motion, or its frames would not fit in memory (1 GiB of frames).
 void check_animation(const scene::Scene& s, const AnimationOptions& a);
 
 // Renders the n moments and writes them as one GIF (+ its scene beside it), atomically. Throws as

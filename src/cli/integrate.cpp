@@ -10,7 +10,7 @@
 #include "cli/command.hpp"
 #include "cli/commands.hpp"
 #include "cli/number_io.hpp"
-#include "cli/option_checks.hpp"
+#include "sys/option_checks.hpp"
 #include "cli/output_options.hpp"
 #include "cli/rep_io.hpp"
 
@@ -55,7 +55,7 @@ int run_integrate(int argc, char** argv) {
   app.add_option("--dt", dt_text, "time step (s)")->required()->type_name("DT");
   app.add_option("--steps", steps, "number of steps N (>= 0)")
       ->required()
-      ->check(cli::integer_in(0, std::numeric_limits<int>::max()));
+      ->check(sys::integer_in(0, std::numeric_limits<int>::max()));
   app.add_option("--frame", frame_name, "omega in the world (fixed) or body (moving) frame")
       ->check(CLI::IsMember({"world", "body"}));
   app.add_flag("--renormalize", renormalize, "normalize / re-orthonormalize after every step");

@@ -13,7 +13,7 @@
 #include "cli/command.hpp"
 #include "cli/commands.hpp"
 #include "cli/figures.hpp"
-#include "cli/option_checks.hpp"
+#include "sys/option_checks.hpp"
 #include "cli/scene_render.hpp"
 #include "image/image.hpp"
 #include "render/mesh_loader.hpp"
@@ -143,17 +143,17 @@ int run_render(int argc, char** argv) {
   scene_opt->excludes(png_opt);
   app.add_option("--out", o.out, "PNG to write (with --frames: the pattern, F.png -> F_000.png ...)");
   app.add_option("--animation", o.animation, "with --frames: the motion as one animated GIF");
-  app.add_option("--fps", o.fps, "the GIF's frames per second (default 10)")->check(cli::integer_in(1, 100));
+  app.add_option("--fps", o.fps, "the GIF's frames per second (default 10)")->check(sys::integer_in(1, 100));
   auto* figures_opt = app.add_option("--lecture-figures", o.lecture_figures,
                                      "write every lecture step as DIR/NN-slug.png");
   figures_opt->excludes(scene_opt)->excludes(png_opt);
   app.add_flag("--panel", o.panel, "with --lecture-figures: the window's side panel beside the view");
   app.add_flag("--animated", o.animated, "with --lecture-figures: the animated steps as GIF too (--frames, default 40)");
-  app.add_option("--width", o.width, "image width in pixels (overrides the scene's)")->check(cli::integer_in(16, 8192));
-  app.add_option("--height", o.height, "image height in pixels (overrides the scene's)")->check(cli::integer_in(16, 8192));
+  app.add_option("--width", o.width, "image width in pixels (overrides the scene's)")->check(sys::integer_in(16, 8192));
+  app.add_option("--height", o.height, "image height in pixels (overrides the scene's)")->check(sys::integer_in(16, 8192));
   app.add_option("--backend", o.backend, "offscreen GL context: osmesa (default) or egl")
       ->check(CLI::IsMember({"osmesa", "egl"}));
-  app.add_option("--frames", o.frames, "render the scene's motion as N >= 2 numbered PNGs")->check(cli::integer_in(2, 100000));
+  app.add_option("--frames", o.frames, "render the scene's motion as N >= 2 numbered PNGs")->check(sys::integer_in(2, 100000));
   app.add_flag("--force", o.force, "overwrite existing output files");
   app.footer(kDetails);
   if (auto status = cli::parse_command_line(app, kSynopsis, argc, argv)) return *status;

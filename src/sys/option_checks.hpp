@@ -13,7 +13,7 @@
 
 #include "sys/text.hpp"
 
-namespace cli {
+namespace sys {
 
 inline std::string range_text(long double lo, long double hi) {
   char buf[96];
@@ -34,6 +34,10 @@ inline CLI::Validator checked_range(long double lo, long double hi, bool integer
         if (end == begin || *end != '\0') return "expected " + kind + " in " + range_text(lo, hi) + ", " + got;
         if (!std::isfinite(v)) return "expected a finite number in " + range_text(lo, hi) + ", " + got;
         if (integer && v != std::floor(v)) return "expected an integer in " + range_text(lo, hi) + ", " + got;
+        // CLI11 then converts an integer with base 0, where "016" is octal 14: only plain decimal digits pass.
+        const std::size_t digits = text.find_first_not_of("+-");
+        if (integer && text.size() > digits + 1 && text[digits] == '0')
+          return "expected an integer in " + range_text(lo, hi) + " written without leading zeros, " + got;
         if (v < lo || v > hi) return "expected " + kind + " in " + range_text(lo, hi) + ", " + got;
         return {};
       },
@@ -45,4 +49,4 @@ inline CLI::Validator integer_in(long long lo, long long hi) {
   return checked_range(static_cast<long double>(lo), static_cast<long double>(hi), true);
 }
 
-}  // namespace cli
+}  // namespace sys

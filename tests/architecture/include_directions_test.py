@@ -15,19 +15,19 @@ ALLOWED = {
     "sys": set(),
     "orient": set(),
     "measure": {"orient"},
-    "scene": {"orient"},
-    "render": {"orient", "scene"},  # scene only in frame_from_scene (its own target, orientlab_render_scene)
+    "scene": {"orient", "sys"},
+    "render": {"orient", "scene", "sys"},  # scene only in frame_from_scene (its own target, orientlab_render_scene)
     "platform": {"orient", "render", "sys"},
     "image": {"sys"},
-    "app": {"orient", "scene", "render", "platform", "image", "measure", "app/lecture"},
-    "app/lecture": {"orient", "scene", "render", "platform", "image", "measure", "app"},
-    "cli": {"orient", "measure", "scene", "render", "platform", "image", "app"},
+    "app": {"sys", "orient", "scene", "render", "platform", "image", "measure", "app/lecture"},
+    "app/lecture": {"sys", "orient", "scene", "render", "platform", "image", "measure", "app"},
+    "cli": {"sys", "orient", "measure", "scene", "render", "platform", "image", "app", "app/lecture"},
     "gl_module": {"sys", "app", "cli"},
     ".": {"cli", "gl_module"},  # src/main.cpp
 }
 # The files of cli/ that build/orientlab itself links (the calculator) include only these.
-CALCULATOR_MAY_INCLUDE = {"cli", "orient", "measure"}
-OFFSCREEN_CLI = re.compile(r"^cli/(render|golden|golden_compare|golden_report|scene_render)\.(cpp|hpp)$")
+CALCULATOR_MAY_INCLUDE = {"cli", "orient", "measure", "sys"}
+OFFSCREEN_CLI = re.compile(r"^cli/(render|figures|golden|golden_compare|golden_report|scene_render)\.(cpp|hpp)$")
 # The demo's views and the app's presentation code include each other; the views' plug-in seam is to end it.
 KNOWN_CYCLES = [{"app", "app/lecture"}]
 
