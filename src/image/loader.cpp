@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <memory>
 #include <mutex>
+#include <string>
+#include <string_view>
 
 #include "image/image.hpp"
 #include "image/plugin_api.h"
@@ -151,24 +153,26 @@ void write_gif(const std::filesystem::path& path, const Animation& animation, co
     all.insert(all.end(), f.pixels.begin(), f.pixels.end());
   }
   char err[1024] = {};
-  unsigned char* bytes = nullptr;
+  unsigned char* raw = nullptr;
   std::size_t size = 0;
+  // Encoding goes through a scratch file (OpenImageIO's GIF writer knows no memory target): a failure there is
+  // the file system's, not bad input.
   if (!plugin().encode_gif(first.width, first.height, int(animation.frames.size()), all.data(), int(animation.fps),
-                           &bytes, &size, err, sizeof err))
-    throw Error(sys::escaped(path.string()) + ": " + err);
-  const std::string gif(reinterpret_cast<const char*>(bytes), size);
-  plugin().free(bytes);
-  // The scene first, so a GIF never stands without it; removed again if the GIF cannot follow.
+                           &raw, &size, err, sizeof err))
+    throw WriteError(sys::escaped(path.string()) + ": " + err);
+  const std::unique_ptr<unsigned char, decltype(plugin().free)> bytes(raw, plugin().free);
+  const std::string_view gif(reinterpret_cast<const char*>(bytes.get()), size);
+  // The scene first, so a GIF never stands without it; a scene this call created is removed again if the GIF
+  // cannot follow (one it replaced under --force stays: it still belongs to the GIF that stays).
   const auto replace = overwrite == Overwrite::yes ? sys::Replace::yes : sys::Replace::no;
+  std::error_code ec;
+  const bool scene_existed = std::filesystem::exists(scene_path, ec);
   try {
     if (!scene_json.empty()) sys::write_file_atomically(scene_path, scene_json, replace);
     try {
       sys::write_file_atomically(path, gif, replace);
     } catch (const sys::FileError&) {
-      if (!scene_json.empty()) {
-        std::error_code ec;
-        std::filesystem::remove(scene_path, ec);
-      }
+      if (!scene_json.empty() && !scene_existed) std::filesystem::remove(scene_path, ec);
       throw;
     }
   } catch (const sys::FileError& e) {

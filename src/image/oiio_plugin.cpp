@@ -129,7 +129,8 @@ bool write_gif_to(const std::string& file, int w, int h, int n, const unsigned c
 }
 
 // OIIO 2.4's GIF writer writes only to a named file, so the GIF is encoded into a private scratch file
-// (mkstemp in TMPDIR, removed at once) and handed back as bytes: the caller writes the target atomically.
+// (mkstemp in TMPDIR, removed as soon as it is read back) and handed back as bytes: the caller writes the
+// target atomically.
 bool encode_gif(int w, int h, int n, const unsigned char* rgba, int fps, std::string& bytes, std::string& error) {
   const char* dir = std::getenv("TMPDIR");
   std::string scratch = std::string(dir != nullptr && *dir != '\0' ? dir : "/tmp") + "/orientlab-gif-XXXXXX";
@@ -142,9 +143,9 @@ bool encode_gif(int w, int h, int n, const unsigned char* rgba, int fps, std::st
   bool ok = write_gif_to(scratch, w, h, n, rgba, fps, error);
   if (ok) {
     std::ifstream in(scratch, std::ios::binary);
-    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    ok = !in.bad();
-    if (!ok) error = "cannot read back the encoded GIF";
+    if (in.is_open()) bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    ok = in.is_open() && !in.bad() && !bytes.empty();
+    if (!ok) error = "cannot read back the encoded GIF from " + scratch;
   }
   ::unlink(scratch.c_str());
   return ok;

@@ -93,9 +93,9 @@ TEST_F(Animation, BadRequestsWriteNothing) {
   const auto no_frames = orientlab("render --scene " + slerp() + " --animation " + q(dir_ / "s.gif"));
   EXPECT_EQ(no_frames.status, 2) << no_frames.output;
   const auto huge = orientlab("render --scene " + q(kScenes / "interp_slerp_050.json") +
-                              " --width 8192 --height 8192 --frames 10 --animation " + q(dir_ / "s.gif"));
+                              " --width 4096 --height 4096 --frames 20 --animation " + q(dir_ / "s.gif"));
   EXPECT_EQ(huge.status, 2) << huge.output;
-  EXPECT_NE(huge.output.find("exceed the 2 GiB"), std::string::npos) << huge.output;
+  EXPECT_NE(huge.output.find("exceed the 1 GiB"), std::string::npos) << huge.output;
   std::ofstream(dir_ / "taken.gif") << "precious";
   const auto taken = orientlab("render --scene " + slerp() + " --frames 2 --animation " + q(dir_ / "taken.gif"));
   EXPECT_EQ(taken.status, 2) << taken.output;
