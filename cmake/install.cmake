@@ -31,7 +31,7 @@ foreach(size 128 256)  # smaller, the axis letters (a fixed pixel size) would co
     COMMAND ${CMAKE_COMMAND} -E make_directory ${_gen}/icons/hicolor/${size}x${size}/apps
     COMMAND ${_run} $<TARGET_FILE:orientlab> render --scene ${PROJECT_SOURCE_DIR}/packaging/icon.json
             --width ${size} --height ${size} --out ${_png} --force > /dev/null
-    DEPENDS orientlab ${PROJECT_SOURCE_DIR}/packaging/icon.json
+    DEPENDS orientlab orientlab-gl orientlab-image ${PROJECT_SOURCE_DIR}/packaging/icon.json
     COMMENT "Rendering the ${size}x${size} icon" VERBATIM)
   list(APPEND _icons ${_png})
   install(FILES ${_png} DESTINATION share/icons/hicolor/${size}x${size}/apps)
@@ -47,7 +47,7 @@ add_custom_command(OUTPUT ${_h2m} ${_completion} ${_man}
   COMMAND ${_run} ${HELP2MAN} --locale=C.UTF-8 --no-info --section 1 --name "orientation representations, shown live and computed exactly"
           --include ${_h2m} --output ${_man} $<TARGET_FILE:orientlab>
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/packaging/help_files.py --escape-man ${_man}
-  DEPENDS orientlab ${PROJECT_SOURCE_DIR}/packaging/help_files.py
+  DEPENDS orientlab orientlab-gl ${PROJECT_SOURCE_DIR}/packaging/help_files.py
   COMMENT "Writing the man page and the bash completion from the --help texts" VERBATIM)
 add_custom_target(orientlab_install_files ALL DEPENDS ${_icons} ${_man} ${_completion})
 # Debian policy: manual pages and the changelog compressed (gzip -n: no name or time stamp inside).

@@ -79,15 +79,21 @@ def values_of(value):
     return "file" if value.startswith("TEXT") else ""
 
 
+def man_text_line(line):
+    """A line of --help as roff text: backslashes and hyphens escaped, and a leading '.' or "'" (roff's two
+    control characters) made plain text with the zero-width \\&."""
+    line = line.replace("\\", "\\\\").replace("-", "\\-")
+    return "\\&" + line if line.startswith((".", "'")) else line
+
+
 def man_include(subs, helps):
     lines = ["[SUB-COMMANDS]"]
     for name, summary in subs:
         lines += [".SS " + name, summary, ".PP", ".nf"]
-        lines += [l.replace("\\", "\\\\").replace("-", "\\-") if not l.startswith(".") else "\\&" + l
-                  for l in helps[name].rstrip().splitlines()]
+        lines += [man_text_line(l) for l in helps[name].rstrip().splitlines()]
         lines += [".fi"]
     lines += ["[FILES]",
-              ".TP", ".I <exe dir>/../lib/orientlab/", "the loadable modules (the OpenImageIO plugin orientlab-image.so)",
+              ".TP", ".I <exe dir>/../lib/orientlab/", "the loadable modules: orientlab-gl.so (the window, render, golden) and the OpenImageIO plugin orientlab-image.so",
               ".TP", ".I <exe dir>/../share/orientlab/scenes/", "example scene files (the golden-image scenes)",
               ".TP", ".I ~/.config/orientlab/settings.json", "the interactive demo's settings"]
     return "\n".join(lines) + "\n"

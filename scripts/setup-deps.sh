@@ -9,7 +9,7 @@ packages=(
   libopenimageio-dev openimageio-tools libimgui-dev libtinyobjloader-dev
   nlohmann-json3-dev libcli11-dev python3-glad
   libgtest-dev libbenchmark-dev libeigen3-dev
-  xvfb xauth xdotool imagemagick
+  xvfb xauth xdotool imagemagick fonts-dejavu-core
   help2man man-db lintian
   clang-14 libclang-rt-14-dev
 )

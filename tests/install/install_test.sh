@@ -20,7 +20,7 @@ case "$case_name" in
     [ -x "$exe" ] || fail "no $exe"
     ;;
   files)
-    for f in bin/orientlab lib/orientlab/orientlab-image.so share/applications/orientlab.desktop \
+    for f in bin/orientlab lib/orientlab/orientlab-image.so lib/orientlab/orientlab-gl.so share/applications/orientlab.desktop \
              share/icons/hicolor/256x256/apps/orientlab.png share/man/man1/orientlab.1.gz \
              share/bash-completion/completions/orientlab share/orientlab/scenes/lecture_z90_quat.json \
              share/doc/orientlab/copyright share/doc/orientlab/changelog.gz; do
@@ -30,7 +30,7 @@ case "$case_name" in
     size=$(identify -format '%wx%h' "$moved/share/icons/hicolor/256x256/apps/orientlab.png")
     [ "$size" = 256x256 ] || fail "the 256x256 icon is $size"
     # The man page has a section per sub-command, from their --help texts.
-    for sub in convert interpolate integrate compare render golden window; do
+    for sub in convert interpolate integrate compare compose rotate inverse between mean align render golden window; do
       zgrep -q "^\.SS $sub\$" "$moved/share/man/man1/orientlab.1.gz" || fail "man page has no section for $sub"
     done
     man -l "$moved/share/man/man1/orientlab.1.gz" 2>&1 >/dev/null | grep . && fail "man reports problems" || true
