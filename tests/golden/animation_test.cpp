@@ -126,7 +126,12 @@ TEST_F(Animation, LectureFiguresWritesEveryStepWithAProgressLine) {
   ASSERT_EQ(pngs.size(), 24u);
   EXPECT_EQ(pngs.front(), "01-objectives.png");
   EXPECT_EQ(pngs[17], "18-quaternion-interpolations-lerp.png");
-  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 24) << r.output;
+  // One progress line per step (counted by their "[k/24] " start: a sanitizer build may add its own report).
+  std::istringstream lines(r.output);
+  int progress = 0;
+  for (std::string line; std::getline(lines, line);)
+    progress += line.rfind('[', 0) == 0 && line.find("/24] ") != std::string::npos;
+  EXPECT_EQ(progress, 24) << r.output;
   EXPECT_NE(r.output.find("[24/24]"), std::string::npos) << r.output;
   // The interpolation and integration steps move; the still ones get no GIF.
   EXPECT_NE(std::find(gifs.begin(), gifs.end(), "18-quaternion-interpolations-lerp.gif"), gifs.end());
