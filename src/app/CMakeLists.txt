@@ -21,8 +21,11 @@ list(FILTER lecture_sources EXCLUDE REGEX "_model\\.cpp$")
 
 add_library(orientlab_app STATIC
   animate.cpp
+  canvas.cpp
+  frame.cpp
   frame_cache.cpp
   frame_stats.cpp
+  imgui_context.cpp
   input.cpp
   offscreen_panel.cpp
   options.cpp
@@ -30,6 +33,7 @@ add_library(orientlab_app STATIC
   panel.cpp
   panel_rep.cpp
   panel_widgets.cpp
+  presentation.cpp
   screenshot.cpp
   state_dump.cpp
   ui_style.cpp

@@ -78,7 +78,7 @@ struct AppState {
   platform::GlfwWindow* window = nullptr;
   render::Renderer* renderer = nullptr;
   std::optional<render::MeshData> mesh_data;  // the scene's OBJ, read before the window opens
-  std::unique_ptr<render::Mesh> user_mesh;     // ... and uploaded once GL is up
+  const render::Mesh* mesh = nullptr;          // ... uploaded once GL is up (owned by the front end; null: the airplane)
 
   scene::Scene scene;  // camera, overlays, background, mesh; body = the live orientation
   scene::Scene start_scene;  // as loaded (R resets to it)

@@ -9,41 +9,17 @@
 
 #include <glad/gl.h>
 #include <imgui.h>
-#include <imgui_impl_opengl3.h>
 #include <imgui_internal.h>  // (panel_overflow: the window's content size)
 
 #include "app/app.hpp"
+#include "app/frame.hpp"
+#include "app/imgui_context.hpp"
 #include "app/lecture/host.hpp"
 #include "app/scene_bridge.hpp"
-#include "render/frame_from_scene.hpp"
 #include "render/gl_types.hpp"
 
 namespace app {
 namespace {
-
-// Owns an ImGui context with the GL3 backend for the duration of one offscreen frame, and puts
-// back whatever context was current before (e.g. the window's).
-class ScopedImGui {
- public:
-  ScopedImGui() : previous_(ImGui::GetCurrentContext()) {
-    context_ = ImGui::CreateContext();
-    ImGui::SetCurrentContext(context_);
-    ImGui::GetIO().IniFilename = nullptr;
-    if (!ImGui_ImplOpenGL3_Init("#version 330 core")) throw std::runtime_error("ImGui's OpenGL 3 backend failed to start");
-  }
-  ~ScopedImGui() {
-    ImGui_ImplOpenGL3_Shutdown();
-    ImGui::DestroyContext(context_);
-    ImGui::SetCurrentContext(previous_);
-  }
-  ScopedImGui(const ScopedImGui&) = delete;
-  ScopedImGui& operator=(const ScopedImGui&) = delete;
-  void make_current() const { ImGui::SetCurrentContext(context_); }
-
- private:
-  ImGuiContext* previous_;
-  ImGuiContext* context_;
-};
 
 // The lecture step's state: the slide (checked against the lecture), its moment, and the frames
 // that reach it at a fixed 1/60 s — at least 2, the ImGui layout's.
@@ -64,37 +40,36 @@ int prepare_lecture_step(AppState& st, const scene::Scene& s, const render::Mesh
 }  // namespace
 
 struct OffscreenWindowFrame::Impl {
-  scene::Scene scene;
-  const render::Mesh* mesh;
   AppState st;
-  std::optional<ScopedImGui> imgui;
+  std::optional<ImGuiSession> imgui;
+  std::unique_ptr<Presentation> presentation = whole_frame_presentation();
+  FrameInput input;  // the scene's size, no events
 };
 
 OffscreenWindowFrame::OffscreenWindowFrame(const scene::Scene& s, const render::Mesh* mesh, float ui_scale)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
-  m.scene = s;
-  m.mesh = mesh;
   AppState& st = m.st;
   st.scene = s;
   st.scene.lecture.reset();
   st.start_scene = st.scene;
+  st.mesh = mesh;
   load_body(st.rep, st.scene);
   st.shown = st.shown_target = st.rep.rotation();
   st.gimbal_rings = s.overlays.gimbal_rings.show;
+  st.show_ui = s.overlays.ui_panel;
   st.options.no_settings = true;
   st.ui_scale = ui_scale > 0.0f ? ui_scale : default_ui_scale(s.height);
-  st.dt = 1.0 / 60.0;
+  st.options.ui_scale = st.ui_scale;  // given: the frame does not fit it to the window
+  st.options.fixed_dt = 1.0 / 60.0;   // frame k at k/60 s
   const int frames = s.lecture ? prepare_lecture_step(st, s, mesh) : 2;
   // (the panel with its selector row, as the window draws it: a screenshot's --from-png is the same picture)
-
+  m.input.fb_width = m.input.win_width = s.width;
+  m.input.fb_height = m.input.win_height = s.height;
   m.imgui.emplace();
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(static_cast<float>(s.width), static_cast<float>(s.height));
   io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
-  io.DeltaTime = static_cast<float>(st.dt);
-  st.fonts = build_fonts_and_style(st.ui_scale, false);
-  update_layout(st, s.width, s.height, s.width, s.height);
   for (int i = 0; i < frames; ++i) advance();  // the last two lay the panel out
 }
 
@@ -103,20 +78,8 @@ OffscreenWindowFrame::~OffscreenWindowFrame() = default;
 void OffscreenWindowFrame::advance() {  // the window's frame, without input
   Impl& m = *impl_;
   m.imgui->make_current();
-  AppState& st = m.st;
-  st.time = static_cast<double>(st.frame) * st.dt;
-  ImGui_ImplOpenGL3_NewFrame();
-  ImGui::NewFrame();
-  update_animation(st);
-  if (m.scene.lecture) {
-    lecture::update(st);
-    lecture::draw_overlay(st);
-  }
-  if (st.show_ui) draw_panel(st);
-  draw_view_overlay(st);
-  if (m.scene.lecture) sync_scene(st);
-  ImGui::Render();
-  ++st.frame;
+  build_frame(m.st, m.input);
+  ++m.st.frame;
 }
 
 float OffscreenWindowFrame::panel_overflow() const {
@@ -127,27 +90,19 @@ float OffscreenWindowFrame::panel_overflow() const {
   return std::max(0.0f, w->ContentSizeIdeal.x - w->ContentRegionRect.GetWidth());
 }
 
+void OffscreenWindowFrame::draw(render::Renderer& renderer, unsigned framebuffer) {
+  impl_->imgui->make_current();
+  draw_frame(impl_->st, renderer, *impl_->presentation, framebuffer);
+}
+
 void OffscreenWindowFrame::draw_3d(render::Renderer& renderer, unsigned framebuffer) {
-  Impl& m = *impl_;
-  AppState& st = m.st;
-  if (m.scene.lecture) {
-    lecture::draw_3d(st, renderer, framebuffer);  // the view's tiles, as the window draws them
-    return;
-  }
-  // The 3D view at its own size, exactly as the window draws it.
-  scene::Scene view = m.scene;
-  view.width = st.layout.view_width;
-  view.overlays.ui_panel = false;
-  renderer.render(render::frame_from_scene(view, m.mesh));
-  renderer.present(framebuffer, st.layout.view_width, m.scene.height);
+  impl_->imgui->make_current();
+  draw_view(impl_->st, renderer, framebuffer);
 }
 
 void OffscreenWindowFrame::draw_ui(unsigned framebuffer) {
   impl_->imgui->make_current();
-  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-  glViewport(0, 0, impl_->scene.width, impl_->scene.height);
-  clear_panel_background(impl_->st);
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  app::draw_ui(impl_->st, framebuffer);
 }
 
 render::Image render_with_panel(const scene::Scene& s, render::Renderer& renderer, const render::Mesh* mesh) {
@@ -165,9 +120,8 @@ render::Image render_with_panel(const scene::Scene& s, render::Renderer& rendere
   glClearColor(static_cast<float>(s.background[0]), static_cast<float>(s.background[1]),
                static_cast<float>(s.background[2]), 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
-  // The window's path, with this framebuffer in place of the window's: the 3D view, then the UI.
-  frame.draw_3d(renderer, fbo.id());
-  frame.draw_ui(fbo.id());
+  // The window's frame function, with this framebuffer in place of the window's.
+  frame.draw(renderer, fbo.id());
   render::Image img;
   img.width = width;
   img.height = height;

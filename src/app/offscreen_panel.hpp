@@ -24,7 +24,8 @@ render::Image render_with_panel(const scene::Scene& s, render::Renderer& rendere
 // into a caller's framebuffer of the scene's size (the lecture-frame benchmark measures the busiest
 // views with it, no display needed). The constructor reaches the step's moment as render_with_panel
 // does; advance() builds one more frame of 1/60 s (ImGui's draw data included); draw_3d() draws
-// the 3D view (lecture tiles, or the scene) as the window does, draw_ui() the UI over it. Owns an
+// the 3D view (lecture tiles, or the scene) as the window does, draw_ui() the UI over it; draw()
+// both, as the window's frame function does (frame.hpp: the same function). Owns an
 // ImGui context while it lives, made current by each call and left current until it is destroyed
 // (then the one current at its construction is restored). A GL context must be current.
 class OffscreenWindowFrame {
@@ -36,6 +37,7 @@ class OffscreenWindowFrame {
   OffscreenWindowFrame& operator=(const OffscreenWindowFrame&) = delete;
 
   void advance();
+  void draw(render::Renderer& renderer, unsigned framebuffer);
   void draw_3d(render::Renderer& renderer, unsigned framebuffer);
   void draw_ui(unsigned framebuffer);
   // How far (window pixels) the panel's widest row reached past the panel's inner width in the last

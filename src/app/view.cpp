@@ -66,7 +66,7 @@ void sync_scene(AppState& st) {
 }
 
 render::FrameDesc make_frame(const AppState& st) {
-  render::FrameDesc f = render::frame_from_scene(st.scene, st.user_mesh.get());
+  render::FrameDesc f = render::frame_from_scene(st.scene, st.mesh);
   // Draw the stored numbers at face value (a drifted matrix shears, an unnormalized quaternion
   // distorts), turned by what the lag has not caught up with yet.
   const orient::Quat<double> behind = orient::hamilton(st.shown, orient::conjugate(st.shown_target));

@@ -13,13 +13,12 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
-#include <imgui_impl_opengl3.h>
 
 #include "app/app.hpp"
 #include "app/scene_bridge.hpp"
-#include "app/lecture/host.hpp"
+#include "app/frame.hpp"
+#include "app/imgui_context.hpp"
 #include "app/window.hpp"
-#include "app/window_damage.hpp"
 #include "orient/quaternion.hpp"
 #include "platform/glfw_window.hpp"
 #include "render/frame_from_scene.hpp"
@@ -99,24 +98,20 @@ void on_key(GLFWwindow* w, int key, int /*scancode*/, int action, int mods) {
 
 void on_refresh(GLFWwindow* w) { static_cast<AppState*>(glfwGetWindowUserPointer(w))->window_exposed = true; }
 
-void init_imgui(AppState& st) {
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
-  ImGui::GetIO().IniFilename = nullptr;  // the layout is ours; nothing to remember per machine
-  ImGui::GetIO().ConfigDragClickToInputText = true;  // a click on a number types into it (a drag still drags)
-  // Ours first: ImGui's GLFW backend chains to callbacks installed before it.
-  glfwSetWindowUserPointer(st.window->handle(), &st);
-  glfwSetKeyCallback(st.window->handle(), on_key);
-  glfwSetWindowRefreshCallback(st.window->handle(), on_refresh);
-  ImGui_ImplGlfw_InitForOpenGL(st.window->handle(), true);
-  ImGui_ImplOpenGL3_Init("#version 330 core");
-}
-
-void shutdown_imgui() {
-  ImGui_ImplOpenGL3_Shutdown();
-  ImGui_ImplGlfw_Shutdown();
-  ImGui::DestroyContext();
-}
+// ImGui's GLFW backend for the window's ImGui session (imgui_context.hpp), with the demo's own
+// key and refresh callbacks installed first: the backend chains to callbacks installed before it.
+class GlfwImGuiInput {
+ public:
+  explicit GlfwImGuiInput(AppState& st) {
+    glfwSetWindowUserPointer(st.window->handle(), &st);
+    glfwSetKeyCallback(st.window->handle(), on_key);
+    glfwSetWindowRefreshCallback(st.window->handle(), on_refresh);
+    ImGui_ImplGlfw_InitForOpenGL(st.window->handle(), true);
+  }
+  ~GlfwImGuiInput() { ImGui_ImplGlfw_Shutdown(); }
+  GlfwImGuiInput(const GlfwImGuiInput&) = delete;
+  GlfwImGuiInput& operator=(const GlfwImGuiInput&) = delete;
+};
 
 void choose_ui_scale(AppState& st) {
   st.content_scale = st.window->content_scale();
@@ -136,107 +131,15 @@ void choose_ui_scale(AppState& st) {
   }
 }
 
-// Where this frame is drawn (GL window pixels), and how it is shown.
-struct FramePlan {
-  std::vector<render::PixelRect> parts;
-  bool swap = true;  // shown by a buffer swap (whole), else by present_parts
-};
-
-// All of the window, swapped — or, in a window that can show parts of its back buffer
-// (present_parts), only where it changed (window_damage.hpp). Copying parts costs llvmpipe about
-// four times a swap per pixel, so while frames change over more than half the window (a drag) they
-// are drawn whole and swapped; after a swap the back buffer is undefined, so the next frame is drawn whole too,
-// and shown in parts (a copy keeps the back buffer) if it changed less. A screenshot of the 3D view
-// alone is read before the UI is drawn, so that frame is drawn whole.
-FramePlan plan_frame(AppState& st, const render::Renderer& renderer, WindowDamage& damage) {
-  const int w = st.layout.fb_width, h = st.layout.fb_height;
-  const std::vector<render::PixelRect> whole{render::PixelRect{0, 0, w, h}};
-  if (!st.window->can_present_parts() || st.options.full_redraw) return {whole, true};
-  const ImDrawData& ui = *ImGui::GetDrawData();
-  damage.begin(w, h);
-  // What is under the UI, and where: moving the caption band or the panel changes the cells' hashes.
-  const render::PixelRect canvas = lecture::canvas_rect(st), band = lecture::band_rect(st), panel = panel_rect(st);
-  damage.add_base(canvas, base_tag(1, canvas));
-  damage.add_base(band, base_tag(2, band));
-  damage.add_base(panel, base_tag(3, panel, ImGui::ColorConvertFloat4ToU32(ImGui::GetStyle().Colors[ImGuiCol_WindowBg])));
-  for (const render::PixelRect& r : renderer.changes_to_present()) damage.mark(r.moved(canvas.x0, canvas.y0));
-  damage.add_ui(ui);
-  std::vector<render::PixelRect> changed = damage.finish();
-  long long area = 0;
-  for (const render::PixelRect& r : changed) area += r.area();
-  const bool unknown = st.window_exposed || st.screenshots_view_only > 0 || !drawable_in_parts(ui, w, h);
-  // Two such frames running (a drag, not a race's busier step) before swapping: a swap costs the
-  // next frame a whole drawing.
-  const bool most = 2 * area > static_cast<long long>(w) * h, most_before = st.window_mostly_changed;
-  st.window_mostly_changed = most;
-  if (most && most_before) {
-    st.window_exposed = true;  // (swapped: the back buffer is undefined)
-    return {whole, true};
-  }
-  st.window_exposed = false;
-  return {unknown ? whole : std::move(changed), false};
-}
-
-// One frame: input, animation, UI, the 3D view, the panel, screenshots — drawn where `parts` says
-// (returned: what to present).
-FramePlan frame(AppState& st, render::Renderer& renderer, WindowDamage& damage, double now) {
-  if (st.options.fixed_dt) {  // reproducible: frame k is at k·S whatever the machine's speed
-    st.dt = *st.options.fixed_dt;
-    st.time = static_cast<double>(st.frame) * st.dt;
-  } else {
-    st.dt = st.frame == 0 ? 1.0 / 60.0 : now - st.time;
-    st.time = now;
-  }
-  int fbw = 0, fbh = 0, ww = 0, wh = 0;
-  st.window->framebuffer_size(fbw, fbh);
-  st.window->window_size(ww, wh);
-  update_layout(st, fbw, fbh, ww, wh);
-  if (st.fonts_dirty) {
-    st.fonts = build_fonts_and_style(st.ui_scale * st.content_scale, st.frame > 0);
-    st.fonts_dirty = false;
-    st.window_exposed = true;  // a new atlas under the same texture name: the hashes cannot tell
-    if (st.frame == 0) st.stats.milestone("fonts");
-  }
-  ImGui_ImplOpenGL3_NewFrame();
+// The window's frame: GLFW's input into ImGui, then the one frame function (frame.hpp).
+FramePlan window_frame(AppState& st, render::Renderer& renderer, Presentation& presentation, double now) {
+  FrameInput in;
+  in.now = now;
+  st.window->framebuffer_size(in.fb_width, in.fb_height);
+  st.window->window_size(in.win_width, in.win_height);
   ImGui_ImplGlfw_NewFrame();
-  if (st.options.fixed_dt) ImGui::GetIO().DeltaTime = static_cast<float>(st.dt);
-  ImGui::NewFrame();
-  collect_screenshot_writes(st, false);
-  handle_input(st);
-  update_layout(st, fbw, fbh, ww, wh);  // Tab may have hidden the panel
-  update_animation(st);
-  lecture::update(st);
-  draw_panel(st);
-  lecture::draw_overlay(st);  // first: the tile labels and caption, the app's overlay goes on top
-  draw_view_overlay(st);
-  sync_scene(st);
-  ImGui::Render();
-
-  lecture::draw_canvas(st, renderer);  // the app's frame, or the lecture view's small multiples
-  // Hand the 3D view to the driver now: llvmpipe rasterizes only at a flush, so its threads draw the
-  // view while this one submits the UI (p50 0.5–1.5 ms less on slide 18; flushing per tile was worse).
-  glFlush();
-  const FramePlan plan = plan_frame(st, renderer, damage);
-  const std::vector<render::PixelRect>& parts = plan.parts;
-  lecture::present_3d(st, renderer, 0, parts);
-  for (; st.screenshots_view_only > 0; --st.screenshots_view_only) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-    glReadBuffer(GL_BACK);
-    take_screenshot(st, false, st.screenshot_path);
-  }
-  clear_panel_background(st, parts);
-  {
-    std::optional<DrawDataClip> only_parts;  // (a whole frame is ImGui's own, untouched)
-    if (!(parts.size() == 1 && parts[0] == render::PixelRect{0, 0, st.layout.fb_width, st.layout.fb_height}))
-      only_parts.emplace(*ImGui::GetDrawData(), parts, st.layout.fb_height);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-  }
-  for (; st.screenshots_with_ui > 0; --st.screenshots_with_ui) {  // (the back buffer holds all of the frame)
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-    glReadBuffer(GL_BACK);
-    take_screenshot(st, true, st.screenshot_path);
-  }
-  return plan;
+  build_frame(st, in);
+  return draw_frame(st, renderer, presentation, 0);
 }
 
 void note_input_seen(AppState& st) {
@@ -262,8 +165,11 @@ int loop(AppState& st) {
   render::Renderer renderer;
   st.renderer = &renderer;
   st.stats.milestone("renderer");
-  if (st.mesh_data) st.user_mesh = std::make_unique<render::Mesh>(*st.mesh_data);
-  init_imgui(st);
+  std::unique_ptr<render::Mesh> user_mesh;  // the scene's OBJ, uploaded once GL is up
+  if (st.mesh_data) user_mesh = std::make_unique<render::Mesh>(*st.mesh_data);
+  st.mesh = user_mesh.get();
+  const ImGuiSession imgui;
+  const GlfwImGuiInput imgui_input(st);
   choose_ui_scale(st);
   const auto t0 = std::chrono::steady_clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
@@ -272,7 +178,11 @@ int loop(AppState& st) {
   const bool continuous =
       st.options.quit_after_frames >= 0 || st.options.quit_after_drawn_frames >= 0 || st.options.frame_stats;
   int quiet_frames = 0;
-  WindowDamage damage;
+  // Chosen once: drawn where it changed in a window that can show parts of its back buffer
+  // (software GL), else whole frames.
+  const std::unique_ptr<Presentation> presentation = st.window->can_present_parts() && !st.options.full_redraw
+                                                         ? damage_tracked_presentation()
+                                                         : whole_frame_presentation();
   for (;;) {
     if (!continuous && quiet_frames >= 3) glfwWaitEventsTimeout(0.5);
     else glfwPollEvents();
@@ -294,7 +204,7 @@ int loop(AppState& st) {
       st.toast = {};
     }
     if (st.window->can_present_parts() && st.window->sync_back_buffer()) st.window_exposed = true;
-    const FramePlan plan = frame(st, renderer, damage, seconds());
+    const FramePlan plan = window_frame(st, renderer, *presentation, seconds());
     long long drawn = 0;
     for (const render::PixelRect& r : plan.parts) drawn += r.area();
     st.window_drawn_share += static_cast<double>(drawn) / (static_cast<double>(fbw) * fbh);
@@ -315,8 +225,7 @@ int loop(AppState& st) {
     if (st.options.quit_after_drawn_frames >= 0 && st.stats.drawn_frames() >= st.options.quit_after_drawn_frames) break;
   }
   collect_screenshot_writes(st, true);  // nothing half-written is left behind
-  shutdown_imgui();
-  st.user_mesh.reset();
+  st.mesh = nullptr;
   st.renderer = nullptr;
   return st.screenshot_failures > 0 ? 1 : 0;  // each failure was reported on stderr
 }

@@ -94,7 +94,7 @@ void draw_caption(AppState& st) {
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   const float ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0f;
   const float vw = static_cast<float>(st.layout.view_width) / ratio, vh = static_cast<float>(st.layout.fb_height) / ratio;
-  // The band's colour is already there: draw_3d clears the strip (the tiles end above it) before
+  // The band's colour is already there: present_canvas (app/canvas.cpp) clears the strip (the tiles end above it) before
   // ImGui draws — an opaque rectangle here too was a second textured fill of the whole strip.
   const float top = vh - static_cast<float>(caption_band_pixels(st)) / ratio;
   dl->AddLine(ImVec2(0, top), ImVec2(vw, top), IM_COL32(170, 176, 190, 255), 1.0f);

@@ -1,6 +1,6 @@
 #pragma once
 // The views' host: which view is shown, the selector, lecture mode, and the few hooks the app's
-// frame calls (window_main.cpp, panel.cpp, input.cpp, state_dump.cpp — one line each).
+// frame calls (frame.cpp, panel.cpp, input.cpp, state_dump.cpp, canvas.cpp — one line each).
 // The first view, "explore" (explore.hpp), is the demo's own panel and frame.
 #include <memory>
 #include <string>
@@ -12,10 +12,6 @@
 #include "app/lecture/lecture.hpp"
 #include "app/lecture/view.hpp"
 #include "render/screen_bounds.hpp"
-
-namespace render {
-class Renderer;
-}
 
 namespace app::lecture {
 
@@ -69,7 +65,7 @@ bool handle_key(AppState& st, int key, bool shift);  // input.cpp: true = consum
 // lecture mode's caption band, the lecture's keys, the view's and Tab (Band).
 enum class HintSet { All, Band };
 std::vector<std::string> key_hints(const AppState& st, HintSet set = HintSet::All);
-void update(AppState& st);                           // window_main.cpp, after update_animation
+void update(AppState& st);                           // frame.cpp, after update_animation
 void draw_panel(AppState& st);        // panel.cpp: the selector and slide list, then the view's section
 // Views call this where a section a slide's caption points at begins (Slide::focus): when that
 // slide opens, the panel is scrolled once so the section starts near its top.
@@ -77,7 +73,7 @@ void panel_anchor(AppState& st, const char* id);
 inline constexpr const char* kFocusRotateVector = "rotate-vector";  // quaternion.cpp: v' = q v q⁻¹, R v
 inline constexpr const char* kFocusSpeedPlot = "speed-plot";        // interpolation.cpp: plot and max/min table
 inline constexpr const char* kFocusChainPlot = "chain-plot";        // interpolation_chain.cpp: plot and ω jumps
-// window_main.cpp, before the app's draw_view_overlay: tile captions, the slide caption band.
+// frame.cpp, before the app's draw_view_overlay: tile captions, the slide caption band.
 void draw_overlay(AppState& st);
 bool lecture_on(const AppState& st);  // overlay.cpp: lecture mode shows its own key help in the band
 // The current view's tiles for the window's layout: the 3D view minus lecture mode's caption band
@@ -88,20 +84,6 @@ int tiles_height(const AppState& st);
 // drawing it (ImGui background list).
 int caption_band_pixels(const AppState& st);
 void draw_caption(AppState& st);
-// window_main.cpp: the 3D view's tiles into the default framebuffer, through one multisampled
-// canvas, re-rendered only when a tile changed (frame_cache.hpp: a still airplane costs no CPU);
-// whoever renders something else with the renderer must clear st.last_tiles.
-// The offscreen lecture frames (offscreen_panel.cpp) pass their own framebuffer.
-void draw_3d(AppState& st, render::Renderer& renderer, unsigned framebuffer = 0);
-// draw_3d's two halves, for a window drawn again only where it changed (window_damage.hpp): the
-// tiles into the canvas if one changed; then the canvas into `framebuffer` and the caption band's
-// clear, only inside `only` (GL window pixels, not overlapping). Between them the renderer's
-// changes_to_present() tells where the canvas will change, in canvas pixels at canvas_rect().
-void draw_canvas(AppState& st, render::Renderer& renderer);
-void present_3d(const AppState& st, render::Renderer& renderer, unsigned framebuffer,
-                const std::vector<render::PixelRect>& only);
-render::PixelRect canvas_rect(const AppState& st);  // the canvas in the window (GL pixels)
-render::PixelRect band_rect(const AppState& st);    // the caption band (empty when lecture mode is off)
 void state(const AppState& st, nlohmann::json& out);  // state_dump.cpp
 // tile_ball.cpp: a drag pressed at `cursor` (window coordinates) takes the ball of the tile under
 // it — centre and radius of that tile, its camera (st.ball_tile) — input.cpp; and the drags and the
