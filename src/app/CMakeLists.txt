@@ -37,7 +37,7 @@ add_library(orientlab_app STATIC
   screenshot.cpp
   state_dump.cpp
   ui_style.cpp
-  view.cpp
+  layout.cpp
   window_damage.cpp
   window_main.cpp
   ${lecture_sources})

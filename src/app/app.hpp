@@ -32,7 +32,7 @@ void update_animation(AppState& st);
 void start_gimbal_demo(AppState& st);
 void stop_gimbal_demo(AppState& st);
 
-// view.cpp — the camera and the frame the renderer draws.
+// layout.cpp — the camera, the window's layout and the frame the renderer draws.
 glm::dmat3 camera_to_world(const scene::Camera& c);  // columns: camera right, up, toward the viewer
 glm::dmat3 camera_to_world(const render::Camera& c);  // (a tile's camera: the same, from its yaw and pitch)
 void update_layout(AppState& st, int fb_width, int fb_height, int win_width, int win_height);

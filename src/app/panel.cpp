@@ -193,7 +193,7 @@ void panel_window(AppState& st, float x, int width, ImGuiWindowFlags extra) {
   ImGui::Begin("orientlab", nullptr, flags);
   ImGui::PopStyleColor();
   ImGui::PopStyleVar();
-  lecture::draw_panel(st);  // the view selector, slide list and the current view's section (lecture/host.hpp)
+  lecture::draw_view_section(st);  // the view selector, slide list and the current view's section (lecture/host.hpp)
   screenshot_section(st);
   ImGui::End();
 }

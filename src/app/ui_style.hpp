@@ -16,7 +16,7 @@ inline constexpr float kBaseFontPx = 19.0f;  // at UI scale 1; the default scale
 inline constexpr float kMinUiScale = 0.5f;
 inline constexpr float kMaxUiScale = 4.0f;
 // The side panel: wide enough for a 3×3 matrix of signed numbers at UI scale 1, and at most this
-// fraction of the window (view.cpp update_layout). Ctrl + stops where the panel would be cut off.
+// fraction of the window (layout.cpp update_layout). Ctrl + stops where the panel would be cut off.
 inline constexpr float kPanelWidthAtScale1 = 470.0f;
 inline constexpr float kPanelMaxFraction = 0.45f;
 // The narrowest panel whose rows are not cut off, at UI scale 1, in every view and slide: measured

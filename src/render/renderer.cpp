@@ -525,12 +525,12 @@ std::vector<PixelRect> Renderer::changes_to_present() const {
   return impl_->regions.stale();
 }
 
-void Renderer::resolve_into(GLuint framebuffer, int x, int y) const {
+void Renderer::resolve_into(GLuint framebuffer, int x, int y) {
   const RenderTarget& t = impl_->target;
   resolve_into(framebuffer, x, y, {PixelRect{0, 0, t.width(), t.height()}});
 }
 
-void Renderer::resolve_into(GLuint framebuffer, int x, int y, const std::vector<PixelRect>& present_only) const {
+void Renderer::resolve_into(GLuint framebuffer, int x, int y, const std::vector<PixelRect>& present_only) {
   Impl& r = *impl_;
   const RenderTarget& t = r.target;
   glDisable(GL_SCISSOR_TEST);  // a blit obeys the scissor

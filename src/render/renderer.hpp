@@ -75,11 +75,11 @@ class Renderer {
   // was). Either way the multisampled pixels stay, so a frame that did not change can be resolved
   // again. Where the driver refuses the direct blit (another format or sample count), always the
   // former.
-  void resolve_into(GLuint framebuffer, int x, int y) const;
+  void resolve_into(GLuint framebuffer, int x, int y);
   // The same, but of the copy only the rectangles `present_only` (canvas pixels, not overlapping)
   // are copied into `framebuffer`: a window that keeps its pixels from frame to frame
   // (app/window_damage.hpp) needs only where it is drawn again. They must hold changes_to_present().
-  void resolve_into(GLuint framebuffer, int x, int y, const std::vector<PixelRect>& present_only) const;
+  void resolve_into(GLuint framebuffer, int x, int y, const std::vector<PixelRect>& present_only);
   // What the next resolve_into will change in its target, in canvas pixels: the rectangles it
   // resolves into the copy, or the whole canvas when it resolves straight into the target.
   std::vector<PixelRect> changes_to_present() const;

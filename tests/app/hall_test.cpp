@@ -33,7 +33,7 @@ struct Gui {  // a headless ImGui frame (no backend): enough for the panel and o
     ImGui::NewFrame();
     lecture::update(st);
     ImGui::Begin("panel");
-    lecture::draw_panel(st);
+    lecture::draw_view_section(st);
     ImGui::End();
     lecture::draw_overlay(st);
     ImGui::Render();

@@ -265,7 +265,7 @@ struct HeadlessImGui {
     ImGui::NewFrame();
     lecture::update(st);
     ImGui::Begin("panel");
-    lecture::draw_panel(st);
+    lecture::draw_view_section(st);
     ImGui::End();
     lecture::draw_overlay(st);
     ImGui::Render();
@@ -429,7 +429,7 @@ void wheel(HeadlessImGui& gui, AppState& st, ImVec2 at, float notches) {
 }
 
 // Where the panel's slide list sits: the right half of the panel's first row, beside the view list
-// (host.cpp's draw_panel lays the two out as two halves of the row).
+// (host.cpp's draw_view_section lays the two out as two halves of the row).
 ImVec2 slide_list_button(const ImGuiWindow& panel) {
   const float spacing = ImGui::GetStyle().ItemSpacing.x;
   const float half = (panel.ContentRegionRect.Max.x - panel.DC.CursorStartPos.x - spacing) / 2.0f;

@@ -150,7 +150,7 @@ void update(AppState& st) {
   if (View* v = host(st).current()) v->update(st);
 }
 
-void draw_panel(AppState& st) {
+void draw_view_section(AppState& st) {
   ViewHost& h = host(st);
   const float half = (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) / 2.0f;
   // The view selector: explore (the app's own panel) and every registered view.

@@ -66,7 +66,7 @@ bool handle_key(AppState& st, int key, bool shift);  // input.cpp: true = consum
 enum class HintSet { All, Band };
 std::vector<std::string> key_hints(const AppState& st, HintSet set = HintSet::All);
 void update(AppState& st);                           // frame.cpp, after update_animation
-void draw_panel(AppState& st);        // panel.cpp: the selector and slide list, then the view's section
+void draw_view_section(AppState& st);  // panel.cpp: the selector and slide list, then the view's section
 // Views call this where a section a slide's caption points at begins (Slide::focus): when that
 // slide opens, the panel is scrolled once so the section starts near its top.
 void panel_anchor(AppState& st, const char* id);
