@@ -65,7 +65,11 @@ struct Toast {
 struct Layout {
   int fb_width = 0, fb_height = 0;
   int view_width = 0;   // the 3D view: x in [0, view_width)
-  int panel_width = 0;  // 0 when the UI is hidden
+  int panel_width = 0;  // 0 when the UI is hidden, or the panel is a drawer
+  // Lecture mode: the view takes the whole width and the panel is a drawer over its right side,
+  // drawer_width wide when open (0: closed; lecture/drawer.cpp).
+  bool drawer = false;
+  int drawer_width = 0;
   float pixel_ratio = 1.0f;  // framebuffer pixels per window coordinate (high-DPI)
 };
 
@@ -113,6 +117,7 @@ struct AppState {
   bool fonts_dirty = true;
   UiFonts fonts;
   bool show_ui = true;
+  bool drawer_open = false;  // the lecture-mode drawer (Tab, its button); closed at every start
   Layout layout;
   // What the renderer's canvas holds now: the 3D view's tiles (lecture/host.cpp draw_3d).
   struct DrawnTile {

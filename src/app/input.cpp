@@ -107,7 +107,7 @@ void handle_mouse(AppState& st) {
 std::vector<lecture::KeyBinding> app_bindings() {
   return {{{GLFW_KEY_S, GLFW_KEY_F12}, "S: screenshot",
            [](AppState& st, bool shift) { ++(shift ? st.screenshots_view_only : st.screenshots_with_ui); }},  // Shift: the 3D view only
-          {{GLFW_KEY_TAB, GLFW_KEY_H}, "Tab: hide panel", [](AppState& st, bool) { st.show_ui = !st.show_ui; }}};
+          {{GLFW_KEY_TAB, GLFW_KEY_H}, "Tab: hide panel", [](AppState& st, bool) { toggle_panel(st); }}};
 }
 
 void handle_key(AppState& st, const AppState::KeyPress& k) {
@@ -182,7 +182,15 @@ void reset_orientation(AppState& st) {
 }
 
 float largest_fitting_ui_scale(const AppState& st, int fb_width) {
-  return kPanelMaxFraction * static_cast<float>(fb_width) / (kPanelFitWidthAtScale1 * st.content_scale);
+  // (at start-up, before the first layout, a --slide window is in lecture mode already)
+  const bool drawer = st.layout.drawer || (st.layout.fb_width == 0 && st.options.slide > 0);
+  const float fraction = drawer ? kDrawerMaxFraction : kPanelMaxFraction;
+  return fraction * static_cast<float>(fb_width) / (kPanelFitWidthAtScale1 * st.content_scale);
+}
+
+void toggle_panel(AppState& st) {
+  if (st.layout.drawer) st.drawer_open = !st.drawer_open;  // lecture mode: the drawer over the view
+  else st.show_ui = !st.show_ui;
 }
 
 float default_window_ui_scale(const AppState& st, int fb_height) {

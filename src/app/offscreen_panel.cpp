@@ -56,6 +56,7 @@ int prepare_lecture_step(AppState& st, const scene::Scene& s, const render::Mesh
   st.options.fixed_dt = 1.0 / 60.0;
   st.options.slide = s.lecture->slide;  // the host opens it on first use, as the window's --slide
   st.show_ui = s.overlays.ui_panel;
+  st.drawer_open = s.lecture->drawer;  // (closed unless the screenshot had it open)
   const lecture::Slide& slide = lecture::slides()[static_cast<std::size_t>(s.lecture->slide - 1)];
   const double at = s.lecture->time.value_or(slide.figure_s);
   return std::max(2, static_cast<int>(std::ceil(at * 60.0 - 1e-9)));
@@ -94,6 +95,12 @@ OffscreenWindowFrame::OffscreenWindowFrame(const scene::Scene& s, const render::
   io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
   io.DeltaTime = static_cast<float>(st.dt);
   st.fonts = build_fonts_and_style(st.ui_scale, false);
+  // The step opened before the layout (lecture mode's drawer), and its enlarged tile (E in the
+  // window: the host opens a slide with all tiles).
+  if (s.lecture) {
+    lecture::ViewHost& h = lecture::host(st);
+    if (s.lecture->enlarged) h.enlarged = *s.lecture->enlarged;
+  }
   update_layout(st, s.width, s.height, s.width, s.height);
   for (int i = 0; i < frames; ++i) advance();  // the last two lay the panel out
 }

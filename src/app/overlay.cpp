@@ -188,30 +188,55 @@ void draw_view_overlay(AppState& st) {
   float y = fs * 0.8f;
   if (!banners.empty()) {
     const float cs = caption->FontSize, pad = cs * 0.35f;
-    float bw = 0.0f;
-    for (const auto& b : banners) bw = std::max(bw, std::min(caption->CalcTextSizeA(cs, 1e9f, 0.0f, b.first.c_str()).x, vw - fs));
-    const float bh = cs * 1.6f * static_cast<float>(banners.size());
     const std::vector<lecture::PxRect> busy = explore_obstacles(st);
-    const auto clear = [&](float x0, float y0) {
-      const lecture::PxRect r{x0 - pad, y0 - pad, x0 + bw + pad, y0 + bh};
+    // At the top (centred, left, right), else at the bottom above the hint bar; each line as wide
+    // as the view allows, else wrapped to half of it (a narrow view at the lock: world Z and the
+    // nose arrow up the middle, the rings across it).
+    struct Placed {
+      std::vector<std::string> lines;
+      float bw = 0, bh = 0, x = 0, y = 0;
+    };
+    const auto place = [&](float wrap) {
+      Placed p;
+      for (const auto& b : banners) {
+        p.lines.push_back(ui::wrap_at_spaces(caption, cs, wrap, b.first));
+        const ImVec2 ts = caption->CalcTextSizeA(cs, 1e9f, 0.0f, p.lines.back().c_str());
+        p.bw = std::max(p.bw, std::min(ts.x, vw - fs));
+        p.bh += ts.y + cs * 0.6f;
+      }
+      return p;
+    };
+    const auto clear = [&](const Placed& p, float x0, float y0) {
+      const lecture::PxRect r{x0 - pad, y0 - pad, x0 + p.bw + pad, y0 + p.bh};
       return std::none_of(busy.begin(), busy.end(), [&](const lecture::PxRect& o) { return r.overlaps(o); });
     };
-    // At the top (centred, left, right), else at the bottom above the hint bar.
-    const float bottom = std::min(hint_top, static_cast<float>(lecture::tiles_height(st)) / ratio) - bh - fs * 0.3f;
-    const float xs[3] = {(vw - bw) / 2, fs * 0.6f, vw - bw - fs * 0.6f};
-    float x0 = xs[0];
+    const float tiles_bottom = std::min(hint_top, static_cast<float>(lecture::tiles_height(st)) / ratio);
+    Placed chosen = place(vw - fs);
+    chosen.x = (vw - chosen.bw) / 2;
+    chosen.y = y;
     bool found = false;
-    for (const float yy : {y, bottom})
-      for (const float x : xs)
-        if (!found && clear(x, yy)) {
-          x0 = x;
-          y = yy;
-          found = true;
-        }
-    for (const auto& b : banners) {
-      boxed_text(dl, caption, cs, ImVec2(x0 + bw / 2, y), b.first.c_str(), IM_COL32(255, 255, 255, 255), b.second, true,
-                 vw - fs);
-      y += cs * 1.6f;
+    for (const float wrap : {vw - fs, vw * 0.45f}) {
+      Placed p = place(wrap);
+      const float bottom = tiles_bottom - p.bh - fs * 0.3f;
+      for (const float yy : {y, bottom})
+        for (const float x : {(vw - p.bw) / 2, fs * 0.6f, vw - p.bw - fs * 0.6f})
+          if (!found && clear(p, x, yy)) {
+            chosen = p;
+            chosen.x = x;
+            chosen.y = yy;
+            found = true;
+          }
+    }
+    y = chosen.y;
+    for (std::size_t i = 0; i < banners.size(); ++i) {
+      const std::string& line = chosen.lines[i];
+      boxed_text(dl, caption, cs, ImVec2(chosen.x + chosen.bw / 2, y), line.c_str(), IM_COL32(255, 255, 255, 255),
+                 banners[i].second, true, vw - fs);
+      const float th = caption->CalcTextSizeA(cs, 1e9f, 0.0f, line.c_str()).y;
+      if (lecture::lecture_on(st))  // (tests check it against the step's other texts)
+        lecture::host(st).view_texts.push_back(
+            {"banner", {chosen.x - pad, y - pad, chosen.x + chosen.bw + pad, y + th + pad}, cs, true});
+      y += th + cs * 0.6f;
     }
   }
   // Not in a screenshot: the toast is feedback to the one at the keyboard ("saved …" of the shot

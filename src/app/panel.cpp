@@ -180,8 +180,10 @@ void screenshot_section(AppState& st) {
 
 namespace {
 
-// The panel window at x (window coordinates), `width` framebuffer pixels wide.
+// The panel window at x (window coordinates), `width` framebuffer pixels wide; the drawer draws its
+// own (opaque) background, being over the 3D view.
 void panel_window(AppState& st, float x, int width, ImGuiWindowFlags extra) {
+  const bool drawer = st.layout.drawer;
   const float ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0f;
   ImGui::SetNextWindowPos(ImVec2(x, 0.0f));
   ImGui::SetNextWindowSize(ImVec2(static_cast<float>(width) / ratio, static_cast<float>(st.layout.fb_height) / ratio));
@@ -189,10 +191,12 @@ void panel_window(AppState& st, float x, int width, ImGuiWindowFlags extra) {
                                  ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
                                  ImGuiWindowFlags_NoBringToFrontOnFocus | extra;
   ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.0f);  // square: it must cover its whole strip
-  ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0, 0, 0, 0));  // clear_panel_background paints it
+  if (!drawer) ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0, 0, 0, 0));  // clear_panel_background paints it
   ImGui::Begin("orientlab", nullptr, flags);
-  ImGui::PopStyleColor();
+  if (!drawer) ImGui::PopStyleColor();
   ImGui::PopStyleVar();
+  if (drawer && ImGui::Button("Close the panel  (Tab)", ImVec2(ImGui::GetContentRegionAvail().x, 0)))
+    st.drawer_open = false;
   lecture::draw_panel(st);  // the view selector, slide list and the current view's section (lecture/host.hpp)
   screenshot_section(st);
   ImGui::End();
@@ -203,8 +207,9 @@ void panel_window(AppState& st, float x, int width, ImGuiWindowFlags extra) {
 void draw_panel(AppState& st) {
   const float ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0f;
   lecture::ViewHost::PanelView& pv = lecture::host(st).panel_view;
-  if (st.layout.panel_width > 0) {
-    panel_window(st, static_cast<float>(st.layout.view_width) / ratio, st.layout.panel_width, 0);
+  const int shown = st.layout.drawer ? st.layout.drawer_width : st.layout.panel_width;
+  if (shown > 0) {
+    panel_window(st, static_cast<float>(st.layout.fb_width - shown) / ratio, shown, 0);
     if (pv.hidden) pv.scroll_when_shown = pv.scroll;
     pv.hidden = false;
     return;
@@ -217,8 +222,9 @@ void draw_panel(AppState& st) {
   const lecture::ViewHost* h = lecture::host_if_any(st);
   if (h == nullptr || !h->lecture.on || !h->lecture.scroll_pending) return;
   const float scale = st.ui_scale * st.content_scale;
+  const float fraction = st.layout.drawer ? kDrawerMaxFraction : kPanelMaxFraction;
   const int width = std::min(static_cast<int>(std::lround(kPanelWidthAtScale1 * scale)),
-                             static_cast<int>(static_cast<float>(st.layout.fb_width) * kPanelMaxFraction));
+                             static_cast<int>(static_cast<float>(st.layout.fb_width) * fraction));
   if (width <= 0) return;
   panel_window(st, static_cast<float>(st.layout.fb_width) / ratio + 16.0f, width, ImGuiWindowFlags_NoInputs);
 }

@@ -19,11 +19,15 @@ inline constexpr float kMaxUiScale = 4.0f;
 // fraction of the window (view.cpp update_layout). Ctrl + stops where the panel would be cut off.
 inline constexpr float kPanelWidthAtScale1 = 470.0f;
 inline constexpr float kPanelMaxFraction = 0.45f;
+// Lecture mode's drawer lies over the view: it may take nearly the whole width, so Ctrl + reaches
+// past 200 % on a 1024 px projector before any of its rows is cut off.
+inline constexpr float kDrawerMaxFraction = 0.96f;
 // The narrowest panel whose rows are not cut off, at UI scale 1, in every view and slide: measured
 // by tests/app/offscreen_panel_test.cpp (NoSlidesPanelRowIsCutOffAtTheLargestFittingScale) — the
-// interpolation view's rows clip a 1024 px window's panel from scale 1.09 (385, the explore panel's
-// widest row, let the lecture views' rows be cut off at 1.2).
-inline constexpr float kPanelFitWidthAtScale1 = 426.0f;
+// interpolation view's rows clip a 1024 px window's panel from scale 1.09, the comparison table's a
+// 1024 px drawer's from 2.27 (385, the explore panel's widest row, let the lecture views' rows be cut
+// off at 1.2).
+inline constexpr float kPanelFitWidthAtScale1 = 434.0f;
 
 // (Re)builds the font atlas and the style for `scale` (in framebuffer pixels per 1 UI unit, i.e.
 // already multiplied by the display's content scale). Call between frames (before

@@ -43,7 +43,13 @@ void update_layout(AppState& st, int fb_width, int fb_height, int win_width, int
   const float scale = st.ui_scale * st.content_scale;
   // The panel: wide enough for a 3×3 matrix of signed numbers at the UI scale, at most 45% of the width.
   const int wanted = static_cast<int>(std::lround(kPanelWidthAtScale1 * scale));
-  l.panel_width = st.show_ui ? std::min(wanted, static_cast<int>(static_cast<float>(fb_width) * kPanelMaxFraction)) : 0;
+  // Lecture mode: the view keeps the whole width (the class sees the slide's figure at full size),
+  // the panel is a drawer over it, open only when asked for.
+  l.drawer = lecture::lecture_on(st);
+  const float fraction = l.drawer ? kDrawerMaxFraction : kPanelMaxFraction;
+  const int fitted = std::min(wanted, static_cast<int>(static_cast<float>(fb_width) * fraction));
+  l.panel_width = st.show_ui && !l.drawer ? fitted : 0;
+  l.drawer_width = st.show_ui && l.drawer && st.drawer_open ? fitted : 0;
   l.view_width = std::max(fb_width - l.panel_width, 1);
   // The arcball's circle: centred on the 3D view (where the camera looks), in window coordinates.
   const double ratio = l.pixel_ratio;

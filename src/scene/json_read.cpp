@@ -288,6 +288,10 @@ LectureStep lecture_step(const json& j, const std::string& path, const Context& 
   double time = -1;
   read(r, "time", time, 0.0, 600.0);
   if (time >= 0) l.time = time;
+  read(r, "drawer", l.drawer);
+  int enlarged = -2;
+  read(r, "enlarged", enlarged, -1, 63);  // (past the step's tiles: all of them)
+  if (enlarged >= -1) l.enlarged = enlarged;
   r.finish();
   return l;
 }

@@ -94,6 +94,8 @@ std::string write_scene(const Scene& s) {
   if (s.lecture) {
     j["lecture"] = ojson{{"slide", s.lecture->slide}};
     if (s.lecture->time) j["lecture"]["time"] = *s.lecture->time;
+    if (s.lecture->drawer) j["lecture"]["drawer"] = true;
+    if (s.lecture->enlarged) j["lecture"]["enlarged"] = *s.lecture->enlarged;
   }
   std::string out;
   print(j, 0, out);

@@ -98,6 +98,8 @@ struct Trails {
 struct LectureStep {
   int slide = 1;                // 1-based, as the window's --slide
   std::optional<double> time;   // seconds into the step (default: the slide's own figure moment)
+  bool drawer = false;          // lecture mode's panel drawer open (with "ui_panel")
+  std::optional<int> enlarged;  // a tile enlarged to the whole view (E): its index, −1 all tiles; none: as the step opens
   bool operator==(const LectureStep&) const = default;
 };
 

@@ -33,6 +33,7 @@
 #include "orient/integrate.hpp"
 #include "orient/quaternion.hpp"
 #include "render/mesh.hpp"
+#include "headless_gui.hpp"
 
 namespace app::lecture {
 namespace {
@@ -246,41 +247,6 @@ TEST(IntegrationModel, EditingOmegaWhileRunningKeepsTheExactAnswerContinuous) {
   EXPECT_LT(orient::angle_between(before, race.exact()), 3.0 * glm::length(race.omega_now()) * race.h);
   race.step(99);
   EXPECT_LT(orient::angle_between(race.exact(), race.profile().exact(race.time(), t0, before)), 1e-12);
-}
-
-// A headless ImGui frame (no backend): enough to run the panel and overlay code.
-struct HeadlessImGui {
-  HeadlessImGui() {
-    ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;
-    io.DisplaySize = ImVec2(1280, 720);
-    unsigned char* px = nullptr;
-    int w = 0, h = 0;
-    io.Fonts->GetTexDataAsRGBA32(&px, &w, &h);
-  }
-  ~HeadlessImGui() { ImGui::DestroyContext(); }
-  void frame(AppState& st) {
-    ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
-    ImGui::NewFrame();
-    lecture::update(st);
-    ImGui::Begin("panel");
-    lecture::draw_panel(st);
-    ImGui::End();
-    lecture::draw_overlay(st);
-    ImGui::Render();
-  }
-};
-
-AppState make_state() {
-  AppState st;
-  st.options.no_settings = true;
-  st.layout.fb_width = 1280;
-  st.layout.fb_height = 720;
-  st.layout.view_width = 810;
-  st.layout.panel_width = 470;
-  st.dt = 1.0 / 60.0;
-  return st;
 }
 
 TEST(LectureMode, StepsThroughEverySlideWithPageDown) {
@@ -633,6 +599,9 @@ TEST(RotationBetweenView, DragNearATipMovesThatVectorAndTheNumbersFollow) {
   EXPECT_GT(std::acos(glm::dot(v0, w0)) / kDeg, 30.0) << "starts with v and w apart";
   const ViewProjection vp = view.projection(st);
   EXPECT_EQ(vp.width, 810);
+  // Where the tile's picture is in the window (below its caption strip): the cursor's origin.
+  const glm::dvec2 at(view_tiles(st).front().x, view_tiles(st).front().y);
+  const auto project = [&](const glm::dvec3& p) { return vp.project(p) + at; };
   auto drag = [&](glm::dvec2 from, glm::dvec2 to) {
     st.last_cursor = from;
     st.arcball.begin(from);
@@ -645,7 +614,7 @@ TEST(RotationBetweenView, DragNearATipMovesThatVectorAndTheNumbersFollow) {
     st.arcball.end();
     view.update(st);
   };
-  const glm::dvec2 v_tip = vp.project(VToW::kTip * v0);
+  const glm::dvec2 v_tip = project(VToW::kTip * v0);
   const glm::dvec2 target = v_tip + glm::dvec2(60, 80);
   st.last_cursor = v_tip + glm::dvec2(4, -3);
   st.arcball.begin(st.last_cursor);
@@ -655,7 +624,7 @@ TEST(RotationBetweenView, DragNearATipMovesThatVectorAndTheNumbersFollow) {
   view.update(st);
   EXPECT_EQ(view.dragging(), -1);
   drag(v_tip + glm::dvec2(4, -3), target);
-  EXPECT_LT(glm::length(vp.project(VToW::kTip * view.m.v) - target), 1e-6) << "v's tip is under the cursor";
+  EXPECT_LT(glm::length(project(VToW::kTip * view.m.v) - target), 1e-6) << "v's tip is under the cursor";
   EXPECT_LT(glm::length(view.m.w - w0), 1e-15) << "w stays";
   EXPECT_GT(glm::length(view.m.v - v0), 0.1);
   EXPECT_NEAR(glm::length(view.m.v), 1.0, 1e-12);
@@ -678,17 +647,17 @@ TEST(RotationBetweenView, DragNearATipMovesThatVectorAndTheNumbersFollow) {
   gui.frame(st);  // the panel draws the new numbers
 
   // Now from w's tip: w follows, v stays.
-  const glm::dvec2 w_tip = vp.project(VToW::kTip * w0);
+  const glm::dvec2 w_tip = project(VToW::kTip * w0);
   drag(w_tip, w_tip + glm::dvec2(-90, 30));
-  EXPECT_LT(glm::length(vp.project(VToW::kTip * view.m.w) - (w_tip + glm::dvec2(-90, 30))), 1e-6);
+  EXPECT_LT(glm::length(project(VToW::kTip * view.m.w) - (w_tip + glm::dvec2(-90, 30))), 1e-6);
   EXPECT_LT(glm::length(view.m.v - v), 1e-15);
   // The toggle: "drag moves v" moves v even from w's tip.
   view.drag_target = DragTarget::V;
   const glm::dvec3 w1 = view.m.w;
-  const glm::dvec2 w1_tip = vp.project(VToW::kTip * w1);
+  const glm::dvec2 w1_tip = project(VToW::kTip * w1);
   drag(w1_tip, w1_tip + glm::dvec2(-40, 0));
   EXPECT_LT(glm::length(view.m.w - w1), 1e-15);
-  EXPECT_LT(glm::length(vp.project(VToW::kTip * view.m.v) - (w1_tip + glm::dvec2(-40, 0))), 1e-6);
+  EXPECT_LT(glm::length(project(VToW::kTip * view.m.v) - (w1_tip + glm::dvec2(-40, 0))), 1e-6);
   // Turning the app's orientation some other way (a slide, R reset) carries w with it: w = R v.
   const orient::Quat<double> q = orient::quat_from_axis_angle(orient::AxisAngle<double>{{0, 0, 1}, 0.7});
   st.rep.set_rotation(q);
@@ -845,8 +814,11 @@ TEST(QuaternionView, CompositionOrderFiguresForTheSlidesSetup) {
   const glm::dvec3 nose_ba = tiles[0].frame.body * glm::dvec3(1, 0, 0), nose_ab = tiles[1].frame.body * glm::dvec3(1, 0, 0);
   EXPECT_LT(glm::length(nose_ba - glm::dvec3(0, 1, 0)), 1e-12) << "first x (nose stays), then z: nose → +y";
   EXPECT_LT(glm::length(nose_ab - glm::dvec3(0, 0, 1)), 1e-12) << "first z: nose → +y, then x: → +z";
-  EXPECT_EQ(tiles[0].note, "= (+0.50, +0.50, +0.50, +0.50)");
-  EXPECT_EQ(tiles[1].note, "= (+0.50, +0.50, -0.50, +0.50)");
+  // The step's numbers in the tiles: q₁, q₂ and each tile's product (no-break spaces inside each).
+  const std::string nb = "\u00a0", sep = "," + nb;
+  EXPECT_NE(tiles[0].note.find("q₁" + nb + "=" + nb + "(+0.71" + sep + "+0.71" + sep + "+0.00" + sep + "+0.00)"), std::string::npos);
+  EXPECT_NE(tiles[0].note.find("q₂q₁" + nb + "=" + nb + "(+0.50" + sep + "+0.50" + sep + "+0.50" + sep + "+0.50)"), std::string::npos);
+  EXPECT_NE(tiles[1].note.find("q₁q₂" + nb + "=" + nb + "(+0.50" + sep + "+0.50" + sep + "-0.50" + sep + "+0.50)"), std::string::npos);
 }
 
 }  // namespace
@@ -925,7 +897,8 @@ TEST(LectureMode, MatrixLerpStepShowsTheSquashedAirplaneLargeBesideSlerp) {
   for (const Tile& t : tiles) {
     EXPECT_TRUE(t.frame.ghosts.empty()) << t.label << ": no full-size key covers the squashed airplane";
     EXPECT_GE(t.frame.width, 810 / 2 - 1);
-    EXPECT_GE(t.frame.height, tiles_height(st) - 1);
+    EXPECT_GE(t.y + t.frame.height, tiles_height(st) - 1) << "the picture reaches the caption band";
+    EXPECT_GE(t.frame.height, tiles_height(st) * 2 / 3) << "below a caption strip of at most a third";
   }
   v.pair = false;  // the four-method race, same keys and t
   const auto four = view_tiles(st);
@@ -935,7 +908,8 @@ TEST(LectureMode, MatrixLerpStepShowsTheSquashedAirplaneLargeBesideSlerp) {
     go_to_slide(st, step);
     go_to_slide(st, other);
     if (std::string(host(st).current()->id()) != "interpolation") continue;
-    EXPECT_EQ(view_tiles(st).size(), 4u) << slides()[static_cast<std::size_t>(other)].title;
+    // (the LERP step after it opens with NLERP enlarged: one tile, not the pair)
+    EXPECT_EQ(view_tiles(st).size(), host(st).enlarged >= 0 ? 1u : 4u) << slides()[static_cast<std::size_t>(other)].title;
   }
 }
 
@@ -945,7 +919,7 @@ TEST(LectureMode, AStepOpenedWithThePanelHiddenIsScrolledInTheFirstFrameThePanel
   HeadlessImGui gui;
   AppState st = make_state();
   const auto frame = [&](bool shown) {
-    st.show_ui = shown;
+    st.drawer_open = shown;  // (lecture mode: the panel is the drawer)
     update_layout(st, 1280, 300, 1280, 300);  // short: ImGui's small default font needs a scroll here
     ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
     ImGui::NewFrame();
@@ -974,11 +948,10 @@ TEST(LectureMode, AStepOpenedWithThePanelHiddenIsScrolledInTheFirstFrameThePanel
 
 // Every lecture step with tiles, frame by frame for its first two seconds: no tile's label or note
 // box covers one of the tile's axis letters (the composition figure's top-right "z" sat under its
-// title), and the boxes stay inside their tile.
+// title): the boxes sit in the tile's caption strip, above its picture and inside the tile.
 TEST(LectureMode, NoTileCaptionHidesAnAxisLetterInAnyStep) {
   HeadlessImGui gui;
   AppState st = make_state();
-  int moved = 0;
   for (int i = 0; i < static_cast<int>(slides().size()); ++i) {
     go_to_slide(st, i);
     for (int f = 0; f < 120; ++f) {
@@ -990,10 +963,9 @@ TEST(LectureMode, NoTileCaptionHidesAnAxisLetterInAnyStep) {
         const ViewHost::TileCaption& c = h.tile_captions[k];
         if (tiles[k].label.empty()) continue;
         ASSERT_FALSE(c.boxes.empty());
-        moved += c.corner != 0 ? 1 : 0;
         for (const PxRect& b : c.boxes) {
           EXPECT_GE(b.x0, tiles[k].x - 0.5f);
-          EXPECT_GE(b.y0, tiles[k].y - 0.5f);
+          EXPECT_LE(b.y1, tiles[k].y + 0.5f) << "above the tile's picture";
           for (const PxRect& l : c.labels)
             ASSERT_FALSE(b.overlaps(l)) << slides()[static_cast<std::size_t>(i)].title << ", frame " << f << ", tile "
                                         << tiles[k].label << ": a box at (" << b.x0 << ", " << b.y0 << ")–(" << b.x1
@@ -1002,7 +974,6 @@ TEST(LectureMode, NoTileCaptionHidesAnAxisLetterInAnyStep) {
       }
     }
   }
-  EXPECT_GT(moved, 0) << "some captions had to leave the top left corner";
 }
 
 // The letters the captions avoid are where the renderer draws them: one moved in from the frame's

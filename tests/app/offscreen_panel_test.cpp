@@ -57,19 +57,19 @@ TEST(OffscreenPanel, IsDeterministic) {
   EXPECT_EQ(a.rgba, b.rgba);
 }
 
-// A 1024 px projector at the largest UI scale Ctrl + allows (the panel "fits"): no row of any
-// slide's panel reaches past the panel (the quaternion algebra's q rows, the integration toggles and
-// the interpolation legend are the widest).
+// A 1024 px projector at the largest UI scale Ctrl + allows in lecture mode (the drawer "fits"):
+// no row of any slide's drawer reaches past it (the quaternion algebra's q rows, the integration
+// toggles and the interpolation legend are the widest).
 TEST(OffscreenPanel, NoSlidesPanelRowIsCutOffAtTheLargestFittingScale) {
   platform::OffscreenRenderer off(platform::Backend::osmesa);
-  const float scale = app::kPanelMaxFraction * 1024.0f / app::kPanelFitWidthAtScale1;
-  ASSERT_GT(scale, 1.0f) << "a 1024 px window allows at least 100 %";
+  const float scale = app::kDrawerMaxFraction * 1024.0f / app::kPanelFitWidthAtScale1;
+  ASSERT_GE(scale, 2.0f) << "a 1024 px projector allows at least 200 %";
   for (int slide = 1; slide <= 24; ++slide) {
     scene::Scene s;
     s.width = 1024;
     s.height = 768;
     s.overlays.ui_panel = true;
-    s.lecture = scene::LectureStep{slide, 1.0};
+    s.lecture = scene::LectureStep{slide, 1.0, true, -1};  // the drawer open
     app::OffscreenWindowFrame frame(s, nullptr, scale);
     frame.advance();
     EXPECT_LE(frame.panel_overflow(), 0.5f) << "slide " << slide;

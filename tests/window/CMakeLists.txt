@@ -18,8 +18,6 @@ foreach(t pagedown interpolation vtow allslides integration fixed_dt panelfocus 
 endforeach()
 
 # The lecture hall: the arcball of each tile, in every tiled view.
-foreach(t tile_arcball)
-  add_test(NAME window.hall_${t}
-           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hall_window_test.py ${t} --orientlab $<TARGET_FILE:orientlab>)
-  set_tests_properties(window.hall_${t} PROPERTIES LABELS "window" TIMEOUT 900 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
-endforeach()
+add_test(NAME window.tile_arcball
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tile_arcball_window_test.py tile_arcball --orientlab $<TARGET_FILE:orientlab>)
+set_tests_properties(window.tile_arcball PROPERTIES LABELS "window" TIMEOUT 900 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)

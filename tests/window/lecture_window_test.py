@@ -18,8 +18,9 @@ sleeps: each step waits for the window's own state (driver.py).
                  table at once (no background timing) under --fixed-dt, measured ns included.
   panelfocus     --slide 19 / 15 / 16 / 20: the panel opens scrolled so the section the caption
                  points at is in view; the mouse wheel then scrolls freely (no snap back); a step
-                 with no focus opens at the panel's top, PageUp back to 16 scrolls to its section; a
-                 step opened while the panel is hidden (Tab) is scrolled in the panel's first frame back.
+                 with no focus opens at the panel's top, PageUp back to 16 scrolls to its section (the
+                 lecture's drawer opened with Tab first); a step opened while the drawer is closed is
+                 scrolled in the drawer's first frame.
   allslides      PageDown through every slide, S (a screenshot with the UI) at each: every step is
                  reached in order with nothing on stderr, PageDown stops at the last, each screenshot
                  carries its step ("lecture": {"slide": N}) and `orientlab render --from-png` redraws
@@ -207,26 +208,26 @@ def test_panelfocus(binary, workdir):
         return p
 
     for slide in (15, 16):
-        focus_in_view(run_window(binary, workdir, ["--slide", str(slide)], []), f"slide {slide}")
-    p = focus_in_view(run_window(binary, workdir, ["--slide", "19"], []), "slide 19")
+        focus_in_view(run_window(binary, workdir, ["--slide", str(slide)], ["Tab"]), f"slide {slide}")
+    p = focus_in_view(run_window(binary, workdir, ["--slide", "19"], ["Tab"]), "slide 19")
     check(p["scroll"] > 0, "the panel is scrolled to reach it")
-    up = run_window(binary, workdir, ["--slide", "19"], [wheel(1000, 300, "4", 15)])["panel"]
+    up = run_window(binary, workdir, ["--slide", "19"], ["Tab", wheel(1000, 300, "4", 15)])["panel"]
     check(up["scroll"] == 0 and up["focus_y"] > p["focus_y"], f"the wheel then scrolls up freely (scroll {up['scroll']:.0f})")
-    down = run_window(binary, workdir, ["--slide", "19"], [wheel(1000, 300, "4", 15),
+    down = run_window(binary, workdir, ["--slide", "19"], ["Tab", wheel(1000, 300, "4", 15),
                                                           wheel(1000, 300, "5", 1)])["panel"]
     check(0 < down["scroll"] < p["scroll"], f"and down again without snapping to the section ({down['scroll']:.0f})")
-    s = run_window(binary, workdir, ["--slide", "19"], ["Next"])
+    s = run_window(binary, workdir, ["--slide", "19"], ["Tab", "Next"])
     check(s["lecture"]["slide"] == 20 and s["view_state"]["chain_mode"], "PageDown: the SQUAD step, more keys")
     focus_in_view(s, "slide 20 (SQUAD)")
-    s = run_window(binary, workdir, ["--slide", "19"], ["Next", "Next"])
+    s = run_window(binary, workdir, ["--slide", "19"], ["Tab", "Next", "Next"])
     check(s["lecture"]["slide"] == 21 and s["panel"]["scroll"] == 0 and not s["view_state"]["chain_mode"],
           "the next step (no focus, two keys again) opens at the panel's top")
-    s = run_window(binary, workdir, ["--slide", "19"], ["Next", "Prior", "Prior", "Prior", "Prior"])
+    s = run_window(binary, workdir, ["--slide", "19"], ["Tab", "Next", "Prior", "Prior", "Prior", "Prior"])
     check(s["lecture"]["slide"] == 16, "PageUp back to slide 16")
     focus_in_view(s, "slide 16 again")
-    # Opened while the panel is hidden (Tab): the first frame the panel shows again is scrolled already.
-    s = run_window(binary, workdir, ["--slide", "18"], ["Tab", "Next", "Tab"])
-    p = focus_in_view(s, "slide 19 opened with the panel hidden, then Tab")
+    # Opened while the drawer is closed: the first frame it shows (Tab) is scrolled already.
+    s = run_window(binary, workdir, ["--slide", "18"], ["Next", "Tab"])
+    p = focus_in_view(s, "slide 19 opened with the drawer closed, then Tab")
     check(s["lecture"]["slide"] == 19 and p["scroll_when_shown"] == p["scroll"] > 0,
           f"the first frame the panel appears in is scrolled there (scroll {p['scroll_when_shown']:.0f}, then "
           f"{p['scroll']:.0f})")

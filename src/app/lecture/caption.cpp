@@ -39,7 +39,14 @@ struct Line {
 struct Band {
   float height = 0, wrap = 0;  // window coordinates
   Line head, body, keys;
+  float button_w = 0;  // the drawer's button at the keys line's right end (0: none)
 };
+
+// The drawer's button (lecture mode, the panel closed): its words and width, window coordinates.
+constexpr const char* kDrawerButton = "Panel  (Tab)";
+float drawer_button_width(ImFont* font, float size) {
+  return font->CalcTextSizeA(size, FLT_MAX, 0.0f, kDrawerButton).x + size * 1.2f;
+}
 
 Line line(const std::string& text, ImFont* font, float size, float pad, float wrap) {
   Line l{ui::wrap_at_spaces(font, size, wrap, text), font, size, pad, {}};  // (never inside a number)
@@ -61,11 +68,19 @@ Band band(const AppState& st) {
   const Slide& s = slides()[static_cast<std::size_t>(h->lecture.slide)];
   char head[240];
   ui::format(head, sizeof head, "%d/%d  %s", h->lecture.slide + 1, static_cast<int>(slides().size()), s.caption1);
-  const float hs = caption->FontSize * 0.8f;
+  // The slide's two lines at least in_view_text_px (from the caption font's raster when larger than
+  // the text font's: scaled down, not magnified).
+  const float least = in_view_text_px(st);
+  const float hs = std::max(caption->FontSize * 0.8f, least), bs = std::max(fs, least);
   b.wrap = std::max(vw - fs * 2.0f, fs * 4.0f);  // inside the margins and the boxes' padding
   b.head = line(head, caption, hs, hs * 0.3f, b.wrap);
-  b.body = line(s.caption2, text, fs, fs * 0.3f, b.wrap);
-  if (st.show_ui) b.keys = line(keys_line(st), text, fs * 0.8f, 0.0f, b.wrap);
+  b.body = line(s.caption2, bs > fs ? caption : text, bs, bs * 0.3f, b.wrap);
+  if (st.show_ui) {
+    // (the keys centred, clear of the drawer's button at their right end)
+    if (st.layout.drawer && st.layout.drawer_width == 0) b.button_w = drawer_button_width(text, fs);
+    b.keys = line(keys_line(st), text, fs * 0.8f, 0.0f, std::max(b.wrap - 2.0f * (b.button_w + fs), fs * 4.0f));
+    b.keys.box.y = std::max(b.keys.box.y, b.button_w > 0 ? fs * 1.6f : 0.0f);  // (the button's row)
+  }
   const float gap = fs * 0.45f;
   b.height = gap + b.head.box.y + 2 * b.head.pad + gap + b.body.box.y + 2 * b.body.pad + gap;
   if (!b.keys.text.empty()) b.height += b.keys.box.y + gap * 0.5f;
@@ -100,11 +115,33 @@ void draw_caption(AppState& st) {
   dl->AddLine(ImVec2(0, top), ImVec2(vw, top), IM_COL32(170, 176, 190, 255), 1.0f);
   const float gap = b.body.size * 0.45f;
   float y = top + gap;
+  ViewHost& h = host(st);
+  const auto record = [&](const Line& l, float cy, const char* what, bool point) {
+    const float x = vw / 2 - l.box.x / 2;
+    h.view_texts.push_back({what, {x - l.pad, cy, x + l.box.x + l.pad, cy + l.box.y + 2 * l.pad}, l.size, point});
+  };
   boxed(dl, b.head, vw / 2, y, IM_COL32(255, 255, 255, 255), IM_COL32(26, 82, 191, 240));
+  record(b.head, y, "caption", true);
   y += b.head.box.y + 2 * b.head.pad + gap;
   boxed(dl, b.body, vw / 2, y, IM_COL32(25, 25, 30, 255), IM_COL32(255, 255, 255, 255));
+  record(b.body, y, "caption", true);
   y += b.body.box.y + 2 * b.body.pad + gap * 0.5f;
-  if (!b.keys.text.empty()) boxed(dl, b.keys, vw / 2, y, IM_COL32(70, 74, 88, 255), 0);
+  if (b.keys.text.empty()) return;
+  boxed(dl, b.keys, vw / 2, y, IM_COL32(70, 74, 88, 255), 0);
+  record(b.keys, y, "keys", false);
+  if (b.button_w <= 0) return;
+  // The drawer's button, at the keys line's right end: the one visible way to the panel's controls.
+  const ImVec2 at(vw - b.button_w - b.keys.size, y);
+  ImGui::SetNextWindowPos(at);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  ImGui::Begin("##drawer_button", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoSavedSettings |
+                   ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing);
+  if (ImGui::Button(kDrawerButton, ImVec2(b.button_w, 0))) st.drawer_open = true;
+  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+  ImGui::End();
+  ImGui::PopStyleVar();
+  h.view_texts.push_back({"drawer button", {lo.x, lo.y, hi.x, hi.y}, ImGui::GetFontSize(), false});
 }
 
 }  // namespace app::lecture

@@ -81,6 +81,7 @@ void ComparisonView::wait() {
 }
 
 void ComparisonView::enter(AppState& st) {
+  table_in_view = false;  // (the comparison step sets it)
   // Goldens (the offscreen lecture frames: no window, --fixed-dt 1/60) must give the same pixels
   // every run: counted figures only, the measured ns left out. The window measures, under
   // --fixed-dt too: a docs figure (scripts/lecture-screenshots.sh) shows this machine's real
@@ -167,6 +168,52 @@ std::vector<std::string> ComparisonView::mouse_hints() const {
   return m;
 }
 
+float ComparisonView::draw_table(ImDrawList* dl, ImFont* font, float size, float x0, float y0, float x1, float y1) const {
+  if (!result_) return 0.0f;
+  const measure::Comparison& c = *result_;
+  const int n = static_cast<int>(c.reps.size());
+  static const char* kShort[4] = {"matrix", "Euler", "axis-ang.", "quat"};  // compare's order
+  float names = font->CalcTextSizeA(size, 1e9f, 0.0f, "criterion").x;
+  for (const Row& r : rows()) names = std::max(names, font->CalcTextSizeA(size, 1e9f, 0.0f, r.name).x);
+  const float gap = size * 0.6f, col = (x1 - x0 - names - gap) / static_cast<float>(std::max(n, 1));
+  const float row_h = size * 1.6f, bar = std::max(2.0f, size * 0.14f);
+  const ImU32 ink = IM_COL32(25, 25, 30, 255), muted = IM_COL32(120, 120, 130, 255);
+  dl->AddRectFilled(ImVec2(x0 - gap * 0.5f, y0 - gap * 0.5f), ImVec2(x1 + gap * 0.5f, y0 + row_h * (1.0f + static_cast<float>(rows().size())) + gap * 0.5f),
+                    IM_COL32(255, 255, 255, 235), gap * 0.5f);
+  float y = y0;
+  dl->AddText(font, size, ImVec2(x0, y), muted, "criterion");
+  for (int i = 0; i < n; ++i) {
+    const glm::vec4 k = kRepColor[i % 4];
+    dl->AddText(font, size, ImVec2(x0 + names + gap + col * static_cast<float>(i), y),
+                ImGui::ColorConvertFloat4ToU32(ImVec4(k.r, k.g, k.b, 1.0f)), n == 4 ? kShort[i] : c.reps[static_cast<std::size_t>(i)].title.c_str());
+  }
+  for (const Row& r : rows()) {
+    y += row_h;
+    if (y + row_h > y1 + row_h * 0.5f) break;  // (a tiny window: the rows that fit)
+    dl->AddText(font, size, ImVec2(x0, y), ink, r.name);
+    double top = 0;
+    for (const auto& f : c.reps)
+      if (auto v = r.value(f)) top = std::max(top, std::abs(*v));
+    for (int i = 0; i < n; ++i) {
+      const float x = x0 + names + gap + col * static_cast<float>(i);
+      const auto v = r.value(c.reps[static_cast<std::size_t>(i)]);
+      if (!v || (!timed_ && std::strstr(r.name, " ns") != nullptr)) {
+        dl->AddText(font, size, ImVec2(x, y), muted, "—");
+        continue;
+      }
+      char buf[32];
+      ui::format(buf, sizeof buf, r.format, *v);
+      dl->AddText(font, size, ImVec2(x, y), ink, buf);
+      // The bar under the number, scaled to the row's worst value (as in the panel's table).
+      const glm::vec4 k = kRepColor[i % 4];
+      const float frac = top > 0 ? static_cast<float>(std::abs(*v) / top) : 0.0f;
+      dl->AddRectFilled(ImVec2(x, y + size * 1.2f), ImVec2(x + (col - gap) * frac, y + size * 1.2f + bar),
+                        ImGui::ColorConvertFloat4ToU32(ImVec4(k.r, k.g, k.b, 0.85f)));
+    }
+  }
+  return y + row_h - y0;
+}
+
 std::vector<Tile> ComparisonView::tiles(const AppState& st, int width, int height) const {
   // The same orientation in the four formats, each with its stored numbers.
   const orient::Quat<double> q = st.rep.rotation();
@@ -192,6 +239,13 @@ std::vector<Tile> ComparisonView::tiles(const AppState& st, int width, int heigh
     t.label = names[i];
     t.note = notes[i];
     t.color = kRepColor[i];
+  }
+  if (table_in_view) {  // the quaternion's tile alone at the left, the table beside it (draw_table)
+    Tile t = std::move(out[3]);
+    t.x = t.y = 0;
+    t.frame.width = std::max(static_cast<int>(width * kTableTileShare), 1);
+    t.frame.height = std::max(height, 1);
+    return {std::move(t)};
   }
   lay_out(out, width, height);
   return out;

@@ -9,6 +9,9 @@
 #include "app/lecture/view.hpp"
 #include "measure/criteria.hpp"
 
+struct ImDrawList;
+struct ImFont;
+
 namespace app::lecture {
 
 class ComparisonView : public View {
@@ -21,6 +24,14 @@ class ComparisonView : public View {
   std::vector<Tile> tiles(const AppState& st, int width, int height) const override;
   std::vector<std::string> mouse_hints() const override;  // a drag turns the one orientation shown
   void state(nlohmann::json& out) const override;
+
+  // The comparison step: the table itself across the 3D view in large type, beside one airplane
+  // (draw_table: host.cpp's overlay), rather than the four formats' tiles.
+  bool table_in_view = false;
+  static constexpr double kTableTileShare = 0.34;  // of the view's width: the airplane's tile
+  // The table in the box x0..x1, y0..y1 (window coordinates), its text `size` px (em); returns the
+  // height it took (0: not measured yet).
+  float draw_table(ImDrawList* dl, ImFont* font, float size, float x0, float y0, float x1, float y1) const;
 
   void measure();                        // starts a measurement (if none is running)
   bool ready() const { return result_ != nullptr; }

@@ -41,6 +41,7 @@ std::vector<Tile> ExploreView::tiles(const AppState& st, int width, int height) 
   t.frame = make_frame(st);
   t.frame.width = std::max(width, 1);
   t.frame.height = std::max(height, 1);
+  add_slide_figure(st, t.frame);
   return {t};
 }
 

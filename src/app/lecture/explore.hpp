@@ -18,4 +18,8 @@ class ExploreView : public View {
   bool tiled() const override { return false; }
 };
 
+// explore_figures.cpp: in lecture mode, the step's own figure in Explore's frame (r and the θ arc on
+// the axis-angle step, the vector part v on the quaternion steps, the start's ghost, …).
+void add_slide_figure(const AppState& st, render::FrameDesc& f);
+
 }  // namespace app::lecture

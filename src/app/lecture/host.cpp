@@ -13,6 +13,7 @@
 
 #include "app/app.hpp"
 #include "app/frame_cache.hpp"
+#include "app/lecture/comparison.hpp"
 #include "app/panel_widgets.hpp"
 #include "render/renderer.hpp"
 
@@ -150,7 +151,7 @@ std::vector<std::string> key_hints(const AppState& st, HintSet set) {
     for (const KeyBinding& b : host_bindings(st, *h)) out.push_back(b.hint);
     for (std::string& s : app_key_hints()) out.push_back(std::move(s));
   } else {
-    out.emplace_back("Tab: hide the panel");
+    out.emplace_back("Tab: the panel");
   }
   out.erase(std::remove(out.begin(), out.end(), std::string()), out.end());  // (keys that share a hint)
   return out;
@@ -222,22 +223,12 @@ bool lecture_on(const AppState& st) {
   return h && h->lecture.on;
 }
 
-int tiles_height(const AppState& st) { return std::max(st.layout.fb_height - caption_band_pixels(st), 1); }
-
-std::vector<Tile> view_tiles(const AppState& st) {
-  const ViewHost* h = host_if_any(st);
-  if (!h) return {};
-  const int width = st.layout.view_width, height = tiles_height(st);
-  std::vector<Tile> tiles = h->current()->tiles(st, width, height);
-  const auto e = static_cast<std::size_t>(h->enlarged);
-  if (h->enlarged < 0 || e >= tiles.size() || tiles.size() < 2) return tiles;
-  // Enlarged: that tile alone, the whole view (its camera as it was: the airplane grows with the tile).
-  Tile t = std::move(tiles[e]);
-  t.x = t.y = 0;
-  t.frame.width = std::max(width, 1);
-  t.frame.height = height;
-  return {std::move(t)};
+float in_view_text_px(const AppState& st) {
+  const float ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0f;
+  return kInViewTextFraction * static_cast<float>(st.layout.fb_height) / ratio;
 }
+
+int tiles_height(const AppState& st) { return std::max(st.layout.fb_height - caption_band_pixels(st), 1); }
 
 namespace {
 
@@ -245,19 +236,22 @@ namespace {
 // block's text origin, window coordinates.
 struct CaptionBlock {
   float label_size = 0, note_size = 0;
+  ImFont* note_font = nullptr;
   std::string note_text;  // wrapped at spaces (a number never split)
   PxRect label, note;  // the boxes, relative to the origin
   float width = 0, height = 0;
   bool has_note = false;
 };
 
-CaptionBlock caption_block(const Tile& t, ImFont* caption, ImFont* text, float inner, float note_wrap) {
+CaptionBlock caption_block(const Tile& t, ImFont* caption, ImFont* text, float inner, float note_wrap, float least) {
   CaptionBlock b;
   const float fs = text->FontSize;
-  // The label shrinks to fit the tile's width (down to a readable size), the note wraps.
-  b.label_size = caption->FontSize * 0.8f;
+  // The label shrinks to fit the tile's width (down to the least size a step's text may have), the
+  // note wraps; both at least `least` (in_view_text_px), drawn from the caption font's larger
+  // raster when the text font's would be magnified.
+  b.label_size = std::max(caption->FontSize * 0.8f, least);
   const float lw = caption->CalcTextSizeA(b.label_size, 1e9f, 0.0f, t.label.c_str()).x;
-  if (lw > inner) b.label_size = std::max(b.label_size * inner / lw, fs * 0.8f);
+  if (lw > inner) b.label_size = std::max(b.label_size * inner / lw, least);
   const ImVec2 ls = caption->CalcTextSizeA(b.label_size, 1e9f, 0.0f, t.label.c_str());
   const float lp = b.label_size * 0.3f;
   b.label = {-lp, -lp, ls.x + lp, ls.y + lp};
@@ -265,9 +259,10 @@ CaptionBlock caption_block(const Tile& t, ImFont* caption, ImFont* text, float i
   b.height = ls.y + lp;
   b.has_note = !t.note.empty();
   if (b.has_note) {
-    b.note_size = fs * 0.85f;
-    b.note_text = ui::wrap_at_spaces(text, b.note_size, note_wrap, t.note);
-    const ImVec2 ns = text->CalcTextSizeA(b.note_size, 1e9f, 0.0f, b.note_text.c_str());
+    b.note_size = std::max(fs * 0.85f, least);
+    b.note_font = b.note_size > fs ? caption : text;
+    b.note_text = ui::wrap_at_spaces(b.note_font, b.note_size, note_wrap, t.note);
+    const ImVec2 ns = b.note_font->CalcTextSizeA(b.note_size, 1e9f, 0.0f, b.note_text.c_str());
     const float np = b.note_size * 0.3f, y = ls.y + 2 * lp + fs * 0.2f;  // the note's text, under the label's box
     b.note = {-np, y - np, ns.x + np, y + ns.y + np};
     b.width = std::max(b.width, ns.x + np);
@@ -278,17 +273,78 @@ CaptionBlock caption_block(const Tile& t, ImFont* caption, ImFont* text, float i
 
 PxRect moved(const PxRect& r, ImVec2 o) { return {r.x0 + o.x, r.y0 + o.y, r.x1 + o.x, r.y1 + o.y}; }
 
+// The fonts a tile's caption is drawn in, and its sizes (window coordinates); none before the first
+// frame (no font to measure: the tiles then have no caption strip).
+struct CaptionFonts {
+  ImFont* text = nullptr;
+  ImFont* caption = nullptr;
+  float fs = 0, least = 0;
+};
+
+CaptionFonts caption_fonts(const AppState& st) {
+  CaptionFonts f;
+  f.text = st.fonts.text ? st.fonts.text : ImGui::GetCurrentContext() ? ImGui::GetFont() : nullptr;
+  if (f.text == nullptr) return f;
+  f.caption = st.fonts.caption ? st.fonts.caption : f.text;
+  f.fs = f.text->FontSize;
+  f.least = in_view_text_px(st);
+  return f;
+}
+
+// A tile's caption block, its note wrapped to the tile's width (`w`, window coordinates).
+CaptionBlock tile_caption(const Tile& t, const CaptionFonts& f, float w) {
+  const float inner = std::max(w - f.fs * 1.2f, f.fs * 2.0f);
+  return caption_block(t, f.caption, f.text, inner, inner, f.least);
+}
+
+// The strip at the top of a labelled tile that holds its caption, framebuffer pixels: the picture
+// is drawn below it, so a caption never covers the airplane, its trails or an axis letter however
+// large the text (at most half the tile: a tiny tile keeps a picture).
+int caption_strip_pixels(const AppState& st, const Tile& t, const CaptionFonts& f) {
+  if (t.label.empty() || f.text == nullptr) return 0;
+  const float ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0f;
+  const CaptionBlock b = tile_caption(t, f, static_cast<float>(t.frame.width) / ratio);
+  const int px = static_cast<int>(std::ceil((b.height + f.fs * 0.9f) * ratio));
+  return std::min(px, t.frame.height / 2);
+}
+
 }  // namespace
+
+std::vector<Tile> view_tiles(const AppState& st) {
+  const ViewHost* h = host_if_any(st);
+  if (!h) return {};
+  const int width = st.layout.view_width, height = tiles_height(st);
+  std::vector<Tile> tiles = h->current()->tiles(st, width, height);
+  const auto e = static_cast<std::size_t>(h->enlarged);
+  if (h->enlarged >= 0 && e < tiles.size() && tiles.size() >= 2) {
+    // Enlarged: that tile alone, the whole view (its camera as it was: the airplane grows with the tile).
+    Tile t = std::move(tiles[e]);
+    t.x = t.y = 0;
+    t.frame.width = std::max(width, 1);
+    t.frame.height = height;
+    tiles = {std::move(t)};
+  }
+  // Each labelled tile's picture below its caption strip (draw_overlay draws the caption there).
+  const CaptionFonts f = caption_fonts(st);
+  for (Tile& t : tiles) {
+    const int strip = caption_strip_pixels(st, t, f);
+    t.y += strip;
+    t.frame.height -= strip;
+  }
+  return tiles;
+}
 
 void draw_overlay(AppState& st) {
   ViewHost& h = host(st);
   const ViewOverlayClip clip(st);
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   const float ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0f;
-  ImFont* text = st.fonts.text ? st.fonts.text : ImGui::GetFont();
-  ImFont* caption = st.fonts.caption ? st.fonts.caption : text;
-  const float fs = text->FontSize;
+  const CaptionFonts cf = caption_fonts(st);
+  ImFont* text = cf.text ? cf.text : ImGui::GetFont();
+  ImFont* caption = cf.caption ? cf.caption : text;
+  const float fs = text->FontSize, least = in_view_text_px(st);
   const auto tiles = view_tiles(st);
+  h.view_texts.clear();
   if (h.captions_view != h.active || h.tile_captions.size() != tiles.size()) h.tile_captions.assign(tiles.size(), {});
   h.captions_view = h.active;
   for (std::size_t k = 0; k < tiles.size(); ++k) {
@@ -297,53 +353,31 @@ void draw_overlay(AppState& st) {
     tc.boxes.clear();
     tc.labels.clear();
     if (t.label.empty()) continue;  // explore: the app's own frame, no caption
+    // The picture (t.frame at t.x, t.y) and, above it, the tile's caption strip.
     const ImVec2 p(static_cast<float>(t.x) / ratio, static_cast<float>(t.y) / ratio);
     const float w = static_cast<float>(t.frame.width) / ratio, hgt = static_cast<float>(t.frame.height) / ratio;
-    if (tiles.size() > 1) dl->AddRect(p, ImVec2(p.x + w, p.y + hgt), IM_COL32(190, 190, 200, 255), 0.0f, 0, 1.0f);
-    const float inner = std::max(w - fs * 1.2f, fs * 2.0f);
+    const CaptionBlock b = tile_caption(t, cf, w);
+    // (the strip view_tiles took: at most half the tile, i.e. about the picture's height)
+    const int strip_px = std::min(static_cast<int>(std::ceil((b.height + fs * 0.9f) * ratio)), t.frame.height);
+    const float top = std::max(0.0f, p.y - static_cast<float>(strip_px) / ratio);
+    if (tiles.size() > 1 || t.frame.width < st.layout.view_width)
+      dl->AddRect(ImVec2(p.x, top), ImVec2(p.x + w, p.y + hgt), IM_COL32(190, 190, 200, 255), 0.0f, 0, 1.0f);
     for (const PxRect& r : axis_label_rects(t.frame))
       tc.labels.push_back({p.x + r.x0 / ratio, p.y + r.y0 / ratio, p.x + r.x1 / ratio, p.y + r.y1 / ratio});
-    {  // the airplane itself: a caption on its wing or fin hides the step's point (counted as a letter)
+    {  // the airplane itself as far as the picture shows it (tests check no caption covers it; a
+       // drifting matrix grows out of its picture, clipped there)
       const PxRect r = body_rect(t.frame);
-      tc.body = {p.x + r.x0 / ratio, p.y + r.y0 / ratio, p.x + r.x1 / ratio, p.y + r.y1 / ratio};
+      tc.body = {p.x + std::max(r.x0, 0.0f) / ratio, p.y + std::max(r.y0, 0.0f) / ratio,
+                 p.x + std::min(r.x1, static_cast<float>(t.frame.width)) / ratio,
+                 p.y + std::min(r.y1, static_cast<float>(t.frame.height)) / ratio};
     }
-    // The block in each corner, its note wrapped to the tile's width or, where that covers a letter
-    // everywhere (a small window, a large UI scale), narrower and taller.
-    const float wraps[3] = {inner, std::max(inner * 0.6f, fs * 8.0f), std::max(inner * 0.42f, fs * 6.0f)};
-    const auto origin = [&](const CaptionBlock& b, int c) {  // the block's text origin, inside the margins
-      const float left = p.x + fs * 0.6f, right = std::max(left, p.x + w - fs * 0.6f - b.width);
-      const float top = p.y + fs * 0.5f, bottom = std::max(top, p.y + hgt - fs * 0.5f - b.height);
-      return ImVec2(c % 2 == 0 ? left : right, c < 2 ? top : bottom);
-    };
-    const auto hidden = [&](const CaptionBlock& b, int c) {  // axis letters the block would cover
-      int n = 0;
-      const ImVec2 o = origin(b, c);
-      for (const PxRect& l : tc.labels) n += (moved(b.label, o).overlaps(l) || (b.has_note && moved(b.note, o).overlaps(l))) ? 1 : 0;
-      n += (moved(b.label, o).overlaps(tc.body) || (b.has_note && moved(b.note, o).overlaps(tc.body))) ? 1 : 0;
-      n += (moved(b.label, o).overlaps(h.hint_bar) || (b.has_note && moved(b.note, o).overlaps(h.hint_bar))) ? 1 : 0;
-      return n;
-    };
-    // The corner of the last frame while it stays clear (its note as wide as clear); else the first
-    // clear corner, widest note first; if none is clear, the one covering the fewest letters.
-    CaptionBlock b = caption_block(t, caption, text, inner, wraps[0]);
-    if (tc.wrap != 0 && hidden(b, tc.corner) == 0) tc.wrap = 0;  // the same corner, the note wide again
-    else b = caption_block(t, caption, text, inner, wraps[std::clamp(tc.wrap, 0, 2)]);
-    if (hidden(b, tc.corner) > 0) {
-      int fewest = hidden(b, tc.corner), best_c = tc.corner, best_w = tc.wrap;
-      for (int wi = 0; wi < 3 && fewest > 0; ++wi) {
-        const CaptionBlock cand = caption_block(t, caption, text, inner, wraps[wi]);
-        for (int c = 0; c < 4 && fewest > 0; ++c)
-          if (const int n = hidden(cand, c); n < fewest) fewest = n, best_c = c, best_w = wi;
-      }
-      tc.corner = best_c;
-      tc.wrap = best_w;
-      b = caption_block(t, caption, text, inner, wraps[std::clamp(tc.wrap, 0, 2)]);
-    }
-    const ImVec2 o = origin(b, tc.corner);
+    tc.corner = 0;
+    tc.wrap = 0;
+    const ImVec2 o(p.x + fs * 0.6f, top + fs * 0.5f);
     tc.boxes.push_back(moved(b.label, o));
     if (b.has_note) tc.boxes.push_back(moved(b.note, o));
     // Whatever still does not fit is clipped at the tile's edge, never drawn over the neighbour.
-    dl->PushClipRect(p, ImVec2(p.x + w, p.y + hgt), true);
+    dl->PushClipRect(ImVec2(p.x, top), ImVec2(p.x + w, p.y + hgt), true);
     const PxRect lr = tc.boxes[0];
     dl->AddRectFilled(ImVec2(lr.x0, lr.y0), ImVec2(lr.x1, lr.y1), u32(t.color, 0.92f), b.label_size * 0.3f);
     dl->AddText(caption, b.label_size, o, IM_COL32(255, 255, 255, 255), t.label.c_str());
@@ -351,9 +385,20 @@ void draw_overlay(AppState& st) {
       const PxRect nr = tc.boxes[1];
       const float np = b.note_size * 0.3f;
       dl->AddRectFilled(ImVec2(nr.x0, nr.y0), ImVec2(nr.x1, nr.y1), IM_COL32(255, 255, 255, 200), np);
-      dl->AddText(text, b.note_size, ImVec2(nr.x0 + np, nr.y0 + np), IM_COL32(30, 30, 36, 255), b.note_text.c_str());
+      dl->AddText(b.note_font, b.note_size, ImVec2(nr.x0 + np, nr.y0 + np), IM_COL32(30, 30, 36, 255), b.note_text.c_str());
     }
     dl->PopClipRect();
+    h.view_texts.push_back({t.label, tc.boxes[0], b.label_size, true});
+    if (b.has_note) h.view_texts.push_back({t.note, tc.boxes[1], b.note_size, true});
+  }
+  // The comparison step's table, across the view right of its one airplane.
+  if (const auto* c = dynamic_cast<const ComparisonView*>(h.current()); c && c->table_in_view && !tiles.empty()) {
+    const float size = std::max(fs, least), m = size * 0.8f;
+    const float x0 = static_cast<float>(tiles[0].frame.width) / ratio + m;
+    const float x1 = static_cast<float>(st.layout.view_width) / ratio - m;
+    const float y1 = static_cast<float>(tiles_height(st)) / ratio - m;
+    if (const float used = c->draw_table(dl, size > fs ? caption : text, size, x0, m, x1, y1); used > 0)
+      h.view_texts.push_back({"comparison table", {x0 - m * 0.3f, m * 0.7f, x1 + m * 0.3f, m + used}, size, true});
   }
   draw_caption(st);
 }

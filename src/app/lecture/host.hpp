@@ -49,6 +49,16 @@ struct ViewHost {
   // caption keeps off it as off an axis letter.
   PxRect hint_bar;
   int captions_view = -1;  // the view tile_captions' corners belong to
+  // Every text drawn over the 3D view in the last frame — tile labels and notes, the caption band's
+  // lines, the drawer's button — window coordinates, with its glyph size (em); `point`: it carries
+  // the step's point (not a key hint). Tests check the sizes and that no two overlap.
+  struct ViewText {
+    std::string what;
+    PxRect box;
+    float size = 0;
+    bool point = true;
+  };
+  std::vector<ViewText> view_texts;
   View* current() const { return views[static_cast<std::size_t>(active)].get(); }
   int find(std::string_view id) const;  // -1 if none
 };
@@ -84,6 +94,11 @@ bool lecture_on(const AppState& st);  // overlay.cpp: lecture mode shows its own
 // (tiles_height: what a view's tiles() gets — views that map the mouse into a tile use it too).
 std::vector<Tile> view_tiles(const AppState& st);
 int tiles_height(const AppState& st);
+// The smallest glyph size (em, window coordinates) of a text carrying a step's point in the 3D
+// view: 1/32 of the window's height — 24 px on a 1024×768 projector, what a slide deck uses for
+// its smallest text.
+inline constexpr float kInViewTextFraction = 1.0f / 32.0f;
+float in_view_text_px(const AppState& st);
 // caption.cpp: the caption band's height in framebuffer pixels (0 when lecture mode is off), and
 // drawing it (ImGui background list).
 int caption_band_pixels(const AppState& st);

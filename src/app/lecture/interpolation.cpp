@@ -21,6 +21,31 @@
 namespace app::lecture {
 namespace {
 
+// The slide's weights of the keys at t, q(t) = w_A·A + w_B·B (shown as w_A, w_B) (B on A's side when the race takes the
+// shortest way): SLERP's w_A = sin((1−t)θ)/sin θ, w_B = sin(tθ)/sin θ with cos θ = A·B; LERP's 1 − t
+// and t, which NLERP then divides by the result's norm (orient/interpolate.hpp computes q(t)).
+struct Weights {
+  const char* formula = nullptr;  // the slide's formula, as the tile shows it
+  double a = 0, b = 0;
+};
+
+Weights weights(Method m, const InterpolationKeys& k, double t) {
+  double d = orient::dot(k.a, k.b);
+  if (k.shortest) d = std::abs(d);
+  const double theta = std::acos(std::clamp(d, -1.0, 1.0));
+  if (m == Method::Slerp && std::sin(theta) > 1e-9)
+    return {"q = (sin((1−t)θ) A + sin(tθ) B) / sin θ",
+            std::sin((1.0 - t) * theta) / std::sin(theta), std::sin(t * theta) / std::sin(theta)};
+  if (m == Method::Nlerp) {
+    const double norm = std::sqrt((1 - t) * (1 - t) + t * t + 2 * (1 - t) * t * d);  // ‖(1−t)A + tB‖
+    return {"q = ((1−t) A + t B) / ‖(1−t) A + t B‖", (1 - t) / norm, t / norm};
+  }
+  return {};
+}
+
+}  // namespace
+namespace {
+
 // One colour per method, used for its tile caption, trail and plot line.
 constexpr glm::vec4 kMethodColor[4] = {{0.85f, 0.33f, 0.10f, 1.0f},   // matrix lerp: orange
                                        {0.15f, 0.55f, 0.20f, 1.0f},   // Euler lerp: green
@@ -264,7 +289,7 @@ std::vector<Tile> InterpolationView::tiles(const AppState& st, int width, int he
     tile.frame.trails = {std::move(full), std::move(done)};
     tile.label = method_name(m);
     tile.color = col;
-    char buf[128];
+    char buf[256];
     if (m == Method::MatrixLerp) {
       const Squash s = squash_at(m, keys, t);
       ui::format(buf, sizeof buf, "det %.2f   ‖MᵀM − I‖ %.2f%s", s.det, s.orthonormality_error,
@@ -272,7 +297,11 @@ std::vector<Tile> InterpolationView::tiles(const AppState& st, int width, int he
     } else {
       const SpeedCurve& c = cs[static_cast<std::size_t>(m)];
       const int i = std::clamp(static_cast<int>(std::lround(t * 100.0)), 0, 100);
-      ui::format(buf, sizeof buf, "%.0f °/t now   max/min %.2f", c.deg_per_t[static_cast<std::size_t>(i)], c.ratio);
+      // NLERP and SLERP: the slide's formula and its live weights (the step's point in the view).
+      if (const Weights w = weights(m, keys, t); w.formula != nullptr)
+        ui::format(buf, sizeof buf, "%s\nw_A\u00a0%.2f   w_B\u00a0%.2f   max/min\u00a0%.2f", w.formula, w.a, w.b, c.ratio);
+      else
+        ui::format(buf, sizeof buf, "%.0f °/t now   max/min %.2f", c.deg_per_t[static_cast<std::size_t>(i)], c.ratio);
     }
     tile.note = buf;
     out.push_back(std::move(tile));

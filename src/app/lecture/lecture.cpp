@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "app/app.hpp"
+#include "app/lecture/comparison.hpp"
 #include "app/lecture/host.hpp"
 #include "app/lecture/integration.hpp"
 #include "app/lecture/interpolation.hpp"
@@ -75,8 +76,9 @@ const orient::Quat<double> kPose = zyx_deg(35, -20, 15);  // a pose that reads w
 // (In captions "\u00a0" is a no-break space: it holds a formula together where the band wraps.)
 const std::vector<Slide>& slides() {
   static const std::vector<Slide> s{
-      {"Objectives", "explore", "Four orientation formats: matrix, Euler angles, axis-angle, quaternion",
-       "The panel shows all four for this airplane, live — drag it", [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0},
+      {"Objectives", "comparison", "Four orientation formats: matrix, Euler angles, axis-angle, quaternion",
+       "One orientation, four tiles: each format with its own numbers, live — drag it",
+       [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0},
       {"Criteria for Orientation Formats", "explore", "Storage, composing, rotating vectors, interpolating, integrating",
        "Storage first: 9 / 3 / 3+1 / 4 numbers in \"All four, live\"", [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0},
       {"Rotation Matrices", "explore", "The columns u, v, w are the body's orthonormal axes",
@@ -117,13 +119,25 @@ const std::vector<Slide>& slides() {
       {"Quaternion Composition", "quaternion", "First q₁, then q₂ is q₂q₁: 16 multiplications, 12 additions",
        "Order matters: 90° about x then z (left) is not z then x (right)", [](AppState& st) { quat(st, true, {1, 0, 0}); }, 3.0},
       {"Quaternion Inverse", "quaternion", "q⁻¹ = (w, −v): negate the axis — inverting is fast",
-       "The panel shows q q⁻¹ = (1, 0, 0, 0), the identity", [](AppState& st) { quat(st, false, {1, 0, 0}); }, 0.0},
+       "Top left: q₁, then q₂ = q₁⁻¹ turns the airplane back to where it started: q₁⁻¹q₁ = (1, 0, 0, 0)",
+       [](AppState& st) {
+         quat(st, true, {1, 0, 0});
+         auto& q = static_cast<QuaternionView&>(*host(st).current());
+         q.axis2 = q.axis1;  // q₂ = q₁⁻¹: the same axis, the angle negated
+         q.deg2 = -q.deg1;
+       }, 3.0},
       {"Rotating Vectors with Quaternions", "quaternion", "v' = q v q⁻¹ with v = (0, x, y, z)",
        "Bottom right: v (green) turned to v' (orange); the panel shows q v, then q v q⁻¹",
        [](AppState& st) { quat(st, false, {0, 1, 0.5}); }, 0.0, kFocusRotateVector},
       {"Quaternion to Rotational Matrix", "quaternion", "Simplifying q v q⁻¹ gives R (1 − 2y² − 2z², 2xy − 2wz, …)",
-       "The panel's R v equals the vector part of q v q⁻¹", [](AppState& st) { quat(st, false, {0, 1, 0.5}); }, 0.0,
-       kFocusRotateVector},
+       "A general q (40° about x, then 70° about y): the panel's R v equals the vector part of q v q⁻¹",
+       [](AppState& st) {
+         quat(st, false, {0, 1, 0.5});
+         auto& q = static_cast<QuaternionView&>(*host(st).current());
+         q.deg1 = 40;  // (not a quarter turn: no entry of R is 0 or ±1)
+         q.axis2 = 1;
+         q.deg2 = 70;
+       }, 0.0, kFocusRotateVector},
       {"Interpolating Rotations: matrix lerp", "interpolation", "(1 − t) M₁ + t M₂ is NOT a rotation",
        "Left: matrix lerp at t = ½, the airplane squashed nose to tail (det 0.18). Right: SLERP",
        [](AppState& st) {
@@ -131,11 +145,17 @@ const std::vector<Slide>& slides() {
          interpolation(st).pair = true;
        }, 0.0},
       {"Quaternion Interpolations: LERP", "interpolation", "Normalized LERP is a rotation, but not at constant speed",
-       "In the plot NLERP (purple) is faster in the middle and slower near the ends",
-       [](AppState& st) { interp(st, 0, true, true, 0.0); }, 2.0},
+       "NLERP enlarged (E: all four): faster in the middle, slower near the ends — the panel plots its speed",
+       [](AppState& st) {
+         interp(st, 0, true, true, 0.0);
+         host(st).enlarged = 2;  // kMethods: matrix lerp, Euler lerp, NLERP, SLERP
+       }, 2.0},
       {"Quaternion Interpolations: SLERP", "interpolation", "SLERP follows the great arc at constant angular speed",
-       "In the plot SLERP (blue) is flat: max/min = 1.000", [](AppState& st) { interp(st, 0, true, true, 0.0); }, 2.0,
-       kFocusSpeedPlot},
+       "SLERP enlarged (E: all four): in the panel's plot its speed is flat, max/min = 1.000",
+       [](AppState& st) {
+         interp(st, 0, true, true, 0.0);
+         host(st).enlarged = 3;
+       }, 2.0, kFocusSpeedPlot},
       {"More keys: SQUAD vs piecewise SLERP", "interpolation", "More keys: SQUAD is smooth, piecewise SLERP kinks",
        "Blue, piecewise SLERP: a kink and a speed step at each key; orange, SQUAD: smooth",
        [](AppState& st) {
@@ -163,7 +183,10 @@ const std::vector<Slide>& slides() {
       {"Comparisons of these representations", "comparison",
        "The criteria measured on this machine: storage, cost, interpolation, integration",
        "Counted operations and measured ns, as `orientlab compare`; shorter bars are better",
-       [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0},
+       [](AppState& st) {
+         explore(st, Rep::Quaternion, kPose);
+         static_cast<ComparisonView&>(*host(st).current()).table_in_view = true;
+       }, 0.0},
   };
   return s;
 }
@@ -189,7 +212,8 @@ std::optional<scene::LectureStep> current_step(const AppState& st) {
   if (!h || !h->lecture.on) return std::nullopt;
   // Frame k after the step opened has run its animation k + 1 times (the opening frame included).
   const double t = std::clamp(st.time - h->lecture.opened_at + st.dt, 0.0, 600.0);
-  return scene::LectureStep{h->lecture.slide + 1, std::round(t * 1e6) / 1e6};
+  // (the drawer as the window shows it, and the enlarged tile: a screenshot replays as it was taken)
+  return scene::LectureStep{h->lecture.slide + 1, std::round(t * 1e6) / 1e6, st.layout.drawer_width > 0, h->enlarged};
 }
 
 }  // namespace app::lecture

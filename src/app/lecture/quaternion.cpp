@@ -202,8 +202,13 @@ std::vector<Tile> QuaternionView::tiles(const AppState& st, int width, int heigh
     t.label = k == 0 ? "q₂q₁: first q₁, then q₂" : "q₁q₂: first q₂, then q₁";
     t.color = k == 0 ? kFirst : kSecond;
     const orient::Quat<double> final = orient::hamilton(seconds[k], firsts[k]);
-    char buf[96];
-    ui::format(buf, sizeof buf, "= (%+.2f, %+.2f, %+.2f, %+.2f)", final.w, final.x, final.y, final.z);
+    // The step's numbers in the view: q₁, q₂ and the product this tile applies (no-break spaces
+    // inside each quaternion: a line breaks between them, never inside one).
+    char buf[256];
+    ui::format(buf, sizeof buf,
+               "q₁\u00a0=\u00a0(%+.2f,\u00a0%+.2f,\u00a0%+.2f,\u00a0%+.2f)  q₂\u00a0=\u00a0(%+.2f,\u00a0%+.2f,\u00a0%+.2f,\u00a0%+.2f)\n"
+               "%s\u00a0=\u00a0(%+.2f,\u00a0%+.2f,\u00a0%+.2f,\u00a0%+.2f)",
+               a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, k == 0 ? "q₂q₁" : "q₁q₂", final.w, final.x, final.y, final.z);
     t.note = buf;
   }
   // 3: q and −q — one orientation, two arcs of the nose: θ about r and 360° − θ about −r.
@@ -242,7 +247,8 @@ std::vector<Tile> QuaternionView::tiles(const AppState& st, int width, int heigh
     t.label = "v' = q v q⁻¹";
     t.color = kVec;
     char buf[128];
-    ui::format(buf, sizeof buf, "v (%.1f, %.1f, %.1f) green → v' (%.1f, %.1f, %.1f) orange", v.x, v.y, v.z, vr.x, vr.y, vr.z);
+    ui::format(buf, sizeof buf, "v\u00a0=\u00a0(%.1f,\u00a0%.1f,\u00a0%.1f) green\nv'\u00a0=\u00a0q\u00a0v\u00a0q⁻¹\u00a0=\u00a0(%.1f,\u00a0%.1f,\u00a0%.1f) orange",
+               v.x, v.y, v.z, vr.x, vr.y, vr.z);
     t.note = buf;
   }
   lay_out(out, width, height);

@@ -121,7 +121,9 @@ void VToW::set(int which, const glm::dvec3& u) {
 }
 
 ViewProjection RotationBetweenView::projection(const AppState& st) const {
-  const render::FrameDesc f = tile_frame(st, st.layout.view_width, tiles_height(st));  // above lecture mode's caption
+  // The tile as drawn: below its caption strip, above lecture mode's caption band.
+  const std::vector<Tile> drawn = view_tiles(st);
+  const render::FrameDesc f = drawn.empty() ? tile_frame(st, st.layout.view_width, tiles_height(st)) : drawn.front().frame;
   ViewProjection vp;
   vp.camera = f.camera;
   vp.camera.distance = st.scene.camera.distance;  // as tiles() draws it
@@ -154,9 +156,11 @@ void RotationBetweenView::update(AppState& st) {
   const bool dragging = st.arcball.dragging();
   const ViewProjection vp = projection(st);
   const double ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0;
-  const glm::dvec2 px = st.last_cursor * ratio;
-  tip_window_px_[0] = vp.project(VToW::kTip * m.v) / ratio;  // before this frame's drag: where a press lands
-  tip_window_px_[1] = vp.project(VToW::kTip * m.w) / ratio;
+  const std::vector<Tile> drawn = view_tiles(st);
+  const glm::dvec2 at = drawn.empty() ? glm::dvec2(0.0) : glm::dvec2(drawn.front().x, drawn.front().y);  // the tile's corner
+  const glm::dvec2 px = st.last_cursor * ratio - at;
+  tip_window_px_[0] = (vp.project(VToW::kTip * m.v) + at) / ratio;  // before this frame's drag: where a press lands
+  tip_window_px_[1] = (vp.project(VToW::kTip * m.w) + at) / ratio;
   if (dragging && dragging_ < 0) {  // a drag starts: which tip does it move?
     dragging_ = drag_target == DragTarget::NearestTip ? m.pick(vp, px) : (drag_target == DragTarget::V ? 0 : 1);
     back_ = on_far_side(VToW::kTip * (dragging_ == 0 ? m.v : m.w), vp.eye());

@@ -13,50 +13,17 @@
 #include "app/app.hpp"
 #include "app/lecture/host.hpp"
 #include "app/lecture/lecture.hpp"
+#include "headless_gui.hpp"
 
 namespace app::lecture {
 namespace {
-
-struct Gui {  // a headless ImGui frame (no backend): enough for the panel and overlay code
-  Gui() {
-    ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;
-    io.DisplaySize = ImVec2(1280, 720);
-    unsigned char* px = nullptr;
-    int w = 0, h = 0;
-    io.Fonts->GetTexDataAsRGBA32(&px, &w, &h);
-  }
-  ~Gui() { ImGui::DestroyContext(); }
-  void frame(AppState& st) {
-    ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
-    ImGui::NewFrame();
-    lecture::update(st);
-    ImGui::Begin("panel");
-    lecture::draw_panel(st);
-    ImGui::End();
-    lecture::draw_overlay(st);
-    ImGui::Render();
-  }
-};
-
-AppState make_state() {
-  AppState st;
-  st.options.no_settings = true;
-  st.layout.fb_width = 1280;
-  st.layout.fb_height = 720;
-  st.layout.view_width = 810;
-  st.layout.panel_width = 470;
-  st.dt = 1.0 / 60.0;
-  return st;
-}
 
 bool has(const std::vector<std::string>& hints, const std::string& start) {
   return std::any_of(hints.begin(), hints.end(), [&](const std::string& h) { return h.rfind(start, 0) == 0; });
 }
 
 TEST(HintBar, ShowsTheCurrentViewsOwnKeysOnly) {
-  Gui gui;
+  HeadlessImGui gui;
   AppState st = make_state();
   gui.frame(st);
   auto hints = key_hints(st);
@@ -87,7 +54,7 @@ TEST(HintBar, ShowsTheCurrentViewsOwnKeysOnly) {
 }
 
 TEST(EnlargeATile, EShowsTheTileUnderTheMouseAloneAndBack) {
-  Gui gui;
+  HeadlessImGui gui;
   AppState st = make_state();
   ASSERT_TRUE(select_view(st, "interpolation"));
   gui.frame(st);
@@ -99,7 +66,7 @@ TEST(EnlargeATile, EShowsTheTileUnderTheMouseAloneAndBack) {
   ASSERT_EQ(one.size(), 1u);
   EXPECT_EQ(one[0].label, four[3].label) << "the tile under the mouse";
   EXPECT_EQ(one[0].frame.width, st.layout.view_width);
-  EXPECT_EQ(one[0].frame.height, tiles_height(st));
+  EXPECT_EQ(one[0].y + one[0].frame.height, tiles_height(st)) << "its picture down to the band, below its caption";
   EXPECT_TRUE(has(key_hints(st), "E: all tiles"));
   EXPECT_TRUE(handle_key(st, GLFW_KEY_E, false));
   EXPECT_EQ(view_tiles(st).size(), 4u) << "E again: all tiles";
@@ -111,7 +78,7 @@ TEST(EnlargeATile, EShowsTheTileUnderTheMouseAloneAndBack) {
 }
 
 TEST(TileArcball, ADragTakesTheBallOfTheTileItStartsIn) {
-  Gui gui;
+  HeadlessImGui gui;
   AppState st = make_state();
   ASSERT_TRUE(select_view(st, "quaternion"));
   gui.frame(st);
@@ -131,7 +98,7 @@ TEST(TileArcball, ADragTakesTheBallOfTheTileItStartsIn) {
 }
 
 TEST(TileCaptions, StayOffTheAirplaneAt1024) {
-  Gui gui;
+  HeadlessImGui gui;
   AppState st = make_state();
   st.layout.fb_width = 1024;
   st.layout.fb_height = 768;

@@ -1,27 +1,24 @@
 #!/usr/bin/python3
 """The lecture hall in the real window under Xvfb, driven with xdotool.
 
-`hall_window_test.py NAME --orientlab BIN` re-runs itself inside `xvfb-run -a`, starts the window
-and checks the state it prints at exit (--print-state-on-quit). It waits for the program's state,
-never for a fixed time: where the tiles are is read from a first run's state, and each drag waits
-until the window shows the press (the drag's orange start dot under the cursor) and its release.
+`tile_arcball_window_test.py NAME --orientlab BIN` re-runs itself inside `xvfb-run -a`, starts the window
+through driver.py and checks the state it prints at exit (--print-state-on-quit). It waits for the
+program's state (--state-file), never for a fixed time: where the tiles are, and each step of a drag
+taken in before the next is sent.
   tile_arcball   in every tiled view (the interpolation race, matrix lerp beside SLERP, piecewise
                  SLERP beside SQUAD, the integration race, quaternion algebra) a drag to the right
                  through the middle of each tile takes that tile's ball and turns about that tile's
                  camera up: the near side of its airplane moves right, with no roll.
 """
 import argparse
-import json
 import math
 import os
 import subprocess
 import sys
 import tempfile
-import time
 
-XVFB = ["xvfb-run", "-a", "-s", "-screen 0 1280x720x24"]
-ORANGE = (235, 120, 0)  # the drag's start dot (overlay.cpp draw_arcball)
-WAIT_S = 60.0           # the longest any one state is waited for (a loaded machine), then fail
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from driver import XVFB, Window  # noqa: E402
 
 
 def check(cond, msg):
@@ -29,60 +26,6 @@ def check(cond, msg):
         print("FAIL:", msg)
         sys.exit(1)
     print("ok:", msg)
-
-
-def xdo(*args):
-    subprocess.run(["xdotool", *map(str, args)], check=True)
-
-
-def pixel(x, y):
-    raw = subprocess.run(["import", "-window", "root", "-crop", f"1x1+{x}+{y}", "-depth", "8", "rgb:-"],
-                         check=True, stdout=subprocess.PIPE).stdout
-    return tuple(raw[:3])
-
-
-def is_orange(p):
-    return all(abs(a - b) <= 8 for a, b in zip(p, ORANGE))  # (the lit nose is never this close)
-
-
-def wait_for(what, cond):
-    until = time.monotonic() + WAIT_S
-    while not cond():
-        if time.monotonic() > until:
-            check(False, f"the window shows {what} within {WAIT_S:.0f} s")
-        time.sleep(0.02)  # (a poll's pause, not a wait for the program: the condition is)
-
-
-def start(binary, workdir, args):
-    env = dict(os.environ, XDG_CONFIG_HOME=os.path.join(workdir, "config"))
-    out = open(os.path.join(workdir, "out.txt"), "w+")
-    err = open(os.path.join(workdir, "err.txt"), "w+")
-    proc = subprocess.Popen([binary, "--no-settings", "--print-state-on-quit", "--size", "1280x720", *args],
-                            cwd=workdir, env=env, stdout=out, stderr=err)
-    return proc, out, err
-
-
-def finish(proc, out, err):
-    code = proc.wait(timeout=WAIT_S)
-    out.seek(0)
-    err.seek(0)
-    check(code == 0, f"window exits 0 (stderr: {err.read().strip()})")
-    return json.loads(out.read())
-
-
-def first_state(binary, workdir, args):
-    """The state after a few frames, no input: where the tiles are."""
-    return finish(*start(binary, workdir, [*args, "--quit-after-frames", "5"]))
-
-
-def drag_right(x0, y, x1):
-    xdo("mousemove", x0, y)
-    xdo("mousedown", 1)
-    wait_for(f"the press at ({x0}, {y})", lambda: is_orange(pixel(x0, y)))
-    for i in range(1, 9):
-        xdo("mousemove", round(x0 + (x1 - x0) * i / 8), y)
-    xdo("mouseup", 1)
-    wait_for(f"the release of the drag from ({x0}, {y})", lambda: not is_orange(pixel(x0, y)))
 
 
 def camera_basis(yaw_deg, pitch_deg):
@@ -142,18 +85,13 @@ def test_tile_arcball(binary, workdir):
              ("piecewise SLERP beside SQUAD", ["--slide", "20"]), ("integration race", ["--view", "integration"]),
              ("quaternion algebra", ["--view", "quaternion"])]
     for name, args in views:
-        tiles = first_state(binary, workdir, args)["tiles"]
+        w = Window(binary, workdir, ["--no-settings", "--size", "1280x720", *args])
+        tiles = w.wait("the tiles drawn", lambda s: len(s["tiles"]) >= 2)["tiles"]
         check(len(tiles) >= 2, f"{name}: {len(tiles)} tiles")
-        proc, out, err = start(binary, workdir, args)
-        subprocess.run(["xdotool", "search", "--sync", "--name", "orientlab"], check=True,
-                       stdout=subprocess.DEVNULL, timeout=WAIT_S)
-        # The first frame on screen (the window is black before it): input from now on reaches the app.
-        wait_for("its first frame", lambda: pixel(round(tiles[0][2]) // 2, round(tiles[0][3]) // 2) != (0, 0, 0))
         for x0, y0, x1, y1 in tiles:
-            cx, cy, w = (x0 + x1) / 2, (y0 + y1) / 2, x1 - x0
-            drag_right(round(cx - 0.12 * w), round(cy), round(cx + 0.12 * w))
-        xdo("keydown", "ctrl", "key", "q", "keyup", "ctrl")
-        s = finish(proc, out, err)
+            cx, cy, tw = (x0 + x1) / 2, (y0 + y1) / 2, x1 - x0
+            w.drag(round(cx - 0.12 * tw), round(cy), round(cx + 0.12 * tw), round(cy), steps=8)
+        s = w.quit()
         drags = s["drags"]
         check(len(drags) == len(tiles), f"{name}: one drag recorded per tile ({len(drags)})")
         for i, (d, rect) in enumerate(zip(drags, tiles)):

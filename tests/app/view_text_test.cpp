@@ -1,0 +1,91 @@
+// The lecture hall's text over the 3D view, from the layout's own measurements (ViewHost::
+// view_texts, tile_captions), with the real fonts at the window's start-up UI scale, on a 1024×768
+// projector, a 1280×720 window and 1920×1080: every text carrying a step's point is at least 3 % of
+// the window's height (24 px at 768), and no text covers another, an axis letter or the airplane.
+#include <cstdio>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <imgui.h>
+
+#include "app/app.hpp"
+#include "app/lecture/host.hpp"
+#include "app/lecture/lecture.hpp"
+#include "app/ui_style.hpp"
+#include "headless_gui.hpp"
+
+namespace app::lecture {
+namespace {
+
+struct WindowSize {
+  int w, h;
+};
+constexpr WindowSize kSizes[] = {{1024, 768}, {1280, 720}, {1920, 1080}};
+
+// The window's frame, headless: layout, the drawer or the side panel, the overlays.
+void window_frame(AppState& st, int w, int h) {
+  update_layout(st, w, h, w, h);
+  ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
+  ImGui::NewFrame();
+  lecture::update(st);
+  update_layout(st, w, h, w, h);
+  app::draw_panel(st);
+  lecture::draw_overlay(st);
+  draw_view_overlay(st);
+  ImGui::Render();
+  st.time += st.dt;
+  ++st.frame;
+}
+
+std::string where(const PxRect& r) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "(%.0f, %.0f)–(%.0f, %.0f)", r.x0, r.y0, r.x1, r.y1);
+  return buf;
+}
+
+// The frames checked: the step's opening, then every half second of its first two and a half.
+bool checked(int frame) { return frame == 2 || (frame > 0 && frame % 30 == 0); }
+
+TEST(ViewText, EveryStepsTextIsLargeAndOverlapsNothingAtThreeWindowSizes) {
+  for (const WindowSize size : kSizes) {
+    HeadlessImGui gui(static_cast<float>(size.w), static_cast<float>(size.h));
+    AppState st = make_state();
+    st.ui_scale = default_ui_scale(size.h);
+    st.fonts = build_fonts_and_style(st.ui_scale, false);
+    const float least = kInViewTextFraction * static_cast<float>(size.h);
+    ASSERT_GE(least, 0.03f * static_cast<float>(size.h));
+    for (int i = 0; i < static_cast<int>(slides().size()); ++i) {
+      go_to_slide(st, i);
+      const std::string at = std::to_string(size.w) + "×" + std::to_string(size.h) + ", step " + std::to_string(i + 1) +
+                             " (" + slides()[static_cast<std::size_t>(i)].title + ")";
+      for (int f = 0; f <= 150; ++f) {
+        window_frame(st, size.w, size.h);
+        if (!checked(f)) continue;
+        const ViewHost& h = host(st);
+        ASSERT_EQ(st.layout.view_width, size.w) << at << ": lecture mode gives the view the whole width";
+        ASSERT_FALSE(h.view_texts.empty()) << at;
+        for (const ViewHost::ViewText& t : h.view_texts) {
+          if (t.point) {
+            EXPECT_GE(t.size, least - 0.01f) << at << ": '" << t.what << "' at " << t.size << " px";
+          }
+        }
+        for (std::size_t a = 0; a < h.view_texts.size(); ++a)
+          for (std::size_t b = a + 1; b < h.view_texts.size(); ++b)
+            EXPECT_FALSE(h.view_texts[a].box.overlaps(h.view_texts[b].box))
+                << at << ", frame " << f << ": '" << h.view_texts[a].what << "' " << where(h.view_texts[a].box)
+                << " covers '" << h.view_texts[b].what << "' " << where(h.view_texts[b].box);
+        for (const ViewHost::TileCaption& c : h.tile_captions)
+          for (const PxRect& box : c.boxes) {
+            EXPECT_FALSE(box.overlaps(c.body)) << at << ", frame " << f << ": a tile's text " << where(box)
+                                               << " covers the airplane " << where(c.body);
+            for (const PxRect& l : c.labels)
+              EXPECT_FALSE(box.overlaps(l)) << at << ", frame " << f << ": a tile's text " << where(box)
+                                            << " covers an axis letter " << where(l);
+          }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace app::lecture
