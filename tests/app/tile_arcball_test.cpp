@@ -53,12 +53,17 @@ TEST(HintBar, ShowsTheCurrentViewsOwnKeysOnly) {
   for (const char* k : {"PgDn / PgUp:", "Esc: leave", "Space:", "K:"}) EXPECT_TRUE(has(hints, k)) << "band: " << k;
 }
 
+// The view's tiles after its first frame (the four of a race or of the quaternion algebra).
+std::vector<Tile> first_tiles(HeadlessImGui& gui, AppState& st, const char* view) {
+  EXPECT_TRUE(select_view(st, view));
+  gui.frame(st);
+  return view_tiles(st);
+}
+
 TEST(EnlargeATile, EShowsTheTileUnderTheMouseAloneAndBack) {
   HeadlessImGui gui;
   AppState st = make_state();
-  ASSERT_TRUE(select_view(st, "interpolation"));
-  gui.frame(st);
-  const std::vector<Tile> four = view_tiles(st);
+  const std::vector<Tile> four = first_tiles(gui, st, "interpolation");
   ASSERT_EQ(four.size(), 4u);
   ImGui::GetIO().MousePos = ImVec2(static_cast<float>(four[3].x + 10), static_cast<float>(four[3].y + 10));
   EXPECT_TRUE(handle_key(st, GLFW_KEY_E, false));
@@ -80,9 +85,7 @@ TEST(EnlargeATile, EShowsTheTileUnderTheMouseAloneAndBack) {
 TEST(TileArcball, ADragTakesTheBallOfTheTileItStartsIn) {
   HeadlessImGui gui;
   AppState st = make_state();
-  ASSERT_TRUE(select_view(st, "quaternion"));
-  gui.frame(st);
-  const std::vector<Tile> tiles = view_tiles(st);
+  const std::vector<Tile> tiles = first_tiles(gui, st, "quaternion");
   ASSERT_EQ(tiles.size(), 4u);
   for (std::size_t i = 0; i < tiles.size(); ++i) {
     const Tile& t = tiles[i];

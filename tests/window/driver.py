@@ -150,3 +150,24 @@ class Window:
     def window_id(self):
         return subprocess.run(["xdotool", "search", "--name", "orientlab"], stdout=subprocess.PIPE, text=True,
                               check=True).stdout.split()[0]
+
+
+def run_test(tests, tools=("xvfb-run", "xdotool")):
+    """A window test script's main: `SCRIPT NAME --orientlab BIN` re-runs itself inside xvfb-run
+    (exit 77, skipped, without one of TOOLS), then runs tests[NAME](orientlab, a temporary folder)."""
+    import argparse
+    import tempfile
+    ap = argparse.ArgumentParser()
+    ap.add_argument("name", choices=sorted(tests))
+    ap.add_argument("--orientlab", required=True)
+    ap.add_argument("--inside", action="store_true")
+    a = ap.parse_args()
+    if not a.inside:
+        for tool in tools:
+            if subprocess.run(["which", tool], stdout=subprocess.DEVNULL).returncode != 0:
+                print(f"skip: {tool} not installed")
+                sys.exit(77)
+        sys.exit(subprocess.run([*XVFB, sys.executable, sys.argv[0], a.name, "--orientlab", a.orientlab,
+                                 "--inside"]).returncode)
+    with tempfile.TemporaryDirectory() as d:
+        tests[a.name](os.path.abspath(a.orientlab), d)

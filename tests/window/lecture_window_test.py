@@ -33,16 +33,14 @@ sleeps: each step waits for the window's own state (driver.py).
   partial_resize the window grown, shrunk and grown again (xdotool windowsize): it keeps running, and
                  at each size the screen is the app's own screenshot.
 """
-import argparse
 import json
 import math
 import os
 import subprocess
 import sys
-import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from driver import TIMEOUT, XVFB, Window, xdo  # noqa: E402
+from driver import TIMEOUT, Window, run_test, xdo  # noqa: E402
 
 
 def check(cond, msg):
@@ -355,24 +353,11 @@ def test_partial_resize(binary, workdir):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("name", choices=["pagedown", "interpolation", "vtow", "integration", "fixed_dt", "allslides",
-                                     "panelfocus", "integration_rate", "partial_frames", "partial_resize"])
-    ap.add_argument("--orientlab", required=True)
-    ap.add_argument("--inside", action="store_true")
-    a = ap.parse_args()
-    if not a.inside:
-        for tool in ("xvfb-run", "xdotool", "compare"):
-            if subprocess.run(["which", tool], stdout=subprocess.DEVNULL).returncode != 0:
-                print(f"skip: {tool} not installed")
-                sys.exit(77)
-        sys.exit(subprocess.run([*XVFB, sys.executable, __file__, a.name, "--orientlab", a.orientlab, "--inside"]).returncode)
-    with tempfile.TemporaryDirectory() as d:
-        tests = {"pagedown": test_pagedown, "interpolation": test_interpolation, "vtow": test_vtow, "integration": test_integration,
-                 "fixed_dt": test_fixed_dt, "allslides": test_allslides, "panelfocus": test_panelfocus,
-                 "integration_rate": test_integration_rate, "partial_frames": test_partial_frames,
-                 "partial_resize": test_partial_resize}
-        tests[a.name](os.path.abspath(a.orientlab), d)
+    run_test({"pagedown": test_pagedown, "interpolation": test_interpolation, "vtow": test_vtow,
+              "integration": test_integration, "fixed_dt": test_fixed_dt, "allslides": test_allslides,
+              "panelfocus": test_panelfocus, "integration_rate": test_integration_rate,
+              "partial_frames": test_partial_frames, "partial_resize": test_partial_resize},
+             tools=("xvfb-run", "xdotool", "compare"))
 
 
 if __name__ == "__main__":

@@ -10,15 +10,12 @@ taken in before the next is sent.
                  through the middle of each tile takes that tile's ball and turns about that tile's
                  camera up: the near side of its airplane moves right, with no roll.
 """
-import argparse
 import math
 import os
-import subprocess
 import sys
-import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from driver import XVFB, Window  # noqa: E402
+from driver import Window, run_test  # noqa: E402
 
 
 def check(cond, msg):
@@ -98,21 +95,5 @@ def test_tile_arcball(binary, workdir):
             check_drag(name, i, d, rect)
 
 
-def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("name", choices=["tile_arcball"])
-    ap.add_argument("--orientlab", required=True)
-    ap.add_argument("--inside", action="store_true")
-    a = ap.parse_args()
-    if not a.inside:
-        for tool in ("xvfb-run", "xdotool", "import"):
-            if subprocess.run(["which", tool], stdout=subprocess.DEVNULL).returncode != 0:
-                print(f"skip: {tool} not installed")
-                sys.exit(77)
-        sys.exit(subprocess.run([*XVFB, sys.executable, __file__, a.name, "--orientlab", a.orientlab, "--inside"]).returncode)
-    with tempfile.TemporaryDirectory() as d:
-        {"tile_arcball": test_tile_arcball}[a.name](os.path.abspath(a.orientlab), d)
-
-
 if __name__ == "__main__":
-    main()
+    run_test({"tile_arcball": test_tile_arcball})

@@ -231,24 +231,30 @@ def test_ui_scale(binary, wd):
     with open(settings) as f:
         saved = json.load(f)["ui_scale"]
     check(abs(saved * 1.1 - scale) < 1e-3, f"remembered, then Ctrl − (saved {saved:.3f})")
-    # Made narrower (900 px) at 110 %: past the largest scale whose panel fits (0.45 · 900 / 426 ≈ 0.951) —
+    # Made narrower (900 px) at 110 %: past the largest scale whose panel fits (0.45 · 900 / 434 ≈ 0.933) —
     # that one is used, as at start-up; the chosen 110 % stays saved.
-    check(abs(s2["ui"]["scale"] - 0.45 * 900 / 426) < 1e-3,
+    check(abs(s2["ui"]["scale"] - 0.45 * 900 / 434) < 1e-3,
           f"the window made narrower: the largest fitting scale (scale {s2['ui']['scale']:.3f})")
     total = s2["ui"]["view_width"] + s2["ui"]["panel_width"]
     check(total == 900, f"after the resize the view and the panel fill the new width ({total} px)")
     check(s2["ui"]["panel_width"] <= 900 * 45 // 100, "the panel keeps to at most 45 % of it")
-    # A 1024 px projector: Ctrl + stops where the panel would be cut off (0.45 · 1024 / 426 ≈ 1.082).
+    # A 1024 px projector: Ctrl + stops where the panel would be cut off (0.45 · 1024 / 434 ≈ 1.062).
     w = Window(binary, wd, ["--size", "1024x768", "--no-settings"])
     w.key(*["ctrl+equal"] * 6)
     s3 = w.quit()
-    check(1.07 < s3["ui"]["scale"] <= 1.085, f"Ctrl + six times on 1024 px stops at the panel's limit (scale {s3['ui']['scale']:.3f})")
+    check(1.05 < s3["ui"]["scale"] <= 1.065, f"Ctrl + six times on 1024 px stops at the panel's limit (scale {s3['ui']['scale']:.3f})")
+    # In lecture mode the panel is a drawer over the view: Ctrl + reaches past 200 % (0.96 · 1024 / 434 ≈ 2.265).
+    w = Window(binary, wd, ["--size", "1024x768", "--no-settings", "--slide", "13"])
+    w.key(*["ctrl+equal"] * 10)
+    s5 = w.quit()
+    check(2.0 <= s5["ui"]["scale"] <= 2.27 and s5["ui"]["view_width"] == 1024,
+          f"lecture mode on 1024 px: Ctrl + reaches {s5['ui']['scale']:.3f}, the view keeps the whole width")
     # 150 % remembered (from a larger screen), opened at 1024 px: the largest that fits is used, 150 % stays saved.
     with open(settings, "w") as f:
         json.dump({"ui_scale": 1.5}, f)
     w = Window(binary, wd, ["--size", "1024x768"])
     s4 = w.quit()
-    check(1.07 < s4["ui"]["scale"] <= 1.085, f"a remembered 150 % opens at the fitting scale on 1024 px ({s4['ui']['scale']:.3f})")
+    check(1.05 < s4["ui"]["scale"] <= 1.065, f"a remembered 150 % opens at the fitting scale on 1024 px ({s4['ui']['scale']:.3f})")
     with open(settings) as f:
         check(json.load(f)["ui_scale"] == 1.5, "and the remembered scale is kept")
 

@@ -132,11 +132,14 @@ void draw_caption(AppState& st) {
   if (b.button_w <= 0) return;
   // The drawer's button, at the keys line's right end: the one visible way to the panel's controls.
   const ImVec2 at(vw - b.button_w - b.keys.size, y);
+  // (sized here, not auto-resized: an auto-resized window is hidden in its first frame, and the
+  // window would then show the button a frame later than the offscreen frames do)
   ImGui::SetNextWindowPos(at);
+  ImGui::SetNextWindowSize(ImVec2(b.button_w, ImGui::GetFrameHeight()));
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
   ImGui::Begin("##drawer_button", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoSavedSettings |
-                   ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing);
+                   ImGuiWindowFlags_NoFocusOnAppearing);
   if (ImGui::Button(kDrawerButton, ImVec2(b.button_w, 0))) st.drawer_open = true;
   const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
   ImGui::End();
