@@ -284,7 +284,16 @@ TEST(SceneJson, LectureStepIsReadStrictly) {
   EXPECT_FALSE(parse_scene(with(R"("lecture": {"slide": 3})"), "scene.json").lecture->time.has_value());
   EXPECT_FALSE(parse_scene(with(""), "scene.json").lecture.has_value());
   EXPECT_ERROR(with(R"("lecture": {"slide": 3, "slides": 4})"),
-               "scene.json: /lecture/slides: unknown key (known here: slide, time)");
+               "scene.json: /lecture/slides: unknown key (known here: slide, time, drawer, enlarged)");
+  // The drawer and an enlarged tile (a screenshot taken with them replays with them); absent: as the step opens.
+  const scene::Scene d = parse_scene(with(R"("lecture": {"slide": 13, "drawer": true, "enlarged": 2})"), "scene.json");
+  EXPECT_TRUE(d.lecture->drawer);
+  EXPECT_EQ(d.lecture->enlarged, 2);
+  EXPECT_FALSE(s.lecture->drawer);
+  EXPECT_FALSE(s.lecture->enlarged.has_value());
+  EXPECT_EQ(parse_scene(write_scene(d), "again.json"), d) << "written and read back";
+  EXPECT_ERROR(with(R"("lecture": {"slide": 3, "enlarged": -2})"),
+               "scene.json: /lecture/enlarged: expected an integer in [-1, 63], got -2");
   EXPECT_ERROR(with(R"("lecture": {"slide": 0})"), "scene.json: /lecture/slide: expected an integer in [1, 999], got 0");
   EXPECT_ERROR(with(R"("lecture": {"slide": "3"})"), "scene.json: /lecture/slide: expected an integer, got a string");
   EXPECT_ERROR(with(R"("lecture": {"time": 2})"), "scene.json: /lecture: missing \"slide\" (1-based, as the window's --slide)");
