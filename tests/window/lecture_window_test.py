@@ -174,7 +174,7 @@ def test_fixed_dt(binary, workdir):
     check(s["view"] == "comparison" and s["view_state"]["measured"], "the comparison table is there at frame 2")
     # The tiles' titles and notes cover no axis letter with the real fonts (the composition figure's
     # top-right z sat under its title; the integration race's letters under its notes).
-    for slide, frames in ((13, 70), (22, 120), (18, 40)):
+    for slide, frames in ((13, 70), (22, 120), (12, 40)):  # (the four-method race: step 18 opens NLERP enlarged)
         c = run_frames(binary, workdir, ["--slide", str(slide), "--fixed-dt", "0.016666666666666666",
                                          "--quit-after-frames", str(frames)])["tile_captions"]
         covered = [(i, b, l) for i, t in enumerate(c) for b in t["boxes"] for l in t["letters"]
