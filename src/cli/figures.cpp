@@ -92,7 +92,7 @@ void write_lecture_figures(SceneRenderer& renderer, const LectureFiguresOptions&
     s.width = o.width;
     s.height = o.height;
     s.overlays.ui_panel = o.panel;
-    s.lecture = scene::LectureStep{i + 1, std::nullopt};
+    s.lecture = scene::LectureStep{i + 1, std::nullopt, false, std::nullopt};
     return s;
   };
   // Sizes and animations checked before anything is drawn, so a bad request leaves no folder half-filled.

@@ -47,7 +47,7 @@ scene::Scene lecture_step(int slide) {
   s.width = kWidth;
   s.height = kHeight;
   s.overlays.ui_panel = true;
-  s.lecture = scene::LectureStep{slide, std::nullopt};
+  s.lecture = scene::LectureStep{slide, std::nullopt, false, std::nullopt};
   return s;
 }
 

@@ -176,7 +176,7 @@ TEST_F(RenderCli, LectureStepRendersWithTheSceneInsideAndRejectsABadSlide) {
   const auto shot = image::read_png(dir_ / "step.png");
   EXPECT_EQ(shot.image.width, 640);
   ASSERT_TRUE(shot.scene_json.has_value());
-  EXPECT_EQ(scene::parse_scene(*shot.scene_json, "embedded").lecture, (scene::LectureStep{13, 0.5}));
+  EXPECT_EQ(scene::parse_scene(*shot.scene_json, "embedded").lecture, (scene::LectureStep{13, 0.5, false, std::nullopt}));
   const auto again = orientlab("render --from-png " + q(dir_ / "step.png") + " --out " + q(dir_ / "again.png"));
   ASSERT_EQ(again.status, 0) << again.output;
   EXPECT_EQ(image::read_png(dir_ / "again.png").image, shot.image) << "a lecture step is reproducible";
