@@ -1,4 +1,3 @@
-#version 330 core
 // Lighting made for a projector: a key light from the viewer's upper left, a softer fill from the
 // right, a sky/ground hemispheric ambient and a rim light on the silhouette. The lights follow
 // the camera, so whatever side faces the audience is lit.

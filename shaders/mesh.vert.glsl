@@ -1,4 +1,3 @@
-#version 330 core
 // Shaded meshes: the body (any 3x3 linear map, not only rotations), ghosts and the overlay shapes.
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;

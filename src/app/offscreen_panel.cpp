@@ -7,7 +7,7 @@
 #include <string>
 #include <stdexcept>
 
-#include <glad/gl.h>
+#include "render/gl.hpp"
 #include <imgui.h>
 #include <imgui_impl_opengl3.h>
 #include <imgui_internal.h>  // (panel_overflow: the window's content size)

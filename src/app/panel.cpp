@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include <glad/gl.h>
+#include "render/gl.hpp"
 
 #include "app/app.hpp"
 #include "app/panel_widgets.hpp"

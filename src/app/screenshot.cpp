@@ -6,7 +6,7 @@
 #include <chrono>
 #include <system_error>
 
-#include <glad/gl.h>
+#include "render/gl.hpp"
 
 #include "app/app.hpp"
 #include "app/lecture/lecture.hpp"

@@ -8,7 +8,7 @@
 #include <memory>
 #include <optional>
 
-#include <glad/gl.h>
+#include "render/gl.hpp"
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <imgui.h>

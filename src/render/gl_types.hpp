@@ -3,7 +3,7 @@
 // A moved-from object holds 0 and deletes nothing.
 #pragma once
 
-#include <glad/gl.h>
+#include "render/gl.hpp"
 
 #include <utility>
 

@@ -1,5 +1,6 @@
 // Thick screen-space lines through shaders/line.*.glsl: collect segments, then draw them with
-// one width in pixels. Vertices are world points plus an optional pixel offset (labels).
+// one width in pixels, one instanced quad per segment. Vertices are world points plus an optional
+// pixel offset (labels).
 #pragma once
 
 #include <glm/glm.hpp>
@@ -31,7 +32,8 @@ class LineBatch {
  private:
   std::vector<LineVertex> vertices_;
   VertexArray vao_;
-  Buffer vbo_;
+  Buffer corners_;  // the quad's four corners, shared by every segment
+  Buffer vbo_;      // the segments' endpoints, one instance per pair
 };
 
 }  // namespace render

@@ -55,8 +55,7 @@ glm::vec3 world_axis_color(glm::vec4 background, int axis) {
 struct Renderer::Impl {
   Program mesh_program{embedded_shader("mesh.vert.glsl"), embedded_shader("mesh.frag.glsl")};
   Program depth_program{embedded_shader("mesh.vert.glsl"), embedded_shader("depth.frag.glsl")};
-  Program line_program{embedded_shader("line.vert.glsl"), embedded_shader("line.geom.glsl"),
-                       embedded_shader("line.frag.glsl")};
+  Program line_program{embedded_shader("line.vert.glsl"), embedded_shader("line.frag.glsl")};
   Mesh airplane{builtin_airplane()};
   // Lean shapes: on llvmpipe a thin shape costs per triangle it spans, so the rings (a few pixels
   // thick) have 4 sides, the axis shafts 8 — at that size they still read as round.
@@ -182,7 +181,7 @@ namespace {
 void clear_depth() {
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);  // as clear_to leaves it: both paths draw alike
   glDepthMask(GL_TRUE);
-  glClearDepth(1.0);
+  gl::clear_depth(1.0f);
   glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
 }
 
@@ -190,7 +189,7 @@ void clear_to(glm::vec4 background) {
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glDepthMask(GL_TRUE);
   glClearColor(background.r, background.g, background.b, background.a);
-  glClearDepth(1.0);
+  gl::clear_depth(1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
 }
 
@@ -267,13 +266,13 @@ void Renderer::draw_canvas(int width, int height, int samples, glm::vec4 backgro
   }
   // 2. Everything else over it: in the nearer half of the depth range, so in front of every ghost
   // (which keep the farther half) without clearing their depth — a clear is paid per sample.
-  glDepthRange(0.0, 0.5);
+  gl::depth_range(0.0f, 0.5f);
   for (std::size_t i = 0; i < tiles.size(); ++i)
     for (const PixelRect& clip : clips[i]) {
       enter_tile(*tiles[i].frame, tiles[i].x, tiles[i].y, clip);
       draw_foreground(*tiles[i].frame);
     }
-  glDepthRange(0.0, 1.0);
+  gl::depth_range(0.0f, 1.0f);
   glDisable(GL_SCISSOR_TEST);
   glBindVertexArray(0);
   glUseProgram(0);
@@ -380,7 +379,7 @@ void Renderer::draw_backdrop(const FrameDesc& f) {
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glDisable(GL_CULL_FACE);  // a mirroring body matrix flips the winding; lighting is two-sided
-  glEnable(GL_MULTISAMPLE);
+  gl::enable_multisample();
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   // The ground grid, seen from above: under everything (from below it is in front: draw_foreground).
@@ -388,7 +387,7 @@ void Renderer::draw_backdrop(const FrameDesc& f) {
   if (grid_under) r.draw_grid(f);
   // The ghosts (e.g. an interpolation's keys) behind the body, as onion skins: each shows its outer
   // skin once (no dark inner layers), and the body, drawn over them later, is never veiled by them.
-  glDepthRange(0.5, 1.0);  // the farther half: the foreground's is the nearer (draw_canvas)
+  gl::depth_range(0.5f, 1.0f);  // the farther half: the foreground's is the nearer (draw_canvas)
   for (std::size_t k = 0; k < f.ghosts.size(); ++k) {
     const Ghost& g = f.ghosts[k];
     const glm::vec4 tint(g.color, std::clamp(g.alpha, 0.0f, 1.0f));
@@ -419,7 +418,7 @@ void Renderer::draw_backdrop(const FrameDesc& f) {
     r.draw_body(mesh, g.body, tint, 0.55f);
     glDepthFunc(GL_LEQUAL);
   }
-  glDepthRange(0.0, 1.0);
+  gl::depth_range(0.0f, 1.0f);
   glDisable(GL_BLEND);
 }
 
@@ -432,7 +431,7 @@ void Renderer::draw_foreground(const FrameDesc& f) {
   glDepthFunc(GL_LEQUAL);
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
-  glEnable(GL_MULTISAMPLE);
+  gl::enable_multisample();
 
   // 1. Opaque: the body, its axes, the world axes, the gimbal rings.
   r.use_mesh_program(f);

@@ -14,7 +14,7 @@ namespace {
 using namespace sizes;
 
 constexpr float kMarginPx = 2.0f;  // the rasterizer's rounding, and float error in the projection
-constexpr float kNearW = 1e-3f;    // line.geom.glsl's: closer to the eye plane, lines are clipped
+constexpr float kNearW = 1e-3f;    // line.vert.glsl's: closer to the eye plane, lines are clipped
 constexpr float kSqrt2 = 1.41421356f;
 
 // Accumulates projected points into a box of pixels; any point behind the eye (or not finite)
@@ -65,7 +65,7 @@ class ScreenBox {
 
   // An axis letter (overlays.hpp's add_label): strokes in a box letter × 0.72 letter wide, its
   // centre at `offset` pixels from the anchor, the "y" descending to 0.95 of the letter below it.
-  // A stroke's quad (line.geom.glsl) reaches half its width beyond the end and to each side: its
+  // A stroke's quad (line.vert.glsl) reaches half its width beyond the end and to each side: its
   // corners are √2 × that from the end, in x or y.
   void label(glm::vec3 anchor, float letter_px, glm::vec2 offset_px, float stroke_px) {
     // Where the renderer puts it: moved in from the frame's edge (the same function, so one rule).
@@ -151,7 +151,7 @@ void add_trail_parts(std::vector<ScreenPart>& parts, const View& view, const Fra
   const float s = drawn_scale(f.ui_scale);
   for (std::size_t t = 0; t < f.trails.size(); ++t) {
     const Trail& trail = f.trails[t];
-    // Quads (line.geom.glsl) extended half the width beyond each end and to each side: corners up
+    // Quads (line.vert.glsl) extended half the width beyond each end and to each side: corners up
     // to √2 × half the width from the end, in x or y.
     const float cap = 0.5f * kSqrt2 * trail.width_px * s;
     for (std::size_t k = 0; k + 1 < trail.points.size(); ++k) {

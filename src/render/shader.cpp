@@ -39,9 +39,8 @@ std::string program_log(GLuint program) {
 ShaderSource embedded_shader(std::string_view name) {
   GLenum stage = GL_FRAGMENT_SHADER;
   if (ends_with(name, ".vert.glsl")) stage = GL_VERTEX_SHADER;
-  else if (ends_with(name, ".geom.glsl")) stage = GL_GEOMETRY_SHADER;
   else if (!ends_with(name, ".frag.glsl"))
-    throw ShaderError(std::string(name) + ": shader file names end in .vert.glsl, .geom.glsl or .frag.glsl");
+    throw ShaderError(std::string(name) + ": shader file names end in .vert.glsl or .frag.glsl");
   // Report it as the source file it was embedded from: "shaders/mesh.frag.glsl: compile error: ...".
   static std::unordered_map<std::string, std::string> display_names;
   const std::string& shown = display_names.try_emplace(std::string(name), "shaders/" + std::string(name)).first->second;
@@ -50,9 +49,12 @@ ShaderSource embedded_shader(std::string_view name) {
 
 Shader::Shader(const ShaderSource& source) : id_(glCreateShader(source.stage)) {
   if (id_ == 0) throw ShaderError(std::string(source.name) + ": glCreateShader failed");
-  const char* text = source.text.data();
-  const GLint length = static_cast<GLint>(source.text.size());
-  glShaderSource(id_, 1, &text, &length);
+  // The version line comes first (gl::kShaderHeader: GLSL 330 core or ES 3.00, chosen at build
+  // time), then "#line 1" so the driver's line numbers are the file's.
+  const std::string header = std::string(gl::kShaderHeader) + "#line 1\n";
+  const char* texts[2] = {header.data(), source.text.data()};
+  const GLint lengths[2] = {static_cast<GLint>(header.size()), static_cast<GLint>(source.text.size())};
+  glShaderSource(id_, 2, texts, lengths);
   glCompileShader(id_);
   GLint ok = GL_FALSE;
   glGetShaderiv(id_, GL_COMPILE_STATUS, &ok);

@@ -2,7 +2,7 @@
 // file(s) and carries the driver's log, e.g. "mesh.frag.glsl: compile error:\n0:12(3): error: ...".
 #pragma once
 
-#include <glad/gl.h>
+#include "render/gl.hpp"
 #include <glm/glm.hpp>
 
 #include <initializer_list>
@@ -18,13 +18,13 @@ struct ShaderError : std::runtime_error {
 };
 
 struct ShaderSource {
-  GLenum stage;            // GL_VERTEX_SHADER, GL_GEOMETRY_SHADER, GL_FRAGMENT_SHADER
+  GLenum stage;            // GL_VERTEX_SHADER or GL_FRAGMENT_SHADER
   std::string_view name;   // file name, for error messages
-  std::string_view text;   // GLSL 330 core
+  std::string_view text;   // GLSL without its #version line: valid as 330 core and as ES 3.00
 };
 
 // The embedded shader file shaders/NAME as a ShaderSource (stage from the name: *.vert.glsl,
-// *.geom.glsl, *.frag.glsl). Throws if there is no such embedded file.
+// *.frag.glsl). Throws if there is no such embedded file.
 ShaderSource embedded_shader(std::string_view name);
 
 class Shader {

@@ -31,7 +31,7 @@ View make_view(const FrameDesc& f) {
 
 glm::vec2 label_offset_in_frame(const View& v, glm::vec3 anchor, float letter_px, glm::vec2 offset_px, float stroke_px) {
   const glm::vec4 clip = v.view_proj * glm::vec4(anchor, 1.0f);
-  if (!(clip.w > 1e-3f)) return offset_px;  // (line.geom.glsl's near limit; NaN too)
+  if (!(clip.w > 1e-3f)) return offset_px;  // (line.vert.glsl's near limit; NaN too)
   const glm::vec2 at = (glm::vec2(clip) / clip.w * 0.5f + 0.5f) * v.viewport;
   if (!std::isfinite(at.x) || !std::isfinite(at.y)) return offset_px;
   // The letter's reach from its centre (as screen_bounds.cpp's ScreenBox::label), and a pixel more.

@@ -87,7 +87,7 @@ void BM_WindowSizedFrame(benchmark::State& state) {
   }
   state.SetLabel("osmesa, 1280x720, msaa " + std::to_string(state.range(0)));
 }
-// Cost of the line overlays alone (grid + labels through the geometry shader).
+// Cost of the line overlays alone (grid + labels, widened in the vertex shader).
 void BM_NoLines(benchmark::State& state) {
   platform::OffscreenRenderer& o = offscreen(platform::Backend::osmesa);
   render::FrameDesc f = typical_frame(0);

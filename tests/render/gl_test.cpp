@@ -68,7 +68,7 @@ TEST(GlTypes, EveryKindDeletesItsObject) {
 TEST(Shader, CompileErrorNamesTheFileAndCarriesTheLog) {
   offscreen();
   const render::ShaderSource broken{GL_FRAGMENT_SHADER, "broken.frag.glsl",
-                                    "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(undeclared); }\n"};
+                                    "out vec4 c;\nvoid main() { c = vec4(undeclared); }\n"};
   try {
     render::Program p({render::embedded_shader("mesh.vert.glsl"), broken});
     FAIL() << "a broken shader compiled";
@@ -76,16 +76,17 @@ TEST(Shader, CompileErrorNamesTheFileAndCarriesTheLog) {
     const std::string message = e.what();
     EXPECT_NE(message.find("broken.frag.glsl"), std::string::npos) << message;
     EXPECT_NE(message.find("undeclared"), std::string::npos) << message;  // the driver's log
+    EXPECT_NE(message.find("0:2("), std::string::npos) << message;  // the file's line, not the header's
   }
 }
 
 TEST(Shader, LinkErrorNamesTheFiles) {
   offscreen();
   const render::ShaderSource vs{GL_VERTEX_SHADER, "a.vert.glsl",
-                                "#version 330 core\nout vec3 v_only_here;\nvoid main() { v_only_here = vec3(1); "
+                                "out vec3 v_only_here;\nvoid main() { v_only_here = vec3(1); "
                                 "gl_Position = vec4(0); }\n"};
   const render::ShaderSource fs{GL_FRAGMENT_SHADER, "b.frag.glsl",
-                                "#version 330 core\nout vec4 c;\nvoid not_main() { c = vec4(1); }\n"};
+                                "out vec4 c;\nvoid not_main() { c = vec4(1); }\n"};
   try {
     render::Program p({vs, fs});
     FAIL() << "mismatched shaders linked";
@@ -99,7 +100,9 @@ TEST(Shader, LinkErrorNamesTheFiles) {
 
 TEST(Shader, EmbeddedShadersAreNamedByTheirSourceFile) {
   EXPECT_EQ(render::embedded_shader("mesh.frag.glsl").name, "shaders/mesh.frag.glsl");
-  EXPECT_EQ(render::embedded_shader("line.geom.glsl").stage, static_cast<GLenum>(GL_GEOMETRY_SHADER));
+  EXPECT_EQ(render::embedded_shader("line.vert.glsl").stage, static_cast<GLenum>(GL_VERTEX_SHADER));
+  EXPECT_EQ(render::embedded_shader("line.frag.glsl").stage, static_cast<GLenum>(GL_FRAGMENT_SHADER));
+  EXPECT_THROW(render::embedded_shader("line.geom.glsl"), render::ShaderError);  // no geometry stage: WebGL2 lacks it
 }
 
 // Every file in shaders/ is embedded, compiles on its own, and links into the renderer's programs.
@@ -110,15 +113,14 @@ TEST(Shader, EmbeddedShadersAllCompile) {
     if (e.path().extension() == ".glsl") on_disk.insert(e.path().filename().string());
   for (const render::EmbeddedFile& f : render::embedded::shader_files()) embedded.emplace(f.name);
   ASSERT_EQ(embedded, on_disk) << "every shader in shaders/ is embedded, and nothing else";
-  ASSERT_GE(embedded.size(), 6u);
+  ASSERT_GE(embedded.size(), 5u);
   for (const std::string& name : embedded)
     EXPECT_NO_THROW(render::Shader{render::embedded_shader(name)}) << name;
   // The programs the renderer links (renderer.cpp): mesh, depth-only, and the thick lines.
   using render::embedded_shader;
   EXPECT_NO_THROW(render::Program({embedded_shader("mesh.vert.glsl"), embedded_shader("mesh.frag.glsl")}));
   EXPECT_NO_THROW(render::Program({embedded_shader("mesh.vert.glsl"), embedded_shader("depth.frag.glsl")}));
-  EXPECT_NO_THROW(render::Program({embedded_shader("line.vert.glsl"), embedded_shader("line.geom.glsl"),
-                                   embedded_shader("line.frag.glsl")}));
+  EXPECT_NO_THROW(render::Program({embedded_shader("line.vert.glsl"), embedded_shader("line.frag.glsl")}));
   EXPECT_THROW(render::embedded_shader("no-such.frag.glsl"), std::runtime_error);
 }
 

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <string_view>
 
-#include <glad/gl.h>
+#include "render/gl.hpp"
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <imgui.h>
