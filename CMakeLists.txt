@@ -40,6 +40,10 @@ if(ORIENTLAB_FUZZ)  # coverage for libFuzzer in every library; the harnesses lin
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+if(EMSCRIPTEN)  # the browser build (scripts/web.sh): its own dependencies and front end, docs/web.md
+  include(web)
+  return()
+endif()
 include(dependencies)
 include(version)
 

@@ -1,6 +1,10 @@
 # glad: the GL 3.3 core loader, generated at BUILD time into the build tree (nothing vendored,
 # nothing downloaded). Debian's python3-glad is only visible to /usr/bin/python3, and without
 # --reproducible glad tries the network. Target: orientlab_glad (static C library, PIC).
+if(EMSCRIPTEN)  # the browser's WebGL2 needs no loader (render/gl.hpp includes <GLES3/gl3.h>)
+  add_library(orientlab_glad INTERFACE)
+  return()
+endif()
 set(ORIENTLAB_GLAD_DIR ${CMAKE_BINARY_DIR}/glad)
 set(ORIENTLAB_GLAD_PYTHON /usr/bin/python3 CACHE FILEPATH "Python that can import glad (python3-glad)")
 add_custom_command(

@@ -2,8 +2,11 @@
 
 #include <tiny_obj_loader.h>
 
+#include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <sstream>
 #include <string_view>
@@ -34,12 +37,29 @@ std::string quote_token(std::string_view token) {
   return out;
 }
 
+// The whole token as a double, spelled as std::from_chars reads one. Emscripten's libc++ has no
+// floating-point from_chars: there strtod reads a copy, refusing what from_chars would (a '+' sign,
+// hexadecimal, leading space).
+bool read_double(std::string_view token, double& value) {
+#if defined(__cpp_lib_to_chars)
+  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+  return ec == std::errc() && end == token.data() + token.size();
+#else
+  if (token.empty() || token[0] == '+' || std::isspace(static_cast<unsigned char>(token[0])) ||
+      token.find_first_of("xX") != std::string_view::npos)
+    return false;
+  const std::string copy(token);
+  char* end = nullptr;
+  errno = 0;
+  value = std::strtod(copy.c_str(), &end);
+  return errno != ERANGE && end == copy.c_str() + copy.size();
+#endif
+}
+
 // Finite as a float (the mesh is stored in floats: 1e300 would become inf and draw nothing).
 bool is_number(std::string_view token) {
   double value = 0.0;
-  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-  return ec == std::errc() && end == token.data() + token.size() &&
-         std::abs(value) <= double(std::numeric_limits<float>::max());
+  return read_double(token, value) && std::abs(value) <= double(std::numeric_limits<float>::max());
 }
 
 bool is_face_corner(std::string_view token) {  // v, v/t, v//n or v/t/n with non-zero integers

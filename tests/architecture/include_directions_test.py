@@ -23,6 +23,7 @@ ALLOWED = {
     "app/lecture": {"sys", "orient", "scene", "render", "platform", "image", "measure", "app"},
     "cli": {"sys", "orient", "measure", "scene", "render", "platform", "image", "app", "app/lecture"},
     "gl_module": {"sys", "app", "cli"},
+    "web": {"sys", "orient", "scene", "render", "platform", "measure", "app", "app/lecture"},  # the browser front end
     ".": {"cli", "gl_module"},  # src/main.cpp
 }
 # The files of cli/ that build/orientlab itself links (the calculator) include only these.

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs what the browser build and its tests need, only what is missing (idempotent): Debian's
+# emscripten, chromium + chromium-driver + python3-selenium, and Dear ImGui's source package (its core
+# sources are not in libimgui-dev) unpacked into $1 (default build-web/deps/). Every piece is a Debian package.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+deps_dir="${1:-$root/build-web/deps}"
+
+packages=(emscripten chromium chromium-driver python3-selenium dpkg-dev)
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+export DEBIAN_FRONTEND=noninteractive
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+# deb-src for the machine's own Debian archive: the same URIs, suites and components as its deb entry.
+src_list=/etc/apt/sources.list.d/orientlab-deb-src.sources
+need_update=0
+if [ ! -f "$src_list" ]; then
+  awk 'BEGIN { RS = ""; ORS = "\n\n" } /Types: deb/ && /debian/ { sub(/Types: deb/, "Types: deb-src"); print }' \
+    /etc/apt/sources.list.d/debian.sources | "${sudo_cmd[@]}" tee "$src_list" >/dev/null
+  need_update=1
+fi
+if [ ${#missing[@]} -gt 0 ] || [ "$need_update" -eq 1 ]; then
+  echo "orientlab web: installing missing Debian packages: ${missing[*]:-none}" >&2
+  "${sudo_cmd[@]}" apt-get update -qq
+fi
+if [ ${#missing[@]} -gt 0 ]; then
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+if ! ls -d "$deps_dir"/imgui-*/ >/dev/null 2>&1; then
+  mkdir -p "$deps_dir"
+  (cd "$deps_dir" && apt-get source -qq imgui >/dev/null)
+fi
+ls -d "$deps_dir"/imgui-*/ | head -1

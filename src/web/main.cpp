@@ -1,0 +1,99 @@
+// The page's program: the demo's AppState in a GLFW window on the page's canvas, one frame per
+// animation frame (emscripten_set_main_loop). page.js starts it with the URL's parameters as the
+// window's options (slide=N → --slide N, view=NAME → --view NAME, fixed_dt=S → --fixed-dt S).
+#include <cstdio>
+#include <memory>
+
+#include <emscripten/emscripten.h>
+
+#include "render/gl.hpp"
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include "app/app.hpp"
+#include "app/lecture/host.hpp"
+#include "app/scene_bridge.hpp"
+#include "platform/glfw_window.hpp"
+#include "render/renderer.hpp"
+#include "web/page.hpp"
+
+namespace web {
+namespace {
+
+constexpr int kExitUsage = 2;
+
+void on_key(GLFWwindow* w, int key, int /*scancode*/, int action, int mods) {
+  if (action != GLFW_PRESS) return;
+  auto* st = static_cast<app::AppState*>(glfwGetWindowUserPointer(w));
+  ++st->input_seen.key_presses;
+  st->key_presses.push_back({key, (mods & GLFW_MOD_CONTROL) != 0, (mods & GLFW_MOD_SHIFT) != 0});
+}
+
+void init_imgui(app::AppState& st) {
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;
+  ImGui::GetIO().ConfigDragClickToInputText = true;
+  glfwSetWindowUserPointer(st.window->handle(), &st);
+  glfwSetKeyCallback(st.window->handle(), on_key);  // ours first: ImGui's backend chains to it
+  ImGui_ImplGlfw_InitForOpenGL(st.window->handle(), true);
+  ImGui_ImplOpenGL3_Init("#version 300 es");
+}
+
+// The built-in scene (the page opens no files of the user's yet), its orientation in the
+// representation it is written in.
+void load_scene(app::AppState& st) {
+  st.scene = scene::Scene{};
+  st.scene.overlays.ui_panel = false;
+  st.start_scene = st.scene;
+  app::load_body(st.rep, st.scene, nullptr);
+  st.shown = st.shown_target = st.rep.rotation();
+}
+
+void choose_ui_scale(app::AppState& st) {
+  st.content_scale = st.window->content_scale();
+  int w = 0, h = 0;
+  st.window->framebuffer_size(w, h);
+  st.ui_scale = st.options.ui_scale ? *st.options.ui_scale : app::default_window_ui_scale(st, h);
+  st.ui_scale = std::max(std::min(st.ui_scale, app::largest_fitting_ui_scale(st, w)), app::kMinUiScale);
+}
+
+}  // namespace
+
+Page& page() {
+  static Page p;
+  return p;
+}
+
+}  // namespace web
+
+int main(int argc, char** argv) {
+  web::Page& p = web::page();
+  try {
+    p.st.options = app::parse_options(argc, argv);
+  } catch (const app::OptionsError& e) {
+    std::fprintf(stderr, "orientlab: %s\n", e.what());
+    return web::kExitUsage;
+  }
+  p.st.options.no_settings = true;
+  web::load_scene(p.st);
+  try {
+    platform::WindowOptions wo;
+    wo.width = p.st.options.width.value_or(1280);
+    wo.height = p.st.options.height.value_or(720);
+    p.window = std::make_unique<platform::GlfwWindow>(wo);
+    p.st.window = p.window.get();
+    p.renderer = std::make_unique<render::Renderer>();
+    p.st.renderer = p.renderer.get();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "orientlab: %s\n", e.what());
+    return 1;
+  }
+  web::init_imgui(p.st);
+  web::choose_ui_scale(p.st);
+  emscripten_set_main_loop([] { web::run_frame(web::page()); }, 0, 0);
+  return 0;
+}

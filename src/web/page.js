@@ -1,0 +1,145 @@
+// The page around orientlab.wasm: starts the program with the URL's parameters as its options,
+// keeps the canvas at its CSS size times devicePixelRatio, and offers window.orientlab (state,
+// frames, screenshot) to tests and to pages that embed it.
+'use strict';
+
+// ?slide=N, ?view=NAME, ?fixed_dt=S, ?ui_scale=F: the desktop window's options of the same names.
+function optionsFromUrl(search) {
+  const params = new URLSearchParams(search);
+  const args = [];
+  for (const [name, option] of [['slide', '--slide'], ['view', '--view'], ['fixed_dt', '--fixed-dt'],
+                                ['ui_scale', '--ui-scale']]) {
+    if (params.has(name)) args.push(option, params.get(name));
+  }
+  return args;
+}
+
+const canvas = document.getElementById('canvas');
+const statusLine = document.getElementById('status');
+
+function fitCanvas() {
+  const ratio = window.devicePixelRatio || 1;
+  const width = Math.max(1, Math.round(canvas.clientWidth * ratio));
+  const height = Math.max(1, Math.round(canvas.clientHeight * ratio));
+  Module._orientlab_resize(width, height, ratio);
+}
+
+function takeString(pointer) {  // a malloc'ed C string from the program
+  const text = UTF8ToString(pointer);
+  Module._free(pointer);
+  return text;
+}
+
+// PNG: CRC-32 of a chunk's type and data (ISO 3309, as zlib's crc32).
+const crcTable = (() => {
+  const table = new Uint32Array(256);
+  for (let n = 0; n < 256; ++n) {
+    let c = n;
+    for (let k = 0; k < 8; ++k) c = c & 1 ? 0xedb88320 ^ (c >>> 1) : c >>> 1;
+    table[n] = c >>> 0;
+  }
+  return table;
+})();
+function crc32(bytes) {
+  let c = 0xffffffff;
+  for (const b of bytes) c = crcTable[(c ^ b) & 0xff] ^ (c >>> 8);
+  return (c ^ 0xffffffff) >>> 0;
+}
+
+// The PNG `png` with a tEXt chunk `keyword` = `text` inserted right after IHDR (8 + 25 bytes in).
+function withTextChunk(png, keyword, text) {
+  const body = new TextEncoder().encode(keyword + '\0' + text);
+  const chunk = new Uint8Array(12 + body.length);
+  const view = new DataView(chunk.buffer);
+  view.setUint32(0, body.length);
+  chunk.set([0x74, 0x45, 0x58, 0x74], 4);  // "tEXt"
+  chunk.set(body, 8);
+  view.setUint32(8 + body.length, crc32(chunk.subarray(4, 8 + body.length)));
+  const at = 8 + 25;
+  const out = new Uint8Array(png.length + chunk.length);
+  out.set(png.subarray(0, at), 0);
+  out.set(chunk, at);
+  out.set(png.subarray(at), at + chunk.length);
+  return out;
+}
+
+function base64ToBytes(b64) {
+  const s = atob(b64);
+  const bytes = new Uint8Array(s.length);
+  for (let i = 0; i < s.length; ++i) bytes[i] = s.charCodeAt(i);
+  return bytes;
+}
+function bytesToBase64(bytes) {
+  let s = '';
+  for (let i = 0; i < bytes.length; i += 0x8000) s += String.fromCharCode.apply(null, bytes.subarray(i, i + 0x8000));
+  return btoa(s);
+}
+
+// A data: URL of the current frame as a PNG carrying the scene as `orientlab:scene`, as the
+// desktop's screenshots do (`orientlab render --from-png` draws it again).
+function screenshot(withPanel) {
+  if (!Module._orientlab_screenshot(withPanel ? 1 : 0)) throw new Error('orientlab: no frame to take');
+  const width = Module._orientlab_screenshot_width(), height = Module._orientlab_screenshot_height();
+  const rgba = HEAPU8.slice(Module._orientlab_screenshot_rgba(), Module._orientlab_screenshot_rgba() + width * height * 4);
+  const scene = takeString(Module._orientlab_screenshot_json());
+  const plain = document.createElement('canvas');
+  plain.width = width;
+  plain.height = height;
+  plain.getContext('2d').putImageData(new ImageData(new Uint8ClampedArray(rgba.buffer), width, height), 0, 0);
+  const png = base64ToBytes(plain.toDataURL('image/png').split(',')[1]);
+  return 'data:image/png;base64,' + bytesToBase64(withTextChunk(png, 'orientlab:scene', scene));
+}
+
+// Opens scene JSON text (untrusted: built-in meshes only); shows and throws the error if refused.
+function openScene(text, source) {
+  const error = takeString(Module.ccall('orientlab_open_scene', 'number', ['string', 'string'], [text, source]));
+  if (error) {
+    console.warn('orientlab: ' + error);
+    throw new Error(error);
+  }
+}
+
+// ?scene=URL: a scene JSON of the page's own origin.
+async function openSceneFromUrl(search) {
+  const param = new URLSearchParams(search).get('scene');
+  if (!param) return;
+  const url = new URL(param, window.location.href);
+  if (url.origin !== window.location.origin) {
+    console.warn(`orientlab: ?scene=${param}: only scenes of this page's own origin are opened`);
+    return;
+  }
+  const response = await fetch(url);
+  if (!response.ok) {
+    console.warn(`orientlab: ?scene=${param}: ${response.status} ${response.statusText}`);
+    return;
+  }
+  openScene(await response.text(), url.pathname.split('/').pop() || 'scene.json');
+}
+
+let pageReady = false;  // started, and the URL's scene (if any) opened or refused
+
+var Module = {
+  canvas: canvas,
+  arguments: optionsFromUrl(window.location.search),
+  print: (text) => console.log(text),
+  printErr: (text) => console.warn(text),
+  onRuntimeInitialized: () => {
+    statusLine.remove();
+    callMain(Module.arguments);
+    fitCanvas();
+    new ResizeObserver(fitCanvas).observe(canvas);
+    window.matchMedia(`(resolution: ${window.devicePixelRatio}dppx)`).addEventListener('change', fitCanvas);
+    canvas.focus();
+    openSceneFromUrl(window.location.search)
+      .catch((e) => console.warn('orientlab: ' + e.message))
+      .finally(() => { pageReady = true; });
+  },
+};
+
+window.orientlab = {
+  state: () => JSON.parse(takeString(Module._orientlab_state_json())),
+  ready: () => pageReady,
+  frames: () => Module._orientlab_frames(),
+  screenshot: screenshot,
+  openScene: openScene,
+};

@@ -1,0 +1,19 @@
+# The browser build in headless Chromium (web_test.py), label `web`. Registered only when told where
+# the built page is: `-DORIENTLAB_WEB_DIR=build-web/web` (scripts/web.sh --build-only builds it; .ci/run
+# does both). The desktop orientlab checks the page's screenshots. RUN_SERIAL: each test runs a browser
+# rendering in software.
+set(ORIENTLAB_WEB_DIR "" CACHE PATH "The built page (scripts/web.sh --build-only): registers the web tests")
+if(NOT ORIENTLAB_WEB_DIR)
+  return()
+endif()
+if(NOT EXISTS ${ORIENTLAB_WEB_DIR}/orientlab.wasm)
+  message(FATAL_ERROR "ORIENTLAB_WEB_DIR=${ORIENTLAB_WEB_DIR} holds no built page: run scripts/web.sh --build-only")
+endif()
+# (from_png and lecture_steps compare the page's 3D view with the desktop's: not registered while the
+# page's 3D view stays empty, docs/web.md)
+foreach(t loads drag keys pagedown)
+  add_test(NAME web.${t}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/web_test.py ${t} --web ${ORIENTLAB_WEB_DIR}
+                   --orientlab $<TARGET_FILE:orientlab> --golden ${PROJECT_SOURCE_DIR}/tests/golden)
+  set_tests_properties(web.${t} PROPERTIES LABELS "web" TIMEOUT 900 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+endforeach()

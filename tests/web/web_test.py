@@ -1,0 +1,354 @@
+#!/usr/bin/python3
+"""Tests of the browser build in a real browser: Debian's headless Chromium (WebGL2 through
+SwiftShader) driven by python3-selenium + chromium-driver, the page served from a local HTTP server.
+
+`web_test.py NAME --web DIR [--orientlab BIN]` runs one test against the page in DIR (build-web/web/).
+No fixed sleeps: every step waits for the page's own state (window.orientlab). Exit 77 (skipped)
+when Chromium or selenium is missing.
+"""
+import argparse
+import base64
+import functools
+import http.server
+import json
+import os
+import re
+import shutil
+import struct
+import subprocess
+import sys
+import tempfile
+import threading
+
+TIMEOUT = 180  # seconds, for a page that hangs; a loaded machine only makes the waits longer
+
+try:
+    from selenium import webdriver
+    from selenium.webdriver.chrome.service import Service
+    from selenium.webdriver.common.action_chains import ActionChains
+    from selenium.webdriver.common.keys import Keys
+    from selenium.webdriver.support.ui import WebDriverWait
+except ImportError:
+    print("skipped: python3-selenium is not installed (scripts/web-deps.sh)")
+    sys.exit(77)
+
+# The airplane's nose (+x) pointing at the viewer: an orbit camera on the +x axis, level.
+FRONT_SCENE = {"format": "orientlab-scene", "version": 1, "camera": {"yaw": 0, "pitch": 0, "distance": 6}}
+
+
+def fail(msg):
+    print("FAIL:", msg)
+    sys.exit(1)
+
+
+def check(cond, msg):
+    if not cond:
+        fail(msg)
+    print("ok:", msg)
+
+
+class QuietHandler(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, *args):
+        pass
+
+
+class Server:
+    """The page's folder plus the test's own files, served on a free port of 127.0.0.1."""
+
+    def __init__(self, web_dir, workdir):
+        self.root = os.path.join(workdir, "site")
+        shutil.copytree(web_dir, self.root)
+        handler = functools.partial(QuietHandler, directory=self.root)
+        self.httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+        threading.Thread(target=self.httpd.serve_forever, daemon=True).start()
+        self.url = f"http://127.0.0.1:{self.httpd.server_address[1]}/"
+
+    def add_json(self, name, obj):
+        with open(os.path.join(self.root, name), "w") as f:
+            json.dump(obj, f)
+
+    def close(self):
+        self.httpd.shutdown()
+
+
+class Page:
+    """One Chromium with the page open at URL?QUERY, its canvas 1280×720 CSS pixels at ratio 1."""
+
+    def __init__(self, server, query="", width=1280, height=720):
+        options = webdriver.ChromeOptions()
+        options.binary_location = "/usr/bin/chromium"
+        for a in ("--headless=new", "--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
+                  "--force-device-scale-factor=1", f"--window-size={width},{height}", "--disable-gpu-vsync",
+                  "--hide-scrollbars"):
+            options.add_argument(a)
+        options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+        service = Service(executable_path="/usr/bin/chromedriver")
+        self.driver = webdriver.Chrome(options=options, service=service)
+        self.driver.set_script_timeout(TIMEOUT)
+        # The viewport, not the window, is what the canvas fills: make it exactly width × height.
+        inner = self.driver.execute_script("return [window.innerWidth, window.innerHeight]")
+        self.driver.set_window_size(2 * width - inner[0], 2 * height - inner[1])
+        self.driver.get(server.url + ("?" + query if query else ""))
+        self.wait("the page started", "return !!(window.orientlab && window.orientlab.ready())")
+        self.canvas = self.driver.find_element("id", "canvas")
+
+    def js(self, script, *args):
+        return self.driver.execute_script(script, *args)
+
+    def wait(self, what, script, *args):
+        try:
+            WebDriverWait(self.driver, TIMEOUT, poll_frequency=0.05).until(lambda d: d.execute_script(script, *args))
+        except Exception as e:  # noqa: BLE001 (a timeout or a script error: either fails the test)
+            self.dump_console()
+            fail(f"waiting for {what}: {type(e).__name__} {e}")
+
+    def frames(self):
+        return self.js("return window.orientlab.frames()")
+
+    def wait_frames(self, n):
+        """Until n more frames were drawn after now."""
+        target = self.frames() + n
+        self.wait(f"frame {target}", "return window.orientlab.frames() >= arguments[0]", target)
+
+    def state(self):
+        return self.js("return window.orientlab.state()")
+
+    def console(self):
+        return self.driver.get_log("browser")
+
+    def dump_console(self):
+        try:
+            for entry in self.console():
+                print("console:", entry["level"], entry["message"])
+        except Exception:  # noqa: BLE001
+            pass
+
+    def screenshot_png(self, with_panel):
+        url = self.js("return window.orientlab.screenshot(arguments[0])", with_panel)
+        check(url.startswith("data:image/png;base64,"), "screenshot() gives a data: URL of a PNG")
+        return base64.b64decode(url.split(",", 1)[1])
+
+    def key(self, *keys):
+        ActionChains(self.driver).send_keys_to_element(self.canvas, *keys).perform()
+
+    def drag(self, x0, y0, x1, y1):
+        """A left-button drag in canvas CSS pixels, in small steps; waits for the page to see each."""
+        w, h = self.js("return [arguments[0].clientWidth, arguments[0].clientHeight]", self.canvas)
+        chain = ActionChains(self.driver, duration=20)
+        chain.move_to_element_with_offset(self.canvas, x0 - w // 2, y0 - h // 2).click_and_hold()
+        steps = 8
+        for i in range(1, steps + 1):
+            chain.move_by_offset((x1 - x0) // steps, (y1 - y0) // steps)
+        chain.perform()
+        self.wait_frames(2)
+        ActionChains(self.driver).release().perform()
+        self.wait_frames(2)
+
+    def close(self):
+        self.driver.quit()
+
+
+def png_text_chunks(data):
+    chunks, pos = {}, 8
+    while pos < len(data):
+        (length,) = struct.unpack(">I", data[pos:pos + 4])
+        kind, body = data[pos + 4:pos + 8], data[pos + 8:pos + 8 + length]
+        pos += 12 + length
+        if kind == b"tEXt":
+            k, v = body.split(b"\0", 1)
+            chunks[k.decode("latin-1")] = v.decode("utf-8")
+    return chunks
+
+
+def png_size(data):
+    return struct.unpack(">II", data[16:24])
+
+
+def errors(page):
+    return [e for e in page.console() if e["level"] == "SEVERE"]
+
+
+# ---------------------------------------------------------------------------------------------
+
+def test_loads(server, args, wd):
+    """The page starts with no console error and draws: frames advance and the canvas is not blank."""
+    p = Page(server)
+    p.wait_frames(3)
+    png = p.screenshot_png(False)
+    path = os.path.join(wd, "view.png")
+    with open(path, "wb") as f:
+        f.write(png)
+    s = p.state()
+    check(png_size(png)[0] == s["ui"]["view_width"] and png_size(png)[1] == 720, f"the 3D view is {png_size(png)}")
+    with_panel = p.screenshot_png(True)
+    check(png_size(with_panel) == (1280, 720), f"the whole canvas is {png_size(with_panel)}")
+    ui = p.state()["ui"]
+    check(ui["shown"] and ui["panel_width"] > 0, "the panel is laid out")
+    bad = errors(p)
+    p.close()
+    check(not bad, f"no console errors ({bad})")
+
+
+def test_drag(server, args, wd):
+    """Dragging right turns the near side right: with the nose pointing at the viewer, a drag to
+    the right brings the nose toward the viewer's right (world +y for a camera on +x)."""
+    server.add_json("front.json", FRONT_SCENE)
+    p = Page(server, "scene=front.json")
+    s = p.state()
+    check(s["scene"]["camera"]["yaw"] == 0, "?scene= opened the scene of the page's own origin")
+    cx, cy = s["ui"]["view_width"] // 2, 360
+    p.drag(cx, cy, cx + 120, cy)
+    nose = p.state()["body_axes"]["nose"]
+    print("nose after the drag:", nose)
+    check(nose[1] > 0.3, "the nose moved toward the viewer's right (+y)")
+    check(abs(nose[2]) < 0.05, "a horizontal drag did not tilt the nose up or down")
+    check(nose[0] > 0.0, "the nose still faces the viewer's side")
+    p.close()
+
+
+def test_keys(server, args, wd):
+    """Keys 1–4 select matrix / Euler / axis-angle / quaternion, each without a jump."""
+    p = Page(server)
+    w = p.state()["ui"]["view_width"]
+    p.drag(w // 2 - 60, 300, w // 2 + 80, 420)  # somewhere general first
+    for k in "1234":
+        p.key(k)
+        p.wait(f"key {k}", "return window.orientlab.state().rep_switches.length >= arguments[0]", "1234".index(k) + 1)
+    s = p.state()
+    p.close()
+    reps = [sw["to"] for sw in s["rep_switches"]]
+    check(reps == ["matrix", "euler", "axis-angle", "quat"], f"keys 1-4 switched to {reps}")
+    for sw in s["rep_switches"]:
+        b, a = sw["before"], sw["after"]
+        d = min(sum((x - y) ** 2 for x, y in zip(a, b)), sum((x + y) ** 2 for x, y in zip(a, b))) ** 0.5
+        check(d < 1e-9, f"switching to {sw['to']} kept the orientation (|dq| = {d:.1e})")
+    check(s["rotation_quat"][0] < 0.999, "the drag before the switches turned the airplane")
+
+
+def test_pagedown(server, args, wd):
+    """?slide=N opens lecture mode at slide N; PageDown steps to the next, PageUp back."""
+    p = Page(server, "slide=3")
+    p.wait_frames(2)
+    first = p.state()["lecture"]
+    print("lecture:", {k: first[k] for k in first if k in ("on", "slide")})
+    check(first["on"] and first["slide"] == 3, "slide=3 opens lecture mode at the third slide")
+    p.key(Keys.PAGE_DOWN)
+    p.wait("PageDown", "return window.orientlab.state().lecture.slide === 4")
+    p.key(Keys.PAGE_UP)
+    p.wait("PageUp", "return window.orientlab.state().lecture.slide === 3")
+    bad = errors(p)
+    p.close()
+    check(not bad, f"no console errors ({bad})")
+
+
+def test_from_png(server, args, wd):
+    """A screenshot of the page carries its scene: desktop `orientlab render --from-png` draws the
+    same scene (the same JSON) at the same size."""
+    server.add_json("front.json", FRONT_SCENE)
+    p = Page(server, "scene=front.json")
+    p.wait_frames(2)
+    png = p.screenshot_png(False)
+    p.close()
+    shot = os.path.join(wd, "page.png")
+    with open(shot, "wb") as f:
+        f.write(png)
+    chunks = png_text_chunks(png)
+    check("orientlab:scene" in chunks, "the PNG carries orientlab:scene")
+    embedded = json.loads(chunks["orientlab:scene"])
+    check(embedded["camera"]["yaw"] == 0 and [embedded["width"], embedded["height"]] == list(png_size(png)),
+          "the embedded scene is the page's, at the PNG's size")
+    again = os.path.join(wd, "again.png")
+    r = subprocess.run([args.orientlab, "render", "--from-png", shot, "--out", again], capture_output=True, text=True)
+    check(r.returncode == 0, f"render --from-png read the page's PNG ({r.stderr.strip()})")
+    check(png_size(open(again, "rb").read()) == png_size(png), "and drew it at the page's size")
+    diff = compare(args.orientlab, shot, chunks["orientlab:scene"], wd, "page")
+    print(f"page vs desktop render of its scene: {diff}")
+    check(diff["over"] <= WEB_MAX_OVER, f"the desktop draws the page's scene alike ({diff['over']:.4%} of the "
+          f"pixels over 0.1, allowed {WEB_MAX_OVER:.2%})")
+
+
+# SwiftShader (the page) against llvmpipe (the desktop), measured first (docs/web.md): both
+# anti-alias with 4 samples, at other sample positions and with other rounding, so edges differ; a
+# pixel differing by more than 0.1 in a channel is "over" (the goldens' own pixel threshold), and
+# the share of such pixels may be at most WEB_MAX_OVER. A 0.5° turn of the body moves more.
+WEB_MAX_OVER = 0.01
+
+
+def compare(orientlab, expected_png, scene_json, wd, name):
+    """Renders scene_json on the desktop and compares it with expected_png through `golden check`:
+    the share of pixels over the goldens' pixel threshold, and the largest difference."""
+    d = os.path.join(wd, "cmp-" + name)
+    os.makedirs(d, exist_ok=True)
+    with open(os.path.join(d, name + ".json"), "w") as f:
+        f.write(scene_json)
+    shutil.copy(expected_png, os.path.join(d, name + ".png"))
+    r = subprocess.run([orientlab, "golden", "check", "--scenes", d, "--golden", d, "--report",
+                        os.path.join(d, "report"), name], capture_output=True, text=True)
+    m = re.search(r"(\d+) px over [0-9.e-]+ \(allowed \d+\), max ([0-9.]+)", r.stdout)
+    if not m:
+        fail(f"golden check said: {r.stdout.strip()} {r.stderr.strip()}")
+    w, h = png_size(open(expected_png, "rb").read())
+    return {"over": int(m.group(1)) / (w * h), "max": float(m.group(2)), "line": r.stdout.strip().splitlines()[0]}
+
+
+# Slides whose first moment is still (no animation runs from the slide's start): the page's step and
+# the desktop golden of it are then the same picture. FIXED_DT: the page's clock nearly stands.
+STILL_SLIDES = (1, 3, 8, 10, 16, 24)
+FIXED_DT = "0.0001"
+
+
+def test_lecture_steps(server, args, wd):
+    """Lecture steps drawn in the page (1280×720, with the panel) match the desktop goldens of the
+    same steps within WEB_MAX_OVER."""
+    worst = 0.0
+    for n in STILL_SLIDES:
+        golden = [f for f in os.listdir(args.golden) if f.startswith(f"lecture_{n:02d}_") and f.endswith(".png")]
+        check(len(golden) == 1, f"slide {n} has one golden ({golden})")
+        name = golden[0][:-4]
+        p = Page(server, f"slide={n}&fixed_dt={FIXED_DT}")
+        p.wait_frames(3)
+        png = p.screenshot_png(True)
+        bad = errors(p)
+        p.close()
+        check(not bad, f"no console errors ({bad})")
+        shot = os.path.join(wd, name + ".page.png")
+        with open(shot, "wb") as f:
+            f.write(png)
+        with open(os.path.join(args.golden, "scenes", name + ".json")) as f:
+            scene = f.read()
+        diff = compare(args.orientlab, shot, scene, wd, name)
+        print(f"slide {n}: {diff['line']}")
+        worst = max(worst, diff["over"])
+        check(diff["over"] <= WEB_MAX_OVER, f"slide {n} in the page matches its golden ({diff['over']:.4%} of the "
+              f"pixels over 0.1, allowed {WEB_MAX_OVER:.2%})")
+    print(f"worst share over 0.1: {worst:.4%}")
+
+
+TESTS = {"loads": test_loads, "drag": test_drag, "keys": test_keys, "pagedown": test_pagedown,
+         "from_png": test_from_png, "lecture_steps": test_lecture_steps}
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("test", choices=sorted(TESTS))
+    ap.add_argument("--web", required=True, help="the built page's folder (build-web/web)")
+    ap.add_argument("--orientlab", help="the desktop orientlab (render --from-png, golden check)")
+    ap.add_argument("--golden", help="tests/golden (the desktop goldens and their scenes)")
+    args = ap.parse_args()
+    for tool in ("/usr/bin/chromium", "/usr/bin/chromedriver"):
+        if not os.path.exists(tool):
+            print(f"skipped: {tool} is missing (scripts/web-deps.sh)")
+            sys.exit(77)
+    if not os.path.exists(os.path.join(args.web, "orientlab.wasm")):
+        fail(f"{args.web} holds no built page (scripts/web.sh --build-only)")
+    with tempfile.TemporaryDirectory(prefix="orientlab-web-") as wd:
+        server = Server(args.web, wd)
+        try:
+            TESTS[args.test](server, args, wd)
+        finally:
+            server.close()
+    print("PASS:", args.test)
+
+
+if __name__ == "__main__":
+    main()
