@@ -68,6 +68,13 @@ void run_frame(Page& p) {
   draw_ui_frame(st, fbw, fbh, ww, wh);
   const std::vector<render::PixelRect> whole{render::PixelRect{0, 0, fbw, fbh}};
   app::lecture::draw_canvas(st, *p.renderer);
+  // The canvas is cleared after the browser shows it, lazily: Chromium clears it at the next draw or
+  // clear, not at a blit, so a frame copied in by a blit first would be wiped by the UI's first draw.
+  // Clearing it now settles that before the 3D view is copied in.
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glDisable(GL_SCISSOR_TEST);
+  glClearColor(0, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
   app::lecture::present_3d(st, *p.renderer, 0, whole);
   for (; st.screenshots_view_only > 0; --st.screenshots_view_only) app::take_screenshot(st, false);
   app::clear_panel_background(st, whole);

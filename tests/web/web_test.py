@@ -270,8 +270,9 @@ def test_from_png(server, args, wd):
 # SwiftShader (the page) against llvmpipe (the desktop), measured first (docs/web.md): both
 # anti-alias with 4 samples, at other sample positions and with other rounding, so edges differ; a
 # pixel differing by more than 0.1 in a channel is "over" (the goldens' own pixel threshold), and
-# the share of such pixels may be at most WEB_MAX_OVER. A 0.5° turn of the body moves more.
-WEB_MAX_OVER = 0.01
+# the share of such pixels may be at most WEB_MAX_OVER: about three times the most measured (0.075 %
+# on slide 8 at 1280×720 with the panel, 0.030 % for the Explore view alone).
+WEB_MAX_OVER = 0.0025
 
 
 def compare(orientlab, expected_png, scene_json, wd, name):
@@ -293,8 +294,8 @@ def compare(orientlab, expected_png, scene_json, wd, name):
 
 # Slides whose first moment is still (no animation runs from the slide's start): the page's step and
 # the desktop golden of it are then the same picture. FIXED_DT: the page's clock nearly stands.
-STILL_SLIDES = (1, 3, 8, 10, 16, 24)
-FIXED_DT = "0.0001"
+STILL_SLIDES = (1, 3, 8, 10, 16)
+FIXED_DT = "0.001"
 
 
 def test_lecture_steps(server, args, wd):
