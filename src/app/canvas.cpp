@@ -1,7 +1,7 @@
 // The 3D view's tiles through one canvas into the frame (canvas.hpp).
 #include "app/canvas.hpp"
 
-#include <glad/gl.h>
+#include "render/gl.hpp"
 
 #include "app/app.hpp"
 #include "app/frame_cache.hpp"

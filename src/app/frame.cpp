@@ -3,7 +3,7 @@
 
 #include <optional>
 
-#include <glad/gl.h>
+#include "render/gl.hpp"
 #include <imgui.h>
 #include <imgui_impl_opengl3.h>
 

@@ -5,6 +5,8 @@
 #include <imgui.h>
 #include <imgui_impl_opengl3.h>
 
+#include "render/gl.hpp"
+
 namespace app {
 
 ImGuiSession::ImGuiSession() : previous_(ImGui::GetCurrentContext()) {
@@ -14,7 +16,7 @@ ImGuiSession::ImGuiSession() : previous_(ImGui::GetCurrentContext()) {
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;               // the layout is ours; nothing to remember per machine
   io.ConfigDragClickToInputText = true;   // a click on a number types into it (a drag still drags)
-  if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
+  if (!ImGui_ImplOpenGL3_Init(render::gl::kImGuiGlslVersion)) {
     ImGui::DestroyContext(context_);
     ImGui::SetCurrentContext(previous_);
     throw std::runtime_error("ImGui's OpenGL 3 backend failed to start");
