@@ -112,7 +112,7 @@ double radians_to_degrees(double radians) { return radians / std::numbers::pi * 
 
 Quat Rotation::quat() const {
   if (quat_) return *quat_;
-  if (matrix_) return orient::quat_from_matrix(*matrix_);
+  if (matrix_) return orient::quat_from_matrix_normalized(*matrix_);  // validated to 1e-6 only
   return orient::quat_from_euler(*euler_);
 }
 

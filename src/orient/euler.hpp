@@ -161,21 +161,21 @@ inline EulerExtraction<T> euler_from_quat(const Quat<T>& q_in, const EulerSequen
   ang[1] = T(2) * atan2(sqrt(c * c + d * d), sqrt(a * a + b * b));
   const T lock = T(kGimbalLockThreshold);
   const int singular = ang[1] <= lock ? 1 : (ang[1] >= kPi<T> - lock ? 2 : 0);
-  const T half_sum = atan2(b, a), half_diff = atan2(d, c);
   const int first = extrinsic ? 0 : 2, third = extrinsic ? 2 : 0;
   if (singular == 0) {
-    ang[first] = half_sum - half_diff;
-    ang[third] = half_sum + half_diff;
+    // a1, a3 = atan2(b, a) ∓ atan2(d, c): the arguments of (a + ib)(c ∓ id), one atan2 each,
+    // already in [−π, π] (no wrap, whose branch random rotations would mispredict).
+    ang[first] = atan2(b * c - a * d, a * c + b * d);
+    ang[third] = atan2(b * c + a * d, a * c - b * d);
   } else {
     // Only a1 ± a3 is defined: put it all in the first angle of the sequence as written.
     ang[2] = T(0);
-    ang[0] = singular == 1 ? T(2) * half_sum : T(2) * half_diff * (extrinsic ? T(-1) : T(1));
+    ang[0] = detail::wrap_pi(singular == 1 ? T(2) * atan2(b, a) : T(2) * atan2(d, c) * (extrinsic ? T(-1) : T(1)));
   }
   if (!proper) {
     ang[third] = ang[third] * sign;
     ang[1] = ang[1] - kPi<T> * T(0.5);
   }
-  for (int n = 0; n < 3; ++n) ang[n] = detail::wrap_pi(ang[n]);
   return {Euler<T>{seq, ang}, singular != 0};
 }
 

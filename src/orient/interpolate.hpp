@@ -76,31 +76,40 @@ inline Quat<T> nlerp(const Quat<T>& qa_in, const Quat<T>& qb_in, T t, bool short
 
 // Slide "Quaternion Interpolations" (SLERP): w_A qA + w_B qB, w_A = sin((1−t)θ)/sin θ,
 // w_B = sin(tθ)/sin θ, θ the angle between qA and qB as 4-vectors — along the great arc, at
-// constant angular speed. Made exact and stable:
+// constant angular speed. Made exact, stable and cheap:
 //   * θ = 2·atan2(‖qA − qB‖, ‖qA + qB‖) instead of acos(qA·qB) (acos loses ~1e-8 near θ = 0);
-//   * θ ≤ π/2: the slide's weights; below θ = 1e-4 written as (1−t)·sinc((1−t)θ)/sinc θ and
-//     t·sinc(tθ)/sinc θ with sinc's Taylor series, which tend to (1−t, t) as θ → 0 instead of 0/0;
+//   * sin θ = ‖qA − qB‖ ‖qA + qB‖ / 2, cos θ = (‖qA + qB‖² − ‖qA − qB‖²) / 4: no more trigonometry;
+//   * θ ≤ π/2: w_B = sin(tθ)/sin θ and, by sin((1−t)θ) = sin θ cos(tθ) − cos θ sin(tθ),
+//     w_A = cos(tθ) − cos θ · w_B — one sine and cosine of one angle (sincos) for both weights;
+//     below θ = 1e-4 the weights are (1−t)·sinc((1−t)θ)/sinc θ and t·sinc(tθ)/sinc θ with sinc's
+//     Taylor series, which tend to (1−t, t) as θ → 0 instead of 0/0;
 //   * θ > π/2 (only possible when not shortest): the equivalent tangent form
 //     cos(tθ) qA + sin(tθ) û, û = the unit component of qB orthogonal to qA, which stays
 //     accurate near θ = π; for exactly antipodal inputs û is any perpendicular (the arc is not
 //     unique) — the rotation still turns by 2π·t about a fixed axis.
-// Inputs of any non-zero norm are normalized first; shortest negates qB when qA·qB < 0.
+// Inputs of any non-zero norm are normalized first; shortest negates qB when qA·qB < 0 (as a
+// sign on w_B, and ‖qA ∓ qB‖ swapped: no branch on the sign, which random pairs make a coin toss).
 template <class T>
 inline Quat<T> slerp(const Quat<T>& qa_in, const Quat<T>& qb_in, T t, bool shortest = true) {
   using std::atan2;
   using std::cos;
+  using std::max;
+  using std::min;
   using std::sin;
   using std::sqrt;
-  const Quat<T> qa = detail::as_unit(qa_in);
-  Quat<T> qb = detail::as_unit(qb_in);
-  if (shortest && dot(qa, qb) < T(0)) qb = negate(qb);
+  const Quat<T> qa = detail::as_unit(qa_in), qb_unit = detail::as_unit(qb_in);
+  // The shorter arc goes to qB or −qB, by a sign (×−1 is exact); +0 for a dot product of −0
+  // keeps qB. ‖qA ∓ qB‖ of the signed qB are the smaller and larger of the two.
+  const T sb = shortest ? detail::sign_of(dot(qa, qb_unit), T(1)) : T(1);
+  const Quat<T> minus = qa - qb_unit, plus = qa + qb_unit;
+  const T m2 = dot(minus, minus), p2_unsigned = dot(plus, plus);
+  const T d2 = shortest ? min(m2, p2_unsigned) : m2, p2 = shortest ? max(m2, p2_unsigned) : p2_unsigned;
   // θ/2 = atan2(‖qA − qB‖, ‖qA + qB‖), written with one square root: for unit inputs
   // ‖qA − qB‖² + ‖qA + qB‖² = 4, so ‖qA − qB‖ ‖qA + qB‖ = 2 sin(θ/2) · 2 cos(θ/2) = 2 sin θ, and
   // θ/2 = atan2(‖qA − qB‖ ‖qA + qB‖, ‖qA + qB‖²) (both arguments scaled by ‖qA + qB‖ > 0).
-  const Quat<T> d = qa - qb, p = qa + qb;
-  const T d2 = dot(d, d), p2 = dot(p, p);
   const T dp = sqrt(d2 * p2);  // 2 sin θ
   const T theta = p2 > T(0) ? T(2) * atan2(dp, p2) : kPi<T>;
+  const Quat<T> qb = sb * qb_unit;  // for the rare branches; the usual one folds sb into w_B
   if (theta <= kPi<T> * T(0.5)) {
     if (theta < T(1e-4)) {  // sinc series: no 0/0, and exact to rounding
       const T inv_s = T(1) / detail::sinc(theta);
@@ -108,8 +117,10 @@ inline Quat<T> slerp(const Quat<T>& qa_in, const Quat<T>& qb_in, T t, bool short
       const T wb = t * detail::sinc(t * theta) * inv_s;
       return wa * qa + wb * qb;
     }
-    const T inv_s = T(2) / dp;  // 1 / sin θ: the slide's weights, one division, no third sine
-    return (sin((T(1) - t) * theta) * inv_s) * qa + (sin(t * theta) * inv_s) * qb;
+    const SinCos<T> at = SinCosRadians{}(t * theta);
+    const T wb = at.sin * (T(2) / dp);  // sin(tθ) / sin θ
+    const T wa = at.cos - T(0.25) * (p2 - d2) * wb;  // cos θ = (‖qA + qB‖² − ‖qA − qB‖²) / 4
+    return wa * qa + (sb * wb) * qb_unit;
   }
   // Gram–Schmidt twice: near θ = π the first pass leaves u only roughly orthogonal to qA.
   Quat<T> u = qb - dot(qa, qb) * qa;

@@ -4,7 +4,7 @@
 // orient::Counted is a double that counts every multiplication, addition/subtraction, division and
 // elementary function (sqrt, sin, cos, atan2, ...) applied to it. The library's templated code runs
 // unchanged on it, so count_ops([]{ compose(q2, q1); }) measures the real code.
-// Not counted: negation, comparisons, copies, abs (sign-bit operations, free on real hardware).
+// Not counted: negation, comparisons, copies, abs and copysign (sign-bit operations, free on real hardware).
 #include <cmath>
 #include <limits>
 
@@ -57,6 +57,7 @@ inline Counted atan2(Counted a, Counted b) { ++op_counter().func; return std::at
 inline Counted hypot(Counted a, Counted b) { ++op_counter().func; return std::hypot(a.value(), b.value()); }
 inline Counted round(Counted a) { return std::round(a.value()); }
 inline Counted abs(Counted a) { return std::abs(a.value()); }
+inline Counted copysign(Counted a, Counted b) { return std::copysign(a.value(), b.value()); }
 inline bool isfinite(Counted a) { return std::isfinite(a.value()); }
 
 // Runs f with the counter reset and returns what it counted.

@@ -31,31 +31,44 @@ inline Mat3<T> matrix_from_quat(const Quat<T>& q) {
 // sum of diagonal entries), take the square root of the largest — it is ≥ 1 so nothing cancels
 // catastrophically — and get the other three components from off-diagonal sums/differences.
 // The naive w = ½√(1 + trace) alone loses all accuracy near 180° turns (w → 0).
-// Returns the canonical (w ≥ 0), normalized quaternion; m must be a rotation (validate first).
+// Returns the canonical (w ≥ 0) quaternion, of unit length to rounding when m is orthonormal to
+// rounding — the same contract as GLM's quat_cast and Eigen's Quaternion(Matrix3), which do not
+// normalize either. A matrix accepted within a tolerance: quat_from_matrix_normalized.
 template <class T>
 inline Quat<T> quat_from_matrix(const Mat3<T>& m) {
   using std::sqrt;
   auto e = [&m](int r, int c) { return m[c][r]; };
   const T tr = e(0, 0) + e(1, 1) + e(2, 2);
-  Quat<T> q{};
-  // Each branch: t² = 4c² for the chosen component c, so c = ½t and the others are sums or
-  // differences of off-diagonal pairs divided by 4c = 2t (one reciprocal, three products).
   if (tr >= e(0, 0) && tr >= e(1, 1) && tr >= e(2, 2)) {
-    const T t = sqrt(T(1) + tr), r = T(0.5) / t;  // t = 2w, r = 1/(4w)
-    q = {T(0.5) * t, (e(2, 1) - e(1, 2)) * r, (e(0, 2) - e(2, 0)) * r, (e(1, 0) - e(0, 1)) * r};
-  } else if (e(0, 0) >= e(1, 1) && e(0, 0) >= e(2, 2)) {
-    const T t = sqrt(T(1) + e(0, 0) - e(1, 1) - e(2, 2)), r = T(0.5) / t;  // t = 2x, r = 1/(4x)
-    q = {(e(2, 1) - e(1, 2)) * r, T(0.5) * t, (e(0, 1) + e(1, 0)) * r, (e(0, 2) + e(2, 0)) * r};
-  } else if (e(1, 1) >= e(2, 2)) {
-    const T t = sqrt(T(1) - e(0, 0) + e(1, 1) - e(2, 2)), r = T(0.5) / t;  // t = 2y, r = 1/(4y)
-    q = {(e(0, 2) - e(2, 0)) * r, (e(0, 1) + e(1, 0)) * r, T(0.5) * t, (e(1, 2) + e(2, 1)) * r};
-  } else {
-    const T t = sqrt(T(1) - e(0, 0) - e(1, 1) + e(2, 2)), r = T(0.5) / t;  // t = 2z, r = 1/(4z)
-    q = {(e(1, 0) - e(0, 1)) * r, (e(0, 2) + e(2, 0)) * r, (e(1, 2) + e(2, 1)) * r, T(0.5) * t};
+    // t² = 4w²: w = ½t > 0 is canonical already; the others are differences over 4w = 2t.
+    const T t = sqrt(T(1) + tr), r = T(0.5) / t;
+    return Quat<T>{T(0.5) * t, (e(2, 1) - e(1, 2)) * r, (e(0, 2) - e(2, 0)) * r, (e(1, 0) - e(0, 1)) * r};
   }
-  // A rotation to rounding gives a unit q to rounding: the square root and division of a
-  // normalization are only spent on the ~1e-6 non-orthonormality a validated input may still have.
-  return canonical(detail::as_unit(q));
+  // x, y or z is the largest: t² = 4c² for that component c, and w = (difference)/(4c) may have
+  // either sign. Canonical form (w ≥ 0) is the choice of c's sign: c takes the sign of the
+  // difference, so w = |difference|/(2t) and the whole quaternion comes out canonical without a
+  // data-dependent branch (random rotations make that branch a coin toss). A difference of ±0
+  // (w = 0) keeps c > 0, the canonical rule's "first non-zero of x, y, z positive".
+  Quat<T> q;
+  if (e(0, 0) >= e(1, 1) && e(0, 0) >= e(2, 2)) {
+    const T dw = e(2, 1) - e(1, 2), t = detail::sign_of(dw, sqrt(T(1) + e(0, 0) - e(1, 1) - e(2, 2))), r = T(0.5) / t;
+    q = {dw * r, T(0.5) * t, (e(0, 1) + e(1, 0)) * r, (e(0, 2) + e(2, 0)) * r};
+  } else if (e(1, 1) >= e(2, 2)) {
+    const T dw = e(0, 2) - e(2, 0), t = detail::sign_of(dw, sqrt(T(1) - e(0, 0) + e(1, 1) - e(2, 2))), r = T(0.5) / t;
+    q = {dw * r, (e(0, 1) + e(1, 0)) * r, T(0.5) * t, (e(1, 2) + e(2, 1)) * r};
+  } else {
+    const T dw = e(1, 0) - e(0, 1), t = detail::sign_of(dw, sqrt(T(1) - e(0, 0) - e(1, 1) + e(2, 2))), r = T(0.5) / t;
+    q = {dw * r, (e(0, 2) + e(2, 0)) * r, (e(1, 2) + e(2, 1)) * r, T(0.5) * t};
+  }
+  return q;
+}
+
+// quat_from_matrix of a matrix accepted as a rotation within a tolerance (validate_rotation_matrix,
+// 1e-6): its quaternion is off unit length by about as much, so it is normalized — the square root
+// and division spent only then (as_unit), the sign kept canonical.
+template <class T>
+inline Quat<T> quat_from_matrix_normalized(const Mat3<T>& m) {
+  return detail::as_unit(quat_from_matrix(m));
 }
 
 }  // namespace orient

@@ -61,6 +61,14 @@ inline T length3(const Vec3<T>& a) {
   return m * sqrt(dot3(b, b));
 }
 
+// |magnitude| with the sign of s, +|magnitude| for s = ±0 (x + 0 is +0 for x = −0): a sign bit
+// copied, no branch.
+template <class T>
+inline T sign_of(T s, T magnitude) {
+  using std::copysign;
+  return copysign(magnitude, s + T(0));
+}
+
 // Wrap an angle into [-pi, pi] (one step is enough for sums/differences of values in [-pi, pi]).
 template <class T>
 inline T wrap_pi(T a) {

@@ -58,7 +58,7 @@ Quat<double> to_quat(const Orientation& o) {
   if (o.rep == "matrix") {
     const Mat3<double> m = matrix_from_rows(v);
     orient::validate_rotation_matrix(m);
-    return orient::quat_from_matrix(m);
+    return orient::quat_from_matrix_normalized(m);
   }
   if (o.rep == "axis-angle")
     return orient::quat_from_axis_angle(orient::AxisAngle<double>{orient::Vec3<double>(v[0], v[1], v[2]), to_radians(v[3], o.degrees)});
