@@ -11,13 +11,18 @@
 #include "cli/args.hpp"
 #include "cli/command.hpp"
 #include "cli/commands.hpp"
-#include "measure/criteria.hpp"
 #include "cli/number_io.hpp"
+#include "cli/output_options.hpp"
+#include "measure/criteria.hpp"
 #include "sys/option_checks.hpp"
 
 namespace {
 
-const std::string kSynopsis = "orientlab compare [--json] [--time SECONDS]";
+const std::string kSynopsis = "orientlab compare [--json] [--time SECONDS] [--precision N | --decimals N]";
+
+// --precision / --decimals for the table's figures (times, percentages, errors); without them each
+// kind of figure has its own short form below. Set once in run_compare.
+cli::NumberFormat g_format;
 
 std::string printf_string(const char* format, double x) {
   char buf[64];
@@ -25,13 +30,20 @@ std::string printf_string(const char* format, double x) {
   return buf;
 }
 
-std::string ns_text(double ns) { return printf_string(ns < 10 ? "%.2f ns" : "%.1f ns", ns); }
+std::string figure(const char* format, double x) {
+  return g_format.is_default() ? printf_string(format, x) : cli::format_number(x, g_format);
+}
+
+std::string ns_text(double ns) { return figure(ns < 10 ? "%.2f" : "%.1f", ns) + " ns"; }
 std::string percent_text(double x) {
   const double pct = 100 * x;
-  return printf_string("%.1f %%", std::abs(pct) < 0.05 ? 0.0 : pct);  // no "-0.0 %"
+  return figure("%.1f", std::abs(pct) < 0.05 && g_format.is_default() ? 0.0 : pct) + " %";  // no "-0.0 %"
 }
-std::string small_text(double x) { return x == 0 ? "0" : printf_string("%.1e", x); }
-std::string short_number(double x) { return printf_string("%.3g", x); }
+std::string small_text(double x) { return x == 0 ? "0" : figure("%.1e", x); }
+std::string short_number(double x) { return figure("%.3g", x); }
+
+// A measured figure for --json: rounded as --precision / --decimals say (17 digits by default).
+double json_figure(double x) { return g_format.is_default() ? x : std::stod(cli::format_number(x, g_format)); }
 
 // Characters on screen, not bytes: the legends may hold UTF-8 (ω, √); cells are padded by this.
 std::size_t display_width(const std::string& s) {
@@ -168,11 +180,13 @@ std::string format_text(const measure::Comparison& c) {
   return out;
 }
 
-nlohmann::ordered_json optional_json(const std::optional<double>& x) { return x ? nlohmann::ordered_json(*x) : nullptr; }
+nlohmann::ordered_json optional_json(const std::optional<double>& x) {
+  return x ? nlohmann::ordered_json(json_figure(*x)) : nullptr;
+}
 
 nlohmann::ordered_json ops_json(const measure::OpFigures& f) {
   return {{"mul", f.counted.mul}, {"add", f.counted.add},    {"div", f.counted.div},
-          {"func", f.counted.func}, {"ns", f.ns}, {"route", f.route}};
+          {"func", f.counted.func}, {"ns", json_figure(f.ns)}, {"route", f.route}};
 }
 
 std::string format_json(const measure::Comparison& c) {
@@ -228,6 +242,10 @@ int run_compare(int argc, char** argv) {
   app.add_flag("--json", json, "machine-readable output");
   app.add_option("--time", seconds, "seconds to spend in the timing loops (default 0.2)")
       ->check(sys::number_in(0.0, 60.0));
+  cli::add_output_options(app, g_format);
+  app.footer(std::string("Counts are exact; times, percentages and errors are printed in a short form of their own\n"
+                         "unless --precision or --decimals is given.\n\n") +
+             cli::kOutputHelp);
   if (auto status = cli::parse_command_line(app, kSynopsis, argc, argv)) return *status;
   const measure::Comparison c = measure::measure_comparison(seconds);
   cli::OutBuffer out;

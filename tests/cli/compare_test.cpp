@@ -1,5 +1,7 @@
 // `orientlab compare`: the table is there and readable, the JSON is valid and carries the counted
 // figures the lecture states (16 mul + 12 add to compose quaternions).
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -65,6 +67,29 @@ TEST(Compare, TextTableHasEveryRowAndColumn) {
       EXPECT_EQ(l.find("9"), header) << l;
     }
   }
+}
+
+// --decimals N / --precision N as on every sub-command: the measured figures (a time, the drift)
+// printed with those digits, in the table and in the JSON; the counts stay exact; both at once is a
+// usage error.
+TEST(Compare, PrecisionAndDecimalsApplyToTheMeasuredFigures) {
+  const auto j = nlohmann::json::parse(run({"compare", "--json", "--time", "0.02", "--decimals", "1"}).out);
+  const auto& quat = j.at("representations").at("quat");
+  EXPECT_EQ(quat.at("compose").at("mul"), 16);
+  const double drift = quat.at("integration").at("drift").get<double>();
+  EXPECT_EQ(drift, 0.0) << "a drift of ~1e-3 rounds to 0 at one decimal";
+  const double ns = quat.at("compose").at("ns").get<double>();
+  EXPECT_EQ(ns * 10, std::round(ns * 10)) << ns;
+  const auto p = nlohmann::json::parse(run({"compare", "--json", "--time", "0.02", "--precision", "2"}).out);
+  const double drift2 = p.at("representations").at("quat").at("integration").at("drift").get<double>();
+  EXPECT_GT(drift2, 0);
+  const std::string digits = nlohmann::json(drift2).dump();
+  EXPECT_LE(digits.size(), std::string("1.2e-03").size()) << digits;
+  const auto t = run({"compare", "--time", "0.02", "--decimals", "3"});
+  ASSERT_EQ(t.status, 0) << t.err;
+  EXPECT_NE(t.out.find("16 mul 12 add"), std::string::npos);
+  EXPECT_EQ(run({"compare", "--precision", "3", "--decimals", "2"}).status, 2);
+  EXPECT_EQ(run({"compare", "--precision", "0"}).status, 2);
 }
 
 TEST(Compare, UsageAndHelp) {
