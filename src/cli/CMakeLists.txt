@@ -14,6 +14,7 @@ add_library(orientlab_cli STATIC
   compare.cpp
   output_options.cpp
   answer.cpp
+  rotation_command.cpp
   compose.cpp
   rotate.cpp
   inverse.cpp

@@ -4,10 +4,9 @@
 #include <vector>
 
 #include "cli/answer.hpp"
-#include "cli/args.hpp"
 #include "cli/command.hpp"
 #include "cli/commands.hpp"
-#include "cli/output_options.hpp"
+#include "cli/rotation_command.hpp"
 #include "orient/align.hpp"
 
 namespace {
@@ -32,36 +31,26 @@ const char* const kDetails =
 }  // namespace
 
 int run_align(int argc, char** argv) {
-  CLI::App app{"The rotation taking vectors a onto vectors b (Wahba's problem).", "orientlab align"};
-  std::string to_name = "quat";
-  bool weighted = false, rmsd = false, degrees = false;
-  cli::NumberFormat format;
-  std::vector<std::string> numbers;
-  app.add_option("--to", to_name, "representation of the output (default quat)")->type_name("REP");
-  app.add_flag("--weighted", weighted, "each line ends in a weight >= 0");
-  app.add_flag("--rmsd", rmsd, "also print the root-mean-square residual");
-  app.add_flag("--degrees", degrees, "output angles in degrees (also the rotvec length)");
-  cli::add_output_options(app, format);
-  app.add_option("NUMBERS", numbers, "one pair's numbers (otherwise: read standard input)")->type_name("NUMBER");
-  app.footer(std::string(kDetails) + "\n" + cli::kOutputHelp + "\n" + cli::kRepHelp);
-  if (auto status = cli::parse_command_line(app, kSynopsis, argc, argv)) return *status;
-
-  int status = 0;
-  const auto to = cli::rep_option(app, kSynopsis, to_name, "--to", status);
-  if (!to) return status;
-
-  cli::OutBuffer out;
-  out.set_format(format);
-  const cli::Reporter report("orientlab align", out);
+  cli::RotationCommand cmd({"align", "The rotation taking vectors a onto vectors b (Wahba's problem).", kSynopsis,
+                            kDetails, "one pair's numbers (otherwise: read standard input)", false, true, "quat",
+                            "output angles in degrees (also the rotvec length)"});
+  bool weighted = false, rmsd = false;
+  cmd.app().add_flag("--weighted", weighted, "each line ends in a weight >= 0");
+  cmd.app().add_flag("--rmsd", rmsd, "also print the root-mean-square residual");
+  if (auto status = cmd.parse(argc, argv)) return *status;
+  const cli::Rep& to = cmd.to();
+  const bool degrees = cmd.read().degrees;
+  cli::OutBuffer& out = cmd.out();
+  const cli::Reporter& report = cmd.report();
   const std::string layout = weighted ? "ax ay az bx by bz w" : "ax ay az bx by bz";
-  cli::prompt_if_terminal(numbers, "align", "pairs of vectors (" + layout + ")");
+  cmd.prompt("pairs of vectors (" + layout + ")");
   struct Pair {
     orient::Vec3<double> a, b;
     double w;
   };
   std::vector<Pair> pairs;  // kept for the residual, which sums cannot give without cancellation
   orient::WahbaSolver<double> solver;
-  status = cli::for_each_record(numbers, {weighted ? 7u : 6u, layout}, report, out,
+  const int status = cli::for_each_record(cmd.numbers(), {weighted ? 7u : 6u, layout}, report, out,
                                 [&](const double* v, const cli::Where&) {
                                   const double w = weighted ? v[6] : 1.0;
                                   if (w < 0) throw cli::InputError("the weight " + cli::format_number(w) + " is < 0");
@@ -76,9 +65,9 @@ int run_align(int argc, char** argv) {
   if (!a.unique)
     report.warning("fewer than two non-parallel pairs: the rotation is not unique (this is one that fits)");
   double line[9];
-  if (cli::write_rotation(*to, cli::Rotation(a.rotation), degrees, line))
-    report.warning(cli::gimbal_lock_warning(cli::rep_name(*to)));
-  out.line(line, cli::number_count(*to));
+  if (cli::write_rotation(to, cli::Rotation(a.rotation), degrees, line))
+    report.warning(cli::gimbal_lock_warning(cli::rep_name(to)));
+  out.line(line, cli::number_count(to));
   if (rmsd) {
     double sum = 0;
     for (const Pair& p : pairs) {
@@ -88,6 +77,5 @@ int run_align(int argc, char** argv) {
     const double value = std::sqrt(sum / solver.total_weight());
     out.line(&value, 1);
   }
-  out.flush();
-  return out.failed() ? cli::kExitFailure : cli::kExitOk;
+  return cmd.finish();
 }

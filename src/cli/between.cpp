@@ -4,10 +4,9 @@
 #include <vector>
 
 #include "cli/answer.hpp"
-#include "cli/args.hpp"
 #include "cli/command.hpp"
 #include "cli/commands.hpp"
-#include "cli/output_options.hpp"
+#include "cli/rotation_command.hpp"
 
 namespace {
 
@@ -29,29 +28,18 @@ const char* const kDetails =
 }  // namespace
 
 int run_between(int argc, char** argv) {
-  CLI::App app{"The rotation taking one direction to another.", "orientlab between"};
-  std::string to_name = "axis-angle";
-  bool degrees = false;
-  cli::NumberFormat format;
-  std::vector<std::string> numbers;
-  app.add_option("--to", to_name, "representation of the output (default axis-angle)")->type_name("REP");
-  app.add_flag("--degrees", degrees, "output angles in degrees (also the rotvec length)");
-  cli::add_output_options(app, format);
-  app.add_option("NUMBERS", numbers, "one line's numbers (otherwise: read standard input)")->type_name("NUMBER");
-  app.footer(std::string(kDetails) + "\n" + cli::kOutputHelp + "\n" + cli::kRepHelp);
-  if (auto status = cli::parse_command_line(app, kSynopsis, argc, argv)) return *status;
-
-  int status = 0;
-  const auto to = cli::rep_option(app, kSynopsis, to_name, "--to", status);
-  if (!to) return status;
-
-  cli::OutBuffer out;
-  out.set_format(format);
-  const cli::Reporter report("orientlab between", out);
-  cli::prompt_if_terminal(numbers, "between", "pairs of vectors (vx vy vz wx wy wz)");
+  cli::RotationCommand cmd({"between", "The rotation taking one direction to another.", kSynopsis, kDetails,
+                            "one line's numbers (otherwise: read standard input)", false, true, "axis-angle",
+                            "output angles in degrees (also the rotvec length)"});
+  if (auto status = cmd.parse(argc, argv)) return *status;
+  const cli::Rep& to = cmd.to();
+  const bool degrees = cmd.read().degrees;
+  cli::OutBuffer& out = cmd.out();
+  const cli::Reporter& report = cmd.report();
+  cmd.prompt("pairs of vectors (vx vy vz wx wy wz)");
   const auto angle = [degrees](double a) { return degrees ? cli::radians_to_degrees(a) : a; };
   return cli::for_each_record(
-      numbers, {6, "vx vy vz wx wy wz"}, report, out, [&](const double* v, const cli::Where& where) {
+      cmd.numbers(), {6, "vx vy vz wx wy wz"}, report, out, [&](const double* v, const cli::Where& where) {
         const orient::Vec3<double> from(v[0], v[1], v[2]), to_dir(v[3], v[4], v[5]);
         if (from == orient::Vec3<double>(0.0)) throw cli::InputError("v is the zero vector: it has no direction");
         if (to_dir == orient::Vec3<double>(0.0)) throw cli::InputError("w is the zero vector: it has no direction");
@@ -61,15 +49,15 @@ int run_between(int argc, char** argv) {
                                 "(e the coordinate axis of v's smallest component)");
         const orient::AxisAngle<double>& aa = b.rotation;
         // The axis and angle as computed (canonical already), not a quaternion's round trip.
-        if (to->kind == cli::RepKind::kAxisAngle) {
+        if (to.kind == cli::RepKind::kAxisAngle) {
           const double line[4] = {aa.axis.x, aa.axis.y, aa.axis.z, angle(aa.angle)};
           out.line(line, 4);
-        } else if (to->kind == cli::RepKind::kRotvec) {
+        } else if (to.kind == cli::RepKind::kRotvec) {
           const orient::Vec3<double> r = aa.axis * angle(aa.angle);
           const double line[3] = {r.x, r.y, r.z};
           out.line(line, 3);
         } else {
-          cli::write_answer(*to, cli::Rotation(b.quat), degrees, where, report, out);
+          cli::write_answer(to, cli::Rotation(b.quat), degrees, where, report, out);
         }
       });
 }

@@ -3,10 +3,9 @@
 #include <vector>
 
 #include "cli/answer.hpp"
-#include "cli/args.hpp"
 #include "cli/command.hpp"
 #include "cli/commands.hpp"
-#include "cli/output_options.hpp"
+#include "cli/rotation_command.hpp"
 
 namespace {
 
@@ -28,45 +27,27 @@ const char* const kDetails =
 }  // namespace
 
 int run_compose(int argc, char** argv) {
-  CLI::App app{"Compose rotations: first r1, then r2, ...", "orientlab compose"};
-  std::string from_name, to_name;
-  cli::ReadOptions read;
-  cli::NumberFormat format;
-  std::vector<std::string> numbers;
-  app.add_option("--from", from_name, "representation of the inputs (see REP below)")->required()->type_name("REP");
-  app.add_option("--to", to_name, "representation of the output (default: --from)")->type_name("REP");
-  app.add_flag("--degrees", read.degrees, "angles in degrees, in and out (also the rotvec length)");
-  app.add_flag("--orthonormalize", read.orthonormalize, "matrix input: take the nearest rotation (polar factor)");
-  cli::add_output_options(app, format);
-  app.add_option("NUMBERS", numbers, "one line's numbers (otherwise: read standard input)")->type_name("NUMBER");
-  app.footer(std::string(kDetails) + "\n" + cli::kOutputHelp + "\n" + cli::kRepHelp);
-  if (auto status = cli::parse_command_line(app, kSynopsis, argc, argv)) return *status;
-
-  int status = 0;
-  const auto from = cli::rep_option(app, kSynopsis, from_name, "--from", status);
-  if (!from) return status;
-  const auto to = to_name.empty() ? from : cli::rep_option(app, kSynopsis, to_name, "--to", status);
-  if (!to) return status;
-
-  cli::OutBuffer out;
-  out.set_format(format);
-  const cli::Reporter report("orientlab compose", out);
-  const std::size_t n = cli::number_count(*from);
-  const std::string layout = cli::number_layout(*from);
-  cli::prompt_if_terminal(numbers, "compose", "lines of rotations (" + layout + " each)");
-  const bool by_matrix = to->kind == cli::RepKind::kMatrix;
+  cli::RotationCommand cmd({"compose", "Compose rotations: first r1, then r2, ...", kSynopsis, kDetails,
+                            "one line's numbers (otherwise: read standard input)"});
+  if (auto status = cmd.parse(argc, argv)) return *status;
+  const cli::Rep& from = cmd.from();
+  const cli::Rep& to = cmd.to();
+  const std::size_t n = cli::number_count(from);
+  const std::string layout = cli::number_layout(from);
+  cmd.prompt("lines of rotations (" + layout + " each)");
+  const bool by_matrix = to.kind == cli::RepKind::kMatrix;
   return cli::for_each_variable_record(
-      numbers, {2 * n, "two or more rotations of " + layout, n}, report, out,
+      cmd.numbers(), {2 * n, "two or more rotations of " + layout, n}, cmd.report(), cmd.out(),
       [&](const double* values, std::size_t count, const cli::Where& where) {
-        const cli::Rotation first = cli::read_rotation(*from, values, read);
+        const cli::Rotation first = cli::read_rotation(from, values, cmd.read());
         if (by_matrix) {
           cli::Mat3 m = first.matrix();
-          for (std::size_t i = n; i < count; i += n) m = cli::read_rotation(*from, values + i, read).matrix() * m;
-          cli::write_answer(*to, cli::Rotation(m), read.degrees, where, report, out);
+          for (std::size_t i = n; i < count; i += n) m = cli::read_rotation(from, values + i, cmd.read()).matrix() * m;
+          cli::write_answer(to, cli::Rotation(m), cmd.read().degrees, where, cmd.report(), cmd.out());
         } else {
           cli::Quat q = first.quat();
-          for (std::size_t i = n; i < count; i += n) q = orient::compose(cli::read_rotation(*from, values + i, read).quat(), q);
-          cli::write_answer(*to, cli::Rotation(q), read.degrees, where, report, out);
+          for (std::size_t i = n; i < count; i += n) q = orient::compose(cli::read_rotation(from, values + i, cmd.read()).quat(), q);
+          cli::write_answer(to, cli::Rotation(q), cmd.read().degrees, where, cmd.report(), cmd.out());
         }
       });
 }

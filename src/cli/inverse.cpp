@@ -4,10 +4,9 @@
 #include <vector>
 
 #include "cli/answer.hpp"
-#include "cli/args.hpp"
 #include "cli/command.hpp"
 #include "cli/commands.hpp"
-#include "cli/output_options.hpp"
+#include "cli/rotation_command.hpp"
 
 namespace {
 
@@ -28,37 +27,19 @@ const char* const kDetails =
 }  // namespace
 
 int run_inverse(int argc, char** argv) {
-  CLI::App app{"Invert rotations.", "orientlab inverse"};
-  std::string from_name, to_name;
-  cli::ReadOptions read;
-  cli::NumberFormat format;
-  std::vector<std::string> numbers;
-  app.add_option("--from", from_name, "representation of the input (see REP below)")->required()->type_name("REP");
-  app.add_option("--to", to_name, "representation of the output (default: --from)")->type_name("REP");
-  app.add_flag("--degrees", read.degrees, "angles in degrees, in and out (also the rotvec length)");
-  app.add_flag("--orthonormalize", read.orthonormalize, "matrix input: take the nearest rotation (polar factor)");
-  cli::add_output_options(app, format);
-  app.add_option("NUMBERS", numbers, "one rotation's numbers (otherwise: read standard input)")->type_name("NUMBER");
-  app.footer(std::string(kDetails) + "\n" + cli::kOutputHelp + "\n" + cli::kRepHelp);
-  if (auto status = cli::parse_command_line(app, kSynopsis, argc, argv)) return *status;
-
-  int status = 0;
-  const auto from = cli::rep_option(app, kSynopsis, from_name, "--from", status);
-  if (!from) return status;
-  const auto to = to_name.empty() ? from : cli::rep_option(app, kSynopsis, to_name, "--to", status);
-  if (!to) return status;
-
-  cli::OutBuffer out;
-  out.set_format(format);
-  const cli::Reporter report("orientlab inverse", out);
-  cli::prompt_if_terminal(numbers, "inverse", "rotations (" + cli::number_layout(*from) + ")");
-  const bool by_matrix = to->kind == cli::RepKind::kMatrix;
+  cli::RotationCommand cmd({"inverse", "Invert rotations.", kSynopsis, kDetails,
+                            "one rotation's numbers (otherwise: read standard input)"});
+  if (auto status = cmd.parse(argc, argv)) return *status;
+  const cli::Rep& from = cmd.from();
+  const cli::Rep& to = cmd.to();
+  cmd.prompt("rotations (" + cli::number_layout(from) + ")");
+  const bool by_matrix = to.kind == cli::RepKind::kMatrix;
   return cli::for_each_record(
-      numbers, {cli::number_count(*from), cli::number_layout(*from)}, report, out,
+      cmd.numbers(), {cli::number_count(from), cli::number_layout(from)}, cmd.report(), cmd.out(),
       [&](const double* values, const cli::Where& where) {
-        const cli::Rotation r = cli::read_rotation(*from, values, read);
+        const cli::Rotation r = cli::read_rotation(from, values, cmd.read());
         const cli::Rotation inverse =
             by_matrix ? cli::Rotation(orient::transpose(r.matrix())) : cli::Rotation(orient::conjugate(r.quat()));
-        cli::write_answer(*to, inverse, read.degrees, where, report, out);
+        cli::write_answer(to, inverse, cmd.read().degrees, where, cmd.report(), cmd.out());
       });
 }

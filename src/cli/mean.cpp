@@ -3,10 +3,9 @@
 #include <vector>
 
 #include "cli/answer.hpp"
-#include "cli/args.hpp"
 #include "cli/command.hpp"
 #include "cli/commands.hpp"
-#include "cli/output_options.hpp"
+#include "cli/rotation_command.hpp"
 #include "orient/mean.hpp"
 
 namespace {
@@ -31,40 +30,25 @@ const char* const kDetails =
 }  // namespace
 
 int run_mean(int argc, char** argv) {
-  CLI::App app{"The mean of rotations (chordal L2, Markley 2007).", "orientlab mean"};
-  std::string from_name, to_name;
+  cli::RotationCommand cmd({"mean", "The mean of rotations (chordal L2, Markley 2007).", kSynopsis, kDetails,
+                            "one rotation's numbers (otherwise: read standard input)"});
   bool weighted = false;
-  cli::ReadOptions read;
-  cli::NumberFormat format;
-  std::vector<std::string> numbers;
-  app.add_option("--from", from_name, "representation of the inputs (see REP below)")->required()->type_name("REP");
-  app.add_option("--to", to_name, "representation of the output (default: --from)")->type_name("REP");
-  app.add_flag("--weighted", weighted, "each line ends in a weight >= 0");
-  app.add_flag("--degrees", read.degrees, "angles in degrees, in and out (also the rotvec length)");
-  app.add_flag("--orthonormalize", read.orthonormalize, "matrix input: take the nearest rotation (polar factor)");
-  cli::add_output_options(app, format);
-  app.add_option("NUMBERS", numbers, "one rotation's numbers (otherwise: read standard input)")->type_name("NUMBER");
-  app.footer(std::string(kDetails) + "\n" + cli::kOutputHelp + "\n" + cli::kRepHelp);
-  if (auto status = cli::parse_command_line(app, kSynopsis, argc, argv)) return *status;
-
-  int status = 0;
-  const auto from = cli::rep_option(app, kSynopsis, from_name, "--from", status);
-  if (!from) return status;
-  const auto to = to_name.empty() ? from : cli::rep_option(app, kSynopsis, to_name, "--to", status);
-  if (!to) return status;
-
-  cli::OutBuffer out;
-  out.set_format(format);
-  const cli::Reporter report("orientlab mean", out);
-  const std::size_t n = cli::number_count(*from);
-  const std::string layout = cli::number_layout(*from) + (weighted ? ", then a weight" : "");
-  cli::prompt_if_terminal(numbers, "mean", "rotations (" + layout + ")");
+  cmd.app().add_flag("--weighted", weighted, "each line ends in a weight >= 0");
+  if (auto status = cmd.parse(argc, argv)) return *status;
+  const cli::Rep& from = cmd.from();
+  const cli::Rep& to = cmd.to();
+  const cli::ReadOptions& read = cmd.read();
+  cli::OutBuffer& out = cmd.out();
+  const cli::Reporter& report = cmd.report();
+  const std::size_t n = cli::number_count(from);
+  const std::string layout = cli::number_layout(from) + (weighted ? ", then a weight" : "");
+  cmd.prompt("rotations (" + layout + ")");
   orient::ChordalMean<double> mean;
-  status = cli::for_each_record(numbers, {n + (weighted ? 1 : 0), layout}, report, out,
+  const int status = cli::for_each_record(cmd.numbers(), {n + (weighted ? 1 : 0), layout}, report, out,
                                 [&](const double* values, const cli::Where&) {
                                   const double w = weighted ? values[n] : 1.0;
                                   if (w < 0) throw cli::InputError("the weight " + cli::format_number(w) + " is < 0");
-                                  mean.add(cli::read_rotation(*from, values, read).quat(), w);
+                                  mean.add(cli::read_rotation(from, values, read).quat(), w);
                                 });
   if (status != cli::kExitOk) return status;
   if (mean.count() == 0) return report.error("no rotations in the input: the mean needs at least one");
@@ -73,9 +57,8 @@ int run_mean(int argc, char** argv) {
   if (result.gap <= 1e-12)
     report.warning("the mean is not unique: the two largest eigenvalues of sum w q q^T are equal");
   double line[9];
-  if (cli::write_rotation(*to, cli::Rotation(result.mean), read.degrees, line))
-    report.warning(cli::gimbal_lock_warning(cli::rep_name(*to)));
-  out.line(line, cli::number_count(*to));
-  out.flush();
-  return out.failed() ? cli::kExitFailure : cli::kExitOk;
+  if (cli::write_rotation(to, cli::Rotation(result.mean), read.degrees, line))
+    report.warning(cli::gimbal_lock_warning(cli::rep_name(to)));
+  out.line(line, cli::number_count(to));
+  return cmd.finish();
 }

@@ -3,10 +3,9 @@
 #include <vector>
 
 #include "cli/answer.hpp"
-#include "cli/args.hpp"
 #include "cli/command.hpp"
 #include "cli/commands.hpp"
-#include "cli/output_options.hpp"
+#include "cli/rotation_command.hpp"
 
 namespace {
 
@@ -27,32 +26,19 @@ const char* const kDetails =
 }  // namespace
 
 int run_rotate(int argc, char** argv) {
-  CLI::App app{"Rotate vectors by a rotation.", "orientlab rotate"};
-  std::string from_name;
-  cli::ReadOptions read;
-  cli::NumberFormat format;
-  std::vector<std::string> numbers;
-  app.add_option("--from", from_name, "representation of the rotation (see REP below)")->required()->type_name("REP");
-  app.add_flag("--degrees", read.degrees, "angles in degrees (also the rotvec length)");
-  app.add_flag("--orthonormalize", read.orthonormalize, "matrix input: take the nearest rotation (polar factor)");
-  cli::add_output_options(app, format);
-  app.add_option("NUMBERS", numbers, "one line's numbers (otherwise: read standard input)")->type_name("NUMBER");
-  app.footer(std::string(kDetails) + "\n" + cli::kOutputHelp + "\n" + cli::kRepHelp);
-  if (auto status = cli::parse_command_line(app, kSynopsis, argc, argv)) return *status;
-
-  int status = 0;
-  const auto from = cli::rep_option(app, kSynopsis, from_name, "--from", status);
-  if (!from) return status;
-
-  cli::OutBuffer out;
-  out.set_format(format);
-  const cli::Reporter report("orientlab rotate", out);
-  const std::size_t n = cli::number_count(*from);
-  const std::string layout = cli::number_layout(*from) + ", then x y z per vector";
-  cli::prompt_if_terminal(numbers, "rotate", "lines of a rotation and vectors (" + layout + ")");
+  cli::RotationCommand cmd({"rotate", "Rotate vectors by a rotation.", kSynopsis, kDetails,
+                            "one line's numbers (otherwise: read standard input)", true, false, nullptr,
+                            "angles in degrees (also the rotvec length)"});
+  if (auto status = cmd.parse(argc, argv)) return *status;
+  const cli::Rep& from = cmd.from();
+  const cli::ReadOptions& read = cmd.read();
+  cli::OutBuffer& out = cmd.out();
+  const std::size_t n = cli::number_count(from);
+  const std::string layout = cli::number_layout(from) + ", then x y z per vector";
+  cmd.prompt("lines of a rotation and vectors (" + layout + ")");
   return cli::for_each_variable_record(
-      numbers, {n + 3, layout, 3}, report, out, [&](const double* values, std::size_t count, const cli::Where&) {
-        const cli::Mat3 r = cli::read_rotation(*from, values, read).matrix();
+      cmd.numbers(), {n + 3, layout, 3}, cmd.report(), out, [&](const double* values, std::size_t count, const cli::Where&) {
+        const cli::Mat3 r = cli::read_rotation(from, values, read).matrix();
         double rotated[cli::Fields::kMax];
         for (std::size_t i = n; i < count; i += 3) {
           const orient::Vec3<double> v = r * orient::Vec3<double>(values[i], values[i + 1], values[i + 2]);
