@@ -67,7 +67,7 @@ struct Layout {
   int view_width = 0;   // the 3D view: x in [0, view_width)
   int panel_width = 0;  // 0 when the UI is hidden, or the panel is a drawer
   // Lecture mode: the view takes the whole width and the panel is a drawer over its right side,
-  // drawer_width wide when open (0: closed; lecture/drawer.cpp).
+  // drawer_width wide when open (0: closed; layout.cpp update_layout).
   bool drawer = false;
   int drawer_width = 0;
   float pixel_ratio = 1.0f;  // framebuffer pixels per window coordinate (high-DPI)
@@ -119,7 +119,7 @@ struct AppState {
   bool show_ui = true;
   bool drawer_open = false;  // the lecture-mode drawer (Tab, its button); closed at every start
   Layout layout;
-  // What the renderer's canvas holds now: the 3D view's tiles (lecture/host.cpp draw_3d).
+  // What the renderer's canvas holds now: the 3D view's tiles (canvas.cpp draw_canvas).
   struct DrawnTile {
     render::FrameDesc frame;
     int x = 0, y = 0;

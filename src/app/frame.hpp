@@ -39,7 +39,7 @@ struct FramePlan {
   bool swap = true;  // shown whole (a buffer swap, or read back), else by copying `parts` alone
 };
 
-// How frames are presented, chosen once per front end (make_presentation).
+// How frames are presented, chosen once per front end (whole_frame_presentation or damage_tracked_presentation).
 class Presentation {
  public:
   virtual ~Presentation() = default;

@@ -48,7 +48,9 @@ inline Quat<T> quat_from_matrix(const Mat3<T>& m) {
   // either sign. Canonical form (w ≥ 0) is the choice of c's sign: c takes the sign of the
   // difference, so w = |difference|/(2t) and the whole quaternion comes out canonical without a
   // data-dependent branch (random rotations make that branch a coin toss). A difference of ±0
-  // (w = 0) keeps c > 0, the canonical rule's "first non-zero of x, y, z positive".
+  // (w = 0, a half turn) keeps c > 0, but the canonical rule wants the first non-zero of x, y, z
+  // positive, and c need not be the first: that rare case (a branch random rotations never take)
+  // goes through canonical().
   Quat<T> q;
   if (e(0, 0) >= e(1, 1) && e(0, 0) >= e(2, 2)) {
     const T dw = e(2, 1) - e(1, 2), t = detail::sign_of(dw, sqrt(T(1) + e(0, 0) - e(1, 1) - e(2, 2))), r = T(0.5) / t;
@@ -60,7 +62,7 @@ inline Quat<T> quat_from_matrix(const Mat3<T>& m) {
     const T dw = e(1, 0) - e(0, 1), t = detail::sign_of(dw, sqrt(T(1) - e(0, 0) - e(1, 1) + e(2, 2))), r = T(0.5) / t;
     q = {dw * r, (e(0, 2) + e(2, 0)) * r, (e(1, 2) + e(2, 1)) * r, T(0.5) * t};
   }
-  return q;
+  return q.w == T(0) ? canonical(q) : q;
 }
 
 // quat_from_matrix of a matrix accepted as a rotation within a tolerance (validate_rotation_matrix,

@@ -99,3 +99,19 @@ TEST(Matrix, ReorthonormalizeConvergesToThePolarFactor) {
     EXPECT_LT(test::max_abs_diff(x, nearest_rotation(m)), 1e-14);
   }
 }
+
+// A half turn (w = 0) comes out canonical whichever component is the largest: the first non-zero of
+// x, y, z positive (the y and z branches of Shepperd's method would otherwise keep x's sign as found).
+TEST(Matrix, HalfTurnsGiveTheCanonicalQuaternion) {
+  const Vec3<double> axes[] = {{-0.6, 0.8, 0.0}, {0.0, -0.6, 0.8}, {-0.36, 0.48, 0.8}, {0.0, 0.0, -1.0}, {-1.0, 0.0, 0.0}};
+  for (const Vec3<double>& r : axes) {
+    Mat3<double> m;  // R = 2 r rᵀ − I, symmetric as a half turn's matrix is
+    for (int c = 0; c < 3; ++c)
+      for (int k = 0; k < 3; ++k) m[c][k] = 2.0 * r[c] * r[k] - (c == k ? 1.0 : 0.0);
+    const Quat<double> q = quat_from_matrix(m);
+    EXPECT_EQ(q.w, 0.0);
+    const double first = q.x != 0.0 ? q.x : q.y != 0.0 ? q.y : q.z;
+    EXPECT_GT(first, 0.0) << "axis " << r.x << ' ' << r.y << ' ' << r.z;
+    EXPECT_LT(test::max_abs_diff(matrix_from_quat(q), m), 1e-15);
+  }
+}

@@ -303,7 +303,8 @@ def test_lecture_steps(server, args, wd):
     same steps within WEB_MAX_OVER."""
     worst = 0.0
     for n in STILL_SLIDES:
-        golden = [f for f in os.listdir(args.golden) if f.startswith(f"lecture_{n:02d}_") and f.endswith(".png")]
+        golden = [f for f in os.listdir(args.golden) if f.startswith(f"lecture_{n:02d}_") and f.endswith(".png")
+                  and "_1024x768" not in f]  # the 1280×720 golden (the page opens at 1280×720)
         check(len(golden) == 1, f"slide {n} has one golden ({golden})")
         name = golden[0][:-4]
         p = Page(server, f"slide={n}&fixed_dt={FIXED_DT}")
