@@ -80,7 +80,7 @@ const std::vector<Slide>& slides() {
        "One orientation, four tiles: each format with its own numbers, live — drag it",
        [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0},
       {"Criteria for Orientation Formats", "explore", "Storage, composing, rotating vectors, interpolating, integrating",
-       "Storage first: 9 / 3 / 3+1 / 4 numbers in \"All four, live\"", [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0},
+       "Storage first: 9 / 3 / 3+1 / 4 numbers (the panel's \"All four, live\": Tab)", [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0},
       {"Rotation Matrices", "explore", "The columns u, v, w are the body's orthonormal axes",
        "x red = nose, y green = left wing, z blue = fin; drag and watch ‖RᵀR − I‖",
        [](AppState& st) { explore(st, Rep::Matrix, kPose); }, 0.0},
@@ -93,7 +93,7 @@ const std::vector<Slide>& slides() {
          start_gimbal_demo(st);
        }, 3.25},
       {"Axis-Angle Representation", "explore", "An axis r and an angle θ about it: 3 degrees of freedom",
-       "Composition is not trivial: every drag goes through a conversion (see the panel)",
+       "Composition is not trivial: every drag goes through a conversion (the panel shows it: Tab)",
        [](AppState& st) { explore(st, Rep::AxisAngle, kPose); }, 0.0},
       {"Axis-angle: the rotation taking v to w", "v-to-w", "r = v × w,  θ = arccos(v · w)",
        "Drag either tip, v (green) or w (orange); the airplane turns by θ about r (purple)", [](AppState& st) {
@@ -105,7 +105,7 @@ const std::vector<Slide>& slides() {
        "The orientation is stored as these four numbers; every drag is a Hamilton product",
        [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0},
       {"Unit Quaternions as Rotations", "explore", "q = (cos θ/2, sin θ/2 r) with ‖q‖\u00a0=\u00a01",
-       "‖q‖ is live in the panel: in double precision drags move it only ~1e-15; the integration race (slide 22) drifts it visibly",
+       "‖q‖ is live in the panel (Tab): in double precision drags move it only ~1e-15; the integration race (slide 22) drifts it visibly",
        [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0},
       {"Example: 90° about z", "explore", "q = (√2/2, 0, 0, √2/2): a quarter turn about z",
        "The nose (x, red) now points along world y", [](AppState& st) {
@@ -127,10 +127,10 @@ const std::vector<Slide>& slides() {
          q.deg2 = -q.deg1;
        }, 3.0},
       {"Rotating Vectors with Quaternions", "quaternion", "v' = q v q⁻¹ with v = (0, x, y, z)",
-       "Bottom right: v (green) turned to v' (orange); the panel shows q v, then q v q⁻¹",
+       "Bottom right: v (green) turned to v' (orange); the panel (Tab) shows q v, then q v q⁻¹",
        [](AppState& st) { quat(st, false, {0, 1, 0.5}); }, 0.0, kFocusRotateVector},
       {"Quaternion to Rotational Matrix", "quaternion", "Simplifying q v q⁻¹ gives R (1 − 2y² − 2z², 2xy − 2wz, …)",
-       "A general q (40° about x, then 70° about y): the panel's R v equals the vector part of q v q⁻¹",
+       "A general q (40° about x, then 70° about y): the panel's R v (Tab) = vector part of q v q⁻¹",
        [](AppState& st) {
          quat(st, false, {0, 1, 0.5});
          auto& q = static_cast<QuaternionView&>(*host(st).current());
@@ -145,13 +145,13 @@ const std::vector<Slide>& slides() {
          interpolation(st).pair = true;
        }, 0.0},
       {"Quaternion Interpolations: LERP", "interpolation", "Normalized LERP is a rotation, but not at constant speed",
-       "NLERP enlarged (E: all four): faster in the middle, slower near the ends — the panel plots its speed",
+       "E: all four methods. NLERP is faster in the middle, slower near the ends (its speed plot: Tab, the panel)",
        [](AppState& st) {
          interp(st, 0, true, true, 0.0);
          host(st).enlarged = 2;  // kMethods: matrix lerp, Euler lerp, NLERP, SLERP
        }, 2.0},
       {"Quaternion Interpolations: SLERP", "interpolation", "SLERP follows the great arc at constant angular speed",
-       "SLERP enlarged (E: all four): in the panel's plot its speed is flat, max/min = 1.000",
+       "E: all four methods. SLERP's speed is flat, max/min = 1.000 (its speed plot: Tab, the panel)",
        [](AppState& st) {
          interp(st, 0, true, true, 0.0);
          host(st).enlarged = 3;
