@@ -20,6 +20,9 @@ import sys
 import tempfile
 import threading
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "window"))
+from driver import check, check_rep_switches, fail  # noqa: E402  (the checks the page shares with the window's tests)
+
 TIMEOUT = 180  # seconds, for a page that hangs; a loaded machine only makes the waits longer
 
 try:
@@ -34,17 +37,6 @@ except ImportError:
 
 # The airplane's nose (+x) pointing at the viewer: an orbit camera on the +x axis, level.
 FRONT_SCENE = {"format": "orientlab-scene", "version": 1, "camera": {"yaw": 0, "pitch": 0, "distance": 6}}
-
-
-def fail(msg):
-    print("FAIL:", msg)
-    sys.exit(1)
-
-
-def check(cond, msg):
-    if not cond:
-        fail(msg)
-    print("ok:", msg)
 
 
 class QuietHandler(http.server.SimpleHTTPRequestHandler):
@@ -216,13 +208,7 @@ def test_keys(server, args, wd):
         p.wait(f"key {k}", "return window.orientlab.state().rep_switches.length >= arguments[0]", "1234".index(k) + 1)
     s = p.state()
     p.close()
-    reps = [sw["to"] for sw in s["rep_switches"]]
-    check(reps == ["matrix", "euler", "axis-angle", "quat"], f"keys 1-4 switched to {reps}")
-    for sw in s["rep_switches"]:
-        b, a = sw["before"], sw["after"]
-        d = min(sum((x - y) ** 2 for x, y in zip(a, b)), sum((x + y) ** 2 for x, y in zip(a, b))) ** 0.5
-        check(d < 1e-9, f"switching to {sw['to']} kept the orientation (|dq| = {d:.1e})")
-    check(s["rotation_quat"][0] < 0.999, "the drag before the switches turned the airplane")
+    check_rep_switches(s)  # the desktop window test's own check (tests/window/driver.py)
 
 
 def test_pagedown(server, args, wd):

@@ -24,6 +24,26 @@ def fail(msg):
     sys.exit(1)
 
 
+def check(cond, msg):
+    """One assertion of a test: "ok: MSG", or "FAIL: MSG" and exit 1."""
+    if not cond:
+        fail(msg)
+    print("ok:", msg)
+
+
+def check_rep_switches(state):
+    """Keys 1, 2, 3, 4 (in that order, after a drag) switched to matrix, Euler, axis-angle and quaternion,
+    each keeping the orientation (q or −q: the same rotation), and the drag had turned the airplane.
+    `state` is the window's (or the page's) state JSON."""
+    reps = [sw["to"] for sw in state["rep_switches"]]
+    check(reps == ["matrix", "euler", "axis-angle", "quat"], f"keys 1-4 switched to {reps}")
+    for sw in state["rep_switches"]:
+        b, a = sw["before"], sw["after"]
+        d = min(sum((x - y) ** 2 for x, y in zip(a, b)), sum((x + y) ** 2 for x, y in zip(a, b))) ** 0.5
+        check(d < 1e-9, f"switching to {sw['to']} kept the orientation (|dq| = {d:.1e})")
+    check(state["rotation_quat"][0] < 0.999, "the drag before the switches turned the airplane")
+
+
 def wait_for(what, probe, timeout=TIMEOUT, interval=0.02):
     """Polls probe() until it returns something true; returns it. Fails naming `what` at the timeout."""
     deadline = time.monotonic() + timeout

@@ -40,14 +40,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from driver import TIMEOUT, Window, run_test, xdo  # noqa: E402
-
-
-def check(cond, msg):
-    if not cond:
-        print("FAIL:", msg)
-        sys.exit(1)
-    print("ok:", msg)
+from driver import TIMEOUT, Window, check, run_test, xdo  # noqa: E402
 
 
 def drag(x0, y0, dx, steps=10, dy=0):

@@ -15,14 +15,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from driver import Window, run_test  # noqa: E402
-
-
-def check(cond, msg):
-    if not cond:
-        print("FAIL:", msg)
-        sys.exit(1)
-    print("ok:", msg)
+from driver import Window, check, run_test  # noqa: E402
 
 
 def camera_basis(yaw_deg, pitch_deg):

@@ -18,7 +18,7 @@ import tempfile
 import zlib
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from driver import TIMEOUT, XVFB, Window, fail, xdo  # noqa: E402
+from driver import TIMEOUT, XVFB, Window, check, check_rep_switches, fail, xdo  # noqa: E402
 
 # The airplane's nose (+x) pointing at the viewer: an orbit camera on the +x axis, level.
 FRONT_SCENE = {"format": "orientlab-scene", "version": 1, "camera": {"yaw": 0, "pitch": 0, "distance": 6}}
@@ -26,12 +26,6 @@ FRONT_SCENE = {"format": "orientlab-scene", "version": 1, "camera": {"yaw": 0, "
 PARITY_SCENE = {"format": "orientlab-scene", "version": 1,
                 "camera": {"yaw": 35, "pitch": 20, "distance": 6},
                 "orientation": {"rep": "euler-ZYX", "value": [30, 20, 10], "degrees": True}}
-
-
-def check(cond, msg):
-    if not cond:
-        fail(msg)
-    print("ok:", msg)
 
 
 def png_text_chunks(path):
@@ -106,14 +100,7 @@ def test_keys(binary, wd):
     view_w = 1280 - min(470, 1280 * 45 // 100)
     w.drag(view_w // 2 - 60, 300, view_w // 2 + 80, 420)  # somewhere general first
     w.key("1", "2", "3", "4")
-    s = w.quit()
-    reps = [sw["to"] for sw in s["rep_switches"]]
-    check(reps == ["matrix", "euler", "axis-angle", "quat"], f"keys 1-4 switched to {reps}")
-    for sw in s["rep_switches"]:
-        b, a = sw["before"], sw["after"]
-        d = min(sum((x - y) ** 2 for x, y in zip(a, b)), sum((x + y) ** 2 for x, y in zip(a, b))) ** 0.5
-        check(d < 1e-9, f"switching to {sw['to']} kept the orientation (|Δq| = {d:.1e})")
-    check(s["rotation_quat"][0] < 0.999, "the drag before the switches turned the airplane")
+    check_rep_switches(w.quit())
 
 
 def test_gimbal_demo(binary, wd):
