@@ -1,7 +1,8 @@
 // The lecture hall's text over the 3D view, from the layout's own measurements (ViewHost::
 // view_texts, tile_captions), with the real fonts at the window's start-up UI scale, on a 1024×768
-// projector, a 1280×720 window and 1920×1080: every text carrying a step's point is at least 3 % of
-// the window's height (24 px at 768), and no text covers another, an axis letter or the airplane.
+// projector, a 1280×720 window and 1920×1080: every text carrying a step's point is at least 24 px
+// at 768 lines and 3 % of the window's height at the others, and no text covers another, an axis
+// letter or the airplane.
 #include <cstdio>
 #include <string>
 
@@ -52,8 +53,9 @@ TEST(ViewText, EveryStepsTextIsLargeAndOverlapsNothingAtThreeWindowSizes) {
     AppState st = make_state();
     st.ui_scale = default_ui_scale(size.h);
     st.fonts = build_fonts_and_style(st.ui_scale, false);
-    const float least = kInViewTextFraction * static_cast<float>(size.h);
-    ASSERT_GE(least, 0.03f * static_cast<float>(size.h));
+    // The rule itself, not the layout's constant: 24 px on the 768-line projector, 3 % of the height
+    // at any size.
+    const float least = size.h == 768 ? 24.0f : 0.03f * static_cast<float>(size.h);
     for (int i = 0; i < static_cast<int>(slides().size()); ++i) {
       go_to_slide(st, i);
       const std::string at = std::to_string(size.w) + "×" + std::to_string(size.h) + ", step " + std::to_string(i + 1) +
