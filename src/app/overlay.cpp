@@ -130,8 +130,6 @@ const char* demo_caption(const AppState& st, char* buf, std::size_t n) {
 // band); returns its top, window coordinates (vh when it is not drawn).
 float draw_hint_bar(AppState& st, ImDrawList* dl, ImFont* text, float vw, float vh) {
   const float fs = text->FontSize;
-  lecture::ViewHost& h = lecture::host(st);
-  h.hint_bar = {};
   if (!st.show_ui || lecture::lecture_on(st)) return vh;
   // The current view's own keys and mouse (lecture::key_hints: from the tables that handle them).
   // Wrapped at the items to the view's width, at a size still readable from the back of a hall
@@ -156,7 +154,6 @@ float draw_hint_bar(AppState& st, ImDrawList* dl, ImFont* text, float vw, float 
   }
   boxed_text(dl, text, hs, ImVec2(hs * 0.6f, vh - ts.y - hs * 0.6f), hints.c_str(), IM_COL32(40, 40, 48, 255),
              IM_COL32(255, 255, 255, 190), false);
-  h.hint_bar = {0.0f, vh - ts.y - hs * 0.95f, ts.x + hs * 0.95f, vh};  // (boxed_text's padding)
   return vh - ts.y - hs * 0.95f;
 }
 

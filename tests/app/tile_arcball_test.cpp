@@ -109,7 +109,7 @@ TEST(TileCaptions, StayOffTheAirplaneAt1024) {
   ImGui::GetIO().DisplaySize = ImVec2(1024, 768);
   for (int slide : {13, 22, 23, 24}) {
     go_to_slide(st, slide - 1);
-    for (int i = 0; i < 3; ++i) gui.frame(st);  // (a corner is kept while clear: settle)
+    for (int i = 0; i < 3; ++i) gui.frame(st);  // (the step settled: its layout from the frame before)
     for (const ViewHost::TileCaption& c : host(st).tile_captions)
       for (const PxRect& b : c.boxes) EXPECT_FALSE(b.overlaps(c.body)) << "slide " << slide;
   }

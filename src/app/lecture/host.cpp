@@ -335,8 +335,7 @@ void draw_overlay(AppState& st) {
   const float fs = text->FontSize, least = in_view_text_px(st);
   const auto tiles = view_tiles(st);
   h.view_texts.clear();
-  if (h.captions_view != h.active || h.tile_captions.size() != tiles.size()) h.tile_captions.assign(tiles.size(), {});
-  h.captions_view = h.active;
+  h.tile_captions.resize(tiles.size());
   for (std::size_t k = 0; k < tiles.size(); ++k) {
     const Tile& t = tiles[k];
     ViewHost::TileCaption& tc = h.tile_captions[k];
@@ -361,8 +360,6 @@ void draw_overlay(AppState& st) {
                  p.x + std::min(r.x1, static_cast<float>(t.frame.width)) / ratio,
                  p.y + std::min(r.y1, static_cast<float>(t.frame.height)) / ratio};
     }
-    tc.corner = 0;
-    tc.wrap = 0;
     const ImVec2 o(p.x + fs * 0.6f, top + fs * 0.5f);
     tc.boxes.push_back(moved(b.label, o));
     if (b.has_note) tc.boxes.push_back(moved(b.note, o));
@@ -417,7 +414,7 @@ void state(const AppState& st, nlohmann::json& out) {
       nlohmann::json boxes = nlohmann::json::array(), letters = nlohmann::json::array();
       for (const PxRect& r : c.boxes) boxes.push_back(rect(r));
       for (const PxRect& r : c.labels) letters.push_back(rect(r));
-      caps.push_back({{"corner", c.corner}, {"boxes", boxes}, {"letters", letters}, {"body", rect(c.body)}});
+      caps.push_back({{"boxes", boxes}, {"letters", letters}, {"body", rect(c.body)}});
     }
     out["tile_captions"] = caps;
   }

@@ -29,22 +29,14 @@ struct ViewHost {
     bool hidden = false;            // Tab: not drawn last frame (panel.cpp)
     float scroll_when_shown = -1;   // the scroll of the first frame after the panel was hidden
   } panel_view;
-  // Each tile's label and note as one block in a corner of the tile, the corner chosen so that no
-  // axis letter of the tile is under it (draw_overlay): kept while it stays clear (a block does not
-  // hop about while the airplane turns), else the first clear one of top left, top right, bottom
-  // left, bottom right. As last drawn, window coordinates (tests check them).
+  // Each tile's label and note as one block in the caption strip above its picture (view_tiles,
+  // draw_overlay), with what it must keep off. As last drawn, window coordinates (tests check them).
   struct TileCaption {
-    int corner = 0;
-    int wrap = 0;                // the note's width: 0 the tile's, 1 and 2 narrower
     std::vector<PxRect> boxes;   // the label's and the note's
     std::vector<PxRect> labels;  // the tile's axis letters
     PxRect body;                 // the airplane (body_rect)
   };
   std::vector<TileCaption> tile_captions;
-  // The app's hint bar as last drawn (overlay.cpp; window coordinates, empty when not drawn): a tile's
-  // caption keeps off it as off an axis letter.
-  PxRect hint_bar;
-  int captions_view = -1;  // the view tile_captions' corners belong to
   // Every text drawn over the 3D view in the last frame — tile labels and notes, the caption band's
   // lines, the drawer's button — window coordinates, with its glyph size (em); `point`: it carries
   // the step's point (not a key hint). Tests check the sizes and that no two overlap.
