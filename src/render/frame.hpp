@@ -30,6 +30,10 @@ struct Camera {
   double pitch_deg = 20.0;
   double distance = 6.5;
   double fov_deg = 35.0;  // vertical field of view
+  // A lens shift: the picture moved by this share of its half width and half height (x right, y
+  // up), the perspective unchanged — a small multiple centres what it shows when that is not
+  // centred on the origin. Zero: the origin at the frame's centre.
+  glm::dvec2 shift{0.0, 0.0};
   bool operator==(const Camera&) const = default;
 };
 

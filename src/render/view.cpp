@@ -18,7 +18,9 @@ View make_view(const FrameDesc& f) {
   const glm::dmat4 view = glm::lookAt(eye, glm::dvec3(0.0), glm::dvec3(0, 0, 1));
   const double aspect = static_cast<double>(f.width) / f.height;
   const double fov = glm::radians(std::clamp(f.camera.fov_deg, 1.0, 170.0));
-  const glm::dmat4 proj = glm::perspective(fov, aspect, std::max(0.02, distance - 4.0), distance + 12.0);
+  // (the lens shift moves clip x, y by shift · w: the picture slides, the perspective stays)
+  const glm::dmat4 shift = glm::translate(glm::dmat4(1.0), glm::dvec3(f.camera.shift, 0.0));
+  const glm::dmat4 proj = shift * glm::perspective(fov, aspect, std::max(0.02, distance - 4.0), distance + 12.0);
   View v;
   v.view_proj = glm::mat4(proj * view);
   v.eye = glm::vec3(eye);

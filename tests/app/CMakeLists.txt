@@ -5,7 +5,7 @@ target_link_libraries(app_unit_tests PRIVATE orientlab_options orientlab_app_cor
 gtest_discover_tests(app_unit_tests TEST_PREFIX "app." PROPERTIES LABELS "unit")
 
 # The panel drawn offscreen (OSMesa, no display) for golden frames "with the UI panel".
-add_executable(app_offscreen_panel_tests offscreen_panel_test.cpp slide_pictures_test.cpp)
+add_executable(app_offscreen_panel_tests offscreen_panel_test.cpp slide_pictures_test.cpp tile_fit_test.cpp)
 target_link_libraries(app_offscreen_panel_tests PRIVATE orientlab_options orientlab_app orientlab_platform orientlab_image GTest::gtest_main)
 gtest_discover_tests(app_offscreen_panel_tests TEST_PREFIX "app." PROPERTIES LABELS "render")
 

@@ -17,6 +17,7 @@
 #include "orient/convert.hpp"
 #include "orient/euler.hpp"
 #include "orient/quat_matrix.hpp"
+#include "render/scene_sizes.hpp"
 
 namespace app::lecture {
 namespace {
@@ -239,6 +240,7 @@ std::vector<Tile> ComparisonView::tiles(const AppState& st, int width, int heigh
     t.label = names[i];
     t.note = notes[i];
     t.color = kRepColor[i];
+    add_any_pose_fit(t.fit, render::sizes::kBodyAxisScale, t.frame.ui_scale);  // any pose a drag gives: no zoom while dragging
   }
   if (table_in_view) {  // the quaternion's tile alone at the left, the table beside it (draw_table)
     Tile t = std::move(out[3]);

@@ -298,6 +298,24 @@ int caption_strip_pixels(const AppState& st, const Tile& t, const CaptionFonts& 
   return std::min(px, t.frame.height / 2);
 }
 
+// A tile's camera fitted to its points (fit_camera), from the memo when nothing it depends on changed:
+// the picture's size, the camera, the UI scale, the zoom and the points (a checksum of them all).
+render::Camera fitted_camera(const Tile& t, double zoom, ViewHost::FitMemo& memo) {
+  const render::FrameDesc& f = t.frame;
+  double sum = 0.0, weighted = 0.0;
+  for (std::size_t i = 0; i < t.fit.size(); ++i) {
+    const FitPoint& p = t.fit[i];
+    const double v = p.p.x + 3.0 * p.p.y + 7.0 * p.p.z + 11.0 * p.margin_px + (p.letter ? 13.0 : 0.0);
+    sum += v;
+    weighted += v * static_cast<double>(i % 97 + 1);
+  }
+  const std::array<double, 10> key{static_cast<double>(f.width), static_cast<double>(f.height), f.camera.yaw_deg,
+                                   f.camera.pitch_deg, f.camera.fov_deg, f.ui_scale, zoom,
+                                   static_cast<double>(t.fit.size()), sum, weighted};
+  if (key != memo.key) memo = {key, fit_camera(f, t.fit, zoom)};
+  return memo.camera;
+}
+
 }  // namespace
 
 std::vector<Tile> view_tiles(const AppState& st) {
@@ -307,20 +325,24 @@ std::vector<Tile> view_tiles(const AppState& st) {
   std::vector<Tile> tiles = h->current()->tiles(st, width, height);
   const auto e = static_cast<std::size_t>(h->enlarged);
   if (h->enlarged >= 0 && e < tiles.size() && tiles.size() >= 2) {
-    // Enlarged: that tile alone, the whole view (its camera as it was: the airplane grows with the tile).
+    // Enlarged: that tile alone, the whole view (its camera fitted again below: the airplane grows with the tile).
     Tile t = std::move(tiles[e]);
     t.x = t.y = 0;
     t.frame.width = std::max(width, 1);
     t.frame.height = height;
     tiles = {std::move(t)};
   }
-  // Each labelled tile's picture below its caption strip (draw_overlay draws the caption there).
+  // Each labelled tile's picture below its caption strip (draw_overlay draws the caption there),
+  // its camera then as close as what it shows allows (Tile::fit), times the lecturer's zoom.
   const CaptionFonts f = caption_fonts(st);
   for (Tile& t : tiles) {
     const int strip = caption_strip_pixels(st, t, f);
     t.y += strip;
     t.frame.height -= strip;
   }
+  h->fit_memo.resize(tiles.size());
+  for (std::size_t i = 0; i < tiles.size(); ++i)
+    if (!tiles[i].fit.empty()) tiles[i].frame.camera = fitted_camera(tiles[i], zoom_factor(st), h->fit_memo[i]);
   return tiles;
 }
 

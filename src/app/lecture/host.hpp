@@ -2,6 +2,7 @@
 // The views' host: which view is shown, the selector, lecture mode, and the few hooks the app's
 // frame calls (frame.cpp, panel.cpp, input.cpp, state_dump.cpp, canvas.cpp — one line each).
 // The first view, "explore" (explore.hpp), is the demo's own panel and frame.
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -47,6 +48,13 @@ struct ViewHost {
     bool point = true;
   };
   std::vector<ViewText> view_texts;
+  // view_tiles' fitted cameras, one per tile, with what each was fitted to (fit_camera bisects over
+  // hundreds of points; view_tiles runs a few times a frame, the points change only with the figure).
+  struct FitMemo {
+    std::array<double, 10> key{};
+    render::Camera camera;
+  };
+  mutable std::vector<FitMemo> fit_memo;
   View* current() const { return views[static_cast<std::size_t>(active)].get(); }
   int find(std::string_view id) const;  // -1 if none
 };

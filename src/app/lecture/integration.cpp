@@ -17,6 +17,8 @@
 #include "app/lecture/plot.hpp"
 #include "orient/euler_sequence.hpp"
 #include "orient/quat_matrix.hpp"
+#include "orient/quaternion.hpp"
+#include "render/scene_sizes.hpp"
 
 namespace app::lecture {
 namespace {
@@ -222,18 +224,45 @@ void IntegrationView::omega_controls(AppState& st) {
 
 // The exact tile shows ω(t) itself: a line from the centre along ω, long enough to clear the body
 // and the path its tip has drawn — a cone when ω precesses, a line when only its rate wobbles.
+glm::dvec3 IntegrationView::omega_tip(const float w[3]) {
+  const glm::dvec3 v(w[0], w[1], w[2]);
+  const double len = glm::length(v);
+  return len > 1e-9 ? v * (std::min(1.25 + 0.2 * len, 1.75) / len) : v;
+}
+
 void IntegrationView::add_omega_arrow(render::FrameDesc& f) const {
-  auto tip = [](const float w[3]) {
-    const glm::dvec3 v(w[0], w[1], w[2]);
-    const double len = glm::length(v);
-    return len > 1e-9 ? v * (std::min(1.25 + 0.2 * len, 1.75) / len) : v;
-  };
+  const auto tip = omega_tip;
   render::Trail path{kOmegaColor * glm::vec4(1, 1, 1, 0.5f), {}, 2.5f};
   const auto& hist = race.history();
   const std::size_t from = hist.size() > kTrail ? hist.size() - kTrail : 0;
   for (std::size_t i = from; i < hist.size(); ++i) path.points.push_back(tip(hist[i].omega));
   if (path.points.size() >= 2) f.trails.push_back(std::move(path));
   f.trails.push_back({kOmegaColor, {glm::dvec3(0.0), tip(race.last().omega)}, 8.0f});
+}
+
+// What the four tiles fit their camera to, one scale for all: for a constant ω the exact answer's
+// whole turn exp(ω s)·q (the orbit every method stays near, the same at any time: no zoom while it
+// runs), any pose when ω varies; and ω's arrow. A drifting matrix grows out of that, as it should.
+std::vector<FitPoint> IntegrationView::race_fit(float ui_scale) const {
+  std::vector<FitPoint> fit;
+  const double rate = glm::length(race.omega);
+  if (race.time_varying() || rate < 1e-9) {
+    add_any_pose_fit(fit, render::sizes::kBodyAxisScale, ui_scale);
+  } else {
+    constexpr int kPoses = 72;
+    const glm::dvec3 axis = race.omega / rate;
+    for (int k = 0; k < kPoses; ++k) {
+      const double a = 2.0 * 3.14159265358979323846 * k / kPoses;
+      const orient::Quat<double> turn{std::cos(a / 2), std::sin(a / 2) * axis.x, std::sin(a / 2) * axis.y, std::sin(a / 2) * axis.z};
+      add_body_fit(fit, glm::dmat3(orient::matrix_from_quat(orient::hamilton(turn, race.exact()))), true, ui_scale);
+    }
+  }
+  const double s = render::sizes::drawn_scale(ui_scale);
+  const auto& hist = race.history();  // (ω's recent path, as add_omega_arrow draws it, every 8th sample)
+  for (std::size_t i = hist.size() > kTrail ? hist.size() - kTrail : 0; i < hist.size(); i += 8)
+    fit.push_back({omega_tip(hist[i].omega), 6.0 * s});
+  fit.push_back({omega_tip(race.last().omega), 6.0 * s});
+  return fit;
 }
 
 std::vector<Tile> IntegrationView::tiles(const AppState& st, int width, int height) const {
@@ -254,6 +283,7 @@ std::vector<Tile> IntegrationView::tiles(const AppState& st, int width, int heig
                 race.normalize ? "   (normalized)" : "");
   ui::format(notes[3], sizeof notes[3], "error %.2f°   %.1f° from gimbal lock%s", s.euler_error,
                 s.euler_lock_distance, race.euler_blew_up() ? "   BLEW UP" : "");
+  const std::vector<FitPoint> fit = race_fit(st.ui_scale * st.content_scale);
   for (int i = 0; i < 4; ++i) {
     Tile& t = out[static_cast<std::size_t>(i)];
     t.frame = tile_frame(st, width, height);
@@ -265,6 +295,7 @@ std::vector<Tile> IntegrationView::tiles(const AppState& st, int width, int heig
     tr.width_px = 4.0f;
     if (tr.points.size() >= 2) t.frame.trails.push_back(std::move(tr));
     if (i == 0) add_omega_arrow(t.frame);
+    t.fit = fit;
     t.label = labels[i];
     t.note = notes[i];
     t.color = kColor[i];

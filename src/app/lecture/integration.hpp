@@ -30,6 +30,8 @@ class IntegrationView : public View {
  private:
   void omega_controls(AppState& st);
   void add_omega_arrow(render::FrameDesc& f) const;
+  static glm::dvec3 omega_tip(const float w[3]);  // where ω's arrow ends (its length grows with |ω|)
+  std::vector<FitPoint> race_fit(float ui_scale) const;
 
   bool entered_ = false;
   int open_varying_ = -1;  // the ω(t) section: 1 open it, 0 fold it at the next panel, -1 leave it

@@ -61,28 +61,24 @@ const glm::dvec3 kNose{1.12, 0.0, 0.0};  // just past the airplane's nose tip
 
 }  // namespace
 
-// Matrix lerp beside SLERP: the camera as close as the whole race allows — both methods' axis tips
-// and nose paths at every t inside both tiles (so playing it does not zoom, and no label leaves
-// its tile), scaled by the lecturer's zoom (the scroll wheel) like the other tiles.
-double InterpolationView::pair_distance(render::FrameDesc f, const AppState& st) const {
-  f.width /= 2;  // the narrower of the two tiles lay_out makes of the view
-  std::vector<glm::dvec3> pts;
-  for (Method m : {Method::MatrixLerp, Method::Slerp}) {
-    for (int i = 0; i <= 24; ++i) {
-      const glm::dmat3 b(body_at(m, keys, i / 24.0));
-      for (int a = 0; a < 3; ++a) pts.push_back(b[a] * double{render::sizes::kBodyAxisScale});
-    }
-    const std::vector<glm::dvec3> nose = nose_path(m, keys, 1.0, 49, kNose);
-    pts.insert(pts.end(), nose.begin(), nose.end());
+// A method's axis tips (their letters beside them) and nose path at every t inside its tile, so
+// playing it does not zoom and no label leaves the tile; matrix lerp beside SLERP (pair) share one
+// fit, so the squash reads against SLERP's airplane at the same scale.
+const std::vector<FitPoint>& InterpolationView::race_fit(Method method, float ui_scale) const {
+  FitCache& c = race_fit_[static_cast<std::size_t>(method)];
+  if (c.ui_scale == ui_scale && c.pair == pair && same(c.keys.a, keys.a) && same(c.keys.b, keys.b) &&
+      c.keys.shortest == keys.shortest && c.keys.seq == keys.seq)
+    return c.points;
+  c = FitCache{keys, {}, pair, ui_scale, {}};
+  const double s = render::sizes::drawn_scale(ui_scale);
+  for (Method m : kMethods) {
+    if (pair ? m != Method::MatrixLerp && m != Method::Slerp : m != method) continue;
+    for (int i = 0; i <= 16; ++i) add_body_fit(c.points, glm::dmat3(body_at(m, keys, i / 16.0)), true, ui_scale);
+    for (const glm::dvec3& p : nose_path(m, keys, 1.0, 49, kNose)) c.points.push_back({p, 5.0 * s});
   }
-  // The labels sit ~20 px beside an axis tip (renderer: 11 px offset, 11 px glyphs, at UI scale).
-  const double fit = fit_distance(f, pts, 26.0 * f.ui_scale);
-  return fit * std::clamp(st.scene.camera.distance / scene::Camera{}.distance, 0.25, 6.0);
+  return c.points;
 }
 
-namespace {
-
-}  // namespace
 
 void InterpolationView::apply_preset(int i) {
   const auto& p = key_presets();
@@ -267,7 +263,7 @@ std::vector<Tile> InterpolationView::tiles(const AppState& st, int width, int he
     if (pair && m != Method::MatrixLerp && m != Method::Slerp) continue;
     Tile tile;
     tile.frame = tile_frame(st, width, height);
-    if (pair) tile.frame.camera.distance = pair_distance(tile.frame, st);  // (frame: the whole view)
+    tile.fit = race_fit(m, tile.frame.ui_scale);
     tile.frame.body = glm::dmat3(body_at(m, keys, t));
     const glm::vec4 col = kMethodColor[static_cast<int>(m)];
     // The keys as ghosts: A greyish, B tinted with the method's colour. Not beside matrix lerp

@@ -51,8 +51,10 @@ class InterpolationView : public View {
   static constexpr double kHoldAtEnd = 1.0;  // seconds the race rests at B before restarting
 
  private:
-  double pair_distance(render::FrameDesc view, const AppState& st) const;
-  double chain_distance(render::FrameDesc view, const AppState& st) const;
+  // What the race's tiles fit their camera to (Tile::fit): the method's body at every t and its nose
+  // path (no zoom while playing), cached.
+  const std::vector<FitPoint>& race_fit(Method m, float ui_scale) const;
+  const std::vector<FitPoint>& chain_fit(float ui_scale) const;
   void chain_panel(AppState& st);
   std::vector<Tile> chain_tiles(const AppState& st, int width, int height) const;
   void chain_state(nlohmann::json& out) const;
@@ -62,9 +64,15 @@ class InterpolationView : public View {
   int chain_drag_key_ = -1;
   mutable std::vector<orient::Quat<double>> cached_chain_;
   mutable ChainFigures chain_figures_{};
-  mutable std::array<double, 7> chain_fit_key_{};  // chain_distance's cache: size, camera
-  mutable std::vector<orient::Quat<double>> chain_fit_keys_;
-  mutable double chain_fit_ = 0.0;
+  struct FitCache {  // race_fit's and chain_fit's: what they were computed for
+    InterpolationKeys keys{};
+    std::vector<orient::Quat<double>> chain;
+    bool pair = false;
+    float ui_scale = -1.0f;
+    std::vector<FitPoint> points;
+  };
+  mutable std::array<FitCache, 4> race_fit_;
+  mutable FitCache chain_fit_;
   bool was_dragging_ = false;
   double hold_ = 0.0;
   mutable InterpolationKeys cached_keys_{};

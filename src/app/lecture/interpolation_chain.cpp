@@ -137,26 +137,17 @@ void InterpolationView::chain_panel(AppState& st) {
               "speed; 0: continuous (C¹).");
 }
 
-double InterpolationView::chain_distance(render::FrameDesc f, const AppState& st) const {
-  f.width /= 2;  // the narrower of the two tiles (f: the whole view)
-  // Computed once per chain, tile size and camera (~300 spline evaluations): not every frame.
-  const std::array<double, 7> key{static_cast<double>(f.width), static_cast<double>(f.height), f.camera.yaw_deg,
-                                  f.camera.pitch_deg, f.camera.fov_deg, f.ui_scale, st.scene.camera.distance};
-  if (key == chain_fit_key_ && same(chain, chain_fit_keys_)) return chain_fit_;
-  std::vector<glm::dvec3> pts;
+const std::vector<FitPoint>& InterpolationView::chain_fit(float ui_scale) const {
+  FitCache& c = chain_fit_;
+  if (c.ui_scale == ui_scale && same(c.chain, chain)) return c.points;  // (~300 spline evaluations: not every frame)
+  c = FitCache{{}, chain, false, ui_scale, {}};
+  const double s = render::sizes::drawn_scale(ui_scale);
   for (SplineMethod m : kSplineMethods) {
-    for (int i = 0; i <= 48; ++i) {
-      const glm::dmat3 b(orient::matrix_from_quat(spline_at(m, chain, i / 48.0)));
-      for (int a = 0; a < 3; ++a) pts.push_back(b[a] * double{render::sizes::kBodyAxisScale});
-    }
-    const std::vector<glm::dvec3> nose = spline_nose_path(m, chain, 1.0, 97, kNose);
-    pts.insert(pts.end(), nose.begin(), nose.end());
+    for (int i = 0; i <= 48; ++i)
+      add_body_fit(c.points, glm::dmat3(orient::matrix_from_quat(spline_at(m, chain, i / 48.0))), true, ui_scale);
+    for (const glm::dvec3& p : spline_nose_path(m, chain, 1.0, 97, kNose)) c.points.push_back({p, 5.0 * s});
   }
-  const double fit = fit_distance(f, pts, 26.0 * f.ui_scale);  // a letter sits ~20 px beside its tip
-  chain_fit_ = fit * std::clamp(st.scene.camera.distance / scene::Camera{}.distance, 0.25, 6.0);
-  chain_fit_key_ = key;
-  chain_fit_keys_ = chain;
-  return chain_fit_;
+  return c.points;
 }
 
 std::vector<Tile> InterpolationView::chain_tiles(const AppState& st, int width, int height) const {
@@ -169,8 +160,8 @@ std::vector<Tile> InterpolationView::chain_tiles(const AppState& st, int width, 
     tile.frame = tile_frame(st, width, height);
     // Two tall tiles: the camera as close as the whole chain allows — both methods' axis tips
     // (their letters beside them) and nose paths at every t inside the narrow tiles (the wing's
-    // "y" left the tile) — so playing it does not zoom; scaled by the lecturer's zoom.
-    tile.frame.camera.distance = chain_distance(tile.frame, st);
+    // "y" left the tile) — so playing it does not zoom.
+    tile.fit = chain_fit(tile.frame.ui_scale);
     tile.frame.body = glm::dmat3(orient::matrix_from_quat(spline_at(m, chain, t)));
     for (const orient::Quat<double>& k : chain)
       tile.frame.ghosts.push_back({glm::dmat3(orient::matrix_from_quat(k)), glm::vec3(0.55f, 0.55f, 0.6f), 0.12f});

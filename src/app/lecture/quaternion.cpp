@@ -194,6 +194,12 @@ std::vector<Tile> QuaternionView::tiles(const AppState& st, int width, int heigh
   std::vector<Tile> out(4);
   // 1 and 2: the two orders, animated; the ghost shows the first rotation alone.
   const orient::Quat<double> firsts[2] = {a, b}, seconds[2] = {b, a};
+  // Both orders' every moment in each of the two tiles: one scale side by side, no zoom while it plays.
+  std::vector<FitPoint> orders;
+  for (int k = 0; k < 2; ++k)
+    for (int i = 0; i <= 16; ++i)
+      add_body_fit(orders, glm::dmat3(orient::matrix_from_quat(partial(firsts[k], seconds[k], i / 8.0))), true,
+                   st.ui_scale * st.content_scale);
   for (int k = 0; k < 2; ++k) {
     Tile& t = out[static_cast<std::size_t>(k)];
     t.frame = tile_frame(st, width, height);
@@ -201,6 +207,7 @@ std::vector<Tile> QuaternionView::tiles(const AppState& st, int width, int heigh
     t.frame.ghosts.push_back({glm::dmat3(orient::matrix_from_quat(firsts[k])), glm::vec3(k == 0 ? kFirst : kSecond), 0.25f});
     t.label = k == 0 ? "q₂q₁: first q₁, then q₂" : "q₁q₂: first q₂, then q₁";
     t.color = k == 0 ? kFirst : kSecond;
+    t.fit = orders;
     const orient::Quat<double> final = orient::hamilton(seconds[k], firsts[k]);
     // The step's numbers in the view: q₁, q₂ and the product this tile applies (no-break spaces
     // inside each quaternion: a line breaks between them, never inside one).
@@ -220,6 +227,7 @@ std::vector<Tile> QuaternionView::tiles(const AppState& st, int width, int heigh
     t.frame.trails.push_back({kSecond, arc(ba, true, nose), 5.0f});
     t.frame.trails.push_back({kNeg, arc(orient::negate(ba), false, nose), 5.0f});
     const orient::AxisAngle<double> aa = orient::axis_angle_from_quat(ba);
+    add_frame_fit(t.fit, t.frame);
     t.label = "q and −q: the same rotation";
     t.color = kNeg;
     char buf[128];
@@ -227,7 +235,6 @@ std::vector<Tile> QuaternionView::tiles(const AppState& st, int width, int heigh
     t.note = buf;
   }
   // 4: v and v' = q v q⁻¹, and v's path as q turns it.
-  std::vector<glm::dvec3> keep;
   glm::dvec3 v_rotated(0.0);
   {
     Tile& t = out[3];
@@ -239,10 +246,7 @@ std::vector<Tile> QuaternionView::tiles(const AppState& st, int width, int heigh
     t.frame.trails.push_back({kFirst, {glm::dvec3(0.0), 1.5 * vr}, 7.0f});
     const std::vector<glm::dvec3> path = arc(ba, true, 1.5 * v);
     t.frame.trails.push_back({glm::vec4(0.3f, 0.3f, 0.35f, 0.6f), path, 3.0f});
-    keep = path;  // the arrows, their path and the airplane (in the unit ball): fitted once laid out
-    keep.push_back(1.5 * vr);
-    for (int a = 0; a < 3; ++a)
-      for (double sgn : {-1.0, 1.0}) keep.push_back(sgn * t.frame.body[a]);
+    add_frame_fit(t.fit, t.frame);  // the arrows, their path and the airplane
     v_rotated = vr;
     t.label = "v' = q v q⁻¹";
     t.color = kVec;
@@ -254,14 +258,12 @@ std::vector<Tile> QuaternionView::tiles(const AppState& st, int width, int heigh
   lay_out(out, width, height);
   // The v' tile's direction, chosen for q₂q₁ (and the usual camera) with the v it had then, is kept
   // while v is edited: chosen afresh for each v it swings by 90° where v' lies near v's line on
-  // screen. Its distance keeps both arrows, their arc and the airplane under the tile's caption.
+  // screen. Its distance keeps both arrows, their arc and the airplane in the picture (Tile::fit).
   const render::Camera usual = out[3].frame.camera;
   const bool same_q = vector_view_ && vector_view_->q.w == ba.w && vector_view_->q.x == ba.x &&
                       vector_view_->q.y == ba.y && vector_view_->q.z == ba.z && vector_view_->usual == usual;
   if (!same_q) vector_view_ = VectorView{ba, usual, vector_direction(usual, v, v_rotated)};
-  render::FrameDesc& f4 = out[3].frame;
-  f4.camera = vector_view_->camera;
-  f4.camera.distance = fit_distance(f4, keep, 26.0 * f4.ui_scale, 72.0 * f4.ui_scale);
+  out[3].frame.camera = vector_view_->camera;
   return out;
 }
 

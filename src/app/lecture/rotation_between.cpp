@@ -74,13 +74,14 @@ glm::dvec2 ViewProjection::project(const glm::dvec3& p) const {
   const Basis b = basis(*this);
   const glm::dvec3 d = p - b.eye;
   const double z = std::max(glm::dot(d, b.forward), 1e-9);
-  const double nx = glm::dot(d, b.right) / (z * b.tan_half * b.aspect), ny = glm::dot(d, b.up) / (z * b.tan_half);
+  const double nx = glm::dot(d, b.right) / (z * b.tan_half * b.aspect) + camera.shift.x,
+               ny = glm::dot(d, b.up) / (z * b.tan_half) + camera.shift.y;  // (render::Camera::shift)
   return {(nx + 1.0) * 0.5 * width, (1.0 - ny) * 0.5 * height};
 }
 
 glm::dvec3 ViewProjection::on_sphere(glm::dvec2 px, double radius, bool back) const {
   const Basis b = basis(*this);
-  const double nx = 2.0 * px.x / width - 1.0, ny = 1.0 - 2.0 * px.y / height;
+  const double nx = 2.0 * px.x / width - 1.0 - camera.shift.x, ny = 1.0 - 2.0 * px.y / height - camera.shift.y;
   const glm::dvec3 dir = glm::normalize(b.forward + nx * b.tan_half * b.aspect * b.right + ny * b.tan_half * b.up);
   // |eye + s dir|² = radius²: s² + 2 s (eye·dir) + |eye|² − radius² = 0.
   const double half_b = glm::dot(b.eye, dir), c = glm::dot(b.eye, b.eye) - radius * radius;

@@ -18,6 +18,14 @@
 
 namespace app::lecture {
 
+// A point a tile's picture must show, and the pixels it needs to spare from the picture's edges;
+// `letter`: an axis tip, with room for its letter where the renderer puts it (right of it and up).
+struct FitPoint {
+  glm::dvec3 p;
+  double margin_px = 0;
+  bool letter = false;
+};
+
 // One small multiple: its frame, where it sits in the 3D view, and its two caption lines.
 struct Tile {
   render::FrameDesc frame;  // width × height = the tile's size in framebuffer pixels
@@ -25,6 +33,11 @@ struct Tile {
   std::string label;        // "SLERP" — drawn boxed at the tile's top left, in `color`
   std::string note;         // a live figure under the label ("det = 0.41: squashed")
   glm::vec4 color{0.1f, 0.1f, 0.12f, 1.0f};
+  // What the picture must show whole, with the room each point needs (an axis tip keeps room for
+  // its letter): view_tiles fits the camera's distance to it in the picture left below the caption
+  // strip, so the airplane is as large as the tile allows. A view adds its animation's extremes
+  // (every t of a race), so playing does not zoom. Empty: the frame's own distance.
+  std::vector<FitPoint> fit;
 };
 
 // A key a view answers, and the hint bar's words for it. One table (View::bindings) both handles
@@ -63,10 +76,20 @@ std::vector<std::unique_ptr<View>> make_views();
 // The frame every tile starts from: the app's camera, background, mesh and UI scale, no grid,
 // no world axes, no gimbal rings (small multiples stay readable), the body's own axes on.
 render::FrameDesc tile_frame(const AppState& st, int width, int height);
-// The camera distance at which every point projects inside the frame with `margin_px` to spare on
-// each side (the frame's camera otherwise; perspective makes the test exact, not a bound).
-double fit_distance(const render::FrameDesc& f, const std::vector<glm::dvec3>& points, double margin_px,
-                    double top_margin_px = -1.0);  // (-1: margin_px; more leaves room for a caption)
+// The frame's camera moved as near as lets every point project inside the frame with its margins
+// to spare, what they reach centred in it by the lens shift (render::Camera::shift); then `zoom`
+// (the lecturer's) times that distance, still centred. Exact under the perspective, not a bound.
+render::Camera fit_camera(const render::FrameDesc& f, const std::vector<FitPoint>& points, double zoom = 1.0);
+// What a frame shows, as fit points: its body (the airplane's outline points through the body
+// matrix) with its axis tips and their letters, its ghosts, its trails and its rings.
+void add_frame_fit(std::vector<FitPoint>& out, const render::FrameDesc& f);
+// The body alone under the matrix b (and its axis tips when `axes`), at the frame's UI scale.
+void add_body_fit(std::vector<FitPoint>& out, const glm::dmat3& b, bool axes, float ui_scale);
+// Any pose of the body (a drag, a drift): the sphere its axis tips reach (kBodyAxisScale, with
+// their letters), in 26 directions.
+void add_any_pose_fit(std::vector<FitPoint>& out, double radius, float ui_scale);
+// The lecturer's zoom (the scroll wheel) as a factor on a fitted distance.
+double zoom_factor(const AppState& st);
 // A rectangle in pixels, y down.
 struct PxRect {
   float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
