@@ -396,9 +396,13 @@ void wheel(HeadlessImGui& gui, AppState& st, ImVec2 at, float notches) {
 
 // Where the panel's slide list sits: the right half of the panel's first row, beside the view list
 // (host.cpp's draw_panel lays the two out as two halves of the row).
-ImVec2 slide_list_button(const ImGuiWindow& panel) {
+// (beside the view's selector; in lecture mode on a row of its own below it, the panel's width)
+ImVec2 slide_list_button(const ImGuiWindow& panel, bool lecture_on) {
   const float spacing = ImGui::GetStyle().ItemSpacing.x;
-  const float half = (panel.ContentRegionRect.Max.x - panel.DC.CursorStartPos.x - spacing) / 2.0f;
+  const float width = panel.ContentRegionRect.Max.x - panel.DC.CursorStartPos.x, half = (width - spacing) / 2.0f;
+  if (lecture_on)
+    return {panel.DC.CursorStartPos.x + width / 2.0f,
+            panel.DC.CursorStartPos.y + ImGui::GetFrameHeight() * 1.5f + ImGui::GetStyle().ItemSpacing.y};
   return {panel.DC.CursorStartPos.x + half + spacing + half / 2.0f,
           panel.DC.CursorStartPos.y + ImGui::GetFrameHeight() / 2.0f};
 }
@@ -417,7 +421,7 @@ TEST(LectureMode, EverySlideIsReachableFromTheSlideList) {
     ImGuiWindow* panel = ImGui::FindWindowByName("panel");
     ASSERT_NE(panel, nullptr);
     wheel(gui, st, ImVec2(panel->Pos.x + 20, panel->Pos.y + 40), 1000.0f);  // the panel back at its top
-    click(gui, st, slide_list_button(*panel));
+    click(gui, st, slide_list_button(*panel, host(st).lecture.on));
     gui.frame(st);  // a popup takes its size from its contents in the frame after it opens
     ImGuiWindow* list = ImGui::FindWindowByName("##Combo_00");
     ASSERT_TRUE(list != nullptr && list->Active) << "the first click opens the slide list (before slide " << i + 1 << ")";

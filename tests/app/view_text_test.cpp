@@ -89,5 +89,26 @@ TEST(ViewText, EveryStepsTextIsLargeAndOverlapsNothingAtThreeWindowSizes) {
   }
 }
 
+// The drawer's slide selector shows each slide's whole name (it read "13/24 Quaternion Con" at
+// 1024 px when it shared its row with the view's selector).
+TEST(ViewText, TheDrawersSlideSelectorShowsTheWholeName) {
+  for (const WindowSize size : kSizes) {
+    HeadlessImGui gui(static_cast<float>(size.w), static_cast<float>(size.h));
+    AppState st = make_state();
+    st.ui_scale = default_ui_scale(size.h);
+    st.fonts = build_fonts_and_style(st.ui_scale, false);
+    st.drawer_open = true;
+    for (int i = 0; i < static_cast<int>(slides().size()); ++i) {
+      go_to_slide(st, i);
+      window_frame(st, size.w, size.h);
+      window_frame(st, size.w, size.h);
+      const ViewHost::PanelView& p = host(st).panel_view;
+      ASSERT_GT(p.slide_name_width, 0.0f) << "the drawer was drawn";
+      EXPECT_LE(p.slide_name_width, p.slide_name_room)
+          << size.w << "×" << size.h << ", step " << i + 1 << " (" << slides()[static_cast<std::size_t>(i)].title << ")";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace app::lecture

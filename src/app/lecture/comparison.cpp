@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <functional>
+#include <iterator>
 
 #include <imgui.h>
 #include <nlohmann/json.hpp>
@@ -169,6 +170,25 @@ std::vector<std::string> ComparisonView::mouse_hints() const {
   return m;
 }
 
+namespace {
+
+// What the lecture says of each format beyond the measured rows (slides "Euler Angles", "Quaternion
+// Negation", "Interpolating Rotations", "Quaternion Interpolations" and the criteria's integration):
+// a word a format, in compare's order (matrix, Euler, axis-angle, quaternion); `bad` draws it red.
+struct Quality {
+  const char* name;
+  const char* cells[4];
+  bool bad[4];
+};
+constexpr Quality kQualities[] = {
+    {"singular at", {"none", "lock", "θ = 0", "none"}, {false, true, true, false}},
+    {"values a pose", {"1", "many", "2", "2: ±q"}, {false, true, false, false}},
+    {"interpolation", {"NO!", "uneven", "uneven", "SLERP"}, {true, true, true, false}},
+    {"drift repair", {"re-orth.", "—", "—", "renorm."}, {false, false, false, false}},
+};
+
+}  // namespace
+
 float ComparisonView::draw_table(ImDrawList* dl, ImFont* font, float size, float x0, float y0, float x1, float y1) const {
   if (!result_) return 0.0f;
   const measure::Comparison& c = *result_;
@@ -176,10 +196,14 @@ float ComparisonView::draw_table(ImDrawList* dl, ImFont* font, float size, float
   static const char* kShort[4] = {"matrix", "Euler", "axis-ang.", "quat"};  // compare's order
   float names = font->CalcTextSizeA(size, 1e9f, 0.0f, "criterion").x;
   for (const Row& r : rows()) names = std::max(names, font->CalcTextSizeA(size, 1e9f, 0.0f, r.name).x);
+  if (n == 4)
+    for (const Quality& q : kQualities) names = std::max(names, font->CalcTextSizeA(size, 1e9f, 0.0f, q.name).x);
   const float gap = size * 0.6f, col = (x1 - x0 - names - gap) / static_cast<float>(std::max(n, 1));
   const float row_h = size * 1.6f, bar = std::max(2.0f, size * 0.14f);
   const ImU32 ink = IM_COL32(25, 25, 30, 255), muted = IM_COL32(120, 120, 130, 255);
-  dl->AddRectFilled(ImVec2(x0 - gap * 0.5f, y0 - gap * 0.5f), ImVec2(x1 + gap * 0.5f, y0 + row_h * (1.0f + static_cast<float>(rows().size())) + gap * 0.5f),
+  const std::size_t all_rows = rows().size() + (n == 4 ? std::size(kQualities) : 0);
+  const float bottom = std::min(y0 + row_h * (1.0f + static_cast<float>(all_rows)), y1 + row_h * 0.5f);
+  dl->AddRectFilled(ImVec2(x0 - gap * 0.5f, y0 - gap * 0.5f), ImVec2(x1 + gap * 0.5f, bottom + gap * 0.5f),
                     IM_COL32(255, 255, 255, 235), gap * 0.5f);
   float y = y0;
   dl->AddText(font, size, ImVec2(x0, y), muted, "criterion");
@@ -212,6 +236,16 @@ float ComparisonView::draw_table(ImDrawList* dl, ImFont* font, float size, float
                         ImGui::ColorConvertFloat4ToU32(ImVec4(k.r, k.g, k.b, 0.85f)));
     }
   }
+  // The lecture's qualitative rows, one word a format (compare's four, in its order).
+  if (n == 4)
+    for (const Quality& q : kQualities) {
+      if (y + 2.0f * row_h > y1 + row_h * 0.5f) break;
+      y += row_h;
+      dl->AddText(font, size, ImVec2(x0, y), ink, q.name);
+      for (int i = 0; i < n; ++i)
+        dl->AddText(font, size, ImVec2(x0 + names + gap + col * static_cast<float>(i), y), q.bad[i] ? IM_COL32(190, 60, 30, 255) : ink,
+                    q.cells[i]);
+    }
   return y + row_h - y0;
 }
 

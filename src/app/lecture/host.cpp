@@ -163,7 +163,9 @@ void draw_view_section(AppState& st) {
     ImGui::EndCombo();
   }
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("V / Shift+V: next / previous view");
-  ImGui::SameLine();
+  // In lecture mode the slide's name takes a row of its own, the panel's whole width: beside the
+  // view's selector, half of it cut "13/24 Quaternion Composition" to "13/24 Quaternion Con".
+  if (!h.lecture.on) ImGui::SameLine();
   // Lecture mode: the slide list (any slide in two clicks) and PageDown / PageUp.
   const auto& ss = slides();
   char label[160];
@@ -172,7 +174,10 @@ void draw_view_section(AppState& st) {
                   ss[static_cast<std::size_t>(h.lecture.slide)].title);
   else
     ui::format(label, sizeof label, "Lecture… (PgDn)");
-  ImGui::SetNextItemWidth(half);
+  ImGui::SetNextItemWidth(h.lecture.on ? ImGui::GetContentRegionAvail().x : half);
+  // (what its preview has room for — the combo less its arrow and padding — against the name: tests)
+  h.panel_view.slide_name_room = ImGui::CalcItemWidth() - ImGui::GetFrameHeight() - 2.0f * ImGui::GetStyle().FramePadding.x;
+  h.panel_view.slide_name_width = ImGui::CalcTextSize(label).x;
   if (ImGui::BeginCombo("##slide", label, ImGuiComboFlags_HeightLargest)) {
     for (int i = 0; i < static_cast<int>(ss.size()); ++i) {
       char item[160];

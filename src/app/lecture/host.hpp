@@ -29,6 +29,7 @@ struct ViewHost {
     float scroll = 0, height = 0, focus_y = -1;
     bool hidden = false;            // Tab: not drawn last frame (panel.cpp)
     float scroll_when_shown = -1;   // the scroll of the first frame after the panel was hidden
+    float slide_name_room = 0, slide_name_width = 0;  // the slide selector's preview: its room, the name's width
   } panel_view;
   // Each tile's label and note as one block in the caption strip above its picture (view_tiles,
   // draw_overlay), with what it must keep off. As last drawn, window coordinates (tests check them).

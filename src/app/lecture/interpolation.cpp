@@ -25,8 +25,9 @@ namespace {
 // shortest way): SLERP's w_A = sin((1−t)θ)/sin θ, w_B = sin(tθ)/sin θ with cos θ = A·B; LERP's 1 − t
 // and t, which NLERP then divides by the result's norm (orient/interpolate.hpp computes q(t)).
 struct Weights {
-  const char* formula = nullptr;  // the slide's formula, as the tile shows it
+  const char* formula = nullptr;  // the slide's formula, as the tile shows it (its β is the race's t)
   double a = 0, b = 0;
+  double theta = 0;  // θ = arccos(A·B), radians
 };
 
 Weights weights(Method m, const InterpolationKeys& k, double t) {
@@ -34,11 +35,11 @@ Weights weights(Method m, const InterpolationKeys& k, double t) {
   if (k.shortest) d = std::abs(d);
   const double theta = std::acos(std::clamp(d, -1.0, 1.0));
   if (m == Method::Slerp && std::sin(theta) > 1e-9)
-    return {"q = (sin((1−t)θ) A + sin(tθ) B) / sin θ",
-            std::sin((1.0 - t) * theta) / std::sin(theta), std::sin(t * theta) / std::sin(theta)};
+    return {"q = (sin((1−β)θ) A + sin(βθ) B) / sin θ",
+            std::sin((1.0 - t) * theta) / std::sin(theta), std::sin(t * theta) / std::sin(theta), theta};
   if (m == Method::Nlerp) {
-    const double norm = std::sqrt((1 - t) * (1 - t) + t * t + 2 * (1 - t) * t * d);  // ‖(1−t)A + tB‖
-    return {"q = ((1−t) A + t B) / ‖(1−t) A + t B‖", (1 - t) / norm, t / norm};
+    const double norm = std::sqrt((1 - t) * (1 - t) + t * t + 2 * (1 - t) * t * d);  // ‖(1−β)A + βB‖
+    return {"q = ((1−β) A + β B) / ‖(1−β) A + β B‖", (1 - t) / norm, t / norm, theta};
   }
   return {};
 }
@@ -58,6 +59,20 @@ bool same(const orient::Quat<double>& a, const orient::Quat<double>& b) {
 }
 
 const glm::dvec3 kNose{1.12, 0.0, 0.0};  // just past the airplane's nose tip
+
+// A short dash across the path at t = 0, 0.1, …, 1 of a path sampled at t = i/100: a dot on the trail.
+std::vector<render::Trail> equal_t_ticks(const std::vector<glm::dvec3>& path, glm::vec4 col) {
+  std::vector<render::Trail> out;
+  if (path.size() != 101) return out;
+  const glm::vec4 dark(glm::vec3(col) * 0.55f, 1.0f);
+  for (std::size_t i = 0; i <= 100; i += 10) {
+    const glm::dvec3 along = path[std::min<std::size_t>(i + 1, 100)] - path[i == 0 ? 0 : i - 1];
+    const double len = glm::length(along);
+    const glm::dvec3 d = len > 1e-9 ? along * (0.008 / len) : glm::dvec3(0.0);  // (short: a dot, not a dash)
+    out.push_back({dark, {path[i] - d, path[i] + d}, 10.0f});
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -273,16 +288,20 @@ std::vector<Tile> InterpolationView::tiles(const AppState& st, int width, int he
       tile.frame.ghosts.push_back({glm::dmat3(body_at(m, keys, 0.0)), glm::vec3(0.55f, 0.55f, 0.6f), 0.22f});
       tile.frame.ghosts.push_back({glm::dmat3(body_at(m, keys, 1.0)), glm::vec3(col), 0.22f});
     }
-    // The nose tip's path: the whole way faint, the part travelled bright.
+    // The nose tip's path: the whole way faint, the part travelled bright, and a tick at every
+    // tenth of t — equal-t ticks evenly spaced along SLERP's arc, bunched at NLERP's ends (slide
+    // "Quaternion Interpolations": its speed is not constant, faster in the middle).
     render::Trail full;
-    full.points = nose_path(m, keys, 1.0, 97, kNose);
+    full.points = nose_path(m, keys, 1.0, 101, kNose);
     full.color = glm::vec4(glm::vec3(col), 0.28f);
     full.width_px = 3.0f;
     render::Trail done;
-    done.points = nose_path(m, keys, t, 97, kNose);
+    done.points = nose_path(m, keys, t, 101, kNose);
     done.color = col;
     done.width_px = 5.0f;
+    std::vector<render::Trail> ticks = equal_t_ticks(full.points, col);
     tile.frame.trails = {std::move(full), std::move(done)};
+    if (!pair) tile.frame.trails.insert(tile.frame.trails.end(), ticks.begin(), ticks.end());
     tile.label = method_name(m);
     tile.color = col;
     char buf[256];
@@ -295,7 +314,8 @@ std::vector<Tile> InterpolationView::tiles(const AppState& st, int width, int he
       const int i = std::clamp(static_cast<int>(std::lround(t * 100.0)), 0, 100);
       // NLERP and SLERP: the slide's formula and its live weights (the step's point in the view).
       if (const Weights w = weights(m, keys, t); w.formula != nullptr)
-        ui::format(buf, sizeof buf, "%s\nw_A\u00a0%.2f   w_B\u00a0%.2f   max/min\u00a0%.2f", w.formula, w.a, w.b, c.ratio);
+        ui::format(buf, sizeof buf, "%s\nβ\u00a0%.2f   θ\u00a0%.0f°   w_A\u00a0%.2f   w_B\u00a0%.2f   max/min\u00a0%.2f", w.formula, t,
+                   w.theta * 180.0 / 3.14159265358979, w.a, w.b, c.ratio);
       else
         ui::format(buf, sizeof buf, "%.0f °/t now   max/min %.2f", c.deg_per_t[static_cast<std::size_t>(i)], c.ratio);
     }

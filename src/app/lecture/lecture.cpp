@@ -145,13 +145,13 @@ const std::vector<Slide>& slides() {
          interpolation(st).pair = true;
        }, 0.0},
       {"Quaternion Interpolations: LERP", "interpolation", "Normalized LERP is a rotation, but not at constant speed",
-       "E: all four methods. NLERP is faster in the middle, slower near the ends (its speed plot: Tab, the panel)",
+       "Dots at t = 0, 0.1, …, 1: NLERP's spread out in the middle, crowd at the ends (speed plot: Tab; E: all four)",
        [](AppState& st) {
          interp(st, 0, true, true, 0.0);
          host(st).enlarged = 2;  // kMethods: matrix lerp, Euler lerp, NLERP, SLERP
        }, 2.0},
       {"Quaternion Interpolations: SLERP", "interpolation", "SLERP follows the great arc at constant angular speed",
-       "E: all four methods. SLERP's speed is flat, max/min = 1.000 (its speed plot: Tab, the panel)",
+       "SLERP's dots at t = 0, 0.1, …, 1 are evenly spaced: max/min = 1.000 (speed plot: Tab; E: all four)",
        [](AppState& st) {
          interp(st, 0, true, true, 0.0);
          host(st).enlarged = 3;
