@@ -26,9 +26,8 @@ namespace {
 
 constexpr int kTileW = 240, kTileH = 180;
 
-// The steps (1-based) that still show the same 3D picture as an earlier one: Criteria and
-// Operations (no figure of their own yet: the five criteria, q₁ + q₂ and a·q as 4-vectors).
-const std::set<std::pair<int, int>> kStillTheSame = {{2, 11}};
+// The steps (1-based) that still show the same 3D picture as an earlier one: none.
+const std::set<std::pair<int, int>> kStillTheSame = {};
 
 // The step's tiles at its figure moment, each rendered at kTileW × kTileH (the band's height, which
 // the caption sets, does not change the picture), one after another.

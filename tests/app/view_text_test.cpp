@@ -2,7 +2,8 @@
 // view_texts, tile_captions), with the real fonts at the window's start-up UI scale, on a 1024×768
 // projector, a 1280×720 window and 1920×1080: every text carrying a step's point is at least 24 px
 // at 768 lines and 3 % of the window's height at the others, and no text covers another, an axis
-// letter or the airplane.
+// letter or the airplane (a tile's caption, a board beside Explore's tile).
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -76,6 +77,24 @@ TEST(ViewText, EveryStepsTextIsLargeAndOverlapsNothingAtThreeWindowSizes) {
             EXPECT_FALSE(h.view_texts[a].box.overlaps(h.view_texts[b].box))
                 << at << ", frame " << f << ": '" << h.view_texts[a].what << "' " << where(h.view_texts[a].box)
                 << " covers '" << h.view_texts[b].what << "' " << where(h.view_texts[b].box);
+        // A tile without a caption (Explore's frame, a board beside it): no text on its airplane or
+        // its letters.
+        for (const Tile& t : view_tiles(st)) {
+          if (!t.label.empty()) continue;
+          const auto moved = [&](const PxRect& r) {
+            const float x = static_cast<float>(t.x), y = static_cast<float>(t.y);
+            return PxRect{x + std::max(r.x0, 0.0f), y + std::max(r.y0, 0.0f), x + std::min(r.x1, static_cast<float>(t.frame.width)),
+                          y + std::min(r.y1, static_cast<float>(t.frame.height))};
+          };
+          const PxRect body = moved(body_rect(t.frame));
+          for (const ViewHost::ViewText& v : h.view_texts) {
+            EXPECT_FALSE(v.box.overlaps(body)) << at << ", frame " << f << ": '" << v.what << "' " << where(v.box)
+                                               << " covers the airplane " << where(body);
+            for (const PxRect& l : axis_label_rects(t.frame))
+              EXPECT_FALSE(v.box.overlaps(moved(l))) << at << ", frame " << f << ": '" << v.what << "' " << where(v.box)
+                                                     << " covers an axis letter " << where(moved(l));
+          }
+        }
         for (const ViewHost::TileCaption& c : h.tile_captions)
           for (const PxRect& box : c.boxes) {
             EXPECT_FALSE(box.overlaps(c.body)) << at << ", frame " << f << ": a tile's text " << where(box)

@@ -37,9 +37,11 @@ std::vector<std::string> ExploreView::mouse_hints() const {
 
 std::vector<Tile> ExploreView::tiles(const AppState& st, int width, int height) const {
   // One tile, the whole view, no label: exactly the frame `orientlab render` draws for the state.
+  // (a step with a board: the tile at the left, the board beside it, draw_slide_board)
   Tile t;
   t.frame = make_frame(st);
-  t.frame.width = std::max(width, 1);
+  const bool board = has_board(slide_figure(st));
+  t.frame.width = std::max(board ? static_cast<int>(width * kBoardTileShare) : width, 1);
   t.frame.height = std::max(height, 1);
   add_slide_figure(st, t.frame);
   return {t};

@@ -3,7 +3,11 @@
 // in, all four live, gimbal lock, the arcball; the 3D view is the app's own single frame
 // (app::make_frame: grid, world axes, gimbal rings). Its keys (1–4, G, R, Space) are its own: in
 // another view they would turn an orientation no tile shows.
+#include "app/lecture/lecture.hpp"
 #include "app/lecture/view.hpp"
+#include "orient/quaternion.hpp"
+
+struct ImDrawList;
 
 namespace app::lecture {
 
@@ -19,7 +23,29 @@ class ExploreView : public View {
 };
 
 // explore_figures.cpp: in lecture mode, the step's own figure in Explore's frame (r and the θ arc on
-// the axis-angle step, the vector part v on the quaternion steps, the start's ghost, …).
+// the axis-angle step, the vector part v on the quaternion steps, the start's ghost, …): the
+// slide's typed Figure (Figure::none outside lecture mode).
+Figure slide_figure(const AppState& st);
 void add_slide_figure(const AppState& st, render::FrameDesc& f);
+
+// The steps whose figure is a board of numbers beside the airplane (Criteria, Operations): Explore's
+// one tile takes the view's left part, the board (explore_boards.cpp) the rest.
+bool has_board(Figure f);
+inline constexpr double kBoardTileShare = 0.45;
+
+// The Operations step's quaternions: q₁ fixed, q₂ the orientation (the arcball turns it), their sum
+// and a·(q₁ + q₂) with a = ½ as 4-vectors, and the sum normalized — for unit q₁, q₂ with q₁·q₂ > 0
+// exactly SLERP(q₁, q₂, ½), the rotation halfway between.
+struct Operations {
+  orient::Quat<double> q1, q2, sum, half, unit;
+};
+inline constexpr double kOperationsScale = 0.5;  // the a of a·q
+// q₁'s and q₂'s colour: their ghosts' tints and their rows on the board.
+inline constexpr glm::vec4 kOperandColor[2] = {{0.20f, 0.45f, 0.90f, 1.0f}, {0.95f, 0.55f, 0.10f, 1.0f}};
+Operations operations(const AppState& st);
+
+// The board of the step's figure, if it has one, right of the tiles (`tiles`: as view_tiles gives
+// them), window coordinates; its texts go into the host's view_texts (host.cpp's draw_overlay).
+void draw_slide_board(AppState& st, ImDrawList* dl, const std::vector<Tile>& tiles);
 
 }  // namespace app::lecture

@@ -2,13 +2,14 @@
 // the slide's claim in 3D, not only in the panel (drawn in lecture mode only, so a screenshot of
 // Explore outside the lecture stays the frame `orientlab render` draws for its scene).
 #include <cmath>
-#include <string_view>
 
 #include <glm/geometric.hpp>
 
 #include "app/lecture/explore.hpp"
 #include "app/lecture/host.hpp"
 #include "orient/axis_angle.hpp"
+#include "orient/quat_matrix.hpp"
+#include "render/scene_sizes.hpp"
 #include "orient/quaternion.hpp"
 
 namespace app::lecture {
@@ -37,34 +38,88 @@ std::vector<glm::dvec3> angle_arc(const glm::dvec3& r, double angle, double radi
 
 void start_ghost(render::FrameDesc& f) { f.ghosts.push_back({glm::dmat3(1.0), kStartGhost, 0.22f}); }
 
+// The airplane's corners and axis tips under each of `bodies`, and the world axes' tips: what a
+// board step's narrower tile keeps in sight (the camera moved in or out to fit them).
+void fit_camera(render::FrameDesc& f, const std::vector<glm::dmat3>& bodies) {
+  using namespace render::sizes;
+  std::vector<glm::dvec3> pts;
+  for (const glm::dmat3& b : bodies) {
+    for (int c = 0; c < 8; ++c) pts.push_back(b * glm::dvec3(c & 1 ? 1.1 : -1.1, c & 2 ? 1.1 : -1.1, c & 4 ? 0.6 : -0.3));
+    for (int a = 0; a < 3; ++a) pts.push_back(b[a] * double{kBodyAxisScale});
+  }
+  for (int a = 0; a < 3; ++a) pts.push_back(glm::dvec3(a == 0, a == 1, a == 2) * double{kWorldAxisLength});
+  f.camera.distance = fit_distance(f, pts, 30.0 * f.ui_scale);
+}
+
+glm::dmat3 matrix(const orient::Quat<double>& q) { return glm::dmat3(orient::matrix_from_quat(q)); }
+
+// Operations: the airplane at (q₁ + q₂)/‖q₁ + q₂‖, the ghosts of q₁ and q₂ (the board's colours).
+void operations_figure(const AppState& st, render::FrameDesc& f) {
+  const Operations o = operations(st);
+  f.body = matrix(o.unit);
+  f.ghosts.push_back({matrix(o.q1), glm::vec3(kOperandColor[0]), 0.45f});
+  f.ghosts.push_back({matrix(o.q2), glm::vec3(kOperandColor[1]), 0.45f});
+  fit_camera(f, {matrix(o.q1), matrix(o.q2), f.body});
+}
+
 }  // namespace
 
-void add_slide_figure(const AppState& st, render::FrameDesc& f) {
+bool has_board(Figure f) { return f == Figure::criteria || f == Figure::operations; }
+
+Operations operations(const AppState& st) {
+  Operations o;
+  o.q1 = orient::quat_from_axis_angle(orient::AxisAngle<double>{{1, 0, 0}, std::acos(0.5)});  // 60° about x
+  o.q2 = st.rep.rotation();
+  o.sum = o.q1 + o.q2;  // the slide's (w₁ + w₂, x₁ + x₂, y₁ + y₂, z₁ + z₂)
+  o.half = kOperationsScale * o.sum;  // a(w, x, y, z) = (aw, ax, ay, az)
+  // (q₁ = −q₂ sums to zero: no direction to normalize, the airplane stays at q₂)
+  o.unit = orient::norm(o.sum) > 1e-9 ? orient::normalized(o.sum) : o.q2;
+  return o;
+}
+
+Figure slide_figure(const AppState& st) {
   const ViewHost* h = host_if_any(st);
-  if (h == nullptr || !h->lecture.on) return;
-  const std::string_view slide = slides()[static_cast<std::size_t>(h->lecture.slide)].title;
+  if (h == nullptr || !h->lecture.on) return Figure::none;
+  return slides()[static_cast<std::size_t>(h->lecture.slide)].figure;
+}
+
+void add_slide_figure(const AppState& st, render::FrameDesc& f) {
   const orient::Quat<double> q = st.rep.rotation();
   const orient::AxisAngle<double> aa = orient::axis_angle_from_quat(q);
   const glm::dvec3 r = aa.axis;
-  if (slide == "Rotation Matrices") {
-    start_ghost(f);  // R's columns u, v, w: where the world's x, y, z (the ghost's axes) went
-  } else if (slide == "Axis-Angle Representation") {
-    start_ghost(f);  // from the start, θ about r
-    f.trails.push_back({kAxisColor, {-kArrow * r, kArrow * r}, 5.0f});
-    f.trails.push_back({kAxisColor, angle_arc(r, aa.angle, 0.9), 4.0f});
-  } else if (slide == "Quaternions") {
-    // q = (w, v): the vector part as an arrow from the centre (w = cos θ/2 is its scalar partner).
-    f.trails.push_back({kVectorColor, {glm::dvec3(0.0), kArrow * glm::dvec3(q.x, q.y, q.z)}, 9.0f});
-  } else if (slide == "Unit Quaternions as Rotations") {
-    // q = (cos θ/2, sin θ/2 r): v lies along r, shorter by sin θ/2; the half angle's arc beside θ's.
-    f.trails.push_back({glm::vec4(glm::vec3(kAxisColor), 0.55f), {glm::dvec3(0.0), kArrow * r}, 3.0f});
-    f.trails.push_back({kVectorColor, {glm::dvec3(0.0), kArrow * std::sin(aa.angle / 2) * r}, 8.0f});
-    f.trails.push_back({kVectorColor, angle_arc(r, aa.angle / 2, 0.6), 4.0f});
-  } else if (slide == "Example: 90° about z") {
-    // The quarter turn from the start: the nose's path from world x to world y, seen from above.
-    start_ghost(f);
-    f.trails.push_back({kAxisColor, angle_arc(glm::dvec3(0, 0, 1), std::acos(0.0), glm::dvec3(1.25, 0, 0)), 5.0f});
-    f.camera.pitch_deg = 62.0;
+  switch (slide_figure(st)) {
+    case Figure::none:
+      break;
+    case Figure::basis:
+      start_ghost(f);  // R's columns u, v, w: where the world's x, y, z (the ghost's axes) went
+      break;
+    case Figure::axis_angle:
+      start_ghost(f);  // from the start, θ about r
+      f.trails.push_back({kAxisColor, {-kArrow * r, kArrow * r}, 5.0f});
+      f.trails.push_back({kAxisColor, angle_arc(r, aa.angle, 0.9), 4.0f});
+      break;
+    case Figure::vector_part:
+      // q = (w, v): the vector part as an arrow from the centre (w = cos θ/2 is its scalar partner).
+      f.trails.push_back({kVectorColor, {glm::dvec3(0.0), kArrow * glm::dvec3(q.x, q.y, q.z)}, 9.0f});
+      break;
+    case Figure::half_angle:
+      // q = (cos θ/2, sin θ/2 r): v lies along r, shorter by sin θ/2; the half angle's arc beside θ's.
+      f.trails.push_back({glm::vec4(glm::vec3(kAxisColor), 0.55f), {glm::dvec3(0.0), kArrow * r}, 3.0f});
+      f.trails.push_back({kVectorColor, {glm::dvec3(0.0), kArrow * std::sin(aa.angle / 2) * r}, 8.0f});
+      f.trails.push_back({kVectorColor, angle_arc(r, aa.angle / 2, 0.6), 4.0f});
+      break;
+    case Figure::quarter_turn:
+      // The quarter turn from the start: the nose's path from world x to world y, seen from above.
+      start_ghost(f);
+      f.trails.push_back({kAxisColor, angle_arc(glm::dvec3(0, 0, 1), std::acos(0.0), glm::dvec3(1.25, 0, 0)), 5.0f});
+      f.camera.pitch_deg = 62.0;
+      break;
+    case Figure::criteria:  // one orientation, large in its tile, beside the criteria
+      fit_camera(f, {f.body});
+      break;
+    case Figure::operations:
+      operations_figure(st, f);
+      break;
   }
 }
 

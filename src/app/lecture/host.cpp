@@ -12,6 +12,7 @@
 
 #include "app/app.hpp"
 #include "app/lecture/comparison.hpp"
+#include "app/lecture/explore.hpp"
 #include "app/panel_widgets.hpp"
 
 namespace app::lecture {
@@ -387,6 +388,7 @@ void draw_overlay(AppState& st) {
     if (const float used = c->draw_table(dl, size > fs ? caption : text, size, x0, m, x1, y1); used > 0)
       h.view_texts.push_back({"comparison table", {x0 - m * 0.3f, m * 0.7f, x1 + m * 0.3f, m + used}, size, true});
   }
+  draw_slide_board(st, dl, tiles);  // the Criteria and Operations steps' numbers, right of Explore's tile
   draw_caption(st);
 }
 

@@ -9,6 +9,7 @@
 
 #include "app/app.hpp"
 #include "app/lecture/comparison.hpp"
+#include "app/lecture/explore.hpp"
 #include "app/lecture/host.hpp"
 #include "app/lecture/integration.hpp"
 #include "app/lecture/interpolation.hpp"
@@ -70,6 +71,9 @@ void interp(AppState& st, int preset, bool shortest, bool playing, double t) {
 }
 
 const orient::Quat<double> kPose = zyx_deg(35, -20, 15);  // a pose that reads well: nose left, up a bit
+// The Operations step's q₂ (its q₁ is 60° about x, explore_figures.cpp): 90° about z, so the
+// normalized sum is a turn about neither axis.
+const orient::Quat<double> kOperandQ2 = orient::quat_from_axis_angle(orient::AxisAngle<double>{{0, 0, 1}, 90 * kDeg});
 
 }  // namespace
 
@@ -80,10 +84,11 @@ const std::vector<Slide>& slides() {
        "One orientation, four tiles: each format with its own numbers, live — drag it",
        [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0},
       {"Criteria for Orientation Formats", "explore", "Storage, composing, rotating vectors, interpolating, integrating",
-       "Storage first: 9 / 3 / 3+1 / 4 numbers (the panel's \"All four, live\": Tab)", [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0},
+       "Right: the lecture's five questions, each format's answer counted as `orientlab compare` does", [](AppState& st) { explore(st, Rep::Quaternion, kPose); },
+       0.0, nullptr, Figure::criteria},
       {"Rotation Matrices", "explore", "The columns u, v, w are the body's orthonormal axes",
        "x red = nose, y green = left wing, z blue = fin; drag and watch ‖RᵀR − I‖",
-       [](AppState& st) { explore(st, Rep::Matrix, kPose); }, 0.0},
+       [](AppState& st) { explore(st, Rep::Matrix, kPose); }, 0.0, nullptr, Figure::basis},
       {"Euler Angles", "explore", "Three rotations about coordinate axes, one after another (ZYX)",
        "The rings are the three rotations; sliders turn one angle each", [](AppState& st) { explore(st, Rep::Euler, kPose); }, 0.0},
       {"Euler Angles: gimbal lock", "explore", "At the middle angle's singular value one degree of freedom is lost",
@@ -94,7 +99,7 @@ const std::vector<Slide>& slides() {
        }, 3.25},
       {"Axis-Angle Representation", "explore", "An axis r and an angle θ about it: 3 degrees of freedom",
        "Composition is not trivial: every drag goes through a conversion (the panel shows it: Tab)",
-       [](AppState& st) { explore(st, Rep::AxisAngle, kPose); }, 0.0},
+       [](AppState& st) { explore(st, Rep::AxisAngle, kPose); }, 0.0, nullptr, Figure::axis_angle},
       {"Axis-angle: the rotation taking v to w", "v-to-w", "r = v × w,  θ = arccos(v · w)",
        "Drag either tip, v (green) or w (orange); the airplane turns by θ about r (purple)", [](AppState& st) {
          select_rep(st, Rep::AxisAngle);
@@ -103,16 +108,17 @@ const std::vector<Slide>& slides() {
        }, 0.0},
       {"Quaternions", "explore", "q = w + xi + yj + zk = (w, v): a scalar and a 3D vector",
        "The orientation is stored as these four numbers; every drag is a Hamilton product",
-       [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0},
+       [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0, nullptr, Figure::vector_part},
       {"Unit Quaternions as Rotations", "explore", "q = (cos θ/2, sin θ/2 r) with ‖q‖\u00a0=\u00a01",
        "‖q‖ is live in the panel (Tab): in double precision drags move it only ~1e-15; the integration race (slide 22) drifts it visibly",
-       [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0},
+       [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0, nullptr, Figure::half_angle},
       {"Example: 90° about z", "explore", "q = (√2/2, 0, 0, √2/2): a quarter turn about z",
        "The nose (x, red) now points along world y", [](AppState& st) {
          explore(st, Rep::Quaternion, orient::quat_from_axis_angle(orient::AxisAngle<double>{{0, 0, 1}, 90 * kDeg}));
-       }, 0.0},
+       }, 0.0, nullptr, Figure::quarter_turn},
       {"Quaternion Operations", "explore", "Added and scaled like 4-vectors: a(w,\u00a0x,\u00a0y,\u00a0z) = (aw,\u00a0ax,\u00a0ay,\u00a0az)",
-       "Given q, what is −q? Next slide", [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0},
+       "Ghosts: q₁ (blue), q₂ (orange; drag to turn it). The airplane: (q₁\u00a0+\u00a0q₂)\u00a0/\u00a0‖q₁\u00a0+\u00a0q₂‖",
+       [](AppState& st) { explore(st, Rep::Quaternion, kOperandQ2); }, 0.0, nullptr, Figure::operations},
       {"Quaternion Negation", "interpolation", "−q is the same rotation: 360°\u00a0−\u00a0θ about −r",
        "SLERP and NLERP to −q_B take the long way round (270° instead of 90°)",
        [](AppState& st) { interp(st, 1, false, true, 0.0); }, 2.0},

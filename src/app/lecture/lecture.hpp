@@ -15,6 +15,19 @@ struct AppState;
 
 namespace app::lecture {
 
+// The figure an Explore step adds to the app's frame (explore_figures.cpp), named in the slide
+// list: a typed choice, so renaming a slide's heading cannot drop its figure.
+enum class Figure {
+  none,          // the app's own frame (its gimbal rings, the panel's numbers)
+  basis,         // Rotation Matrices: the start's ghost, R's columns u, v, w as the body's axes
+  axis_angle,    // r through the body and the θ arc, from the start's ghost
+  vector_part,   // Quaternions: v = (x, y, z) as an arrow
+  half_angle,    // Unit quaternions: v along r, shorter by sin θ/2, and the θ/2 arc
+  quarter_turn,  // Example: the nose's quarter turn from x to y, seen from above
+  criteria,      // Criteria: the five criteria and the four formats' numbers, beside one orientation
+  operations,    // Operations: q₁, q₂, q₁ + q₂ and a·q as 4-vectors, the airplane at the normalized sum
+};
+
 struct Slide {
   const char* title;     // the lecture slide's heading
   const char* view;      // the view it opens ("explore": the app's own panel)
@@ -27,6 +40,7 @@ struct Slide {
   // The panel section the captions point at (a panel_anchor id, host.hpp), scrolled into view when
   // the step opens; nullptr: the panel opens at its top.
   const char* focus = nullptr;
+  Figure figure = Figure::none;  // the Explore view's figure for this step (other views: none)
 };
 
 const std::vector<Slide>& slides();

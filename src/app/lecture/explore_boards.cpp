@@ -1,0 +1,180 @@
+// The boards of the Explore steps whose claim is a table of numbers: the five criteria with the
+// four formats' counted answers (slide "Criteria for Orientation Formats"), and q₁, q₂, q₁ + q₂ and
+// a·q as 4-vectors (slide "Quaternion Operations"). Drawn over the 3D view right of Explore's tile
+// in large type (at least in_view_text_px), every row recorded in the host's view_texts.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+
+#include <imgui.h>
+
+#include "app/app.hpp"
+#include "app/lecture/explore.hpp"
+#include "app/lecture/host.hpp"
+#include "app/panel_widgets.hpp"
+#include "orient/costs.hpp"
+
+namespace app::lecture {
+namespace {
+
+constexpr ImU32 kInk = IM_COL32(25, 25, 30, 255), kMuted = IM_COL32(105, 105, 118, 255);
+// The four formats' colours (the comparison view's), in the lecture's order.
+constexpr std::array<ImU32, 4> kFormatColor = {IM_COL32(217, 84, 26, 255), IM_COL32(38, 140, 51, 255),
+                                               IM_COL32(140, 51, 179, 255), IM_COL32(26, 89, 217, 255)};
+constexpr std::array<const char*, 4> kFormatName = {"matrix", "Euler", "axis-angle", "quaternion"};
+
+ImU32 u32(glm::vec4 c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a)); }
+
+// Where a board is drawn and in what: the area (window coordinates), the font and its size.
+struct Board {
+  ImDrawList* dl;
+  ImFont* font;
+  float size;
+  float x0, y0, x1, y1;
+  float width(const char* s) const { return font->CalcTextSizeA(size, 1e9f, 0.0f, s).x; }
+  void text(float x, float y, ImU32 c, const char* s) const { dl->AddText(font, size, ImVec2(x, y), c, s); }
+};
+
+void record(AppState& st, const char* what, const Board& b, float y0, float y1) {
+  host(st).view_texts.push_back({what, {b.x0, y0, b.x1, y1}, b.size, true});
+}
+
+void background(const Board& b, float bottom) {
+  const float pad = b.size * 0.4f;
+  b.dl->AddRectFilled(ImVec2(b.x0 - pad, b.y0 - pad), ImVec2(b.x1 + pad, bottom + pad), IM_COL32(255, 255, 255, 235), pad);
+}
+
+// The counted cost as multiplications / additions (subtractions with them); the divisions and
+// elementary functions some formats need on top are the board's footnote.
+std::string cost(const orient::OpCounts& c) {
+  char buf[48];
+  ui::format(buf, sizeof buf, "%lld / %lld", c.mul, c.add);
+  return buf;
+}
+
+// One criterion: the lecture's question and the four formats' answers (none: not a number, the
+// slides that measure it instead).
+struct Criterion {
+  const char* question;
+  std::array<std::string, 4> answers;
+  const char* elsewhere = nullptr;
+};
+
+std::array<Criterion, 5> criteria() {
+  static const auto costs = orient::counted_costs();
+  std::array<Criterion, 5> c{{{"Storage: how many numbers?", {}},
+                              {"Forming new orientations (mul / add)", {}},
+                              {"Rotating a vector (mul / add)", {}},
+                              {"Interpolation", {}, "see slides 17–21 (matrix lerp: NO!)"},
+                              {"Numeric integration", {}, "see slides 22–23 (drift)"}}};
+  for (std::size_t i = 0; i < 4; ++i) {
+    // (axis-angle as the lecture counts it: the unit axis r and the angle θ)
+    c[0].answers[i] = i == 2 ? "3 + 1" : std::to_string(costs[i].numbers_stored);
+    c[1].answers[i] = cost(costs[i].compose);
+    c[2].answers[i] = cost(costs[i].rotate);
+  }
+  return c;
+}
+
+void criteria_board(AppState& st, Board b) {
+  const auto rows = criteria();
+  const float col = (b.x1 - b.x0) / 4.0f;
+  float widest = 0;  // the widest cell, the header's names included: the type shrinks to fit (not below the least size)
+  for (const char* n : kFormatName) widest = std::max(widest, b.width(n));
+  for (const Criterion& r : rows)
+    for (const std::string& a : r.answers) widest = std::max(widest, b.width(a.c_str()));
+  const float least = in_view_text_px(st);
+  if (widest > col * 0.94f) b.size = std::max(least, b.size * col * 0.94f / widest);
+  const float line = b.size * 1.3f;
+  background(b, b.y0 + line * 12.2f);
+  float y = b.y0;
+  for (std::size_t i = 0; i < 4; ++i) b.text(b.x0 + col * static_cast<float>(i), y, kFormatColor[i], kFormatName[i]);
+  record(st, "criteria: the formats", b, y, y + line);
+  y += line * 1.2f;
+  for (const Criterion& r : rows) {
+    const float top = y;
+    b.text(b.x0, y, kInk, r.question);
+    y += line;
+    if (r.elsewhere != nullptr) b.text(b.x0 + b.size, y, kMuted, r.elsewhere);
+    else
+      for (std::size_t i = 0; i < 4; ++i) b.text(b.x0 + col * static_cast<float>(i), y, kFormatColor[i], r.answers[i].c_str());
+    y += line;
+    record(st, r.question, b, top, y);
+  }
+  b.text(b.x0, y, kMuted, "Euler, axis-angle: + sin, cos, atan2, ÷");
+  record(st, "criteria: the footnote", b, y, y + line);
+}
+
+// One row of the Operations board: a quaternion's name, its colour and the 4-vector.
+struct QuatRow {
+  const char* name;
+  ImU32 color;
+  orient::Quat<double> q;
+};
+
+void operations_board(AppState& st, Board b) {
+  const Operations o = operations(st);
+  const std::array<QuatRow, 5> rows{{{"q₁", u32(kOperandColor[0]), o.q1},
+                                     {"q₂", u32(kOperandColor[1]), o.q2},
+                                     {"q₁ + q₂", IM_COL32(120, 40, 160, 255), o.sum},
+                                     {"½(q₁ + q₂)", kMuted, o.half},
+                                     {"normalized", kInk, o.unit}}};
+  float names = 0;
+  for (const QuatRow& r : rows) names = std::max(names, b.width(r.name));
+  const float gap = b.size * 0.6f, col = (b.x1 - b.x0 - names - gap) / 5.0f;
+  const float line = b.size * 1.25f, bar = b.size * 0.42f, row_h = line + bar + b.size * 0.45f;
+  double top = 1.0;  // the bars' scale: the largest component on the board
+  bool negative = false;  // (then each bar starts at its cell's middle, negative to the left)
+  for (const QuatRow& r : rows)
+    for (const double c : {r.q.w, r.q.x, r.q.y, r.q.z}) {
+      top = std::max(top, std::abs(c));
+      negative = negative || c < -1e-12;
+    }
+  background(b, b.y0 + line * 1.1f + row_h * 5.0f + line * 2.2f);
+  float y = b.y0;
+  const char* heads[5] = {"w", "x", "y", "z", "‖q‖"};
+  for (int k = 0; k < 5; ++k) b.text(b.x0 + names + gap + col * static_cast<float>(k), y, kMuted, heads[k]);
+  record(st, "operations: the components", b, y, y + line);
+  y += line * 1.1f;
+  for (const QuatRow& r : rows) {
+    b.text(b.x0, y, r.color, r.name);
+    const double v[5] = {r.q.w, r.q.x, r.q.y, r.q.z, orient::norm(r.q)};
+    for (int k = 0; k < 5; ++k) {
+      const float x = b.x0 + names + gap + col * static_cast<float>(k);
+      char buf[16];
+      ui::format(buf, sizeof buf, "%.2f", v[k] == 0.0 ? 0.0 : v[k]);  // (no "-0.00")
+      b.text(x, y, kInk, buf);
+      if (k == 4) continue;  // (the norm has no bar)
+      // The component as a bar under its number, from the cell's zero line.
+      const float w = col - gap, zero = negative ? x + w * 0.5f : x;
+      const float end = zero + (negative ? w * 0.5f : w) * static_cast<float>(v[k] / top);
+      b.dl->AddLine(ImVec2(zero, y + line - bar * 0.2f), ImVec2(zero, y + line + bar * 1.2f), kMuted, 1.0f);
+      b.dl->AddRectFilled(ImVec2(std::min(zero, end), y + line), ImVec2(std::max(zero, end), y + line + bar), r.color);
+    }
+    record(st, r.name, b, y, y + row_h);
+    y += row_h;
+  }
+  b.text(b.x0, y, kInk, "normalized = SLERP(q₁, q₂, ½):");
+  b.text(b.x0, y + line, kInk, "the airplane, halfway between");
+  record(st, "operations: the normalized sum", b, y, y + line * 2.0f);
+}
+
+}  // namespace
+
+void draw_slide_board(AppState& st, ImDrawList* dl, const std::vector<Tile>& tiles) {
+  const Figure f = slide_figure(st);
+  if (!has_board(f) || tiles.empty()) return;
+  ImFont* text = st.fonts.text ? st.fonts.text : ImGui::GetFont();
+  ImFont* caption = st.fonts.caption ? st.fonts.caption : text;
+  const float ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0f;
+  const float size = std::max(text->FontSize, in_view_text_px(st)), m = size * 0.8f;
+  // (from the caption font's larger raster when the text font's would be magnified)
+  Board b{dl, size > text->FontSize ? caption : text, size,
+          static_cast<float>(tiles[0].frame.width) / ratio + m, m,
+          static_cast<float>(st.layout.view_width) / ratio - m, static_cast<float>(tiles_height(st)) / ratio - m};
+  if (f == Figure::criteria) criteria_board(st, b);
+  else operations_board(st, b);
+}
+
+}  // namespace app::lecture

@@ -1,0 +1,108 @@
+// The Explore steps' figures, chosen by the slide list's typed Figure (not by a title): each one is
+// drawn into the step's frame (its trails, ghosts or camera beyond the app's own frame), none
+// outside lecture mode, and the boards' numbers are the slide's (q₁ + q₂, a·q, the criteria).
+#include <cmath>
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "app/app.hpp"
+#include "app/lecture/explore.hpp"
+#include "app/lecture/host.hpp"
+#include "app/lecture/lecture.hpp"
+#include "headless_gui.hpp"
+#include "orient/interpolate.hpp"
+
+namespace app::lecture {
+namespace {
+
+// Every figure the enum names but none.
+const std::set<Figure> kAllFigures = {Figure::basis,        Figure::axis_angle, Figure::vector_part, Figure::half_angle,
+                                      Figure::quarter_turn, Figure::criteria,   Figure::operations};
+
+bool adds_something(const render::FrameDesc& with, const render::FrameDesc& plain) {
+  return with.trails.size() > plain.trails.size() || with.ghosts.size() > plain.ghosts.size() ||
+         with.body != plain.body || !(with.camera == plain.camera) || with.width != plain.width;
+}
+
+TEST(ExploreFigures, EachStepsTypedFigureIsDrawnInItsFrame) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  std::set<Figure> used;
+  for (int i = 0; i < static_cast<int>(slides().size()); ++i) {
+    const Slide& s = slides()[static_cast<std::size_t>(i)];
+    if (s.figure == Figure::none) continue;
+    const std::string at = std::string("step ") + std::to_string(i + 1) + " (" + s.title + ")";
+    EXPECT_STREQ(s.view, "explore") << at << ": only Explore draws a slide's figure";
+    go_to_slide(st, i);
+    gui.frame(st);
+    sync_scene(st);
+    EXPECT_EQ(slide_figure(st), s.figure) << at;
+    const std::vector<Tile> tiles = view_tiles(st);
+    ASSERT_EQ(tiles.size(), 1u) << at;
+    render::FrameDesc plain = make_frame(st);
+    plain.width = st.layout.view_width;
+    plain.height = tiles[0].frame.height;
+    EXPECT_TRUE(adds_something(tiles[0].frame, plain)) << at << ": its figure draws nothing";
+    used.insert(s.figure);
+  }
+  EXPECT_EQ(used, kAllFigures) << "a figure no slide shows";
+  stop_lecture(st);
+  EXPECT_EQ(slide_figure(st), Figure::none) << "outside the lecture, Explore is the app's own frame";
+}
+
+int slide_of(Figure f) {
+  for (int i = 0; i < static_cast<int>(slides().size()); ++i)
+    if (slides()[static_cast<std::size_t>(i)].figure == f) return i;
+  return -1;
+}
+
+TEST(ExploreFigures, OperationsShowsTheSumAndItsNormalizationHalfwayBetween) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  go_to_slide(st, slide_of(Figure::operations));
+  gui.frame(st);
+  const Operations o = operations(st);
+  EXPECT_NEAR(o.sum.w, o.q1.w + o.q2.w, 1e-15);
+  EXPECT_NEAR(o.sum.z, o.q1.z + o.q2.z, 1e-15);
+  EXPECT_NEAR(o.half.x, kOperationsScale * o.sum.x, 1e-15);
+  EXPECT_GT(orient::norm(o.sum), 1.5) << "the sum of two unit quaternions is not one";
+  // The normalized sum is the rotation halfway between: SLERP at ½.
+  const orient::Quat<double> mid = orient::slerp(o.q1, o.q2, 0.5);
+  EXPECT_NEAR(std::abs(orient::dot(mid, o.unit)), 1.0, 1e-12);
+  // The airplane is drawn at it, q₁ and q₂ as ghosts.
+  const render::FrameDesc f = view_tiles(st)[0].frame;
+  const glm::dmat3 unit(orient::matrix_from_quat(o.unit));
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) EXPECT_NEAR(f.body[c][r], unit[c][r], 1e-12);
+  EXPECT_EQ(f.ghosts.size(), 2u);
+  // A drag turns q₂: the sum and the airplane follow.
+  st.rep.set_rotation(orient::quat_from_axis_angle(orient::AxisAngle<double>{{0, 1, 0}, 1.0}));
+  EXPECT_NEAR(operations(st).sum.y, o.q1.y + operations(st).q2.y, 1e-15);
+  EXPECT_GT(std::abs(operations(st).q2.y), 0.4);
+}
+
+TEST(ExploreFigures, BoardStepsDrawTheirRowsRightOfTheAirplane) {
+  for (const Figure f : {Figure::criteria, Figure::operations}) {
+    HeadlessImGui gui;
+    AppState st = make_state();
+    go_to_slide(st, slide_of(f));
+    gui.frame(st);
+    gui.frame(st);
+    const ViewHost& h = host(st);
+    const std::vector<Tile> tiles = view_tiles(st);
+    const float right = static_cast<float>(tiles[0].frame.width);
+    int rows = 0;
+    for (const ViewHost::ViewText& t : h.view_texts)
+      if (t.box.y1 <= static_cast<float>(tiles_height(st)) && t.what != "drawer button") {
+        EXPECT_GE(t.box.x0, right) << "'" << t.what << "' over the airplane's tile";
+        EXPECT_LE(t.box.x1, static_cast<float>(st.layout.view_width)) << "'" << t.what << "' past the view";
+        ++rows;
+      }
+    EXPECT_GE(rows, f == Figure::criteria ? 6 : 7) << "the board's rows";
+  }
+}
+
+}  // namespace
+}  // namespace app::lecture
