@@ -11,7 +11,7 @@ gtest_discover_tests(app_offscreen_panel_tests TEST_PREFIX "app." PROPERTIES LAB
 
 # The lecture views' logic and lecture mode, headless: no display, no GL.
 add_executable(app_lecture_tests animate_test.cpp lecture_views_test.cpp tile_arcball_test.cpp view_text_test.cpp panel_widgets_test.cpp
-                                 explore_figures_test.cpp)
+                                 explore_figures_test.cpp euler_steps_test.cpp)
 target_link_libraries(app_lecture_tests PRIVATE orientlab_options orientlab_app GTest::gtest_main)
 gtest_discover_tests(app_lecture_tests TEST_PREFIX "app." PROPERTIES LABELS "unit")
 

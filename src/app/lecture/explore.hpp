@@ -28,6 +28,11 @@ class ExploreView : public View {
 Figure slide_figure(const AppState& st);
 void add_slide_figure(const AppState& st, render::FrameDesc& f);
 
+// The airplane's bounding-box corners under each of `bodies`, with their axis tips and the world
+// axes' tips if asked: the points a tile's camera is fitted to (fit_distance) to keep those poses
+// large and in sight.
+std::vector<glm::dvec3> pose_points(const std::vector<glm::dmat3>& bodies, bool axis_tips, bool world_axes);
+
 // The steps whose figure is a board of numbers beside the airplane (Criteria, Operations): Explore's
 // one tile takes the view's left part, the board (explore_boards.cpp) the rest.
 bool has_board(Figure f);

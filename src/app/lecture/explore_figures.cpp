@@ -1,6 +1,7 @@
 // The lecture's explore steps each with a figure of their own, drawn into Explore's one frame:
 // the slide's claim in 3D, not only in the panel (drawn in lecture mode only, so a screenshot of
 // Explore outside the lecture stays the frame `orientlab render` draws for its scene).
+#include <array>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -9,8 +10,9 @@
 #include "app/lecture/host.hpp"
 #include "orient/axis_angle.hpp"
 #include "orient/quat_matrix.hpp"
-#include "render/scene_sizes.hpp"
 #include "orient/quaternion.hpp"
+#include "render/mesh_loader.hpp"
+#include "render/scene_sizes.hpp"
 
 namespace app::lecture {
 namespace {
@@ -38,17 +40,9 @@ std::vector<glm::dvec3> angle_arc(const glm::dvec3& r, double angle, double radi
 
 void start_ghost(render::FrameDesc& f) { f.ghosts.push_back({glm::dmat3(1.0), kStartGhost, 0.22f}); }
 
-// The airplane's corners and axis tips under each of `bodies`, and the world axes' tips: what a
-// board step's narrower tile keeps in sight (the camera moved in or out to fit them).
+// A board step's narrower tile: the camera moved in or out to keep `bodies` and the world axes in sight.
 void fit_camera(render::FrameDesc& f, const std::vector<glm::dmat3>& bodies) {
-  using namespace render::sizes;
-  std::vector<glm::dvec3> pts;
-  for (const glm::dmat3& b : bodies) {
-    for (int c = 0; c < 8; ++c) pts.push_back(b * glm::dvec3(c & 1 ? 1.1 : -1.1, c & 2 ? 1.1 : -1.1, c & 4 ? 0.6 : -0.3));
-    for (int a = 0; a < 3; ++a) pts.push_back(b[a] * double{kBodyAxisScale});
-  }
-  for (int a = 0; a < 3; ++a) pts.push_back(glm::dvec3(a == 0, a == 1, a == 2) * double{kWorldAxisLength});
-  f.camera.distance = fit_distance(f, pts, 30.0 * f.ui_scale);
+  f.camera.distance = fit_distance(f, pose_points(bodies, true, true), 30.0 * f.ui_scale);
 }
 
 glm::dmat3 matrix(const orient::Quat<double>& q) { return glm::dmat3(orient::matrix_from_quat(q)); }
@@ -63,6 +57,27 @@ void operations_figure(const AppState& st, render::FrameDesc& f) {
 }
 
 }  // namespace
+
+std::vector<glm::dvec3> pose_points(const std::vector<glm::dmat3>& bodies, bool axis_tips, bool world_axes) {
+  using namespace render::sizes;
+  static const std::array<glm::dvec3, 2> box = [] {  // the built-in airplane's extent
+    glm::dvec3 lo(1e9), hi(-1e9);
+    for (const render::Vertex& v : render::builtin_airplane().vertices) {
+      lo = glm::min(lo, glm::dvec3(v.position));
+      hi = glm::max(hi, glm::dvec3(v.position));
+    }
+    return std::array<glm::dvec3, 2>{lo, hi};
+  }();
+  std::vector<glm::dvec3> pts;
+  for (const glm::dmat3& b : bodies) {
+    for (int c = 0; c < 8; ++c) pts.push_back(b * glm::dvec3(box[c & 1].x, box[(c >> 1) & 1].y, box[(c >> 2) & 1].z));
+    if (axis_tips)
+      for (int a = 0; a < 3; ++a) pts.push_back(b[a] * double{kBodyAxisScale});
+  }
+  if (world_axes)
+    for (int a = 0; a < 3; ++a) pts.push_back(glm::dvec3(a == 0, a == 1, a == 2) * double{kWorldAxisLength});
+  return pts;
+}
 
 bool has_board(Figure f) { return f == Figure::criteria || f == Figure::operations; }
 

@@ -9,6 +9,7 @@
 
 #include "app/app.hpp"
 #include "app/lecture/comparison.hpp"
+#include "app/lecture/euler_steps.hpp"
 #include "app/lecture/explore.hpp"
 #include "app/lecture/host.hpp"
 #include "app/lecture/integration.hpp"
@@ -89,8 +90,12 @@ const std::vector<Slide>& slides() {
       {"Rotation Matrices", "explore", "The columns u, v, w are the body's orthonormal axes",
        "x red = nose, y green = left wing, z blue = fin; drag and watch ‖RᵀR − I‖",
        [](AppState& st) { explore(st, Rep::Matrix, kPose); }, 0.0, nullptr, Figure::basis},
-      {"Euler Angles", "explore", "Three rotations about coordinate axes, one after another (ZYX)",
-       "The rings are the three rotations; sliders turn one angle each", [](AppState& st) { explore(st, Rep::Euler, kPose); }, 0.0},
+      {"Euler Angles", "euler-steps", "Three rotations about coordinate axes, one after another (ZYX)",
+       "Top: about the body's z, y', x'' = about the world's X, Y, Z, reversed. Bottom: ZYX is not XYZ",
+       [](AppState& st) {
+         auto& v = static_cast<EulerStepsView&>(*host(st).current());
+         v = EulerStepsView{};  // its angles, from the first rotation, playing
+       }, 3.0},
       {"Euler Angles: gimbal lock", "explore", "At the middle angle's singular value one degree of freedom is lost",
        "Watch the outer and inner rings become coplanar; then a₁ and a₃ turn about the same axis",
        [](AppState& st) {

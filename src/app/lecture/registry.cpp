@@ -1,6 +1,7 @@
 // Every view, in the selector's order (the first is the one the app opens in). Adding a view: its
 // files in this folder (src/app/CMakeLists.txt picks them up), one line here.
 #include "app/lecture/comparison.hpp"
+#include "app/lecture/euler_steps.hpp"
 #include "app/lecture/explore.hpp"
 #include "app/lecture/integration.hpp"
 #include "app/lecture/interpolation.hpp"
@@ -18,6 +19,7 @@ std::vector<std::unique_ptr<View>> make_views() {
   v.push_back(std::make_unique<RotationBetweenView>());
   v.push_back(std::make_unique<QuaternionView>());
   v.push_back(std::make_unique<ComparisonView>());
+  v.push_back(std::make_unique<EulerStepsView>());
   return v;
 }
 
