@@ -98,7 +98,11 @@ void edit_quaternion(AppState& st) {
   ImGui::PopFont();
   const double n = rep.quat_norm();
   ui::text("‖q‖ = %.15f", n);
-  if (std::abs(n - 1.0) > 1e-3) ui::text_colored(ui::kAlarm, "not a unit quaternion: the formula distorts the airplane");
+  if (std::abs(n - 1.0) > 1e-3) {  // (wrapped: at 200 % in a 1024 px drawer it is wider than the panel)
+    ImGui::PushStyleColor(ImGuiCol_Text, ui::kAlarm);
+    ImGui::TextWrapped("not a unit quaternion: the formula distorts the airplane");
+    ImGui::PopStyleColor();
+  }
   if (q.w < 0.0) ui::text_colored(ui::kMuted, "w < 0: −q is the same rotation (slide \"Quaternion Negation\")");
   ImGui::Checkbox("normalize after every step", &rep.normalize_quat);
   ImGui::SameLine();

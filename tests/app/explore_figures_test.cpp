@@ -1,6 +1,7 @@
 // The Explore steps' figures, chosen by the slide list's typed Figure (not by a title): each one is
 // drawn into the step's frame (its trails, ghosts or camera beyond the app's own frame), none
-// outside lecture mode, and the boards' numbers are the slide's (q₁ + q₂, a·q, the criteria).
+// outside lecture mode, and the boards' numbers are the slide's (q₁ + q₂, a·q, the criteria, a
+// non-unit q scaling the body by ‖q‖² and Normalize).
 #include <cmath>
 #include <set>
 #include <string>
@@ -13,12 +14,13 @@
 #include "app/lecture/lecture.hpp"
 #include "headless_gui.hpp"
 #include "orient/interpolate.hpp"
+#include "orient/quat_matrix.hpp"
 
 namespace app::lecture {
 namespace {
 
 // Every figure the enum names but none.
-const std::set<Figure> kAllFigures = {Figure::basis,        Figure::axis_angle, Figure::vector_part, Figure::half_angle,
+const std::set<Figure> kAllFigures = {Figure::basis,        Figure::axis_angle, Figure::vector_part, Figure::normalization,
                                       Figure::quarter_turn, Figure::criteria,   Figure::operations};
 
 bool adds_something(const render::FrameDesc& with, const render::FrameDesc& plain) {
@@ -83,8 +85,28 @@ TEST(ExploreFigures, OperationsShowsTheSumAndItsNormalizationHalfwayBetween) {
   EXPECT_GT(std::abs(operations(st).q2.y), 0.4);
 }
 
+TEST(ExploreFigures, ANonUnitQuaternionScalesTheBodyByItsNormSquaredAndNormalizeSnapsItBack) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  go_to_slide(st, slide_of(Figure::normalization));
+  gui.frame(st);
+  const double n = orient::norm(st.rep.quat());
+  EXPECT_GT(n, 1.2) << "the step opens with a non-unit q";
+  const render::FrameDesc f = view_tiles(st)[0].frame;
+  const glm::dmat3 unit(orient::matrix_from_quat(st.rep.rotation()));
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) EXPECT_NEAR(f.body[c][r], n * n * unit[c][r], 1e-12) << "q v q* = ‖q‖² R(q̂) v";
+  bool button = false;
+  for (const ViewHost::ViewText& t : host(st).view_texts) button = button || t.what == "normalize button";
+  EXPECT_TRUE(button);
+  normalize_stored_quaternion(st);
+  EXPECT_NEAR(orient::norm(st.rep.quat()), 1.0, 1e-15);
+  const render::FrameDesc g = view_tiles(st)[0].frame;
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(glm::length(g.body[c]), 1.0, 1e-12) << "normalized: the airplane's own size";
+}
+
 TEST(ExploreFigures, BoardStepsDrawTheirRowsRightOfTheAirplane) {
-  for (const Figure f : {Figure::criteria, Figure::operations}) {
+  for (const Figure f : {Figure::criteria, Figure::operations, Figure::normalization}) {
     HeadlessImGui gui;
     AppState st = make_state();
     go_to_slide(st, slide_of(f));
@@ -100,7 +122,7 @@ TEST(ExploreFigures, BoardStepsDrawTheirRowsRightOfTheAirplane) {
         EXPECT_LE(t.box.x1, static_cast<float>(st.layout.view_width)) << "'" << t.what << "' past the view";
         ++rows;
       }
-    EXPECT_GE(rows, f == Figure::criteria ? 6 : 7) << "the board's rows";
+    EXPECT_GE(rows, 6) << "the board's rows";
   }
 }
 

@@ -33,7 +33,12 @@ void add_slide_figure(const AppState& st, render::FrameDesc& f);
 // large and in sight.
 std::vector<glm::dvec3> pose_points(const std::vector<glm::dmat3>& bodies, bool axis_tips, bool world_axes);
 
-// The steps whose figure is a board of numbers beside the airplane (Criteria, Operations): Explore's
+// Normalization: the body matrix of v ↦ q v q* (columns q e_i q*), for any q — ‖q‖² times q̂'s
+// rotation — and the step's Normalize (q̂ = q / ‖q‖ into the stored numbers; q = 0 stays).
+glm::dmat3 sandwich_matrix(const orient::Quat<double>& q);
+void normalize_stored_quaternion(AppState& st);
+
+// The steps whose figure is a board of numbers beside the airplane (Criteria, Operations, Normalization): Explore's
 // one tile takes the view's left part, the board (explore_boards.cpp) the rest.
 bool has_board(Figure f);
 inline constexpr double kBoardTileShare = 0.45;

@@ -1,6 +1,7 @@
 // The boards of the Explore steps whose claim is a table of numbers: the five criteria with the
-// four formats' counted answers (slide "Criteria for Orientation Formats"), and q₁, q₂, q₁ + q₂ and
-// a·q as 4-vectors (slide "Quaternion Operations"). Drawn over the 3D view right of Explore's tile
+// four formats' counted answers (slide "Criteria for Orientation Formats"), q₁, q₂, q₁ + q₂ and
+// a·q as 4-vectors (slide "Quaternion Operations"), and ‖q‖ with its Normalize and the half angle
+// on the unit circle (slides "Quaternion Normalization", "Unit Quaternions as Rotations"). Drawn over the 3D view right of Explore's tile
 // in large type (at least in_view_text_px), every row recorded in the host's view_texts.
 #include <algorithm>
 #include <array>
@@ -160,6 +161,76 @@ void operations_board(AppState& st, Board b) {
   record(st, "operations: the normalized sum", b, y, y + line * 2.0f);
 }
 
+// The Normalize button: the step's one control in the view (the drawer keeps w, x, y, z), at the
+// board's type size; its box is recorded like the board's text.
+float normalize_button(AppState& st, const Board& b, float y) {
+  ImGui::SetNextWindowPos(ImVec2(b.x0, y));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  ImGui::Begin("##normalize", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoSavedSettings |
+                   ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_AlwaysAutoResize);
+  ImGui::PushFont(b.font);
+  ImGui::SetWindowFontScale(b.size / b.font->FontSize);
+  if (ImGui::Button("Normalize:  q ← q / ‖q‖")) normalize_stored_quaternion(st);
+  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+  ImGui::PopFont();
+  ImGui::End();
+  ImGui::PopStyleVar();
+  host(st).view_texts.push_back({"normalize button", {lo.x, lo.y, hi.x, hi.y}, b.size, true});
+  return hi.y - lo.y;
+}
+
+// The half angle on the unit circle (slide "Unit Quaternions as Rotations"): q̂ = (cos θ/2, sin θ/2 r)
+// is the point at θ/2 on the circle w² + ‖v‖² = 1 — w its horizontal leg, ‖v‖ its vertical one.
+void half_angle_circle(AppState& st, const Board& b, float y, const orient::Quat<double>& unit) {
+  const float line = b.size * 1.3f, w = b.x1 - b.x0;
+  const float r = std::max(b.size, std::min(w * 0.34f, (b.y1 - y - line * 3.4f) / 1.25f));
+  const ImVec2 c(b.x0 + w * 0.5f, y + r * 1.1f);
+  const double half = std::acos(std::clamp(unit.w, -1.0, 1.0));  // θ/2, in [0, π]
+  const ImVec2 p(c.x + r * static_cast<float>(std::cos(half)), c.y - r * static_cast<float>(std::sin(half)));
+  const ImU32 wc = u32(kOperandColor[0]), vc = u32(kOperandColor[1]);
+  b.dl->PathArcTo(c, r, -3.14159265f, 0.0f, 48);
+  b.dl->PathStroke(IM_COL32(150, 150, 160, 255), 0, 2.0f);
+  b.dl->AddLine(ImVec2(c.x - r * 1.05f, c.y), ImVec2(c.x + r * 1.05f, c.y), kMuted, 1.5f);
+  b.dl->AddLine(c, p, kInk, 2.5f);
+  b.dl->AddLine(c, ImVec2(p.x, c.y), wc, b.size * 0.25f);  // w = cos θ/2
+  b.dl->AddLine(ImVec2(p.x, c.y), p, vc, b.size * 0.25f);  // ‖v‖ = sin θ/2
+  b.dl->PathArcTo(c, r * 0.28f, -static_cast<float>(half), 0.0f, 24);
+  b.dl->PathStroke(kInk, 0, 2.0f);
+  b.dl->AddCircleFilled(p, b.size * 0.22f, kInk);
+  float ty = c.y + b.size * 0.5f;
+  char buf[96];
+  ui::format(buf, sizeof buf, "θ/2 = %.0f°  (θ = %.0f°)", half * 180.0 / 3.14159265358979323846, half * 360.0 / 3.14159265358979323846);
+  b.text(b.x0, ty, kInk, buf);
+  record(st, "half angle", b, ty, ty + line);
+  ty += line;
+  ui::format(buf, sizeof buf, "w = cos θ/2 = %.2f", unit.w);
+  b.text(b.x0, ty, wc, buf);
+  record(st, "w", b, ty, ty + line);
+  ty += line;
+  ui::format(buf, sizeof buf, "‖v‖ = sin θ/2 = %.2f", std::sqrt(unit.x * unit.x + unit.y * unit.y + unit.z * unit.z));
+  b.text(b.x0, ty, vc, buf);
+  record(st, "|v|", b, ty, ty + line);
+}
+
+void normalization_board(AppState& st, Board b) {
+  const double n = orient::norm(st.rep.quat());
+  const float line = b.size * 1.3f;
+  background(b, b.y1);
+  float y = b.y0;
+  char buf[96];
+  ui::format(buf, sizeof buf, "‖q‖ = √(w² + x² + y² + z²) = %.2f", n);
+  b.text(b.x0, y, kInk, buf);
+  record(st, "norm", b, y, y + line);
+  y += line;
+  ui::format(buf, sizeof buf, "q v q*: every length × ‖q‖² = %.2f", n * n);
+  b.text(b.x0, y, std::abs(n - 1.0) > 1e-3 ? IM_COL32(190, 40, 30, 255) : kInk, buf);
+  record(st, "scale", b, y, y + line);
+  y += line * 1.15f;
+  y += normalize_button(st, b, y) + b.size * 0.4f;
+  half_angle_circle(st, b, y, st.rep.rotation());
+}
+
 }  // namespace
 
 void draw_slide_board(AppState& st, ImDrawList* dl, const std::vector<Tile>& tiles) {
@@ -174,7 +245,8 @@ void draw_slide_board(AppState& st, ImDrawList* dl, const std::vector<Tile>& til
           static_cast<float>(tiles[0].frame.width) / ratio + m, m,
           static_cast<float>(st.layout.view_width) / ratio - m, static_cast<float>(tiles_height(st)) / ratio - m};
   if (f == Figure::criteria) criteria_board(st, b);
-  else operations_board(st, b);
+  else if (f == Figure::operations) operations_board(st, b);
+  else normalization_board(st, b);
 }
 
 }  // namespace app::lecture

@@ -56,7 +56,31 @@ void operations_figure(const AppState& st, render::FrameDesc& f) {
   fit_camera(f, {matrix(o.q1), matrix(o.q2), f.body});
 }
 
+// Normalization: the stored q, unit or not, through v' = q v q* (the conjugate, as the slide's
+// formula q v q⁻¹ reads for a unit q) — every length scaled by ‖q‖² (the world axes beside it keep
+// their length).
+void normalization_figure(const AppState& st, render::FrameDesc& f) {
+  f.body = sandwich_matrix(st.rep.quat());
+  fit_camera(f, {f.body, matrix(st.rep.rotation())});
+}
+
 }  // namespace
+
+glm::dmat3 sandwich_matrix(const orient::Quat<double>& q) {
+  glm::dmat3 m(0.0);
+  for (int i = 0; i < 3; ++i) {
+    orient::Quat<double> e{0, 0, 0, 0};  // the basis vector e_i as a pure quaternion (0, e_i)
+    (i == 0 ? e.x : i == 1 ? e.y : e.z) = 1.0;
+    const orient::Quat<double> v = orient::hamilton(orient::hamilton(q, e), orient::conjugate(q));
+    m[i] = glm::dvec3(v.x, v.y, v.z);
+  }
+  return m;
+}
+
+void normalize_stored_quaternion(AppState& st) {
+  orient::Quat<double>& q = st.rep.quat();
+  if (orient::norm(q) > 0.0) q = orient::normalized(q);  // q̂ = q / ‖q‖
+}
 
 std::vector<glm::dvec3> pose_points(const std::vector<glm::dmat3>& bodies, bool axis_tips, bool world_axes) {
   using namespace render::sizes;
@@ -79,7 +103,7 @@ std::vector<glm::dvec3> pose_points(const std::vector<glm::dmat3>& bodies, bool 
   return pts;
 }
 
-bool has_board(Figure f) { return f == Figure::criteria || f == Figure::operations; }
+bool has_board(Figure f) { return f == Figure::criteria || f == Figure::operations || f == Figure::normalization; }
 
 Operations operations(const AppState& st) {
   Operations o;
@@ -117,8 +141,9 @@ void add_slide_figure(const AppState& st, render::FrameDesc& f) {
       // q = (w, v): the vector part as an arrow from the centre (w = cos θ/2 is its scalar partner).
       f.trails.push_back({kVectorColor, {glm::dvec3(0.0), kArrow * glm::dvec3(q.x, q.y, q.z)}, 9.0f});
       break;
-    case Figure::half_angle:
-      // q = (cos θ/2, sin θ/2 r): v lies along r, shorter by sin θ/2; the half angle's arc beside θ's.
+    case Figure::normalization:
+      normalization_figure(st, f);
+      // q̂ = (cos θ/2, sin θ/2 r): v lies along r, shorter by sin θ/2; the half angle's arc beside θ's.
       f.trails.push_back({glm::vec4(glm::vec3(kAxisColor), 0.55f), {glm::dvec3(0.0), kArrow * r}, 3.0f});
       f.trails.push_back({kVectorColor, {glm::dvec3(0.0), kArrow * std::sin(aa.angle / 2) * r}, 8.0f});
       f.trails.push_back({kVectorColor, angle_arc(r, aa.angle / 2, 0.6), 4.0f});

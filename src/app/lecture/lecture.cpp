@@ -74,6 +74,7 @@ void interp(AppState& st, int preset, bool shortest, bool playing, double t) {
 const orient::Quat<double> kPose = zyx_deg(35, -20, 15);  // a pose that reads well: nose left, up a bit
 // The Operations step's q₂ (its q₁ is 60° about x, explore_figures.cpp): 90° about z, so the
 // normalized sum is a turn about neither axis.
+constexpr double kNonUnitNorm = 1.3;  // the normalization step's ‖q‖: the airplane 1.69 times its size
 const orient::Quat<double> kOperandQ2 = orient::quat_from_axis_angle(orient::AxisAngle<double>{{0, 0, 1}, 90 * kDeg});
 
 }  // namespace
@@ -115,8 +116,11 @@ const std::vector<Slide>& slides() {
        "The orientation is stored as these four numbers; every drag is a Hamilton product",
        [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0, nullptr, Figure::vector_part},
       {"Unit Quaternions as Rotations", "explore", "q = (cos θ/2, sin θ/2 r) with ‖q‖\u00a0=\u00a01",
-       "‖q‖ is live in the panel (Tab): in double precision drags move it only ~1e-15; the integration race (slide 22) drifts it visibly",
-       [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0, nullptr, Figure::half_angle},
+       "‖q‖\u00a0=\u00a01.3: q\u00a0v\u00a0q* scales the airplane by ‖q‖²\u00a0=\u00a01.69; Normalize snaps it back",
+       [](AppState& st) {
+         explore(st, Rep::Quaternion, kPose);
+         st.rep.quat() = kNonUnitNorm * st.rep.quat();  // (the stored numbers: the drag keeps ‖q‖)
+       }, 0.0, nullptr, Figure::normalization},
       {"Example: 90° about z", "explore", "q = (√2/2, 0, 0, √2/2): a quarter turn about z",
        "The nose (x, red) now points along world y", [](AppState& st) {
          explore(st, Rep::Quaternion, orient::quat_from_axis_angle(orient::AxisAngle<double>{{0, 0, 1}, 90 * kDeg}));

@@ -22,7 +22,8 @@ enum class Figure {
   basis,         // Rotation Matrices: the start's ghost, R's columns u, v, w as the body's axes
   axis_angle,    // r through the body and the θ arc, from the start's ghost
   vector_part,   // Quaternions: v = (x, y, z) as an arrow
-  half_angle,    // Unit quaternions: v along r, shorter by sin θ/2, and the θ/2 arc
+  normalization,  // Normalization / unit quaternions: a non-unit q through q v q* scales the body by ‖q‖²
+                  // (a board: ‖q‖, the normalize button, the half angle on the unit circle); v along r
   quarter_turn,  // Example: the nose's quarter turn from x to y, seen from above
   criteria,      // Criteria: the five criteria and the four formats' numbers, beside one orientation
   operations,    // Operations: q₁, q₂, q₁ + q₂ and a·q as 4-vectors, the airplane at the normalized sum
