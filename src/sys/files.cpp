@@ -8,6 +8,8 @@
 #include <atomic>
 #include <cerrno>
 #include <csignal>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
 
@@ -97,6 +99,36 @@ void release_slot(int& slot) {
   slot = -1;
 }
 
+// --- putting a temporary in place without replacing -----------------------------------------------------
+int link_file(const char* from, const char* to) { return ::link(from, to); }
+int rename_noreplace(const char* from, const char* to) {
+  return ::renameat2(AT_FDCWD, from, AT_FDCWD, to, RENAME_NOREPLACE);
+}
+PlaceOperations g_place{link_file, rename_noreplace};
+
+// link(2) refuses an existing target, which a plain rename(2) would replace. A file system without hard links
+// (vfat, exFAT: a USB stick) says EPERM; renameat2(RENAME_NOREPLACE) refuses the same way there. Where that is
+// not supported either (EINVAL), nothing is put in place: the only rename left would replace silently.
+// The temporary is gone afterwards either way. Returns "" or why not.
+std::string place_without_replacing(const std::string& tmp, const fs::path& path) {
+  if (g_place.link(tmp.c_str(), path.c_str()) == 0) {
+    ::unlink(tmp.c_str());
+    return "";
+  }
+  int error = errno;
+  if (error == EPERM) {
+    if (g_place.rename_noreplace(tmp.c_str(), path.c_str()) == 0) return "";
+    error = errno;
+    if (error == EINVAL || error == ENOSYS || error == ENOTSUP) {
+      ::unlink(tmp.c_str());
+      return "cannot put the file in place without risking to overwrite one: this file system has no hard links "
+             "and no rename that refuses to replace (" + os_reason(error) + "); not written";
+    }
+  }
+  ::unlink(tmp.c_str());
+  return error == EEXIST ? "already exists (not overwritten)" : "cannot put the file in place: " + os_reason(error);
+}
+
 std::string temporary_beside(const fs::path& path) {
   static std::atomic<unsigned> counter{0};
   fs::path tmp = path;
@@ -184,21 +216,56 @@ void AtomicFile::commit() {
   const int closed = ::close(fd_);
   fd_ = -1;
   if (closed != 0 && errno != EINTR) abandon("cannot write: " + os_reason(errno));
-  // Without replacing, link(2) fails with EEXIST instead of replacing a file that appeared meanwhile;
-  // rename(2) replaces atomically.
-  const int rc = replace_ == Replace::yes ? ::rename(tmp_.c_str(), path_.c_str()) : ::link(tmp_.c_str(), path_.c_str());
-  const int saved = errno;
-  if (rc != 0 || replace_ == Replace::no) ::unlink(tmp_.c_str());
+  std::string problem;
+  if (replace_ == Replace::no) {
+    problem = place_without_replacing(tmp_, path_);
+  } else if (::rename(tmp_.c_str(), path_.c_str()) != 0) {  // rename(2) replaces atomically
+    problem = "cannot put the file in place: " + os_reason(errno);
+    ::unlink(tmp_.c_str());
+  }
   finished_ = true;
   release_slot(slot_);
-  if (rc != 0)
-    fail(path_, saved == EEXIST ? "already exists (not overwritten)" : "cannot put the file in place: " + os_reason(saved));
+  if (!problem.empty()) fail(path_, problem);
 }
 
 void write_file_atomically(const fs::path& path, std::string_view bytes, Replace replace) {
   AtomicFile file(path, replace);
   file.write(bytes);
   file.commit();
+}
+
+ScratchFile::ScratchFile(std::string_view prefix) {
+  install_signal_handlers();
+  const char* tmpdir = std::getenv("TMPDIR");
+  const std::string dir = tmpdir != nullptr && *tmpdir != '\0' ? tmpdir : "/tmp";
+  std::string name = dir + "/" + std::string(prefix) + "-XXXXXX";
+  // SIGTERM/SIGINT wait while the file is made and entered in the table, so neither can leave it unlisted.
+  sigset_t signals, previous;
+  sigemptyset(&signals);
+  for (const int sig : kSignals) sigaddset(&signals, sig);
+  ::pthread_sigmask(SIG_BLOCK, &signals, &previous);
+  const int fd = ::mkstemp(name.data());
+  const int error = errno;
+  if (fd >= 0) {
+    ::close(fd);
+    slot_ = claim_slot(name);
+  }
+  ::pthread_sigmask(SIG_SETMASK, &previous, nullptr);
+  if (fd < 0) fail(dir, "cannot make a scratch file there: " + os_reason(error));
+  path_ = std::move(name);
+}
+
+ScratchFile::~ScratchFile() {
+  ::unlink(path_.c_str());
+  release_slot(slot_);
+}
+
+PlaceOperations system_place_operations() { return {link_file, rename_noreplace}; }
+
+PlaceOperations select_place_operations(PlaceOperations operations) {
+  const PlaceOperations previous = g_place;
+  g_place = operations;
+  return previous;
 }
 
 int temporaries_in_flight() {

@@ -144,6 +144,65 @@ TEST_F(Files, ThreadsWritingAtOnceNeverShareATemporary) {
   EXPECT_EQ(sys::temporaries_in_flight(), 0);
 }
 
+// vfat and exFAT (a USB stick) have no hard links: link(2) fails with EPERM there. The seam's link says so, as
+// those file systems do; the write then goes through renameat2(RENAME_NOREPLACE), which refuses an existing
+// file in the same way.
+int link_without_hard_links(const char*, const char*) {
+  errno = EPERM;
+  return -1;
+}
+int rename_noreplace_unsupported(const char*, const char*) {
+  errno = EINVAL;
+  return -1;
+}
+
+struct SelectedPlaceOperations {
+  explicit SelectedPlaceOperations(sys::PlaceOperations ops) : previous(sys::select_place_operations(ops)) {}
+  ~SelectedPlaceOperations() { sys::select_place_operations(previous); }
+  sys::PlaceOperations previous;
+};
+
+TEST_F(Files, WithoutHardLinksARenameThatRefusesToReplacePutsTheFileInPlace) {
+  const SelectedPlaceOperations vfat({link_without_hard_links, sys::system_place_operations().rename_noreplace});
+  sys::write_file_atomically(dir_ / "out.bin", "first", sys::Replace::no);
+  EXPECT_EQ(content(dir_ / "out.bin"), "first");
+  EXPECT_NE(error_of([&] { sys::write_file_atomically(dir_ / "out.bin", "second", sys::Replace::no); })
+                .find("already exists (not overwritten)"),
+            std::string::npos);
+  EXPECT_EQ(content(dir_ / "out.bin"), "first");
+  EXPECT_EQ(entries(), std::vector<std::string>{"out.bin"});  // no temporary left
+}
+
+TEST_F(Files, WithNeitherHardLinksNorANoReplaceRenameNothingIsWrittenAndTheMessageSaysWhy) {
+  const SelectedPlaceOperations neither({link_without_hard_links, rename_noreplace_unsupported});
+  const std::string e = error_of([&] { sys::write_file_atomically(dir_ / "out.bin", "x", sys::Replace::no); });
+  EXPECT_NE(e.find("no hard links and no rename that refuses to replace (Invalid argument); not written"),
+            std::string::npos)
+      << e;
+  EXPECT_TRUE(entries().empty());
+  sys::write_file_atomically(dir_ / "out.bin", "x", sys::Replace::yes);  // replacing needs neither
+  EXPECT_EQ(content(dir_ / "out.bin"), "x");
+}
+
+TEST_F(Files, AScratchFileIsPrivateAndRemovedWithItsOwner) {
+  ::setenv("TMPDIR", dir_.c_str(), 1);
+  std::string path;
+  {
+    const sys::ScratchFile scratch("orientlab-test");
+    path = scratch.path();
+    EXPECT_EQ(fs::path(path).parent_path(), dir_);
+    EXPECT_EQ(fs::path(path).filename().string().rfind("orientlab-test-", 0), 0u) << path;
+    EXPECT_EQ(fs::status(path).permissions() & fs::perms::others_read, fs::perms::none);
+    EXPECT_EQ(sys::temporaries_in_flight(), 1);
+  }
+  EXPECT_FALSE(fs::exists(path));
+  EXPECT_EQ(sys::temporaries_in_flight(), 0);
+  ::setenv("TMPDIR", (dir_ / "missing").c_str(), 1);
+  const std::string e = error_of([] { const sys::ScratchFile scratch("orientlab-test"); });
+  ::unsetenv("TMPDIR");
+  EXPECT_NE(e.find("missing: cannot make a scratch file there: No such file or directory"), std::string::npos) << e;
+}
+
 // A small tmpfs: a real "No space left on device". Mounting needs root (CI runs as root); skipped otherwise.
 TEST_F(Files, AFullDiskIsAnErrorWithTheOsReasonAndLeavesNothing) {
   const fs::path mnt = dir_ / "small";
@@ -160,7 +219,11 @@ TEST_F(Files, AFullDiskIsAnErrorWithTheOsReasonAndLeavesNothing) {
 
 // A real child process killed by SIGTERM in the middle of a write: the temporary must go with it. The child
 // says (through a pipe) when its temporary exists, then waits; the test waits for that word, never a time.
-TEST_F(Files, SigtermMidWriteRemovesTheTemporary) {
+// A real child process killed by SIGTERM/SIGINT while its temporary (or scratch file) exists: the file must go
+// with it. The child says (through a pipe) when its file exists, then waits; the test waits for that word,
+// never a time.
+void expect_a_signal_removes_what(const fs::path& dir, const std::function<void()>& make_and_wait,
+                                  const std::string& prefix) {
   for (int sig : {SIGTERM, SIGINT}) {
     int ready[2];
     ASSERT_EQ(::pipe(ready), 0);
@@ -168,24 +231,52 @@ TEST_F(Files, SigtermMidWriteRemovesTheTemporary) {
     ASSERT_GE(child, 0);
     if (child == 0) {
       ::close(ready[0]);
-      sys::AtomicFile f(dir_ / "out.bin", sys::Replace::no);
-      f.write(std::string(4096, 'x'));
-      const char word = 'w';
-      if (::write(ready[1], &word, 1) != 1) ::_exit(3);
-      for (;;) ::pause();  // mid-write until the signal arrives
+      ::dup2(ready[1], 100);  // make_and_wait writes its word to fd 100
+      make_and_wait();
+      ::_exit(3);
     }
     ::close(ready[1]);
     char word = 0;
     ASSERT_EQ(::read(ready[0], &word, 1), 1);
     ::close(ready[0]);
-    ASSERT_EQ(entries().size(), 1u);  // the temporary, in flight
-    EXPECT_EQ(entries()[0].rfind(".out.bin.tmp-", 0), 0u) << entries()[0];
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+    ASSERT_EQ(names.size(), 1u);  // the file, in flight
+    EXPECT_EQ(names[0].rfind(prefix, 0), 0u) << names[0];
     ASSERT_EQ(::kill(child, sig), 0);
     int status = 0;
     ASSERT_EQ(::waitpid(child, &status, 0), child);
     EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << status;  // the signal's own exit, re-raised
-    EXPECT_TRUE(entries().empty()) << entries()[0];
+    EXPECT_TRUE(fs::is_empty(dir));
   }
+}
+
+void say_ready_and_wait() {
+  const char word = 'w';
+  if (::write(100, &word, 1) != 1) ::_exit(3);
+  for (;;) ::pause();  // until the signal arrives
+}
+
+TEST_F(Files, SigtermMidWriteRemovesTheTemporary) {
+  expect_a_signal_removes_what(
+      dir_,
+      [&] {
+        sys::AtomicFile f(dir_ / "out.bin", sys::Replace::no);
+        f.write(std::string(4096, 'x'));
+        say_ready_and_wait();
+      },
+      ".out.bin.tmp-");
+}
+
+TEST_F(Files, SigtermRemovesAScratchFile) {
+  expect_a_signal_removes_what(
+      dir_,
+      [&] {
+        ::setenv("TMPDIR", dir_.c_str(), 1);
+        const sys::ScratchFile scratch("orientlab-gif");
+        say_ready_and_wait();
+      },
+      "orientlab-gif-");
 }
 
 TEST(Text, EscapesControlCharactersAndShortensTokens) {
