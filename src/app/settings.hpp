@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace app {
 
@@ -14,9 +15,11 @@ struct Settings {
 
 std::filesystem::path settings_path();  // empty if neither XDG_CONFIG_HOME nor HOME is set
 
-// A missing file gives defaults; an unreadable or malformed one gives defaults and a one-line
-// warning in *warning (the demo must start anyway, in front of 200 students).
-Settings load_settings(const std::filesystem::path& path, std::string* warning);
+// A missing file gives defaults. Anything else wrong gives defaults for what it touches and one line in
+// *warnings naming the file (and the key): a file that is not a regular file (a FIFO is refused without
+// blocking), over 64 KiB, nested deeper than 8 levels, not JSON, not an object; a value of the wrong type or
+// out of range, a key that is no setting. The demo must start anyway, in front of 200 students.
+Settings load_settings(const std::filesystem::path& path, std::vector<std::string>* warnings);
 // Atomic (temporary file, then rename). Returns false with a message on failure.
 bool save_settings(const std::filesystem::path& path, const Settings& s, std::string* error);
 

@@ -80,9 +80,9 @@ bool load_inputs(AppState& st) {
   st.shown = st.shown_target = st.rep.rotation();
   if (!o.no_settings) {
     st.settings_file = settings_path();
-    std::string warning;
-    st.settings = load_settings(st.settings_file, &warning);
-    if (!warning.empty()) std::fprintf(stderr, "orientlab: %s\n", warning.c_str());
+    std::vector<std::string> warnings;
+    st.settings = load_settings(st.settings_file, &warnings);
+    for (const std::string& w : warnings) std::fprintf(stderr, "orientlab: %s\n", w.c_str());
   }
   st.screenshots_dir = o.screenshots_dir;
   std::snprintf(st.screenshots_dir_edit, sizeof st.screenshots_dir_edit, "%s", st.screenshots_dir.c_str());
