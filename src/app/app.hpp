@@ -80,8 +80,9 @@ void take_screenshot(AppState& st, bool with_ui, const std::filesystem::path& ex
 
 // state_dump.cpp — --print-state-on-quit: what tests check (JSON on stdout).
 std::string state_json(const AppState& st);
-// --state-file: state_json written to a temporary beside the file, then renamed over it (a reader
-// never sees half a state). Throws std::runtime_error naming the file and the OS's reason.
+// --state-file: state_json written atomically (sys::write_file_atomically: a temporary beside the file,
+// then renamed over it, so a reader never sees half a state). Throws std::runtime_error naming the option,
+// the file and the OS's reason; the window then stops with that message and exit status 1.
 void write_state_file(const AppState& st);
 
 // Gimbal analysis of the current Euler angles (degrees to the singularity, condition number).

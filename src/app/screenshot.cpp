@@ -33,6 +33,14 @@ image::Rgba8 read_pixels(int width, int height) {
   return img;
 }
 
+// A screenshot that was not written: said in the window and on stderr, and counted, so the window's exit
+// status at quit is 1.
+void report_failure(AppState& st, const std::string& why) {
+  show_toast(st, "screenshot failed: " + why, 6.0);
+  std::fprintf(stderr, "orientlab: screenshot failed: %s\n", why.c_str());
+  ++st.screenshot_failures;
+}
+
 }  // namespace
 
 std::filesystem::path next_screenshot_path(const std::filesystem::path& dir, std::time_t when,
@@ -68,7 +76,7 @@ void take_screenshot(AppState& st, bool with_ui, const std::filesystem::path& ex
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec) {
-      show_toast(st, "screenshot failed: cannot create the folder " + dir.string() + ": " + ec.message(), 6.0);
+      report_failure(st, "cannot create the folder " + dir.string() + ": " + ec.message());
       return;
     }
     path = next_screenshot_path(dir, std::time(nullptr), st.reserved_names);
@@ -99,9 +107,7 @@ void collect_screenshot_writes(AppState& st, bool wait) {
       st.screenshots_written.push_back(it->path);
       show_toast(st, "saved " + it->path, 4.0);
     } else {
-      show_toast(st, "screenshot failed: " + error, 6.0);
-      std::fprintf(stderr, "orientlab: screenshot failed: %s\n", error.c_str());
-      ++st.screenshot_failures;
+      report_failure(st, error);
     }
     st.reserved_names.erase(it->path);
     it = st.pending_writes.erase(it);

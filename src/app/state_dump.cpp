@@ -1,10 +1,8 @@
 // --print-state-on-quit: the final state as one JSON object on stdout — what the window tests
 // check (the representation, its numbers, the body's axes, the gimbal status and the panel's
 // message, the screenshots written), plus the scene state itself.
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
 #include <stdexcept>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -13,6 +11,7 @@
 #include "app/lecture/host.hpp"
 #include "orient/euler_sequence.hpp"
 #include "scene/json.hpp"
+#include "sys/files.hpp"
 
 namespace app {
 
@@ -64,19 +63,11 @@ std::string state_json(const AppState& st) {
 }
 
 void write_state_file(const AppState& st) {
-  const std::string& path = st.options.state_file;
-  const std::string tmp = path + ".tmp";
-  const std::string text = state_json(st) + "\n";
-  auto fail = [&](const std::string& what) {
-    const int err = errno;
-    std::remove(tmp.c_str());
-    throw std::runtime_error("--state-file: cannot " + what + ": " + std::strerror(err));
-  };
-  std::FILE* f = std::fopen(tmp.c_str(), "w");
-  if (f == nullptr) fail("create " + tmp);
-  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  if (std::fclose(f) != 0 || !written) fail("write " + tmp);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) fail("rename " + tmp + " to " + path);
+  try {
+    sys::write_file_atomically(st.options.state_file, state_json(st) + "\n", sys::Replace::yes);
+  } catch (const sys::FileError& e) {
+    throw std::runtime_error(std::string("--state-file: ") + e.what());
+  }
 }
 
 }  // namespace app

@@ -18,7 +18,7 @@ import tempfile
 import zlib
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from driver import TIMEOUT, XVFB, Window, check, check_rep_switches, fail, xdo  # noqa: E402
+from driver import TIMEOUT, XVFB, Window, check, check_rep_switches, fail, wait_display, xdo  # noqa: E402
 
 # The airplane's nose (+x) pointing at the viewer: an orbit camera on the +x axis, level.
 FRONT_SCENE = {"format": "orientlab-scene", "version": 1, "camera": {"yaw": 0, "pitch": 0, "distance": 6}}
@@ -246,6 +246,42 @@ def test_ui_scale(binary, wd):
         check(json.load(f)["ui_scale"] == 1.5, "and the remembered scale is kept")
 
 
+def test_failed_writes(binary, wd):
+    """A write the window cannot make stops nothing silently: exit status 1 and the OS's reason on stderr.
+    The paths lie under a regular file (ENOTDIR), which fails for root too."""
+    blocker = os.path.join(wd, "a-file")
+    with open(blocker, "w") as f:
+        f.write("not a folder\n")
+    env = dict(os.environ, XDG_CONFIG_HOME=os.path.join(wd, "config"))
+
+    def run(*args):
+        wait_display()
+        proc = subprocess.run([binary, *args], cwd=wd, env=env, capture_output=True, text=True, timeout=TIMEOUT)
+        print(f"{' '.join(args)}: exit {proc.returncode}: {proc.stderr.strip()}")
+        return proc
+
+    state = os.path.join(blocker, "state.json")
+    proc = run("--state-file", state, "--quit-after-frames", "30")
+    check(proc.returncode == 1, f"--state-file that cannot be written: exit 1 (got {proc.returncode})")
+    check(f"--state-file: {state}: cannot create a temporary file beside it: Not a directory" in proc.stderr,
+          "it names the option, the file and the OS's reason")
+    shot = os.path.join(blocker, "shot.png")
+    proc = run("--screenshot-on-quit", shot, "--quit-after-frames", "3")
+    check(proc.returncode == 1, f"--screenshot-on-quit that cannot be written: exit 1 (got {proc.returncode})")
+    check(f"screenshot failed: {shot}: cannot create a temporary file beside it: Not a directory" in proc.stderr,
+          "it names the file and the OS's reason")
+    # S into a folder that cannot be made: the toast says so at once, the exit status at quit.
+    w = Window(binary, wd, ["--screenshots-dir", os.path.join(blocker, "shots")])
+    w.key("s")
+    w.wait("the failure shown", lambda s: s["toast"].startswith("screenshot failed: cannot create the folder"))
+    xdo("key", "ctrl+q")
+    w.finish(expect_code=1)
+    check("screenshot failed: cannot create the folder" in w.stderr and "Not a directory" in w.stderr,
+          f"S: the folder and the OS's reason on stderr: {w.stderr.strip()}")
+    written = [os.path.join(d, f) for d, _, files in os.walk(wd) for f in files if ".png" in f or ".tmp" in f]
+    check(not written, f"no picture and no temporary anywhere: {written}")
+
+
 def test_no_display(binary, wd):
     """No display: one clear line naming the cause and the ways out, exit status 2."""
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
@@ -260,8 +296,8 @@ def test_no_display(binary, wd):
 
 TESTS = {"drag": test_drag, "keys": test_keys, "gimbal_demo": test_gimbal_demo,
          "screenshot": test_screenshot, "parity": test_parity, "no_display": test_no_display,
-         "ui_scale": test_ui_scale}
-NEEDS_DISPLAY = {"drag", "keys", "gimbal_demo", "screenshot", "parity", "ui_scale"}
+         "ui_scale": test_ui_scale, "failed_writes": test_failed_writes}
+NEEDS_DISPLAY = {"drag", "keys", "gimbal_demo", "screenshot", "parity", "ui_scale", "failed_writes"}
 
 
 def main():
