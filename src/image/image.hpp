@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace image {
@@ -45,7 +46,11 @@ std::string encode_png(const Rgba8& img, const std::string& scene_json);
 // stays untouched. An empty scene_json writes no "orientlab:scene" attribute. Only regular files are read.
 void write_png(const std::filesystem::path& path, const Rgba8& img, const std::string& scene_json,
                Overwrite overwrite);
+// A regular file of at most kMaxPngBytes, opened once and checked through that descriptor (a FIFO, device,
+// directory or a symlink to one is refused without blocking), then decoded from its bytes.
 Png read_png(const std::filesystem::path& path);
+// A PNG's bytes (read_png's second half; `name` is for messages).
+Png decode_png(std::string_view bytes, const std::string& name);
 
 // An animated GIF: its frames (all one size), frame rate and loop count (0: forever; -1: none given; written
 // GIFs always loop forever: OpenImageIO 2.4's writer knows no other count).

@@ -21,7 +21,7 @@ namespace {
 struct Plugin {
   decltype(&orientlab_image_abi) abi = nullptr;
   decltype(&orientlab_image_encode_png) encode_png = nullptr;
-  decltype(&orientlab_image_read_png) read_png = nullptr;
+  decltype(&orientlab_image_decode_png) decode_png = nullptr;
   decltype(&orientlab_image_free) free = nullptr;
   decltype(&orientlab_image_compare) compare = nullptr;
   decltype(&orientlab_image_encode_gif) encode_gif = nullptr;
@@ -35,7 +35,7 @@ Plugin load_plugin() {
       sys::DynamicLibrary lib = sys::DynamicLibrary::open(candidate.string());
       Plugin p;
       if (!lib.bind("orientlab_image_abi", p.abi) || !lib.bind("orientlab_image_encode_png", p.encode_png) ||
-          !lib.bind("orientlab_image_read_png", p.read_png) || !lib.bind("orientlab_image_free", p.free) ||
+          !lib.bind("orientlab_image_decode_png", p.decode_png) || !lib.bind("orientlab_image_free", p.free) ||
           !lib.bind("orientlab_image_compare", p.compare) || !lib.bind("orientlab_image_encode_gif", p.encode_gif) ||
           !lib.bind("orientlab_image_read_gif", p.read_gif)) {
         tried += "\n  " + candidate.string() + ": not an orientlab image plugin (missing symbols)";
@@ -109,25 +109,15 @@ void write_png(const std::filesystem::path& path, const Rgba8& img, const std::s
   }
 }
 
-Png read_png(const std::filesystem::path& path) {
-  // Only a regular file: a FIFO would block the reader, a device never ends.
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  // Missing or unreadable: the plugin says why.
-  const bool missing = ec || status.type() == std::filesystem::file_type::not_found;
-  if (!missing && status.type() != std::filesystem::file_type::regular)
-    throw Error(sys::escaped(path.string()) + ": " +
-                (status.type() == std::filesystem::file_type::directory ? "is a directory" : "is not a regular file") +
-                ", not a PNG");
-  if (!missing && std::filesystem::file_size(path, ec) > kMaxPngBytes && !ec)
-    throw Error(sys::escaped(path.string()) + ": larger than the limit of " + std::to_string(kMaxPngBytes) +
-                " bytes for a PNG");
+Png decode_png(std::string_view bytes, const std::string& name) {
   const Plugin& p = plugin();
   char err[1024] = {};
   int w = 0, h = 0;
   unsigned char* rgba = nullptr;
   char* json = nullptr;
-  if (!p.read_png(path.c_str(), &w, &h, &rgba, &json, err, sizeof err)) throw Error(sys::escaped(err));
+  if (!p.decode_png(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), name.c_str(), &w, &h, &rgba,
+                    &json, err, sizeof err))
+    throw Error(sys::escaped(err));
   Png out;
   out.image.width = w;
   out.image.height = h;
@@ -137,6 +127,22 @@ Png read_png(const std::filesystem::path& path) {
   p.free(json);
   return out;
 }
+
+// Opened once and checked through that descriptor (sys::read_regular_file: a regular file within the limit, or
+// an error without blocking), then decoded from memory: nothing can swap the file between check and read.
+Png read_png(const std::filesystem::path& path) {
+  std::string bytes;
+  try {
+    bytes = sys::read_regular_file(path, kMaxPngBytes, "a PNG file");
+  } catch (const sys::FileError& e) {
+    throw Error(e.what());
+  }
+  return decode_png(bytes, path.string());
+}
+
+// An encoded GIF read back from its scratch file: its frames are at most 1 GiB (cli::check_animation), and a
+// palette image is smaller than its RGBA frames.
+constexpr std::uintmax_t kMaxGifBytes = std::uintmax_t(2) << 30;
 
 void write_gif(const std::filesystem::path& path, const Animation& animation, const std::string& scene_json,
                const std::filesystem::path& scene_path, Overwrite overwrite) {
@@ -152,16 +158,19 @@ void write_gif(const std::filesystem::path& path, const Animation& animation, co
       throw Error(path.string() + ": the animation's frames differ in size");
     all.insert(all.end(), f.pixels.begin(), f.pixels.end());
   }
-  char err[1024] = {};
-  unsigned char* raw = nullptr;
-  std::size_t size = 0;
-  // Encoding goes through a scratch file (OpenImageIO's GIF writer knows no memory target): a failure there is
-  // the file system's, not bad input.
-  if (!plugin().encode_gif(first.width, first.height, int(animation.frames.size()), all.data(), int(animation.fps),
-                           &raw, &size, err, sizeof err))
-    throw WriteError(sys::escaped(path.string()) + ": " + err);
-  const std::unique_ptr<unsigned char, decltype(plugin().free)> bytes(raw, plugin().free);
-  const std::string_view gif(reinterpret_cast<const char*>(bytes.get()), size);
+  // Encoded into a scratch file (OpenImageIO's GIF writer knows no memory target), ours so that a signal
+  // removes it too; a failure there is the file system's, not bad input.
+  std::string gif;
+  try {
+    const sys::ScratchFile scratch("orientlab-gif");
+    char err[1024] = {};
+    if (!plugin().encode_gif(first.width, first.height, int(animation.frames.size()), all.data(),
+                             int(animation.fps), scratch.path().c_str(), err, sizeof err))
+      throw WriteError(sys::escaped(path.string()) + ": " + err);
+    gif = sys::read_regular_file(scratch.path(), kMaxGifBytes, "the encoded GIF");
+  } catch (const sys::FileError& e) {
+    throw WriteError(sys::escaped(path.string()) + ": " + e.what());
+  }
   // The scene first, so a GIF never stands without it; a scene this call created is removed again if the GIF
   // cannot follow (one it replaced under --force stays: it still belongs to the GIF that stays).
   const auto replace = overwrite == Overwrite::yes ? sys::Replace::yes : sys::Replace::no;

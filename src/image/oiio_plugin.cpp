@@ -7,17 +7,12 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
-#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 namespace {
 
@@ -65,37 +60,20 @@ bool encode(int w, int h, const unsigned char* rgba, const char* scene_json, std
 
 // libpng reports a truncated file through a longjmp that skips OIIO's destructors (a leak ASan sees, OIIO 2.4),
 // so a PNG's chunk structure is walked here first: signature, then length/type/data/CRC chunks up to IEND, all
-// inside the file. Returns "" if sound (or not a PNG at all: OIIO then names what it is), else the problem.
-std::string png_structure_problem(const char* path) {
-  std::FILE* f = std::fopen(path, "rb");
-  if (f == nullptr) return "";  // OIIO gives the error for a missing file
+// inside the bytes. Returns "" if sound, else the problem.
+std::string png_structure_problem(const unsigned char* bytes, size_t size) {
   static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  unsigned char head[8];
-  std::string problem;
-  if (std::fread(head, 1, 8, f) == 8 && std::memcmp(head, kSignature, 8) == 0) {
-    std::fseek(f, 0, SEEK_END);
-    const long size = std::ftell(f);
-    long at = 8;
-    bool ended = false;
-    while (!ended) {
-      unsigned char chunk[8];
-      if (std::fseek(f, at, SEEK_SET) != 0 || std::fread(chunk, 1, 8, f) != 8) {
-        problem = "truncated PNG (no IEND chunk before the end of the file)";
-        break;
-      }
-      const unsigned long length = (unsigned long)chunk[0] << 24 | (unsigned long)chunk[1] << 16 |
-                                   (unsigned long)chunk[2] << 8 | chunk[3];
-      if (length > 0x7fffffffUL || at + 12 + long(length) > size) {
-        problem = "truncated PNG (chunk " + std::string(reinterpret_cast<char*>(chunk + 4), 4) + " at byte " +
-                  std::to_string(at) + " runs past the end of the file)";
-        break;
-      }
-      ended = std::memcmp(chunk + 4, "IEND", 4) == 0;
-      at += 12 + long(length);
-    }
+  if (size < 8 || std::memcmp(bytes, kSignature, 8) != 0) return "not a PNG file (no PNG signature)";
+  for (size_t at = 8;;) {
+    if (size - at < 8) return "truncated PNG (no IEND chunk before the end of the file)";
+    const unsigned char* chunk = bytes + at;
+    const size_t length = size_t(chunk[0]) << 24 | size_t(chunk[1]) << 16 | size_t(chunk[2]) << 8 | chunk[3];
+    if (length > 0x7fffffffUL || size - at - 8 < length + 4)
+      return "truncated PNG (chunk " + std::string(reinterpret_cast<const char*>(chunk + 4), 4) + " at byte " +
+             std::to_string(at) + " runs past the end of the file)";
+    if (std::memcmp(chunk + 4, "IEND", 4) == 0) return "";
+    at += 12 + length;
   }
-  std::fclose(f);
-  return problem;
 }
 
 // An animated GIF through OpenImageIO's GIF writer: one subimage per frame and FramesPerSecond (GIF keeps a delay
@@ -126,29 +104,6 @@ bool write_gif_to(const std::string& file, int w, int h, int n, const unsigned c
     return false;
   }
   return true;
-}
-
-// OIIO 2.4's GIF writer writes only to a named file, so the GIF is encoded into a private scratch file
-// (mkstemp in TMPDIR, removed as soon as it is read back) and handed back as bytes: the caller writes the
-// target atomically.
-bool encode_gif(int w, int h, int n, const unsigned char* rgba, int fps, std::string& bytes, std::string& error) {
-  const char* dir = std::getenv("TMPDIR");
-  std::string scratch = std::string(dir != nullptr && *dir != '\0' ? dir : "/tmp") + "/orientlab-gif-XXXXXX";
-  const int fd = ::mkstemp(scratch.data());
-  if (fd < 0) {
-    error = "cannot make a scratch file in " + scratch.substr(0, scratch.rfind('/')) + ": " + std::strerror(errno);
-    return false;
-  }
-  ::close(fd);
-  bool ok = write_gif_to(scratch, w, h, n, rgba, fps, error);
-  if (ok) {
-    std::ifstream in(scratch, std::ios::binary);
-    if (in.is_open()) bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    ok = in.is_open() && !in.bad() && !bytes.empty();
-    if (!ok) error = "cannot read back the encoded GIF from " + scratch;
-  }
-  ::unlink(scratch.c_str());
-  return ok;
 }
 
 }  // namespace
@@ -186,27 +141,26 @@ int orientlab_image_encode_png(int w, int h, const unsigned char* rgba, const ch
   }
 }
 
-int orientlab_image_read_png(const char* path, int* w, int* h, unsigned char** rgba, char** scene_json, char* err,
-                             size_t errlen) {
+int orientlab_image_decode_png(const unsigned char* bytes, size_t size, const char* name, int* w, int* h,
+                               unsigned char** rgba, char** scene_json, char* err, size_t errlen) {
   try {
+    const std::string path = name;  // (for messages: the bytes were read by the caller)
     *rgba = nullptr;
     *scene_json = nullptr;
-    if (const std::string problem = png_structure_problem(path); !problem.empty()) {
-      set_error(err, errlen, std::string(path) + ": " + problem);
+    if (const std::string problem = png_structure_problem(bytes, size); !problem.empty()) {
+      set_error(err, errlen, path + ": " + problem);
       return 0;
     }
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);  // give back straight alpha, as written (no premultiplying)
-    auto in = OIIO::ImageInput::open(path, &config);
-    if (!in) {
-      set_error(err, errlen, std::string(path) + ": cannot read image: " + trimmed(OIIO::geterror()));
+    OIIO::Filesystem::IOMemReader memory(bytes, size);
+    auto in = OIIO::ImageInput::create("png", false, &config, &memory);
+    OIIO::ImageSpec opened;
+    if (!in || !in->open(path, opened, config)) {
+      set_error(err, errlen, path + ": cannot read image: " + trimmed(in ? in->geterror() : OIIO::geterror()));
       return 0;
     }
     const OIIO::ImageSpec& spec = in->spec();
-    if (std::strcmp(in->format_name(), "png") != 0) {
-      set_error(err, errlen, std::string(path) + ": not a PNG file (it is " + in->format_name() + ")");
-      return 0;
-    }
     const int nc = spec.nchannels;
     if (spec.width <= 0 || spec.height <= 0 || nc < 1 || nc > 4) {
       set_error(err, errlen, std::string(path) + ": unsupported PNG layout");
@@ -215,7 +169,7 @@ int orientlab_image_read_png(const char* path, int* w, int* h, unsigned char** r
     // The header's size is the file's claim: refuse a huge one before allocating for it (a 300-byte PNG can
     // claim 30000 x 30000 pixels).
     if (1LL * spec.width * spec.height > ORIENTLAB_IMAGE_MAX_PIXELS) {
-      set_error(err, errlen, std::string(path) + ": " + std::to_string(spec.width) + " x " +
+      set_error(err, errlen, path + ": " + std::to_string(spec.width) + " x " +
                                  std::to_string(spec.height) + " pixels, over the limit of " +
                                  std::to_string(ORIENTLAB_IMAGE_MAX_PIXELS) + " pixels (width x height)");
       return 0;
@@ -245,7 +199,7 @@ int orientlab_image_read_png(const char* path, int* w, int* h, unsigned char** r
     *rgba = out;
     return 1;
   } catch (const std::exception& e) {
-    set_error(err, errlen, std::string(path) + ": " + e.what());
+    set_error(err, errlen, std::string(name) + ": " + e.what());
     return 0;
   }
 }
@@ -275,27 +229,18 @@ int orientlab_image_compare(int w, int h, const unsigned char* a, const unsigned
   }
 }
 
-int orientlab_image_encode_gif(int w, int h, int n, const unsigned char* rgba, int fps, unsigned char** gif,
-                               size_t* size, char* err, size_t errlen) {
+int orientlab_image_encode_gif(int w, int h, int n, const unsigned char* rgba, int fps, const char* scratch, char* err,
+                               size_t errlen) {
   try {
-    *gif = nullptr;
-    *size = 0;
     if (w <= 0 || h <= 0 || n <= 0 || rgba == nullptr || fps <= 0) {
       set_error(err, errlen, "nothing to write (no frames)");
       return 0;
     }
-    std::string bytes, error;
-    if (!encode_gif(w, h, n, rgba, fps, bytes, error)) {
+    std::string error;
+    if (!write_gif_to(scratch, w, h, n, rgba, fps, error)) {
       set_error(err, errlen, "cannot encode GIF: " + error);
       return 0;
     }
-    *gif = static_cast<unsigned char*>(std::malloc(bytes.empty() ? 1 : bytes.size()));
-    if (*gif == nullptr) {
-      set_error(err, errlen, "out of memory");
-      return 0;
-    }
-    std::memcpy(*gif, bytes.data(), bytes.size());
-    *size = bytes.size();
     return 1;
   } catch (const std::exception& e) {
     set_error(err, errlen, std::string("cannot encode GIF: ") + e.what());

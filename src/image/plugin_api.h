@@ -12,7 +12,7 @@
 extern "C" {
 #endif
 
-#define ORIENTLAB_IMAGE_ABI 3
+#define ORIENTLAB_IMAGE_ABI 4
 
 #if defined(ORIENTLAB_IMAGE_EXPORT)
 #define ORIENTLAB_IMAGE_API __attribute__((visibility("default")))
@@ -35,15 +35,17 @@ ORIENTLAB_IMAGE_API int orientlab_image_abi(void);
 ORIENTLAB_IMAGE_API int orientlab_image_encode_png(int w, int h, const unsigned char* rgba, const char* scene_json,
                                                    unsigned char** png, size_t* size, char* err, size_t errlen);
 
-// Largest image orientlab_image_read_png decodes (width × height), checked from the header before any pixel
+// Largest image orientlab_image_decode_png decodes (width × height), checked from the header before any pixel
 // memory is allocated.
 #define ORIENTLAB_IMAGE_MAX_PIXELS (4096LL * 4096LL)
 
-// Reads a PNG (a regular file) as RGBA8 (grey and RGB are expanded, alpha 255), top row first. *rgba is malloc'ed; *scene_json
-// is a malloc'ed copy of the "orientlab:scene" attribute or NULL if the file has none. Free both with
-// orientlab_image_free.
-ORIENTLAB_IMAGE_API int orientlab_image_read_png(const char* path, int* w, int* h, unsigned char** rgba, char** scene_json, char* err,
-                             size_t errlen);
+// Decodes a PNG's bytes (size of them, read by the caller: the plugin opens no file, so a file is opened and
+// checked once, by the caller) as RGBA8 (grey and RGB are expanded, alpha 255), top row first; `name` is for
+// messages only. *rgba is malloc'ed; *scene_json is a malloc'ed copy of the "orientlab:scene" attribute or
+// NULL if the file has none. Free both with orientlab_image_free.
+ORIENTLAB_IMAGE_API int orientlab_image_decode_png(const unsigned char* bytes, size_t size, const char* name, int* w,
+                                                   int* h, unsigned char** rgba, char** scene_json, char* err,
+                                                   size_t errlen);
 ORIENTLAB_IMAGE_API void orientlab_image_free(void* p);
 
 // ImageBufAlgo::compare of two w×h RGBA8 images (the caller has checked that the sizes agree).
@@ -51,10 +53,11 @@ ORIENTLAB_IMAGE_API int orientlab_image_compare(int w, int h, const unsigned cha
                             float warnthresh, orientlab_compare_result* out, char* err, size_t errlen);
 
 // Encodes n frames (each w×h RGBA8, top row first, back to back in rgba) as one animated GIF of fps frames per
-// second, looping forever, in memory: *gif is malloc'ed (*size bytes; free with orientlab_image_free) and the
-// caller writes it atomically, as for PNG.
+// second, looping forever, into the file `scratch` (OpenImageIO's GIF writer writes only to a named file): the
+// caller makes that file, reads it back, writes the target atomically and removes the scratch file (it is
+// the caller's, so a signal removes it too).
 ORIENTLAB_IMAGE_API int orientlab_image_encode_gif(int w, int h, int n, const unsigned char* rgba, int fps,
-                                                   unsigned char** gif, size_t* size, char* err, size_t errlen);
+                                                   const char* scratch, char* err, size_t errlen);
 
 // Reads a GIF: *n frames of *w×*h RGBA8 back to back in *rgba (malloc'ed; free with orientlab_image_free), its
 // frame rate (0 if it has none) and loop count (-1 if it has none).

@@ -112,7 +112,9 @@ TEST_F(Png, FailedWritesLeaveNothingHalfWritten) {
 
 TEST_F(Png, BadFilesAreClearErrorsNamingTheFile) {
   const fs::path absent = dir_ / "absent.png";
-  EXPECT_NE(error_of([&] { image::read_png(absent); }).find(absent.string() + ": cannot read image"), std::string::npos)
+  EXPECT_NE(error_of([&] { image::read_png(absent); })
+                .find(absent.string() + ": cannot open a PNG file: No such file or directory"),
+            std::string::npos)
       << error_of([&] { image::read_png(absent); });
 
   std::ofstream(dir_ / "garbage.png") << "this is not a picture";
@@ -120,7 +122,7 @@ TEST_F(Png, BadFilesAreClearErrorsNamingTheFile) {
   EXPECT_NE(g.find((dir_ / "garbage.png").string() + ":"), std::string::npos) << g;
 
   std::ofstream(dir_ / "pic.ppm") << "P3\n2 1\n255\n255 0 0 0 255 0\n";
-  EXPECT_NE(error_of([&] { image::read_png(dir_ / "pic.ppm"); }).find("pic.ppm: not a PNG file (it is pnm)"), std::string::npos)
+  EXPECT_NE(error_of([&] { image::read_png(dir_ / "pic.ppm"); }).find("pic.ppm: not a PNG file (no PNG signature)"), std::string::npos)
       << error_of([&] { image::read_png(dir_ / "pic.ppm"); });
 
   image::write_png(dir_ / "whole.png", gradient(64, 64), kJson, image::Overwrite::no);
@@ -158,10 +160,20 @@ TEST_F(Png, AHeaderClaimingAHugeImageIsRefusedBeforeDecoding) {
             (dir_ / "bomb.png").string() + ": 30000 x 30000 pixels, over the limit of 16777216 pixels (width x height)");
 }
 
+// Opened once and checked through the descriptor: no FIFO blocks the reader, no device is read without end,
+// and a symlink is judged by what it points at (the same open, not an earlier stat of the name).
 TEST_F(Png, OnlyRegularFilesAreRead) {
   ASSERT_EQ(::mkfifo((dir_ / "fifo.png").c_str(), 0600), 0);  // reading it would block: ctest's timeout fails it
-  EXPECT_NE(error_of([&] { image::read_png(dir_ / "fifo.png"); }).find("is not a regular file"), std::string::npos);
-  EXPECT_NE(error_of([&] { image::read_png("/dev/zero"); }).find("is not a regular file"), std::string::npos);
+  EXPECT_NE(error_of([&] { image::read_png(dir_ / "fifo.png"); }).find("is a FIFO, not a regular file (a PNG file)"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { image::read_png("/dev/zero"); }).find("is a character device, not a regular file"),
+            std::string::npos);
+  fs::create_symlink("/dev/zero", dir_ / "zero.png");
+  EXPECT_NE(error_of([&] { image::read_png(dir_ / "zero.png"); })
+                .find("zero.png: is a character device, not a regular file (a PNG file)"),
+            std::string::npos);
+  fs::create_symlink(dir_ / "fifo.png", dir_ / "to-fifo.png");
+  EXPECT_NE(error_of([&] { image::read_png(dir_ / "to-fifo.png"); }).find("is a FIFO"), std::string::npos);
   EXPECT_NE(error_of([&] { image::read_png(dir_); }).find("is a directory"), std::string::npos);
 }
 
