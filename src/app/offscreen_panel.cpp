@@ -24,10 +24,7 @@ namespace {
 // The lecture step's state: the slide (checked against the lecture), its moment, and the frames
 // that reach it at a fixed 1/60 s — at least 2, the ImGui layout's.
 int prepare_lecture_step(AppState& st, const scene::Scene& s, const render::Mesh* mesh) {
-  const int n = static_cast<int>(lecture::slides().size());
-  if (s.lecture->slide > n)
-    throw std::invalid_argument("/lecture/slide: the lecture has " + std::to_string(n) + " slides, got " +
-                                std::to_string(s.lecture->slide));
+  check_lecture_step(s);
   if (mesh != nullptr) throw std::invalid_argument("/mesh: a lecture step draws the built-in airplane");
   st.options.fixed_dt = 1.0 / 60.0;
   st.options.slide = s.lecture->slide;  // the host opens it on first use, as the window's --slide
@@ -39,6 +36,16 @@ int prepare_lecture_step(AppState& st, const scene::Scene& s, const render::Mesh
 }
 
 }  // namespace
+
+void check_lecture_step(const scene::Scene& s) {
+  if (!s.lecture) return;
+  const int n = static_cast<int>(lecture::slides().size());
+  if (s.lecture->slide > n)
+    throw std::invalid_argument("/lecture/slide: the lecture has " + std::to_string(n) + " slides, got " +
+                                std::to_string(s.lecture->slide));
+  if (s.mesh != scene::kBuiltinAirplane)
+    throw std::invalid_argument("/mesh: a lecture step draws the built-in airplane");
+}
 
 struct OffscreenWindowFrame::Impl {
   AppState st;

@@ -20,6 +20,10 @@ namespace app {
 // ("/lecture/slide: …") or an OBJ mesh.
 render::Image render_with_panel(const scene::Scene& s, render::Renderer& renderer, const render::Mesh* mesh);
 
+// What render_with_panel refuses in a scene's lecture step (a slide past the end, an OBJ mesh), checked
+// without drawing: std::invalid_argument as render_with_panel throws it. No lecture step: nothing to check.
+void check_lecture_step(const scene::Scene& s);
+
 // render_with_panel's engine, frame after frame: the window's frames for the scene's state, drawn
 // into a caller's framebuffer of the scene's size (the lecture-frame benchmark measures the busiest
 // views with it, no display needed). The constructor reaches the step's moment as render_with_panel

@@ -10,6 +10,7 @@
 #include "scene/resolve.hpp"
 
 #include "app/lecture/lecture.hpp"
+#include "app/offscreen_panel.hpp"
 
 namespace cli {
 
@@ -24,6 +25,15 @@ scene::Scene moment_of(const scene::Scene& s, int i, int n, int fps) {
   scene::Scene out = s;
   out.lecture->time = double(i) / double(fps);
   return out;
+}
+
+void check_moment(const scene::Scene& s) {
+  app::check_lecture_step(s);
+  (void)scene::resolve(s);
+}
+
+void check_moments(const scene::Scene& s, int n, int fps) {
+  for (int i = 0; i < n; ++i) check_moment(moment_of(s, i, n, fps));
 }
 
 fs::path scene_beside(const fs::path& gif) {
@@ -95,12 +105,17 @@ void write_lecture_figures(SceneRenderer& renderer, const LectureFiguresOptions&
     s.lecture = scene::LectureStep{i + 1, std::nullopt, false, std::nullopt};
     return s;
   };
-  // Sizes and animations checked before anything is drawn, so a bad request leaves no folder half-filled.
+  // Sizes, animations and every moment checked before anything is drawn, so a bad request leaves no folder
+  // half-filled.
   if (const std::string why = scene::size_problem(step_scene(0)); !why.empty())
     throw std::invalid_argument("--width/--height: " + why);
-  if (o.animated)
-    for (int i = 0; i < n; ++i)
-      if (view_animates(slides[size_t(i)].view)) check_animation(step_scene(i), o.animation);
+  for (int i = 0; i < n; ++i) {
+    check_moment(step_scene(i));
+    if (o.animated && view_animates(slides[size_t(i)].view)) {
+      check_animation(step_scene(i), o.animation);
+      check_moments(step_scene(i), o.animation.frames, o.animation.fps);
+    }
+  }
   if (!o.force)  // refuse before drawing anything, so a folder of figures is never left half-replaced
     for (int i = 0; i < n; ++i)
       for (const char* ext : {".png", ".gif", ".scene.json"}) {

@@ -22,6 +22,14 @@ bool has_motion(const scene::Scene& s);
 // a lecture step i/fps seconds after it opens (so the GIF plays the step in real time).
 scene::Scene moment_of(const scene::Scene& s, int i, int n, int fps);
 
+// A scene resolved (scene::resolve, and its lecture step checked as app::render_with_panel does) without
+// drawing it. Throws orient::InvalidRotation or std::invalid_argument, as SceneRenderer::render would.
+void check_moment(const scene::Scene& s);
+// Every moment of the n (moment_of) checked so before any file is written, so a later frame that cannot be
+// drawn — an interpolation through the zero quaternion at t = 0.5 — leaves nothing behind. Nothing is kept
+// (one resolved frame at a time).
+void check_moments(const scene::Scene& s, int n, int fps);
+
 // OUT.gif → OUT.scene.json: where a GIF's first frame's scene is written (a GIF has no room for it).
 std::filesystem::path scene_beside(const std::filesystem::path& gif);
 

@@ -95,6 +95,7 @@ int render_all(const Options& o) {
     paths.push_back(o.out);
   }
   if (!o.animation.empty()) cli::check_animation(s, {o.frames, o.fps});
+  if (o.frames > 0) cli::check_moments(s, o.frames, o.fps);  // a later frame that fails must not leave earlier ones
   if (!o.animation.empty() && !o.force)
     for (const fs::path& p : {fs::path(o.animation), cli::scene_beside(o.animation)})
       if (fs::exists(p)) throw image::Error(p.string() + ": already exists (use --force to overwrite)");

@@ -1,10 +1,16 @@
 // The real binary against hostile input and failing output: a full disk, a full or closed stdout, NaN and
-// out-of-range numeric options, a shared PNG whose embedded scene reaches for files or nests without end.
+// out-of-range numeric options, a shared PNG whose embedded scene reaches for files or nests without end, a
+// sequence whose later frame cannot be drawn, a signal while a GIF is encoded, memory running out.
 #include <sys/mount.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
+#include <csignal>
 #include <cstring>
 #include <fstream>
+#include <thread>
 
 #include "golden_test_util.hpp"
 #include "image/image.hpp"
@@ -136,6 +142,75 @@ TEST_F(HostileCli, ScreenshotOnQuitNeverOverwrites) {
   EXPECT_NE(r.output.find("taken.png: already exists (not overwritten)"), std::string::npos) << r.output;
   std::ifstream in(dir_ / "taken.png");
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "precious");
+}
+
+// nlerp from q to −q (shortest: false) is undefined at t = 1/2 only: frame 0 of 3 could be drawn, frame 1 cannot.
+// Every moment is resolved before anything is written, so no f_000.png (nor a GIF) is left behind.
+TEST_F(HostileCli, ALaterFrameThatCannotBeDrawnLeavesNoEarlierFrame) {
+  const fs::path s = scene("antipodal.json", R"(, "interpolation": {"from": {"rep": "quat", "value": [1, 0, 0, 0]},
+      "to": {"rep": "quat", "value": [-1, 0, 0, 0]}, "method": "nlerp", "shortest": false, "t": 0})");
+  for (const std::string& out : {"--out " + q(dir_ / "f.png"), "--animation " + q(dir_ / "f.gif"),
+                                "--out " + q(dir_ / "f.png") + " --animation " + q(dir_ / "f.gif")}) {
+    const auto r = orientlab("render --scene " + q(s) + " --frames 3 " + out);
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("nlerp of antipodal quaternions at t = 1/2 is undefined"), std::string::npos) << r.output;
+    EXPECT_EQ(entries(dir_), std::vector<std::string>{"antipodal.json"}) << out;
+  }
+}
+
+// SIGTERM while the GIF is being encoded into its scratch file in TMPDIR: the scratch file goes with the
+// process, and nothing is at the target. The test waits for the scratch file to exist (a private TMPDIR,
+// looked at every millisecond: encoding 30 frames takes far longer), never for a time.
+TEST_F(HostileCli, ASignalDuringAGifLeavesNoScratchFile) {
+  const fs::path tmp = dir_ / "tmp";
+  fs::create_directories(tmp);
+  fs::create_directories(dir_ / "out");
+  const std::string tmpdir = "TMPDIR=" + tmp.string();
+  const std::string scene_file = (kScenes / "interp_slerp_050.json").string();
+  const std::string gif = (dir_ / "out" / "slerp.gif").string();
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    ::putenv(const_cast<char*>(tmpdir.c_str()));
+    ::execl(kExe.c_str(), kExe.c_str(), "render", "--scene", scene_file.c_str(), "--frames", "30", "--width", "640",
+            "--height", "480", "--animation", gif.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int status = 0;
+  bool seen = false;
+  for (auto until = std::chrono::steady_clock::now() + std::chrono::seconds(300);
+       !seen && std::chrono::steady_clock::now() < until;) {
+    seen = !fs::is_empty(tmp);
+    if (!seen && ::waitpid(child, &status, WNOHANG) == child) FAIL() << "orientlab ended before the scratch file was seen";
+    if (!seen) std::this_thread::sleep_for(std::chrono::milliseconds(1));  // (polling, not waiting for a time)
+  }
+  ASSERT_TRUE(seen) << "no scratch file within 300 s";
+  EXPECT_EQ(entries(tmp)[0].rfind("orientlab-gif-", 0), 0u) << entries(tmp)[0];
+  ASSERT_EQ(::kill(child, SIGTERM), 0);
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << status;
+  EXPECT_TRUE(fs::is_empty(tmp)) << entries(tmp)[0];
+  EXPECT_TRUE(fs::is_empty(dir_ / "out")) << entries(dir_ / "out")[0];
+}
+
+// Memory that runs out (a 200 MB line under a 100 MB address-space limit) is "out of memory", exit 1 — not a
+// bare "std::bad_alloc". ASan reserves terabytes of address space, so under it the limit cannot be set.
+TEST_F(HostileCli, RunningOutOfMemoryIsSaidAsSuch) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "ulimit -v and AddressSanitizer do not mix";
+#else
+  const std::string cmd = "head -c 200000000 /dev/zero | tr '\\0' 1 | (ulimit -v 100000; '" + kExe +
+                          "' convert --from quat --to matrix) 2>&1";
+  RunResult run;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p) != nullptr) run.output += buf;
+  const int rc = ::pclose(p);
+  run.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  EXPECT_EQ(run.status, 1) << run.output;
+  EXPECT_EQ(run.output, "orientlab: out of memory\n");
+#endif
 }
 
 }  // namespace
