@@ -76,6 +76,20 @@ std::string png_structure_problem(const unsigned char* bytes, size_t size) {
   }
 }
 
+// Grey, grey+alpha, RGB or RGBA (nc channels) → RGBA, malloc'ed (NULL if memory ran out).
+unsigned char* expanded_to_rgba(const std::vector<unsigned char>& src, size_t npix, int nc) {
+  auto* out = static_cast<unsigned char*>(std::malloc(npix * 4));
+  if (out == nullptr) return nullptr;
+  for (size_t i = 0; i < npix; ++i) {
+    const unsigned char* s = &src[i * size_t(nc)];
+    unsigned char* d = &out[i * 4];
+    if (nc <= 2) d[0] = d[1] = d[2] = s[0];
+    else d[0] = s[0], d[1] = s[1], d[2] = s[2];
+    d[3] = nc == 4 ? s[3] : nc == 2 ? s[1] : 255;
+  }
+  return out;
+}
+
 // An animated GIF through OpenImageIO's GIF writer: one subimage per frame and FramesPerSecond (GIF keeps a delay
 // in 1/100 s, so the rate read back is 100 / floor(100 / fps)). The writer (OIIO 2.4) always loops forever.
 bool write_gif_to(const std::string& file, int w, int h, int n, const unsigned char* rgba, int fps,
@@ -163,7 +177,7 @@ int orientlab_image_decode_png(const unsigned char* bytes, size_t size, const ch
     const OIIO::ImageSpec& spec = in->spec();
     const int nc = spec.nchannels;
     if (spec.width <= 0 || spec.height <= 0 || nc < 1 || nc > 4) {
-      set_error(err, errlen, std::string(path) + ": unsupported PNG layout");
+      set_error(err, errlen, path + ": unsupported PNG layout");
       return 0;
     }
     // The header's size is the file's claim: refuse a huge one before allocating for it (a 300-byte PNG can
@@ -177,20 +191,13 @@ int orientlab_image_decode_png(const unsigned char* bytes, size_t size, const ch
     const size_t npix = size_t(spec.width) * size_t(spec.height);
     std::vector<unsigned char> src(npix * size_t(nc));
     if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::UINT8, src.data())) {
-      set_error(err, errlen, std::string(path) + ": corrupt PNG: " + trimmed(in->geterror()));
+      set_error(err, errlen, path + ": corrupt PNG: " + trimmed(in->geterror()));
       return 0;
     }
-    auto* out = static_cast<unsigned char*>(std::malloc(npix * 4));
+    unsigned char* out = expanded_to_rgba(src, npix, nc);
     if (out == nullptr) {
-      set_error(err, errlen, std::string(path) + ": out of memory");
+      set_error(err, errlen, path + ": out of memory");
       return 0;
-    }
-    for (size_t i = 0; i < npix; ++i) {  // grey, grey+alpha, RGB → RGBA
-      const unsigned char* s = &src[i * size_t(nc)];
-      unsigned char* d = &out[i * 4];
-      if (nc <= 2) d[0] = d[1] = d[2] = s[0];
-      else d[0] = s[0], d[1] = s[1], d[2] = s[2];
-      d[3] = nc == 4 ? s[3] : nc == 2 ? s[1] : 255;
     }
     const std::string json = spec.get_string_attribute(kSceneAttribute);
     if (spec.find_attribute(kSceneAttribute) != nullptr) *scene_json = strdup(json.c_str());

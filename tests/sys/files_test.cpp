@@ -27,26 +27,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class Files : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("orientlab_files_test_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-  fs::path dir_;
-};
-
 std::string error_of(const std::function<void()>& f) {
   try {
     f();
@@ -68,6 +48,35 @@ std::string content(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
+
+class Files : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("orientlab_files_test_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  std::vector<std::string> entries() const {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+  // out.bin written once without replacing; a second such write is refused and changes nothing.
+  void expect_a_second_write_is_refused() {
+    sys::write_file_atomically(dir_ / "out.bin", "first", sys::Replace::no);
+    EXPECT_EQ(content(dir_ / "out.bin"), "first");
+    const std::string e = error_of([&] { sys::write_file_atomically(dir_ / "out.bin", "second", sys::Replace::no); });
+    EXPECT_NE(e.find("already exists (not overwritten)"), std::string::npos) << e;
+    EXPECT_EQ(content(dir_ / "out.bin"), "first");
+  }
+  fs::path dir_;
+};
+
 
 TEST_F(Files, ReadsARegularFileWithinItsLimit) {
   std::ofstream(dir_ / "a.txt") << "hello";
@@ -96,12 +105,7 @@ TEST_F(Files, RefusesDevicesAndDirectories) {
 }
 
 TEST_F(Files, WritesAtomicallyAndNeverReplacesWithoutBeingTold) {
-  sys::write_file_atomically(dir_ / "out.bin", "first", sys::Replace::no);
-  EXPECT_EQ(content(dir_ / "out.bin"), "first");
-  EXPECT_NE(error_of([&] { sys::write_file_atomically(dir_ / "out.bin", "second", sys::Replace::no); })
-                .find("already exists (not overwritten)"),
-            std::string::npos);
-  EXPECT_EQ(content(dir_ / "out.bin"), "first");
+  expect_a_second_write_is_refused();
   sys::write_file_atomically(dir_ / "out.bin", "second", sys::Replace::yes);
   EXPECT_EQ(content(dir_ / "out.bin"), "second");
   EXPECT_EQ(entries(), std::vector<std::string>{"out.bin"});  // no temporary left
@@ -164,12 +168,7 @@ struct SelectedPlaceOperations {
 
 TEST_F(Files, WithoutHardLinksARenameThatRefusesToReplacePutsTheFileInPlace) {
   const SelectedPlaceOperations vfat({link_without_hard_links, sys::system_place_operations().rename_noreplace});
-  sys::write_file_atomically(dir_ / "out.bin", "first", sys::Replace::no);
-  EXPECT_EQ(content(dir_ / "out.bin"), "first");
-  EXPECT_NE(error_of([&] { sys::write_file_atomically(dir_ / "out.bin", "second", sys::Replace::no); })
-                .find("already exists (not overwritten)"),
-            std::string::npos);
-  EXPECT_EQ(content(dir_ / "out.bin"), "first");
+  expect_a_second_write_is_refused();
   EXPECT_EQ(entries(), std::vector<std::string>{"out.bin"});  // no temporary left
 }
 
