@@ -102,7 +102,13 @@ void release_slot(int& slot) {
 // --- putting a temporary in place without replacing -----------------------------------------------------
 int link_file(const char* from, const char* to) { return ::link(from, to); }
 int rename_noreplace(const char* from, const char* to) {
+#ifdef RENAME_NOREPLACE
   return ::renameat2(AT_FDCWD, from, AT_FDCWD, to, RENAME_NOREPLACE);
+#else  // a C library without renameat2 (Emscripten's): as a kernel that does not support it
+  (void)from, (void)to;
+  errno = EINVAL;
+  return -1;
+#endif
 }
 PlaceOperations g_place{link_file, rename_noreplace};
 
