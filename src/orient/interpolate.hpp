@@ -74,64 +74,91 @@ inline Quat<T> nlerp(const Quat<T>& qa_in, const Quat<T>& qb_in, T t, bool short
   return normalized(m);
 }
 
-// Slide "Quaternion Interpolations" (SLERP): w_A qA + w_B qB, w_A = sin((1−t)θ)/sin θ,
-// w_B = sin(tθ)/sin θ, θ the angle between qA and qB as 4-vectors — along the great arc, at
-// constant angular speed. Made exact, stable and cheap:
-//   * θ = 2·atan2(‖qA − qB‖, ‖qA + qB‖) instead of acos(qA·qB) (acos loses ~1e-8 near θ = 0);
-//   * sin θ = ‖qA − qB‖ ‖qA + qB‖ / 2, cos θ = (‖qA + qB‖² − ‖qA − qB‖²) / 4: no more trigonometry;
-//   * θ ≤ π/2: w_B = sin(tθ)/sin θ and, by sin((1−t)θ) = sin θ cos(tθ) − cos θ sin(tθ),
-//     w_A = cos(tθ) − cos θ · w_B — one sine and cosine of one angle (sincos) for both weights;
-//     below θ = 1e-4 the weights are (1−t)·sinc((1−t)θ)/sinc θ and t·sinc(tθ)/sinc θ with sinc's
-//     Taylor series, which tend to (1−t, t) as θ → 0 instead of 0/0;
-//   * θ > π/2 (only possible when not shortest): the equivalent tangent form
-//     cos(tθ) qA + sin(tθ) û, û = the unit component of qB orthogonal to qA, which stays
-//     accurate near θ = π; for exactly antipodal inputs û is any perpendicular (the arc is not
-//     unique) — the rotation still turns by 2π·t about a fixed axis.
-// Inputs of any non-zero norm are normalized first; shortest negates qB when qA·qB < 0 (as a
-// sign on w_B, and ‖qA ∓ qB‖ swapped: no branch on the sign, which random pairs make a coin toss).
+namespace detail {
+// The angle θ between unit quaternions qA, qB as 4-vectors with c = qA·qB ≥ 0 (θ ≤ π/2), with its
+// sine and cosine, each from the formula that keeps every digit there:
+//   * c < 0.7 (θ > 0.79): θ = acos(c), sin θ = √((1 − c)(1 + c)) — acos is well conditioned
+//     there (|acos′(c)| = 1/sin θ < 1.5), and 1 − c has no cancellation;
+//   * c ≥ 0.7: acos(c) would lose ~1e-8 rad near θ = 0 (1 − c cancels), so θ comes from the chord:
+//     ‖qA − qB‖ = 2 sin(θ/2) = 2s with s < 0.39, θ = 2 asin(s), sin θ = 2s√(1 − s²),
+//     cos θ = 1 − 2s².
+// The first is the usual case for random pairs, and costs no square root before the acos.
 template <class T>
-inline Quat<T> slerp(const Quat<T>& qa_in, const Quat<T>& qb_in, T t, bool shortest = true) {
-  using std::atan2;
-  using std::cos;
-  using std::max;
-  using std::min;
-  using std::sin;
+struct ArcAngle {
+  T theta, sin, cos;
+};
+
+template <class T>
+inline ArcAngle<T> arc_angle(const Quat<T>& qa, const Quat<T>& qb, T c) {
+  using std::acos;
+  using std::asin;
   using std::sqrt;
-  const Quat<T> qa = detail::as_unit(qa_in), qb_unit = detail::as_unit(qb_in);
-  // The shorter arc goes to qB or −qB, by a sign (×−1 is exact); +0 for a dot product of −0
-  // keeps qB. ‖qA ∓ qB‖ of the signed qB are the smaller and larger of the two.
-  const T sb = shortest ? detail::sign_of(dot(qa, qb_unit), T(1)) : T(1);
-  const Quat<T> minus = qa - qb_unit, plus = qa + qb_unit;
-  const T m2 = dot(minus, minus), p2_unsigned = dot(plus, plus);
-  const T d2 = shortest ? min(m2, p2_unsigned) : m2, p2 = shortest ? max(m2, p2_unsigned) : p2_unsigned;
-  // θ/2 = atan2(‖qA − qB‖, ‖qA + qB‖), written with one square root: for unit inputs
-  // ‖qA − qB‖² + ‖qA + qB‖² = 4, so ‖qA − qB‖ ‖qA + qB‖ = 2 sin(θ/2) · 2 cos(θ/2) = 2 sin θ, and
-  // θ/2 = atan2(‖qA − qB‖ ‖qA + qB‖, ‖qA + qB‖²) (both arguments scaled by ‖qA + qB‖ > 0).
-  const T dp = sqrt(d2 * p2);  // 2 sin θ
-  const T theta = p2 > T(0) ? T(2) * atan2(dp, p2) : kPi<T>;
-  const Quat<T> qb = sb * qb_unit;  // for the rare branches; the usual one folds sb into w_B
-  if (theta <= kPi<T> * T(0.5)) {
-    if (theta < T(1e-4)) {  // sinc series: no 0/0, and exact to rounding
-      const T inv_s = T(1) / detail::sinc(theta);
-      const T wa = (T(1) - t) * detail::sinc((T(1) - t) * theta) * inv_s;
-      const T wb = t * detail::sinc(t * theta) * inv_s;
-      return wa * qa + wb * qb;
-    }
-    const SinCos<T> at = SinCosRadians{}(t * theta);
-    const T wb = at.sin * (T(2) / dp);  // sin(tθ) / sin θ
-    const T wa = at.cos - T(0.25) * (p2 - d2) * wb;  // cos θ = (‖qA + qB‖² − ‖qA − qB‖²) / 4
-    return wa * qa + (sb * wb) * qb_unit;
+  if (c < T(0.7)) return {acos(c), sqrt((T(1) - c) * (T(1) + c)), c};
+  const Quat<T> chord = qa - qb;
+  const T s = T(0.5) * sqrt(dot(chord, chord));  // sin(θ/2)
+  return {T(2) * asin(s), T(2) * s * sqrt((T(1) - s) * (T(1) + s)), T(1) - T(2) * s * s};
+}
+
+// SLERP's weights on the shorter arc (qA·qB ≥ 0): w_B = sin(tθ)/sin θ and, by
+// sin((1−t)θ) = sin θ cos(tθ) − cos θ sin(tθ), w_A = cos(tθ) − cos θ · w_B — one sine and cosine
+// of one angle (sincos) for both. Below θ = 1e-4 the weights are (1−t)·sinc((1−t)θ)/sinc θ and
+// t·sinc(tθ)/sinc θ with sinc's Taylor series, which tend to (1−t, t) as θ → 0 instead of 0/0;
+// equal keys give the key itself.
+template <class T>
+inline Quat<T> slerp_acute(const Quat<T>& qa, const Quat<T>& qb, T c, T t) {
+  const ArcAngle<T> a = arc_angle(qa, qb, c);
+  if (a.theta < T(1e-4)) {  // sinc series: no 0/0, and exact to rounding
+    if (a.theta == T(0)) return qa;
+    const T inv_s = T(1) / sinc(a.theta);
+    const T wa = (T(1) - t) * sinc((T(1) - t) * a.theta) * inv_s;
+    const T wb = t * sinc(t * a.theta) * inv_s;
+    return wa * qa + wb * qb;
   }
+  const SinCos<T> at = SinCosRadians{}(t * a.theta);
+  const T wb = at.sin / a.sin;           // sin(tθ) / sin θ
+  const T wa = at.cos - a.cos * wb;      // cos(tθ) − cos θ · w_B
+  return wa * qa + wb * qb;
+}
+
+// Keys more than 90° apart (only when not taking the shorter arc): the equivalent tangent form
+// cos(tθ) qA + sin(tθ) û, û the unit component of qB orthogonal to qA, which stays accurate near
+// θ = π, where θ = π − (the angle between qA and −qB) keeps its digits. For exactly antipodal keys
+// û is any perpendicular (the arc is not unique) — the rotation still turns by 2π·t about a fixed
+// axis.
+template <class T>
+inline Quat<T> slerp_obtuse(const Quat<T>& qa, const Quat<T>& qb, T c, T t) {
+  const T theta = kPi<T> - arc_angle(qa, negate(qb), -c).theta;
   // Gram–Schmidt twice: near θ = π the first pass leaves u only roughly orthogonal to qA.
-  Quat<T> u = qb - dot(qa, qb) * qa;
+  Quat<T> u = qb - c * qa;
   const T un = norm(u);
   if (un > T(64) * std::numeric_limits<T>::epsilon()) {
     u = (T(1) / un) * u;
     u = normalized(u - dot(qa, u) * qa);
   } else {
-    u = detail::perpendicular(qa);
+    u = perpendicular(qa);
   }
-  return cos(t * theta) * qa + sin(t * theta) * u;
+  const SinCos<T> at = SinCosRadians{}(t * theta);
+  return at.cos * qa + at.sin * u;
+}
+}  // namespace detail
+
+// Slide "Quaternion Interpolations" (SLERP): w_A qA + w_B qB, w_A = sin((1−t)θ)/sin θ,
+// w_B = sin(tθ)/sin θ, θ the angle between qA and qB as 4-vectors — along the great arc, at
+// constant angular speed. Inputs of any non-zero norm are normalized first; shortest negates qB
+// when qA·qB < 0 (a sign: ×−1 is exact; +0 for a dot product of −0 keeps qB). Which formula
+// (detail::slerp_acute or slerp_obtuse) follows the sign of that dot product, never a rounded
+// angle, and t = 0 and t = 1 give the keys exactly: a key with w = 0 keeps its canonical sign.
+template <class T>
+inline Quat<T> slerp(const Quat<T>& qa_in, const Quat<T>& qb_in, T t, bool shortest = true) {
+  const Quat<T> qa = detail::as_unit(qa_in), qb_unit = detail::as_unit(qb_in);
+  const T c_unit = dot(qa, qb_unit);
+  const T sb = shortest ? detail::sign_of(c_unit, T(1)) : T(1);
+  const Quat<T> qb = sb * qb_unit;
+  if (t == T(0)) return qa;
+  if (t == T(1)) return qb;
+  const T c = sb * c_unit;  // qA·qB of the signed qB
+  if (c >= T(0)) return detail::slerp_acute(qa, qb, c, t);
+  return detail::slerp_obtuse(qa, qb, c, t);
 }
 
 // More than two keys: piecewise SLERP is continuous but its angular

@@ -1,7 +1,12 @@
 // Interpolation (slides "Interpolating Rotations", "Quaternion Interpolations"): SLERP against
 // GLM's slerp and the axis-angle construction, constant angular speed, stability as θ → 0,
 // antipodal inputs; NLERP's uneven speed; the raw lerps.
+#include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <limits>
+#include <utility>
+#include <vector>
 
 #include <glm/gtc/quaternion.hpp>
 #include <gtest/gtest.h>
@@ -95,6 +100,127 @@ TEST(Slerp, AntipodalInputs) {
     b = normalized(b);
     EXPECT_NEAR(norm(slerp(a, b, 0.3, false)), 1.0, 1e-15);
     EXPECT_LT(norm(slerp(a, b, 1.0, false) - b), 1e-12);
+  }
+}
+
+namespace {
+
+// The textbook SLERP in long double (11 more bits than double on x86-64): θ from atan2 of the
+// chord and its complement, both weights as quotients of sines. Which of ±qB is the shorter arc's
+// end is decided as slerp decides it, on the double dot product: at qA·qB ≈ 0 both arcs are
+// equally short and the choice is a convention, not an accuracy.
+Quat<double> reference_slerp(const Quat<double>& a, const Quat<double>& b_in, double t, bool shortest) {
+  using L = long double;
+  const L a4[4] = {a.w, a.x, a.y, a.z};
+  L b4[4] = {b_in.w, b_in.x, b_in.y, b_in.z};
+  L minus = 0, plus = 0;
+  if (shortest && dot(a, b_in) < 0)
+    for (L& x : b4) x = -x;
+  for (int i = 0; i < 4; ++i) {
+    minus += (a4[i] - b4[i]) * (a4[i] - b4[i]);
+    plus += (a4[i] + b4[i]) * (a4[i] + b4[i]);
+  }
+  const L theta = 2 * std::atan2(std::sqrt(minus), std::sqrt(plus));
+  const L wa = std::sin((1 - L(t)) * theta) / std::sin(theta), wb = std::sin(L(t) * theta) / std::sin(theta);
+  L r[4];
+  for (int i = 0; i < 4; ++i) r[i] = wa * a4[i] + wb * b4[i];
+  return {double(r[0]), double(r[1]), double(r[2]), double(r[3])};
+}
+
+double max_component_diff(const Quat<double>& a, const Quat<double>& b) {
+  return std::max({std::abs(a.w - b.w), std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z)});
+}
+
+}  // namespace
+
+// Every formula slerp switches between, against the long-double reference, to a few units in the
+// last place: random pairs, near-equal keys, both sides of the switch from acos to the chord
+// (qA·qB = 0.7), keys 90° apart as 4-vectors, keys far apart the long way round. The long way
+// round near θ = π is ill-conditioned in itself (the direction of qB's part orthogonal to qA
+// moves by ε / sin θ when qB moves by ε), so there the bound is a few ulps over sin θ.
+TEST(Slerp, AgreesWithALongDoubleReferenceToAFewUlps) {
+  RandomRotations rr(64);
+  const double eps = std::numeric_limits<double>::epsilon();
+  double worst = 0;
+  // Angles θ between the 4-vectors of the pairs built below (their rotations differ by 2θ).
+  std::vector<double> thetas = {1e-12, 1e-9, 1e-7, 1e-5, 1e-4, 1.0001e-4, 1e-3, 0.1, M_PI / 2};
+  for (double d : {0.0, 1e-15, 1e-12, 1e-9, 1e-6}) {
+    thetas.push_back(std::acos(0.7) + d);
+    thetas.push_back(std::acos(0.7) - d);
+    thetas.push_back(M_PI / 2 - d - 1e-15);
+  }
+  const double far_thetas[] = {M_PI / 2 + 1e-9, 2.0, 3.0, M_PI - 0.1};  // not shortest
+  for (int n = 0; n < 2000; ++n) {
+    const Quat<double> a = rr.quat();
+    std::vector<std::pair<Quat<double>, bool>> partners = {{rr.quat(), true}, {rr.quat(), false}};
+    const Vec3<double> axis = rr.vec();
+    const auto at = [&](double theta) {
+      return normalized(hamilton(a, quat_from_axis_angle(AxisAngle<double>{axis, 2 * theta})));
+    };
+    for (double theta : thetas) partners.push_back({at(theta), true});
+    for (double theta : far_thetas) partners.push_back({at(theta), false});
+    for (const auto& [b, shortest] : partners) {
+      const double c = dot(a, b);
+      const double sin_theta = std::sqrt(std::max(0.0, 1 - c * c));
+      const double bound = !shortest && c < 0 ? 4 * eps / sin_theta : 4 * eps;
+      for (double t : {1e-9, 0.25, 0.5, 0.75, 1 - 1e-9, rr.uniform(0, 1)}) {
+        const double e = max_component_diff(slerp(a, b, t, shortest), reference_slerp(a, b, t, shortest));
+        if (bound == 4 * eps) worst = std::max(worst, e);
+        ASSERT_LE(e, bound) << "t " << t << " a·b " << c << (shortest ? "" : " not shortest");
+      }
+    }
+  }
+  RecordProperty("worst_ulps", std::to_string(worst / eps));
+}
+
+// t = 0 and t = 1 give the keys themselves, bit for bit, and equal keys give the key: no rounding
+// of sin θ / sin θ, so a key with a zero component keeps it and the sign of its zero.
+TEST(Slerp, EndpointsAndEqualKeysAreExact) {
+  RandomRotations rr(65);
+  const auto same_bits = [](const Quat<double>& p, const Quat<double>& q) {
+    return std::memcmp(&p, &q, sizeof p) == 0;
+  };
+  for (int n = 0; n < 1000; ++n) {
+    const Quat<double> a = rr.quat(), b = rr.quat();
+    EXPECT_TRUE(same_bits(slerp(a, b, 0.0), a));
+    EXPECT_TRUE(same_bits(slerp(a, b, 1.0), dot(a, b) < 0 ? negate(b) : b));
+    EXPECT_TRUE(same_bits(slerp(a, b, 1.0, false), b));
+    for (double t : {0.0, 1e-300, 0.3, 0.5, 1.0}) EXPECT_TRUE(same_bits(slerp(a, a, t), a)) << t;
+  }
+}
+
+// Keys 90° apart as 4-vectors (qA·qB = 0 exactly, the border between the formulas): the end is qB
+// itself, w = +0, so `interpolate` prints (0, 0, 0, 1), not its negation (w = −0 or −6e-17).
+TEST(Slerp, KeysAQuarterTurnApartAsFourVectorsEndOnTheKey) {
+  const Quat<double> a{1, 0, 0, 0}, b{0, 0, 0, 1};
+  for (bool shortest : {true, false}) {
+    const Quat<double> end = slerp(a, b, 1.0, shortest);
+    EXPECT_EQ(end.w, 0.0);
+    EXPECT_FALSE(std::signbit(end.w));
+    EXPECT_EQ(end.z, 1.0);
+    EXPECT_EQ(canonical(end).z, 1.0);
+    const Quat<double> mid = slerp(a, b, 0.5, shortest);
+    EXPECT_NEAR(mid.w, std::sqrt(0.5), 2.3e-16);
+    EXPECT_NEAR(mid.z, std::sqrt(0.5), 2.3e-16);
+  }
+}
+
+// Keys about one axis: every point of the path is about that axis exactly (the other components
+// stay 0), so Euler angles of it have no rounding noise in the angles that should be 0.
+TEST(Slerp, KeysAboutOneAxisStayOnIt) {
+  const EulerSequence zyx = *parse_euler_sequence("ZYX");
+  for (double angle : {0.3, M_PI / 2, 2.0, M_PI}) {
+    const Quat<double> a = identity_quat<double>();
+    const Quat<double> b = quat_from_axis_angle(AxisAngle<double>{{0, 0, 1}, angle});
+    for (double t : {0.1, 0.5, 0.9}) {
+      const Quat<double> s = slerp(a, b, t);
+      EXPECT_EQ(s.x, 0.0);
+      EXPECT_EQ(s.y, 0.0);
+      const Euler<double> e = euler_from_quat(s, zyx).euler;
+      EXPECT_EQ(e.angles[1], 0.0);
+      EXPECT_EQ(e.angles[2], 0.0);
+      EXPECT_NEAR(e.angles[0], t * angle, 1e-15);
+    }
   }
 }
 
