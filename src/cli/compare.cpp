@@ -20,30 +20,36 @@ namespace {
 
 const std::string kSynopsis = "orientlab compare [--json] [--time SECONDS] [--precision N | --decimals N]";
 
-// --precision / --decimals for the table's figures (times, percentages, errors); without them each
-// kind of figure has its own short form below. Set once in run_compare.
-cli::NumberFormat g_format;
-
 std::string printf_string(const char* format, double x) {
   char buf[64];
   std::snprintf(buf, sizeof buf, format, x);
   return buf;
 }
 
-std::string figure(const char* format, double x) {
-  return g_format.is_default() ? printf_string(format, x) : cli::format_number(x, g_format);
-}
+// The measured figures (times, percentages, errors) as text and as JSON numbers: rounded as
+// --precision / --decimals say, or, without them, each kind of figure in a short form of its own.
+class FigureFormat {
+ public:
+  explicit FigureFormat(const cli::NumberFormat& format) : format_(format) {}
 
-std::string ns_text(double ns) { return figure(ns < 10 ? "%.2f" : "%.1f", ns) + " ns"; }
-std::string percent_text(double x) {
-  const double pct = 100 * x;
-  return figure("%.1f", std::abs(pct) < 0.05 && g_format.is_default() ? 0.0 : pct) + " %";  // no "-0.0 %"
-}
-std::string small_text(double x) { return x == 0 ? "0" : figure("%.1e", x); }
-std::string short_number(double x) { return figure("%.3g", x); }
+  std::string figure(const char* printf_format, double x) const {
+    return format_.is_default() ? printf_string(printf_format, x) : cli::format_number(x, format_);
+  }
+  std::string ns_text(double ns) const { return figure(ns < 10 ? "%.2f" : "%.1f", ns) + " ns"; }
+  std::string percent_text(double x) const {
+    const double pct = 100 * x;
+    return figure("%.1f", std::abs(pct) < 0.05 && format_.is_default() ? 0.0 : pct) + " %";  // no "-0.0 %"
+  }
+  std::string small_text(double x) const { return x == 0 ? "0" : figure("%.1e", x); }
+  std::string short_number(double x) const { return figure("%.3g", x); }
+  // A figure for --json: 17 digits by default.
+  double json_figure(double x) const {
+    return format_.is_default() ? x : std::stod(cli::format_number(x, format_));
+  }
 
-// A measured figure for --json: rounded as --precision / --decimals say (17 digits by default).
-double json_figure(double x) { return g_format.is_default() ? x : std::stod(cli::format_number(x, g_format)); }
+ private:
+  cli::NumberFormat format_;
+};
 
 // Characters on screen, not bytes: the legends may hold UTF-8 (ω, √); cells are padded by this.
 std::size_t display_width(const std::string& s) {
@@ -66,7 +72,7 @@ std::string other_ops_text(const orient::OpCounts& c) {
   return s;
 }
 
-std::vector<Row> table_rows(const measure::Comparison& c) {
+std::vector<Row> table_rows(const measure::Comparison& c, const FigureFormat& f) {
   const auto each = [&](auto&& f) {
     std::vector<std::string> cells;
     for (const measure::RepresentationFigures& r : c.reps) cells.push_back(f(r));
@@ -79,8 +85,8 @@ std::vector<Row> table_rows(const measure::Comparison& c) {
   const auto mul_add = [](const orient::OpCounts& n) {
     return std::to_string(n.mul) + " mul " + std::to_string(n.add) + " add";
   };
-  const auto with_nlerp = [](const std::optional<double>& slerp, const std::optional<double>& nlerp, bool plus) {
-    const auto pct = [&](double x) { return (plus ? "+" : "") + percent_text(x); };
+  const auto with_nlerp = [&](const std::optional<double>& slerp, const std::optional<double>& nlerp, bool plus) {
+    const auto pct = [&](double x) { return (plus ? "+" : "") + f.percent_text(x); };
     if (!slerp) return std::string("no rotation");
     return nlerp ? pct(*slerp) + " (" + pct(*nlerp) + ")" : pct(*slerp);
   };
@@ -91,7 +97,7 @@ std::vector<Row> table_rows(const measure::Comparison& c) {
                   "\"first r1, then r2\": counted by running orient's code on a counting scalar"});
   rows.push_back({"Compose: div, fn", each([](const auto& r) { return other_ops_text(r.compose.counted); }),
                   "divisions, and sqrt/sin/cos/atan2 calls: Euler and axis-angle compose via quaternions"});
-  rows.push_back({"Compose: time", each([](const auto& r) { return ns_text(r.compose.ns); }),
+  rows.push_back({"Compose: time", each([&](const auto& r) { return f.ns_text(r.compose.ns); }),
                   "measured now: best of many batches of " + std::to_string(s.timing_batch) +
                       " independent compositions"});
   rows.push_back({"To a matrix: mul, add", each([&](const auto& r) {
@@ -104,13 +110,13 @@ std::vector<Row> table_rows(const measure::Comparison& c) {
                       (quat.rotate_naive ? mul_add(quat.rotate_naive->counted) : std::string("?"))});
   rows.push_back({"Rotate vector: div, fn", each([](const auto& r) { return other_ops_text(r.rotate.counted); }),
                   "Euler angles build the matrix first; axis-angle uses Rodrigues' formula"});
-  rows.push_back({"Rotate vector: time", each([](const auto& r) { return ns_text(r.rotate.ns); }),
-                  "measured now" + (quat.rotate_naive ? "; q v q^-1 as two products: " + ns_text(quat.rotate_naive->ns)
+  rows.push_back({"Rotate vector: time", each([&](const auto& r) { return f.ns_text(r.rotate.ns); }),
+                  "measured now" + (quat.rotate_naive ? "; q v q^-1 as two products: " + f.ns_text(quat.rotate_naive->ns)
                                                       : std::string())});
   rows.push_back({"Interpolation", each([](const auto& r) {
                     return r.interpolation.method + (r.interpolation.nlerp_speed_deviation ? " (nlerp)" : "");
                   }),
-                  "from 30° about x to 150° about (0,1,1)/√2, " + short_number(s.interpolate_angle * 180 / M_PI) +
+                  "from 30° about x to 150° about (0,1,1)/√2, " + f.short_number(s.interpolate_angle * 180 / M_PI) +
                       "° apart; t from 0 to 1"});
   rows.push_back({"Angular speed deviation", each([&](const auto& r) {
                     return with_nlerp(r.interpolation.speed_deviation, r.interpolation.nlerp_speed_deviation, false);
@@ -121,20 +127,20 @@ std::vector<Row> table_rows(const measure::Comparison& c) {
                     return with_nlerp(r.interpolation.path_excess, r.interpolation.nlerp_path_excess, true);
                   }),
                   "how much longer the path is than the shortest one (SLERP's great arc)"});
-  rows.push_back({"Rotation at t = 1/2?", each([](const auto& r) {
+  rows.push_back({"Rotation at t = 1/2?", each([&](const auto& r) {
                     const auto& i = r.interpolation;
-                    if (i.det_at_half) return "no: det " + short_number(*i.det_at_half);
+                    if (i.det_at_half) return "no: det " + f.short_number(*i.det_at_half);
                     return std::string(i.lerp_norm_at_half ? "yes (lerp: no)" : "yes");
                   }),
-                  "matrix-lerp: |MtM - I|_F = " + short_number(mi.orthonormality_at_half.value_or(0)) +
+                  "matrix-lerp: |MtM - I|_F = " + f.short_number(mi.orthonormality_at_half.value_or(0)) +
                       " (the slide's \"NO!\"); raw quaternion lerp: |q| = " +
-                      short_number(qi.lerp_norm_at_half.value_or(0))});
-  const auto integration_cell = [](const std::optional<double>& x) { return x ? small_text(*x) : std::string("-"); };
+                      f.short_number(qi.lerp_norm_at_half.value_or(0))});
+  const auto integration_cell = [&](const std::optional<double>& x) { return x ? f.small_text(*x) : std::string("-"); };
   rows.push_back({"Integration: angle error",
                   each([&](const auto& r) { return integration_cell(r.integration.angle_error); }),
-                  std::to_string(s.steps) + " first-order steps of ω = (" + short_number(s.omega[0]) + ", " +
-                      short_number(s.omega[1]) + ", " + short_number(s.omega[2]) + ") rad/s, dt = " +
-                      short_number(s.dt) + " s: radians off the exact exp map"});
+                  std::to_string(s.steps) + " first-order steps of ω = (" + f.short_number(s.omega[0]) + ", " +
+                      f.short_number(s.omega[1]) + ", " + f.short_number(s.omega[2]) + ") rad/s, dt = " +
+                      f.short_number(s.dt) + " s: radians off the exact exp map"});
   rows.push_back({"Integration: drift", each([&](const auto& r) { return integration_cell(r.integration.drift); }),
                   "how far the raw state left the rotations: |MtM - I|_F, | |q| - 1 |; Euler angles cannot drift"});
   rows.push_back({"  renormalized: error",
@@ -148,8 +154,8 @@ std::string pad(const std::string& s, std::size_t width) {
   return s + std::string(width > w ? width - w : 0, ' ');
 }
 
-std::string format_text(const measure::Comparison& c) {
-  const std::vector<Row> rows = table_rows(c);
+std::string format_text(const measure::Comparison& c, const FigureFormat& f) {
+  const std::vector<Row> rows = table_rows(c, f);
   std::vector<std::size_t> widths(c.reps.size() + 1, 0);
   widths[0] = 9;
   for (std::size_t i = 0; i < c.reps.size(); ++i) widths[i + 1] = display_width(c.reps[i].title);
@@ -175,44 +181,44 @@ std::string format_text(const measure::Comparison& c) {
     out += line(r.criterion, r.cells);
     out += "    " + r.legend + "\n";
   }
-  out += "\nTimes are from this run (" + short_number(c.setup.timing_seconds) +
+  out += "\nTimes are from this run (" + f.short_number(c.setup.timing_seconds) +
          " s of timing loops) and vary from machine to machine; counts do not.\n";
   return out;
 }
 
-nlohmann::ordered_json optional_json(const std::optional<double>& x) {
-  return x ? nlohmann::ordered_json(json_figure(*x)) : nullptr;
+nlohmann::ordered_json optional_json(const std::optional<double>& x, const FigureFormat& f) {
+  return x ? nlohmann::ordered_json(f.json_figure(*x)) : nullptr;
 }
 
-nlohmann::ordered_json ops_json(const measure::OpFigures& f) {
-  return {{"mul", f.counted.mul}, {"add", f.counted.add},    {"div", f.counted.div},
-          {"func", f.counted.func}, {"ns", json_figure(f.ns)}, {"route", f.route}};
+nlohmann::ordered_json ops_json(const measure::OpFigures& o, const FigureFormat& f) {
+  return {{"mul", o.counted.mul}, {"add", o.counted.add},    {"div", o.counted.div},
+          {"func", o.counted.func}, {"ns", f.json_figure(o.ns)}, {"route", o.route}};
 }
 
-std::string format_json(const measure::Comparison& c) {
+std::string format_json(const measure::Comparison& c, const FigureFormat& f) {
   nlohmann::ordered_json reps = nlohmann::ordered_json::object();
   for (const measure::RepresentationFigures& r : c.reps) {
     nlohmann::ordered_json j;
     j["title"] = r.title;
     j["numbers"] = r.numbers;
     j["degrees_of_freedom"] = r.degrees_of_freedom;
-    j["compose"] = ops_json(r.compose);
-    j["rotate"] = ops_json(r.rotate);
-    if (r.rotate_naive) j["rotate_naive"] = ops_json(*r.rotate_naive);
+    j["compose"] = ops_json(r.compose, f);
+    j["rotate"] = ops_json(r.rotate, f);
+    if (r.rotate_naive) j["rotate_naive"] = ops_json(*r.rotate_naive, f);
     j["to_matrix"] = {{"mul", r.to_matrix.mul}, {"add", r.to_matrix.add}, {"div", r.to_matrix.div},
                       {"func", r.to_matrix.func}};
     const auto& i = r.interpolation;
     j["interpolation"] = {{"method", i.method},
-                          {"speed_deviation", optional_json(i.speed_deviation)},
-                          {"path_excess", optional_json(i.path_excess)},
-                          {"det_at_half", optional_json(i.det_at_half)},
-                          {"orthonormality_error_at_half", optional_json(i.orthonormality_at_half)},
-                          {"nlerp_speed_deviation", optional_json(i.nlerp_speed_deviation)},
-                          {"nlerp_path_excess", optional_json(i.nlerp_path_excess)},
-                          {"lerp_norm_at_half", optional_json(i.lerp_norm_at_half)}};
-    j["integration"] = {{"angle_error", optional_json(r.integration.angle_error)},
-                        {"drift", optional_json(r.integration.drift)},
-                        {"angle_error_renormalized", optional_json(r.integration.angle_error_renormalized)},
+                          {"speed_deviation", optional_json(i.speed_deviation, f)},
+                          {"path_excess", optional_json(i.path_excess, f)},
+                          {"det_at_half", optional_json(i.det_at_half, f)},
+                          {"orthonormality_error_at_half", optional_json(i.orthonormality_at_half, f)},
+                          {"nlerp_speed_deviation", optional_json(i.nlerp_speed_deviation, f)},
+                          {"nlerp_path_excess", optional_json(i.nlerp_path_excess, f)},
+                          {"lerp_norm_at_half", optional_json(i.lerp_norm_at_half, f)}};
+    j["integration"] = {{"angle_error", optional_json(r.integration.angle_error, f)},
+                        {"drift", optional_json(r.integration.drift, f)},
+                        {"angle_error_renormalized", optional_json(r.integration.angle_error_renormalized, f)},
                         {"note", r.integration.note}};
     reps[r.key] = j;
   }
@@ -242,14 +248,16 @@ int run_compare(int argc, char** argv) {
   app.add_flag("--json", json, "machine-readable output");
   app.add_option("--time", seconds, "seconds to spend in the timing loops (default 0.2)")
       ->check(sys::number_in(0.0, 60.0));
-  cli::add_output_options(app, g_format);
+  cli::NumberFormat format;
+  cli::add_output_options(app, format);
   app.footer(std::string("Counts are exact; times, percentages and errors are printed in a short form of their own\n"
                          "unless --precision or --decimals is given.\n\n") +
              cli::kOutputHelp);
   if (auto status = cli::parse_command_line(app, kSynopsis, argc, argv)) return *status;
   const measure::Comparison c = measure::measure_comparison(seconds);
   cli::OutBuffer out;
-  out.text(json ? format_json(c) : format_text(c));
+  const FigureFormat figures(format);
+  out.text(json ? format_json(c, figures) : format_text(c, figures));
   out.flush();
   return out.failed() ? cli::kExitFailure : cli::kExitOk;
 }
