@@ -39,14 +39,13 @@ int run_compose(int argc, char** argv) {
   return cli::for_each_variable_record(
       cmd.numbers(), {2 * n, "two or more rotations of " + layout, n}, cmd.report(), cmd.out(),
       [&](const double* values, std::size_t count, const cli::Where& where) {
-        const cli::Rotation first = cli::read_rotation(from, values, cmd.read());
         if (by_matrix) {
-          cli::Mat3 m = first.matrix();
+          cli::Mat3 m = cli::read_rotation(from, values, cmd.read()).matrix();
           for (std::size_t i = n; i < count; i += n) m = cli::read_rotation(from, values + i, cmd.read()).matrix() * m;
           cli::write_answer(to, cli::Rotation(m), cmd.read().degrees, where, cmd.report(), cmd.out());
         } else {
-          cli::Quat q = first.quat();
-          for (std::size_t i = n; i < count; i += n) q = orient::compose(cli::read_rotation(from, values + i, cmd.read()).quat(), q);
+          cli::Quat q = cli::read_quat(from, values, cmd.read());
+          for (std::size_t i = n; i < count; i += n) q = orient::compose(cli::read_quat(from, values + i, cmd.read()), q);
           cli::write_answer(to, cli::Rotation(q), cmd.read().degrees, where, cmd.report(), cmd.out());
         }
       });

@@ -41,14 +41,14 @@ const char* parse_number(std::string_view token, double& out) {
 void parse_fields(std::string_view line, Fields& fields) {
   fields.count = 0;
   fields.error.clear();
-  if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+  // A '#' ends the line (a comment); it is met while scanning, the line is not searched for it first.
   std::size_t i = 0;
   const std::size_t n = line.size();
   bool comma_pending = true;  // a field is expected: at the start, or after a comma
   bool at_start = true;
   while (true) {
     while (i < n && is_blank(line[i])) ++i;
-    if (i == n) {
+    if (i == n || line[i] == '#') {
       if (comma_pending && !at_start) fields.error = "empty field after the last comma";
       return;
     }
@@ -68,10 +68,10 @@ void parse_fields(std::string_view line, Fields& fields) {
     const char* const end = line.data() + n;
     const bool plus = *begin == '+' && end - begin > 1 && begin[1] != '-' && begin[1] != '+';  // as parse_number
     const auto [ptr, ec] = std::from_chars(begin + plus, end, value, std::chars_format::general);
-    if (ec == std::errc() && (ptr == end || is_separator(*ptr)) && std::isfinite(value)) {
+    if (ec == std::errc() && (ptr == end || is_separator(*ptr) || *ptr == '#') && std::isfinite(value)) {
       i = static_cast<std::size_t>(ptr - line.data());
     } else {
-      while (i < n && !is_separator(line[i])) ++i;
+      while (i < n && !is_separator(line[i]) && line[i] != '#') ++i;
       const std::string_view token = line.substr(start, i - start);
       const char* why = parse_number(token, value);
       fields.error = "field " + std::to_string(fields.count + 1) + " " + quoted(token) + " " +
@@ -153,18 +153,30 @@ char* format_fixed17(char* p, double x) {
   digits[0] = static_cast<char>('0' + hi);
   int n = 17;
   while (n > 1 && digits[n - 1] == '0') --n;  // %g drops trailing zeros
+  // The digits in blocks (memcpy/memset), not one character at a time: this runs for every number printed.
+  const auto copy = [&p](const char* from, int count) {
+    std::memcpy(p, from, static_cast<std::size_t>(count));
+    p += count;
+  };
+  const auto zeros = [&p](int count) {
+    std::memset(p, '0', static_cast<std::size_t>(count));
+    p += count;
+  };
   if (exp10 >= 0) {
     const int int_digits = exp10 + 1;
-    for (int i = 0; i < int_digits; ++i) *p++ = i < n ? digits[i] : '0';
-    if (n > int_digits) {
+    if (n <= int_digits) {
+      copy(digits, n);
+      zeros(int_digits - n);
+    } else {
+      copy(digits, int_digits);
       *p++ = '.';
-      for (int i = int_digits; i < n; ++i) *p++ = digits[i];
+      copy(digits + int_digits, n - int_digits);
     }
   } else {
     *p++ = '0';
     *p++ = '.';
-    for (int i = -1; i > exp10; --i) *p++ = '0';
-    for (int i = 0; i < n; ++i) *p++ = digits[i];
+    zeros(-1 - exp10);
+    copy(digits, n);
   }
   return p;
 }

@@ -33,14 +33,20 @@ int Reporter::error(const Where& where, const std::string& message) const {
 
 namespace {
 
+// Whether a record of `count` numbers fits `format` (asked once per line, so no text is built).
+bool count_fits(const RecordFormat& format, std::size_t count) {
+  if (format.repeat == 0) return count == format.count;
+  return count <= Fields::kMax && count >= format.count && (count - format.count) % format.repeat == 0;
+}
+
 // Why a record of `count` numbers does not fit `format`, or empty.
 std::string count_error(const RecordFormat& format, std::size_t count) {
+  if (count_fits(format, count)) return {};
   const std::string got = ", got " + std::to_string(count);
   if (format.repeat == 0)
-    return count == format.count ? "" : "expected " + std::to_string(format.count) + " numbers (" + format.layout + ")" + got;
+    return "expected " + std::to_string(format.count) + " numbers (" + format.layout + ")" + got;
   if (count > Fields::kMax)
     return "too many numbers on one line (at most " + std::to_string(Fields::kMax) + ")" + got;
-  if (count >= format.count && (count - format.count) % format.repeat == 0) return "";
   return "expected " + std::to_string(format.count) + ", " + std::to_string(format.count + format.repeat) + ", " +
          std::to_string(format.count + 2 * format.repeat) + ", ... numbers (" + format.layout + ")" + got;
 }
@@ -50,7 +56,7 @@ std::string handle_record(std::string_view text, const RecordFormat& format, con
                           const VariableRecordHandler& handle, Fields& fields) {
   parse_fields(text, fields);
   if (!fields.error.empty()) return fields.error;
-  if (std::string error = count_error(format, fields.count); !error.empty()) return error;
+  if (!count_fits(format, fields.count)) return count_error(format, fields.count);
   try {
     handle(fields.values, fields.count, where);
   } catch (const InputError& e) {

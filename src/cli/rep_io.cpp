@@ -168,6 +168,12 @@ Rotation read_rotation(const Rep& rep, const double* v, const ReadOptions& optio
   throw InputError("unknown representation");
 }
 
+Quat read_quat(const Rep& rep, const double* v, const ReadOptions& options) {
+  if (rep.kind == RepKind::kQuat) return unit_quat(v[0], v[1], v[2], v[3]);
+  if (rep.kind == RepKind::kQuatXyzw) return unit_quat(v[3], v[0], v[1], v[2]);
+  return read_rotation(rep, v, options).quat();
+}
+
 bool write_rotation(const Rep& rep, const Rotation& rotation, bool degrees, double* out) {
   const auto angle = [&](double a) { return degrees ? radians_to_degrees(a) : a; };
   switch (rep.kind) {

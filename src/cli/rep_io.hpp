@@ -60,6 +60,10 @@ struct ReadOptions {
 // values[0..number_count(rep)); throws InputError (or orient::InvalidRotation) saying what is wrong.
 Rotation read_rotation(const Rep& rep, const double* values, const ReadOptions& options);
 
+// The unit quaternion of values[0..number_count(rep)) read as rep: read_rotation(...).quat(), but
+// straight from the numbers for quat and quat-xyzw (the calculator's per-line hot path).
+Quat read_quat(const Rep& rep, const double* values, const ReadOptions& options);
+
 // Writes the canonical numbers of `rotation` as `rep` into out[0..number_count(rep)).
 // Returns true if an Euler extraction hit gimbal lock (a3 set to 0, a1 carries the rest).
 bool write_rotation(const Rep& rep, const Rotation& rotation, bool degrees, double* out);

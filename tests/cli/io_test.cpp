@@ -54,6 +54,24 @@ TEST(ParseFields, SpacesTabsCommasAndComments) {
   EXPECT_EQ(f.error, "");
 }
 
+// A '#' ends the line wherever it stands: right after a number, after a comma, inside a bad token.
+TEST(ParseFields, CommentRightAfterANumberOrAComma) {
+  cli::Fields f;
+  cli::parse_fields("1 2.5e-3#3 4", f);
+  ASSERT_EQ(f.error, "");
+  ASSERT_EQ(f.count, 2u);
+  EXPECT_EQ(f.values[1], 2.5e-3);
+  cli::parse_fields("#1 2", f);
+  EXPECT_EQ(f.error, "");
+  EXPECT_EQ(f.count, 0u);
+  cli::parse_fields("1,#2", f);
+  EXPECT_EQ(f.error, "empty field after the last comma");
+  cli::parse_fields("1 2x#3", f);
+  EXPECT_EQ(f.error, "field 2 '2x' is not a number");
+  cli::parse_fields("1 1e#3", f);
+  EXPECT_EQ(f.error, "field 2 '1e' is not a number");
+}
+
 TEST(ParseFields, SaysWhichFieldIsWrong) {
   cli::Fields f;
   cli::parse_fields("1 2 abc 4", f);
