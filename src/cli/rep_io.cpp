@@ -199,8 +199,14 @@ bool write_rotation(const Rep& rep, const Rotation& rotation, bool degrees, doub
       return false;
     }
     case RepKind::kRotvec: {
+      if (degrees) {  // the unit axis times the angle in degrees: 90° about z is exactly (0, 0, 90)
+        const auto aa = orient::axis_angle_from_quat(canonical_quat(rotation));
+        const double length = aa.angle == 0 ? 0.0 : radians_to_degrees(aa.angle);
+        out[0] = length * aa.axis.x, out[1] = length * aa.axis.y, out[2] = length * aa.axis.z;
+        return false;
+      }
       const auto r = orient::rotvec_from_quat(canonical_quat(rotation));
-      out[0] = angle(r.x), out[1] = angle(r.y), out[2] = angle(r.z);
+      out[0] = r.x, out[1] = r.y, out[2] = r.z;
       return false;
     }
     case RepKind::kEuler: {

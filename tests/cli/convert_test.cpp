@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "run_binary.hpp"
@@ -308,6 +309,19 @@ TEST(Convert, DegreesForEveryAngleRep) {
   expect_near_all(rows.at(0), {30, 0, 0}, 1e-13, "rotvec degrees in, euler degrees out");
   rows = clitest::parse_lines(run(convert_args("rotvec", "rotvec", {"0", "-45", "0", "--degrees"})).out);
   expect_near_all(rows.at(0), {0, -45, 0}, 1e-13, "rotvec degrees");
+  // The rotvec length in degrees is the axis-angle angle, digit for digit (the unit axis times it):
+  // 90° about z is exactly 0 0 90.
+  for (const auto& [in, out] : std::vector<std::pair<std::vector<std::string>, std::string>>{
+           {{"0", "0", "1", "90"}, "0 0 90\n"}, {{"1", "0", "0", "180"}, "180 0 0\n"},
+           {{"0", "0", "1", "0"}, "0 0 0\n"}}) {
+    std::vector<std::string> numbers = in;
+    numbers.push_back("--degrees");
+    EXPECT_EQ(run(convert_args("axis-angle", "rotvec", numbers)).out, out) << in.back();
+  }
+  const std::string aa = run(convert_args("axis-angle", "axis-angle", {"0", "-2", "0", "45", "--degrees"})).out;
+  ASSERT_EQ(aa.substr(0, 7), "0 -1 0 ") << aa;
+  EXPECT_EQ(run(convert_args("axis-angle", "rotvec", {"0", "-2", "0", "45", "--degrees"})).out,
+            "0 -" + aa.substr(7, aa.size() - 8) + " 0\n");
   // Quaternions and matrices have no angles: --degrees leaves them alone.
   EXPECT_EQ(run(convert_args("quat", "quat", {"1", "0", "0", "0", "--degrees"})).out, "1 0 0 0\n");
 }

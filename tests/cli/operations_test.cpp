@@ -215,7 +215,7 @@ TEST(ConvertAll, LabelledBlocksPerInput) {
       "            1 0 0\n"
       "            0 0 1\n"
       "axis-angle  0 0 1 90\n"
-      "rotvec      0 0 90.000000000000014\n"
+      "rotvec      0 0 90\n"
       "euler-ZYX   90 0 0\n"
       "euler-XYZ   0 0 90\n"
       "euler-zxz   90 0 0\n";
