@@ -56,20 +56,25 @@ TEST(ParseFields, SpacesTabsCommasAndComments) {
 
 // A '#' ends the line wherever it stands: right after a number, after a comma, inside a bad token.
 TEST(ParseFields, CommentRightAfterANumberOrAComma) {
+  const struct {
+    const char* line;
+    const char* error;
+    std::size_t count;  // when there is no error
+  } cases[] = {{"1 2.5e-3#3 4", "", 2},
+               {"#1 2", "", 0},
+               {"1,#2", "empty field after the last comma", 0},
+               {"1 2x#3", "field 2 '2x' is not a number", 0},
+               {"1 1e#3", "field 2 '1e' is not a number", 0}};
   cli::Fields f;
-  cli::parse_fields("1 2.5e-3#3 4", f);
-  ASSERT_EQ(f.error, "");
-  ASSERT_EQ(f.count, 2u);
+  for (const auto& c : cases) {
+    cli::parse_fields(c.line, f);
+    EXPECT_EQ(f.error, c.error) << c.line;
+    if (f.error.empty()) {
+      EXPECT_EQ(f.count, c.count) << c.line;
+    }
+  }
+  cli::parse_fields("1 2.5e-3#3", f);
   EXPECT_EQ(f.values[1], 2.5e-3);
-  cli::parse_fields("#1 2", f);
-  EXPECT_EQ(f.error, "");
-  EXPECT_EQ(f.count, 0u);
-  cli::parse_fields("1,#2", f);
-  EXPECT_EQ(f.error, "empty field after the last comma");
-  cli::parse_fields("1 2x#3", f);
-  EXPECT_EQ(f.error, "field 2 '2x' is not a number");
-  cli::parse_fields("1 1e#3", f);
-  EXPECT_EQ(f.error, "field 2 '1e' is not a number");
 }
 
 TEST(ParseFields, SaysWhichFieldIsWrong) {
