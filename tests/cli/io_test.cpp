@@ -54,6 +54,29 @@ TEST(ParseFields, SpacesTabsCommasAndComments) {
   EXPECT_EQ(f.error, "");
 }
 
+// A '#' ends the line wherever it stands: right after a number, after a comma, inside a bad token.
+TEST(ParseFields, CommentRightAfterANumberOrAComma) {
+  const struct {
+    const char* line;
+    const char* error;
+    std::size_t count;  // when there is no error
+  } cases[] = {{"1 2.5e-3#3 4", "", 2},
+               {"#1 2", "", 0},
+               {"1,#2", "empty field after the last comma", 0},
+               {"1 2x#3", "field 2 '2x' is not a number", 0},
+               {"1 1e#3", "field 2 '1e' is not a number", 0}};
+  cli::Fields f;
+  for (const auto& c : cases) {
+    cli::parse_fields(c.line, f);
+    EXPECT_EQ(f.error, c.error) << c.line;
+    if (f.error.empty()) {
+      EXPECT_EQ(f.count, c.count) << c.line;
+    }
+  }
+  cli::parse_fields("1 2.5e-3#3", f);
+  EXPECT_EQ(f.values[1], 2.5e-3);
+}
+
 TEST(ParseFields, SaysWhichFieldIsWrong) {
   cli::Fields f;
   cli::parse_fields("1 2 abc 4", f);
