@@ -6,6 +6,7 @@
 
 #include "app/app.hpp"
 #include "app/lecture/host.hpp"
+#include "app/ui_style.hpp"
 
 namespace app::lecture {
 
@@ -42,6 +43,31 @@ inline AppState make_state() {
   st.layout.view_width = 810;
   st.layout.panel_width = 470;
   st.dt = 1.0 / 60.0;
+  return st;
+}
+
+// The window's frame, headless: layout, the drawer or the side panel, the overlays (the app's
+// animation first when `animate`: the views' own clocks run in lecture::update either way).
+inline void window_frame(AppState& st, int w, int h, bool animate = false) {
+  update_layout(st, w, h, w, h);
+  ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
+  ImGui::NewFrame();
+  if (animate) update_animation(st);
+  lecture::update(st);
+  update_layout(st, w, h, w, h);
+  app::draw_panel(st);
+  lecture::draw_overlay(st);
+  draw_view_overlay(st);
+  ImGui::Render();
+  st.time += st.dt;
+  ++st.frame;
+}
+
+// A state for a window w × h at its start-up UI scale, with the real fonts (a HeadlessImGui's context current).
+inline AppState projector_state(int h) {
+  AppState st = make_state();
+  st.ui_scale = default_ui_scale(h);
+  st.fonts = build_fonts_and_style(st.ui_scale, false);
   return st;
 }
 

@@ -22,21 +22,6 @@ namespace {
 
 constexpr double kLeastShare = 0.35;
 
-// The window's frame, headless, as view_text_test.cpp draws it (the drawer closed, the overlays).
-void window_frame(AppState& st, int w, int h) {
-  update_layout(st, w, h, w, h);
-  ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
-  ImGui::NewFrame();
-  st.time += st.dt;
-  update_animation(st);
-  lecture::update(st);
-  update_layout(st, w, h, w, h);
-  app::draw_panel(st);
-  lecture::draw_overlay(st);
-  draw_view_overlay(st);
-  ImGui::Render();
-  ++st.frame;
-}
 
 // The pixels on the image's outermost rows and columns that are not the background: something cut.
 int edge_pixels(const render::Image& img, glm::vec4 bg) {
@@ -62,14 +47,12 @@ TEST(TileFit, EveryTiledStepsAirplaneIsLargeAndNothingIsCutAtItsTilesEdge) {
   platform::OffscreenRenderer off(platform::Backend::osmesa);
   for (const Size size : {Size{1024, 768}, Size{1280, 720}}) {
     HeadlessImGui gui(static_cast<float>(size.w), static_cast<float>(size.h));
-    AppState st = make_state();
-    st.ui_scale = default_ui_scale(size.h);
-    st.fonts = build_fonts_and_style(st.ui_scale, false);
+    AppState st = projector_state(size.h);
     for (int i = 0; i < static_cast<int>(slides().size()); ++i) {
       go_to_slide(st, i);
       const Slide& s = slides()[static_cast<std::size_t>(i)];
       const int frames = std::max(2, static_cast<int>(std::ceil(s.figure_s * 60.0)));
-      for (int f = 0; f < frames; ++f) window_frame(st, size.w, size.h);
+      for (int f = 0; f < frames; ++f) window_frame(st, size.w, size.h, true);
       const std::vector<Tile> tiles = view_tiles(st);
       for (std::size_t k = 0; k < tiles.size(); ++k) {
         const Tile& t = tiles[k];

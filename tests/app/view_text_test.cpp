@@ -24,20 +24,6 @@ struct WindowSize {
 };
 constexpr WindowSize kSizes[] = {{1024, 768}, {1280, 720}, {1920, 1080}};
 
-// The window's frame, headless: layout, the drawer or the side panel, the overlays.
-void window_frame(AppState& st, int w, int h) {
-  update_layout(st, w, h, w, h);
-  ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
-  ImGui::NewFrame();
-  lecture::update(st);
-  update_layout(st, w, h, w, h);
-  app::draw_panel(st);
-  lecture::draw_overlay(st);
-  draw_view_overlay(st);
-  ImGui::Render();
-  st.time += st.dt;
-  ++st.frame;
-}
 
 std::string where(const PxRect& r) {
   char buf[96];
@@ -51,9 +37,7 @@ bool checked(int frame) { return frame == 2 || (frame > 0 && frame % 30 == 0); }
 TEST(ViewText, EveryStepsTextIsLargeAndOverlapsNothingAtThreeWindowSizes) {
   for (const WindowSize size : kSizes) {
     HeadlessImGui gui(static_cast<float>(size.w), static_cast<float>(size.h));
-    AppState st = make_state();
-    st.ui_scale = default_ui_scale(size.h);
-    st.fonts = build_fonts_and_style(st.ui_scale, false);
+    AppState st = projector_state(size.h);
     // The rule itself, not the layout's constant: 24 px on the 768-line projector, 3 % of the height
     // at any size.
     const float least = size.h == 768 ? 24.0f : 0.03f * static_cast<float>(size.h);
@@ -113,9 +97,7 @@ TEST(ViewText, EveryStepsTextIsLargeAndOverlapsNothingAtThreeWindowSizes) {
 TEST(ViewText, TheDrawersSlideSelectorShowsTheWholeName) {
   for (const WindowSize size : kSizes) {
     HeadlessImGui gui(static_cast<float>(size.w), static_cast<float>(size.h));
-    AppState st = make_state();
-    st.ui_scale = default_ui_scale(size.h);
-    st.fonts = build_fonts_and_style(st.ui_scale, false);
+    AppState st = projector_state(size.h);
     st.drawer_open = true;
     for (int i = 0; i < static_cast<int>(slides().size()); ++i) {
       go_to_slide(st, i);
