@@ -105,8 +105,15 @@ TEST(ExploreFigures, ANonUnitQuaternionScalesTheBodyByItsNormSquaredAndNormalize
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(glm::length(g.body[c]), 1.0, 1e-12) << "normalized: the airplane's own size";
 }
 
+TEST(ExploreFigures, TheQuaternionTableIsHamiltons) {
+  // Row × column, as Hamilton wrote it: i² = j² = k² = ijk = −1, ij = k = −ji, jk = i = −kj, ki = j = −ik.
+  const char* expected[4][4] = {{"1", "i", "j", "k"}, {"i", "−1", "k", "−j"}, {"j", "−k", "−1", "i"}, {"k", "j", "−i", "−1"}};
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) EXPECT_EQ(basis_product(r, c), expected[r][c]) << "row " << r << ", column " << c;
+}
+
 TEST(ExploreFigures, BoardStepsDrawTheirRowsRightOfTheAirplane) {
-  for (const Figure f : {Figure::criteria, Figure::operations, Figure::normalization}) {
+  for (const Figure f : {Figure::criteria, Figure::vector_part, Figure::operations, Figure::normalization}) {
     HeadlessImGui gui;
     AppState st = make_state();
     go_to_slide(st, slide_of(f));

@@ -3,6 +3,9 @@
 // in, all four live, gimbal lock, the arcball; the 3D view is the app's own single frame
 // (app::make_frame: grid, world axes, gimbal rings). Its keys (1–4, G, R, Space) are its own: in
 // another view they would turn an orientation no tile shows.
+#include <string>
+#include <vector>
+
 #include "app/lecture/lecture.hpp"
 #include "app/lecture/view.hpp"
 #include "orient/quaternion.hpp"
@@ -33,12 +36,16 @@ void add_slide_figure(const AppState& st, render::FrameDesc& f);
 // large and in sight.
 std::vector<glm::dvec3> pose_points(const std::vector<glm::dmat3>& bodies, bool axis_tips, bool world_axes);
 
+// Quaternions: the product of the basis units 1, i, j, k (0–3) row × column by the Hamilton
+// product, as the table prints it ("−1", "k", …).
+std::string basis_product(int row, int col);
+
 // Normalization: the body matrix of v ↦ q v q* (columns q e_i q*), for any q — ‖q‖² times q̂'s
 // rotation — and the step's Normalize (q̂ = q / ‖q‖ into the stored numbers; q = 0 stays).
 glm::dmat3 sandwich_matrix(const orient::Quat<double>& q);
 void normalize_stored_quaternion(AppState& st);
 
-// The steps whose figure is a board of numbers beside the airplane (Criteria, Operations, Normalization): Explore's
+// The steps whose figure is a board of numbers beside the airplane (Criteria, Quaternions, Operations, Normalization): Explore's
 // one tile takes the view's left part, the board (explore_boards.cpp) the rest.
 bool has_board(Figure f);
 inline constexpr double kBoardTileShare = 0.45;

@@ -1,6 +1,6 @@
 // The boards of the Explore steps whose claim is a table of numbers: the five criteria with the
 // four formats' counted answers (slide "Criteria for Orientation Formats"), q₁, q₂, q₁ + q₂ and
-// a·q as 4-vectors (slide "Quaternion Operations"), and ‖q‖ with its Normalize and the half angle
+// a·q as 4-vectors (slide "Quaternion Operations"), the table of 1, i, j, k (slide "Quaternions"), and ‖q‖ with its Normalize and the half angle
 // on the unit circle (slides "Quaternion Normalization", "Unit Quaternions as Rotations"). Drawn over the 3D view right of Explore's tile
 // in large type (at least in_view_text_px), every row recorded in the host's view_texts.
 #include <algorithm>
@@ -161,6 +161,57 @@ void operations_board(AppState& st, Board b) {
   record(st, "operations: the normalized sum", b, y, y + line * 2.0f);
 }
 
+// The unit a basis quaternion product is (±1, ±i, ±j, ±k), from the Hamilton product itself.
+std::string unit_name(const orient::Quat<double>& q) {
+  const double c[4] = {q.w, q.x, q.y, q.z};
+  const char* names[4] = {"1", "i", "j", "k"};
+  for (int k = 0; k < 4; ++k)
+    if (std::abs(c[k]) > 0.5) return std::string(c[k] < 0 ? "−" : "") + names[k];
+  return "0";
+}
+
+constexpr std::array<orient::Quat<double>, 4> kBasis{{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}}};
+
+// Quaternions: the multiplication table of 1, i, j, k (row × column, computed by orient::hamilton),
+// i² = j² = k² = ijk = −1 under it, then q = (w, v) and a vector as (0, u).
+void quaternion_board(AppState& st, Board b) {
+  const auto& e = kBasis;
+  const char* names[4] = {"1", "i", "j", "k"};
+  const float line = b.size * 1.4f, cell = std::min((b.x1 - b.x0) / 5.0f, b.size * 3.2f);
+  background(b, b.y0 + line * 8.6f);
+  float y = b.y0;
+  b.text(b.x0, y, kMuted, "×");
+  for (int c = 0; c < 4; ++c) b.text(b.x0 + cell * static_cast<float>(c + 1), y, kMuted, names[c]);
+  record(st, "table: the columns", b, y, y + line);
+  b.dl->AddLine(ImVec2(b.x0, y + line * 0.95f), ImVec2(b.x0 + cell * 5.0f, y + line * 0.95f), kMuted, 1.0f);
+  b.dl->AddLine(ImVec2(b.x0 + cell * 0.8f, y), ImVec2(b.x0 + cell * 0.8f, y + line * 5.0f), kMuted, 1.0f);
+  for (int r = 0; r < 4; ++r) {
+    y += line;
+    b.text(b.x0, y, kMuted, names[r]);
+    for (int c = 0; c < 4; ++c) {
+      const std::string p = basis_product(r, c);
+      const bool square = r == c && r > 0;  // i², j², k²: the −1 of the slide
+      b.text(b.x0 + cell * static_cast<float>(c + 1), y, square ? IM_COL32(190, 40, 30, 255) : kInk, p.c_str());
+    }
+    record(st, names[r], b, y, y + line);
+  }
+  y += line * 1.25f;
+  const std::string ijk = unit_name(orient::hamilton(orient::hamilton(e[1], e[2]), e[3]));
+  const std::string ii = unit_name(orient::hamilton(e[1], e[1]));
+  const std::string line1 = "i² = j² = k² = " + ii + ",  ijk = " + ijk;
+  b.text(b.x0, y, IM_COL32(190, 40, 30, 255), line1.c_str());
+  record(st, "i² = j² = k² = ijk = −1", b, y, y + line);
+  y += line;
+  const orient::Quat<double> q = st.rep.rotation();
+  char buf[128];
+  ui::format(buf, sizeof buf, "q = (w, v) = (%.2f, %.2f, %.2f, %.2f)", q.w, q.x, q.y, q.z);
+  b.text(b.x0, y, kInk, buf);
+  record(st, "q = (w, v)", b, y, y + line);
+  y += line;
+  b.text(b.x0, y, u32(glm::vec4(0.92f, 0.47f, 0.0f, 1.0f)), "v: the arrow;  a vector u is (0, u)");
+  record(st, "a vector as (0, u)", b, y, y + line);
+}
+
 // The Normalize button: the step's one control in the view (the drawer keeps w, x, y, z), at the
 // board's type size; its box is recorded like the board's text.
 float normalize_button(AppState& st, const Board& b, float y) {
@@ -233,6 +284,10 @@ void normalization_board(AppState& st, Board b) {
 
 }  // namespace
 
+std::string basis_product(int row, int col) {
+  return unit_name(orient::hamilton(kBasis[static_cast<std::size_t>(row)], kBasis[static_cast<std::size_t>(col)]));
+}
+
 void draw_slide_board(AppState& st, ImDrawList* dl, const std::vector<Tile>& tiles) {
   const Figure f = slide_figure(st);
   if (!has_board(f) || tiles.empty()) return;
@@ -246,6 +301,7 @@ void draw_slide_board(AppState& st, ImDrawList* dl, const std::vector<Tile>& til
           static_cast<float>(st.layout.view_width) / ratio - m, static_cast<float>(tiles_height(st)) / ratio - m};
   if (f == Figure::criteria) criteria_board(st, b);
   else if (f == Figure::operations) operations_board(st, b);
+  else if (f == Figure::vector_part) quaternion_board(st, b);
   else normalization_board(st, b);
 }
 

@@ -103,7 +103,9 @@ std::vector<glm::dvec3> pose_points(const std::vector<glm::dmat3>& bodies, bool 
   return pts;
 }
 
-bool has_board(Figure f) { return f == Figure::criteria || f == Figure::operations || f == Figure::normalization; }
+bool has_board(Figure f) {
+  return f == Figure::criteria || f == Figure::operations || f == Figure::normalization || f == Figure::vector_part;
+}
 
 Operations operations(const AppState& st) {
   Operations o;
@@ -140,6 +142,7 @@ void add_slide_figure(const AppState& st, render::FrameDesc& f) {
     case Figure::vector_part:
       // q = (w, v): the vector part as an arrow from the centre (w = cos θ/2 is its scalar partner).
       f.trails.push_back({kVectorColor, {glm::dvec3(0.0), kArrow * glm::dvec3(q.x, q.y, q.z)}, 9.0f});
+      fit_camera(f, {f.body});
       break;
     case Figure::normalization:
       normalization_figure(st, f);

@@ -113,7 +113,7 @@ const std::vector<Slide>& slides() {
          set_orientation(st, default_v_to_w());
        }, 0.0},
       {"Quaternions", "explore", "q = w + xi + yj + zk = (w, v): a scalar and a 3D vector",
-       "The orientation is stored as these four numbers; every drag is a Hamilton product",
+       "Right: i, j, k multiplied by the Hamilton product; the orange arrow is q's vector part v",
        [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0, nullptr, Figure::vector_part},
       {"Unit Quaternions as Rotations", "explore", "q = (cos θ/2, sin θ/2 r) with ‖q‖\u00a0=\u00a01",
        "‖q‖\u00a0=\u00a01.3: q\u00a0v\u00a0q* scales the airplane by ‖q‖²\u00a0=\u00a01.69; Normalize snaps it back",

@@ -21,7 +21,7 @@ enum class Figure {
   none,          // the app's own frame (its gimbal rings, the panel's numbers)
   basis,         // Rotation Matrices: the start's ghost, R's columns u, v, w as the body's axes
   axis_angle,    // r through the body and the θ arc, from the start's ghost
-  vector_part,   // Quaternions: v = (x, y, z) as an arrow
+  vector_part,   // Quaternions: v = (x, y, z) as an arrow; a board: the table of 1, i, j, k, a vector as (0, u)
   normalization,  // Normalization / unit quaternions: a non-unit q through q v q* scales the body by ‖q‖²
                   // (a board: ‖q‖, the normalize button, the half angle on the unit circle); v along r
   quarter_turn,  // Example: the nose's quarter turn from x to y, seen from above
