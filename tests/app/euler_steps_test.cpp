@@ -77,15 +77,7 @@ TEST(EulerSteps, TheAirplaneIsLargeInEachTileAtTheProjectorSize) {
   st.fonts = build_fonts_and_style(st.ui_scale, false);
   go_to_slide(st, 3);
   for (int f = 0; f < 200; ++f) {  // through the three rotations
-    update_layout(st, kW, kH, kW, kH);
-    ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
-    ImGui::NewFrame();
-    lecture::update(st);
-    update_layout(st, kW, kH, kW, kH);
-    app::draw_panel(st);
-    lecture::draw_overlay(st);
-    ImGui::Render();
-    st.time += st.dt;
+    window_frame(st, kW, kH);
     if (f % 20 != 2) continue;
     const std::vector<Tile> tiles = view_tiles(st);
     ASSERT_EQ(tiles.size(), 4u);

@@ -34,6 +34,21 @@ struct HeadlessImGui {
   }
 };
 
+// The window's frame, headless, at w × h: layout, the drawer or the side panel, the overlays.
+inline void window_frame(AppState& st, int w, int h) {
+  update_layout(st, w, h, w, h);
+  ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
+  ImGui::NewFrame();
+  lecture::update(st);
+  update_layout(st, w, h, w, h);
+  app::draw_panel(st);
+  lecture::draw_overlay(st);
+  draw_view_overlay(st);
+  ImGui::Render();
+  st.time += st.dt;
+  ++st.frame;
+}
+
 inline AppState make_state() {
   AppState st;
   st.options.no_settings = true;

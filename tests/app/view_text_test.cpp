@@ -24,20 +24,6 @@ struct WindowSize {
 };
 constexpr WindowSize kSizes[] = {{1024, 768}, {1280, 720}, {1920, 1080}};
 
-// The window's frame, headless: layout, the drawer or the side panel, the overlays.
-void window_frame(AppState& st, int w, int h) {
-  update_layout(st, w, h, w, h);
-  ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
-  ImGui::NewFrame();
-  lecture::update(st);
-  update_layout(st, w, h, w, h);
-  app::draw_panel(st);
-  lecture::draw_overlay(st);
-  draw_view_overlay(st);
-  ImGui::Render();
-  st.time += st.dt;
-  ++st.frame;
-}
 
 std::string where(const PxRect& r) {
   char buf[96];

@@ -116,7 +116,7 @@ const std::vector<Slide>& slides() {
        "Right: i, j, k multiplied by the Hamilton product; the orange arrow is q's vector part v",
        [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0, nullptr, Figure::vector_part},
       {"Unit Quaternions as Rotations", "explore", "q = (cos θ/2, sin θ/2 r) with ‖q‖\u00a0=\u00a01",
-       "‖q‖\u00a0=\u00a01.3: q\u00a0v\u00a0q* scales the airplane by ‖q‖²\u00a0=\u00a01.69; Normalize snaps it back",
+       "A non-unit q (‖q‖ opens at 1.3): q\u00a0v\u00a0q* scales the airplane by ‖q‖²; Normalize snaps it back",
        [](AppState& st) {
          explore(st, Rep::Quaternion, kPose);
          st.rep.quat() = kNonUnitNorm * st.rep.quat();  // (the stored numbers: the drag keeps ‖q‖)
