@@ -2,6 +2,7 @@
 // The views' host: which view is shown, the selector, lecture mode, and the few hooks the app's
 // frame calls (frame.cpp, panel.cpp, input.cpp, state_dump.cpp, canvas.cpp — one line each).
 // The first view, "explore" (explore.hpp), is the demo's own panel and frame.
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,6 +29,7 @@ struct ViewHost {
     float scroll = 0, height = 0, focus_y = -1;
     bool hidden = false;            // Tab: not drawn last frame (panel.cpp)
     float scroll_when_shown = -1;   // the scroll of the first frame after the panel was hidden
+    float slide_name_room = 0, slide_name_width = 0;  // the slide selector's preview: its room, the name's width
   } panel_view;
   // Each tile's label and note as one block in the caption strip above its picture (view_tiles,
   // draw_overlay), with what it must keep off. As last drawn, window coordinates (tests check them).
@@ -47,6 +49,13 @@ struct ViewHost {
     bool point = true;
   };
   std::vector<ViewText> view_texts;
+  // view_tiles' fitted cameras, one per tile, with what each was fitted to (fit_camera bisects over
+  // hundreds of points; view_tiles runs a few times a frame, the points change only with the figure).
+  struct FitMemo {
+    std::array<double, 10> key{};
+    render::Camera camera;
+  };
+  mutable std::vector<FitMemo> fit_memo;
   View* current() const { return views[static_cast<std::size_t>(active)].get(); }
   int find(std::string_view id) const;  // -1 if none
 };
