@@ -81,11 +81,13 @@ TEST(EulerSteps, TheAirplaneIsLargeInEachTileAtTheProjectorSize) {
     if (f % 20 != 2) continue;
     const std::vector<Tile> tiles = view_tiles(st);
     ASSERT_EQ(tiles.size(), 4u);
-    const double tile_h = tiles_height(st) / 2.0;  // a tile with its caption strip
     for (std::size_t k = 0; k < tiles.size(); ++k) {
+      // (app.TileFit's rule, here through the whole animation: the body's screen box's longer side
+      // against the tile's picture, below its caption strip)
       const PxRect r = body_rect(tiles[k].frame);
-      EXPECT_GE(r.y1 - r.y0, 0.35 * tile_h) << "frame " << f << ", tile " << k << ": the airplane " << r.y1 - r.y0
-                                            << " px high in a tile of " << tile_h;
+      const double picture_h = tiles[k].frame.height, size = std::max(r.x1 - r.x0, r.y1 - r.y0);
+      EXPECT_GE(size, 0.35 * picture_h) << "frame " << f << ", tile " << k << ": the airplane " << size
+                                        << " px in a picture " << picture_h << " px high";
       EXPECT_GE(r.y0, -1.0f) << "frame " << f << ", tile " << k << ": the airplane leaves its picture";
       EXPECT_LE(r.y1, tiles[k].frame.height + 1.0f) << "frame " << f << ", tile " << k;
     }

@@ -18,6 +18,7 @@
 #include "orient/axis_angle.hpp"
 #include "orient/quat_matrix.hpp"
 #include "orient/quaternion.hpp"
+#include "render/scene_sizes.hpp"
 
 namespace app::lecture {
 namespace {
@@ -107,6 +108,15 @@ void EulerStepsView::panel(AppState& /*st*/) {
 
 namespace {
 
+constexpr float kTurningAxisWidth = 6.0f;
+
+// Step k's axis (0–2): intrinsic, the body's axis as it is at the step's start; extrinsic, the world's.
+glm::dvec3 turning_axis(const EulerStepsView& v, const Sequence& seq, int k) {
+  glm::dvec3 e(0.0);
+  e[seq.axes[static_cast<std::size_t>(k)]] = 1.0;
+  return seq.moving_axes ? matrix(v.intrinsic(static_cast<double>(k))) * e : e;
+}
+
 // The nose tip's path over the steps done so far, each step in its axis's colour, and the current
 // step's axis through the body: where the sequence has been and what it turns about now.
 void draw_steps(render::FrameDesc& f, const EulerStepsView& v, const Sequence& seq, double s) {
@@ -119,14 +129,29 @@ void draw_steps(render::FrameDesc& f, const EulerStepsView& v, const Sequence& s
     f.trails.push_back({kAxisColor[seq.axes[static_cast<std::size_t>(k)]], path, 4.0f});
     if (s >= k + 1.0) f.ghosts.push_back({matrix(at(k + 1.0)), glm::vec3(kAxisColor[seq.axes[static_cast<std::size_t>(k)]]), 0.18f});
   }
-  const int now = std::min(static_cast<int>(std::floor(s)), 2);
   if (s >= 3.0) return;  // (at rest: no axis turning)
-  const int axis = seq.axes[static_cast<std::size_t>(now)];
-  glm::dvec3 e(0.0);
-  e[axis] = 1.0;
-  // Intrinsic: the body's axis as it is at the step's start; extrinsic: the world's.
-  const glm::dvec3 a = seq.moving_axes ? matrix(at(static_cast<double>(now))) * e : e;
-  f.trails.push_back({kAxisColor[axis], {-1.7 * a, 1.7 * a}, 6.0f});
+  const int now = std::min(static_cast<int>(std::floor(s)), 2);
+  const glm::dvec3 a = turning_axis(v, seq, now) * double{render::sizes::kBodyAxisScale};
+  f.trails.push_back({kAxisColor[seq.axes[static_cast<std::size_t>(now)]], {-a, a}, kTurningAxisWidth});
+}
+
+// What a top tile keeps in sight through its whole sequence (one camera, no zoom while it plays):
+// every half step's pose with its axis tips and letters, both ends of each step's turning axis,
+// and the world axes with their letters where the tile draws them.
+std::vector<FitPoint> sequence_fit(const EulerStepsView& v, const Sequence& seq, const render::FrameDesc& f) {
+  using namespace render::sizes;
+  std::vector<FitPoint> fit;
+  for (int k = 0; k <= 6; ++k)
+    add_body_fit(fit, matrix(seq.moving_axes ? v.intrinsic(k * 0.5) : v.extrinsic(k * 0.5)), true, f.ui_scale);
+  const double margin = (0.5 * kTurningAxisWidth + 4.0) * drawn_scale(f.ui_scale);
+  for (int k = 0; k < 3; ++k) {
+    const glm::dvec3 a = turning_axis(v, seq, k) * double{kBodyAxisScale};
+    fit.push_back({-a, margin});
+    fit.push_back({a, margin});
+  }
+  if (f.world_axes)
+    for (int k = 0; k < 3; ++k) fit.push_back({glm::dvec3(k == 0, k == 1, k == 2) * double{kWorldAxisLength}, margin, true});
+  return fit;
 }
 
 // "−35°": an angle with the typographic minus (the hyphen reads as a dash from the back row).
@@ -183,22 +208,14 @@ std::vector<Tile> EulerStepsView::tiles(const AppState& st, int width, int heigh
   ui::format(buf, sizeof buf, "the same angles: %.0f° from ZYX (blue ghost)", apart);
   out[3].note = buf;
   lay_out(out, width, height);
-  // One camera per row, from a little higher than the app's (the airplane seen more from above
-  // shows more of its wings), at the distance that keeps every pose of the row large and in sight
-  // (the axes' letters are kept inside the picture by the renderer).
-  std::vector<glm::dmat3> steps{glm::dmat3(1.0), matrix(zyx())}, orders{glm::dmat3(1.0), matrix(zyx()), matrix(xyz())};
-  for (int k = 1; k <= 5; ++k) {  // (every half rotation: a turning pose can reach further than its ends)
-    steps.push_back(matrix(intrinsic(k * 0.5)));
-    steps.push_back(matrix(extrinsic(k * 0.5)));
-  }
-  for (int row = 0; row < 2; ++row) {
-    Tile& a = out[static_cast<std::size_t>(2 * row)];
-    Tile& b = out[static_cast<std::size_t>(2 * row + 1)];
-    a.frame.camera.pitch_deg = b.frame.camera.pitch_deg = kPitchDeg;
-    const std::vector<glm::dvec3> pts = pose_points(row == 0 ? steps : orders, false, false);
-    const double d = std::max(fit_distance(a.frame, pts, 10.0 * a.frame.ui_scale), fit_distance(b.frame, pts, 10.0 * b.frame.ui_scale));
-    a.frame.camera.distance = b.frame.camera.distance = d;
-  }
+  // Cameras from a little higher than the app's (the airplane seen more from above shows more of
+  // its wings), fitted by the host (Tile::fit) to what each tile shows through the whole animation.
+  for (Tile& t : out) t.frame.camera.pitch_deg = kPitchDeg;
+  out[0].fit = sequence_fit(*this, kIntrinsicZYX, out[0].frame);
+  out[1].fit = sequence_fit(*this, kExtrinsicXYZ, out[1].frame);
+  std::vector<FitPoint> orders;  // (both bottom tiles: one scale side by side)
+  for (const glm::dmat3& m : {glm::dmat3(1.0), matrix(zyx()), matrix(xyz())}) add_body_fit(orders, m, true, out[2].frame.ui_scale);
+  out[2].fit = out[3].fit = orders;
   return out;
 }
 

@@ -31,11 +31,6 @@ class ExploreView : public View {
 Figure slide_figure(const AppState& st);
 void add_slide_figure(const AppState& st, render::FrameDesc& f);
 
-// The airplane's bounding-box corners under each of `bodies`, with their axis tips and the world
-// axes' tips if asked: the points a tile's camera is fitted to (fit_distance) to keep those poses
-// large and in sight.
-std::vector<glm::dvec3> pose_points(const std::vector<glm::dmat3>& bodies, bool axis_tips, bool world_axes);
-
 // Quaternions: the product of the basis units 1, i, j, k (0–3) row × column by the Hamilton
 // product, as the table prints it ("−1", "k", …).
 std::string basis_product(int row, int col);

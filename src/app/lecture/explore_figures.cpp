@@ -1,7 +1,6 @@
 // The lecture's explore steps each with a figure of their own, drawn into Explore's one frame:
 // the slide's claim in 3D, not only in the panel (drawn in lecture mode only, so a screenshot of
 // Explore outside the lecture stays the frame `orientlab render` draws for its scene).
-#include <array>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -11,7 +10,6 @@
 #include "orient/axis_angle.hpp"
 #include "orient/quat_matrix.hpp"
 #include "orient/quaternion.hpp"
-#include "render/mesh_loader.hpp"
 #include "render/scene_sizes.hpp"
 
 namespace app::lecture {
@@ -40,9 +38,18 @@ std::vector<glm::dvec3> angle_arc(const glm::dvec3& r, double angle, double radi
 
 void start_ghost(render::FrameDesc& f) { f.ghosts.push_back({glm::dmat3(1.0), kStartGhost, 0.22f}); }
 
-// A board step's narrower tile: the camera moved in or out to keep `bodies` and the world axes in sight.
+// A board step's narrower tile: the camera moved in or out (as a tile's is fitted) to keep `bodies`
+// with their axis tips and the world axes' tips, each with its letter, in sight — about the origin,
+// with no lens shift (each point's mirror image is fitted too): the grid and the world axes'
+// origin stay where Explore draws them.
 void fit_camera(render::FrameDesc& f, const std::vector<glm::dmat3>& bodies) {
-  f.camera.distance = fit_distance(f, pose_points(bodies, true, true), 30.0 * f.ui_scale);
+  std::vector<FitPoint> points;
+  for (const glm::dmat3& b : bodies) add_body_fit(points, b, true, f.ui_scale);
+  const double margin = 4.0 * render::sizes::drawn_scale(f.ui_scale);
+  for (int a = 0; a < 3; ++a)
+    points.push_back({glm::dvec3(a == 0, a == 1, a == 2) * double{render::sizes::kWorldAxisLength}, margin, true});
+  for (std::size_t i = 0, n = points.size(); i < n; ++i) points.push_back({-points[i].p, points[i].margin_px, points[i].letter});
+  f.camera.distance = app::lecture::fit_camera(f, points).distance;
 }
 
 glm::dmat3 matrix(const orient::Quat<double>& q) { return glm::dmat3(orient::matrix_from_quat(q)); }
@@ -80,27 +87,6 @@ glm::dmat3 sandwich_matrix(const orient::Quat<double>& q) {
 void normalize_stored_quaternion(AppState& st) {
   orient::Quat<double>& q = st.rep.quat();
   if (orient::norm(q) > 0.0) q = orient::normalized(q);  // q̂ = q / ‖q‖
-}
-
-std::vector<glm::dvec3> pose_points(const std::vector<glm::dmat3>& bodies, bool axis_tips, bool world_axes) {
-  using namespace render::sizes;
-  static const std::array<glm::dvec3, 2> box = [] {  // the built-in airplane's extent
-    glm::dvec3 lo(1e9), hi(-1e9);
-    for (const render::Vertex& v : render::builtin_airplane().vertices) {
-      lo = glm::min(lo, glm::dvec3(v.position));
-      hi = glm::max(hi, glm::dvec3(v.position));
-    }
-    return std::array<glm::dvec3, 2>{lo, hi};
-  }();
-  std::vector<glm::dvec3> pts;
-  for (const glm::dmat3& b : bodies) {
-    for (int c = 0; c < 8; ++c) pts.push_back(b * glm::dvec3(box[c & 1].x, box[(c >> 1) & 1].y, box[(c >> 2) & 1].z));
-    if (axis_tips)
-      for (int a = 0; a < 3; ++a) pts.push_back(b[a] * double{kBodyAxisScale});
-  }
-  if (world_axes)
-    for (int a = 0; a < 3; ++a) pts.push_back(glm::dvec3(a == 0, a == 1, a == 2) * double{kWorldAxisLength});
-  return pts;
 }
 
 bool has_board(Figure f) {
