@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "render/blit_rules.hpp"
+
 namespace render {
 namespace {
 
@@ -36,6 +38,7 @@ bool BackdropCache::restore(const CanvasBackdrop& backdrop, GLuint draw_framebuf
 void BackdropCache::offer(const CanvasBackdrop& backdrop, GLuint draw_framebuffer) {
   const bool still = backdrop == previous_;
   previous_ = backdrop;
+  refused_ = refused_ || !gl::kCopiesSamples;  // (never tried where it is refused)
   if (!still || refused_) return;
   ensure_storage(backdrop.width, backdrop.height, backdrop.samples);
   while (glGetError() != GL_NO_ERROR) {

@@ -8,6 +8,7 @@
 #include <cstddef>
 
 #include "render/backdrop_cache.hpp"
+#include "render/blit_rules.hpp"
 #include "render/line_batch.hpp"
 #include "render/mesh_loader.hpp"
 #include "render/overlays.hpp"
@@ -69,7 +70,7 @@ struct Renderer::Impl {
   bool backdrop_reused = false;
   View view{};
   bool direct_resolve_failed = false;  // resolve_into: the driver refused the multisample blit
-  bool twin_copy_failed = false;       // draw_backdrops: the driver refused a copy within the canvas
+  bool twin_copy_failed = !gl::kCopiesSamples;  // draw_backdrops: the driver refuses a copy within the canvas
   int backdrops_copied = 0;
   ResolveRegions regions;              // what of the canvas the resolved copy lacks
   long long resolved_pixels = 0;
@@ -516,7 +517,7 @@ bool Renderer::resolves_directly() const {
   const double canvas = static_cast<double>(r.target.width()) * r.target.height();
   const bool mostly_changed =
       r.drawn_since_resolve && static_cast<double>(r.regions.changed_area()) > kMostlyChanged * canvas;
-  return !r.direct_resolve_failed && !r.drawn_partly && mostly_changed;
+  return gl::kResolvesIntoTheCanvas && !r.direct_resolve_failed && !r.drawn_partly && mostly_changed;
 }
 
 std::vector<PixelRect> Renderer::changes_to_present() const {
