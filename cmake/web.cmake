@@ -8,6 +8,11 @@ if(NOT EXISTS "${ORIENTLAB_IMGUI_SOURCE_DIR}/imgui.cpp" OR NOT EXISTS "${ORIENTL
                       "(scripts/web-deps.sh unpacks Debian's source package)")
 endif()
 
+# C++ exceptions as WebAssembly exceptions (by Emscripten's default no catch sees a throw): every error
+# path of the layers below (a bad scene, a malformed settings file) is a throw caught where it is reported.
+add_compile_options(-fwasm-exceptions)
+add_link_options(-fwasm-exceptions)
+
 # /usr/include itself would put glibc's headers before Emscripten's: the few header-only packages
 # are seen through a folder of links to them.
 set(_host_include ${CMAKE_BINARY_DIR}/host-include)

@@ -11,7 +11,9 @@ build_only=0
 imgui_dir="$("$root/scripts/web-deps.sh" "$build/deps")"
 # Debian's emscripten: its JavaScript optimizer finds Debian's acorn through NODE_PATH.
 export NODE_PATH=/usr/share/nodejs
-emcmake cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DORIENTLAB_IMGUI_SOURCE_DIR="$imgui_dir" >/dev/null
+# -DORIENTLAB_WERROR=ON: warnings are errors, as in the ci preset.
+emcmake cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DORIENTLAB_WERROR=ON \
+  -DORIENTLAB_IMGUI_SOURCE_DIR="$imgui_dir" >/dev/null
 cmake --build "$build" -j "${ORIENTLAB_WEB_JOBS:-2}"
 echo "orientlab web: built $build/web/ ($(du -sh "$build/web" | cut -f1))"
 if [ "$build_only" -eq 1 ]; then exit 0; fi

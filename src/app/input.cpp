@@ -16,8 +16,6 @@
 namespace app {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 // Shoemake's constraint sets, as axes in camera coordinates.
 std::array<glm::dvec3, 3> constraint_axes(const AppState& st) {
   const glm::dmat3 cam = camera_to_world(st.ball_tile.camera);  // the camera of the tile pressed in

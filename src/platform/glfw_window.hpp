@@ -74,9 +74,11 @@ class GlfwWindow {
 
   GLFWwindow* window_ = nullptr;
   void (*copy_sub_buffer_)(void* display, unsigned long drawable, int x, int y, int width, int height) = nullptr;
+#ifndef __EMSCRIPTEN__  // showing parts through X11 (glfw_window.cpp); the browser's window never does
   void* (*get_display_)() = nullptr;                   // glfwGetX11Display
   unsigned long (*get_drawable_)(GLFWwindow*) = nullptr;  // glfwGetGLXWindow
   int buffer_width_ = 0, buffer_height_ = 0;            // the back buffer's size: the window's at the last swap
+#endif
 };
 
 // Whether a display looks reachable at all (DISPLAY or WAYLAND_DISPLAY set); a cheap check before

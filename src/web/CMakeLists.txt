@@ -6,14 +6,14 @@ add_library(orientlab_web_imgui STATIC
   ${imgui_dir}/imgui.cpp ${imgui_dir}/imgui_draw.cpp ${imgui_dir}/imgui_tables.cpp ${imgui_dir}/imgui_widgets.cpp
   ${imgui_dir}/backends/imgui_impl_glfw.cpp ${imgui_dir}/backends/imgui_impl_opengl3.cpp)
 target_include_directories(orientlab_web_imgui SYSTEM PUBLIC ${imgui_dir} ${imgui_dir}/backends)
-target_compile_options(orientlab_web_imgui PRIVATE -w -sUSE_GLFW=3)  # third-party code, compiled as shipped
+target_compile_options(orientlab_web_imgui PRIVATE -w)  # third-party code, compiled as shipped
 
 # The app's sources but its desktop front ends: window_main.cpp (the GLFW loop: main.cpp here),
 # offscreen_panel.cpp (OSMesa) and screenshot.cpp (the image plugin: screenshot.cpp here).
 set(app_dir ${PROJECT_SOURCE_DIR}/src/app)
 file(GLOB lecture_sources CONFIGURE_DEPENDS ${app_dir}/lecture/*.cpp)
 add_executable(orientlab_web
-  main.cpp browser_window.cpp screenshot.cpp page_api.cpp
+  main.cpp browser_window.cpp screenshot.cpp page_api.cpp png_scene.cpp
   ${app_dir}/arcball.cpp ${app_dir}/rep_state.cpp ${app_dir}/scene_bridge.cpp ${app_dir}/settings.cpp
   ${app_dir}/animate.cpp ${app_dir}/frame_cache.cpp ${app_dir}/frame_stats.cpp ${app_dir}/input.cpp
   ${app_dir}/options.cpp ${app_dir}/overlay.cpp ${app_dir}/panel.cpp ${app_dir}/panel_rep.cpp
@@ -24,7 +24,6 @@ target_include_directories(orientlab_web PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(orientlab_web PRIVATE orientlab_options orientlab_orient orientlab_scene orientlab_sys
   orientlab_measure orientlab_render orientlab_render_scene orientlab_web_imgui
   glm::glm nlohmann_json::nlohmann_json CLI11::CLI11)
-target_compile_options(orientlab_web PRIVATE -sUSE_GLFW=3)
 set(web_out ${CMAKE_BINARY_DIR}/web)
 set(dejavu /usr/share/fonts/truetype/dejavu)  # at the desktop's path (ui_style.cpp): fonts-dejavu-core
 set_target_properties(orientlab_web PROPERTIES OUTPUT_NAME orientlab SUFFIX .js RUNTIME_OUTPUT_DIRECTORY ${web_out})
@@ -32,11 +31,11 @@ set_target_properties(orientlab_web PROPERTIES OUTPUT_NAME orientlab SUFFIX .js 
 # URL's parameters as its options; the fonts come in the page's files, where ui_style.cpp reads them.
 target_link_options(orientlab_web PRIVATE
   -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sALLOW_MEMORY_GROWTH=1
-  -sEXPORTED_FUNCTIONS=_main,_free
-  -sEXPORTED_RUNTIME_METHODS=callMain,ccall,UTF8ToString
+  -sEXPORTED_FUNCTIONS=_main,_free,_malloc
+  -sEXPORTED_RUNTIME_METHODS=callMain,ccall,UTF8ToString,FS
   -sINVOKE_RUN=0 -sEXIT_RUNTIME=0 -sMODULARIZE=0
   "SHELL:--embed-file ${dejavu}/DejaVuSans.ttf@${dejavu}/DejaVuSans.ttf"
   "SHELL:--embed-file ${dejavu}/DejaVuSansMono.ttf@${dejavu}/DejaVuSansMono.ttf")
-foreach(page_file index.html page.js)
+foreach(page_file index.html page.js files.js touch.js settings.js)
   configure_file(${CMAKE_CURRENT_SOURCE_DIR}/${page_file} ${web_out}/${page_file} COPYONLY)
 endforeach()

@@ -3,6 +3,7 @@
 // window's options (slide=N → --slide N, view=NAME → --view NAME, fixed_dt=S → --fixed-dt S).
 #include <cstdio>
 #include <memory>
+#include <string>
 
 #include <emscripten/emscripten.h>
 
@@ -15,6 +16,7 @@
 #include "app/app.hpp"
 #include "app/lecture/host.hpp"
 #include "app/scene_bridge.hpp"
+#include "app/settings.hpp"
 #include "platform/glfw_window.hpp"
 #include "render/renderer.hpp"
 #include "web/page.hpp"
@@ -49,11 +51,23 @@ void load_scene(app::AppState& st) {
   st.shown = st.shown_target = st.rep.rotation();
 }
 
+// The settings the page keeps in localStorage, read from where settings.js put them (the desktop's
+// settings file, read as on the desktop: a malformed one is ignored with a warning in the console).
+void load_settings(app::AppState& st) {
+  st.settings_file = app::settings_path();
+  std::string warning;
+  st.settings = app::load_settings(st.settings_file, &warning);
+  if (!warning.empty()) std::fprintf(stderr, "orientlab: %s\n", warning.c_str());
+}
+
+// As the desktop's: the URL's ui_scale, else the one kept, else one for the canvas's size.
 void choose_ui_scale(app::AppState& st) {
   st.content_scale = st.window->content_scale();
   int w = 0, h = 0;
   st.window->framebuffer_size(w, h);
-  st.ui_scale = st.options.ui_scale ? *st.options.ui_scale : app::default_window_ui_scale(st, h);
+  if (st.options.ui_scale) st.ui_scale = *st.options.ui_scale;
+  else if (st.settings.ui_scale > 0.0f) st.ui_scale = st.settings.ui_scale;
+  else st.ui_scale = app::default_window_ui_scale(st, h);
   st.ui_scale = std::max(std::min(st.ui_scale, app::largest_fitting_ui_scale(st, w)), app::kMinUiScale);
 }
 
@@ -74,8 +88,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "orientlab: %s\n", e.what());
     return web::kExitUsage;
   }
-  p.st.options.no_settings = true;
   web::load_scene(p.st);
+  if (!p.st.options.no_settings) web::load_settings(p.st);
   try {
     platform::WindowOptions wo;
     wo.width = p.st.options.width.value_or(1280);

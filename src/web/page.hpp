@@ -2,6 +2,8 @@
 #pragma once
 
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "app/app_state.hpp"
 #include "app/frame.hpp"
@@ -18,11 +20,16 @@ struct Page {
   std::unique_ptr<app::ImGuiSession> imgui;
   std::unique_ptr<app::Presentation> presentation = app::whole_frame_presentation();  // a browser shows whole frames
   double started = -1.0;  // emscripten_get_now() of the first frame, ms
+  double first_frame_ms = -1.0;  // emscripten_get_now() (ms from navigation start) when the first frame was drawn
+  std::vector<double> work_ms;   // each frame's time in run_frame, ms
 };
 
 Page& page();  // the one page (main.cpp)
 
 // One whole frame into the canvas: the desktop's frame function (app/frame.hpp) (page_api.cpp).
-void run_frame(Page& p);
+// False if the canvas is 0×0 (nothing drawn).
+bool run_frame(Page& p);
+// {"frames", "interval_ms": [p50, p95, p99] between frames, "work_ms": the same of the time in run_frame}.
+std::string frame_stats_json(const Page& p);
 
 }  // namespace web

@@ -1,6 +1,7 @@
 // The page around orientlab.wasm: starts the program with the URL's parameters as its options,
 // keeps the canvas at its CSS size times devicePixelRatio, and offers window.orientlab (state,
-// frames, screenshot) to tests and to pages that embed it.
+// frames, screenshot) to tests and to pages that embed it. Opening files is in files.js, touch in
+// touch.js, the settings kept in localStorage in settings.js.
 'use strict';
 
 // ?slide=N, ?view=NAME, ?fixed_dt=S, ?ui_scale=F: the desktop window's options of the same names.
@@ -90,13 +91,9 @@ function screenshot(withPanel) {
   return 'data:image/png;base64,' + bytesToBase64(withTextChunk(png, 'orientlab:scene', scene));
 }
 
-// Opens scene JSON text (untrusted: built-in meshes only); shows and throws the error if refused.
+// Opens scene JSON text (untrusted: built-in meshes only), as a dropped file; throws the error if refused.
 function openScene(text, source) {
-  const error = takeString(Module.ccall('orientlab_open_scene', 'number', ['string', 'string'], [text, source]));
-  if (error) {
-    console.warn('orientlab: ' + error);
-    throw new Error(error);
-  }
+  openBytes(new TextEncoder().encode(text), source);
 }
 
 // ?scene=URL: a scene JSON of the page's own origin.
@@ -104,34 +101,39 @@ async function openSceneFromUrl(search) {
   const param = new URLSearchParams(search).get('scene');
   if (!param) return;
   const url = new URL(param, window.location.href);
-  if (url.origin !== window.location.origin) {
-    console.warn(`orientlab: ?scene=${param}: only scenes of this page's own origin are opened`);
-    return;
-  }
+  if (url.origin !== window.location.origin)
+    throw new Error(`?scene=${param}: only scenes of this page's own origin are opened`);
   const response = await fetch(url);
-  if (!response.ok) {
-    console.warn(`orientlab: ?scene=${param}: ${response.status} ${response.statusText}`);
-    return;
-  }
+  if (!response.ok) throw new Error(`?scene=${param}: ${response.status} ${response.statusText}`);
   openScene(await response.text(), url.pathname.split('/').pop() || 'scene.json');
 }
 
 let pageReady = false;  // started, and the URL's scene (if any) opened or refused
+const startTimes = {};  // performance.now() (ms from navigation start) at each step of the start
 
 var Module = {
   canvas: canvas,
   arguments: optionsFromUrl(window.location.search),
   print: (text) => console.log(text),
   printErr: (text) => console.warn(text),
+  preRun: [() => { startTimes.wasm_ready = performance.now(); }, restoreSettings],  // orientlab.wasm compiled and instantiated
   onRuntimeInitialized: () => {
+    startTimes.runtime_ready = performance.now();  // the file system and static constructors done
     statusLine.remove();
     callMain(Module.arguments);
+    startTimes.main_returned = performance.now();
     fitCanvas();
+    acceptFiles();
+    acceptTouch();
+    keepSettings();
     new ResizeObserver(fitCanvas).observe(canvas);
     window.matchMedia(`(resolution: ${window.devicePixelRatio}dppx)`).addEventListener('change', fitCanvas);
     canvas.focus();
     openSceneFromUrl(window.location.search)
-      .catch((e) => console.warn('orientlab: ' + e.message))
+      .catch((e) => {
+        console.warn('orientlab: ' + e.message);
+        showMessage(e.message);
+      })
       .finally(() => { pageReady = true; });
   },
 };
@@ -142,4 +144,8 @@ window.orientlab = {
   frames: () => Module._orientlab_frames(),
   screenshot: screenshot,
   openScene: openScene,
+  // For benchmarks: ms from navigation start to each step of the start and to the end of the first
+  // frame drawn; the frames' intervals and their time in the program (p50/p95/p99, ms).
+  startTimes: () => Object.assign({first_frame: Module._orientlab_first_frame_ms()}, startTimes),
+  frameStats: () => JSON.parse(takeString(Module._orientlab_frame_stats_json())),
 };

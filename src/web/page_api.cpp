@@ -1,7 +1,12 @@
 // The frame the page draws, and the functions page.js calls (window.orientlab in the page): the
 // state JSON (the desktop's --print-state-on-quit), the frame count, the canvas size, screenshots.
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include <emscripten/emscripten.h>
 
@@ -15,14 +20,19 @@
 #include "app/frame.hpp"
 #include "app/scene_bridge.hpp"
 #include "scene/json.hpp"
+#include <nlohmann/json.hpp>
 #include "web/page.hpp"
+#include "web/png_scene.hpp"
 #include "web/screenshot.hpp"
 
 namespace web {
+namespace {
+constexpr std::size_t kMaxWorkSamples = 100000;  // frames whose time in run_frame is kept (about half an hour)
+}  // namespace
 
 // The desktop's frame function with the page's clock and canvas; whole frames (a browser shows
 // every frame whole).
-void run_frame(Page& p) {
+bool run_frame(Page& p) {
   app::AppState& st = p.st;
   const double now_ms = emscripten_get_now();
   if (p.started < 0) p.started = now_ms;
@@ -30,7 +40,7 @@ void run_frame(Page& p) {
   in.now = (now_ms - p.started) / 1000.0;
   st.window->framebuffer_size(in.fb_width, in.fb_height);
   st.window->window_size(in.win_width, in.win_height);
-  if (in.fb_width <= 0 || in.fb_height <= 0) return;
+  if (in.fb_width <= 0 || in.fb_height <= 0) return false;  // a hidden or 0×0 canvas: nothing to draw
   ImGui_ImplGlfw_NewFrame();
   app::build_frame(st, in);
   // The canvas is cleared after the browser shows it, lazily: Chromium clears it at the next draw or
@@ -43,6 +53,25 @@ void run_frame(Page& p) {
   app::draw_frame(st, *p.renderer, *p.presentation, 0);
   st.stats.frame_presented(true);
   ++st.frame;
+  const double done_ms = emscripten_get_now();
+  if (p.first_frame_ms < 0) p.first_frame_ms = done_ms;
+  if (p.work_ms.size() < kMaxWorkSamples) p.work_ms.push_back(done_ms - now_ms);
+  return true;
+}
+
+std::string frame_stats_json(const Page& p) {
+  std::vector<double> work = p.work_ms;
+  std::sort(work.begin(), work.end());
+  const auto work_at = [&](double q) {  // nearest rank, as FrameStats
+    if (work.empty()) return 0.0;
+    const auto rank = static_cast<std::size_t>(std::ceil(q / 100.0 * static_cast<double>(work.size())));
+    return work[std::clamp<std::size_t>(rank, 1, work.size()) - 1];
+  };
+  const app::FrameStats& s = p.st.stats;
+  nlohmann::json j = {{"frames", p.st.frame},
+                      {"interval_ms", {s.percentile_ms(50), s.percentile_ms(95), s.percentile_ms(99)}},
+                      {"work_ms", {work_at(50), work_at(95), work_at(99)}}};
+  return j.dump();
 }
 
 }  // namespace web
@@ -51,6 +80,10 @@ void run_frame(Page& p) {
 extern "C" {
 
 namespace {
+// The folder an untrusted scene is read as coming from: it does not exist, so a scene naming any mesh
+// but the built-in airplane is refused (nothing of the page's own files can be named).
+const std::string kUntrusted = "/untrusted/";
+
 char* copy_out(const std::string& s) {
   char* out = static_cast<char*>(std::malloc(s.size() + 1));
   if (out) std::memcpy(out, s.c_str(), s.size() + 1);
@@ -60,14 +93,22 @@ char* copy_out(const std::string& s) {
 
 EMSCRIPTEN_KEEPALIVE char* orientlab_state_json() { return copy_out(app::state_json(web::page().st)); }
 EMSCRIPTEN_KEEPALIVE int orientlab_frames() { return web::page().st.frame; }
+// performance.now() at the end of the first frame drawn (ms from navigation start), or -1.
+EMSCRIPTEN_KEEPALIVE double orientlab_first_frame_ms() { return web::page().first_frame_ms; }
+EMSCRIPTEN_KEEPALIVE char* orientlab_frame_stats_json() { return copy_out(web::frame_stats_json(web::page())); }
 
-// Opens a scene JSON the page fetched (?scene=URL) or was given (a dropped or picked file, or the
-// scene inside an orientlab PNG): untrusted, as a PNG's scene on the desktop — it may name only the
-// built-in airplane (a PNG in an empty folder: no OBJ beside it). Returns "" or the error, naming `source`.
-EMSCRIPTEN_KEEPALIVE char* orientlab_open_scene(const char* text, const char* source) {
+// Opens a scene the page fetched (?scene=URL) or was given (a dropped or picked file: scene JSON, or an
+// orientlab PNG carrying one): untrusted, as a PNG's scene on the desktop — it may name only the built-in
+// airplane (a PNG in an empty folder: no OBJ beside it). Nothing changes unless it opens whole. Returns
+// "" or the error, naming `source`.
+EMSCRIPTEN_KEEPALIVE char* orientlab_open_file(const char* bytes, int size, const char* source) {
   app::AppState& st = web::page().st;
+  const std::string_view data(bytes, static_cast<std::size_t>(size > 0 ? size : 0));
   try {
-    scene::Scene s = scene::parse_embedded_scene(text, std::string("/untrusted/") + source);
+    const bool png = web::looks_like_png(data);
+    const std::string text = png ? web::png_scene_text(data) : std::string(data);
+    const std::string where = png ? std::string(source) + ":orientlab:scene" : std::string(source);
+    scene::Scene s = scene::parse_embedded_scene(text, kUntrusted + where);
     app::RepState rep = st.rep;
     app::load_body(rep, s, nullptr);
     s.overlays.ui_panel = false;
@@ -76,7 +117,9 @@ EMSCRIPTEN_KEEPALIVE char* orientlab_open_scene(const char* text, const char* so
     st.shown = st.shown_target = st.rep.rotation();
     return copy_out("");
   } catch (const std::exception& e) {
-    return copy_out(std::string(source) + ": " + e.what());
+    std::string message = e.what();  // a scene's error names its source already, under kUntrusted
+    if (message.rfind(kUntrusted, 0) == 0) return copy_out(message.substr(kUntrusted.size()));
+    return copy_out(std::string(source) + ": " + message);
   }
 }
 
@@ -94,10 +137,16 @@ EMSCRIPTEN_KEEPALIVE void orientlab_resize(int width, int height, double pixel_r
 
 // Draws one more frame now and keeps it (with or without the panel) for the calls below: the
 // canvas's pixels are gone once the browser has shown them.
+// 0 when no frame could be drawn (a 0×0 canvas): never the previous shot as a new one.
 EMSCRIPTEN_KEEPALIVE int orientlab_screenshot(int with_panel) {
   web::Page& p = web::page();
-  ++(with_panel ? p.st.screenshots_with_ui : p.st.screenshots_view_only);
-  web::run_frame(p);
+  int& pending = with_panel ? p.st.screenshots_with_ui : p.st.screenshots_view_only;
+  web::last_screenshot() = {};
+  ++pending;
+  if (!web::run_frame(p)) {
+    --pending;  // (not left to be taken by some later frame)
+    return 0;
+  }
   return web::last_screenshot().rgba.empty() ? 0 : 1;
 }
 EMSCRIPTEN_KEEPALIVE const std::uint8_t* orientlab_screenshot_rgba() { return web::last_screenshot().rgba.data(); }

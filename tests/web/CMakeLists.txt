@@ -9,7 +9,7 @@ endif()
 if(NOT EXISTS ${ORIENTLAB_WEB_DIR}/orientlab.wasm)
   message(FATAL_ERROR "ORIENTLAB_WEB_DIR=${ORIENTLAB_WEB_DIR} holds no built page: run scripts/web.sh --build-only")
 endif()
-foreach(t loads drag keys pagedown from_png lecture_steps)
+foreach(t loads drag keys pagedown from_png lecture_steps open_file touch settings)
   add_test(NAME web.${t}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/web_test.py ${t} --web ${ORIENTLAB_WEB_DIR}
                    --orientlab $<TARGET_FILE:orientlab> --golden ${PROJECT_SOURCE_DIR}/tests/golden)

@@ -81,8 +81,15 @@ class Page:
         inner = self.driver.execute_script("return [window.innerWidth, window.innerHeight]")
         self.driver.set_window_size(2 * width - inner[0], 2 * height - inner[1])
         self.driver.get(server.url + ("?" + query if query else ""))
+        self.wait_ready()
+
+    def wait_ready(self):
         self.wait("the page started", "return !!(window.orientlab && window.orientlab.ready())")
         self.canvas = self.driver.find_element("id", "canvas")
+
+    def reload(self):
+        self.driver.refresh()
+        self.wait_ready()
 
     def js(self, script, *args):
         return self.driver.execute_script(script, *args)
@@ -157,7 +164,8 @@ def png_size(data):
 
 
 def errors(page):
-    return [e for e in page.console() if e["level"] == "SEVERE"]
+    """The console's errors and warnings (a WebGL call refused is a warning)."""
+    return [e for e in page.console() if e["level"] in ("SEVERE", "WARNING")]
 
 
 # ---------------------------------------------------------------------------------------------
@@ -176,6 +184,12 @@ def test_loads(server, args, wd):
     check(png_size(with_panel) == (1280, 720), f"the whole canvas is {png_size(with_panel)}")
     ui = p.state()["ui"]
     check(ui["shown"] and ui["panel_width"] > 0, "the panel is laid out")
+    # A 0×0 canvas (an embedding page hiding it) draws nothing, so there is no new screenshot to give.
+    empty = p.js("""Module._orientlab_resize(0, 0, 1);
+                    try { window.orientlab.screenshot(true); return 'a screenshot'; } catch (e) { return e.message; }""")
+    check(empty == "orientlab: no frame to take", f"a 0×0 canvas gives no screenshot ({empty!r})")
+    p.js("fitCanvas()")
+    check(png_size(p.screenshot_png(True)) == (1280, 720), "and the canvas back at its size gives one again")
     bad = errors(p)
     p.close()
     check(not bad, f"no console errors ({bad})")
@@ -312,8 +326,132 @@ def test_lecture_steps(server, args, wd):
     print(f"worst share over 0.1: {worst:.4%}")
 
 
+def golden_scene(path):
+    return json.loads(png_text_chunks(open(path, "rb").read())["orientlab:scene"])
+
+
+def test_open_file(server, args, wd):
+    """A scene JSON or an orientlab PNG picked with the file button or dropped on the page opens (the
+    file's scene in the state); a bad one is refused with its error on the page, the scene kept."""
+    p = Page(server)
+    scene = dict(FRONT_SCENE, camera={"yaw": 40, "pitch": 10, "distance": 7})
+    picked = os.path.join(wd, "picked.json")
+    with open(picked, "w") as f:
+        json.dump(scene, f)
+    p.driver.find_element("id", "open-file").send_keys(picked)  # the toolbar's file button
+    p.wait("the picked scene", "return window.orientlab.state().scene.camera.yaw === 40")
+    png = os.path.abspath(os.path.join(args.golden, "euler_XYZ_30_20_10.png"))
+    p.driver.find_element("id", "open-file").send_keys(png)
+    want = golden_scene(png)["camera"]
+    p.wait("the picked PNG's scene", "return window.orientlab.state().scene.camera.yaw === arguments[0]", want["yaw"])
+    s = p.state()
+    check(s["rep"] == "euler" and s["sequence"] == "XYZ", f"the PNG's orientation opened ({s['rep']} {s['sequence']})")
+    message = p.driver.find_element("id", "message")
+    check(not message.is_displayed(), "no message after files that opened")
+
+    def drop(name, data):
+        """Drops a file of bytes `data` on the canvas, as a drag from the desktop would."""
+        p.js("""const [name, b64] = arguments;
+                const bytes = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
+                const dt = new DataTransfer();
+                dt.items.add(new File([bytes], name));
+                for (const type of ['dragover', 'drop'])
+                  document.getElementById('canvas').dispatchEvent(
+                      new DragEvent(type, {dataTransfer: dt, bubbles: true, cancelable: true}));""",
+             name, base64.b64encode(data).decode())
+
+    def refused(name, data, says):
+        drop(name, data)
+        p.wait(f"{name} refused", "return !document.getElementById('message').hidden")
+        text = message.text
+        print(f"{name}: {text}")
+        check(text.startswith(name) and says in text, f"the page says what is wrong with {name}: {text!r}")
+        check(p.state()["scene"]["camera"]["yaw"] == want["yaw"], f"{name} left the scene as it was")
+        message.click()
+        p.wait("the message closed", "return document.getElementById('message').hidden")
+
+    real = open(png, "rb").read()
+    refused("cut.png", real[:len(real) // 2], "runs past the end")
+    refused("flipped.png", real[:40] + bytes([real[40] ^ 1]) + real[41:], "CRC")
+    refused("mesh.json", json.dumps(dict(FRONT_SCENE, mesh="../../etc/passwd")).encode(), "/mesh")
+    refused("broken.json", b'{"format": "orientlab-scene", "version": 1, "camera": {', "broken.json")
+    drop("dropped.json", json.dumps(dict(FRONT_SCENE, camera={"yaw": -25, "pitch": 0, "distance": 6})).encode())
+    p.wait("the dropped scene", "return window.orientlab.state().scene.camera.yaw === -25")
+    p.close()
+
+
+def touch(page, kind, points):
+    """One touch event through the DevTools protocol (as a touch screen's), points in CSS pixels."""
+    page.driver.execute_cdp_cmd("Input.dispatchTouchEvent",
+                                {"type": kind, "touchPoints": [{"x": x, "y": y, "id": i} for i, (x, y) in enumerate(points)]})
+
+
+def gesture(page, start, end, steps=8):
+    """Fingers from `start` to `end` (lists of points) in small steps, each seen by the page."""
+    touch(page, "touchStart", start)
+    page.wait_frames(2)
+    for k in range(1, steps + 1):
+        touch(page, "touchMove", [(x0 + (x1 - x0) * k / steps, y0 + (y1 - y0) * k / steps)
+                                  for (x0, y0), (x1, y1) in zip(start, end)])
+        page.wait_frames(1)
+    touch(page, "touchEnd", [])
+    page.wait_frames(2)
+
+
+def test_touch(server, args, wd):
+    """One finger turns the airplane as the mouse's left button does (the near side follows the finger);
+    two fingers moving together orbit the camera, spreading apart zoom in."""
+    server.add_json("front.json", FRONT_SCENE)
+    p = Page(server, "scene=front.json")
+    p.driver.execute_cdp_cmd("Emulation.setTouchEmulationEnabled", {"enabled": True, "maxTouchPoints": 2})
+    cx, cy = p.state()["ui"]["view_width"] // 2, 360
+    gesture(p, [(cx, cy)], [(cx + 120, cy)])
+    nose = p.state()["body_axes"]["nose"]
+    print("nose after a one-finger swipe right:", nose)
+    check(nose[1] > 0.3 and abs(nose[2]) < 0.05 and nose[0] > 0, "one finger: the nose turned to the viewer's right")
+    camera = p.state()["scene"]["camera"]
+    check(camera["yaw"] == 0 and camera["distance"] == 6, f"one finger moved the airplane only ({camera})")
+    gesture(p, [(cx - 50, cy), (cx + 50, cy)], [(cx + 50, cy), (cx + 150, cy)])
+    camera = p.state()["scene"]["camera"]
+    print("camera after two fingers moved right:", camera)
+    check(camera["yaw"] < -15 and abs(camera["distance"] - 6) < 0.3, "two fingers moving right orbit the camera")
+    yaw = camera["yaw"]
+    gesture(p, [(cx - 50, cy), (cx + 50, cy)], [(cx - 100, cy), (cx + 100, cy)])
+    camera = p.state()["scene"]["camera"]
+    print("camera after two fingers spread to twice their distance:", camera)
+    check(2.5 < camera["distance"] < 3.5, "spreading two fingers to twice their distance zooms in about 2× (6 → 3)")
+    check(abs(camera["yaw"] - yaw) < 1, "a spread without moving does not orbit")
+    bad = errors(p)
+    p.close()
+    check(not bad, f"no console errors or warnings ({bad})")
+
+
+def test_settings(server, args, wd):
+    """The UI scale chosen with Ctrl + is kept in localStorage and comes back on reload; a malformed
+    stored value is ignored with a console warning, and the page starts with its default."""
+    p = Page(server)
+    default = p.state()["ui"]["scale"]
+    ActionChains(p.driver).key_down(Keys.CONTROL).send_keys("-").key_up(Keys.CONTROL).perform()
+    p.wait("Ctrl -", "return window.orientlab.state().ui.scale < arguments[0]", default)
+    chosen = p.state()["ui"]["scale"]
+    p.wait("the scale kept", "const t = localStorage.getItem('orientlab.settings');"
+           "return t && Math.abs(JSON.parse(t).ui_scale - arguments[0]) < 1e-4", chosen)
+    p.reload()
+    check(abs(p.state()["ui"]["scale"] - chosen) < 1e-4, f"the kept scale {chosen} came back on reload")
+    p.console()  # (read: only what follows counts)
+    p.js("localStorage.setItem('orientlab.settings', '{\"ui_scale\": \"big\"')")
+    p.reload()
+    p.wait_frames(2)
+    check(abs(p.state()["ui"]["scale"] - default) < 1e-4, "a malformed stored value gives the default scale")
+    log = p.console()
+    warned = [e for e in log if e["level"] == "WARNING" and "ignored" in e["message"]]
+    check(warned and not [e for e in log if e["level"] == "SEVERE"], f"it is ignored with a warning ({log})")
+    p.close()
+
+
 TESTS = {"loads": test_loads, "drag": test_drag, "keys": test_keys, "pagedown": test_pagedown,
-         "from_png": test_from_png, "lecture_steps": test_lecture_steps}
+         "from_png": test_from_png, "lecture_steps": test_lecture_steps,
+         "open_file": test_open_file, "touch": test_touch, "settings": test_settings}
 
 
 def main():
