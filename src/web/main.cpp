@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <emscripten/emscripten.h>
 
@@ -55,9 +56,9 @@ void load_scene(app::AppState& st) {
 // settings file, read as on the desktop: a malformed one is ignored with a warning in the console).
 void load_settings(app::AppState& st) {
   st.settings_file = app::settings_path();
-  std::string warning;
-  st.settings = app::load_settings(st.settings_file, &warning);
-  if (!warning.empty()) std::fprintf(stderr, "orientlab: %s\n", warning.c_str());
+  std::vector<std::string> warnings;
+  st.settings = app::load_settings(st.settings_file, &warnings);
+  for (const std::string& w : warnings) std::fprintf(stderr, "orientlab: %s\n", w.c_str());
 }
 
 // As the desktop's: the URL's ui_scale, else the one kept, else one for the canvas's size.
