@@ -61,22 +61,6 @@ inline AppState make_state() {
   return st;
 }
 
-// The window's frame, headless: layout, the drawer or the side panel, the overlays (the app's
-// animation first when `animate`: the views' own clocks run in lecture::update either way).
-inline void window_frame(AppState& st, int w, int h, bool animate = false) {
-  update_layout(st, w, h, w, h);
-  ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
-  ImGui::NewFrame();
-  if (animate) update_animation(st);
-  lecture::update(st);
-  update_layout(st, w, h, w, h);
-  app::draw_panel(st);
-  lecture::draw_overlay(st);
-  draw_view_overlay(st);
-  ImGui::Render();
-  st.time += st.dt;
-  ++st.frame;
-}
 
 // A state for a window w × h at its start-up UI scale, with the real fonts (a HeadlessImGui's context current).
 inline AppState projector_state(int h) {

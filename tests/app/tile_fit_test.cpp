@@ -52,7 +52,10 @@ TEST(TileFit, EveryTiledStepsAirplaneIsLargeAndNothingIsCutAtItsTilesEdge) {
       go_to_slide(st, i);
       const Slide& s = slides()[static_cast<std::size_t>(i)];
       const int frames = std::max(2, static_cast<int>(std::ceil(s.figure_s * 60.0)));
-      for (int f = 0; f < frames; ++f) window_frame(st, size.w, size.h, true);
+      for (int f = 0; f < frames; ++f) {  // (the app's animation too: the gimbal demo, the spin)
+        update_animation(st);
+        window_frame(st, size.w, size.h);
+      }
       const std::vector<Tile> tiles = view_tiles(st);
       for (std::size_t k = 0; k < tiles.size(); ++k) {
         const Tile& t = tiles[k];

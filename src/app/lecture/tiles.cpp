@@ -149,36 +149,6 @@ Reach reach(const std::vector<SeenPoint>& pts, const CameraAxes& c, double d) {
 
 }  // namespace
 
-double fit_distance(const render::FrameDesc& f, const std::vector<glm::dvec3>& points, double margin_px,
-                    double top_margin_px) {
-  // (margins capped to a share of the frame: on a small tile nothing would fit, and the distance grow without end)
-  margin_px = std::min(margin_px, 0.25 * std::min(f.width, f.height));
-  const double top = std::min(top_margin_px < 0.0 ? margin_px : top_margin_px, 0.35 * f.height);
-  ViewProjection vp;
-  vp.camera = f.camera;
-  vp.width = f.width;
-  vp.height = f.height;
-  const auto fits = [&](double d) {
-    vp.camera.distance = d;
-    for (const glm::dvec3& p : points) {
-      const glm::dvec2 q = vp.project(p);
-      if (q.x < margin_px || q.x > f.width - margin_px || q.y < top || q.y > f.height - margin_px) return false;
-    }
-    return true;
-  };
-  // Bisection between a distance that fits (far enough) and one that does not (inside the points).
-  double lo = 1.0, hi = 4.0;
-  for (const glm::dvec3& p : points) lo = std::max(lo, glm::length(p) * 1.01);
-  hi = std::max(hi, lo);
-  for (int i = 0; i < 40 && !fits(hi); ++i) hi *= 1.5;
-  if (fits(lo)) return lo;
-  for (int i = 0; i < 30; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (fits(mid) ? hi : lo) = mid;
-  }
-  return hi;
-}
-
 render::Camera fit_camera(const render::FrameDesc& f, const std::vector<FitPoint>& points, double zoom) {
   render::Camera cam = f.camera;
   if (points.empty()) return cam;
@@ -268,21 +238,12 @@ std::vector<PxRect> axis_label_rects(const render::FrameDesc& f) {
 }
 
 PxRect body_rect(const render::FrameDesc& f) {
-  static const std::array<glm::dvec3, 2> box = [] {  // the built-in airplane's extent (what the views draw)
-    glm::dvec3 lo(1e9), hi(-1e9);
-    for (const render::Vertex& v : render::builtin_airplane().vertices) {
-      lo = glm::min(lo, glm::dvec3(v.position));
-      hi = glm::max(hi, glm::dvec3(v.position));
-    }
-    return std::array<glm::dvec3, 2>{lo, hi};
-  }();
   ViewProjection vp;
   vp.camera = f.camera;
   vp.width = f.width;
   vp.height = f.height;
   PxRect r{1e9f, 1e9f, -1e9f, -1e9f};
-  for (int c = 0; c < 8; ++c) {
-    const glm::dvec3 corner(box[c & 1].x, box[(c >> 1) & 1].y, box[(c >> 2) & 1].z);
+  for (const glm::dvec3& corner : airplane_points()) {  // (the hull's points: the silhouette's box, not the mesh box's)
     const glm::dvec2 p = vp.project(f.body * corner);
     r = {std::min(r.x0, static_cast<float>(p.x)), std::min(r.y0, static_cast<float>(p.y)),
          std::max(r.x1, static_cast<float>(p.x)), std::max(r.y1, static_cast<float>(p.y))};

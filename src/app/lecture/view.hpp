@@ -76,11 +76,6 @@ std::vector<std::unique_ptr<View>> make_views();
 // The frame every tile starts from: the app's camera, background, mesh and UI scale, no grid,
 // no world axes, no gimbal rings (small multiples stay readable), the body's own axes on.
 render::FrameDesc tile_frame(const AppState& st, int width, int height);
-// The camera distance at which every point projects inside the frame with `margin_px` to spare on
-// each side (the frame's camera otherwise; perspective makes the test exact, not a bound): for a
-// view that sets its own distance (Tile::fit instead fits it below the caption strip).
-double fit_distance(const render::FrameDesc& f, const std::vector<glm::dvec3>& points, double margin_px,
-                    double top_margin_px = -1.0);  // (-1: margin_px; more leaves room for a caption)
 // The frame's camera moved as near as lets every point project inside the frame with its margins
 // to spare, what they reach centred in it by the lens shift (render::Camera::shift); then `zoom`
 // (the lecturer's) times that distance, still centred. Exact under the perspective, not a bound.
