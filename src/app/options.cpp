@@ -39,7 +39,7 @@ Options parse_options(int argc, char** argv) {
   cli.add_option("--scene", o.scene_path, "scene JSON to start from (default: the built-in airplane)")
       ->check(CLI::ExistingFile);
   cli.add_option("--mesh", o.mesh_path, "OBJ mesh to show instead of the scene's")->check(CLI::ExistingFile);
-  cli.add_option("--size", size, "window size WxH in screen coordinates (default 1280x720)");
+  cli.add_option("--size", size, "window size WxH in screen coordinates (default 1280x720, made smaller to fit the screen)");
   cli.add_flag("--fullscreen", o.fullscreen, "fullscreen on the primary monitor");
   cli.add_flag("--no-vsync", no_vsync, "do not wait for the display's refresh (for --frame-stats)");
   cli.add_option("--quit-after-frames", o.quit_after_frames, "close after N frames")

@@ -250,6 +250,7 @@ int run_window(int argc, char** argv) {
   // The scene's own size is for offscreen renders; the window opens at 1280×720 unless told.
   wo.width = st.options.width.value_or(1280);
   wo.height = st.options.height.value_or(720);
+  wo.fit_to_screen = !st.options.width;  // (a --size is kept as given)
   wo.fullscreen = st.options.fullscreen;
   wo.vsync = st.options.vsync;
   std::unique_ptr<platform::GlfwWindow> window;

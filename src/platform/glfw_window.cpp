@@ -61,6 +61,29 @@ bool display_variables_set() {
   return (x11 && *x11) || (wayland && *wayland);
 }
 
+namespace {
+
+// Shrinks a window size (screen coordinates, which GLFW_SCALE_TO_MONITOR multiplies by the
+// monitor's content scale) to the primary monitor's work area: the screen less its panels.
+void fit_to_work_area(int& width, int& height) {
+#ifndef __EMSCRIPTEN__  // (the page sizes its canvas itself)
+  GLFWmonitor* m = glfwGetPrimaryMonitor();
+  if (!m) return;
+  int x = 0, y = 0, w = 0, h = 0;
+  glfwGetMonitorWorkarea(m, &x, &y, &w, &h);
+  float sx = 1.0f, sy = 1.0f;
+  glfwGetMonitorContentScale(m, &sx, &sy);
+  if (w <= 0 || h <= 0 || !(sx > 0.0f) || !(sy > 0.0f)) return;  // (nothing known: keep the size)
+  width = std::min(width, static_cast<int>(w / sx));
+  height = std::min(height, static_cast<int>(h / sy));
+#else
+  (void)width;
+  (void)height;
+#endif
+}
+
+}  // namespace
+
 GlfwWindow::GlfwWindow(const WindowOptions& options) {
   keep_freed_memory_mapped();
   init_glfw();
@@ -87,6 +110,7 @@ GlfwWindow::GlfwWindow(const WindowOptions& options) {
       glfwWindowHint(GLFW_REFRESH_RATE, mode->refreshRate);
     }
   }
+  if (!monitor && options.fit_to_screen) fit_to_work_area(width, height);
   window_ = glfwCreateWindow(width, height, options.title.c_str(), monitor, nullptr);
   if (!window_) {
     const GlfwError why = last_glfw_error();

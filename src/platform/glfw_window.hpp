@@ -24,6 +24,9 @@ struct WindowOptions {
   int width = 1280;    // screen coordinates (GLFW scales them on high-DPI if the platform does)
   int height = 720;
   bool fullscreen = false;  // on the primary monitor, at its current video mode
+  // The size is a default, not the user's: shrunk to the primary monitor's work area where it is
+  // larger (a 1280×720 window on a 1024×768 projector would lose its bottom and right edges).
+  bool fit_to_screen = false;
   bool vsync = true;
 };
 

@@ -3,7 +3,7 @@
 # waits for the window's own state (--state-file, driver.py), each wait up to 120 s, so TIMEOUT is
 # only for a window that hangs. RUN_SERIAL: a loaded machine only makes them slower, but several
 # software-rendered windows at once would make the suite take far longer.
-set(ORIENTLAB_WINDOW_TESTS drag keys gimbal_demo screenshot parity no_display ui_scale failed_writes)
+set(ORIENTLAB_WINDOW_TESTS drag keys gimbal_demo screenshot parity no_display ui_scale failed_writes small_screen)
 foreach(t ${ORIENTLAB_WINDOW_TESTS})
   add_test(NAME window.${t}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/window_test.py ${t} --orientlab $<TARGET_FILE:orientlab>)

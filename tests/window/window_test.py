@@ -246,6 +246,22 @@ def test_ui_scale(binary, wd):
         check(json.load(f)["ui_scale"] == 1.5, "and the remembered scale is kept")
 
 
+def test_small_screen(binary, wd):
+    """With no --size the window fits a small screen (a 1024×768 projector): it opens no wider than
+    the screen, in lecture mode the view is the whole of that width; a --size is kept as given."""
+    def run(size_args):
+        proc = subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1024x768x24", binary, "--no-settings", "--slide", "13",
+                               "--quit-after-frames", "3", "--print-state-on-quit", *size_args],
+                              cwd=wd, capture_output=True, text=True, timeout=TIMEOUT)
+        check(proc.returncode == 0, f"the window ran on a 1024×768 screen (exit {proc.returncode}: {proc.stderr.strip()})")
+        return json.loads(proc.stdout)["ui"]
+    ui = run([])
+    check(ui["view_width"] + ui["panel_width"] == 1024 and ui["view_width"] == 1024,
+          f"default size on a 1024 px screen: the view is {ui['view_width']} px wide, the panel {ui['panel_width']}")
+    ui = run(["--size", "1100x700"])
+    check(ui["view_width"] == 1100, f"--size 1100x700 is kept as given ({ui['view_width']} px)")
+
+
 def test_failed_writes(binary, wd):
     """A write the window cannot make stops nothing silently: exit status 1 and the OS's reason on stderr.
     The paths lie under a regular file (ENOTDIR), which fails for root too."""
@@ -296,7 +312,8 @@ def test_no_display(binary, wd):
 
 TESTS = {"drag": test_drag, "keys": test_keys, "gimbal_demo": test_gimbal_demo,
          "screenshot": test_screenshot, "parity": test_parity, "no_display": test_no_display,
-         "ui_scale": test_ui_scale, "failed_writes": test_failed_writes}
+         "ui_scale": test_ui_scale, "failed_writes": test_failed_writes,
+         "small_screen": test_small_screen}
 NEEDS_DISPLAY = {"drag", "keys", "gimbal_demo", "screenshot", "parity", "ui_scale", "failed_writes"}
 
 
