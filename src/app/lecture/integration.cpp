@@ -241,8 +241,10 @@ void IntegrationView::add_omega_arrow(render::FrameDesc& f) const {
 }
 
 // What the four tiles fit their camera to, one scale for all: for a constant ω the exact answer's
-// whole turn exp(ω s)·q (the orbit every method stays near, the same at any time: no zoom while it
-// runs), any pose when ω varies; and ω's arrow. A drifting matrix grows out of that, as it should.
+// whole turn exp(ω s)·q₀ (the orbit every method stays near), any pose when ω varies; and ω's arrow.
+// The same points at any time for a constant ω — the orbit is sampled from the start q₀, not from
+// where the answer is now, and ω's arrow is one point — so the camera holds still and the damage-
+// tracked window redraws only what moved. A drifting matrix grows out of that, as it should.
 std::vector<FitPoint> IntegrationView::race_fit(float ui_scale) const {
   std::vector<FitPoint> fit;
   const double rate = glm::length(race.omega);
@@ -254,8 +256,11 @@ std::vector<FitPoint> IntegrationView::race_fit(float ui_scale) const {
     for (int k = 0; k < kPoses; ++k) {
       const double a = 2.0 * 3.14159265358979323846 * k / kPoses;
       const orient::Quat<double> turn{std::cos(a / 2), std::sin(a / 2) * axis.x, std::sin(a / 2) * axis.y, std::sin(a / 2) * axis.z};
-      add_body_fit(fit, glm::dmat3(orient::matrix_from_quat(orient::hamilton(turn, race.exact()))), true, ui_scale);
+      add_body_fit(fit, glm::dmat3(orient::matrix_from_quat(orient::hamilton(turn, race.start()))), true, ui_scale);
     }
+    const float w[3] = {static_cast<float>(race.omega.x), static_cast<float>(race.omega.y), static_cast<float>(race.omega.z)};
+    fit.push_back({omega_tip(w), 6.0 * render::sizes::drawn_scale(ui_scale)});
+    return fit;
   }
   const double s = render::sizes::drawn_scale(ui_scale);
   const auto& hist = race.history();  // (ω's recent path, as add_omega_arrow draws it, every 8th sample)

@@ -64,6 +64,7 @@ class IntegrationRace {
   const orient::Quat<double>& quat() const { return quat_; }          // raw
   const orient::Euler<double>& euler() const { return euler_; }
   const orient::Quat<double>& exact() const { return exact_; }
+  const orient::Quat<double>& start() const { return start_; }  // the orientation at t = 0
   orient::Mat3<double> quat_body() const;   // the slide's q → R formula on the raw q (‖q‖ ≠ 1 distorts)
   orient::Mat3<double> euler_body() const;  // identity-free: the last finite angles
 
