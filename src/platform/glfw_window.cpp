@@ -74,8 +74,8 @@ void fit_to_work_area(int& width, int& height) {
   float sx = 1.0f, sy = 1.0f;
   glfwGetMonitorContentScale(m, &sx, &sy);
   if (w <= 0 || h <= 0 || !(sx > 0.0f) || !(sy > 0.0f)) return;  // (nothing known: keep the size)
-  width = std::min(width, static_cast<int>(w / sx));
-  height = std::min(height, static_cast<int>(h / sy));
+  width = static_cast<int>(std::min(static_cast<float>(width), w / sx));  // (in float: a tiny scale cannot overflow an int)
+  height = static_cast<int>(std::min(static_cast<float>(height), h / sy));
 #else
   (void)width;
   (void)height;

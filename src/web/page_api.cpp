@@ -137,7 +137,7 @@ EMSCRIPTEN_KEEPALIVE void orientlab_resize(int width, int height, double pixel_r
 
 // Draws one more frame now and keeps it (with or without the panel) for the calls below: the
 // canvas's pixels are gone once the browser has shown them.
-// 0 when no frame could be drawn (a 0×0 canvas): never the previous shot as a new one.
+// 1 with the new shot in last_screenshot(); 0 when no frame could be drawn (a 0×0 canvas), the shot left empty.
 EMSCRIPTEN_KEEPALIVE int orientlab_screenshot(int with_panel) {
   web::Page& p = web::page();
   int& pending = with_panel ? p.st.screenshots_with_ui : p.st.screenshots_view_only;

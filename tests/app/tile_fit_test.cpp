@@ -48,6 +48,7 @@ TEST(TileFit, EveryTiledStepsAirplaneIsLargeAndNothingIsCutAtItsTilesEdge) {
   for (const Size size : {Size{1024, 768}, Size{1280, 720}}) {
     HeadlessImGui gui(static_cast<float>(size.w), static_cast<float>(size.h));
     AppState st = projector_state(size.h);
+    int fitted = 0, sized = 0;  // (tiles checked: a view that stopped fitting its tiles would check none)
     for (int i = 0; i < static_cast<int>(slides().size()); ++i) {
       go_to_slide(st, i);
       const Slide& s = slides()[static_cast<std::size_t>(i)];
@@ -60,11 +61,13 @@ TEST(TileFit, EveryTiledStepsAirplaneIsLargeAndNothingIsCutAtItsTilesEdge) {
       for (std::size_t k = 0; k < tiles.size(); ++k) {
         const Tile& t = tiles[k];
         if (t.fit.empty()) continue;  // (the views that fit their tiles: the tiled ones)
+        ++fitted;
         const std::string at = std::to_string(size.w) + "×" + std::to_string(size.h) + ", step " +
                                std::to_string(i + 1) + " (" + s.title + "), tile " + t.label;
         // (a matrix that is no rotation — matrix lerp's squash, a drifting matrix — is drawn at its
         // size: that is the step's point)
         if (std::abs(glm::determinant(t.frame.body) - 1.0) > 0.05) continue;
+        ++sized;
         const PxRect body = body_rect(t.frame);
         const double span = std::max(body.x1 - body.x0, body.y1 - body.y0);
         EXPECT_GE(span, kLeastShare * t.frame.height) << at << ": the airplane spans " << span << " px of a "
@@ -72,6 +75,9 @@ TEST(TileFit, EveryTiledStepsAirplaneIsLargeAndNothingIsCutAtItsTilesEdge) {
         EXPECT_EQ(edge_pixels(off.render(t.frame), t.frame.background), 0) << at << ": something is cut at the edge";
       }
     }
+    // Slides 4 and 12–23 are tiled, four tiles each (slide 24's table leaves one): most are rotations.
+    EXPECT_GE(fitted, 40) << size.w << "×" << size.h << ": tiles with a fitted camera";
+    EXPECT_GE(sized, 30) << size.w << "×" << size.h << ": tiles whose airplane size was checked";
   }
 }
 
