@@ -1,7 +1,7 @@
 // The boards of the Explore steps whose claim is a table of numbers: the five criteria with the
 // four formats' counted answers (slide "Criteria for Orientation Formats"), q₁, q₂, q₁ + q₂ and
 // a·q as 4-vectors (slide "Quaternion Operations"), the table of 1, i, j, k (slide "Quaternions"), and ‖q‖ with its Normalize and the half angle
-// on the unit circle (slides "Quaternion Normalization", "Unit Quaternions as Rotations"). Drawn over the 3D view right of Explore's tile
+// on the unit circle (slide "Unit Quaternions as Rotations"). Drawn over the 3D view right of Explore's tile
 // in large type (at least in_view_text_px), every row recorded in the host's view_texts.
 #include <algorithm>
 #include <array>
