@@ -36,7 +36,7 @@ add_library(tinyobjloader::tinyobjloader ALIAS orientlab_web_tinyobjloader)
 
 add_library(Threads::Threads INTERFACE IMPORTED)  # the browser build runs on one thread
 
-foreach(layer sys orient measure scene render)
+foreach(layer sys pixels orient measure scene render)
   add_subdirectory(src/${layer})
 endforeach()
 add_subdirectory(src/web)

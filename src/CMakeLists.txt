@@ -1,5 +1,6 @@
 # One library per layer, added bottom-up; each may only link the layers below it.
 #   sys      — operating-system helpers (run-time library loading), used by platform and image
+#   pixels   — the RGBA8 image type (header-only), shared by render and image
 #   orient   — the lecture's mathematics (header-first, no GL, no I/O)
 #   measure  — the comparison criteria measured on the spot (compare and the comparison view)
 #   scene    — scene state and its strict JSON form
@@ -9,7 +10,7 @@
 #   app      — the interactive demo
 #   cli      — the sub-commands: the calculator (orientlab_cli), render and golden (orientlab_cli_offscreen)
 #   gl_module — the module orientlab-gl.so (window, render, golden) and the executable's loader for it
-foreach(layer sys orient measure scene render platform image app cli gl_module)
+foreach(layer sys pixels orient measure scene render platform image app cli gl_module)
   add_subdirectory(${layer})
 endforeach()
 

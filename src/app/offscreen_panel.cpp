@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <optional>
 #include <string>
 #include <stdexcept>
 
 #include "render/gl.hpp"
+#include "render/read_pixels.hpp"
 #include <imgui.h>
 #include <imgui_internal.h>  // (panel_overflow: the window's content size)
 
@@ -119,7 +119,7 @@ void OffscreenWindowFrame::draw_ui(unsigned framebuffer) {
   app::draw_ui(impl_->st, framebuffer);
 }
 
-render::Image render_with_panel(const scene::Scene& s, render::Renderer& renderer, const render::Mesh* mesh) {
+pixels::Rgba8Image render_with_panel(const scene::Scene& s, render::Renderer& renderer, const render::Mesh* mesh) {
   const int width = s.width, height = s.height;
   OffscreenWindowFrame frame(s, mesh);
   render::Renderbuffer colour;
@@ -136,19 +136,11 @@ render::Image render_with_panel(const scene::Scene& s, render::Renderer& rendere
   glClear(GL_COLOR_BUFFER_BIT);
   // The window's frame function, with this framebuffer in place of the window's.
   frame.draw(renderer, fbo.id());
-  render::Image img;
-  img.width = width;
-  img.height = height;
-  const std::size_t row = static_cast<std::size_t>(width) * 4;
-  std::vector<std::uint8_t> bottom_up(row * static_cast<std::size_t>(height));
+  pixels::Rgba8Image img;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo.id());
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
+  render::read_pixels(width, height, img);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  img.rgba.resize(bottom_up.size());
-  for (int y = 0; y < height; ++y)
-    std::memcpy(&img.rgba[static_cast<std::size_t>(y) * row], &bottom_up[static_cast<std::size_t>(height - 1 - y) * row], row);
-  for (std::size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
+  render::make_opaque(img);
   return img;
 }
 

@@ -18,7 +18,7 @@ namespace app {
 // band and (with ui_panel) the panel with the selector and slide list, after the frames of 1/60 s
 // that reach the step's moment. Throws std::invalid_argument for a slide past the lecture's end
 // ("/lecture/slide: …") or an OBJ mesh.
-render::Image render_with_panel(const scene::Scene& s, render::Renderer& renderer, const render::Mesh* mesh);
+pixels::Rgba8Image render_with_panel(const scene::Scene& s, render::Renderer& renderer, const render::Mesh* mesh);
 
 // What render_with_panel refuses in a scene's lecture step (a slide past the end, an OBJ mesh), checked
 // without drawing: std::invalid_argument as render_with_panel throws it. No lecture step: nothing to check.

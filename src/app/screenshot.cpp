@@ -1,12 +1,11 @@
 // Screenshots: the current frame — the whole window with the panel, or the 3D view
 // alone — as a PNG named by time, never overwriting, with the scene state embedded so
 // `orientlab render --from-png SHOT.png` re-renders it.
-#include <algorithm>
 #include <cstdio>
 #include <chrono>
 #include <system_error>
 
-#include "render/gl.hpp"
+#include "render/read_pixels.hpp"
 
 #include "app/app.hpp"
 #include "app/lecture/lecture.hpp"
@@ -17,19 +16,10 @@ namespace app {
 namespace {
 
 // The current read framebuffer's rectangle, top row first, opaque.
-image::Rgba8 read_pixels(int width, int height) {
-  image::Rgba8 img;
-  img.width = width;
-  img.height = height;
-  img.pixels.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
-  std::vector<std::uint8_t> rows(img.pixels.size());
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
-  const std::size_t stride = static_cast<std::size_t>(width) * 4;
-  for (int y = 0; y < height; ++y)  // GL is bottom-up, PNG top-down
-    std::copy_n(rows.data() + static_cast<std::size_t>(height - 1 - y) * stride, stride,
-                img.pixels.data() + static_cast<std::size_t>(y) * stride);
-  for (std::size_t i = 3; i < img.pixels.size(); i += 4) img.pixels[i] = 255;
+pixels::Rgba8Image read_pixels(int width, int height) {
+  pixels::Rgba8Image img;
+  render::read_pixels(width, height, img);
+  render::make_opaque(img);
   return img;
 }
 
@@ -69,7 +59,7 @@ void take_screenshot(AppState& st, bool with_ui, const std::filesystem::path& ex
       s.trails = {};
     }
   }
-  image::Rgba8 img = read_pixels(s.width, s.height);
+  pixels::Rgba8Image img = read_pixels(s.width, s.height);
   std::filesystem::path path = explicit_path;
   if (path.empty()) {
     const std::filesystem::path dir = st.screenshots_dir.empty() ? "screenshots" : st.screenshots_dir;

@@ -74,7 +74,7 @@ Outcome check_one(cli::SceneRenderer& renderer, const fs::path& file, const fs::
   Outcome out;
   const std::string name = file.stem().string();
   out.failure.name = name;
-  image::Rgba8 actual;
+  pixels::Rgba8Image actual;
   try {
     actual = renderer.render(scene::load_scene_file(file));
   } catch (const std::exception& e) {
@@ -83,7 +83,7 @@ Outcome check_one(cli::SceneRenderer& renderer, const fs::path& file, const fs::
     return out;
   }
   const fs::path golden = golden_dir / (name + ".png");
-  std::optional<image::Rgba8> expected;
+  std::optional<pixels::Rgba8Image> expected;
   try {
     expected = image::read_png(golden).image;
   } catch (const image::Error& e) {
@@ -159,11 +159,11 @@ int update(const Options& o, const fs::path& golden_dir) {
   for (std::size_t i = 0; i < files.size(); ++i) {
     const std::string name = files[i].stem().string();
     const scene::Scene s = scene::load_scene_file(files[i]);
-    const image::Rgba8 actual = renderer.render(s);
+    const pixels::Rgba8Image actual = renderer.render(s);
     const fs::path golden = golden_dir / (name + ".png");
     const std::string json = embedded_json(s, golden_dir);
     std::string what = "new";
-    const image::Rgba8* pixels = &actual;
+    const pixels::Rgba8Image* to_write = &actual;
     image::Png old;
     if (fs::exists(golden)) {
       what = "updated";
@@ -177,7 +177,7 @@ int update(const Options& o, const fs::path& golden_dir) {
           // scene, so `render --from-png` of it renders today's scene (it kept the old one and said
           // "unchanged").
           what = "scene refreshed (pixels unchanged)";
-          pixels = &old.image;
+          to_write = &old.image;
         } else {
           what = "unchanged";
         }
@@ -186,7 +186,7 @@ int update(const Options& o, const fs::path& golden_dir) {
       }
     }
     if (what != "unchanged") {
-      image::write_png(golden, *pixels, json, image::Overwrite::yes);
+      image::write_png(golden, *to_write, json, image::Overwrite::yes);
       ++written;
     }
     std::printf("[%2zu/%zu] %-28s %s\n", i + 1, files.size(), name.c_str(), what.c_str());

@@ -5,7 +5,7 @@
 
 namespace cli {
 
-GoldenVerdict judge(const image::Rgba8& expected, const image::Rgba8& actual) {
+GoldenVerdict judge(const pixels::Rgba8Image& expected, const pixels::Rgba8Image& actual) {
   GoldenVerdict v;
   char line[256];
   if (expected.width != actual.width || expected.height != actual.height) {

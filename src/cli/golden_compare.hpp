@@ -25,6 +25,6 @@ struct GoldenVerdict {
   std::string summary;  // one line: "12 px over 0.1 (allowed 153), max 0.84 at (301, 200)"
 };
 
-GoldenVerdict judge(const image::Rgba8& expected, const image::Rgba8& actual);
+GoldenVerdict judge(const pixels::Rgba8Image& expected, const pixels::Rgba8Image& actual);
 
 }  // namespace cli

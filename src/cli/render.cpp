@@ -108,8 +108,8 @@ int render_all(const Options& o) {
   cli::SceneRenderer renderer(platform::parse_backend(o.backend));
   for (std::size_t i = 0; i < paths.size(); ++i) {
     const scene::Scene frame = o.frames > 0 ? cli::moment_of(s, int(i), o.frames, o.fps) : s;
-    const image::Rgba8 pixels = renderer.render(frame);
-    image::write_png(paths[i], pixels, scene::write_scene(frame), o.force ? image::Overwrite::yes : image::Overwrite::no);
+    const pixels::Rgba8Image picture = renderer.render(frame);
+    image::write_png(paths[i], picture, scene::write_scene(frame), o.force ? image::Overwrite::yes : image::Overwrite::no);
     std::printf("%s\n", paths[i].c_str());
   }
   if (!o.animation.empty()) {

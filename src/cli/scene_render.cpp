@@ -17,7 +17,7 @@ struct SceneRenderer::Impl {
 SceneRenderer::SceneRenderer(platform::Backend backend) : impl_(std::make_unique<Impl>(backend)) {}
 SceneRenderer::~SceneRenderer() = default;
 
-image::Rgba8 SceneRenderer::render(const scene::Scene& s) {
+pixels::Rgba8Image SceneRenderer::render(const scene::Scene& s) {
   const render::Mesh* mesh = nullptr;
   if (s.mesh != scene::kBuiltinAirplane) {
     if (impl_->mesh_name != s.mesh) {  // consecutive scenes with one OBJ load it once
@@ -26,14 +26,11 @@ image::Rgba8 SceneRenderer::render(const scene::Scene& s) {
     }
     mesh = impl_->mesh;
   }
-  render::Image img;
   if (s.overlays.ui_panel || s.lecture) {  // the demo's own panel and lecture views draw these
     impl_->offscreen.context().make_current();
-    img = app::render_with_panel(s, impl_->offscreen.renderer(), mesh);
-    return image::Rgba8{img.width, img.height, std::move(img.rgba)};
+    return app::render_with_panel(s, impl_->offscreen.renderer(), mesh);
   }
-  img = impl_->offscreen.render(render::frame_from_scene(s, mesh));
-  return image::Rgba8{img.width, img.height, std::move(img.rgba)};
+  return impl_->offscreen.render(render::frame_from_scene(s, mesh));
 }
 
 }  // namespace cli

@@ -22,7 +22,7 @@ class SceneRenderer {
 
   // Throws render::MeshError (bad OBJ), orient::InvalidRotation or std::invalid_argument (a lecture slide past
   // the end, an OBJ in a lecture step), std::runtime_error (GL).
-  image::Rgba8 render(const scene::Scene& s);
+  pixels::Rgba8Image render(const scene::Scene& s);
 
  private:
   struct Impl;

@@ -10,6 +10,6 @@ install(TARGETS orientlab-image LIBRARY DESTINATION ${ORIENTLAB_MODULE_INSTALL_D
 
 add_library(orientlab_image STATIC loader.cpp)
 target_include_directories(orientlab_image PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(orientlab_image PUBLIC orientlab_options PRIVATE orientlab_sys)
+target_link_libraries(orientlab_image PUBLIC orientlab_options orientlab_pixels PRIVATE orientlab_sys)
 # Whoever links the loader needs the plugin built beside it.
 add_dependencies(orientlab_image orientlab-image)

@@ -9,6 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include "pixels/rgba8_image.hpp"
+
 namespace image {
 
 // Any failure: a missing plugin, an unreadable/corrupt file, an existing output. The message names the file.
@@ -20,16 +22,8 @@ struct WriteError : Error {
   using Error::Error;
 };
 
-// 8-bit RGBA, top row first (PNG order).
-struct Rgba8 {
-  int width = 0;
-  int height = 0;
-  std::vector<std::uint8_t> pixels;  // width * height * 4
-  bool operator==(const Rgba8&) const = default;
-};
-
 struct Png {
-  Rgba8 image;
+  pixels::Rgba8Image image;
   std::optional<std::string> scene_json;  // the "orientlab:scene" attribute, if the file has one
 };
 
@@ -39,12 +33,12 @@ enum class Overwrite { no, yes };
 inline constexpr std::uintmax_t kMaxPngBytes = std::uintmax_t(256) << 20;
 
 // The PNG file's bytes (scene_json as in write_png), for writers of their own (sys::write_file_atomically).
-std::string encode_png(const Rgba8& img, const std::string& scene_json);
+std::string encode_png(const pixels::Rgba8Image& img, const std::string& scene_json);
 
 // Atomic and checked (sys::write_file_atomically; a failed write of the file is a WriteError): a temporary file beside `path`, fsync'ed, then put in
 // place; a full disk or a signal leaves nothing behind. With Overwrite::no an existing `path` is an error and
 // stays untouched. An empty scene_json writes no "orientlab:scene" attribute. Only regular files are read.
-void write_png(const std::filesystem::path& path, const Rgba8& img, const std::string& scene_json,
+void write_png(const std::filesystem::path& path, const pixels::Rgba8Image& img, const std::string& scene_json,
                Overwrite overwrite);
 // A regular file of at most kMaxPngBytes, opened once and checked through that descriptor (a FIFO, device,
 // directory or a symlink to one is refused without blocking), then decoded from its bytes.
@@ -55,7 +49,7 @@ Png decode_png(std::string_view bytes, const std::string& name);
 // An animated GIF: its frames (all one size), frame rate and loop count (0: forever; -1: none given; written
 // GIFs always loop forever: OpenImageIO 2.4's writer knows no other count).
 struct Animation {
-  std::vector<Rgba8> frames;
+  std::vector<pixels::Rgba8Image> frames;
   double fps = 0;
   int loops = -1;  // read only
 };
@@ -72,11 +66,12 @@ struct Comparison {
   std::uint64_t n_warn = 0, n_fail = 0;  // pixels over the warn / fail threshold
 };
 // ImageBufAlgo::compare. Throws Error if the sizes differ (OIIO itself does not check them).
-Comparison compare(const Rgba8& a, const Rgba8& b, float failthresh, float warnthresh);
+Comparison compare(const pixels::Rgba8Image& a, const pixels::Rgba8Image& b, float failthresh, float warnthresh);
 
 // A picture of where two same-sized images differ: the expected image dimmed to grey, pixels whose largest
 // channel difference exceeds `failthresh` in red, those over `warnthresh` in yellow.
-Rgba8 difference_picture(const Rgba8& expected, const Rgba8& actual, float failthresh, float warnthresh);
+pixels::Rgba8Image difference_picture(const pixels::Rgba8Image& expected, const pixels::Rgba8Image& actual,
+                                      float failthresh, float warnthresh);
 
 // Where the plugin is looked for, in order (for messages and tests).
 std::vector<std::filesystem::path> plugin_candidates();

@@ -65,8 +65,8 @@ const Plugin& plugin() {
   return *loaded;
 }
 
-void check_size(const Rgba8& img, const std::string& what) {
-  if (img.width <= 0 || img.height <= 0 || img.pixels.size() != std::size_t(img.width) * std::size_t(img.height) * 4)
+void check_size(const pixels::Rgba8Image& img, const std::string& what) {
+  if (img.width <= 0 || img.height <= 0 || !img.size_matches())
     throw Error(what + ": image buffer does not match its size " + std::to_string(img.width) + "x" +
                 std::to_string(img.height));
 }
@@ -79,13 +79,13 @@ std::vector<std::filesystem::path> plugin_candidates() {
   return out;
 }
 
-std::string encode_png(const Rgba8& img, const std::string& scene_json) {
+std::string encode_png(const pixels::Rgba8Image& img, const std::string& scene_json) {
   const Plugin& p = plugin();
   char err[1024] = {};
   unsigned char* bytes = nullptr;
   std::size_t size = 0;
   // An empty scene means none: the PNG then has no "orientlab:scene" attribute at all.
-  if (!p.encode_png(img.width, img.height, img.pixels.data(), scene_json.empty() ? nullptr : scene_json.c_str(),
+  if (!p.encode_png(img.width, img.height, img.rgba.data(), scene_json.empty() ? nullptr : scene_json.c_str(),
                     &bytes, &size, err, sizeof err))
     throw Error(err);
   std::string out(reinterpret_cast<const char*>(bytes), size);
@@ -93,7 +93,7 @@ std::string encode_png(const Rgba8& img, const std::string& scene_json) {
   return out;
 }
 
-void write_png(const std::filesystem::path& path, const Rgba8& img, const std::string& scene_json,
+void write_png(const std::filesystem::path& path, const pixels::Rgba8Image& img, const std::string& scene_json,
                Overwrite overwrite) {
   check_size(img, path.string());
   std::string bytes;
@@ -121,7 +121,7 @@ Png decode_png(std::string_view bytes, const std::string& name) {
   Png out;
   out.image.width = w;
   out.image.height = h;
-  out.image.pixels.assign(rgba, rgba + std::size_t(w) * std::size_t(h) * 4);
+  out.image.rgba.assign(rgba, rgba + std::size_t(w) * std::size_t(h) * 4);
   if (json != nullptr) out.scene_json = std::string(json);
   p.free(rgba);
   p.free(json);
@@ -149,14 +149,14 @@ void write_gif(const std::filesystem::path& path, const Animation& animation, co
   if (animation.frames.empty()) throw Error(path.string() + ": an animation needs at least one frame");
   if (!(animation.fps >= 1 && animation.fps <= 100))
     throw Error(path.string() + ": frame rate " + std::to_string(animation.fps) + " is outside 1 ... 100");
-  const Rgba8& first = animation.frames.front();
+  const pixels::Rgba8Image& first = animation.frames.front();
   std::vector<std::uint8_t> all;
-  all.reserve(first.pixels.size() * animation.frames.size());
-  for (const Rgba8& f : animation.frames) {
+  all.reserve(first.rgba.size() * animation.frames.size());
+  for (const pixels::Rgba8Image& f : animation.frames) {
     check_size(f, path.string());
     if (f.width != first.width || f.height != first.height)
       throw Error(path.string() + ": the animation's frames differ in size");
-    all.insert(all.end(), f.pixels.begin(), f.pixels.end());
+    all.insert(all.end(), f.rgba.begin(), f.rgba.end());
   }
   // Encoded into a scratch file (OpenImageIO's GIF writer knows no memory target), ours so that a signal
   // removes it too; a failure there is the file system's, not bad input.
@@ -198,12 +198,12 @@ Animation read_gif(const std::filesystem::path& path) {
   if (!p.read_gif(path.c_str(), &w, &h, &n, &rgba, &out.fps, &out.loops, err, sizeof err)) throw Error(err);
   const std::size_t frame_bytes = std::size_t(w) * std::size_t(h) * 4;
   for (int i = 0; i < n; ++i)
-    out.frames.push_back(Rgba8{w, h, std::vector<std::uint8_t>(rgba + frame_bytes * i, rgba + frame_bytes * (i + 1))});
+    out.frames.push_back(pixels::Rgba8Image{w, h, std::vector<std::uint8_t>(rgba + frame_bytes * i, rgba + frame_bytes * (i + 1))});
   p.free(rgba);
   return out;
 }
 
-Comparison compare(const Rgba8& a, const Rgba8& b, float failthresh, float warnthresh) {
+Comparison compare(const pixels::Rgba8Image& a, const pixels::Rgba8Image& b, float failthresh, float warnthresh) {
   check_size(a, "expected image");
   check_size(b, "actual image");
   if (a.width != b.width || a.height != b.height)
@@ -211,22 +211,22 @@ Comparison compare(const Rgba8& a, const Rgba8& b, float failthresh, float warnt
                 ", actual " + std::to_string(b.width) + "x" + std::to_string(b.height));
   orientlab_compare_result r{};
   char err[1024] = {};
-  if (!plugin().compare(a.width, a.height, a.pixels.data(), b.pixels.data(), failthresh, warnthresh, &r, err,
+  if (!plugin().compare(a.width, a.height, a.rgba.data(), b.rgba.data(), failthresh, warnthresh, &r, err,
                         sizeof err))
     throw Error(err);
   return Comparison{r.mean_error, r.rms_error, r.psnr, r.max_error, r.max_x, r.max_y, r.max_c, r.n_warn, r.n_fail};
 }
 
-Rgba8 difference_picture(const Rgba8& expected, const Rgba8& actual, float failthresh, float warnthresh) {
+pixels::Rgba8Image difference_picture(const pixels::Rgba8Image& expected, const pixels::Rgba8Image& actual, float failthresh, float warnthresh) {
   if (expected.width != actual.width || expected.height != actual.height)
     throw Error("difference picture: image sizes differ");
-  Rgba8 out{expected.width, expected.height, std::vector<std::uint8_t>(expected.pixels.size())};
-  for (std::size_t i = 0; i < out.pixels.size(); i += 4) {
+  pixels::Rgba8Image out{expected.width, expected.height, std::vector<std::uint8_t>(expected.rgba.size())};
+  for (std::size_t i = 0; i < out.rgba.size(); i += 4) {
     int largest = 0;
-    for (int c = 0; c < 4; ++c) largest = std::max(largest, std::abs(int(expected.pixels[i + c]) - int(actual.pixels[i + c])));
+    for (int c = 0; c < 4; ++c) largest = std::max(largest, std::abs(int(expected.rgba[i + c]) - int(actual.rgba[i + c])));
     const float d = float(largest) / 255.0f;
-    const auto grey = std::uint8_t((expected.pixels[i] + expected.pixels[i + 1] + expected.pixels[i + 2]) / 3 / 3);
-    std::uint8_t* o = &out.pixels[i];
+    const auto grey = std::uint8_t((expected.rgba[i] + expected.rgba[i + 1] + expected.rgba[i + 2]) / 3 / 3);
+    std::uint8_t* o = &out.rgba[i];
     if (d > failthresh) o[0] = 255, o[1] = 40, o[2] = 40;
     else if (d > warnthresh) o[0] = 255, o[1] = 220, o[2] = 0;
     else o[0] = o[1] = o[2] = grey;

@@ -19,19 +19,19 @@ const render::Mesh& OffscreenRenderer::upload(const render::MeshData& mesh) {
   return *mesh_;
 }
 
-render::Image OffscreenRenderer::render(const render::FrameDesc& frame) {
-  render::Image image;
+pixels::Rgba8Image OffscreenRenderer::render(const render::FrameDesc& frame) {
+  pixels::Rgba8Image image;
   render(frame, image);
   return image;
 }
 
-void OffscreenRenderer::render(const render::FrameDesc& frame, render::Image& image) {
+void OffscreenRenderer::render(const render::FrameDesc& frame, pixels::Rgba8Image& image) {
   context_->make_current();
   renderer_->render(frame);
   renderer_->read_rgba(image);
 }
 
-render::Image render_offscreen(const render::FrameDesc& frame, Backend backend, const render::MeshData* mesh) {
+pixels::Rgba8Image render_offscreen(const render::FrameDesc& frame, Backend backend, const render::MeshData* mesh) {
   OffscreenRenderer offscreen(backend);
   render::FrameDesc f = frame;
   f.mesh = mesh ? &offscreen.upload(*mesh) : nullptr;

@@ -21,9 +21,9 @@ class OffscreenRenderer {
 
   // Uploads a mesh in this context; pass its address as FrameDesc::mesh. Replaces the previous one.
   const render::Mesh& upload(const render::MeshData& mesh);
-  render::Image render(const render::FrameDesc& frame);
+  pixels::Rgba8Image render(const render::FrameDesc& frame);
   // The same into `image`, reusing its buffer.
-  void render(const render::FrameDesc& frame, render::Image& image);
+  void render(const render::FrameDesc& frame, pixels::Rgba8Image& image);
 
   OffscreenContext& context() { return *context_; }
   render::Renderer& renderer() { return *renderer_; }
@@ -36,7 +36,7 @@ class OffscreenRenderer {
 
 // One frame, start to finish. `mesh` (optional) is drawn instead of the built-in airplane;
 // frame.mesh is ignored (a GPU mesh belongs to another context).
-render::Image render_offscreen(const render::FrameDesc& frame, Backend backend,
+pixels::Rgba8Image render_offscreen(const render::FrameDesc& frame, Backend backend,
                                const render::MeshData* mesh = nullptr);
 
 }  // namespace platform

@@ -10,11 +10,11 @@ orientlab_embed_text(${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp
   FILES ${PROJECT_SOURCE_DIR}/assets/airplane.obj ${PROJECT_SOURCE_DIR}/assets/airplane.mtl)
 
 add_library(orientlab_render STATIC
-  backdrop_cache.cpp embedded.cpp line_batch.cpp mesh.cpp mesh_data.cpp mesh_loader.cpp overlays.cpp render_target.cpp renderer.cpp
+  backdrop_cache.cpp embedded.cpp line_batch.cpp mesh.cpp mesh_data.cpp mesh_loader.cpp overlays.cpp read_pixels.cpp render_target.cpp renderer.cpp
   resolve_regions.cpp screen_bounds.cpp shader.cpp shapes.cpp view.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp)
 target_include_directories(orientlab_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(orientlab_render PUBLIC orientlab_glad glm::glm orientlab_orient PRIVATE tinyobjloader::tinyobjloader orientlab_sys
+target_link_libraries(orientlab_render PUBLIC orientlab_glad glm::glm orientlab_orient orientlab_pixels PRIVATE tinyobjloader::tinyobjloader orientlab_sys
                       orientlab_options)
 
 # The scene → FrameDesc mapping (render may know the scene layer; the scene layer knows no GL). Its own small

@@ -12,6 +12,7 @@
 #include "render/line_batch.hpp"
 #include "render/mesh_loader.hpp"
 #include "render/overlays.hpp"
+#include "render/read_pixels.hpp"
 #include "render/render_target.hpp"
 #include "render/resolve_regions.hpp"
 #include "render/scene_sizes.hpp"
@@ -565,27 +566,17 @@ void Renderer::resolve_into(GLuint framebuffer, int x, int y, const std::vector<
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
 }
 
-Image Renderer::read_rgba() const {
-  Image image;
+pixels::Rgba8Image Renderer::read_rgba() const {
+  pixels::Rgba8Image image;
   read_rgba(image);
   return image;
 }
 
-void Renderer::read_rgba(Image& image) const {
+void Renderer::read_rgba(pixels::Rgba8Image& image) const {
   const RenderTarget& t = impl_->target;
-  image.width = t.width();
-  image.height = t.height();
-  const std::size_t row = static_cast<std::size_t>(image.width) * 4;
-  // Into the caller's buffer, flipped in place: a fresh megabyte per frame costs more in page
-  // faults than the whole readback (≈ 2.5 ms per MiB on this project's virtual machines).
-  image.rgba.resize(row * static_cast<std::size_t>(image.height));
   glBindFramebuffer(GL_READ_FRAMEBUFFER, t.resolved_framebuffer());
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+  read_pixels(t.width(), t.height(), image);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-  const auto row_at = [&](int y) { return image.rgba.begin() + static_cast<std::ptrdiff_t>(y * row); };
-  for (int top = 0, bottom = image.height - 1; top < bottom; ++top, --bottom)  // GL's rows go bottom-up
-    std::swap_ranges(row_at(top), row_at(top) + static_cast<std::ptrdiff_t>(row), row_at(bottom));
 }
 
 }  // namespace render

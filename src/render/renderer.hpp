@@ -24,6 +24,7 @@
 #include <memory>
 #include <vector>
 
+#include "pixels/rgba8_image.hpp"
 #include "render/frame.hpp"
 #include "render/gl_types.hpp"
 #include "render/mesh.hpp"
@@ -39,11 +40,6 @@ struct CanvasBackdrop;  // backdrop_cache.hpp
 struct CanvasTile {
   const FrameDesc* frame = nullptr;
   int x = 0, y = 0;
-};
-
-struct Image {
-  int width = 0, height = 0;
-  std::vector<std::uint8_t> rgba;  // width * height * 4 bytes, rows top-down
 };
 
 class Renderer {
@@ -84,9 +80,9 @@ class Renderer {
   // resolves into the copy, or the whole canvas when it resolves straight into the target.
   std::vector<PixelRect> changes_to_present() const;
   // The last resolved frame, top row first.
-  Image read_rgba() const;
+  pixels::Rgba8Image read_rgba() const;
   // The same into `image`, reusing its buffer (frame sequences, benchmarks: no allocation).
-  void read_rgba(Image& image) const;
+  void read_rgba(pixels::Rgba8Image& image) const;
 
   int samples() const;      // the multisampling actually used (after clamping), 0 = none
   int max_samples() const;  // GL_MAX_SAMPLES of this context

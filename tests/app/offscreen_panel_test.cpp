@@ -23,16 +23,16 @@ scene::Scene euler_scene() {
   return s;
 }
 
-std::array<int, 3> pixel(const render::Image& img, int x, int y) {
+std::array<int, 3> pixel(const pixels::Rgba8Image& img, int x, int y) {
   const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) + static_cast<std::size_t>(x)) * 4;
   return {img.rgba[i], img.rgba[i + 1], img.rgba[i + 2]};
 }
 
 TEST(OffscreenPanel, DrawsTheSceneLeftAndThePanelRight) {
   platform::OffscreenRenderer off(platform::Backend::osmesa);
-  const render::Image img = app::render_with_panel(euler_scene(), off.renderer(), nullptr);
+  const pixels::Rgba8Image img = app::render_with_panel(euler_scene(), off.renderer(), nullptr);
   if (const char* dump = std::getenv("ORIENTLAB_TEST_DUMP"))  // to look at it: a PNG path
-    image::write_png(dump, image::Rgba8{img.width, img.height, img.rgba}, "", image::Overwrite::yes);
+    image::write_png(dump, img, "", image::Overwrite::yes);
   ASSERT_EQ(img.width, 1280);
   ASSERT_EQ(img.height, 720);
   // Count non-background pixels in a column band of the panel (its text and widgets) and check the
@@ -52,8 +52,8 @@ TEST(OffscreenPanel, DrawsTheSceneLeftAndThePanelRight) {
 
 TEST(OffscreenPanel, IsDeterministic) {
   platform::OffscreenRenderer off(platform::Backend::osmesa);
-  const render::Image a = app::render_with_panel(euler_scene(), off.renderer(), nullptr);
-  const render::Image b = app::render_with_panel(euler_scene(), off.renderer(), nullptr);
+  const pixels::Rgba8Image a = app::render_with_panel(euler_scene(), off.renderer(), nullptr);
+  const pixels::Rgba8Image b = app::render_with_panel(euler_scene(), off.renderer(), nullptr);
   EXPECT_EQ(a.rgba, b.rgba);
 }
 

@@ -48,11 +48,11 @@ std::vector<std::vector<std::uint8_t>> pictures(platform::OffscreenRenderer& off
     for (Tile& t : view_tiles(st)) {
       t.frame.width = kTileW;
       t.frame.height = kTileH;
-      const render::Image img = off.render(t.frame);
+      const pixels::Rgba8Image img = off.render(t.frame);
       px.insert(px.end(), img.rgba.begin(), img.rgba.end());
       if (const char* dir = std::getenv("ORIENTLAB_TEST_DUMP_DIR"))  // to look at them: step_NN_tile_K.png
         image::write_png(std::string(dir) + "/step_" + std::to_string(i + 1) + "_" + std::to_string(px.size()) + ".png",
-                         image::Rgba8{img.width, img.height, img.rgba}, "", image::Overwrite::yes);
+                         img, "", image::Overwrite::yes);
     }
     out.push_back(std::move(px));
   }

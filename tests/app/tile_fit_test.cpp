@@ -24,7 +24,7 @@ constexpr double kLeastShare = 0.35;
 
 
 // The pixels on the image's outermost rows and columns that are not the background: something cut.
-int edge_pixels(const render::Image& img, glm::vec4 bg) {
+int edge_pixels(const pixels::Rgba8Image& img, glm::vec4 bg) {
   const auto differs = [&](int x, int y) {
     const std::uint8_t* p = &img.rgba[(static_cast<std::size_t>(y) * img.width + x) * 4];
     for (int c = 0; c < 3; ++c)

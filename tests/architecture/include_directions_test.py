@@ -13,17 +13,18 @@ import sys
 # Folder → the folders it may include (besides itself). The layers of docs/architecture.md.
 ALLOWED = {
     "sys": set(),
+    "pixels": set(),  # the RGBA8 image type, below render and image
     "orient": set(),
     "measure": {"orient"},
     "scene": {"orient", "sys"},
-    "render": {"orient", "scene", "sys"},  # scene only in frame_from_scene (its own target, orientlab_render_scene)
-    "platform": {"orient", "render", "sys"},
-    "image": {"sys"},
-    "app": {"sys", "orient", "scene", "render", "platform", "image", "measure", "app/lecture"},
-    "app/lecture": {"sys", "orient", "scene", "render", "platform", "image", "measure", "app"},
-    "cli": {"sys", "orient", "measure", "scene", "render", "platform", "image", "app", "app/lecture"},
+    "render": {"orient", "pixels", "scene", "sys"},  # scene only in frame_from_scene (its own target, orientlab_render_scene)
+    "platform": {"orient", "pixels", "render", "sys"},
+    "image": {"pixels", "sys"},
+    "app": {"pixels", "sys", "orient", "scene", "render", "platform", "image", "measure", "app/lecture"},
+    "app/lecture": {"pixels", "sys", "orient", "scene", "render", "platform", "image", "measure", "app"},
+    "cli": {"pixels", "sys", "orient", "measure", "scene", "render", "platform", "image", "app", "app/lecture"},
     "gl_module": {"sys", "app", "cli"},
-    "web": {"sys", "orient", "scene", "render", "platform", "measure", "app", "app/lecture"},  # the browser front end
+    "web": {"pixels", "sys", "orient", "scene", "render", "platform", "measure", "app", "app/lecture"},  # the browser front end
     ".": {"cli", "gl_module"},  # src/main.cpp
 }
 # The files of cli/ that build/orientlab itself links (the calculator) include only these.

@@ -59,7 +59,7 @@ void BM_RenderFrame(benchmark::State& state) {
   platform::OffscreenRenderer& o = offscreen(backend);
   render::FrameDesc f = typical_frame(static_cast<int>(state.range(1)));
   MovingBody moving(f);
-  render::Image image;  // reused, as a frame sequence or the golden check reuses it
+  pixels::Rgba8Image image;  // reused, as a frame sequence or the golden check reuses it
   for (auto _ : state) {
     moving.next(f);
     o.render(f, image);
@@ -94,7 +94,7 @@ void BM_NoLines(benchmark::State& state) {
   f.grid = state.range(0) != 0;
   f.world_axes = f.body_axes = false;
   MovingBody moving(f);
-  render::Image image;
+  pixels::Rgba8Image image;
   for (auto _ : state) {
     moving.next(f);
     o.render(f, image);
@@ -106,7 +106,7 @@ void BM_NoLines(benchmark::State& state) {
 // The readback alone (glReadPixels of the resolved frame + the row flip), into a reused buffer.
 void BM_Readback(benchmark::State& state) {
   platform::OffscreenRenderer& o = offscreen(platform::Backend::osmesa);
-  render::Image image = o.render(typical_frame(0));
+  pixels::Rgba8Image image = o.render(typical_frame(0));
   for (auto _ : state) {
     o.renderer().read_rgba(image);
     benchmark::DoNotOptimize(image.rgba.data());

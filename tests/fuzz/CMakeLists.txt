@@ -1,7 +1,7 @@
 # libFuzzer harnesses (the `fuzz` preset: Clang, -fsanitize=fuzzer,address,undefined). This tree builds
 # only what they need: the math, the scene layer, the image loader and its plugin, the calculator's
 # sub-commands and the OBJ loader — no GL, no window, no tests. tests/fuzz/run.sh runs them.
-foreach(layer sys orient scene image)
+foreach(layer sys pixels orient scene image)
   add_subdirectory(${PROJECT_SOURCE_DIR}/src/${layer} ${CMAKE_BINARY_DIR}/src/${layer})
 endforeach()
 

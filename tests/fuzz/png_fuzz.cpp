@@ -31,9 +31,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   const auto& img = png.image;
   fuzz::check(img.width > 0 && img.height > 0 &&
-                  img.pixels.size() == static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height) * 4,
+                  img.rgba.size() == static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height) * 4,
               "an image of " + std::to_string(img.width) + "x" + std::to_string(img.height) + " with " +
-                  std::to_string(img.pixels.size()) + " bytes");
+                  std::to_string(img.rgba.size()) + " bytes");
   if (!png.scene_json) return 0;
   try {
     (void)scene::resolve(scene::parse_scene(*png.scene_json, "fuzz.png:orientlab:scene"));

@@ -19,7 +19,7 @@ class Animation : public TempDirTest {
   std::string slerp() const { return q(kScenes / "interp_slerp_050.json") + " --width 96 --height 64"; }
 };
 
-double rms(const image::Rgba8& a, const image::Rgba8& b) { return image::compare(a, b, 0.1f, 0.01f).rms_error; }
+double rms(const pixels::Rgba8Image& a, const pixels::Rgba8Image& b) { return image::compare(a, b, 0.1f, 0.01f).rms_error; }
 
 TEST_F(Animation, GifHasTheFramesSizeAndRateAskedForAndLoops) {
   const auto r = orientlab("render --scene " + slerp() + " --frames 5 --animation " + q(dir_ / "a.gif") + " --fps 20");
@@ -80,7 +80,7 @@ TEST_F(Animation, ALectureStepIsAnimatedInRealTime) {
   ASSERT_EQ(orientlab("render --scene " + q(dir_ / "at.json") + " --out " + q(dir_ / "at.png")).status, 0);
   const image::Animation gif = image::read_gif(dir_ / "l.gif");
   ASSERT_EQ(gif.frames.size(), 3u);
-  const image::Rgba8 at = image::read_png(dir_ / "at.png").image;
+  const pixels::Rgba8Image at = image::read_png(dir_ / "at.png").image;
   EXPECT_LT(rms(gif.frames[2], at), 0.03);
   EXPECT_LT(rms(gif.frames[2], at), rms(gif.frames[0], at));
 }

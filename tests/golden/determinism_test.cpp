@@ -12,9 +12,9 @@ using namespace golden_test;
 TEST(Determinism, SameSceneTwiceInOneProcessIsBitIdentical) {
   const scene::Scene s = scene::load_scene_file(kScenes / "interp_slerp_050.json");
   cli::SceneRenderer renderer(platform::Backend::osmesa);
-  const image::Rgba8 first = renderer.render(s);
-  const image::Rgba8 other = renderer.render(scene::load_scene_file(kScenes / "euler_ZYX_30_20_10.json"));
-  const image::Rgba8 second = renderer.render(s);
+  const pixels::Rgba8Image first = renderer.render(s);
+  const pixels::Rgba8Image other = renderer.render(scene::load_scene_file(kScenes / "euler_ZYX_30_20_10.json"));
+  const pixels::Rgba8Image second = renderer.render(s);
   EXPECT_EQ(first, second);
   EXPECT_NE(first, other);
 }

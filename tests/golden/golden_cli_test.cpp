@@ -76,10 +76,10 @@ TEST_F(GoldenCli, AFailureWritesTheReportAndUpdateRewritesOnlyIt) {
 // an update that names it refreshes it (a plain update leaves passing goldens alone).
 TEST_F(GoldenCli, NearTheLimitIsReportedAndANamedUpdateRefreshesIt) {
   ASSERT_EQ(golden("update").status, 0);
-  image::Rgba8 picture = image::read_png(png("quat_identity")).image;
-  const image::Rgba8 original = picture;
+  pixels::Rgba8Image picture = image::read_png(png("quat_identity")).image;
+  const pixels::Rgba8Image original = picture;
   const std::size_t allowed = static_cast<std::size_t>(480 * 360 * 0.0005);  // 86 px
-  for (std::size_t k = 0; k < allowed * 3 / 4; ++k) picture.pixels[k * 4 * 37] ^= 0x80;  // 64 px far off
+  for (std::size_t k = 0; k < allowed * 3 / 4; ++k) picture.rgba[k * 4 * 37] ^= 0x80;  // 64 px far off
   image::write_png(png("quat_identity"), picture, "", image::Overwrite::yes);
 
   auto r = golden("check");
@@ -127,7 +127,7 @@ TEST_F(GoldenCli, UpdateRefreshesTheEmbeddedSceneWhenOnlyTheJsonChanged) {
 
 TEST_F(GoldenCli, ASizeMismatchFailsWithoutComparingPixels) {
   ASSERT_EQ(golden("update").status, 0);
-  image::write_png(png("quat_identity"), image::Rgba8{20, 10, std::vector<std::uint8_t>(800, 255)}, "", image::Overwrite::yes);
+  image::write_png(png("quat_identity"), pixels::Rgba8Image{20, 10, std::vector<std::uint8_t>(800, 255)}, "", image::Overwrite::yes);
   const auto r = golden("check");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("size differs: expected 20x10, got 480x360"), std::string::npos) << r.output;

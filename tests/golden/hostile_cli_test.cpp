@@ -28,7 +28,7 @@ class HostileCli : public TempDirTest {
   }
   // A PNG as a classmate could share it: any pixels, any text as its embedded scene.
   fs::path forged_png(const std::string& name, const std::string& json) {
-    image::write_png(dir_ / name, image::Rgba8{2, 2, std::vector<std::uint8_t>(16, 200)}, json, image::Overwrite::no);
+    image::write_png(dir_ / name, pixels::Rgba8Image{2, 2, std::vector<std::uint8_t>(16, 200)}, json, image::Overwrite::no);
     return dir_ / name;
   }
   std::vector<std::string> entries(const fs::path& d) const {

@@ -104,7 +104,7 @@ TEST_F(RenderCli, BadInputIsAClearErrorAndWritesNothing) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find((dir_ / "plain.png").string() + ": "), std::string::npos) << r.output;
 
-  image::write_png(dir_ / "foreign.png", image::Rgba8{2, 2, std::vector<std::uint8_t>(16, 9)}, "", image::Overwrite::no);
+  image::write_png(dir_ / "foreign.png", pixels::Rgba8Image{2, 2, std::vector<std::uint8_t>(16, 9)}, "", image::Overwrite::no);
   r = orientlab("render --from-png " + q(dir_ / "foreign.png") + " --out " + q(dir_ / "o.png"));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("foreign.png: has no embedded scene"), std::string::npos) << r.output;

@@ -31,7 +31,7 @@ class Sensitivity : public ::testing::TestWithParam<const char*> {};
 TEST_P(Sensitivity, HalfADegreeFailsTheComparison) {
   const std::string name = GetParam();
   const scene::Scene s = scene::load_scene_file(kScenes / (name + ".json"));
-  const image::Rgba8 golden = image::read_png(kGoldenDir / (name + ".png")).image;
+  const pixels::Rgba8Image golden = image::read_png(kGoldenDir / (name + ".png")).image;
   cli::SceneRenderer renderer(platform::Backend::osmesa);
 
   const auto same = cli::judge(golden, renderer.render(s));

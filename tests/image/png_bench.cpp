@@ -11,11 +11,11 @@
 namespace {
 
 // A render-like frame: smooth background, a few hard-edged shapes (what PNG's filters see in a real frame).
-image::Rgba8 frame(int w, int h) {
-  image::Rgba8 img{w, h, std::vector<std::uint8_t>(std::size_t(w) * std::size_t(h) * 4)};
+pixels::Rgba8Image frame(int w, int h) {
+  pixels::Rgba8Image img{w, h, std::vector<std::uint8_t>(std::size_t(w) * std::size_t(h) * 4)};
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      std::uint8_t* p = &img.pixels[(std::size_t(y) * std::size_t(w) + std::size_t(x)) * 4];
+      std::uint8_t* p = &img.rgba[(std::size_t(y) * std::size_t(w) + std::size_t(x)) * 4];
       const bool body = (x - w / 2) * (x - w / 2) + 4 * (y - h / 2) * (y - h / 2) < w * w / 10;
       p[0] = body ? 200 : std::uint8_t(240 - y / 16);
       p[1] = body ? std::uint8_t(60 + x % 7) : 242;
@@ -47,7 +47,7 @@ BENCHMARK(BM_ReadPng)->Args({480, 360})->Args({1280, 720})->Unit(benchmark::kMil
 void BM_Compare(benchmark::State& state) {
   const auto a = frame(int(state.range(0)), int(state.range(1)));
   auto b = a;
-  b.pixels[100] ^= 0xff;
+  b.rgba[100] ^= 0xff;
   for (auto _ : state) benchmark::DoNotOptimize(image::compare(a, b, 0.1f, 0.01f));
 }
 BENCHMARK(BM_Compare)->Args({480, 360})->Unit(benchmark::kMillisecond);

@@ -30,11 +30,11 @@ class Png : public ::testing::Test {
   fs::path dir_;
 };
 
-image::Rgba8 gradient(int w, int h) {
-  image::Rgba8 img{w, h, std::vector<std::uint8_t>(std::size_t(w * h * 4))};
+pixels::Rgba8Image gradient(int w, int h) {
+  pixels::Rgba8Image img{w, h, std::vector<std::uint8_t>(std::size_t(w * h * 4))};
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      std::uint8_t* p = &img.pixels[std::size_t((y * w + x) * 4)];
+      std::uint8_t* p = &img.rgba[std::size_t((y * w + x) * 4)];
       p[0] = std::uint8_t(x * 255 / (w - 1));
       p[1] = std::uint8_t(y * 255 / (h - 1));
       p[2] = std::uint8_t((x + y) % 256);
@@ -105,7 +105,7 @@ TEST_F(Png, FailedWritesLeaveNothingHalfWritten) {
   EXPECT_EQ(entries(dir_), std::vector<fs::path>{"taken.png"});
   EXPECT_TRUE(fs::is_empty(dir_ / "taken.png"));
   // A buffer that does not match its size is refused before anything is written.
-  image::Rgba8 bad{4, 4, std::vector<std::uint8_t>(10)};
+  pixels::Rgba8Image bad{4, 4, std::vector<std::uint8_t>(10)};
   EXPECT_NE(error_of([&] { image::write_png(dir_ / "b.png", bad, "", image::Overwrite::yes); }).find("does not match"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir_ / "b.png"));
 }
@@ -186,9 +186,9 @@ TEST_F(Png, AFullDiskFailsTheWriteAndLeavesNothing) {
     GTEST_SKIP() << "cannot mount a tmpfs here (needs root): " << std::strerror(errno);
   std::string e;
   try {
-    image::Rgba8 noise = gradient(256, 256);  // 256 KiB that do not compress into 16 KiB
+    pixels::Rgba8Image noise = gradient(256, 256);  // 256 KiB that do not compress into 16 KiB
     std::uint32_t x = 12345;
-    for (auto& p : noise.pixels) p = std::uint8_t((x = x * 1664525u + 1013904223u) >> 24);
+    for (auto& p : noise.rgba) p = std::uint8_t((x = x * 1664525u + 1013904223u) >> 24);
     image::write_png(mnt / "shot.png", noise, "", image::Overwrite::no);
   } catch (const image::WriteError& w) {
     e = w.what();
@@ -205,9 +205,9 @@ TEST(Compare, CountsFailingPixelsAndChecksSizes) {
   const auto same = image::compare(a, b, 0.1f, 0.01f);
   EXPECT_EQ(same.n_fail, 0u);
   EXPECT_EQ(same.max_error, 0.0);
-  b.pixels[(5 * 16 + 3) * 4 + 1] ^= 0xff;  // one channel of one pixel far off
-  b.pixels[(5 * 16 + 3) * 4 + 2] ^= 0xff;  // and another channel of the same pixel
-  b.pixels[(9 * 16 + 9) * 4 + 0] ^= 0x04;  // a small difference elsewhere: warn, not fail
+  b.rgba[(5 * 16 + 3) * 4 + 1] ^= 0xff;  // one channel of one pixel far off
+  b.rgba[(5 * 16 + 3) * 4 + 2] ^= 0xff;  // and another channel of the same pixel
+  b.rgba[(9 * 16 + 9) * 4 + 0] ^= 0x04;  // a small difference elsewhere: warn, not fail
   const auto diff = image::compare(a, b, 0.1f, 0.01f);
   EXPECT_EQ(diff.n_fail, 1u);  // counted per pixel, not per channel
   EXPECT_EQ(diff.n_warn, 2u);
@@ -216,7 +216,7 @@ TEST(Compare, CountsFailingPixelsAndChecksSizes) {
   EXPECT_GT(diff.max_error, 0.5);
 
   const auto picture = image::difference_picture(a, b, 0.1f, 0.01f);
-  const std::uint8_t* red = &picture.pixels[(5 * 16 + 3) * 4];
+  const std::uint8_t* red = &picture.rgba[(5 * 16 + 3) * 4];
   EXPECT_EQ(red[0], 255);
   EXPECT_EQ(red[1], 40);
 

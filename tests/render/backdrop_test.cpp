@@ -36,13 +36,13 @@ render::FrameDesc keys_frame() {
 
 // The frame's image drawn with none of its backdrop kept: after an unrelated frame drawn twice (so
 // that one is what is kept), nothing can be copied.
-render::Image drawn_afresh(const render::FrameDesc& f) {
+pixels::Rgba8Image drawn_afresh(const render::FrameDesc& f) {
   render::FrameDesc other;
   other.width = 64;
   other.height = 48;
   offscreen().render(other);
   offscreen().render(other);
-  const render::Image image = offscreen().render(f);
+  const pixels::Rgba8Image image = offscreen().render(f);
   EXPECT_FALSE(offscreen().renderer().backdrop_reused());
   return image;
 }
@@ -64,10 +64,10 @@ render::FrameDesc f_without_ghost(render::FrameDesc f) {
 
 TEST(Backdrop, AStillBackdropIsCopiedBackWithTheSamePixels) {
   const render::FrameDesc f = keys_frame();
-  const render::Image fresh = drawn_afresh(f);
-  const render::Image once_more = offscreen().render(f);  // same as the last: kept now, not yet used
+  const pixels::Rgba8Image fresh = drawn_afresh(f);
+  const pixels::Rgba8Image once_more = offscreen().render(f);  // same as the last: kept now, not yet used
   EXPECT_FALSE(offscreen().renderer().backdrop_reused());
-  const render::Image copied = offscreen().render(f);
+  const pixels::Rgba8Image copied = offscreen().render(f);
   EXPECT_TRUE(offscreen().renderer().backdrop_reused());
   EXPECT_EQ(once_more.rgba, fresh.rgba);
   EXPECT_EQ(copied.rgba, fresh.rgba);
@@ -79,9 +79,9 @@ TEST(Backdrop, OnlyTheBodyMovingKeepsTheBackdrop) {
   render::FrameDesc moved = keys_frame();
   moved.body = render::overlay::axis_rotation(2, 1.1);
   moved.trails[0].points.push_back({-0.5, 0.8, 0.2});
-  const render::Image expected = drawn_afresh(moved);
+  const pixels::Rgba8Image expected = drawn_afresh(moved);
   keep_backdrop_of(keys_frame());
-  const render::Image image = offscreen().render(moved);
+  const pixels::Rgba8Image image = offscreen().render(moved);
   EXPECT_TRUE(offscreen().renderer().backdrop_reused());
   EXPECT_EQ(image.rgba, expected.rgba);
 }
@@ -104,9 +104,9 @@ TEST(Backdrop, AnyChangeOfTheBackdropIsDrawnAfresh) {
   for (const auto& [what, change] : changes) {
     render::FrameDesc changed = keys_frame();
     change(changed);
-    const render::Image expected = drawn_afresh(changed);
+    const pixels::Rgba8Image expected = drawn_afresh(changed);
     keep_backdrop_of(keys_frame());
-    const render::Image image = offscreen().render(changed);
+    const pixels::Rgba8Image image = offscreen().render(changed);
     EXPECT_FALSE(offscreen().renderer().backdrop_reused()) << what;
     EXPECT_EQ(image.rgba, expected.rgba) << what;
   }
@@ -130,7 +130,7 @@ TEST(Backdrop, GhostsStayBehindTheBody) {
   EXPECT_EQ(behind.count, alone.count);
   EXPECT_DOUBLE_EQ(behind.x, alone.x);
   // ...and the ghost was drawn: around the body, where only it is, the picture changed.
-  const render::Image with = offscreen().render(f), without = offscreen().render(f_without_ghost(f));
+  const pixels::Rgba8Image with = offscreen().render(f), without = offscreen().render(f_without_ghost(f));
   int changed = 0;
   for (std::size_t i = 0; i < with.rgba.size(); i += 4)
     changed += with.rgba[i] != without.rgba[i] || with.rgba[i + 1] != without.rgba[i + 1] || with.rgba[i + 2] != without.rgba[i + 2];
@@ -148,11 +148,11 @@ TEST(Backdrop, FromBelowTheGroundTheGridIsInFrontOfTheBody) {
   f.camera.pitch_deg = -35.0;
   render::FrameDesc bare = f;
   bare.grid = false;
-  const render::Image with_grid = offscreen().render(f), without = offscreen().render(bare);
+  const pixels::Rgba8Image with_grid = offscreen().render(f), without = offscreen().render(bare);
   const glm::vec4 bg = f.background;
   int body = 0, crossed = 0;
   for (std::size_t i = 0; i < without.rgba.size(); i += 4) {
-    const auto at = [&](const render::Image& im, int c) { return im.rgba[i + static_cast<std::size_t>(c)] / 255.0f; };
+    const auto at = [&](const pixels::Rgba8Image& im, int c) { return im.rgba[i + static_cast<std::size_t>(c)] / 255.0f; };
     const bool is_body = std::abs(at(without, 0) - bg.r) + std::abs(at(without, 1) - bg.g) + std::abs(at(without, 2) - bg.b) > 0.05f;
     if (!is_body) continue;
     ++body;
@@ -162,7 +162,7 @@ TEST(Backdrop, FromBelowTheGroundTheGridIsInFrontOfTheBody) {
   EXPECT_GT(crossed, 20);
   f.camera.pitch_deg = 35.0;  // from above: under the body
   bare.camera.pitch_deg = 35.0;
-  const render::Image above = offscreen().render(f), above_bare = offscreen().render(bare);
+  const pixels::Rgba8Image above = offscreen().render(f), above_bare = offscreen().render(bare);
   int differ_on_body = 0;
   for (std::size_t i = 0; i < above.rgba.size(); i += 4) {
     const bool is_body = std::abs(above_bare.rgba[i] / 255.0f - bg.r) + std::abs(above_bare.rgba[i + 1] / 255.0f - bg.g) +
@@ -174,7 +174,7 @@ TEST(Backdrop, FromBelowTheGroundTheGridIsInFrontOfTheBody) {
 
 namespace {
 
-render::Image canvas_image(const std::vector<render::CanvasTile>& tiles, int width, int height, glm::vec4 background) {
+pixels::Rgba8Image canvas_image(const std::vector<render::CanvasTile>& tiles, int width, int height, glm::vec4 background) {
   render::Renderer& r = offscreen().renderer();
   r.draw_canvas(width, height, 4, background, tiles);
   r.end_frame();
@@ -191,14 +191,14 @@ TEST(Backdrop, ACanvasOfTilesKeepsItsBackdropAndRedrawsWhenATileMoves) {
   b.background = {0.85f, 0.9f, 0.97f, 1.0f};  // a tile of its own colour: cleared in its rectangle
   const glm::vec4 bg = a.background;
   const std::vector<render::CanvasTile> tiles{{&a, 0, 0}, {&b, 200, 0}}, swapped{{&b, 0, 0}, {&a, 200, 0}};
-  const render::Image drawn = canvas_image(tiles, 400, 150, bg);
+  const pixels::Rgba8Image drawn = canvas_image(tiles, 400, 150, bg);
   EXPECT_FALSE(offscreen().renderer().backdrop_reused());
   canvas_image(tiles, 400, 150, bg);
-  const render::Image copied = canvas_image(tiles, 400, 150, bg);
+  const pixels::Rgba8Image copied = canvas_image(tiles, 400, 150, bg);
   EXPECT_TRUE(offscreen().renderer().backdrop_reused());
   EXPECT_EQ(copied.rgba, drawn.rgba);
   // The same tiles at each other's places: another backdrop.
-  const render::Image moved = canvas_image(swapped, 400, 150, bg);
+  const pixels::Rgba8Image moved = canvas_image(swapped, 400, 150, bg);
   EXPECT_FALSE(offscreen().renderer().backdrop_reused());
   EXPECT_NE(moved.rgba, drawn.rgba);
   // The state the caller gets back: the whole depth range, no scissor.
@@ -220,9 +220,9 @@ TEST(Backdrop, TheOnePassGhostLooksAsTheTwoPassOne) {
   f.grid = f.world_axes = false;
   f.body = render::overlay::axis_rotation(2, 0.9);
   f.ghosts.push_back({render::overlay::axis_rotation(1, 0.6), {0.5f, 0.5f, 0.55f}, 0.25f});
-  const render::Image one_pass = offscreen().render(f);
+  const pixels::Rgba8Image one_pass = offscreen().render(f);
   f.ghosts.insert(f.ghosts.begin(), render::Ghost{glm::dmat3(0.0), {1.0f, 0.0f, 0.0f}, 1.0f});
-  const render::Image two_pass = offscreen().render(f);
+  const pixels::Rgba8Image two_pass = offscreen().render(f);
   ASSERT_EQ(one_pass.rgba.size(), two_pass.rgba.size());
   int max_difference = 0;
   for (std::size_t i = 0; i < one_pass.rgba.size(); ++i)
@@ -230,7 +230,7 @@ TEST(Backdrop, TheOnePassGhostLooksAsTheTwoPassOne) {
   EXPECT_LE(max_difference, 1);
   // ...and the ghost is there at all: without it hundreds of pixels differ by more than that.
   f.ghosts.clear();
-  const render::Image none = offscreen().render(f);
+  const pixels::Rgba8Image none = offscreen().render(f);
   int veiled = 0;
   for (std::size_t i = 0; i < none.rgba.size(); i += 4)
     veiled += std::abs(int{none.rgba[i]} - int{one_pass.rgba[i]}) > 3;

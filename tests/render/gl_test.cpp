@@ -130,7 +130,7 @@ TEST(Msaa, SamplesAreClampedToTheContextMaximum) {
   f.width = 64;
   f.height = 48;
   f.msaa_samples = 1000;
-  const render::Image image = o.render(f);
+  const pixels::Rgba8Image image = o.render(f);
   EXPECT_EQ(image.width, 64);
   EXPECT_EQ(image.height, 48);
   EXPECT_GE(o.renderer().max_samples(), 4);
@@ -150,7 +150,7 @@ TEST(Msaa, AntiAliasingSoftensEdges) {
   f.width = f.height = 128;
   f.grid = f.world_axes = f.body_axes = false;
   f.background = {1, 1, 1, 1};
-  const auto count_grays = [](const render::Image& im) {
+  const auto count_grays = [](const pixels::Rgba8Image& im) {
     std::set<int> levels;
     for (std::size_t i = 0; i < im.rgba.size(); i += 4) levels.insert(im.rgba[i] * 65536 + im.rgba[i + 1] * 256 + im.rgba[i + 2]);
     return levels.size();
@@ -170,8 +170,8 @@ TEST(Backends, OsmesaAndEglGiveIdenticalImages) {
   f.gimbal = render::GimbalRings{{2, 0, 2}, false, {0.3, 0.9, -0.4}, false};
   f.ghosts.push_back(render::Ghost{});
   f.trails.push_back(render::Trail{{0.2f, 0.4f, 0.9f, 1.0f}, {{1, 0, 0}, {0.7, 0.7, 0}, {0, 1, 0.2}}, 5.0f});
-  const render::Image a = offscreen(platform::Backend::osmesa).render(f);
-  const render::Image b = offscreen(platform::Backend::egl).render(f);
+  const pixels::Rgba8Image a = offscreen(platform::Backend::osmesa).render(f);
+  const pixels::Rgba8Image b = offscreen(platform::Backend::egl).render(f);
   ASSERT_EQ(a.width, b.width);
   ASSERT_EQ(a.height, b.height);
   EXPECT_TRUE(a.rgba == b.rgba);
@@ -191,12 +191,12 @@ TEST(Readback, IntoAReusedImageEqualsAFreshOne) {
   // the result is the fresh readback, pixel for pixel (odd and even heights: the middle row stays).
   auto& o = offscreen();
   render::FrameDesc f;
-  render::Image reused;
+  pixels::Rgba8Image reused;
   for (const auto& [w, h] : {std::pair{96, 64}, std::pair{40, 33}, std::pair{120, 90}}) {
     f.width = w;
     f.height = h;
     f.body = glm::dmat3(glm::dvec3(0, 1, 0), glm::dvec3(-1, 0, 0), glm::dvec3(0, 0, 1));
-    const render::Image fresh = o.render(f);
+    const pixels::Rgba8Image fresh = o.render(f);
     o.render(f, reused);
     EXPECT_EQ(reused.width, w);
     EXPECT_EQ(reused.height, h);
@@ -219,7 +219,7 @@ TEST(Canvas, TilesResolvedIntoAFramebufferEqualEachFrameRenderedAlone) {
   b.camera.yaw_deg = 20.0;
   b.trails.push_back({glm::vec4(1, 0, 0, 1), {glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(0, 0, 1)}, 5.0f});
   b.ghosts.push_back({a.body, glm::vec3(0.2f, 0.4f, 0.9f), 0.3f});
-  const render::Image alone_a = o.render(a), alone_b = o.render(b);
+  const pixels::Rgba8Image alone_a = o.render(a), alone_b = o.render(b);
 
   render::Renderbuffer colour;
   glBindRenderbuffer(GL_RENDERBUFFER, colour.id());

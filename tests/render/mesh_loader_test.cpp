@@ -155,7 +155,7 @@ TEST(MeshLoader, MillionTrianglesLoadAndRender) {
   f.camera.pitch_deg = 60.0;  // it is nearly flat: look from above
   f.grid = f.world_axes = f.body_axes = false;
   f.background = {1, 1, 1, 1};
-  const render::Image image = o.render(f);
+  const pixels::Rgba8Image image = o.render(f);
   const auto drawn = render_test::find_pixels(image, [](glm::vec3 c) { return c != glm::vec3(1.0f); });
   EXPECT_GT(drawn.count, 128 * 128 / 10) << "the mesh covers part of the picture";
 }

@@ -26,7 +26,7 @@ render::FrameDesc plain_frame(double yaw_deg, double pitch_deg = 0.0) {
 
 TEST(RenderContent, IdentityNosePointsToPlusXOnTheRight) {
   // Camera at -Y looking at +Y: +X is to the right of the picture.
-  const render::Image im = offscreen().render(plain_frame(-90));
+  const pixels::Rgba8Image im = offscreen().render(plain_frame(-90));
   const auto nose = find_pixels(im, is_nose_orange);
   ASSERT_GT(nose.count, 20);
   EXPECT_GT(nose.x, im.width * 0.60);

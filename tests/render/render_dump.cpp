@@ -13,7 +13,7 @@
 
 namespace {
 
-void write(const render::Image& image, const std::string& path) {
+void write(const pixels::Rgba8Image& image, const std::string& path) {
   std::ofstream out(path, std::ios::binary);
   out.write(reinterpret_cast<const char*>(image.rgba.data()), static_cast<std::streamsize>(image.rgba.size()));
   std::printf("%s %dx%d\n", path.c_str(), image.width, image.height);

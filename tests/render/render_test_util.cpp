@@ -34,7 +34,7 @@ platform::OffscreenRenderer& offscreen(platform::Backend backend) {
   return *r;
 }
 
-Blob find_pixels(const render::Image& image, const std::function<bool(glm::vec3)>& is) {
+Blob find_pixels(const pixels::Rgba8Image& image, const std::function<bool(glm::vec3)>& is) {
   Blob b;
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x) {

@@ -15,7 +15,7 @@ namespace render_test {
 
 platform::OffscreenRenderer& offscreen(platform::Backend backend = platform::Backend::osmesa);
 
-// The rectangle (x, y, w, h) of framebuffer `fbo` (y up, GL's) as RGBA8, top row first (as render::Image).
+// The rectangle (x, y, w, h) of framebuffer `fbo` (y up, GL's) as RGBA8, top row first (as pixels::Rgba8Image).
 std::vector<std::uint8_t> read_rect(unsigned fbo, int x, int y, int w, int h);
 
 struct Blob {
@@ -24,7 +24,7 @@ struct Blob {
 };
 
 // The pixels for which `is` holds (given RGB in [0, 1]).
-Blob find_pixels(const render::Image& image, const std::function<bool(glm::vec3)>& is);
+Blob find_pixels(const pixels::Rgba8Image& image, const std::function<bool(glm::vec3)>& is);
 
 // Hue in degrees [0, 360) and saturation (HSV) of a colour.
 float hue_deg(glm::vec3 c);

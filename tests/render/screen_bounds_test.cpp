@@ -21,7 +21,7 @@ using render_test::offscreen;
 namespace {
 
 // The pixels of `image` (rows top-down) that are not the background, outside `rect` (y up).
-int drawn_outside(const render::Image& image, glm::vec4 background, const render::PixelRect& rect) {
+int drawn_outside(const pixels::Rgba8Image& image, glm::vec4 background, const render::PixelRect& rect) {
   int outside = 0;
   for (int row = 0; row < image.height; ++row)
     for (int x = 0; x < image.width; ++x) {
@@ -87,7 +87,7 @@ std::vector<Case> foreground_cases() {
 
 TEST(ScreenBounds, NothingTheForegroundDrawsLiesOutsideItsParts) {
   for (const Case& c : foreground_cases()) {
-    const render::Image image = offscreen().render(c.frame);
+    const pixels::Rgba8Image image = offscreen().render(c.frame);
     const auto parts = render::screen_parts(c.frame, offscreen().renderer().airplane());
     EXPECT_EQ(drawn_outside(image, c.frame.background, render::bounds_of(parts)), 0) << c.name;
   }
@@ -99,7 +99,7 @@ TEST(ScreenBounds, NothingAGhostDrawsLiesOutsideItsPart) {
   f.body_axes = false;
   f.ghosts.push_back({render::overlay::axis_rotation(2, 2.0), {0.55f, 0.55f, 0.6f}, 0.4f});
   f.ghosts.push_back({render::overlay::axis_rotation(0, -0.9) * 1.3, {0.2f, 0.4f, 0.9f}, 0.4f});
-  const render::Image image = offscreen().render(f);
+  const pixels::Rgba8Image image = offscreen().render(f);
   std::vector<render::ScreenPart> parts = render::screen_parts(f, offscreen().renderer().airplane());
   ASSERT_EQ(parts.size(), 3u);  // the two ghosts first (in drawing order), then the body
   parts.pop_back();
@@ -144,7 +144,7 @@ TEST(ScreenBounds, AFrameDiffersOnlyWhereAPartChanged) {
   f.body_axes = false;
   changed.push_back({"axes gone", f});
   const render::Mesh& mesh = offscreen().renderer().airplane();
-  const render::Image before = offscreen().render(base);
+  const pixels::Rgba8Image before = offscreen().render(base);
   render::CanvasState a;
   a.backdrop.width = base.width;
   a.backdrop.height = base.height;
@@ -152,7 +152,7 @@ TEST(ScreenBounds, AFrameDiffersOnlyWhereAPartChanged) {
       {0, 0, base.width, base.height, base.background, base.camera, base.grid, base.ui_scale, {}, 0});
   a.parts.push_back(render::screen_parts(base, mesh));
   for (const Case& c : changed) {
-    const render::Image after = offscreen().render(c.frame);
+    const pixels::Rgba8Image after = offscreen().render(c.frame);
     render::CanvasState b = a;
     b.parts[0] = render::screen_parts(c.frame, mesh);
     const std::vector<render::PixelRect> rects = render::changed_between(a, b);
@@ -182,7 +182,7 @@ TEST(ScreenBounds, APointBehindTheEyeMakesItsPartTheWholeFrame) {
 namespace {
 
 // The box of the pixels not of the background (empty if none), in GL's pixels (y up).
-render::PixelRect drawn_box(const render::Image& image, glm::vec4 background) {
+render::PixelRect drawn_box(const pixels::Rgba8Image& image, glm::vec4 background) {
   render::PixelRect box;
   for (int row = 0; row < image.height; ++row)
     for (int x = 0; x < image.width; ++x) {
@@ -204,7 +204,7 @@ TEST(ScreenBounds, ATurnedBodysRectangleIsCloseToWhatItDraws) {
   f.body_axes = false;
   for (int k = 0; k < 6; ++k) {
     f.body = render::overlay::axis_rotation(k % 3, 0.4 + 0.5 * k) * render::overlay::axis_rotation((k + 1) % 3, 0.7);
-    const render::Image image = offscreen().render(f);
+    const pixels::Rgba8Image image = offscreen().render(f);
     const render::PixelRect drawn = drawn_box(image, f.background);
     const auto parts = render::screen_parts(f, offscreen().renderer().airplane());
     ASSERT_EQ(parts.size(), 1u);
