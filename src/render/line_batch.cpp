@@ -36,7 +36,7 @@ LineBatch::LineBatch() {
   glBindVertexArray(0);
 }
 
-void LineBatch::draw(const Program& program, float width_px) {
+void LineBatch::draw(Program& program, float width_px) {
   if (vertices_.empty()) return;
   program.set("u_width_px", width_px);
   glBindVertexArray(vao_.id());

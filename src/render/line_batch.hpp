@@ -27,7 +27,7 @@ class LineBatch {
   void segment(glm::vec3 a, glm::vec3 b, glm::vec4 color) { segment({a, {}, color}, {b, {}, color}); }
   // Uploads and draws the segments; `program` (line shaders) must be in use with u_view_proj and
   // u_viewport set.
-  void draw(const Program& program, float width_px);
+  void draw(Program& program, float width_px);
 
  private:
   std::vector<LineVertex> vertices_;

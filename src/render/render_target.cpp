@@ -58,12 +58,12 @@ bool RenderTarget::ensure(int width, int height, int samples) {
   return true;
 }
 
-void RenderTarget::bind_for_drawing() const {
+void RenderTarget::bind_for_drawing() {
   glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_.id());
   glViewport(0, 0, width_, height_);
 }
 
-void RenderTarget::resolve(int x0, int y0, int x1, int y1) const {
+void RenderTarget::resolve(int x0, int y0, int x1, int y1) {
   glDisable(GL_SCISSOR_TEST);  // a blit obeys the scissor
   glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_.id());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved_fbo_.id());

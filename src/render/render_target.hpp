@@ -12,8 +12,8 @@ class RenderTarget {
   // GL_MAX_SAMPLES; 0 or 1 draws single-sampled.
   // Returns whether it did (the buffers' contents are then undefined).
   bool ensure(int width, int height, int samples);
-  void bind_for_drawing() const;
-  void resolve(int x0, int y0, int x1, int y1) const;  // multisampled → single-sampled, [x0, x1) × [y0, y1)
+  void bind_for_drawing();
+  void resolve(int x0, int y0, int x1, int y1);  // multisampled → single-sampled, [x0, x1) × [y0, y1)
   GLuint draw_framebuffer() const { return draw_fbo_.id(); }
   GLuint resolved_framebuffer() const { return resolved_fbo_.id(); }
   int width() const { return width_; }

@@ -495,11 +495,11 @@ void Renderer::draw_foreground(const FrameDesc& f) {
 
 void Renderer::end_frame() { impl_->resolve_stale(); }
 
-void Renderer::present(GLuint framebuffer, int width, int height) const {
+void Renderer::present(GLuint framebuffer, int width, int height) {
   present(framebuffer, 0, 0, width, height);
 }
 
-void Renderer::present(GLuint framebuffer, int x, int y, int width, int height) const {
+void Renderer::present(GLuint framebuffer, int x, int y, int width, int height) {
   const RenderTarget& t = impl_->target;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, t.resolved_framebuffer());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
@@ -566,13 +566,13 @@ void Renderer::resolve_into(GLuint framebuffer, int x, int y, const std::vector<
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
 }
 
-pixels::Rgba8Image Renderer::read_rgba() const {
+pixels::Rgba8Image Renderer::read_rgba() {
   pixels::Rgba8Image image;
   read_rgba(image);
   return image;
 }
 
-void Renderer::read_rgba(pixels::Rgba8Image& image) const {
+void Renderer::read_rgba(pixels::Rgba8Image& image) {
   const RenderTarget& t = impl_->target;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, t.resolved_framebuffer());
   read_pixels(t.width(), t.height(), image);

@@ -58,12 +58,13 @@ class Renderer {
     end_frame();
   }
 
+  // present, resolve_into and read_rgba are not const: each binds framebuffers and leaves GL's bindings changed.
   // Copies the resolved frame into `framebuffer` (0 = a window's default framebuffer), scaled to
   // width × height if that differs.
-  void present(GLuint framebuffer, int width, int height) const;
+  void present(GLuint framebuffer, int width, int height);
   // The same into the rectangle (x, y) … (x + width, y + height) of `framebuffer`, y from the bottom
   // (GL's convention) — small multiples side by side in one window.
-  void present(GLuint framebuffer, int x, int y, int width, int height) const;
+  void present(GLuint framebuffer, int x, int y, int width, int height);
   // Resolves the multisampled frame (or canvas) into the rectangle (x, y) … of `framebuffer`, at its
   // own size — no end_frame() needed. Only what changed since the last resolve is resolved (into
   // the renderer's single-sampled copy, which is then copied: read_rgba() shows this frame); when
@@ -80,9 +81,9 @@ class Renderer {
   // resolves into the copy, or the whole canvas when it resolves straight into the target.
   std::vector<PixelRect> changes_to_present() const;
   // The last resolved frame, top row first.
-  pixels::Rgba8Image read_rgba() const;
+  pixels::Rgba8Image read_rgba();
   // The same into `image`, reusing its buffer (frame sequences, benchmarks: no allocation).
-  void read_rgba(pixels::Rgba8Image& image) const;
+  void read_rgba(pixels::Rgba8Image& image);
 
   int samples() const;      // the multisampling actually used (after clamping), 0 = none
   int max_samples() const;  // GL_MAX_SAMPLES of this context

@@ -113,21 +113,21 @@ Program& Program::operator=(Program&& other) noexcept {
   return *this;
 }
 
-GLint Program::location(const char* name) const {
+GLint Program::location(const char* name) {
   auto it = locations_.find(name);
   if (it == locations_.end()) it = locations_.emplace(name, glGetUniformLocation(id_, name)).first;
   return it->second;
 }
 
-void Program::set(const char* name, int v) const { glUniform1i(location(name), v); }
-void Program::set(const char* name, float v) const { glUniform1f(location(name), v); }
-void Program::set(const char* name, const glm::vec2& v) const { glUniform2fv(location(name), 1, glm::value_ptr(v)); }
-void Program::set(const char* name, const glm::vec3& v) const { glUniform3fv(location(name), 1, glm::value_ptr(v)); }
-void Program::set(const char* name, const glm::vec4& v) const { glUniform4fv(location(name), 1, glm::value_ptr(v)); }
-void Program::set(const char* name, const glm::mat3& m) const {
+void Program::set(const char* name, int v) { glUniform1i(location(name), v); }
+void Program::set(const char* name, float v) { glUniform1f(location(name), v); }
+void Program::set(const char* name, const glm::vec2& v) { glUniform2fv(location(name), 1, glm::value_ptr(v)); }
+void Program::set(const char* name, const glm::vec3& v) { glUniform3fv(location(name), 1, glm::value_ptr(v)); }
+void Program::set(const char* name, const glm::vec4& v) { glUniform4fv(location(name), 1, glm::value_ptr(v)); }
+void Program::set(const char* name, const glm::mat3& m) {
   glUniformMatrix3fv(location(name), 1, GL_FALSE, glm::value_ptr(m));
 }
-void Program::set(const char* name, const glm::mat4& m) const {
+void Program::set(const char* name, const glm::mat4& m) {
   glUniformMatrix4fv(location(name), 1, GL_FALSE, glm::value_ptr(m));
 }
 

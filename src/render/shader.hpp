@@ -53,18 +53,19 @@ class Program {
   GLuint id() const { return id_; }
   void use() const { glUseProgram(id_); }
   // Uniform setters by name (the program must be in use). A name the linker optimized away is ignored.
-  void set(const char* name, int v) const;
-  void set(const char* name, float v) const;
-  void set(const char* name, const glm::vec2& v) const;
-  void set(const char* name, const glm::vec3& v) const;
-  void set(const char* name, const glm::vec4& v) const;
-  void set(const char* name, const glm::mat3& m) const;
-  void set(const char* name, const glm::mat4& m) const;
+  // Not const: a uniform is the program's state, and the first use of a name caches its location.
+  void set(const char* name, int v);
+  void set(const char* name, float v);
+  void set(const char* name, const glm::vec2& v);
+  void set(const char* name, const glm::vec3& v);
+  void set(const char* name, const glm::vec4& v);
+  void set(const char* name, const glm::mat3& m);
+  void set(const char* name, const glm::mat4& m);
 
  private:
-  GLint location(const char* name) const;
+  GLint location(const char* name);  // cached: looked up once per name
   GLuint id_ = 0;
-  mutable std::unordered_map<std::string, GLint> locations_;
+  std::unordered_map<std::string, GLint> locations_;
 };
 
 }  // namespace render
