@@ -21,7 +21,11 @@ constexpr std::uintmax_t kMaxSettingsBytes = 64 * 1024;
 constexpr int kMaxSettingsDepth = 8;
 constexpr std::size_t kMaxFolderBytes = 4096;  // a path the file system could take (PATH_MAX)
 
-struct TooDeep : std::runtime_error {
+// What the reader refuses before nlohmann's parser sees it (a parse error of its own would say less).
+struct TooDeep : std::runtime_error {  // nesting past kMaxSettingsDepth
+  using std::runtime_error::runtime_error;
+};
+struct NotText : std::runtime_error {  // a NUL byte: JSON text has none, so the file is something else
   using std::runtime_error::runtime_error;
 };
 
@@ -86,10 +90,10 @@ Settings load_settings(const std::filesystem::path& path, std::vector<std::strin
   nlohmann::json j;
   if (text) {
     try {
-      if (text->find('\0') != std::string::npos) throw TooDeep("a NUL byte (a settings file is JSON text)");
+      if (text->find('\0') != std::string::npos) throw NotText("a NUL byte (a settings file is JSON text)");
       j = parse_with_depth_limit(*text);
       if (!j.is_object()) said.push_back(name + ": not a JSON object (ignored: the defaults are used)");
-    } catch (const std::exception& e) {  // nlohmann's parse and range errors, TooDeep
+    } catch (const std::exception& e) {  // nlohmann's parse and range errors, TooDeep, NotText
       said.push_back(name + ": ignored, the defaults are used (" + sys::escaped(e.what()) + ")");
     }
   }
