@@ -126,15 +126,17 @@ const char* demo_caption(const AppState& st, char* buf, std::size_t n) {
   return buf;
 }
 
-// The hint bar at the bottom left of the 3D view (not in lecture mode: its keys are in the caption
-// band); returns its top, window coordinates (vh when it is not drawn).
-float draw_hint_bar(AppState& st, ImDrawList* dl, ImFont* text, float vw, float vh) {
-  const float fs = text->FontSize;
-  if (!st.show_ui || lecture::lecture_on(st)) return vh;
-  // The current view's own keys and mouse (lecture::key_hints: from the tables that handle them).
-  // Wrapped at the items to the view's width, at a size still readable from the back of a hall
-  // (a projector's 1024 px at UI scale 1.5 takes four lines); smaller only if one item cannot fit.
-  float hs = fs * 0.8f;
+// Explore's hint bar at the bottom left of its frame; returns its top, window coordinates (vh when
+// it is not drawn).
+float draw_hint_bar(AppState& st, ImDrawList* dl, const UiFonts& fonts, float vw, float vh) {
+  // (in lecture mode and in a tiled view the keys are in the band below the tiles: caption.cpp)
+  if (!st.show_ui || lecture::caption_band_pixels(st) > 0) return vh;
+  // The current view's own keys and mouse (lecture::key_hints: from the tables that handle them),
+  // wrapped at the items to the view's width, at the in-view text's least size (a slide's smallest
+  // type, from the back of a hall: in_view_text_px), from the caption font's larger raster when the
+  // text font's would be magnified; smaller only if one item cannot fit.
+  float hs = std::max(fonts.text->FontSize * 0.8f, lecture::in_view_text_px(st));
+  ImFont* text = hs > fonts.text->FontSize ? fonts.caption : fonts.text;
   const float fit = vw - hs * 1.4f;
   std::string hints, line;
   for (const std::string& item : lecture::key_hints(st)) {
@@ -152,8 +154,10 @@ float draw_hint_bar(AppState& st, ImDrawList* dl, ImFont* text, float vw, float 
     hs *= fit / ts.x;
     ts = text->CalcTextSizeA(hs, 1e9f, 0.0f, hints.c_str());
   }
-  boxed_text(dl, text, hs, ImVec2(hs * 0.6f, vh - ts.y - hs * 0.6f), hints.c_str(), IM_COL32(40, 40, 48, 255),
-             IM_COL32(255, 255, 255, 190), false);
+  const ImVec2 at(hs * 0.6f, vh - ts.y - hs * 0.6f);
+  boxed_text(dl, text, hs, at, hints.c_str(), IM_COL32(40, 40, 48, 255), IM_COL32(255, 255, 255, 190), false);
+  const float pad = hs * 0.35f;  // (boxed_text's)
+  lecture::host(st).view_texts.push_back({"hint bar", {at.x - pad, at.y - pad, at.x + ts.x + pad, at.y + ts.y + pad}, hs, false});
   return vh - ts.y - hs * 0.95f;
 }
 
@@ -181,7 +185,7 @@ void draw_view_overlay(AppState& st) {
     const ui::GimbalWording w = ui::gimbal_wording(g.distance_deg, kGimbalLockDisplayDeg, kGimbalNearDeg, kGimbalLockMessage);
     banners.emplace_back(w.line, col(ui::kAlarm, 0.92f));
   }
-  const float hint_top = draw_hint_bar(st, dl, text, vw, vh);
+  const float hint_top = draw_hint_bar(st, dl, {text, st.fonts.numbers, caption}, vw, vh);
   float y = fs * 0.8f;
   if (!banners.empty()) {
     const float cs = caption->FontSize, pad = cs * 0.35f;

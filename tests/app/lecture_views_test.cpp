@@ -969,7 +969,8 @@ TEST(LectureMode, NoTileCaptionHidesAnAxisLetterInAnyStep) {
         ASSERT_FALSE(c.boxes.empty());
         for (const PxRect& b : c.boxes) {
           EXPECT_GE(b.x0, tiles[k].x - 0.5f);
-          EXPECT_LE(b.y1, tiles[k].y + 0.5f) << "above the tile's picture";
+          EXPECT_LE(b.y1, tiles[k].y + 0.5f) << slides()[static_cast<std::size_t>(i)].title << ", tile " << tiles[k].label
+                                             << ": above the tile's picture";
           for (const PxRect& l : c.labels)
             ASSERT_FALSE(b.overlaps(l)) << slides()[static_cast<std::size_t>(i)].title << ", frame " << f << ", tile "
                                         << tiles[k].label << ": a box at (" << b.x0 << ", " << b.y0 << ")–(" << b.x1

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <imgui.h>
@@ -34,6 +35,67 @@ std::string where(const PxRect& r) {
 // The frames checked: the step's opening, then every half second of its first two and a half.
 bool checked(int frame) { return frame == 2 || (frame > 0 && frame % 30 == 0); }
 
+// A tile's airplane and axis letters in window coordinates (the picture clips what grows out of it).
+struct Obstacles {
+  PxRect body;
+  std::vector<PxRect> letters;
+};
+Obstacles obstacles(const Tile& t) {
+  const float x = static_cast<float>(t.x), y = static_cast<float>(t.y);
+  const float w = static_cast<float>(t.frame.width), h = static_cast<float>(t.frame.height);
+  const auto moved = [&](const PxRect& r) {
+    return PxRect{x + std::max(r.x0, 0.0f), y + std::max(r.y0, 0.0f), x + std::min(r.x1, w), y + std::min(r.y1, h)};
+  };
+  Obstacles o{moved(body_rect(t.frame)), {}};
+  for (const PxRect& l : axis_label_rects(t.frame)) o.letters.push_back(moved(l));
+  return o;
+}
+
+bool inside(const PxRect& r, float x0, float y0, float x1, float y1) {
+  const float e = 0.5f;  // (half a pixel: a box's edge on the view's edge is not cut)
+  return r.x0 >= x0 - e && r.y0 >= y0 - e && r.x1 <= x1 + e && r.y1 <= y1 + e;
+}
+
+// One frame's texts: each at least `least` (the key hints and the drawer's button too), inside the
+// view, a tile's caption inside its tile, none over another, the airplane or a letter of any tile.
+void check_texts(const AppState& st, float least, const std::string& at, bool lecture = true) {
+  ASSERT_NE(host_if_any(st), nullptr) << at;
+  const ViewHost& h = *host_if_any(st);
+  const float vw = static_cast<float>(st.layout.view_width), vh = static_cast<float>(st.layout.fb_height);
+  for (const ViewHost::ViewText& t : h.view_texts) {
+    if (lecture || t.what == "hint bar") {  // (outside lecture mode the panel beside narrows the tiles)
+      EXPECT_GE(t.size, least - 0.01f) << at << ": '" << t.what << "' at " << t.size << " px";
+    }
+    EXPECT_TRUE(inside(t.box, 0, 0, vw, vh)) << at << ": '" << t.what << "' " << where(t.box) << " is cut at the view's edge";
+  }
+  for (std::size_t a = 0; a < h.view_texts.size(); ++a)
+    for (std::size_t b = a + 1; b < h.view_texts.size(); ++b)
+      EXPECT_FALSE(h.view_texts[a].box.overlaps(h.view_texts[b].box))
+          << at << ": '" << h.view_texts[a].what << "' " << where(h.view_texts[a].box) << " covers '"
+          << h.view_texts[b].what << "' " << where(h.view_texts[b].box);
+  const std::vector<Tile> tiles = view_tiles(st);
+  for (const Tile& t : tiles) {
+    const Obstacles o = obstacles(t);
+    for (const ViewHost::ViewText& v : h.view_texts) {
+      EXPECT_FALSE(v.box.overlaps(o.body)) << at << ": '" << v.what << "' " << where(v.box) << " covers the airplane "
+                                           << where(o.body);
+      for (const PxRect& l : o.letters)
+        EXPECT_FALSE(v.box.overlaps(l)) << at << ": '" << v.what << "' " << where(v.box) << " covers an axis letter "
+                                        << where(l);
+    }
+  }
+  // A tile's caption sits in its strip above its picture, within the tile's width (draw_overlay
+  // clips it to the tile: a box past the edge is cut text).
+  for (std::size_t k = 0; k < h.tile_captions.size() && k < tiles.size(); ++k) {
+    const Tile& t = tiles[k];
+    const float x0 = static_cast<float>(t.x), x1 = x0 + static_cast<float>(t.frame.width);
+    for (const PxRect& box : h.tile_captions[k].boxes)
+      EXPECT_TRUE(inside(box, x0, 0, x1, static_cast<float>(t.y)))
+          << at << ": tile " << k << "'s text " << where(box) << " is cut at its tile's edge (" << x0 << "–" << x1
+          << ") or reaches into its picture (from " << t.y << ")";
+  }
+}
+
 TEST(ViewText, EveryStepsTextIsLargeAndOverlapsNothingAtThreeWindowSizes) {
   for (const WindowSize size : kSizes) {
     HeadlessImGui gui(static_cast<float>(size.w), static_cast<float>(size.h));
@@ -51,43 +113,31 @@ TEST(ViewText, EveryStepsTextIsLargeAndOverlapsNothingAtThreeWindowSizes) {
         const ViewHost& h = host(st);
         ASSERT_EQ(st.layout.view_width, size.w) << at << ": lecture mode gives the view the whole width";
         ASSERT_FALSE(h.view_texts.empty()) << at;
-        for (const ViewHost::ViewText& t : h.view_texts) {
-          if (t.point) {
-            EXPECT_GE(t.size, least - 0.01f) << at << ": '" << t.what << "' at " << t.size << " px";
-          }
-        }
-        for (std::size_t a = 0; a < h.view_texts.size(); ++a)
-          for (std::size_t b = a + 1; b < h.view_texts.size(); ++b)
-            EXPECT_FALSE(h.view_texts[a].box.overlaps(h.view_texts[b].box))
-                << at << ", frame " << f << ": '" << h.view_texts[a].what << "' " << where(h.view_texts[a].box)
-                << " covers '" << h.view_texts[b].what << "' " << where(h.view_texts[b].box);
-        // A tile without a caption (Explore's frame, a board beside it): no text on its airplane or
-        // its letters.
-        for (const Tile& t : view_tiles(st)) {
-          if (!t.label.empty()) continue;
-          const auto moved = [&](const PxRect& r) {
-            const float x = static_cast<float>(t.x), y = static_cast<float>(t.y);
-            return PxRect{x + std::max(r.x0, 0.0f), y + std::max(r.y0, 0.0f), x + std::min(r.x1, static_cast<float>(t.frame.width)),
-                          y + std::min(r.y1, static_cast<float>(t.frame.height))};
-          };
-          const PxRect body = moved(body_rect(t.frame));
-          for (const ViewHost::ViewText& v : h.view_texts) {
-            EXPECT_FALSE(v.box.overlaps(body)) << at << ", frame " << f << ": '" << v.what << "' " << where(v.box)
-                                               << " covers the airplane " << where(body);
-            for (const PxRect& l : axis_label_rects(t.frame))
-              EXPECT_FALSE(v.box.overlaps(moved(l))) << at << ", frame " << f << ": '" << v.what << "' " << where(v.box)
-                                                     << " covers an axis letter " << where(moved(l));
-          }
-        }
-        for (const ViewHost::TileCaption& c : h.tile_captions)
-          for (const PxRect& box : c.boxes) {
-            EXPECT_FALSE(box.overlaps(c.body)) << at << ", frame " << f << ": a tile's text " << where(box)
-                                               << " covers the airplane " << where(c.body);
-            for (const PxRect& l : c.labels)
-              EXPECT_FALSE(box.overlaps(l)) << at << ", frame " << f << ": a tile's text " << where(box)
-                                            << " covers an axis letter " << where(l);
-          }
+        const auto drawn = [&](const char* what) {
+          return std::any_of(h.view_texts.begin(), h.view_texts.end(), [&](const auto& t) { return t.what == what; });
+        };
+        ASSERT_TRUE(drawn("keys") && drawn("drawer button")) << at << ": the keys and the drawer's button are checked";
+        check_texts(st, least, at + ", frame " + std::to_string(f));
       }
+    }
+  }
+}
+
+// Outside lecture mode (the panel beside the view), every view's hint bar at least the in-view
+// text's size; it and the tiles' captions inside the view, over no airplane, letter or other text.
+TEST(ViewText, EveryViewsHintBarIsLargeAndOverlapsNothingAtThreeWindowSizes) {
+  for (const WindowSize size : kSizes) {
+    HeadlessImGui gui(static_cast<float>(size.w), static_cast<float>(size.h));
+    AppState st = projector_state(size.h);
+    const float least = size.h == 768 ? 24.0f : 0.03f * static_cast<float>(size.h);
+    for (const std::string& id : view_ids()) {
+      ASSERT_TRUE(select_view(st, id));
+      for (int f = 0; f < 3; ++f) window_frame(st, size.w, size.h);
+      const ViewHost& h = host(st);
+      ASSERT_FALSE(lecture_on(st));
+      ASSERT_TRUE(std::any_of(h.view_texts.begin(), h.view_texts.end(), [](const auto& t) { return t.what == "hint bar"; }))
+          << id << ": the hint bar was drawn";
+      check_texts(st, least, std::to_string(size.w) + "×" + std::to_string(size.h) + ", view " + id, false);
     }
   }
 }

@@ -134,12 +134,14 @@ std::vector<std::string> key_hints(const AppState& st, HintSet set) {
   const ViewHost* h = host_if_any(st);
   if (!h) return {};
   std::vector<std::string> out;
+  const std::vector<KeyBinding> lecture_keys = host_bindings(st, *h);
   if (set == HintSet::All) out = h->current()->mouse_hints();
-  if (set == HintSet::Band)  // the lecture's own keys first
-    for (const KeyBinding& b : host_bindings(st, *h)) out.push_back(b.hint);
+  // The band: the next slide's key first, then the view's, then the lecture's other keys and Tab
+  // (the least useful last: a band without room drops them first, caption.cpp).
+  if (set == HintSet::Band) out.push_back(lecture_keys.front().hint);
   for (const KeyBinding& b : h->current()->bindings()) out.push_back(b.hint);
+  for (std::size_t i = set == HintSet::Band ? 1 : 0; i < lecture_keys.size(); ++i) out.push_back(lecture_keys[i].hint);
   if (set == HintSet::All) {
-    for (const KeyBinding& b : host_bindings(st, *h)) out.push_back(b.hint);
     for (std::string& s : app_key_hints()) out.push_back(std::move(s));
   } else {
     out.emplace_back("Tab: the panel");
@@ -233,32 +235,44 @@ namespace {
 struct CaptionBlock {
   float label_size = 0, note_size = 0;
   ImFont* note_font = nullptr;
-  std::string note_text;  // wrapped at spaces (a number never split)
+  std::string label_text, note_text;  // wrapped at spaces (a number never split)
   PxRect label, note;  // the boxes, relative to the origin
   float width = 0, height = 0;
   bool has_note = false;
 };
 
-CaptionBlock caption_block(const Tile& t, ImFont* caption, ImFont* text, float inner, float note_wrap, float least) {
+CaptionBlock caption_block(const Tile& t, ImFont* caption, ImFont* text, float inner, float note_wrap, float least,
+                           float scale) {
   CaptionBlock b;
   const float fs = text->FontSize;
   // The label shrinks to fit the tile's width (down to the least size a step's text may have), the
   // note wraps; both at least `least` (in_view_text_px), drawn from the caption font's larger
-  // raster when the text font's would be magnified.
-  b.label_size = std::max(caption->FontSize * 0.8f, least);
+  // raster when the text font's would be magnified; all of it times `scale` (tile_caption).
+  least *= scale;
+  b.label_size = std::max(caption->FontSize * 0.8f * scale, least);
   const float lw = caption->CalcTextSizeA(b.label_size, 1e9f, 0.0f, t.label.c_str()).x;
   if (lw > inner) b.label_size = std::max(b.label_size * inner / lw, least);
-  const ImVec2 ls = caption->CalcTextSizeA(b.label_size, 1e9f, 0.0f, t.label.c_str());
+  // (at the least size and still wider than the tile: wrapped at its spaces, never cut at the edge)
+  b.label_text = ui::wrap_at_spaces(caption, b.label_size, inner, t.label);
+  ImVec2 ls = caption->CalcTextSizeA(b.label_size, 1e9f, 0.0f, b.label_text.c_str());
+  if (ls.x > inner) {  // (one word wider than the tile: smaller, never cut)
+    b.label_size *= inner / ls.x;
+    ls = caption->CalcTextSizeA(b.label_size, 1e9f, 0.0f, b.label_text.c_str());
+  }
   const float lp = b.label_size * 0.3f;
   b.label = {-lp, -lp, ls.x + lp, ls.y + lp};
   b.width = ls.x + lp;
   b.height = ls.y + lp;
   b.has_note = !t.note.empty();
   if (b.has_note) {
-    b.note_size = std::max(fs * 0.85f, least);
+    b.note_size = std::max(fs * 0.85f * scale, least);
     b.note_font = b.note_size > fs ? caption : text;
     b.note_text = ui::wrap_at_spaces(b.note_font, b.note_size, note_wrap, t.note);
-    const ImVec2 ns = b.note_font->CalcTextSizeA(b.note_size, 1e9f, 0.0f, b.note_text.c_str());
+    ImVec2 ns = b.note_font->CalcTextSizeA(b.note_size, 1e9f, 0.0f, b.note_text.c_str());
+    if (ns.x > note_wrap) {  // (a number group wider than the tile, e.g. a narrow tile beside the panel)
+      b.note_size *= note_wrap / ns.x;
+      ns = b.note_font->CalcTextSizeA(b.note_size, 1e9f, 0.0f, b.note_text.c_str());
+    }
     const float np = b.note_size * 0.3f, y = ls.y + 2 * lp + fs * 0.2f;  // the note's text, under the label's box
     b.note = {-np, y - np, ns.x + np, y + ns.y + np};
     b.width = std::max(b.width, ns.x + np);
@@ -287,10 +301,18 @@ CaptionFonts caption_fonts(const AppState& st) {
   return f;
 }
 
-// A tile's caption block, its note wrapped to the tile's width (`w`, window coordinates).
-CaptionBlock tile_caption(const Tile& t, const CaptionFonts& f, float w) {
-  const float inner = std::max(w - f.fs * 1.2f, f.fs * 2.0f);
-  return caption_block(t, f.caption, f.text, inner, inner, f.least);
+// A tile's caption block, its note wrapped to the tile's width (`w` × `h`: the whole tile, window
+// coordinates). At most half the tile with its margins (a small tile keeps a picture): a taller
+// block is drawn smaller, never over the picture.
+CaptionBlock tile_caption(const Tile& t, const CaptionFonts& f, float w, float h) {
+  const float inner = std::max(w - f.fs * 1.2f, f.fs * 2.0f), room = h / 2 - f.fs * 0.9f;
+  float scale = 1.0f;
+  CaptionBlock b = caption_block(t, f.caption, f.text, inner, inner, f.least, scale);
+  for (int i = 0; i < 4 && b.height > room && room > 0; ++i) {  // (wrapped anew at each size)
+    scale *= room / b.height;
+    b = caption_block(t, f.caption, f.text, inner, inner, f.least, scale);
+  }
+  return b;
 }
 
 // The strip at the top of a labelled tile that holds its caption, framebuffer pixels: the picture
@@ -299,7 +321,7 @@ CaptionBlock tile_caption(const Tile& t, const CaptionFonts& f, float w) {
 int caption_strip_pixels(const AppState& st, const Tile& t, const CaptionFonts& f) {
   if (t.label.empty() || f.text == nullptr) return 0;
   const float ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0f;
-  const CaptionBlock b = tile_caption(t, f, static_cast<float>(t.frame.width) / ratio);
+  const CaptionBlock b = tile_caption(t, f, static_cast<float>(t.frame.width) / ratio, static_cast<float>(t.frame.height) / ratio);
   const int px = static_cast<int>(std::ceil((b.height + f.fs * 0.9f) * ratio));
   return std::min(px, t.frame.height / 2);
 }
@@ -324,7 +346,10 @@ render::Camera fitted_camera(const Tile& t, double zoom, ViewHost::FitMemo& memo
 
 }  // namespace
 
-std::vector<Tile> view_tiles(const AppState& st) {
+namespace {
+
+// The tiles as view_tiles lays them out, and each one's caption strip (framebuffer pixels).
+std::vector<Tile> placed_tiles(const AppState& st, std::vector<int>& strips) {
   const ViewHost* h = host_if_any(st);
   if (!h) return {};
   const int width = st.layout.view_width, height = tiles_height(st);
@@ -341,15 +366,24 @@ std::vector<Tile> view_tiles(const AppState& st) {
   // Each labelled tile's picture below its caption strip (draw_overlay draws the caption there),
   // its camera then as close as what it shows allows (Tile::fit), times the lecturer's zoom.
   const CaptionFonts f = caption_fonts(st);
+  strips.clear();
   for (Tile& t : tiles) {
     const int strip = caption_strip_pixels(st, t, f);
     t.y += strip;
     t.frame.height -= strip;
+    strips.push_back(strip);
   }
   h->fit_memo.resize(tiles.size());
   for (std::size_t i = 0; i < tiles.size(); ++i)
     if (!tiles[i].fit.empty()) tiles[i].frame.camera = fitted_camera(tiles[i], zoom_factor(st), h->fit_memo[i]);
   return tiles;
+}
+
+}  // namespace
+
+std::vector<Tile> view_tiles(const AppState& st) {
+  std::vector<int> strips;
+  return placed_tiles(st, strips);
 }
 
 void draw_overlay(AppState& st) {
@@ -361,7 +395,8 @@ void draw_overlay(AppState& st) {
   ImFont* text = cf.text ? cf.text : ImGui::GetFont();
   ImFont* caption = cf.caption ? cf.caption : text;
   const float fs = text->FontSize, least = in_view_text_px(st);
-  const auto tiles = view_tiles(st);
+  std::vector<int> strips;
+  const auto tiles = placed_tiles(st, strips);
   h.view_texts.clear();
   h.tile_captions.resize(tiles.size());
   for (std::size_t k = 0; k < tiles.size(); ++k) {
@@ -373,10 +408,9 @@ void draw_overlay(AppState& st) {
     // The picture (t.frame at t.x, t.y) and, above it, the tile's caption strip.
     const ImVec2 p(static_cast<float>(t.x) / ratio, static_cast<float>(t.y) / ratio);
     const float w = static_cast<float>(t.frame.width) / ratio, hgt = static_cast<float>(t.frame.height) / ratio;
-    const CaptionBlock b = tile_caption(t, cf, w);
-    // (the strip view_tiles took: at most half the tile, i.e. about the picture's height)
-    const int strip_px = std::min(static_cast<int>(std::ceil((b.height + fs * 0.9f) * ratio)), t.frame.height);
-    const float top = std::max(0.0f, p.y - static_cast<float>(strip_px) / ratio);
+    // (the strip view_tiles took above the picture: the block is measured on the whole tile)
+    const float top = p.y - static_cast<float>(strips[k]) / ratio;
+    const CaptionBlock b = tile_caption(t, cf, w, hgt + static_cast<float>(strips[k]) / ratio);
     if (tiles.size() > 1 || t.frame.width < st.layout.view_width)
       dl->AddRect(ImVec2(p.x, top), ImVec2(p.x + w, p.y + hgt), IM_COL32(190, 190, 200, 255), 0.0f, 0, 1.0f);
     for (const PxRect& r : axis_label_rects(t.frame))
@@ -395,7 +429,7 @@ void draw_overlay(AppState& st) {
     dl->PushClipRect(ImVec2(p.x, top), ImVec2(p.x + w, p.y + hgt), true);
     const PxRect lr = tc.boxes[0];
     dl->AddRectFilled(ImVec2(lr.x0, lr.y0), ImVec2(lr.x1, lr.y1), u32(t.color, 0.92f), b.label_size * 0.3f);
-    dl->AddText(caption, b.label_size, o, IM_COL32(255, 255, 255, 255), t.label.c_str());
+    dl->AddText(caption, b.label_size, o, IM_COL32(255, 255, 255, 255), b.label_text.c_str());
     if (b.has_note) {
       const PxRect nr = tc.boxes[1];
       const float np = b.note_size * 0.3f;

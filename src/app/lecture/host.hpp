@@ -73,7 +73,7 @@ std::vector<std::string> view_ids();
 bool handle_key(AppState& st, int key, bool shift);  // input.cpp: true = consumed
 // The hint bar's items for the current view, from the same tables the keys are handled by: what
 // the mouse does, the view's keys, the views' and the lecture's, and the app's (All); or, for
-// lecture mode's caption band, the lecture's keys, the view's and Tab (Band).
+// lecture mode's caption band, the next slide's key, the view's, the lecture's other keys and Tab (Band).
 enum class HintSet { All, Band };
 std::vector<std::string> key_hints(const AppState& st, HintSet set = HintSet::All);
 void update(AppState& st);                           // frame.cpp, after update_animation
