@@ -101,6 +101,36 @@ TEST(InterpolationModel, NegatedKeyTakesTheLongWayRound) {
   EXPECT_NEAR(squash_at(Method::MatrixLerp, k, 0.5).det, squash_at(Method::MatrixLerp, preset_keys(1), 0.5).det, 1e-12);
 }
 
+// The SLERP slide's plane of q_A and q_B: the keys on the unit circle θ = arccos(q_A·q_B) apart,
+// SLERP's equal-t points equal angles apart on it, LERP's equal steps along the chord, and NLERP's
+// (those pushed out onto the circle) closer together at the ends than in the middle; the points are
+// the quaternions the race draws (their 4D angle from q_A is their angle in the plane).
+TEST(InterpolationModel, ThePlaneOfTheKeysHasSlerpEvenOnTheArcAndNlerpBunchedAtTheEnds) {
+  for (const bool shortest : {true, false}) {
+    InterpolationKeys k = preset_keys(0);
+    k.shortest = shortest;
+    const ArcPlane a = arc_plane(k, 0.3);
+    ASSERT_EQ(a.slerp.size(), 11u);
+    EXPECT_NEAR(a.theta, arc_angle(k) / 2.0, 1e-12) << "half the rotation's angle";
+    EXPECT_LT(glm::length(a.slerp.front() - glm::dvec2(1, 0)), 1e-12);
+    EXPECT_LT(glm::length(a.slerp.back() - glm::dvec2(std::cos(a.theta), std::sin(a.theta))), 1e-12);
+    const auto angle = [](glm::dvec2 p) { return std::atan2(p.y, p.x); };
+    for (std::size_t i = 0; i < 11; ++i) {
+      const double t = static_cast<double>(i) / 10.0;
+      EXPECT_NEAR(glm::length(a.slerp[i]), 1.0, 1e-12);
+      EXPECT_NEAR(angle(a.slerp[i]), t * a.theta, 1e-9) << "SLERP at t = " << t;
+      EXPECT_NEAR(glm::length(a.nlerp[i]), 1.0, 1e-12);
+      EXPECT_NEAR(angle(a.nlerp[i]), std::acos(std::clamp(orient::dot(k.a, rotation_at(Method::Nlerp, k, t)), -1.0, 1.0)), 1e-7)
+          << "NLERP at t = " << t;
+      EXPECT_LT(glm::length(a.lerp[i] - ((1 - t) * a.lerp.front() + t * a.lerp.back())), 1e-12) << "on the chord";
+    }
+    const double end_step = angle(a.nlerp[1]) - angle(a.nlerp[0]), mid_step = angle(a.nlerp[6]) - angle(a.nlerp[5]);
+    EXPECT_LT(end_step, 0.9 * a.theta / 10.0) << "NLERP's first step shorter than SLERP's";
+    EXPECT_GT(mid_step, 1.1 * end_step) << "and its middle ones longer";
+    EXPECT_NEAR(angle(a.slerp_now), 0.3 * a.theta, 1e-9);
+  }
+}
+
 TEST(InterpolationModel, EulerLerpGoesTheLongWayWhenYawWraps) {
   const InterpolationKeys k = preset_keys(3);  // yaw 170° → −170°
   const orient::Quat<double> euler_mid = rotation_at(Method::EulerLerp, k, 0.5);
@@ -751,6 +781,44 @@ TEST(LectureMode, TheStepAfterSlerpShowsSquadAgainstPiecewiseSlerp) {
     go_to_slide(st, next);
     EXPECT_FALSE(static_cast<InterpolationView&>(*host(st).current()).chain_mode) << slides()[static_cast<std::size_t>(next)].title;
   }
+}
+
+// Slide "SLERP": the SLERP tile alone at the left, and beside it the plane of the keys and the speed
+// plot drawn in the view, its texts recorded; slide "LERP" (NLERP enlarged) has neither, and the
+// figure follows a new key B.
+TEST(LectureMode, TheSlerpStepShowsThePlaneOfTheKeysAndTheSpeedPlotBesideSlerp) {
+  HeadlessImGui gui(1024, 768);
+  AppState st = projector_state(768);
+  int slerp = -1;
+  for (std::size_t i = 0; i < slides().size(); ++i)
+    if (std::string(slides()[i].title) == "Quaternion Interpolations: SLERP") slerp = static_cast<int>(i);
+  ASSERT_GE(slerp, 1);
+  const auto count = [&](const std::string& prefix) {
+    int n = 0;
+    for (const ViewHost::ViewText& t : host(st).view_texts) n += t.what.rfind(prefix, 0) == 0;
+    return n;
+  };
+  go_to_slide(st, slerp);
+  for (int f = 0; f < 3; ++f) window_frame(st, 1024, 768);
+  const auto tiles = view_tiles(st);
+  ASSERT_EQ(tiles.size(), 1u);
+  EXPECT_EQ(tiles[0].label, "SLERP");
+  EXPECT_LT(tiles[0].frame.width, 1024 / 2) << "the figure takes the rest";
+  EXPECT_GE(count("arc: "), 5) << "the legend, q_A, q_B and θ";
+  EXPECT_GE(count("speed plot"), 3) << "the plot, SLERP's and NLERP's max/min";
+  auto& v = static_cast<InterpolationView&>(*host(st).current());
+  for (const ViewHost::ViewText& t : host(st).view_texts) {
+    if (t.what.rfind("arc: ", 0) != 0 && t.what.rfind("speed plot", 0) != 0) continue;
+    EXPECT_GE(t.box.x0, static_cast<float>(tiles[0].frame.width)) << t.what << ": right of the SLERP tile";
+  }
+  v.keys.b = orient::quat_from_axis_angle(orient::AxisAngle<double>{{0, 0, 1}, 20 * kDeg});  // B ← a nearer key
+  window_frame(st, 1024, 768);
+  EXPECT_NEAR(arc_plane(v.keys, v.t).theta, orient::angle_between(v.keys.a, v.keys.b) / 2.0, 1e-9);
+  go_to_slide(st, slerp - 1);
+  for (int f = 0; f < 3; ++f) window_frame(st, 1024, 768);
+  EXPECT_EQ(count("arc: "), 0) << "the LERP step has no plane figure";
+  EXPECT_EQ(view_tiles(st).size(), 1u) << "NLERP enlarged";
+  EXPECT_EQ(view_tiles(st)[0].label, "NLERP");
 }
 
 // Slide "Quaternion Composition" (90° about x, then 90° about z): the figures the panel shows,

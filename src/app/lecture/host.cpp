@@ -416,6 +416,7 @@ void draw_overlay(AppState& st) {
       h.view_texts.push_back({"comparison table", {x0 - m * 0.3f, m * 0.7f, x1 + m * 0.3f, m + used}, size, true});
   }
   draw_slide_board(st, dl, tiles);  // the Criteria and Operations steps' numbers, right of Explore's tile
+  h.current()->draw_board(st, dl, tiles);
   draw_caption(st);
 }
 

@@ -47,11 +47,6 @@ Weights weights(Method m, const InterpolationKeys& k, double t) {
 }  // namespace
 namespace {
 
-// One colour per method, used for its tile caption, trail and plot line.
-constexpr glm::vec4 kMethodColor[4] = {{0.85f, 0.33f, 0.10f, 1.0f},   // matrix lerp: orange
-                                       {0.15f, 0.55f, 0.20f, 1.0f},   // Euler lerp: green
-                                       {0.55f, 0.20f, 0.70f, 1.0f},   // NLERP: purple
-                                       {0.10f, 0.35f, 0.85f, 1.0f}};  // SLERP: blue
 ImU32 u32(glm::vec4 c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a)); }
 
 bool same(const orient::Quat<double>& a, const orient::Quat<double>& b) {
@@ -192,6 +187,7 @@ void InterpolationView::panel(AppState& st) {
               "\"NO!\"), Euler lerp depends on the sequence, NLERP speeds up in the middle, SLERP keeps a "
               "constant angular speed along the great arc.");
   ImGui::Checkbox("only matrix lerp beside SLERP, larger", &pair);
+  ImGui::Checkbox("SLERP beside its arc figure", &arc_figure);
   const auto& presets = key_presets();
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
   if (ImGui::BeginCombo("##preset", preset >= 0 ? presets[static_cast<std::size_t>(preset)].name : "keys set by hand")) {
@@ -276,6 +272,7 @@ std::vector<Tile> InterpolationView::tiles(const AppState& st, int width, int he
   const auto& cs = curves();
   for (Method m : kMethods) {
     if (pair && m != Method::MatrixLerp && m != Method::Slerp) continue;
+    if (arc_figure && !pair && m != Method::Slerp) continue;
     Tile tile;
     tile.frame = tile_frame(st, width, height);
     tile.fit = race_fit(m, tile.frame.ui_scale);
@@ -323,6 +320,7 @@ std::vector<Tile> InterpolationView::tiles(const AppState& st, int width, int he
     out.push_back(std::move(tile));
   }
   lay_out(out, width, height);
+  if (arc_figure && !pair) out[0].frame.width = std::max(1, static_cast<int>(width * kArcTileShare));  // (draw_board: the rest)
   return out;
 }
 
@@ -339,6 +337,7 @@ void InterpolationView::state(nlohmann::json& out) const {
   }
   out["matrix_lerp_det_now"] = squash_at(Method::MatrixLerp, keys, t).det;
   out["pair"] = pair;
+  out["arc_figure"] = arc_figure;
   out["chain_mode"] = chain_mode;
   if (chain_mode) chain_state(out);
 }

@@ -11,6 +11,12 @@
 
 namespace app::lecture {
 
+// One colour per method, used for its tile caption, trail and plot line.
+inline constexpr glm::vec4 kMethodColor[4] = {{0.85f, 0.33f, 0.10f, 1.0f},   // matrix lerp: orange
+                                              {0.15f, 0.55f, 0.20f, 1.0f},   // Euler lerp: green
+                                              {0.55f, 0.20f, 0.70f, 1.0f},   // NLERP: purple
+                                              {0.10f, 0.35f, 0.85f, 1.0f}};  // SLERP: blue
+
 class InterpolationView : public View {
  public:
   const char* id() const override { return "interpolation"; }
@@ -21,6 +27,8 @@ class InterpolationView : public View {
   std::vector<KeyBinding> bindings() override;
   std::vector<std::string> mouse_hints() const override;
   std::vector<Tile> tiles(const AppState& st, int width, int height) const override;
+  bool tiled() const override { return !arc_figure || chain_mode; }
+  void draw_board(AppState& st, ImDrawList* dl, const std::vector<Tile>& tiles) const override;
   void state(nlohmann::json& out) const override;
 
   void apply_preset(int i);
@@ -37,6 +45,10 @@ class InterpolationView : public View {
   // Matrix lerp beside SLERP only, two tiles twice the size (slide "matrix lerp": the squash must
   // read on a projector); otherwise all four methods 2 × 2.
   bool pair = false;
+  // SLERP alone at the left, and right of it the plane of q_A and q_B (the great arc beside the
+  // chord, SLERP's and NLERP's equal-t points) over the two methods' angular speed (slide "SLERP").
+  bool arc_figure = false;
+  static constexpr double kArcTileShare = 0.45;  // of the view's width: the SLERP tile's
 
   // More than two keys (interpolation_chain.cpp): piecewise SLERP beside SQUAD through `chain`,
   // t ∈ [0, 1] over all of it; a drag turns the key nearest t.

@@ -1,5 +1,6 @@
 #include "app/lecture/interpolation_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -123,6 +124,34 @@ std::vector<glm::dvec3> nose_path(Method m, const InterpolationKeys& k, double t
     p.push_back(glm::dmat3(body_at(m, k, t)) * nose);
   }
   return p;
+}
+
+ArcPlane arc_plane(const InterpolationKeys& k, double t_now, int n) {
+  ArcPlane out;
+  const orient::Quat<double> a = orient::normalized(k.a), b = orient::normalized(quat_b_used(k));
+  const double c = std::clamp(orient::dot(a, b), -1.0, 1.0);
+  out.theta = std::acos(c);
+  // The plane's second axis: q_B's part square to q_A (Gram–Schmidt); equal or opposite keys span
+  // no plane, and any axis square to q_A serves (every point then lies on the first axis).
+  orient::Quat<double> e2 = b - c * a;
+  if (orient::norm(e2) < 1e-12) e2 = orient::Quat<double>{-a.x, a.w, -a.z, a.y};
+  e2 = orient::normalized(e2);
+  const auto in_plane = [&](const orient::Quat<double>& q) { return glm::dvec2(orient::dot(q, a), orient::dot(q, e2)); };
+  const auto lerp = [&](double t) { return in_plane(orient::lerp(a, b, t)); };  // (1 − t) q_A + t q_B
+  const auto pushed_out = [](glm::dvec2 l) {  // (q and −q at t = ½: no direction, left at 0)
+    const double len = std::hypot(l.x, l.y);
+    return len > 1e-12 ? l / len : l;
+  };
+  n = std::max(n, 2);
+  for (int i = 0; i < n; ++i) {
+    const double t = static_cast<double>(i) / (n - 1);
+    out.slerp.push_back(in_plane(rotation_at(Method::Slerp, k, t)));
+    out.lerp.push_back(lerp(t));
+    out.nlerp.push_back(pushed_out(lerp(t)));
+  }
+  out.slerp_now = in_plane(rotation_at(Method::Slerp, k, t_now));
+  out.nlerp_now = pushed_out(lerp(t_now));
+  return out;
 }
 
 const std::vector<KeyPreset>& key_presets() {

@@ -10,6 +10,7 @@
 #include <array>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "orient/types.hpp"
@@ -57,6 +58,17 @@ SpeedCurve speed_curve(Method m, const InterpolationKeys& k, int samples = 101);
 // The nose tip's path (body · nose) for t in [0, t_end], `samples` points over the whole [0, 1].
 std::vector<glm::dvec3> nose_path(Method m, const InterpolationKeys& k, double t_end, int samples,
                                   const glm::dvec3& nose);
+
+// Slide "Quaternion Interpolations": q_A and q_B span a plane of the 4D space, and LERP, NLERP and
+// SLERP between them all stay in it. In that plane's coordinates q_A = (1, 0) and q_B (the sign the
+// race uses) = (cos θ, sin θ) on the unit circle, θ = arccos(q_A·q_B): SLERP's points at t = i/(n − 1)
+// on the great arc, LERP's on the chord, NLERP's those of LERP pushed out onto the circle.
+struct ArcPlane {
+  double theta = 0;  // radians, the angle between q_A and q_B in 4D (half the rotation's angle)
+  std::vector<glm::dvec2> slerp, lerp, nlerp;  // at t = i / (n − 1)
+  glm::dvec2 slerp_now{1, 0}, nlerp_now{1, 0};  // at t_now
+};
+ArcPlane arc_plane(const InterpolationKeys& k, double t_now, int n = 11);
 
 // Key presets a lecturer picks from (each a lesson).
 struct KeyPreset {

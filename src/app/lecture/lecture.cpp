@@ -65,6 +65,7 @@ void interp(AppState& st, int preset, bool shortest, bool playing, double t) {
   InterpolationView& v = interpolation(st);
   v.chain_mode = false;  // two keys (the SQUAD step turns more keys on)
   v.pair = false;        // all four methods (the matrix-lerp step shows two)
+  v.arc_figure = false;  // (the SLERP step shows SLERP beside its plane)
   v.apply_preset(preset);
   v.keys.shortest = shortest;
   v.playing = playing;
@@ -166,10 +167,11 @@ const std::vector<Slide>& slides() {
          host(st).enlarged = 2;  // kMethods: matrix lerp, Euler lerp, NLERP, SLERP
        }, 2.0},
       {"Quaternion Interpolations: SLERP", "interpolation", "SLERP follows the great arc at constant angular speed",
-       "SLERP's dots at t = 0, 0.1, …, 1 are evenly spaced: max/min = 1.000 (speed plot: Tab; E: all four)",
+       "Right, the plane of q_A and q_B: SLERP's dots evenly spaced on the arc, NLERP's bunched at the ends; "
+       "below, their angular speed",
        [](AppState& st) {
          interp(st, 0, true, true, 0.0);
-         host(st).enlarged = 3;
+         interpolation(st).arc_figure = true;
        }, 2.0, kFocusSpeedPlot},
       {"More keys: SQUAD vs piecewise SLERP", "interpolation", "More keys: SQUAD is smooth, piecewise SLERP kinks",
        "Blue, piecewise SLERP: a kink and a speed step at each key; orange, SQUAD: smooth",

@@ -23,15 +23,9 @@ float nice_top(float v) {
   return 10.0f * decade;
 }
 
-void multi_plot(const char* id, const std::vector<PlotSeries>& series, const PlotOptions& o) {
-  ImGui::PushID(id);
-  if (o.y_label && *o.y_label) ui::explain(o.y_label);  // (muted, wrapped on a narrow panel)
-  const float w = ImGui::GetContentRegionAvail().x;
-  const float h = ImGui::GetFontSize() * o.height_em;
-  const ImVec2 p0 = ImGui::GetCursorScreenPos();
-  const ImVec2 p1(p0.x + w, p0.y + h);
-  ImGui::Dummy(ImVec2(w, h));
-  ImDrawList* dl = ImGui::GetWindowDrawList();
+void plot_box(ImDrawList* dl, ImFont* font, float tick_size, float line_size, ImVec2 p0, ImVec2 p1,
+              const std::vector<PlotSeries>& series, const PlotOptions& o) {
+  const float w = p1.x - p0.x, h = p1.y - p0.y;
   dl->AddRectFilled(p0, p1, IM_COL32(255, 255, 255, 255));
   dl->AddRect(p0, p1, IM_COL32(150, 150, 160, 255));
   const float span = std::max(o.y_max - o.y_min, 1e-12f);
@@ -43,18 +37,17 @@ void multi_plot(const char* id, const std::vector<PlotSeries>& series, const Plo
   // Tick labels: the y range's ends.
   char buf[48];
   const ImU32 muted = ImGui::GetColorU32(ui::kMuted);
-  const float small = ImGui::GetFontSize() * 0.8f;
   if (o.log10) ui::format(buf, sizeof buf, "1e%+.0f", o.y_max);
   else ui::format(buf, sizeof buf, "%.3g", o.y_max);
-  dl->AddText(ImGui::GetFont(), small, ImVec2(p0.x + 3, p0.y + 1), muted, buf);
+  dl->AddText(font, tick_size, ImVec2(p0.x + 3, p0.y + 1), muted, buf);
   if (o.log10) ui::format(buf, sizeof buf, "1e%+.0f", o.y_min);
   else ui::format(buf, sizeof buf, "%.3g", o.y_min);
-  dl->AddText(ImGui::GetFont(), small, ImVec2(p0.x + 3, p1.y - small - 1), muted, buf);
+  dl->AddText(font, tick_size, ImVec2(p0.x + 3, p1.y - tick_size - 1), muted, buf);
   // Segments of a whole number of ImGui units wide: ImGui anti-aliases those with its line texture,
   // 2 triangles each, where a fractional width takes 6 — the plots were about half of the panel's
   // triangles on llvmpipe. Separate segments, not one polyline: a polyline's mitred joints spike
   // where a noisy curve (the drift plots' log scale) turns back on itself.
-  const float thick = std::max(2.0f, std::round(ImGui::GetFontSize() * 0.11f));
+  const float thick = std::max(2.0f, std::round(line_size * 0.11f));
   for (const PlotSeries& s : series) {
     const int n = static_cast<int>(s.values.size());
     if (n < 2) continue;
@@ -68,12 +61,23 @@ void multi_plot(const char* id, const std::vector<PlotSeries>& series, const Plo
     }
   }
   if (o.x_range && *o.x_range) {  // (over the curves: one lying along the bottom would hide it)
-    const float tw = ImGui::GetFont()->CalcTextSizeA(small, FLT_MAX, 0.0f, o.x_range).x;
-    dl->AddText(ImGui::GetFont(), small, ImVec2(p1.x - tw - 3, p1.y - small - 1), muted, o.x_range);
+    const float tw = font->CalcTextSizeA(tick_size, FLT_MAX, 0.0f, o.x_range).x;
+    dl->AddText(font, tick_size, ImVec2(p1.x - tw - 3, p1.y - tick_size - 1), muted, o.x_range);
   }
   if (o.cursor >= 0)
     dl->AddLine(ImVec2(p0.x + w * std::clamp(o.cursor, 0.0f, 1.0f), p0.y),
                 ImVec2(p0.x + w * std::clamp(o.cursor, 0.0f, 1.0f), p1.y), IM_COL32(40, 40, 48, 160), 1.5f);
+}
+
+void multi_plot(const char* id, const std::vector<PlotSeries>& series, const PlotOptions& o) {
+  ImGui::PushID(id);
+  if (o.y_label && *o.y_label) ui::explain(o.y_label);  // (muted, wrapped on a narrow panel)
+  const float w = ImGui::GetContentRegionAvail().x;
+  const float h = ImGui::GetFontSize() * o.height_em;
+  const ImVec2 p0 = ImGui::GetCursorScreenPos();
+  ImGui::Dummy(ImVec2(w, h));
+  plot_box(ImGui::GetWindowDrawList(), ImGui::GetFont(), ImGui::GetFontSize() * 0.8f, ImGui::GetFontSize(), p0,
+           ImVec2(p0.x + w, p0.y + h), series, o);
   // Legend: coloured labels on one wrapped line.
   bool first = true;
   for (const PlotSeries& s : series) {

@@ -34,5 +34,10 @@ int growing_span(int n, int cap);
 float nice_top(float v);
 
 void multi_plot(const char* id, const std::vector<PlotSeries>& series, const PlotOptions& o);
+// The plot's box alone (background, frame, the y range's ends in `font` at `tick_size`, the curves
+// as wide as text of `line_size` suits, the cursor) into a draw list from p0 to p1: multi_plot's
+// picture, and a figure drawn in the 3D view.
+void plot_box(ImDrawList* dl, ImFont* font, float tick_size, float line_size, ImVec2 p0, ImVec2 p1,
+              const std::vector<PlotSeries>& series, const PlotOptions& o);
 
 }  // namespace app::lecture

@@ -16,6 +16,8 @@
 #include "app/app_state.hpp"
 #include "render/frame.hpp"
 
+struct ImDrawList;
+
 namespace app::lecture {
 
 // A point a tile's picture must show, and the pixels it needs to spare from the picture's edges;
@@ -65,6 +67,9 @@ class View {
   // The 3D view, width × height framebuffer pixels. No GL here: pure description.
   virtual std::vector<Tile> tiles(const AppState& st, int width, int height) const = 0;
   virtual bool tiled() const { return true; }  // more than one tile (E enlarges one of them)
+  // A figure of the view's own over the 3D view beside its tiles (`tiles` as view_tiles gives them;
+  // ImGui's background list, window coordinates), each text recorded in the host's view_texts.
+  virtual void draw_board(AppState& /*st*/, ImDrawList* /*dl*/, const std::vector<Tile>& /*tiles*/) const {}
   // What tests read from --print-state-on-quit (the view's live figures).
   virtual void state(nlohmann::json& out) const;
 };
