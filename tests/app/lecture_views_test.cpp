@@ -22,6 +22,7 @@
 #include "app/lecture/interpolation.hpp"
 #include "app/lecture/interpolation_model.hpp"
 #include "app/lecture/lecture.hpp"
+#include "app/lecture/negation.hpp"
 #include "app/lecture/plot.hpp"
 #include "app/lecture/quaternion.hpp"
 #include "app/lecture/rotation_between.hpp"
@@ -819,6 +820,49 @@ TEST(LectureMode, TheSlerpStepShowsThePlaneOfTheKeysAndTheSpeedPlotBesideSlerp) 
   EXPECT_EQ(count("arc: "), 0) << "the LERP step has no plane figure";
   EXPECT_EQ(view_tiles(st).size(), 1u) << "NLERP enlarged";
   EXPECT_EQ(view_tiles(st)[0].label, "NLERP");
+}
+
+// Slide "Quaternion Negation": q read as θ about r and −q as 2π − θ about −r, from the formula
+// q = (cos θ/2, sin θ/2 r); the two tiles turn from the start by those two ways and end at the same
+// airplane (one fit: the same size too), and a drag (the app's orientation) is what both show.
+TEST(NegationView, QAndMinusQTurnOppositeWaysToTheSameAirplane) {
+  const orient::Quat<double> q = orient::quat_from_axis_angle(orient::AxisAngle<double>{glm::normalize(glm::dvec3(1, 2, 3)), 110 * kDeg});
+  const AngleAbout a = angle_about(q), b = angle_about(orient::negate(q));
+  EXPECT_NEAR(a.theta / kDeg, 110.0, 1e-9);
+  EXPECT_NEAR(b.theta / kDeg, 250.0, 1e-9) << "2π − θ";
+  EXPECT_LT(glm::length(a.r + b.r), 1e-12) << "about −r";
+  for (double s : {0.0, 0.5}) {
+    const double apart = orient::angle_between(NegationView::turned(a, s), NegationView::turned(b, s)) / kDeg;
+    EXPECT_NEAR(apart, s == 0.0 ? 0.0 : 180.0, 1e-6) << "halfway they are on opposite sides, s = " << s;
+  }
+  EXPECT_LT(orient::angle_between(NegationView::turned(a, 1.0), q), 1e-9);
+  EXPECT_LT(orient::angle_between(NegationView::turned(b, 1.0), q), 1e-9);
+
+  HeadlessImGui gui(1024, 768);
+  AppState st = projector_state(768);
+  int negation = -1;
+  for (std::size_t i = 0; i < slides().size(); ++i)
+    if (std::string(slides()[i].title) == "Quaternion Negation") negation = static_cast<int>(i);
+  ASSERT_GE(negation, 0);
+  go_to_slide(st, negation);
+  EXPECT_STREQ(host(st).current()->id(), "negation");
+  const int frames = static_cast<int>(std::ceil(slides()[static_cast<std::size_t>(negation)].figure_s * 60.0));
+  for (int f = 0; f < frames; ++f) window_frame(st, 1024, 768);
+  const auto tiles = view_tiles(st);
+  ASSERT_EQ(tiles.size(), 2u);
+  for (int c = 0; c < 3; ++c)
+    EXPECT_LT(glm::length(tiles[0].frame.body[c] - tiles[1].frame.body[c]), 1e-12) << "the two airplanes identical, column " << c;
+  EXPECT_EQ(tiles[0].frame.camera, tiles[1].frame.camera) << "seen alike";
+  EXPECT_NE(tiles[0].frame.trails[0].points.back(), tiles[1].frame.trails[0].points.back()) << "r and −r";
+  EXPECT_NE(tiles[0].note.find("110"), std::string::npos) << tiles[0].note;
+  EXPECT_NE(tiles[1].note.find("250"), std::string::npos) << tiles[1].note;
+  const orient::Quat<double> turned = orient::quat_from_axis_angle(orient::AxisAngle<double>{{1, 0, 0}, 40 * kDeg});
+  st.rep.set_rotation(turned);
+  window_frame(st, 1024, 768);
+  nlohmann::json j;
+  state(st, j);
+  EXPECT_NEAR(j["view_state"]["theta_deg"].get<double>(), 40.0, 1e-6);
+  EXPECT_NEAR(j["view_state"]["neg_theta_deg"].get<double>(), 320.0, 1e-6);
 }
 
 // Slide "Quaternion Composition" (90° about x, then 90° about z): the figures the panel shows,

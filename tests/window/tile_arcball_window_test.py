@@ -6,7 +6,7 @@ through driver.py and checks the state it prints at exit (--print-state-on-quit)
 program's state (--state-file), never for a fixed time: where the tiles are, and each step of a drag
 taken in before the next is sent.
   tile_arcball   in every tiled view (the interpolation race, matrix lerp beside SLERP, piecewise
-                 SLERP beside SQUAD, the integration race, quaternion algebra) a drag to the right
+                 SLERP beside SQUAD, the integration race, quaternion algebra, q beside −q) a drag to the right
                  through the middle of each tile takes that tile's ball and turns about that tile's
                  camera up: the near side of its airplane moves right, with no roll.
 """
@@ -73,7 +73,7 @@ def check_drag(name, i, d, rect):
 def test_tile_arcball(binary, workdir):
     views = [("interpolation race", ["--view", "interpolation"]), ("matrix lerp beside SLERP", ["--slide", "17"]),
              ("piecewise SLERP beside SQUAD", ["--slide", "20"]), ("integration race", ["--view", "integration"]),
-             ("quaternion algebra", ["--view", "quaternion"])]
+             ("quaternion algebra", ["--view", "quaternion"]), ("q beside −q", ["--slide", "12"])]
     for name, args in views:
         w = Window(binary, workdir, ["--no-settings", "--size", "1280x720", *args])
         tiles = w.wait("the tiles drawn", lambda s: len(s["tiles"]) >= 2)["tiles"]

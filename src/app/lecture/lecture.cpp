@@ -14,6 +14,7 @@
 #include "app/lecture/host.hpp"
 #include "app/lecture/integration.hpp"
 #include "app/lecture/interpolation.hpp"
+#include "app/lecture/negation.hpp"
 #include "app/lecture/quaternion.hpp"
 #include "app/lecture/rotation_between.hpp"
 #include "orient/axis_angle.hpp"
@@ -76,6 +77,10 @@ const orient::Quat<double> kPose = zyx_deg(35, -20, 15);  // a pose that reads w
 // The Operations step's q₂ (its q₁ is 60° about x, explore_figures.cpp): 90° about z, so the
 // normalized sum is a turn about neither axis.
 constexpr double kNonUnitNorm = 1.3;  // the normalization step's ‖q‖: the airplane 1.69 times its size
+// The negation step's q: 110° about an axis tilted off z, so the nose's two paths (θ one way,
+// 360° − θ the other) read as arcs from the step's camera.
+const orient::Quat<double> kNegationQ =
+    orient::quat_from_axis_angle(orient::AxisAngle<double>{glm::normalize(glm::dvec3(0.25, 0.35, 1.0)), 110 * kDeg});
 const orient::Quat<double> kOperandQ2 = orient::quat_from_axis_angle(orient::AxisAngle<double>{{0, 0, 1}, 90 * kDeg});
 
 }  // namespace
@@ -129,9 +134,12 @@ const std::vector<Slide>& slides() {
       {"Quaternion Operations", "explore", "Added and scaled like 4-vectors: a(w,\u00a0x,\u00a0y,\u00a0z) = (aw,\u00a0ax,\u00a0ay,\u00a0az)",
        "Ghosts: q₁ (blue), q₂ (orange; drag to turn it). The airplane: (q₁\u00a0+\u00a0q₂)\u00a0/\u00a0‖q₁\u00a0+\u00a0q₂‖",
        [](AppState& st) { explore(st, Rep::Quaternion, kOperandQ2); }, 0.0, nullptr, Figure::operations},
-      {"Quaternion Negation", "interpolation", "−q is the same rotation: 360°\u00a0−\u00a0θ about −r",
-       "SLERP and NLERP to −q_B take the long way round (270° instead of 90°)",
-       [](AppState& st) { interp(st, 1, false, true, 0.0); }, 2.0},
+      {"Quaternion Negation", "negation", "−q is the same rotation: 360°\u00a0−\u00a0θ about −r",
+       "Left: q turns θ about r from the ghost; right: −q turns 360°\u00a0−\u00a0θ about −r, the other way, to the same airplane",
+       [](AppState& st) {
+         explore(st, Rep::Quaternion, kNegationQ);
+         static_cast<NegationView&>(*host(st).current()) = NegationView{};  // from the start, playing
+       }, 3.0},
       {"Quaternion Composition", "quaternion", "First q₁, then q₂ is q₂q₁: 16 multiplications, 12 additions",
        "Order matters: 90° about x then z (left) is not z then x (right)", [](AppState& st) { quat(st, true, {1, 0, 0}); }, 3.0},
       {"Quaternion Inverse", "quaternion", "q⁻¹ = (w, −v): negate the axis — inverting is fast",

@@ -5,6 +5,7 @@
 #include "app/lecture/explore.hpp"
 #include "app/lecture/integration.hpp"
 #include "app/lecture/interpolation.hpp"
+#include "app/lecture/negation.hpp"
 #include "app/lecture/quaternion.hpp"
 #include "app/lecture/rotation_between.hpp"
 #include "app/lecture/view.hpp"
@@ -20,6 +21,7 @@ std::vector<std::unique_ptr<View>> make_views() {
   v.push_back(std::make_unique<QuaternionView>());
   v.push_back(std::make_unique<ComparisonView>());
   v.push_back(std::make_unique<EulerStepsView>());
+  v.push_back(std::make_unique<NegationView>());
   return v;
 }
 
