@@ -135,3 +135,37 @@ TEST(ExploreFigures, BoardStepsDrawTheirRowsRightOfTheAirplane) {
 
 }  // namespace
 }  // namespace app::lecture
+
+namespace app::lecture {
+namespace {
+
+// Example (90° about z): the quarter turn played from the start's ghost — the nose along world x
+// when the step opens, halfway (45°) after a second, along world y at the end of the turn and held
+// there, the nose's path drawn from x to y; q(φ) live in the tile's caption. A drag shows q itself.
+TEST(ExploreFigures, TheQuarterTurnIsPlayedFromTheStartsGhostToTheNoseAlongY) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  const int i = slide_of(Figure::quarter_turn);
+  ASSERT_GE(i, 0);
+  go_to_slide(st, i);
+  const auto nose_at = [&](double seconds) {
+    st.time = host(st).lecture.opened_at + seconds;
+    const Tile t = view_tiles(st)[0];
+    EXPECT_FALSE(t.frame.ghosts.empty()) << "the start's ghost";
+    return glm::dvec3(t.frame.body * glm::dvec3(1, 0, 0));
+  };
+  EXPECT_LT(glm::length(nose_at(0.0) - glm::dvec3(1, 0, 0)), 1e-9) << "from the start";
+  const glm::dvec3 half = nose_at(1.0);
+  EXPECT_NEAR(std::atan2(half.y, half.x) * 180.0 / 3.14159265358979323846, 45.0, 1e-6) << "at constant speed";
+  EXPECT_LT(glm::length(nose_at(2.0) - glm::dvec3(0, 1, 0)), 1e-9) << "the nose along world y";
+  EXPECT_LT(glm::length(nose_at(3.0) - glm::dvec3(0, 1, 0)), 1e-9) << "held at the end";
+  const Tile t = view_tiles(st)[0];
+  EXPECT_NE(t.note.find("(√2/2,\u00a00,\u00a00,\u00a0√2/2)"), std::string::npos) << t.note;
+  const std::vector<glm::dvec3>& path = t.frame.trails.front().points;
+  EXPECT_LT(glm::length(glm::normalize(path.front()) - glm::dvec3(1, 0, 0)), 1e-9);
+  EXPECT_LT(glm::length(glm::normalize(path.back()) - glm::dvec3(0, 1, 0)), 1e-9);
+  EXPECT_GT(t.frame.camera.pitch_deg, 60.0) << "looking down z: the x-to-y move is not foreshortened";
+}
+
+}  // namespace
+}  // namespace app::lecture

@@ -300,8 +300,8 @@ TEST(LectureMode, StepsThroughEverySlideWithPageDown) {
       EXPECT_GT(t.frame.width, 100);
       EXPECT_LE(t.x + t.frame.width, 810);
       EXPECT_LE(t.y + t.frame.height, 720);
-      // Explore is the app's own frame (no caption); every other view labels its tiles.
-      EXPECT_EQ(t.label.empty(), std::string(v->id()) == "explore") << s.title;
+      // Explore is the app's own frame (no caption but the Example's live q(φ)); every other view labels its tiles.
+      EXPECT_EQ(t.label.empty(), std::string(v->id()) == "explore" && s.figure != Figure::quarter_turn) << s.title;
     }
     nlohmann::json j;
     state(st, j);

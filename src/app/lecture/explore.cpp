@@ -44,6 +44,7 @@ std::vector<Tile> ExploreView::tiles(const AppState& st, int width, int height) 
   t.frame.width = std::max(board ? static_cast<int>(width * kBoardTileShare) : width, 1);
   t.frame.height = std::max(height, 1);
   add_slide_figure(st, t.frame);
+  if (slide_figure(st) == Figure::quarter_turn) caption_quarter_turn(st, t);
   return {t};
 }
 

@@ -30,6 +30,8 @@ class ExploreView : public View {
 // slide's typed Figure (Figure::none outside lecture mode).
 Figure slide_figure(const AppState& st);
 void add_slide_figure(const AppState& st, render::FrameDesc& f);
+// Example: the quarter turn's tile caption — q(φ) on its way from the identity, live.
+void caption_quarter_turn(const AppState& st, Tile& t);
 
 // Quaternions: the product of the basis units 1, i, j, k (0–3) row × column by the Hamilton
 // product, as the table prints it ("−1", "k", …).

@@ -1,13 +1,16 @@
 // The lecture's explore steps each with a figure of their own, drawn into Explore's one frame:
 // the slide's claim in 3D, not only in the panel (drawn in lecture mode only, so a screenshot of
 // Explore outside the lecture stays the frame `orientlab render` draws for its scene).
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
 
 #include "app/lecture/explore.hpp"
 #include "app/lecture/host.hpp"
+#include "app/panel_widgets.hpp"
 #include "orient/axis_angle.hpp"
+#include "orient/interpolate.hpp"
 #include "orient/quat_matrix.hpp"
 #include "orient/quaternion.hpp"
 #include "render/scene_sizes.hpp"
@@ -36,7 +39,21 @@ std::vector<glm::dvec3> angle_arc(const glm::dvec3& r, double angle, double radi
   return angle_arc(r, angle, radius * glm::normalize(glm::cross(r, e)));
 }
 
+glm::dmat3 matrix(const orient::Quat<double>& q) { return glm::dmat3(orient::matrix_from_quat(q)); }
+
 void start_ghost(render::FrameDesc& f) { f.ghosts.push_back({glm::dmat3(1.0), kStartGhost, 0.22f}); }
+
+// Example: the quarter turn played from the start's ghost — kTurnSeconds at constant speed (SLERP
+// from the identity to q), held kHoldSeconds at q, again; a drag holds it at q (the arcball turns q).
+constexpr double kTurnSeconds = 2.0, kHoldSeconds = 1.5;
+
+double quarter_turn_share(const AppState& st) {
+  const ViewHost* h = host_if_any(st);
+  if (h == nullptr || st.arcball.dragging()) return 1.0;
+  const double t = std::fmod(std::max(st.time - h->lecture.opened_at, 0.0), kTurnSeconds + kHoldSeconds);
+  return std::min(t / kTurnSeconds, 1.0);
+}
+
 
 // A board step's narrower tile: the camera moved in or out (as a tile's is fitted) to keep `bodies`
 // with their axis tips and the world axes' tips, each with its letter, in sight — about the origin,
@@ -52,7 +69,27 @@ void fit_camera(render::FrameDesc& f, const std::vector<glm::dmat3>& bodies) {
   f.camera.distance = app::lecture::fit_camera(f, points).distance;
 }
 
-glm::dmat3 matrix(const orient::Quat<double>& q) { return glm::dmat3(orient::matrix_from_quat(q)); }
+
+// The body s of the way from the identity to q, the nose's whole path faint and the part travelled
+// bright, seen from above (looking down z, tilted a little towards −y): the nose's move from x to y
+// lies almost square to the line of sight, not foreshortened.
+void quarter_turn_figure(const AppState& st, const orient::Quat<double>& q, render::FrameDesc& f) {
+  const orient::Quat<double> identity{1, 0, 0, 0};
+  const double s = quarter_turn_share(st);
+  start_ghost(f);
+  f.body = matrix(orient::slerp(identity, q, s));
+  const glm::dvec3 nose(1.25, 0, 0);
+  render::Trail whole{glm::vec4(glm::vec3(kAxisColor), 0.3f), {}, 4.0f}, done{kAxisColor, {}, 6.0f};
+  for (int k = 0; k <= 48; ++k) {
+    whole.points.push_back(matrix(orient::slerp(identity, q, k / 48.0)) * nose);
+    done.points.push_back(matrix(orient::slerp(identity, q, s * k / 48.0)) * nose);
+  }
+  f.trails.push_back(std::move(whole));
+  f.trails.push_back(std::move(done));
+  f.camera.yaw_deg = -100.0;
+  f.camera.pitch_deg = 68.0;
+  fit_camera(f, {glm::dmat3(1.0), matrix(q)});  // (the start and the end, the world axes: in sight all the way)
+}
 
 // Operations: the airplane at (q₁ + q₂)/‖q₁ + q₂‖, the ghosts of q₁ and q₂ (the board's colours).
 void operations_figure(const AppState& st, render::FrameDesc& f) {
@@ -104,6 +141,20 @@ Operations operations(const AppState& st) {
   return o;
 }
 
+void caption_quarter_turn(const AppState& st, Tile& t) {
+  const orient::Quat<double> q = st.rep.rotation(), now = orient::slerp({1, 0, 0, 0}, q, quarter_turn_share(st));
+  const double phi = orient::axis_angle_from_quat(now).angle * 180.0 / 3.14159265358979323846;
+  const double total = orient::axis_angle_from_quat(q).angle * 180.0 / 3.14159265358979323846;
+  const auto zero = [](double v) { return std::abs(v) < 5e-3 ? 0.0 : v; };  // (no "-0.00")
+  t.label = "q(φ) = (cos\u00a0φ/2, sin\u00a0φ/2\u00a0r)";
+  char buf[160];
+  ui::format(buf, sizeof buf, "φ\u00a0=\u00a0%.0f° of %.0f°:  q\u00a0=\u00a0(%.2f,\u00a0%.2f,\u00a0%.2f,\u00a0%.2f)%s", phi, total,
+             zero(now.w), zero(now.x), zero(now.y), zero(now.z),
+             std::abs(phi - 90.0) < 0.5 && std::abs(q.z - std::sqrt(0.5)) < 1e-9 ? "\u00a0=\u00a0(√2/2,\u00a00,\u00a00,\u00a0√2/2)" : "");
+  t.note = buf;
+  t.color = kAxisColor;
+}
+
 Figure slide_figure(const AppState& st) {
   const ViewHost* h = host_if_any(st);
   if (h == nullptr || !h->lecture.on) return Figure::none;
@@ -138,10 +189,7 @@ void add_slide_figure(const AppState& st, render::FrameDesc& f) {
       f.trails.push_back({kVectorColor, angle_arc(r, aa.angle / 2, 0.6), 4.0f});
       break;
     case Figure::quarter_turn:
-      // The quarter turn from the start: the nose's path from world x to world y, seen from above.
-      start_ghost(f);
-      f.trails.push_back({kAxisColor, angle_arc(glm::dvec3(0, 0, 1), std::acos(0.0), glm::dvec3(1.25, 0, 0)), 5.0f});
-      f.camera.pitch_deg = 62.0;
+      quarter_turn_figure(st, q, f);  // the nose from world x to world y
       break;
     case Figure::criteria:  // one orientation, large in its tile, beside the criteria
       fit_camera(f, {f.body});

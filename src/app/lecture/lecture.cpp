@@ -128,9 +128,9 @@ const std::vector<Slide>& slides() {
          st.rep.quat() = kNonUnitNorm * st.rep.quat();  // (the stored numbers: the drag keeps ‖q‖)
        }, 0.0, nullptr, Figure::normalization},
       {"Example: 90° about z", "explore", "q = (√2/2, 0, 0, √2/2): a quarter turn about z",
-       "The nose (x, red) now points along world y", [](AppState& st) {
+       "From the start's ghost the nose (x, red) turns from world x to world y, again and again", [](AppState& st) {
          explore(st, Rep::Quaternion, orient::quat_from_axis_angle(orient::AxisAngle<double>{{0, 0, 1}, 90 * kDeg}));
-       }, 0.0, nullptr, Figure::quarter_turn},
+       }, 1.2, nullptr, Figure::quarter_turn},
       {"Quaternion Operations", "explore", "Added and scaled like 4-vectors: a(w,\u00a0x,\u00a0y,\u00a0z) = (aw,\u00a0ax,\u00a0ay,\u00a0az)",
        "Ghosts: q₁ (blue), q₂ (orange; drag to turn it). The airplane: (q₁\u00a0+\u00a0q₂)\u00a0/\u00a0‖q₁\u00a0+\u00a0q₂‖",
        [](AppState& st) { explore(st, Rep::Quaternion, kOperandQ2); }, 0.0, nullptr, Figure::operations},
