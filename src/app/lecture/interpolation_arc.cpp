@@ -113,7 +113,7 @@ void speed_plot(const Type& ty, const std::array<SpeedCurve, 4>& cs, double t, f
   ty.text(ImVec2(x0, y0), kInk, "angular speed against t", "speed plot: the axis");
   PlotOptions po;
   po.y_min = 0.0f;
-  po.y_max = nice_top(static_cast<float>(std::max(n.max, s.max)) * 1.1f);
+  po.y_max = std::round(static_cast<float>(std::max(n.max, s.max)) * 1.2f);  // (the hump high in the box)
   po.cursor = static_cast<float>(t);
   const ImVec2 p0(x0, y0 + line), p1(x1, y1 - line * 1.1f);
   plot_box(ty.dl, ty.font, ty.size, ty.size, p0, p1,

@@ -102,7 +102,10 @@ orient::Quat<double> NegationView::turned(const AngleAbout& a, double s) {
 
 void NegationView::update(AppState& st) {
   q_ = st.rep.rotation();
-  if (st.arcball.dragging()) s = 1.0;  // a drag turns the pose itself: show it reached
+  if (st.arcball.dragging()) {  // a drag turns the pose itself: show it reached, and hold it (Space plays again)
+    s = 1.0;
+    playing = false;
+  }
   if (!playing) return;
   s += st.dt / kTurnSeconds;
   if (s > 1.0 + kRestSeconds / kTurnSeconds) s = 0.0;
