@@ -14,8 +14,9 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 # name:slide:frames — slide numbers as in docs/demo-and-lecture.md; frame k shows the
 # step's animation (k + 1)/60 s after it opened.
-for shot in interpolation:21:40 matrix-lerp:17:20 negation:12:120 composition:13:70 v-to-w:7:20 \
-            squad:20:360 integration:22:120 integration-lock:23:200 comparison:24:60; do
+for shot in interpolation:21:40 matrix-lerp:17:20 negation:12:180 composition:13:70 v-to-w:7:20 \
+            squad:20:360 integration:22:120 integration-lock:23:200 comparison:24:60 slerp-arc:19:120 \
+            quarter-turn:10:60; do
   IFS=: read -r name slide frames <<<"$shot"
   xvfb-run -a -s '-screen 0 1280x720x24' build/orientlab --no-settings --slide "$slide" --fixed-dt "$dt" \
     --quit-after-frames "$frames" --screenshot-on-quit "$work/$name.png"
