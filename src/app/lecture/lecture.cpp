@@ -14,6 +14,7 @@
 #include "app/lecture/host.hpp"
 #include "app/lecture/integration.hpp"
 #include "app/lecture/interpolation.hpp"
+#include "app/lecture/negation.hpp"
 #include "app/lecture/quaternion.hpp"
 #include "app/lecture/rotation_between.hpp"
 #include "orient/axis_angle.hpp"
@@ -65,6 +66,7 @@ void interp(AppState& st, int preset, bool shortest, bool playing, double t) {
   InterpolationView& v = interpolation(st);
   v.chain_mode = false;  // two keys (the SQUAD step turns more keys on)
   v.pair = false;        // all four methods (the matrix-lerp step shows two)
+  v.arc_figure = false;  // (the SLERP step shows SLERP beside its plane)
   v.apply_preset(preset);
   v.keys.shortest = shortest;
   v.playing = playing;
@@ -75,6 +77,10 @@ const orient::Quat<double> kPose = zyx_deg(35, -20, 15);  // a pose that reads w
 // The Operations step's q₂ (its q₁ is 60° about x, explore_figures.cpp): 90° about z, so the
 // normalized sum is a turn about neither axis.
 constexpr double kNonUnitNorm = 1.3;  // the normalization step's ‖q‖: the airplane 1.69 times its size
+// The negation step's q: 110° about an axis tilted off z, so the nose's two paths (θ one way,
+// 360° − θ the other) read as arcs from the step's camera.
+const orient::Quat<double> kNegationQ =
+    orient::quat_from_axis_angle(orient::AxisAngle<double>{glm::normalize(glm::dvec3(0.25, 0.35, 1.0)), 110 * kDeg});
 const orient::Quat<double> kOperandQ2 = orient::quat_from_axis_angle(orient::AxisAngle<double>{{0, 0, 1}, 90 * kDeg});
 
 }  // namespace
@@ -122,15 +128,18 @@ const std::vector<Slide>& slides() {
          st.rep.quat() = kNonUnitNorm * st.rep.quat();  // (the stored numbers: the drag keeps ‖q‖)
        }, 0.0, nullptr, Figure::normalization},
       {"Example: 90° about z", "explore", "q = (√2/2, 0, 0, √2/2): a quarter turn about z",
-       "The nose (x, red) now points along world y", [](AppState& st) {
+       "From the start's ghost the nose (x, red) turns from world x to world y, again and again", [](AppState& st) {
          explore(st, Rep::Quaternion, orient::quat_from_axis_angle(orient::AxisAngle<double>{{0, 0, 1}, 90 * kDeg}));
-       }, 0.0, nullptr, Figure::quarter_turn},
+       }, 1.2, nullptr, Figure::quarter_turn},
       {"Quaternion Operations", "explore", "Added and scaled like 4-vectors: a(w,\u00a0x,\u00a0y,\u00a0z) = (aw,\u00a0ax,\u00a0ay,\u00a0az)",
        "Ghosts: q₁ (blue), q₂ (orange; drag to turn it). The airplane: (q₁\u00a0+\u00a0q₂)\u00a0/\u00a0‖q₁\u00a0+\u00a0q₂‖",
        [](AppState& st) { explore(st, Rep::Quaternion, kOperandQ2); }, 0.0, nullptr, Figure::operations},
-      {"Quaternion Negation", "interpolation", "−q is the same rotation: 360°\u00a0−\u00a0θ about −r",
-       "SLERP and NLERP to −q_B take the long way round (270° instead of 90°)",
-       [](AppState& st) { interp(st, 1, false, true, 0.0); }, 2.0},
+      {"Quaternion Negation", "negation", "−q is the same rotation: 360°\u00a0−\u00a0θ about −r",
+       "Left: q turns θ about r from the ghost; right: −q turns 360°\u00a0−\u00a0θ about −r, the other way, to the same airplane",
+       [](AppState& st) {
+         explore(st, Rep::Quaternion, kNegationQ);
+         static_cast<NegationView&>(*host(st).current()) = NegationView{};  // from the start, playing
+       }, 3.0},
       {"Quaternion Composition", "quaternion", "First q₁, then q₂ is q₂q₁: 16 multiplications, 12 additions",
        "Order matters: 90° about x then z (left) is not z then x (right)", [](AppState& st) { quat(st, true, {1, 0, 0}); }, 3.0},
       {"Quaternion Inverse", "quaternion", "q⁻¹ = (w, −v): negate the axis — inverting is fast",
@@ -166,10 +175,11 @@ const std::vector<Slide>& slides() {
          host(st).enlarged = 2;  // kMethods: matrix lerp, Euler lerp, NLERP, SLERP
        }, 2.0},
       {"Quaternion Interpolations: SLERP", "interpolation", "SLERP follows the great arc at constant angular speed",
-       "SLERP's dots at t = 0, 0.1, …, 1 are evenly spaced: max/min = 1.000 (speed plot: Tab; E: all four)",
+       "Right, the plane of q_A and q_B: SLERP's dots evenly spaced on the arc, NLERP's bunched at the ends; "
+       "below, their angular speed",
        [](AppState& st) {
          interp(st, 0, true, true, 0.0);
-         host(st).enlarged = 3;
+         interpolation(st).arc_figure = true;
        }, 2.0, kFocusSpeedPlot},
       {"More keys: SQUAD vs piecewise SLERP", "interpolation", "More keys: SQUAD is smooth, piecewise SLERP kinks",
        "Blue, piecewise SLERP: a kink and a speed step at each key; orange, SQUAD: smooth",
