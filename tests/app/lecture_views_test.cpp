@@ -31,6 +31,7 @@
 #include "orient/convert.hpp"
 #include "orient/euler.hpp"
 #include "orient/integrate.hpp"
+#include "orient/quat_matrix.hpp"
 #include "orient/quaternion.hpp"
 #include "render/mesh.hpp"
 #include "headless_gui.hpp"
@@ -765,6 +766,7 @@ TEST(QuaternionView, TheVectorTilesCameraHoldsStillWhileVIsEdited) {
   go_to_slide(st, 14);  // "Rotating Vectors with Quaternions"
   auto& view = static_cast<QuaternionView&>(*host(st).current());
   ASSERT_STREQ(view.id(), "quaternion");
+  view.layout = QuaternionView::Layout::algebra;  // (the 2 × 2 layout's v' tile, bottom right)
   gui.frame(st);
   const auto camera = [&] { return view.tiles(st, 810, 604)[3].frame.camera; };
   const render::Camera usual = view.tiles(st, 810, 604)[0].frame.camera;
@@ -969,11 +971,16 @@ TEST(LectureMode, NoTileCaptionHidesAnAxisLetterInAnyStep) {
         ASSERT_FALSE(c.boxes.empty());
         for (const PxRect& b : c.boxes) {
           EXPECT_GE(b.x0, tiles[k].x - 0.5f);
-          EXPECT_LE(b.y1, tiles[k].y + 0.5f) << "above the tile's picture";
+          EXPECT_LE(b.y1, tiles[k].y + 0.5f) << slides()[static_cast<std::size_t>(i)].title << ", tile " << tiles[k].label
+                                             << ": above the tile's picture";
           for (const PxRect& l : c.labels)
             ASSERT_FALSE(b.overlaps(l)) << slides()[static_cast<std::size_t>(i)].title << ", frame " << f << ", tile "
                                         << tiles[k].label << ": a box at (" << b.x0 << ", " << b.y0 << ")–(" << b.x1
                                         << ", " << b.y1 << ") covers an axis letter at (" << l.x0 << ", " << l.y0 << ")";
+        }
+        for (const PxRect& b : c.tags) {  // (an arrow's name, over the picture: clear of the airplane and the letters)
+          EXPECT_FALSE(b.overlaps(c.body)) << slides()[static_cast<std::size_t>(i)].title << ": a tag covers the airplane";
+          for (const PxRect& l : c.labels) EXPECT_FALSE(b.overlaps(l)) << slides()[static_cast<std::size_t>(i)].title;
         }
       }
     }
@@ -1068,6 +1075,103 @@ TEST(LectureMode, AnIntegrationSlideReachedBackwardsIsAsReachedForwards) {
       EXPECT_EQ(forwards["view_state"][key], backwards["view_state"][key]) << slides()[static_cast<std::size_t>(i)].title << " " << key;
     }
   }
+}
+
+}  // namespace app::lecture
+
+namespace app::lecture {
+
+// Slide "Quaternion to Rotational Matrix": each entry's term, evaluated as the slide writes it with
+// q's numbers, is orient's matrix_from_quat entry, for the step's q and a few others.
+TEST(QuaternionView, EachEntryTermOfRIsTheMatrixOfQ) {
+  const orient::Quat<double> qs[] = {{0.77, 0.28, 0.54, -0.20}, {0.5, 0.5, 0.5, 0.5}, {0.1, -0.7, 0.3, 0.63}};
+  for (orient::Quat<double> q : qs) {
+    q = orient::normalized(q);
+    const orient::Mat3<double> R = orient::matrix_from_quat(q);
+    for (int row = 0; row < 3; ++row)
+      for (int col = 0; col < 3; ++col) {
+        const EntryTerm e = r_entry_term(q, row, col);
+        EXPECT_NEAR(e.value, R[col][row], 1e-12) << e.symbol << " = " << e.formula;
+      }
+  }
+  const EntryTerm d = r_entry_term({0.77, 0.28, 0.54, -0.20}, 0, 0), o = r_entry_term({0.77, 0.28, 0.54, -0.20}, 1, 0);
+  EXPECT_EQ(d.symbol, "R₁₁");
+  EXPECT_EQ(d.formula, "1 − 2y² − 2z²");
+  EXPECT_EQ(d.substituted, "1 − 2·0.54² − 2·(−0.20)²");
+  EXPECT_EQ(o.formula, "2xy + 2wz");
+  EXPECT_EQ(o.substituted, "2·0.28·0.54 + 2·0.77·(−0.20)");
+}
+
+// Slides 15 and 16 have layouts of their own (the two-step rotation of v; q → R), and each is the
+// same picture whichever way it is reached: PageDown from the slide before, PageUp from the one after.
+TEST(QuaternionView, TheVectorSlidesHaveTheirOwnLayoutsFromEitherSide) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  const auto slide_of = [](const char* title) {
+    for (std::size_t i = 0; i < slides().size(); ++i)
+      if (std::string(slides()[i].title) == title) return static_cast<int>(i);
+    return -1;
+  };
+  const int rotating = slide_of("Rotating Vectors with Quaternions"), to_matrix = slide_of("Quaternion to Rotational Matrix");
+  ASSERT_GE(rotating, 1);
+  ASSERT_EQ(to_matrix, rotating + 1);
+  const auto picture = [&] {
+    gui.frame(st);
+    std::string out;
+    for (const Tile& t : view_tiles(st)) {
+      out += t.label + "|" + t.note + "|" + std::to_string(t.frame.camera.yaw_deg) + "|" + std::to_string(t.frame.camera.distance);
+      for (const TileTag& g : t.tags) out += "|" + g.text;
+      out += "\n";
+    }
+    return out;
+  };
+  go_to_slide(st, rotating - 1);
+  gui.frame(st);
+  handle_key(st, GLFW_KEY_PAGE_DOWN, false);
+  const std::string forwards = picture();
+  go_to_slide(st, rotating + 1);
+  gui.frame(st);
+  handle_key(st, GLFW_KEY_PAGE_UP, false);
+  const std::string backwards = picture();
+  EXPECT_EQ(forwards, backwards);
+  EXPECT_NE(forwards.find("v''"), std::string::npos) << forwards;  // v'' = p v' p⁻¹, and at once
+  EXPECT_NE(forwards.find("(p q) v (p q)⁻¹"), std::string::npos) << forwards;
+  go_to_slide(st, to_matrix);
+  const std::string matrix = picture();
+  EXPECT_NE(matrix, forwards);
+  EXPECT_NE(matrix.find("R₁₂\u00a0=\u00a02xy\u00a0−\u00a02wz"), std::string::npos) << matrix;  // column 2's terms
+  EXPECT_NE(matrix.find("R v"), std::string::npos) << matrix;
+  EXPECT_NE(matrix.find("q v q⁻¹"), std::string::npos) << matrix;
+  EXPECT_TRUE(handle_key(st, GLFW_KEY_C, false));  // the next column
+  EXPECT_NE(picture().find("R₁₃\u00a0=\u00a02xz\u00a0+\u00a02wy"), std::string::npos);
+}
+
+// The integration race with a time-varying ω (the wobbling rate, the precessing axis): the tiles'
+// fit points are sampled once from ω(t) over the whole run, so the camera holds still while it
+// plays, and they carry a generation (the host reuses its fitted camera without reading them).
+TEST(IntegrationView, ATimeVaryingOmegaKeepsTheTilesCameraStill) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  ASSERT_TRUE(select_view(st, "integration"));
+  auto& view = static_cast<IntegrationView&>(*host(st).current());
+  for (const int preset : {4, 5}) {
+    view.apply_preset(st, preset);
+    ASSERT_TRUE(view.race.time_varying()) << preset;
+    gui.frame(st);
+    const std::vector<Tile> first = view_tiles(st);
+    ASSERT_EQ(first.size(), 4u);
+    EXPECT_NE(first[0].fit_generation, 0u) << "cached fit points";
+    for (int f = 0; f < 90; ++f) gui.frame(st);
+    ASSERT_GT(view.race.time(), 0.5) << "it played";
+    const std::vector<Tile> later = view_tiles(st);
+    for (std::size_t k = 0; k < 4; ++k) {
+      EXPECT_EQ(later[k].fit_generation, first[k].fit_generation);
+      EXPECT_TRUE(later[k].frame.camera == first[k].frame.camera) << "preset " << preset << ", tile " << k;
+    }
+  }
+  view.race.omega = {0.0, 1.0, 0.0};  // an edited ω: sampled afresh
+  gui.frame(st);
+  EXPECT_NE(view_tiles(st)[0].fit_generation, 0u);
 }
 
 }  // namespace app::lecture

@@ -305,19 +305,22 @@ int caption_strip_pixels(const AppState& st, const Tile& t, const CaptionFonts& 
 }
 
 // A tile's camera fitted to its points (fit_camera), from the memo when nothing it depends on changed:
-// the picture's size, the camera, the UI scale, the zoom and the points (a checksum of them all).
+// the picture's size, the camera, the UI scale, the zoom and the points — their generation when the
+// view caches them (Tile::fit_generation), else a checksum of them all.
 render::Camera fitted_camera(const Tile& t, double zoom, ViewHost::FitMemo& memo) {
   const render::FrameDesc& f = t.frame;
   double sum = 0.0, weighted = 0.0;
-  for (std::size_t i = 0; i < t.fit.size(); ++i) {
-    const FitPoint& p = t.fit[i];
-    const double v = p.p.x + 3.0 * p.p.y + 7.0 * p.p.z + 11.0 * p.margin_px + (p.letter ? 13.0 : 0.0);
-    sum += v;
-    weighted += v * static_cast<double>(i % 97 + 1);
-  }
-  const std::array<double, 10> key{static_cast<double>(f.width), static_cast<double>(f.height), f.camera.yaw_deg,
+  if (t.fit_generation == 0)
+    for (std::size_t i = 0; i < t.fit.size(); ++i) {
+      const FitPoint& p = t.fit[i];
+      const double v = p.p.x + 3.0 * p.p.y + 7.0 * p.p.z + 11.0 * p.margin_px + (p.letter ? 13.0 : 0.0);
+      sum += v;
+      weighted += v * static_cast<double>(i % 97 + 1);
+    }
+  const std::array<double, 11> key{static_cast<double>(f.width), static_cast<double>(f.height), f.camera.yaw_deg,
                                    f.camera.pitch_deg, f.camera.fov_deg, f.ui_scale, zoom,
-                                   static_cast<double>(t.fit.size()), sum, weighted};
+                                   static_cast<double>(t.fit.size()), static_cast<double>(t.fit_generation), sum,
+                                   weighted};
   if (key != memo.key) memo = {key, fit_camera(f, t.fit, zoom)};
   return memo.camera;
 }
@@ -369,6 +372,7 @@ void draw_overlay(AppState& st) {
     ViewHost::TileCaption& tc = h.tile_captions[k];
     tc.boxes.clear();
     tc.labels.clear();
+    tc.tags.clear();
     if (t.label.empty()) continue;  // explore: the app's own frame, no caption
     // The picture (t.frame at t.x, t.y) and, above it, the tile's caption strip.
     const ImVec2 p(static_cast<float>(t.x) / ratio, static_cast<float>(t.y) / ratio);
@@ -405,6 +409,7 @@ void draw_overlay(AppState& st) {
     dl->PopClipRect();
     h.view_texts.push_back({t.label, tc.boxes[0], b.label_size, true});
     if (b.has_note) h.view_texts.push_back({t.note, tc.boxes[1], b.note_size, true});
+    if (!t.tags.empty()) draw_tile_tags(h, dl, t, p, ratio, least > fs ? caption : text, std::max(least, fs), tc);
   }
   // The comparison step's table, across the view right of its one airplane.
   if (const auto* c = dynamic_cast<const ComparisonView*>(h.current()); c && c->table_in_view && !tiles.empty()) {

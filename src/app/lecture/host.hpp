@@ -9,6 +9,10 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+struct ImDrawList;
+struct ImFont;
+struct ImVec2;
+
 #include "app/app_state.hpp"
 #include "app/lecture/lecture.hpp"
 #include "app/lecture/view.hpp"
@@ -37,6 +41,7 @@ struct ViewHost {
     std::vector<PxRect> boxes;   // the label's and the note's
     std::vector<PxRect> labels;  // the tile's axis letters
     PxRect body;                 // the airplane (body_rect)
+    std::vector<PxRect> tags;    // its tags' boxes, over the picture (Tile::tags)
   };
   std::vector<TileCaption> tile_captions;
   // Every text drawn over the 3D view in the last frame — tile labels and notes, the caption band's
@@ -52,7 +57,7 @@ struct ViewHost {
   // view_tiles' fitted cameras, one per tile, with what each was fitted to (fit_camera bisects over
   // hundreds of points; view_tiles runs a few times a frame, the points change only with the figure).
   struct FitMemo {
-    std::array<double, 10> key{};
+    std::array<double, 11> key{};
     render::Camera camera;
   };
   mutable std::vector<FitMemo> fit_memo;
@@ -86,6 +91,10 @@ inline constexpr const char* kFocusSpeedPlot = "speed-plot";        // interpola
 inline constexpr const char* kFocusChainPlot = "chain-plot";        // interpolation_chain.cpp: plot and ω jumps
 // frame.cpp, before the app's draw_view_overlay: tile captions, the slide caption band.
 void draw_overlay(AppState& st);
+// tile_tags.cpp: a tile's tags over its picture (`origin`: the picture's top left, window
+// coordinates), each clear of what `tc` holds, added to it and to the host's view_texts.
+void draw_tile_tags(ViewHost& h, ImDrawList* dl, const Tile& t, ImVec2 origin, float ratio, ImFont* font, float size,
+                    ViewHost::TileCaption& tc);
 bool lecture_on(const AppState& st);  // overlay.cpp: lecture mode shows its own key help in the band
 // The current view's tiles for the window's layout: the 3D view minus lecture mode's caption band
 // (tiles_height: what a view's tiles() gets — views that map the mouse into a tile use it too).

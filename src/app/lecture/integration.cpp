@@ -58,6 +58,8 @@ void IntegrationView::enter(AppState& st) {
 
 void IntegrationView::update(AppState& st) {
   race.seq = st.rep.sequence();
+  if (const float ui = st.ui_scale * st.content_scale; !fit_cache_matches(ui))
+    fit_cache_ = {race.profile(), race.start(), ui, race_fit(ui), new_fit_generation()};
   if (!playing) return;
   // Fixed steps of simulated time: the frame's wall-clock dt buys steps of h (the remainder carried
   // to the next frame), and every step — not every frame — adds its sample to the plots and its
@@ -241,33 +243,40 @@ void IntegrationView::add_omega_arrow(render::FrameDesc& f) const {
 }
 
 // What the four tiles fit their camera to, one scale for all: for a constant ω the exact answer's
-// whole turn exp(ω s)·q₀ (the orbit every method stays near), any pose when ω varies; and ω's arrow.
-// The same points at any time for a constant ω — the orbit is sampled from the start q₀, not from
-// where the answer is now, and ω's arrow is one point — so the camera holds still and the damage-
-// tracked window redraws only what moved. A drifting matrix grows out of that, as it should.
+// whole turn exp(ω s)·q₀ (the orbit every method stays near), any pose when ω varies; and where ω's
+// arrow reaches (its tip along the whole run ω(t), t ∈ [0, max_time], when ω varies). The points
+// depend only on ω(t) and q₀, never on the time, so the camera holds still while the race runs and
+// the damage-tracked window redraws only what moved. A drifting matrix grows out of that, as it should.
 std::vector<FitPoint> IntegrationView::race_fit(float ui_scale) const {
   std::vector<FitPoint> fit;
+  const double s = render::sizes::drawn_scale(ui_scale);
+  const auto add_tip = [&](const glm::dvec3& w) {
+    const float f[3] = {static_cast<float>(w.x), static_cast<float>(w.y), static_cast<float>(w.z)};
+    fit.push_back({omega_tip(f), 6.0 * s});
+  };
   const double rate = glm::length(race.omega);
   if (race.time_varying() || rate < 1e-9) {
     add_any_pose_fit(fit, render::sizes::kBodyAxisScale, ui_scale);
-  } else {
-    constexpr int kPoses = 72;
-    const glm::dvec3 axis = race.omega / rate;
-    for (int k = 0; k < kPoses; ++k) {
-      const double a = 2.0 * 3.14159265358979323846 * k / kPoses;
-      const orient::Quat<double> turn{std::cos(a / 2), std::sin(a / 2) * axis.x, std::sin(a / 2) * axis.y, std::sin(a / 2) * axis.z};
-      add_body_fit(fit, glm::dmat3(orient::matrix_from_quat(orient::hamilton(turn, race.start()))), true, ui_scale);
-    }
-    const float w[3] = {static_cast<float>(race.omega.x), static_cast<float>(race.omega.y), static_cast<float>(race.omega.z)};
-    fit.push_back({omega_tip(w), 6.0 * render::sizes::drawn_scale(ui_scale)});
+    const orient::PrecessingSpin<double> p = race.profile();
+    for (double t = 0.0; t <= max_time; t += 0.1) add_tip(glm::dvec3(p(t)));  // (ω's path, as add_omega_arrow draws it)
     return fit;
   }
-  const double s = render::sizes::drawn_scale(ui_scale);
-  const auto& hist = race.history();  // (ω's recent path, as add_omega_arrow draws it, every 8th sample)
-  for (std::size_t i = hist.size() > kTrail ? hist.size() - kTrail : 0; i < hist.size(); i += 8)
-    fit.push_back({omega_tip(hist[i].omega), 6.0 * s});
-  fit.push_back({omega_tip(race.last().omega), 6.0 * s});
+  constexpr int kPoses = 72;
+  const glm::dvec3 axis = race.omega / rate;
+  for (int k = 0; k < kPoses; ++k) {
+    const double a = 2.0 * 3.14159265358979323846 * k / kPoses;
+    const orient::Quat<double> turn{std::cos(a / 2), std::sin(a / 2) * axis.x, std::sin(a / 2) * axis.y, std::sin(a / 2) * axis.z};
+    add_body_fit(fit, glm::dmat3(orient::matrix_from_quat(orient::hamilton(turn, race.start()))), true, ui_scale);
+  }
+  add_tip(race.omega);
   return fit;
+}
+
+bool IntegrationView::fit_cache_matches(float ui_scale) const {
+  const orient::PrecessingSpin<double> p = race.profile(), &c = fit_cache_.profile;
+  const orient::Quat<double> q = race.start(), &cq = fit_cache_.start;
+  return fit_cache_.generation != 0 && fit_cache_.ui_scale == ui_scale && p.spin == c.spin && p.wobble == c.wobble &&
+         p.period == c.period && p.precession == c.precession && q.w == cq.w && q.x == cq.x && q.y == cq.y && q.z == cq.z;
 }
 
 std::vector<Tile> IntegrationView::tiles(const AppState& st, int width, int height) const {
@@ -288,7 +297,12 @@ std::vector<Tile> IntegrationView::tiles(const AppState& st, int width, int heig
                 race.normalize ? "   (normalized)" : "");
   ui::format(notes[3], sizeof notes[3], "error %.2f°   %.1f° from gimbal lock%s", s.euler_error,
                 s.euler_lock_distance, race.euler_blew_up() ? "   BLEW UP" : "");
-  const std::vector<FitPoint> fit = race_fit(st.ui_scale * st.content_scale);
+  // (the cached points while ω(t) is the one they were sampled for; a setting changed since the last
+  // update: sampled afresh, compared by the host)
+  const float ui = st.ui_scale * st.content_scale;
+  const bool cached = fit_cache_matches(ui);
+  const std::vector<FitPoint> fresh = cached ? std::vector<FitPoint>{} : race_fit(ui);
+  const std::vector<FitPoint>& fit = cached ? fit_cache_.points : fresh;
   for (int i = 0; i < 4; ++i) {
     Tile& t = out[static_cast<std::size_t>(i)];
     t.frame = tile_frame(st, width, height);
@@ -301,6 +315,7 @@ std::vector<Tile> IntegrationView::tiles(const AppState& st, int width, int heig
     if (tr.points.size() >= 2) t.frame.trails.push_back(std::move(tr));
     if (i == 0) add_omega_arrow(t.frame);
     t.fit = fit;
+    t.fit_generation = cached ? fit_cache_.generation : 0;
     t.label = labels[i];
     t.note = notes[i];
     t.color = kColor[i];

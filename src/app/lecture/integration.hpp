@@ -32,6 +32,17 @@ class IntegrationView : public View {
   void add_omega_arrow(render::FrameDesc& f) const;
   static glm::dvec3 omega_tip(const float w[3]);  // where ω's arrow ends (its length grows with |ω|)
   std::vector<FitPoint> race_fit(float ui_scale) const;
+  // The tiles' fit points for the settings they were sampled from (ω(t) and the start q₀, the UI
+  // scale): refreshed by update() when those change, used by tiles() while they still match.
+  struct FitCache {
+    orient::PrecessingSpin<double> profile;
+    orient::Quat<double> start;
+    float ui_scale = 0;
+    std::vector<FitPoint> points;
+    std::uint64_t generation = 0;
+  };
+  bool fit_cache_matches(float ui_scale) const;
+  FitCache fit_cache_;
 
   bool entered_ = false;
   int open_varying_ = -1;  // the ω(t) section: 1 open it, 0 fold it at the next panel, -1 leave it

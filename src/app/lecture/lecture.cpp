@@ -59,6 +59,8 @@ void quat(AppState& st, bool playing, glm::dvec3 v) {
   q.v = v;
   q.playing = playing;
   q.s = playing ? 0.0 : 2.0;
+  q.layout = QuaternionView::Layout::algebra;
+  q.term_column = 0;
 }
 
 void interp(AppState& st, int preset, bool shortest, bool playing, double t) {
@@ -141,15 +143,20 @@ const std::vector<Slide>& slides() {
          q.axis2 = q.axis1;  // q₂ = q₁⁻¹: the same axis, the angle negated
          q.deg2 = -q.deg1;
        }, 3.0},
-      {"Rotating Vectors with Quaternions", "quaternion", "v' = q v q⁻¹ with v = (0, x, y, z)",
-       "Bottom right: v (green) turned to v' (orange); the panel (Tab) shows q v, then q v q⁻¹",
-       [](AppState& st) { quat(st, false, {0, 1, 0.5}); }, 0.0, kFocusRotateVector},
+      {"Rotating Vectors with Quaternions", "quaternion", "v' = q v q⁻¹ with v = (0, x, y, z); then v'' = p v' p⁻¹ = (p q) v (p q)⁻¹",
+       "Top: v turned by q (90° about x), then by p (90° about z). Below: p q at once, the same v''",
+       [](AppState& st) {
+         quat(st, false, {0, 1, 0.5});
+         static_cast<QuaternionView&>(*host(st).current()).layout = QuaternionView::Layout::two_step;
+       }, 0.0, kFocusRotateVector},
       {"Quaternion to Rotational Matrix", "quaternion", "Simplifying q v q⁻¹ gives R (1 − 2y² − 2z², 2xy − 2wz, …)",
-       "A general q (40° about x, then 70° about y): the panel's R v (Tab) = vector part of q v q⁻¹",
+       "A general q (40° about x, then 70° about y): each entry's term with q's numbers (C: next column); R v = q v q⁻¹",
        [](AppState& st) {
          quat(st, false, {0, 1, 0.5});
          auto& q = static_cast<QuaternionView&>(*host(st).current());
-         q.deg1 = 40;  // (not a quarter turn: no entry of R is 0 or ±1)
+         q.layout = QuaternionView::Layout::to_matrix;
+         q.term_column = 1;  // (column 1 is x after 40° about x: R₂₁ = 0; column 2 has no 0 or ±1)
+         q.deg1 = 40;  // (not a quarter turn: no entry of R is ±1, one is 0)
          q.axis2 = 1;
          q.deg2 = 70;
        }, 0.0, kFocusRotateVector},

@@ -21,12 +21,38 @@
 #include "orient/quaternion.hpp"
 
 namespace app::lecture {
+using namespace quaternion_parts;
+
+namespace quaternion_parts {
+
+render::Camera facing_axis(const render::Camera& usual, const orient::Quat<double>& q) {
+  constexpr double kRad = 3.14159265358979323846 / 180.0;
+  render::Camera c = usual;
+  const double p = c.pitch_deg * kRad, y = c.yaw_deg * kRad;
+  const glm::dvec3 eye0(std::cos(p) * std::cos(y), std::cos(p) * std::sin(y), std::sin(p));
+  glm::dvec3 r(q.x, q.y, q.z);  // sin(θ/2)·r: no axis for the identity (and ±q the same)
+  if (glm::length(r) < 1e-6) return c;
+  r = glm::normalize(r);
+  if (glm::dot(r, eye0) < 0.0) r = -r;
+  const glm::dvec3 eye = glm::normalize(3.0 * r + eye0);  // (mostly along r, a little of the usual tilt)
+  c.pitch_deg = std::clamp(std::asin(std::clamp(eye.z, -1.0, 1.0)) / kRad, -75.0, 75.0);
+  c.yaw_deg = std::atan2(eye.y, eye.x) / kRad;
+  return c;
+}
+
+std::vector<glm::dvec3> arc(const orient::Quat<double>& q, bool shortest, const glm::dvec3& p) {
+  std::vector<glm::dvec3> out;
+  for (int i = 0; i <= 64; ++i)
+    out.push_back(glm::dmat3(orient::matrix_from_quat(orient::slerp({1, 0, 0, 0}, q, i / 64.0, shortest))) * p);
+  return out;
+}
+
+}  // namespace quaternion_parts
+
 namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 constexpr const char* kAxisNames[3] = {"x", "y", "z"};
-constexpr glm::vec4 kFirst{0.85f, 0.33f, 0.10f, 1.0f}, kSecond{0.10f, 0.35f, 0.85f, 1.0f},
-    kNeg{0.55f, 0.20f, 0.70f, 1.0f}, kVec{0.15f, 0.55f, 0.20f, 1.0f};
 constexpr double kRest = 1.2;  // s: the rest after both rotations
 
 orient::Quat<double> about(int axis, double deg) {
@@ -47,33 +73,6 @@ orient::Mat3<double> matrix_about(int axis, double deg) {
 // q or −q, whichever is nearer `like` (so the matrix path's quaternion prints with the same sign).
 orient::Quat<double> signed_like(const orient::Quat<double>& q, const orient::Quat<double>& like) {
   return orient::dot(q, like) < 0 ? orient::negate(q) : q;
-}
-
-// The camera to look at v and v' from: halfway between the other tiles' (`usual`) and the normal of
-// the plane v, v' span (from the usual camera the two arrows can lie on one line on screen: slides
-// 15/16), the normal's sign facing the usual eye; parallel vectors keep the usual direction.
-render::Camera vector_direction(const render::Camera& usual, const glm::dvec3& v, const glm::dvec3& w) {
-  constexpr double kRad = 3.14159265358979323846 / 180.0;
-  render::Camera c = usual;
-  const double p = c.pitch_deg * kRad, y = c.yaw_deg * kRad;
-  const glm::dvec3 eye0(std::cos(p) * std::cos(y), std::cos(p) * std::sin(y), std::sin(p));
-  glm::dvec3 n = glm::cross(v, w);
-  if (glm::length(n) > 1e-6 * glm::length(v) * glm::length(w)) {
-    n = glm::normalize(n);
-    if (glm::dot(n, eye0) < 0.0) n = -n;
-    const glm::dvec3 eye = glm::normalize(n + eye0);
-    c.pitch_deg = std::clamp(std::asin(std::clamp(eye.z, -1.0, 1.0)) / kRad, -75.0, 75.0);
-    c.yaw_deg = std::atan2(eye.y, eye.x) / kRad;
-  }
-  return c;
-}
-
-// An arc of rotations from the identity to q along slerp (shortest or not), applied to `p`.
-std::vector<glm::dvec3> arc(const orient::Quat<double>& q, bool shortest, const glm::dvec3& p) {
-  std::vector<glm::dvec3> out;
-  for (int i = 0; i <= 64; ++i)
-    out.push_back(glm::dmat3(orient::matrix_from_quat(orient::slerp({1, 0, 0, 0}, q, i / 64.0, shortest))) * p);
-  return out;
 }
 
 }  // namespace
@@ -118,6 +117,11 @@ void QuaternionView::update(AppState& st) {
 }
 
 std::vector<KeyBinding> QuaternionView::bindings() {
+  // (the two orders play; the vector layouts are still pictures, slide 16's columns cycled)
+  if (layout == Layout::to_matrix)
+    return {{{GLFW_KEY_C}, "C / Shift+C: next / previous column of R",
+             [this](AppState&, bool shift) { term_column = (term_column + (shift ? 2 : 1)) % 3; }}};
+  if (layout == Layout::two_step) return {};
   return {{{GLFW_KEY_SPACE}, playing ? "Space: pause" : "Space: play", [this](AppState&, bool) { playing = !playing; }},
           {{GLFW_KEY_HOME}, "Home: from the start", [this](AppState&, bool) { s = 0.0; }}};
 }
@@ -190,15 +194,25 @@ void QuaternionView::panel(AppState& st) {
 }
 
 std::vector<Tile> QuaternionView::tiles(const AppState& st, int width, int height) const {
+  switch (layout) {
+    case Layout::two_step: return two_step_tiles(st, width, height);
+    case Layout::to_matrix: return matrix_tiles(st, width, height);
+    case Layout::algebra: break;
+  }
+  return algebra_tiles(st, width, height);
+}
+
+std::vector<Tile> QuaternionView::algebra_tiles(const AppState& st, int width, int height) const {
   const orient::Quat<double> a = q1(), b = q2(), ba = orient::hamilton(b, a);
   std::vector<Tile> out(4);
   // 1 and 2: the two orders, animated; the ghost shows the first rotation alone.
   const orient::Quat<double> firsts[2] = {a, b}, seconds[2] = {b, a};
-  // Both orders' every moment in each of the two tiles: one scale side by side, no zoom while it plays.
-  std::vector<FitPoint> orders;
+  // Each tile fitted to its own order's every moment (the ghost included), so playing does not zoom
+  // and neither airplane is shrunk to the other's sweep.
+  std::vector<FitPoint> orders[2];
   for (int k = 0; k < 2; ++k)
     for (int i = 0; i <= 16; ++i)
-      add_body_fit(orders, glm::dmat3(orient::matrix_from_quat(partial(firsts[k], seconds[k], i / 8.0))), true,
+      add_body_fit(orders[k], glm::dmat3(orient::matrix_from_quat(partial(firsts[k], seconds[k], i / 8.0))), true,
                    st.ui_scale * st.content_scale);
   for (int k = 0; k < 2; ++k) {
     Tile& t = out[static_cast<std::size_t>(k)];
@@ -207,7 +221,7 @@ std::vector<Tile> QuaternionView::tiles(const AppState& st, int width, int heigh
     t.frame.ghosts.push_back({glm::dmat3(orient::matrix_from_quat(firsts[k])), glm::vec3(k == 0 ? kFirst : kSecond), 0.25f});
     t.label = k == 0 ? "q₂q₁: first q₁, then q₂" : "q₁q₂: first q₂, then q₁";
     t.color = k == 0 ? kFirst : kSecond;
-    t.fit = orders;
+    t.fit = orders[k];
     const orient::Quat<double> final = orient::hamilton(seconds[k], firsts[k]);
     // The step's numbers in the view: q₁, q₂ and the product this tile applies (no-break spaces
     // inside each quaternion: a line breaks between them, never inside one).
@@ -235,7 +249,6 @@ std::vector<Tile> QuaternionView::tiles(const AppState& st, int width, int heigh
     t.note = buf;
   }
   // 4: v and v' = q v q⁻¹, and v's path as q turns it.
-  glm::dvec3 v_rotated(0.0);
   {
     Tile& t = out[3];
     t.frame = tile_frame(st, width, height);
@@ -247,7 +260,6 @@ std::vector<Tile> QuaternionView::tiles(const AppState& st, int width, int heigh
     const std::vector<glm::dvec3> path = arc(ba, true, 1.5 * v);
     t.frame.trails.push_back({glm::vec4(0.3f, 0.3f, 0.35f, 0.6f), path, 3.0f});
     add_frame_fit(t.fit, t.frame);  // the arrows, their path and the airplane
-    v_rotated = vr;
     t.label = "v' = q v q⁻¹";
     t.color = kVec;
     char buf[128];
@@ -256,14 +268,7 @@ std::vector<Tile> QuaternionView::tiles(const AppState& st, int width, int heigh
     t.note = buf;
   }
   lay_out(out, width, height);
-  // The v' tile's direction, chosen for q₂q₁ (and the usual camera) with the v it had then, is kept
-  // while v is edited: chosen afresh for each v it swings by 90° where v' lies near v's line on
-  // screen. Its distance keeps both arrows, their arc and the airplane in the picture (Tile::fit).
-  const render::Camera usual = out[3].frame.camera;
-  const bool same_q = vector_view_ && vector_view_->q.w == ba.w && vector_view_->q.x == ba.x &&
-                      vector_view_->q.y == ba.y && vector_view_->q.z == ba.z && vector_view_->usual == usual;
-  if (!same_q) vector_view_ = VectorView{ba, usual, vector_direction(usual, v, v_rotated)};
-  out[3].frame.camera = vector_view_->camera;
+  out[3].frame.camera = facing_axis(out[3].frame.camera, ba);  // (its distance: Tile::fit)
   return out;
 }
 

@@ -1,6 +1,7 @@
 // Helpers shared by the views' tiles: the common starting frame and the small-multiples layout.
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 
 #include "app/app.hpp"
@@ -196,6 +197,11 @@ void add_frame_fit(std::vector<FitPoint>& out, const render::FrameDesc& f) {
   for (const render::Trail& t : f.trails)
     for (const glm::dvec3& p : t.points) out.push_back({p, (0.5 * t.width_px + 4.0) * s});
   if (f.gimbal) add_any_pose_fit(out, render::sizes::kRingRadius[0], f.ui_scale);  // the rings lie on the outer ring's sphere
+}
+
+std::uint64_t new_fit_generation() {
+  static std::atomic<std::uint64_t> next{1};
+  return next++;
 }
 
 double zoom_factor(const AppState& st) {

@@ -5,6 +5,7 @@
 // lecture views follow. Adding a view = its files in this folder + one line in registry.cpp (the
 // build picks the folder's .cpp files up). The host (host.hpp) owns the views, the selector and
 // lecture mode.
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -26,6 +27,14 @@ struct FitPoint {
   bool letter = false;
 };
 
+// A name written boxed beside a point of the picture (an arrow's tip: "v′"), in the step's large type,
+// moved out along the line from the origin until it covers neither the airplane nor an axis letter.
+struct TileTag {
+  glm::dvec3 at;
+  std::string text;
+  glm::vec4 color{0.1f, 0.1f, 0.12f, 1.0f};
+};
+
 // One small multiple: its frame, where it sits in the 3D view, and its two caption lines.
 struct Tile {
   render::FrameDesc frame;  // width × height = the tile's size in framebuffer pixels
@@ -38,6 +47,10 @@ struct Tile {
   // strip, so the airplane is as large as the tile allows. A view adds its animation's extremes
   // (every t of a race), so playing does not zoom. Empty: the frame's own distance.
   std::vector<FitPoint> fit;
+  // Non-zero: `fit` is the same points whenever this number is the same (a view that caches them
+  // says so), so the fitted camera is reused without reading them; 0: they are compared.
+  std::uint64_t fit_generation = 0;
+  std::vector<TileTag> tags;  // drawn by the host over the picture (tile_tags.cpp)
 };
 
 // A key a view answers, and the hint bar's words for it. One table (View::bindings) both handles
@@ -88,6 +101,8 @@ void add_body_fit(std::vector<FitPoint>& out, const glm::dmat3& b, bool axes, fl
 // Any pose of the body (a drag, a drift): the sphere its axis tips reach (kBodyAxisScale, with
 // their letters), in 26 directions.
 void add_any_pose_fit(std::vector<FitPoint>& out, double radius, float ui_scale);
+// A Tile::fit_generation no other fit points have had (process-wide, so two views never share one).
+std::uint64_t new_fit_generation();
 // The lecturer's zoom (the scroll wheel) as a factor on a fitted distance.
 double zoom_factor(const AppState& st);
 // A rectangle in pixels, y down.
