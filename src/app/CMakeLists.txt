@@ -32,7 +32,11 @@ add_library(orientlab_app STATIC
   overlay.cpp
   panel.cpp
   panel_rep.cpp
-  panel_widgets.cpp
+  gimbal_wording.cpp
+  number_text.cpp
+  ui_sliders.cpp
+  ui_text.cpp
+  ui_wrapping.cpp
   presentation.cpp
   screenshot.cpp
   state_dump.cpp

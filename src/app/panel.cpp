@@ -54,16 +54,19 @@ void all_four(AppState& st) {
   ImGui::TableSetupColumn("what", ImGuiTableColumnFlags_WidthFixed);
   ImGui::TableSetupColumn("numbers", ImGuiTableColumnFlags_WidthStretch);
   char buf[256];
-  ui::format(buf, sizeof buf, "%+.3f %+.3f %+.3f\n%+.3f %+.3f %+.3f\n%+.3f %+.3f %+.3f", m[0][0], m[1][0], m[2][0],
-                m[0][1], m[1][1], m[2][1], m[0][2], m[1][2], m[2][2]);
+  const auto m3 = [&](int c, int r) { return ui::shown(m[c][r], 3); };
+  ui::format(buf, sizeof buf, "%+.3f %+.3f %+.3f\n%+.3f %+.3f %+.3f\n%+.3f %+.3f %+.3f", m3(0, 0), m3(1, 0), m3(2, 0),
+             m3(0, 1), m3(1, 1), m3(2, 1), m3(0, 2), m3(1, 2), m3(2, 2));
   numbers_row(st.fonts.numbers, "matrix", 9, buf, rep.rep() == Rep::Matrix);
-  ui::format(buf, sizeof buf, "%+.1f° %+.1f° %+.1f°", e.angles[0] * kRadToDeg, e.angles[1] * kRadToDeg,
-                e.angles[2] * kRadToDeg);
+  ui::format(buf, sizeof buf, "%+.1f° %+.1f° %+.1f°", ui::shown(e.angles[0] * kRadToDeg, 1),
+             ui::shown(e.angles[1] * kRadToDeg, 1), ui::shown(e.angles[2] * kRadToDeg, 1));
   const std::string euler_label = "Euler " + orient::to_string(e.seq);
   numbers_row(st.fonts.numbers, euler_label.c_str(), 3, buf, rep.rep() == Rep::Euler);
-  ui::format(buf, sizeof buf, "r = %+.3f %+.3f %+.3f\nθ = %.1f°", a.axis.x, a.axis.y, a.axis.z, a.angle * kRadToDeg);
+  ui::format(buf, sizeof buf, "r = %+.3f %+.3f %+.3f\nθ = %.1f°", ui::shown(a.axis.x, 3), ui::shown(a.axis.y, 3),
+             ui::shown(a.axis.z, 3), ui::shown(a.angle * kRadToDeg, 1));
   numbers_row(st.fonts.numbers, "axis-angle", 4, buf, rep.rep() == Rep::AxisAngle);
-  ui::format(buf, sizeof buf, "%+.4f %+.4f\n%+.4f %+.4f", qs.w, qs.x, qs.y, qs.z);
+  ui::format(buf, sizeof buf, "%+.4f %+.4f\n%+.4f %+.4f", ui::shown(qs.w, 4), ui::shown(qs.x, 4), ui::shown(qs.y, 4),
+             ui::shown(qs.z, 4));
   numbers_row(st.fonts.numbers, "quaternion", 4, buf, rep.rep() == Rep::Quaternion);
   ImGui::EndTable();
   ui::explain("Euler's rotation theorem: three numbers are enough. The matrix stores nine, so six "

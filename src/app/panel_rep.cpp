@@ -66,7 +66,7 @@ void edit_matrix(AppState& st) {
   }
   ImGui::PopFont();
   const double err = rep.orthonormality_error();
-  ui::text("‖RᵀR − I‖ = %.2e    det R = %.6f", err, orient::determinant(m));
+  ui::text("‖RᵀR − I‖ = %.2e    det R = %.6f", err, ui::shown(orient::determinant(m), 6));
   if (err > 1e-6) {
     const std::string what = matrix_distortion(m);
     ui::text_colored(ui::kAlarm, "not a rotation any more: %s", what.empty() ? "RᵀR ≠ I" : what.c_str());

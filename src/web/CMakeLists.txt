@@ -17,7 +17,8 @@ add_executable(orientlab_web
   ${app_dir}/arcball.cpp ${app_dir}/rep_state.cpp ${app_dir}/scene_bridge.cpp ${app_dir}/settings.cpp
   ${app_dir}/animate.cpp ${app_dir}/frame_cache.cpp ${app_dir}/frame_stats.cpp ${app_dir}/input.cpp
   ${app_dir}/options.cpp ${app_dir}/overlay.cpp ${app_dir}/panel.cpp ${app_dir}/panel_rep.cpp
-  ${app_dir}/panel_widgets.cpp ${app_dir}/state_dump.cpp ${app_dir}/ui_style.cpp ${app_dir}/layout.cpp
+  ${app_dir}/gimbal_wording.cpp ${app_dir}/number_text.cpp ${app_dir}/ui_sliders.cpp
+  ${app_dir}/ui_text.cpp ${app_dir}/ui_wrapping.cpp ${app_dir}/state_dump.cpp ${app_dir}/ui_style.cpp ${app_dir}/layout.cpp
   ${app_dir}/canvas.cpp ${app_dir}/frame.cpp ${app_dir}/presentation.cpp ${app_dir}/imgui_context.cpp
   ${app_dir}/window_damage.cpp ${lecture_sources})
 target_include_directories(orientlab_web PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -1,4 +1,4 @@
-// The panel's number formatting (panel_widgets.hpp): printf, without negative zeros.
+// The panel's numbers (number_text.hpp, ui_sliders.hpp): normalised before printf, so no negative zeros; the gimbal wording; sliders.
 #include <cfloat>
 #include <cmath>
 #include <string>
@@ -10,46 +10,59 @@
 
 namespace {
 
+using app::ui::shown;
 using app::ui::str;
 
-TEST(PanelFormat, ANegativeValueThatRoundsToZeroPrintsWithoutItsMinus) {
-  EXPECT_EQ(str("%.3f", -0.0), "0.000");
-  EXPECT_EQ(str("%.3f", -1e-17), "0.000");
-  EXPECT_EQ(str("%.3f", -0.0004), "0.000");
-  EXPECT_EQ(str("%+.3f", -1e-17), "+0.000") << "the + flag keeps its column: + for zero";
-  EXPECT_EQ(str("%6.2f|", -0.001), "  0.00|") << "width kept";
-  EXPECT_EQ(str("%.0f°", -0.4), "0°");
-  EXPECT_EQ(str("%g", -0.0), "0");
-  EXPECT_EQ(str("%.2e", -0.0), "0.00e+00");
-  EXPECT_EQ(str("(%+.3f, %+.3f, %+.3f)", 0.5, -0.0, -2e-16), "(+0.500, +0.000, +0.000)");
+TEST(PanelNumbers, AValueThatRoundsToZeroAtTheShownPrecisionIsPositiveZero) {
+  EXPECT_FALSE(std::signbit(shown(-0.0, 3))) << "−0 itself";
+  EXPECT_FALSE(std::signbit(shown(-1e-17, 5)));
+  EXPECT_EQ(shown(-0.0004, 3), 0.0);
+  EXPECT_EQ(shown(-0.4, 0), 0.0);
+  EXPECT_EQ(shown(-0.004, 2), 0.0);
+  EXPECT_EQ(shown(-0.004, 3), -0.004) << "prints -0.004 at 3 places: a real negative, kept";
+  EXPECT_EQ(shown(-0.006, 2), -0.006) << "prints -0.01";
+  EXPECT_EQ(shown(-0.0005001, 3), -0.0005001) << "prints -0.001";
+  EXPECT_EQ(shown(0.25, 0), 0.25) << "positive values untouched (printf rounds them)";
+  EXPECT_EQ(shown(-170.0, 0), -170.0);
+  EXPECT_TRUE(std::isnan(shown(NAN, 3)));
+  EXPECT_EQ(shown(-INFINITY, 3), -INFINITY);
 }
 
-TEST(PanelFormat, RealNegativesAndEverythingElseAsPrintf) {
-  EXPECT_EQ(str("%.3f", -0.0005001), "-0.001");
-  EXPECT_EQ(str("%+.4f", -0.25), "-0.2500");
+TEST(PanelNumbers, NormalisedNumbersPrintWithoutANegativeZero) {
+  // What every caller writes: the value through shown() at its conversion's precision, then printf.
+  EXPECT_EQ(str("%.3f", shown(-0.0, 3)), "0.000");
+  EXPECT_EQ(str("%.3f", shown(-1e-17, 3)), "0.000");
+  EXPECT_EQ(str("%+.3f", shown(-1e-17, 3)), "+0.000") << "the + flag keeps its column: + for zero";
+  EXPECT_EQ(str("%6.2f|", shown(-0.001, 2)), "  0.00|") << "width kept";
+  EXPECT_EQ(str("%.0f°", shown(-0.4, 0)), "0°");
+  EXPECT_EQ(str("(%+.3f, %+.3f, %+.3f)", shown(0.5, 3), shown(-0.0, 3), shown(-2e-16, 3)), "(+0.500, +0.000, +0.000)");
+  EXPECT_EQ(str("%.3f", shown(-0.0005001, 3)), "-0.001");
+  // At every precision the threshold is where printf itself turns to a non-zero digit.
+  for (int d = 0; d <= 8; ++d) {
+    const double unit = std::pow(10.0, -d);
+    for (double v : {-0.49 * unit, -0.4999 * unit, -0.51 * unit, -0.6 * unit, -1e-20}) {
+      const std::string raw = str("%.*f", d, v);
+      const bool prints_zero = raw.find_first_of("123456789") == std::string::npos;
+      EXPECT_EQ(shown(v, d) == 0.0, prints_zero) << v << " at " << d << " places prints " << raw;
+    }
+  }
+}
+
+TEST(PanelNumbers, FormatAndStrArePrintf) {
   EXPECT_EQ(str("%.2e", -1e-20), "-1.00e-20") << "small but not zero in %e";
-  EXPECT_EQ(str("%.1f", -INFINITY), "-inf");
   EXPECT_EQ(str("%d/%d %s", 3, 24, "SQUAD"), "3/24 SQUAD");
   EXPECT_EQ(str("%lld mul, %zu keys, %u, %x", 16LL, std::size_t{4}, 7u, 255u), "16 mul, 4 keys, 7, ff");
-  EXPECT_EQ(str("%*.*f|%-5s|", 7, 2, -0.0, "ab"), "   0.00|ab   |") << "* width and precision";
   EXPECT_EQ(str("100%% %c", 'x'), "100% x");
-  EXPECT_EQ(str("no conversions"), "no conversions");
-}
-
-TEST(PanelFormat, FormatTruncatesLikeSnprintfAndReturnsTheFullLength) {
   char buf[6];
-  EXPECT_EQ(app::ui::format(buf, sizeof buf, "%.3f", -0.0), 5);
-  EXPECT_STREQ(buf, "0.000");
-  EXPECT_EQ(app::ui::format(buf, sizeof buf, "abc %.3f", 1.0), 9);
+  EXPECT_EQ(app::ui::format(buf, sizeof buf, "abc %.3f", 1.0), 9) << "the full length, as snprintf";
   EXPECT_STREQ(buf, "abc 1");
   const std::string long_text(1000, 'x');
   EXPECT_EQ(str("%s!", long_text.c_str()).size(), 1001u);
 }
 
-TEST(PanelFormat, WidgetValuesThatWouldShowANegativeZeroAreShownAsZero) {
-  using app::ui::shown;
-  EXPECT_EQ(std::signbit(shown(-1e-17, "%+.5f")), false);
-  EXPECT_EQ(shown(-1e-17, "%+.5f"), 0.0);
+TEST(PanelNumbers, WidgetValuesThatWouldShowANegativeZeroAreShownAsZero) {
+  EXPECT_FALSE(std::signbit(shown(-1e-17, "%+.5f")));
+  EXPECT_FALSE(std::signbit(shown(-0.0, "%+7.1f°"))) << "−0 itself";
   EXPECT_EQ(shown(-0.004, "%.2f"), 0.0);
   EXPECT_EQ(shown(-0.004, "t = %.2f  (← →)"), 0.0) << "text around the number";
   EXPECT_EQ(shown(-0.006, "%.2f"), -0.006) << "prints -0.01: a real negative, kept";

@@ -142,7 +142,7 @@ void ComparisonView::panel(AppState& st) {
         const float frac = top > 0 ? static_cast<float>(std::abs(*v) / top) : 0.0f;
         const glm::vec4 col = kRepColor[i % 4];
         const float bar = std::max(2.0f, h * 0.16f);
-        ui::text(r.format, *v);
+        ui::text(r.format, ui::shown(*v, r.format));
         ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(p.x, p.y + h), ImVec2(p.x + w * frac, p.y + h + bar),
                                                   ImGui::ColorConvertFloat4ToU32(ImVec4(col.r, col.g, col.b, 0.85f)));
         ImGui::Dummy(ImVec2(0.0f, bar));
@@ -156,8 +156,8 @@ void ComparisonView::panel(AppState& st) {
   ui::format(buf, sizeof buf,
                 "Interpolation: %.0f° between the keys, %d samples (quaternion: SLERP). Integration: ω = (%.1f, %.1f, %.1f) "
                 "rad/s, %d steps of %.2f s, not renormalized. %s",
-                c.setup.interpolate_angle * kRadToDeg, c.setup.speed_samples, c.setup.omega[0], c.setup.omega[1],
-                c.setup.omega[2], c.setup.steps, c.setup.dt,
+                c.setup.interpolate_angle * kRadToDeg, c.setup.speed_samples, ui::shown(c.setup.omega[0], 1),
+                ui::shown(c.setup.omega[1], 1), ui::shown(c.setup.omega[2], 1), c.setup.steps, c.setup.dt,
                 timed_ ? timing : "Times: not measured in reproducible (golden) frames.");
   ui::explain(buf);
   if (timed_ && ImGui::Button("measure again")) measure();
@@ -227,7 +227,7 @@ float ComparisonView::draw_table(ImDrawList* dl, ImFont* font, float size, float
         continue;
       }
       char buf[32];
-      ui::format(buf, sizeof buf, r.format, *v);
+      ui::format(buf, sizeof buf, r.format, ui::shown(*v, r.format));
       dl->AddText(font, size, ImVec2(x, y), ink, buf);
       // The bar under the number, scaled to the row's worst value (as in the panel's table).
       const glm::vec4 k = kRepColor[i % 4];
@@ -260,11 +260,14 @@ std::vector<Tile> ComparisonView::tiles(const AppState& st, int width, int heigh
   // (the three columns, each held together by no-break spaces: the note wraps between them)
   ui::format(notes[0], sizeof notes[0],
              "u\u00a0(%+.2f\u00a0%+.2f\u00a0%+.2f)  v\u00a0(%+.2f\u00a0%+.2f\u00a0%+.2f)  w\u00a0(%+.2f\u00a0%+.2f\u00a0%+.2f)",
-             m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2]);
-  ui::format(notes[1], sizeof notes[1], "(%.1f°, %.1f°, %.1f°)", e.angles[0] * kRadToDeg, e.angles[1] * kRadToDeg,
-                e.angles[2] * kRadToDeg);
-  ui::format(notes[2], sizeof notes[2], "r\u00a0(%+.2f\u00a0%+.2f\u00a0%+.2f)  θ\u00a0%.1f°", a.axis.x, a.axis.y, a.axis.z, a.angle * kRadToDeg);
-  ui::format(notes[3], sizeof notes[3], "(%+.3f, %+.3f, %+.3f, %+.3f)", q.w, q.x, q.y, q.z);
+             ui::shown(m[0][0], 2), ui::shown(m[0][1], 2), ui::shown(m[0][2], 2), ui::shown(m[1][0], 2), ui::shown(m[1][1], 2),
+             ui::shown(m[1][2], 2), ui::shown(m[2][0], 2), ui::shown(m[2][1], 2), ui::shown(m[2][2], 2));
+  ui::format(notes[1], sizeof notes[1], "(%.1f°, %.1f°, %.1f°)", ui::shown(e.angles[0] * kRadToDeg, 1),
+             ui::shown(e.angles[1] * kRadToDeg, 1), ui::shown(e.angles[2] * kRadToDeg, 1));
+  ui::format(notes[2], sizeof notes[2], "r\u00a0(%+.2f\u00a0%+.2f\u00a0%+.2f)  θ\u00a0%.1f°", ui::shown(a.axis.x, 2),
+             ui::shown(a.axis.y, 2), ui::shown(a.axis.z, 2), a.angle * kRadToDeg);
+  ui::format(notes[3], sizeof notes[3], "(%+.3f, %+.3f, %+.3f, %+.3f)", ui::shown(q.w, 3), ui::shown(q.x, 3),
+             ui::shown(q.y, 3), ui::shown(q.z, 3));
   const orient::Mat3<double> bodies[4] = {m, orient::matrix_from_euler(e), orient::matrix_from_axis_angle(a), m};
   std::vector<Tile> out(4);
   for (int i = 0; i < 4; ++i) {

@@ -144,7 +144,7 @@ void operations_board(AppState& st, Board b) {
     for (int k = 0; k < 5; ++k) {
       const float x = b.x0 + names + gap + col * static_cast<float>(k);
       char buf[16];
-      ui::format(buf, sizeof buf, "%.2f", v[k] == 0.0 ? 0.0 : v[k]);  // (no "-0.00")
+      ui::format(buf, sizeof buf, "%.2f", ui::shown(v[k], 2));
       b.text(x, y, kInk, buf);
       if (k == 4) continue;  // (the norm has no bar)
       // The component as a bar under its number, from the cell's zero line.
@@ -204,7 +204,8 @@ void quaternion_board(AppState& st, Board b) {
   y += line;
   const orient::Quat<double> q = st.rep.rotation();
   char buf[128];
-  ui::format(buf, sizeof buf, "q = (w, v) = (%.2f, %.2f, %.2f, %.2f)", q.w, q.x, q.y, q.z);
+  ui::format(buf, sizeof buf, "q = (w, v) = (%.2f, %.2f, %.2f, %.2f)", ui::shown(q.w, 2), ui::shown(q.x, 2), ui::shown(q.y, 2),
+             ui::shown(q.z, 2));
   b.text(b.x0, y, kInk, buf);
   record(st, "q = (w, v)", b, y, y + line);
   y += line;
@@ -255,7 +256,7 @@ void half_angle_circle(AppState& st, const Board& b, float y, const orient::Quat
   b.text(b.x0, ty, kInk, buf);
   record(st, "half angle", b, ty, ty + line);
   ty += line;
-  ui::format(buf, sizeof buf, "w = cos θ/2 = %.2f", unit.w);
+  ui::format(buf, sizeof buf, "w = cos θ/2 = %.2f", ui::shown(unit.w, 2));
   b.text(b.x0, ty, wc, buf);
   record(st, "w", b, ty, ty + line);
   ty += line;

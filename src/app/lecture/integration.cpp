@@ -134,7 +134,8 @@ void IntegrationView::panel(AppState& st) {
                    ImGuiSliderFlags_Logarithmic);
   const glm::dvec3 wn = race.omega_now();
   ui::text("t = %.2f s   %ld steps", race.time(), race.steps());
-  const std::string omega_now = ui::str("ω(t) = (%.2f, %.2f, %.2f)", wn.x, wn.y, wn.z);
+  const std::string omega_now =
+      ui::str("ω(t) = (%.2f, %.2f, %.2f)", ui::shown(wn.x, 2), ui::shown(wn.y, 2), ui::shown(wn.z, 2));
   ui::same_line_if_fits(ImGui::CalcTextSize(omega_now.c_str()).x, ImGui::CalcTextSize("   ").x);
   ImGui::TextUnformatted(omega_now.c_str());
 
@@ -199,7 +200,7 @@ void IntegrationView::omega_controls(AppState& st) {
   if (open_varying_ >= 0) ImGui::SetNextItemOpen(open_varying_ == 1, ImGuiCond_Always);
   open_varying_ = -1;
   if (!ImGui::TreeNode("varying ω(t): wobble ± A, precession Ω")) {
-    if (race.time_varying()) ui::text_colored(ui::kWarn, "ω varies: A = %.2f, |Ω| = %.2f", race.wobble, glm::length(race.precession));
+    if (race.time_varying()) ui::text_colored(ui::kWarn, "ω varies: A = %.2f, |Ω| = %.2f", ui::shown(race.wobble, 2), glm::length(race.precession));
     ui::formula(st.fonts.numbers, race.time_varying() ? "exact: exp(tΩ)·exp(φ(t) u)" : "ω = ω₀ constant: exact = exp(ω t)");
     return;
   }
@@ -280,8 +281,8 @@ std::vector<Tile> IntegrationView::tiles(const AppState& st, int width, int heig
                            "Euler angles  a ← a + hE⁻¹ω"};
   char notes[4][128];
   const glm::dvec3 wn = race.omega_now();
-  ui::format(notes[0], sizeof notes[0], "t = %.2f s   ω (purple) = (%+.1f, %+.1f, %+.1f)", race.time(), wn.x, wn.y,
-                wn.z);
+  ui::format(notes[0], sizeof notes[0], "t = %.2f s   ω (purple) = (%+.1f, %+.1f, %+.1f)", race.time(), ui::shown(wn.x, 1),
+             ui::shown(wn.y, 1), ui::shown(wn.z, 1));
   ui::format(notes[1], sizeof notes[1], "‖RᵀR − I‖ %.2e   error %.2f°%s", s.matrix_drift, s.matrix_error,
                 race.reorthonormalize ? "   (re-orthonormalized)" : "");
   ui::format(notes[2], sizeof notes[2], "| ‖q‖ − 1 | %.2e   error %.2f°%s", s.quat_drift, s.quat_error,

@@ -307,7 +307,7 @@ std::vector<Tile> InterpolationView::tiles(const AppState& st, int width, int he
     char buf[256];
     if (m == Method::MatrixLerp) {
       const Squash s = squash_at(m, keys, t);
-      ui::format(buf, sizeof buf, "det %.2f   ‖MᵀM − I‖ %.2f%s", s.det, s.orthonormality_error,
+      ui::format(buf, sizeof buf, "det %.2f   ‖MᵀM − I‖ %.2f%s", ui::shown(s.det, 2), s.orthonormality_error,
                     s.orthonormality_error > 0.05 ? "  not a rotation" : "");
     } else {
       const SpeedCurve& c = cs[static_cast<std::size_t>(m)];
@@ -315,7 +315,7 @@ std::vector<Tile> InterpolationView::tiles(const AppState& st, int width, int he
       // NLERP and SLERP: the slide's formula and its live weights (the step's point in the view).
       if (const Weights w = weights(m, keys, t); w.formula != nullptr)
         ui::format(buf, sizeof buf, "%s\nβ\u00a0%.2f   θ\u00a0%.0f°   w_A\u00a0%.2f   w_B\u00a0%.2f   max/min\u00a0%.2f", w.formula, t,
-                   w.theta * 180.0 / 3.14159265358979, w.a, w.b, c.ratio);
+                   w.theta * 180.0 / 3.14159265358979, ui::shown(w.a, 2), ui::shown(w.b, 2), c.ratio);
       else
         ui::format(buf, sizeof buf, "%.0f °/t now   max/min %.2f", c.deg_per_t[static_cast<std::size_t>(i)], c.ratio);
     }

@@ -44,10 +44,10 @@ void multi_plot(const char* id, const std::vector<PlotSeries>& series, const Plo
   char buf[48];
   const ImU32 muted = ImGui::GetColorU32(ui::kMuted);
   const float small = ImGui::GetFontSize() * 0.8f;
-  if (o.log10) ui::format(buf, sizeof buf, "1e%+.0f", o.y_max);
+  if (o.log10) ui::format(buf, sizeof buf, "1e%+.0f", ui::shown(o.y_max, 0));
   else ui::format(buf, sizeof buf, "%.3g", o.y_max);
   dl->AddText(ImGui::GetFont(), small, ImVec2(p0.x + 3, p0.y + 1), muted, buf);
-  if (o.log10) ui::format(buf, sizeof buf, "1e%+.0f", o.y_min);
+  if (o.log10) ui::format(buf, sizeof buf, "1e%+.0f", ui::shown(o.y_min, 0));
   else ui::format(buf, sizeof buf, "%.3g", o.y_min);
   dl->AddText(ImGui::GetFont(), small, ImVec2(p0.x + 3, p1.y - small - 1), muted, buf);
   // Segments of a whole number of ImGui units wide: ImGui anti-aliases those with its line texture,

@@ -83,7 +83,8 @@ orient::Quat<double> QuaternionView::q2() const { return about(axis2, deg2); }
 
 std::string quat_line(const char* name, const orient::Quat<double>& q) {
   char buf[128];
-  ui::format(buf, sizeof buf, "%s = (%+.3f, %+.3f, %+.3f, %+.3f)", name, q.w, q.x, q.y, q.z);
+  ui::format(buf, sizeof buf, "%s = (%+.3f, %+.3f, %+.3f, %+.3f)", name, ui::shown(q.w, 3), ui::shown(q.x, 3),
+             ui::shown(q.y, 3), ui::shown(q.z, 3));
   return buf;
 }
 
@@ -180,9 +181,10 @@ void QuaternionView::panel(AppState& st) {
   quat_text("q v q⁻¹", step2);
   const orient::Mat3<double> R = orient::matrix_from_quat(ba);
   const glm::dvec3 rv = glm::dmat3(R) * v;
-  ui::text("R =  %+.3f %+.3f %+.3f\n     %+.3f %+.3f %+.3f\n     %+.3f %+.3f %+.3f", R[0][0], R[1][0], R[2][0],
-              R[0][1], R[1][1], R[2][1], R[0][2], R[1][2], R[2][2]);
-  ui::text_fitted(ui::str("R v = (%+.3f, %+.3f, %+.3f)", rv.x, rv.y, rv.z), " =");
+  const auto r3 = [&](int c, int r) { return ui::shown(R[c][r], 3); };
+  ui::text("R =  %+.3f %+.3f %+.3f\n     %+.3f %+.3f %+.3f\n     %+.3f %+.3f %+.3f", r3(0, 0), r3(1, 0), r3(2, 0),
+           r3(0, 1), r3(1, 1), r3(2, 1), r3(0, 2), r3(1, 2), r3(2, 2));
+  ui::text_fitted(ui::str("R v = (%+.3f, %+.3f, %+.3f)", ui::shown(rv.x, 3), ui::shown(rv.y, 3), ui::shown(rv.z, 3)), " =");
   ImGui::PopFont();
   ui::explain("The scalar part of q v q⁻¹ is 0 and its vector part is R v, R from the slide's formula "
               "(1 − 2y² − 2z², 2xy − 2wz, …). Bottom right: v (green) and v' = q v q⁻¹.");
@@ -215,7 +217,9 @@ std::vector<Tile> QuaternionView::tiles(const AppState& st, int width, int heigh
     ui::format(buf, sizeof buf,
                "q₁\u00a0=\u00a0(%+.2f,\u00a0%+.2f,\u00a0%+.2f,\u00a0%+.2f)  q₂\u00a0=\u00a0(%+.2f,\u00a0%+.2f,\u00a0%+.2f,\u00a0%+.2f)\n"
                "%s\u00a0=\u00a0(%+.2f,\u00a0%+.2f,\u00a0%+.2f,\u00a0%+.2f)",
-               a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, k == 0 ? "q₂q₁" : "q₁q₂", final.w, final.x, final.y, final.z);
+               ui::shown(a.w, 2), ui::shown(a.x, 2), ui::shown(a.y, 2), ui::shown(a.z, 2), ui::shown(b.w, 2), ui::shown(b.x, 2),
+               ui::shown(b.y, 2), ui::shown(b.z, 2), k == 0 ? "q₂q₁" : "q₁q₂", ui::shown(final.w, 2), ui::shown(final.x, 2),
+               ui::shown(final.y, 2), ui::shown(final.z, 2));
     t.note = buf;
   }
   // 3: q and −q — one orientation, two arcs of the nose: θ about r and 360° − θ about −r.
@@ -252,7 +256,7 @@ std::vector<Tile> QuaternionView::tiles(const AppState& st, int width, int heigh
     t.color = kVec;
     char buf[128];
     ui::format(buf, sizeof buf, "v\u00a0=\u00a0(%.1f,\u00a0%.1f,\u00a0%.1f) green\nv'\u00a0=\u00a0q\u00a0v\u00a0q⁻¹\u00a0=\u00a0(%.1f,\u00a0%.1f,\u00a0%.1f) orange",
-               v.x, v.y, v.z, vr.x, vr.y, vr.z);
+               ui::shown(v.x, 1), ui::shown(v.y, 1), ui::shown(v.z, 1), ui::shown(vr.x, 1), ui::shown(vr.y, 1), ui::shown(vr.z, 1));
     t.note = buf;
   }
   lay_out(out, width, height);

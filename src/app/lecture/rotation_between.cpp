@@ -58,7 +58,8 @@ std::vector<glm::dvec3> handle_ring(const glm::dvec3& tip, const glm::dvec3& eye
 bool on_far_side(const glm::dvec3& p, const glm::dvec3& eye) { return glm::dot(p, eye) < glm::dot(p, p); }
 
 void vec_row(const char* name, const glm::dvec3& u, bool dragged = false) {
-  ui::text("%s = (%+.3f, %+.3f, %+.3f)%s", name, u.x, u.y, u.z, dragged ? "  ← drag" : "");
+  ui::text("%s = (%+.3f, %+.3f, %+.3f)%s", name, ui::shown(u.x, 3), ui::shown(u.y, 3), ui::shown(u.z, 3),
+           dragged ? "  ← drag" : "");
 }
 
 }  // namespace
@@ -219,7 +220,7 @@ void RotationBetweenView::panel(AppState& st) {
   vec_row("w     ", m.w, dragging_ == 1);
   vec_row("v × w ", cr);
   vec_row("r     ", glm::dvec3(aa.axis));
-  ui::text("v · w  = %+.4f   θ = %.1f°", glm::dot(m.v, m.w), aa.angle * kRadToDeg);
+  ui::text("v · w  = %+.4f   θ = %.1f°", ui::shown(glm::dot(m.v, m.w), 4), aa.angle * kRadToDeg);
   ImGui::PopFont();
   ui::explain("v and w are unit vectors. ‖v × w‖ = sin θ, so r is v × w normalized; parallel vectors (θ = 0) have no axis and "
               "opposite ones (θ = 180°) any axis perpendicular to v — orientlab handles both.");
