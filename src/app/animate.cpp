@@ -1,5 +1,7 @@
 // What moves by itself: the optional slerp lag, the optional fling, the gimbal-lock demo, and the
 // histories behind the panel's plots.
+#include "app/animate.hpp"
+
 #include <algorithm>
 #include <cmath>
 

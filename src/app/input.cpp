@@ -1,5 +1,7 @@
 // Keys, mouse and scroll. Everything goes through ImGui's IO so that a click on a panel never
 // turns the airplane, and typing into a field never switches the representation.
+#include "app/input.hpp"
+
 #include <algorithm>
 #include <cmath>
 

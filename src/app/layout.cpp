@@ -1,6 +1,8 @@
 // The camera, the layout of the window, and the frame the renderer draws — built from the scene
 // state through render::frame_from_scene, exactly as `orientlab render` builds it, so the window
 // and the offscreen renderer show the same picture for the same state.
+#include "app/layout.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <string>

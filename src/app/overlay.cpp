@@ -1,6 +1,8 @@
 // Drawn over the 3D view with ImGui's background draw list (screen space, window coordinates):
 // the arcball's rim and the drag arc while dragging (Shoemake draws both), the constraint circle,
 // the key hints, the toast and the gimbal demo's captions.
+#include "app/overlay.hpp"
+
 #include <algorithm>
 #include <string>
 #include <utility>

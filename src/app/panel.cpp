@@ -1,6 +1,8 @@
 // The side panel: one ImGui window docked to the right of the 3D view, read top to bottom like an
 // explorable explainer — what is stored, its numbers, all four side by side, gimbal lock, the
 // arcball, screenshots.
+#include "app/panel.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

@@ -1,6 +1,8 @@
 // Screenshots: the current frame — the whole window with the panel, or the 3D view
 // alone — as a PNG named by time, never overwriting, with the scene state embedded so
 // `orientlab render --from-png SHOT.png` re-renders it.
+#include "app/screenshot.hpp"
+
 #include <cstdio>
 #include <chrono>
 #include <system_error>

@@ -1,6 +1,8 @@
 // --print-state-on-quit: the final state as one JSON object on stdout — what the window tests
 // check (the representation, its numbers, the body's axes, the gimbal status and the panel's
 // message, the screenshots written), plus the scene state itself.
+#include "app/state_dump.hpp"
+
 #include <stdexcept>
 #include <string>
 
