@@ -37,10 +37,10 @@ void plot_box(ImDrawList* dl, ImFont* font, float tick_size, float line_size, Im
   // Tick labels: the y range's ends.
   char buf[48];
   const ImU32 muted = ImGui::GetColorU32(ui::kMuted);
-  if (o.log10) ui::format(buf, sizeof buf, "1e%+.0f", o.y_max);
+  if (o.log10) ui::format(buf, sizeof buf, "1e%+.0f", ui::shown(o.y_max, 0));
   else ui::format(buf, sizeof buf, "%.3g", o.y_max);
   dl->AddText(font, tick_size, ImVec2(p0.x + 3, p0.y + 1), muted, buf);
-  if (o.log10) ui::format(buf, sizeof buf, "1e%+.0f", o.y_min);
+  if (o.log10) ui::format(buf, sizeof buf, "1e%+.0f", ui::shown(o.y_min, 0));
   else ui::format(buf, sizeof buf, "%.3g", o.y_min);
   dl->AddText(font, tick_size, ImVec2(p0.x + 3, p1.y - tick_size - 1), muted, buf);
   // Segments of a whole number of ImGui units wide: ImGui anti-aliases those with its line texture,
