@@ -189,7 +189,9 @@ void QuaternionView::panel(AppState& st) {
   ui::text_fitted(ui::str("R v = (%+.3f, %+.3f, %+.3f)", rv.x, rv.y, rv.z), " =");
   ImGui::PopFont();
   ui::explain("The scalar part of q v q⁻¹ is 0 and its vector part is R v, R from the slide's formula "
-              "(1 − 2y² − 2z², 2xy − 2wz, …). Bottom right: v (green) and v' = q v q⁻¹.");
+              "(1 − 2y² − 2z², 2xy − 2wz, …).");
+  if (layout == Layout::algebra) ui::explain("Bottom right: v (green) and v' = q v q⁻¹.");
+  if (layout == Layout::to_matrix) ui::explain("Right: one column of R as the slide's terms (C: the next column).");
   if (ImGui::Button(playing ? "pause  (Space)" : "play  (Space)")) playing = !playing;
 }
 
