@@ -72,15 +72,15 @@ Tile turn_tile(const AppState& st, int width, int height, const AngleAbout& a, d
 
 std::string quat_text(const char* name, const orient::Quat<double>& q) {
   char buf[128];
-  ui::format(buf, sizeof buf, "%s\u00a0=\u00a0(%.2f,\u00a0%.2f,\u00a0%.2f,\u00a0%.2f)", name, q.w == 0 ? 0.0 : q.w,
-             q.x == 0 ? 0.0 : q.x, q.y == 0 ? 0.0 : q.y, q.z == 0 ? 0.0 : q.z);  // (no "-0.00")
+  ui::format(buf, sizeof buf, "%s\u00a0=\u00a0(%.2f,\u00a0%.2f,\u00a0%.2f,\u00a0%.2f)", name, ui::shown(q.w, 2),
+             ui::shown(q.x, 2), ui::shown(q.y, 2), ui::shown(q.z, 2));
   return buf;
 }
 
 std::string axis_text(const char* name, const glm::dvec3& r) {
   char buf[96];
-  ui::format(buf, sizeof buf, "%s\u00a0=\u00a0(%.2f,\u00a0%.2f,\u00a0%.2f)", name, r.x == 0 ? 0.0 : r.x, r.y == 0 ? 0.0 : r.y,
-             r.z == 0 ? 0.0 : r.z);
+  ui::format(buf, sizeof buf, "%s\u00a0=\u00a0(%.2f,\u00a0%.2f,\u00a0%.2f)", name, ui::shown(r.x, 2), ui::shown(r.y, 2),
+             ui::shown(r.z, 2));
   return buf;
 }
 

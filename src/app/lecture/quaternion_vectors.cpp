@@ -26,12 +26,13 @@ glm::dmat3 matrix(const orient::Quat<double>& q) { return glm::dmat3(orient::mat
 // "(+0.71, +0.71, +0.00, +0.00)": no break inside (a line breaks between figures, never in one).
 std::string tuple(const orient::Quat<double>& q) {
   char buf[96];
-  ui::format(buf, sizeof buf, "(%+.2f,\u00a0%+.2f,\u00a0%+.2f,\u00a0%+.2f)", q.w, q.x, q.y, q.z);
+  ui::format(buf, sizeof buf, "(%+.2f,\u00a0%+.2f,\u00a0%+.2f,\u00a0%+.2f)", ui::shown(q.w, 2), ui::shown(q.x, 2),
+             ui::shown(q.y, 2), ui::shown(q.z, 2));
   return buf;
 }
 std::string tuple(const glm::dvec3& v) {
   char buf[80];
-  ui::format(buf, sizeof buf, "(%+.2f,\u00a0%+.2f,\u00a0%+.2f)", v.x, v.y, v.z);
+  ui::format(buf, sizeof buf, "(%+.2f,\u00a0%+.2f,\u00a0%+.2f)", ui::shown(v.x, 2), ui::shown(v.y, 2), ui::shown(v.z, 2));
   return buf;
 }
 
@@ -156,7 +157,8 @@ std::vector<Tile> QuaternionView::matrix_tiles(const AppState& st, int width, in
   m.note = "q\u00a0=\u00a0" + tuple(q);
   for (int r = 0; r < 3; ++r) {
     char row[96];
-    ui::format(row, sizeof row, "\nrow\u00a0%d:\u00a0\u00a0%+.2f\u00a0\u00a0\u00a0%+.2f\u00a0\u00a0\u00a0%+.2f", r + 1, R[0][r], R[1][r], R[2][r]);
+    ui::format(row, sizeof row, "\nrow\u00a0%d:\u00a0\u00a0%+.2f\u00a0\u00a0\u00a0%+.2f\u00a0\u00a0\u00a0%+.2f", r + 1, ui::shown(R[0][r], 2),
+               ui::shown(R[1][r], 2), ui::shown(R[2][r], 2));
     m.note += row;
   }
   // Right: one column's three entries as the slide's terms, and R v beside q v q⁻¹ (v and R v drawn).
@@ -170,7 +172,7 @@ std::vector<Tile> QuaternionView::matrix_tiles(const AppState& st, int width, in
   for (int r = 0; r < 3; ++r) {
     const EntryTerm e = r_entry_term(q, r, term_column);
     char value[32];
-    ui::format(value, sizeof value, "%+.2f", e.value);
+    ui::format(value, sizeof value, "%+.2f", ui::shown(e.value, 2));
     // (held together but before the substituted numbers: one line where the tile is wide enough)
     const auto held = [](const std::string& x) {
       std::string out;
