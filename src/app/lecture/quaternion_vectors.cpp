@@ -88,6 +88,7 @@ void side_by_side(std::vector<Tile>& tiles, int width, int height, double first_
 // A number as the slide's formula takes it: a negative one in parentheses ("2·0.28·(−0.20)").
 std::string factor(double x) {
   char buf[32];
+  x = ui::shown(x, 2);  // a −0.001 is the factor 0.00, not "(−0.00)"
   ui::format(buf, sizeof buf, x < 0 ? "(−%.2f)" : "%.2f", std::abs(x));
   return buf;
 }
