@@ -27,7 +27,7 @@ class InterpolationView : public View {
   std::vector<KeyBinding> bindings() override;
   std::vector<std::string> mouse_hints() const override;
   std::vector<Tile> tiles(const AppState& st, int width, int height) const override;
-  bool tiled() const override { return !arc_figure || chain_mode; }
+  bool tiled() const override { return !arc_figure || pair || chain_mode; }  // (SLERP beside its figure: one tile)
   void draw_board(AppState& st, ImDrawList* dl, const std::vector<Tile>& tiles) const override;
   void state(nlohmann::json& out) const override;
 
