@@ -5,6 +5,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/imgui_backend.cmake)
 # Pure logic, no GL and no window: unit-tested without a display (tests/app).
 add_library(orientlab_app_core STATIC
   arcball.cpp
+  demo_model.cpp
   rep_state.cpp
   scene_bridge.cpp
   settings.cpp

@@ -17,9 +17,6 @@ namespace app {
 // input.cpp — keys, mouse and scroll (through ImGui's IO, so the panels get first claim).
 void handle_input(AppState& st);
 std::vector<std::string> app_key_hints();  // the hint bar's words for the keys of every view
-void apply_world_increment(AppState& st, const glm::dvec3& axis, double angle);
-void select_rep(AppState& st, Rep r);
-void reset_orientation(AppState& st);
 void change_ui_scale(AppState& st, float factor);  // factor 0: back to the default
 // The largest UI scale at which the panel's rows are not cut off in a window fb_width pixels wide.
 float largest_fitting_ui_scale(const AppState& st, int fb_width);
@@ -29,16 +26,14 @@ void toggle_panel(AppState& st);
 // of its height in logical pixels, so a high-DPI screen gets the same panel as a normal one.
 float default_window_ui_scale(const AppState& st, int fb_height);
 
-// animate.cpp — lag, fling, the gimbal-lock demo, the plot histories.
+// animate.cpp — the model's clock (st.dt), and its commands that the app answers with a toast.
 void update_animation(AppState& st);
-void start_gimbal_demo(AppState& st);
-void stop_gimbal_demo(AppState& st);
+void select_rep(AppState& st, Rep r);  // "stored as …"
+void start_gimbal_demo(AppState& st);  // (selects the Euler angles first)
 
 // layout.cpp — the camera, the window's layout and the frame the renderer draws.
-glm::dmat3 camera_to_world(const scene::Camera& c);  // columns: camera right, up, toward the viewer
-glm::dmat3 camera_to_world(const render::Camera& c);  // (a tile's camera: the same, from its yaw and pitch)
 void update_layout(AppState& st, int fb_width, int fb_height, int win_width, int win_height);
-void sync_scene(AppState& st);  // the live representation → st.scene (body, size, overlays)
+void sync_scene(AppState& st);  // the live representation → the model's scene (body, size, overlays)
 render::FrameDesc make_frame(const AppState& st);  // the 3D view's frame (view_width × fb_height)
 
 // panels.cpp / overlay.cpp — ImGui only (no GLFW): the same code draws the window's panel and
@@ -85,14 +80,5 @@ std::string state_json(const AppState& st);
 // the file and the OS's reason; the window then stops with that message and exit status 1.
 void write_state_file(const AppState& st);
 
-// Gimbal analysis of the current Euler angles (degrees to the singularity, condition number).
-struct GimbalStatus {
-  bool euler = false;          // Euler angles are the storage
-  double distance_deg = 90.0;  // middle angle to its singular value
-  double condition = 1.0;      // of the Euler-rate matrix E (∞ at lock)
-  bool locked = false;         // within kGimbalLockDisplayDeg
-  bool near = false;           // within kGimbalNearDeg
-};
-GimbalStatus gimbal_status(const AppState& st);
 
 }  // namespace app

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "app/arcball.hpp"
+#include "app/demo_model.hpp"
 #include "app/frame_stats.hpp"
 #include "app/options.hpp"
 #include "app/rep_state.hpp"
@@ -36,25 +36,6 @@ struct ViewHost;  // the lecture views and lecture mode (lecture/host.hpp)
 }
 
 namespace app {
-
-// Shoemake's constraint sets for shift-drag.
-enum class ConstraintSet { Body = 0, World = 1, Camera = 2 };
-
-struct ArcballPrefs {
-  ArcAngle arc_angle = ArcAngle::Doubled;
-  ConstraintSet constraint_set = ConstraintSet::Body;
-  float lag = 0.0f;     // 0 = none; else the fraction of the remaining turn left for the next frame
-  bool fling = false;   // keep spinning after a release with motion (off: a lecture needs stillness)
-};
-
-// The one-click gimbal-lock demonstration.
-struct GimbalDemo {
-  enum class Phase { Idle, IntoLock, TurnFirst, TurnThird, Locked };
-  Phase phase = Phase::Idle;
-  double phase_time = 0.0;           // seconds into the current phase
-  orient::Vec3<double> start{0.0};   // angles when the demo started
-  orient::Vec3<double> locked{0.0};  // the angles at the lock
-};
 
 struct Toast {
   std::string text;
@@ -84,33 +65,10 @@ struct AppState {
   std::optional<render::MeshData> mesh_data;  // the scene's OBJ, read before the window opens
   const render::Mesh* mesh = nullptr;          // ... uploaded once GL is up (owned by the front end; null: the airplane)
 
-  scene::Scene scene;  // camera, overlays, background, mesh; body = the live orientation
-  scene::Scene start_scene;  // as loaded (R resets to it)
-  RepState rep;
-  bool gimbal_rings = true;  // show the rings while the Euler angles are the storage
-
-  Arcball arcball;
-  ArcballPrefs arc_prefs;
-  // The tile a drag began in (a view's small multiples; Explore's one frame): its ball, drawn only
-  // inside it, and its camera, which turns the ball's increments into the world (lecture/tile_ball.cpp).
-  struct BallTile {
-    int index = -1;                      // in the view's tiles; −1: the whole 3D view
-    float x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // window coordinates
-    render::Camera camera;               // the tile's (camera_to_world: its right, up, toward the viewer)
-  } ball_tile;
-  // Every finished drag (tests check a drag right turned the near side right in its tile).
-  struct DragRecord {
-    BallTile tile;
-    orient::Quat<double> before, after;  // the stored rotation before its first increment, at release
-    bool turned = false;                 // it has had an increment (before is set)
-  };
-  DragRecord drag_now;
-  std::vector<DragRecord> drags;
-  orient::Quat<double> shown{1.0, 0.0, 0.0, 0.0};  // the lagged rotation actually drawn
-  orient::Quat<double> shown_target{1.0, 0.0, 0.0, 0.0};
-  glm::dvec3 spin{0.0};  // world rad/s, for fling
-  glm::dvec2 last_cursor{0.0};
-  double last_drag_time = 0.0;
+  // What is shown — the scene, the stored orientation, the arcball, the gimbal demo, the lecture's
+  // position — changed only through its commands (demo_model.hpp). The rest of AppState is the
+  // front end's: layout, fonts, panels, screenshots, input bookkeeping.
+  DemoModel model;
 
   float ui_scale = 1.0f;       // the user's scale (Ctrl +/−), remembered
   float content_scale = 1.0f;  // the monitor's (high-DPI)
@@ -126,17 +84,6 @@ struct AppState {
   };
   std::vector<DrawnTile> last_tiles;
 
-  // Every representation switch, with the rotation before and after (tests check it does not jump).
-  struct RepSwitch {
-    Rep to;
-    orient::Quat<double> before, after;
-  };
-  std::vector<RepSwitch> rep_switches;
-
-  GimbalDemo demo;
-  std::deque<float> condition_history;  // log10 of the Euler-rate condition number, every kConditionSampleS
-  double condition_sampled_until = 0.0;  // the time of its next sample
-  std::deque<float> rate_gain_history;  // how fast the angles moved relative to the airplane
   Toast toast;
 
   // Screenshots asked for since the last frame (several presses can land in one frame):
@@ -190,10 +137,6 @@ struct AppState {
 
 // Messages the panel shows and tests read (--print-state-on-quit).
 inline constexpr const char* kGimbalLockMessage = "gimbal lock: one degree of freedom lost";
-inline constexpr double kGimbalLockDisplayDeg = render::kRingsLockedWithinDeg;  // "locked": rings and panel
-inline constexpr double kGimbalNearDeg = 15.0;         // "approaching" warning
-inline constexpr std::size_t kConditionSamples = 240;  // the panel's cond E plot: the last 8 s,
-inline constexpr double kConditionSampleS = 1.0 / 30.0;  // a sample every 1/30 s
 
 void show_toast(AppState& st, std::string text, double seconds = 4.0);
 

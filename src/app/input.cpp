@@ -16,27 +16,6 @@
 namespace app {
 namespace {
 
-// Shoemake's constraint sets, as axes in camera coordinates.
-std::array<glm::dvec3, 3> constraint_axes(const AppState& st) {
-  const glm::dmat3 cam = camera_to_world(st.ball_tile.camera);  // the camera of the tile pressed in
-  const glm::dmat3 world_to_cam = glm::transpose(cam);
-  std::array<glm::dvec3, 3> axes{};
-  for (int i = 0; i < 3; ++i) {
-    glm::dvec3 a(0.0);
-    a[i] = 1.0;
-    switch (st.arc_prefs.constraint_set) {
-      case ConstraintSet::Camera: axes[static_cast<std::size_t>(i)] = a; break;
-      case ConstraintSet::World: axes[static_cast<std::size_t>(i)] = world_to_cam * a; break;
-      case ConstraintSet::Body: {
-        const orient::Mat3<double> R = orient::matrix_from_quat(st.rep.rotation());
-        axes[static_cast<std::size_t>(i)] = world_to_cam * R[i];
-        break;
-      }
-    }
-  }
-  return axes;
-}
-
 bool in_view(const AppState& st, ImVec2 p) {
   const float ratio = st.layout.pixel_ratio;
   return p.x >= 0 && p.y >= 0 && p.x * ratio < static_cast<float>(st.layout.view_width) &&
@@ -48,56 +27,18 @@ void handle_mouse(AppState& st) {
   const glm::dvec2 cursor{io.MousePos.x, io.MousePos.y};
   const bool over_view = in_view(st, io.MousePos) && !io.WantCaptureMouse;
 
-  // Left drag: the arcball. Shift at the press: constrained to the nearest axis of the chosen set.
-  if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && over_view) {
-    stop_gimbal_demo(st);
-    st.spin = glm::dvec3(0.0);
-    lecture::aim_arcball(st, cursor);  // the ball of the tile under the cursor
-    st.drag_now = {st.ball_tile, {}, {}, false};
-    if (io.KeyShift) {
-      const auto axes = constraint_axes(st);
-      st.arcball.begin(cursor, &axes);
-    } else {
-      st.arcball.begin(cursor);
-    }
-    st.last_cursor = cursor;
-    st.last_drag_time = st.time;
-  }
-  if (st.arcball.dragging()) {
-    if (cursor != st.last_cursor) {
-      const BallRotation inc = st.arcball.drag(cursor);
-      const glm::dvec3 axis_world = camera_to_world(st.ball_tile.camera) * inc.axis;
-      // (at the first increment: a view sets what the drag turns in the frame of the press)
-      if (!st.drag_now.turned) {
-        st.drag_now.before = st.rep.rotation();
-        st.drag_now.turned = true;
-      }
-      apply_world_increment(st, axis_world, inc.angle);
-      // The release velocity for fling: this increment over the time it took.
-      const double elapsed = std::max(st.time - st.last_drag_time, 1e-3);
-      st.spin = axis_world * (inc.angle / elapsed);
-      st.last_drag_time = st.time;
-      st.last_cursor = cursor;
-    }
-    if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
-      st.arcball.end();
-      if (st.drag_now.turned) {
-        st.drag_now.after = st.rep.rotation();
-        st.drags.push_back(st.drag_now);
-      }
-      // No fling unless asked; and only if the cursor was still moving at the release.
-      if (!st.arc_prefs.fling || st.time - st.last_drag_time > 0.08) st.spin = glm::dvec3(0.0);
-    }
-  }
+  // Left drag: the arcball, the ball of the tile under the cursor. Shift at the press: constrained
+  // to the nearest axis of the chosen set.
+  if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && over_view)
+    st.model.press(cursor, lecture::arcball_tile(st, cursor), io.KeyShift, st.time);
+  st.model.move(cursor, st.time);
+  if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) st.model.release(st.time);
 
   // Right drag: orbit the camera (yaw about world z, pitch), so any side of the body can be seen.
-  if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) && !io.WantCaptureMouse) {
-    st.scene.camera.yaw -= io.MouseDelta.x * 0.3;
-    st.scene.camera.pitch = std::clamp(st.scene.camera.pitch + io.MouseDelta.y * 0.3, -89.0, 89.0);
-  }
+  if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) && !io.WantCaptureMouse)
+    st.model.orbit(-io.MouseDelta.x * 0.3, io.MouseDelta.y * 0.3);
   // Scroll: zoom.
-  if (io.MouseWheel != 0.0f && over_view)
-    st.scene.camera.distance = std::clamp(st.scene.camera.distance * std::pow(0.9, io.MouseWheel), 1.5, 40.0);
+  if (io.MouseWheel != 0.0f && over_view) st.model.zoom(io.MouseWheel);
 }
 
 // The keys of every view (the view's own come first, lecture::handle_key): one table for the key
@@ -138,45 +79,6 @@ std::vector<std::string> app_key_hints() {
   for (const lecture::KeyBinding& b : app_bindings()) out.push_back(b.hint);
   out.emplace_back("Ctrl ±: UI size");  // (handle_key's Ctrl chords)
   return out;
-}
-
-void apply_world_increment(AppState& st, const glm::dvec3& axis, double angle) {
-  st.rep.apply_world_increment(axis, angle);
-  if (st.rep.rep() == Rep::Euler) {
-    st.rate_gain_history.push_back(static_cast<float>(st.rep.last_euler_step().rate_gain));
-    if (st.rate_gain_history.size() > 240) st.rate_gain_history.pop_front();
-  }
-}
-
-void select_rep(AppState& st, Rep r) {
-  if (st.rep.rep() == r) return;
-  stop_gimbal_demo(st);
-  const orient::Quat<double> before = st.rep.rotation();
-  // A matrix that is no rotation (an edited entry, drift) or a non-unit quaternion has no exact
-  // counterpart in the other formats: the switch keeps its nearest rotation, and says so.
-  const bool off = (st.rep.rep() == Rep::Matrix && st.rep.orthonormality_error() > 1e-6) ||
-                   (st.rep.rep() == Rep::Quaternion && std::abs(st.rep.quat_norm() - 1.0) > 1e-6);
-  const std::string from = st.rep.rep() == Rep::Quaternion ? "quaternion" : "matrix";
-  st.rep.select(r);
-  st.rep_switches.push_back({r, before, st.rep.rotation()});
-  st.rate_gain_history.clear();
-  std::string msg = std::string("stored as ") + std::string(rep_name(r));
-  if (off) msg += from == "quaternion" ? " — ‖q‖ ≠ 1: the rotation of q/‖q‖ is kept"
-                                       : " — the matrix was not a rotation: its nearest rotation is kept";
-  show_toast(st, msg, off ? 4.0 : 2.0);
-}
-
-void reset_orientation(AppState& st) {
-  stop_gimbal_demo(st);
-  st.spin = glm::dvec3(0.0);
-  // Back to where the session started (the scene file's orientation, else the identity) and the
-  // scene's camera, in the representation selected now.
-  RepState start;
-  load_body(start, st.start_scene);
-  st.rep.set_rotation(start.rotation());
-  st.scene.camera = st.start_scene.camera;
-  st.shown = st.shown_target = st.rep.rotation();
-  st.rate_gain_history.clear();
 }
 
 float largest_fitting_ui_scale(const AppState& st, int fb_width) {

@@ -9,30 +9,11 @@
 
 #include "app/app.hpp"
 #include "app/lecture/host.hpp"
-#include "app/scene_bridge.hpp"
-#include "orient/euler_sequence.hpp"
 #include "orient/quat_matrix.hpp"
 #include "orient/quaternion.hpp"
 #include "render/frame_from_scene.hpp"
 
 namespace app {
-
-glm::dmat3 camera_to_world(const scene::Camera& c) {
-  // render/frame.hpp: an orbit camera at distance·(cos p cos y, cos p sin y, sin p), looking at the
-  // origin, world up +z. Camera coordinates: x right, y up, z toward the viewer.
-  const double yaw = glm::radians(c.yaw), pitch = glm::radians(c.pitch);
-  const glm::dvec3 back{std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw), std::sin(pitch)};
-  const glm::dvec3 right = glm::normalize(glm::cross(-back, glm::dvec3(0.0, 0.0, 1.0)));
-  const glm::dvec3 up = glm::cross(right, -back);
-  return glm::dmat3(right, up, back);
-}
-
-glm::dmat3 camera_to_world(const render::Camera& c) {
-  scene::Camera s;
-  s.yaw = c.yaw_deg;
-  s.pitch = c.pitch_deg;
-  return camera_to_world(s);
-}
 
 void update_layout(AppState& st, int fb_width, int fb_height, int win_width, int win_height) {
   Layout& l = st.layout;
@@ -51,34 +32,28 @@ void update_layout(AppState& st, int fb_width, int fb_height, int win_width, int
   l.panel_width = st.show_ui && !l.drawer ? fitted : 0;
   l.drawer_width = st.show_ui && l.drawer && st.drawer_open ? fitted : 0;
   l.view_width = std::max(fb_width - l.panel_width, 1);
-  // The arcball's circle: centred on the 3D view (where the camera looks), in window coordinates.
-  const double ratio = l.pixel_ratio;
-  // (lecture mode: the frame ends above its caption band, lecture/caption.cpp)
-  const double w = l.view_width / ratio, h = lecture::tiles_height(st) / ratio;
-  // (during a drag the ball stays the one of the tile it started in: lecture/tile_ball.cpp)
-  if (!st.arcball.dragging()) st.arcball.set_circle({w / 2.0, h / 2.0}, 0.42 * std::min(w, h));
+  // The arcball's circle: centred on the 3D view (where the camera looks), in window coordinates
+  // (lecture mode: the frame ends above its caption band, lecture/caption.cpp).
+  BallTile view;
+  view.x1 = static_cast<float>(l.view_width / l.pixel_ratio);
+  view.y1 = static_cast<float>(lecture::tiles_height(st) / l.pixel_ratio);
+  st.model.set_ball(view);
 }
 
 void sync_scene(AppState& st) {
-  std::string note;
-  st.scene.body = orientation_of(st.rep, &note);
-  st.scene.width = st.layout.view_width;
-  st.scene.height = std::max(st.layout.fb_height, 1);
   // (a screenshot's scene draws as the window did; within what a scene file accepts)
-  st.scene.line_scale = std::clamp(static_cast<double>(st.ui_scale * st.content_scale), 0.25, 8.0);
-  const bool rings = st.rep.rep() == Rep::Euler && st.gimbal_rings;
-  st.scene.overlays.gimbal_rings.show = rings;
-  st.scene.overlays.gimbal_rings.sequence = rings ? orient::to_string(st.rep.sequence()) : std::string();
+  const double line_scale = std::clamp(static_cast<double>(st.ui_scale * st.content_scale), 0.25, 8.0);
+  st.model.sync_scene(st.layout.view_width, std::max(st.layout.fb_height, 1), line_scale);
 }
 
 render::FrameDesc make_frame(const AppState& st) {
-  render::FrameDesc f = render::frame_from_scene(st.scene, st.mesh);
+  render::FrameDesc f = render::frame_from_scene(st.model.scene(), st.mesh);
   // Draw the stored numbers at face value (a drifted matrix shears, an unnormalized quaternion
   // distorts), turned by what the lag has not caught up with yet.
-  const orient::Quat<double> behind = orient::hamilton(st.shown, orient::conjugate(st.shown_target));
-  f.body = glm::dmat3(orient::matrix_from_quat(behind)) * glm::dmat3(st.rep.body_matrix());
+  const orient::Quat<double> behind = orient::hamilton(st.model.shown(), orient::conjugate(st.model.shown_target()));
+  f.body = glm::dmat3(orient::matrix_from_quat(behind)) * glm::dmat3(st.model.rep().body_matrix());
   f.ui_scale = st.ui_scale * st.content_scale;
-  if (f.gimbal) f.gimbal->locked = gimbal_status(st).locked;  // highlighted within 1° of the lock
+  if (f.gimbal) f.gimbal->locked = st.model.gimbal_status().locked;  // highlighted within 1° of the lock
   return f;
 }
 

@@ -15,7 +15,6 @@
 #include "app/frame.hpp"
 #include "app/imgui_context.hpp"
 #include "app/lecture/host.hpp"
-#include "app/scene_bridge.hpp"
 #include "render/gl_types.hpp"
 
 namespace app {
@@ -58,13 +57,11 @@ OffscreenWindowFrame::OffscreenWindowFrame(const scene::Scene& s, const render::
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   AppState& st = m.st;
-  st.scene = s;
-  st.scene.lecture.reset();
-  st.start_scene = st.scene;
+  scene::Scene shown = s;
+  shown.lecture.reset();
+  st.model.load(shown);
+  st.model.show_gimbal_rings(s.overlays.gimbal_rings.show);
   st.mesh = mesh;
-  load_body(st.rep, st.scene);
-  st.shown = st.shown_target = st.rep.rotation();
-  st.gimbal_rings = s.overlays.gimbal_rings.show;
   st.show_ui = s.overlays.ui_panel;
   st.options.no_settings = true;
   st.ui_scale = ui_scale > 0.0f ? ui_scale : default_ui_scale(s.height);

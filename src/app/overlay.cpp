@@ -41,10 +41,10 @@ void draw_arc(ImDrawList* dl, const Arcball& b, glm::dvec3 a, glm::dvec3 c, ImU3
 }
 
 void draw_arcball(AppState& st, ImDrawList* dl, float s) {
-  const Arcball& b = st.arcball;
+  const Arcball& b = st.model.arcball();
   if (!b.dragging()) return;
   // Only inside the tile the drag started in: each tile is a ball of its own (lecture/tile_ball.cpp).
-  const AppState::BallTile& t = st.ball_tile;
+  const BallTile& t = st.model.ball_tile();
   dl->PushClipRect(ImVec2(t.x0, t.y0), ImVec2(t.x1, t.y1), true);
   const ImVec2 c(static_cast<float>(b.center().x), static_cast<float>(b.center().y));
   dl->AddCircle(c, static_cast<float>(b.radius()), col(ui::kAccent, 0.55f), 96, 2.0f * s);
@@ -108,17 +108,17 @@ std::vector<lecture::PxRect> explore_obstacles(const AppState& st) {
 }
 
 const char* demo_caption(const AppState& st, char* buf, std::size_t n) {
-  const orient::EulerSequence& seq = st.rep.sequence();
+  const orient::EulerSequence& seq = st.model.rep().sequence();
   const char a0 = orient::axis_name(seq.axes[0], seq.intrinsic), a1 = orient::axis_name(seq.axes[1], seq.intrinsic),
              a2 = orient::axis_name(seq.axes[2], seq.intrinsic);
-  switch (st.demo.phase) {
+  switch (st.model.gimbal_demo().phase) {
     case GimbalDemo::Phase::IntoLock: std::snprintf(buf, n, "a₂ (about %c) turns into the lock…", a1); break;
     case GimbalDemo::Phase::TurnFirst: std::snprintf(buf, n, "slider a₁ (about %c) turns the airplane…", a0); break;
     case GimbalDemo::Phase::TurnThird:
       std::snprintf(buf, n, "…and a₃ (about %c) turns it about the SAME axis", a2);
       break;
     case GimbalDemo::Phase::Locked:
-      if (st.demo.phase_time < 6.0) std::snprintf(buf, n, "now drag: the angles race and jump");
+      if (st.model.gimbal_demo().phase_time < 6.0) std::snprintf(buf, n, "now drag: the angles race and jump");
       else return nullptr;
       break;
     default: return nullptr;
@@ -176,7 +176,7 @@ void draw_view_overlay(AppState& st) {
   char buf[160];
   std::vector<std::pair<std::string, ImU32>> banners;
   if (const char* c = demo_caption(st, buf, sizeof buf)) banners.emplace_back(c, col(ui::kAccent, 0.92f));
-  const GimbalStatus g = gimbal_status(st);
+  const GimbalStatus g = st.model.gimbal_status();
   if (g.euler && g.locked) {  // the panel's wording: "lock" only at the lock, "near gimbal lock (…)" within 1°
     const ui::GimbalWording w = ui::gimbal_wording(g.distance_deg, kGimbalLockDisplayDeg, kGimbalNearDeg, kGimbalLockMessage);
     banners.emplace_back(w.line, col(ui::kAlarm, 0.92f));

@@ -42,7 +42,7 @@ void numbers_row(ImFont* mono, const char* label, int count, const char* values,
 
 void all_four(AppState& st) {
   if (!ImGui::CollapsingHeader("All four, live   (storage: 9 / 3 / 3+1 / 4)", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  const RepState& rep = st.rep;
+  const RepState& rep = st.model.rep();
   const orient::Quat<double> q = rep.rotation();
   // The selected representation shows its stored numbers; the others are conversions of them.
   const orient::Mat3<double> m = rep.rep() == Rep::Matrix ? rep.matrix() : orient::matrix_from_quat(q);
@@ -71,7 +71,7 @@ void all_four(AppState& st) {
 }
 
 void sequence_selector(AppState& st) {
-  orient::EulerSequence seq = st.rep.sequence();
+  orient::EulerSequence seq = st.model.rep().sequence();
   std::string upper = orient::to_string(seq);
   for (char& c : upper) c = static_cast<char>(c >= 'a' ? c - 'a' + 'A' : c);
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 5.0f);
@@ -81,8 +81,7 @@ void sequence_selector(AppState& st) {
         std::string name = s;
         if (!seq.intrinsic)
           for (char& c : name) c = static_cast<char>(c - 'A' + 'a');
-        stop_gimbal_demo(st);
-        st.rep.set_sequence(*orient::parse_euler_sequence(name));
+        st.model.set_sequence(*orient::parse_euler_sequence(name));
       }
     }
     ImGui::EndCombo();
@@ -94,17 +93,16 @@ void sequence_selector(AppState& st) {
   changed |= ImGui::RadioButton("extrinsic", &intrinsic, 0);
   if (changed && (intrinsic == 1) != seq.intrinsic) {
     seq.intrinsic = intrinsic == 1;
-    stop_gimbal_demo(st);
-    st.rep.set_sequence(seq);
+    st.model.set_sequence(seq);
   }
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("intrinsic: about the body's own (rotating) axes; extrinsic: about the fixed world axes");
 }
 
 void gimbal_section(AppState& st) {
-  if (!ImGui::CollapsingHeader("Gimbal lock", st.rep.rep() == Rep::Euler ? ImGuiTreeNodeFlags_DefaultOpen : 0)) return;
-  const GimbalStatus g = gimbal_status(st);
-  const orient::EulerSequence& seq = st.rep.sequence();
+  if (!ImGui::CollapsingHeader("Gimbal lock", st.model.rep().rep() == Rep::Euler ? ImGuiTreeNodeFlags_DefaultOpen : 0)) return;
+  const GimbalStatus g = st.model.gimbal_status();
+  const orient::EulerSequence& seq = st.model.rep().sequence();
   if (!g.euler) {
     ui::explain("Store the orientation as Euler angles (key 2) to see the gimbal and its lock.");
   } else {
@@ -112,10 +110,11 @@ void gimbal_section(AppState& st) {
     const ui::GimbalWording w = ui::gimbal_wording(g.distance_deg, kGimbalLockDisplayDeg, kGimbalNearDeg, kGimbalLockMessage);
     ui::text_colored(w.color, "%s", w.line.c_str());
     if (!w.detail.empty()) ui::explain(w.detail.c_str());
-    ImGui::Checkbox("gimbal rings", &st.gimbal_rings);
+    bool rings = st.model.gimbal_rings();
+    if (ImGui::Checkbox("gimbal rings", &rings)) st.model.show_gimbal_rings(rings);
   }
   // The condition number of E: 1 far from lock, ∞ at it. log10 so the climb stays readable.
-  std::vector<float> values(st.condition_history.begin(), st.condition_history.end());
+  std::vector<float> values(st.model.condition_history().begin(), st.model.condition_history().end());
   if (values.size() == 1) values.push_back(values.front());  // (a line needs two: the first 1/30 s)
   char overlay[64];
   if (std::isfinite(g.condition)) ui::format(overlay, sizeof overlay, "cond E = %.3g", g.condition);
@@ -125,15 +124,15 @@ void gimbal_section(AppState& st) {
                    ImVec2(ImGui::GetContentRegionAvail().x, ImGui::GetFontSize() * 4.0f));
   ImGui::PopStyleColor();
   ui::explain("cond E, the Euler-rate condition number, plotted as log₁₀ over the last 8 s: 1 far from the lock, ∞ at it");
-  if (!st.rate_gain_history.empty()) {
-    const std::vector<float> gains(st.rate_gain_history.begin(), st.rate_gain_history.end());
+  if (!st.model.rate_gain_history().empty()) {
+    const std::vector<float> gains(st.model.rate_gain_history().begin(), st.model.rate_gain_history().end());
     const float peak = std::max(1.0f, *std::max_element(gains.begin(), gains.end()));
     char o2[64];
     ui::format(o2, sizeof o2, "angles' speed ÷ airplane's: peak %.0f×", peak);
     ImGui::PlotLines("##gain", gains.data(), static_cast<int>(gains.size()), 0, o2, 0.0f, peak * 1.1f,
                      ImVec2(ImGui::GetContentRegionAvail().x, ImGui::GetFontSize() * 3.0f));
   }
-  const bool running = st.demo.phase != GimbalDemo::Phase::Idle && st.demo.phase != GimbalDemo::Phase::Locked;
+  const bool running = st.model.gimbal_demo().running();
   if (ImGui::Button(running ? "demo running…" : "Show me gimbal lock  (G)", ImVec2(ImGui::GetContentRegionAvail().x, 0)))
     start_gimbal_demo(st);
   (void)seq;
@@ -143,22 +142,23 @@ void arcball_section(AppState& st) {
   if (!ImGui::CollapsingHeader("Arcball")) return;
   ui::explain("Dragging from v to w on the glass ball turns about r = v̂×ŵ. Shoemake turns by twice the arc "
               "angle: then a drag depends only on where it starts and ends, and dragging back undoes it.");
-  int arc = st.arc_prefs.arc_angle == ArcAngle::Doubled ? 0 : 1;
-  if (ImGui::RadioButton("2θ (Shoemake)", &arc, 0)) st.arc_prefs.arc_angle = ArcAngle::Doubled;
+  ArcballPrefs prefs = st.model.arc_prefs();
+  int arc = prefs.arc_angle == ArcAngle::Doubled ? 0 : 1;
+  if (ImGui::RadioButton("2θ (Shoemake)", &arc, 0)) prefs.arc_angle = ArcAngle::Doubled;
   ImGui::SameLine();
-  if (ImGui::RadioButton("θ = acos v̂·ŵ", &arc, 1)) st.arc_prefs.arc_angle = ArcAngle::Single;
-  st.arcball.set_arc_angle(st.arc_prefs.arc_angle);
+  if (ImGui::RadioButton("θ = acos v̂·ŵ", &arc, 1)) prefs.arc_angle = ArcAngle::Single;
   ImGui::TextUnformatted("Shift-drag about the nearest");
-  int set = static_cast<int>(st.arc_prefs.constraint_set);
+  int set = static_cast<int>(prefs.constraint_set);
   ImGui::RadioButton("body", &set, 0);
   ImGui::SameLine();
   ImGui::RadioButton("world", &set, 1);
   ImGui::SameLine();
   ImGui::RadioButton("camera axis", &set, 2);
-  st.arc_prefs.constraint_set = static_cast<ConstraintSet>(set);
+  prefs.constraint_set = static_cast<ConstraintSet>(set);
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.5f);
-  ImGui::SliderFloat("lag (slerp)", &st.arc_prefs.lag, 0.0f, 0.95f, "%.2f");
-  ImGui::Checkbox("fling on release", &st.arc_prefs.fling);
+  ImGui::SliderFloat("lag (slerp)", &prefs.lag, 0.0f, 0.95f, "%.2f");
+  ImGui::Checkbox("fling on release", &prefs.fling);
+  if (!(prefs == st.model.arc_prefs())) st.model.set_arc_prefs(prefs);
 }
 
 void screenshot_section(AppState& st) {
@@ -220,7 +220,7 @@ void draw_panel(AppState& st) {
   // so the scroll is set before the panel is shown — the first frame it appears in is scrolled,
   // rather than showing the top and jumping a frame later.
   const lecture::ViewHost* h = lecture::host_if_any(st);
-  if (h == nullptr || !h->lecture.on || !h->lecture.scroll_pending) return;
+  if (h == nullptr || !st.model.lecture().on || !h->scroll_pending) return;
   const float scale = st.ui_scale * st.content_scale;
   const float fraction = st.layout.drawer ? kDrawerMaxFraction : kPanelMaxFraction;
   const int width = std::min(static_cast<int>(std::lround(kPanelWidthAtScale1 * scale)),
@@ -274,7 +274,7 @@ void representation_panel(AppState& st) {
   rep_editor(st);
   ImGui::Spacing();
   // With Euler angles stored, gimbal lock is the point: show it before the comparison table.
-  const bool euler = st.rep.rep() == Rep::Euler;
+  const bool euler = st.model.rep().rep() == Rep::Euler;
   if (euler) gimbal_section(st);
   all_four(st);
   if (!euler) gimbal_section(st);

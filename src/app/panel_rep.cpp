@@ -46,36 +46,39 @@ std::string matrix_distortion(const orient::Mat3<double>& m) {
 }
 
 void edit_matrix(AppState& st) {
-  RepState& rep = st.rep;
+  const RepState& rep = st.model.rep();
   ui::explain("Nine numbers: the columns u, v, w are where the body's x (nose), y (left wing) and z (fin) "
               "axes point. Each drag step multiplies: rounding slowly breaks RᵀR = I.");
   ui::formula(st.fonts.numbers, "R = [u v w]     R ← ΔR·R");
   ImGui::PushFont(st.fonts.numbers);
-  orient::Mat3<double>& m = rep.matrix();
+  orient::Mat3<double> m = rep.matrix();
+  bool edited = false;
   const float w = (ImGui::GetContentRegionAvail().x - 2 * ImGui::GetStyle().ItemSpacing.x) / 3.0f;
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) {
       ImGui::PushID(r * 3 + c);
       ImGui::SetNextItemWidth(w);
       ImGui::PushStyleColor(ImGuiCol_Text, ui::kAxis[c]);
-      ui::drag_double("##m", m[c][r], 0.002f, -2.0, 2.0, "%+.5f");
+      edited |= ui::drag_double("##m", m[c][r], 0.002f, -2.0, 2.0, "%+.5f");
       ImGui::PopStyleColor();
       ImGui::PopID();
       if (c < 2) ImGui::SameLine();
     }
   }
   ImGui::PopFont();
+  if (edited) st.model.edit_matrix(m);
   const double err = rep.orthonormality_error();
   ui::text("‖RᵀR − I‖ = %.2e    det R = %.6f", err, orient::determinant(m));
   if (err > 1e-6) {
     const std::string what = matrix_distortion(m);
     ui::text_colored(ui::kAlarm, "not a rotation any more: %s", what.empty() ? "RᵀR ≠ I" : what.c_str());
   }
-  ImGui::Checkbox("re-orthonormalize after every step", &rep.reorthonormalize);
+  bool ortho = rep.reorthonormalize;
+  if (ImGui::Checkbox("re-orthonormalize after every step", &ortho)) st.model.set_reorthonormalize(ortho);
   ImGui::SameLine();
   if (ImGui::SmallButton("now##ortho")) {
     try {
-      rep.matrix() = orient::nearest_rotation(rep.matrix());
+      st.model.orthonormalize_now();
     } catch (const orient::InvalidRotation& e) {
       show_toast(st, e.what());
     }
@@ -83,19 +86,21 @@ void edit_matrix(AppState& st) {
 }
 
 void edit_quaternion(AppState& st) {
-  RepState& rep = st.rep;
+  const RepState& rep = st.model.rep();
   ui::explain("Four numbers q = (w, x, y, z) = (cos θ/2, sin θ/2·r). Each drag step is one Hamilton "
               "product: 16 multiplications, 12 additions.");
   ui::formula(st.fonts.numbers, "q ← Δq·q");
   ImGui::PushFont(st.fonts.numbers);
-  orient::Quat<double>& q = rep.quat();
+  orient::Quat<double> q = rep.quat();
   double* parts[4] = {&q.w, &q.x, &q.y, &q.z};
   const char* names[4] = {"w", "x", "y", "z"};
+  bool edited = false;
   for (int i = 0; i < 4; ++i) {
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.75f);
-    ui::drag_double(names[i], *parts[i], 0.003f, -2.0, 2.0, "%+.6f");
+    edited |= ui::drag_double(names[i], *parts[i], 0.003f, -2.0, 2.0, "%+.6f");
   }
   ImGui::PopFont();
+  if (edited) st.model.edit_quat(q);
   const double n = rep.quat_norm();
   ui::text("‖q‖ = %.15f", n);
   if (std::abs(n - 1.0) > 1e-3) {  // (wrapped: at 200 % in a 1024 px drawer it is wider than the panel)
@@ -104,33 +109,35 @@ void edit_quaternion(AppState& st) {
     ImGui::PopStyleColor();
   }
   if (q.w < 0.0) ui::text_colored(ui::kMuted, "w < 0: −q is the same rotation (slide \"Quaternion Negation\")");
-  ImGui::Checkbox("normalize after every step", &rep.normalize_quat);
+  bool normalize = rep.normalize_quat;
+  if (ImGui::Checkbox("normalize after every step", &normalize)) st.model.set_normalize_quat(normalize);
   ImGui::SameLine();
-  if (ImGui::SmallButton("now##norm") && n > 0.0) q = orient::normalized(q);
+  if (ImGui::SmallButton("now##norm")) st.model.normalize_now();
 }
 
 void edit_axis_angle(AppState& st) {
-  RepState& rep = st.rep;
+  const RepState& rep = st.model.rep();
   ui::explain("Three numbers for the unit axis r (two degrees of freedom) plus the angle θ. There is no "
               "product of axis-angles: each drag step converts to a quaternion, multiplies, converts back.");
   ui::formula(st.fonts.numbers, "(r, θ) → q → Δq·q → (r, θ)");
-  orient::AxisAngle<double>& a = rep.axis_angle();
+  orient::AxisAngle<double> a = rep.axis_angle();
   ImGui::PushFont(st.fonts.numbers);
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.75f);
   const double lo = -1.0, hi = 1.0;
   glm::dvec3 r(ui::shown(a.axis.x, "%+.4f"), ui::shown(a.axis.y, "%+.4f"), ui::shown(a.axis.z, "%+.4f"));
+  bool edited = false;
   if (ImGui::DragScalarN("r", ImGuiDataType_Double, &r.x, 3, 0.005f, &lo, &hi, "%+.4f")) {
-    a.axis = r;
-    const double len = glm::length(a.axis);
-    a.axis = len > 1e-9 ? a.axis / len : glm::dvec3(1.0, 0.0, 0.0);
+    a.axis = r;  // (the model keeps it a unit vector)
+    edited = true;
   }
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.75f);
-  ui::slider_deg("θ", a.angle, 0.0, 360.0);
+  edited |= ui::slider_deg("θ", a.angle, 0.0, 360.0);
   ImGui::PopFont();
+  if (edited) st.model.edit_axis_angle(a);
 }
 
 void edit_euler(AppState& st) {
-  RepState& rep = st.rep;
+  const RepState& rep = st.model.rep();
   const orient::EulerSequence& seq = rep.sequence();
   ui::explain("Three angles about coordinate axes, one after the other. A drag step is an angular velocity "
               "ω; the angles follow it through the Euler-rate relation, which fails at gimbal lock.");
@@ -142,11 +149,12 @@ void edit_euler(AppState& st) {
   ui::formula(st.fonts.numbers, f);
   ui::formula(st.fonts.numbers, "ω = E(a)·ȧ   ⇒   ȧ = E(a)⁻¹·ω");
   sequence_selector(st);
-  orient::Euler<double>& e = rep.euler();
+  orient::Vec3<double> angles = rep.euler().angles;
+  bool edited = false;
   const char* names[3] = {"a₁", "a₂", "a₃"};
   const char axes[3] = {a0, a1, a2};
-  const bool demo_first = st.demo.phase == GimbalDemo::Phase::TurnFirst;
-  const bool demo_third = st.demo.phase == GimbalDemo::Phase::TurnThird;
+  const bool demo_first = st.model.gimbal_demo().phase == GimbalDemo::Phase::TurnFirst;
+  const bool demo_third = st.model.gimbal_demo().phase == GimbalDemo::Phase::TurnThird;
   ImGui::PushFont(st.fonts.numbers);
   for (int i = 0; i < 3; ++i) {
     char label[32];
@@ -155,10 +163,11 @@ void edit_euler(AppState& st) {
     if (lit) ImGui::PushStyleColor(ImGuiCol_FrameBg, ImVec4(1.0f, 0.85f, 0.45f, 1.0f));
     ImGui::PushStyleColor(ImGuiCol_SliderGrab, ui::kAxis[static_cast<int>(seq.axes[static_cast<std::size_t>(i)])]);
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.62f);
-    if (ui::slider_deg(label, e.angles[i], -180.0, 180.0)) stop_gimbal_demo(st);
+    edited |= ui::slider_deg(label, angles[i], -180.0, 180.0);
     ImGui::PopStyleColor(lit ? 2 : 1);
   }
   ImGui::PopFont();
+  if (edited) st.model.edit_euler_angles(angles);  // (a slider moved stops the demo)
   const EulerStepInfo& step = rep.last_euler_step();
   if (step.substeps > 0) {
     if (step.jumped) ui::text_colored(ui::kAlarm, "last step: E singular, the angles JUMPED");
@@ -176,7 +185,7 @@ void rep_selector(AppState& st) {
     char label[64];
     ui::format(label, sizeof label, "%d  %s", k + 1,
                   r == Rep::Matrix ? "matrix" : r == Rep::Euler ? "Euler angles" : r == Rep::AxisAngle ? "axis-angle" : "quaternion");
-    const bool selected = st.rep.rep() == r;
+    const bool selected = st.model.rep().rep() == r;
     if (selected) {
       ImGui::PushStyleColor(ImGuiCol_Button, ui::kAccent);
       ImGui::PushStyleColor(ImGuiCol_ButtonHovered, ui::kAccent);
@@ -190,7 +199,7 @@ void rep_selector(AppState& st) {
 }
 
 void rep_editor(AppState& st) {
-  switch (st.rep.rep()) {
+  switch (st.model.rep().rep()) {
     case Rep::Matrix: edit_matrix(st); break;
     case Rep::Euler: edit_euler(st); break;
     case Rep::AxisAngle: edit_axis_angle(st); break;

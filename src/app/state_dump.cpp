@@ -17,19 +17,19 @@ namespace app {
 
 std::string state_json(const AppState& st) {
   nlohmann::json j;
-  j["rep"] = std::string(rep_short_name(st.rep.rep()));
-  j["sequence"] = orient::to_string(st.rep.sequence());
-  const orient::Mat3<double> body = st.rep.body_matrix();
+  j["rep"] = std::string(rep_short_name(st.model.rep().rep()));
+  j["sequence"] = orient::to_string(st.model.rep().sequence());
+  const orient::Mat3<double> body = st.model.rep().body_matrix();
   // Columns of the body matrix: where the nose (x), the left wing (y) and the fin (z) point.
   j["body_axes"] = {{"nose", {body[0][0], body[0][1], body[0][2]}},
                     {"left_wing", {body[1][0], body[1][1], body[1][2]}},
                     {"fin", {body[2][0], body[2][1], body[2][2]}}};
-  const orient::Quat<double> q = st.rep.rotation();
+  const orient::Quat<double> q = st.model.rep().rotation();
   j["rotation_quat"] = {q.w, q.x, q.y, q.z};
-  j["euler_angles_rad"] = {st.rep.euler().angles[0], st.rep.euler().angles[1], st.rep.euler().angles[2]};
-  j["matrix_orthonormality_error"] = st.rep.orthonormality_error();
-  j["quat_norm"] = st.rep.quat_norm();
-  const GimbalStatus g = gimbal_status(st);
+  j["euler_angles_rad"] = {st.model.rep().euler().angles[0], st.model.rep().euler().angles[1], st.model.rep().euler().angles[2]};
+  j["matrix_orthonormality_error"] = st.model.rep().orthonormality_error();
+  j["quat_norm"] = st.model.rep().quat_norm();
+  const GimbalStatus g = st.model.gimbal_status();
   j["gimbal"] = {{"distance_deg", g.distance_deg},
                  {"condition", std::isfinite(g.condition) ? nlohmann::json(g.condition) : nlohmann::json("inf")},
                  {"locked", g.euler && g.locked},
@@ -37,13 +37,13 @@ std::string state_json(const AppState& st) {
                                                                              kGimbalNearDeg, kGimbalLockMessage).line
                                                        : std::string()}};
   const char* phases[] = {"idle", "into-lock", "turn-first", "turn-third", "locked"};
-  j["gimbal_demo"] = phases[static_cast<int>(st.demo.phase)];
+  j["gimbal_demo"] = phases[static_cast<int>(st.model.gimbal_demo().phase)];
   j["ui"] = {{"shown", st.show_ui},
              {"scale", st.ui_scale},
              {"view_width", st.layout.view_width},
              {"panel_width", st.layout.panel_width}};
   nlohmann::json switches = nlohmann::json::array();
-  for (const AppState::RepSwitch& sw : st.rep_switches)
+  for (const RepSwitch& sw : st.model.rep_switches())
     switches.push_back({{"to", std::string(rep_short_name(sw.to))},
                         {"before", {sw.before.w, sw.before.x, sw.before.y, sw.before.z}},
                         {"after", {sw.after.w, sw.after.x, sw.after.y, sw.after.z}}});
@@ -58,7 +58,7 @@ std::string state_json(const AppState& st) {
   j["screenshots"] = st.screenshots_written;
   j["toast"] = st.time < st.toast.until ? st.toast.text : std::string();  // what the overlay shows now
   lecture::state(st, j);
-  j["scene"] = nlohmann::json::parse(scene::write_scene(st.scene));
+  j["scene"] = nlohmann::json::parse(scene::write_scene(st.model.scene()));
   return j.dump(2);
 }
 

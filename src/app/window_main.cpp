@@ -15,7 +15,6 @@
 #include <imgui_impl_glfw.h>
 
 #include "app/app.hpp"
-#include "app/scene_bridge.hpp"
 #include "app/frame.hpp"
 #include "app/imgui_context.hpp"
 #include "app/window.hpp"
@@ -47,13 +46,14 @@ scene::Scene default_scene() { return scene::Scene{}; }
 // Everything that can fail because of the user's input, before any window opens.
 bool load_inputs(AppState& st) {
   const Options& o = st.options;
+  scene::Scene scene;
   try {
-    st.scene = o.scene_path.empty() ? default_scene() : scene::load_scene_file(o.scene_path);
+    scene = o.scene_path.empty() ? default_scene() : scene::load_scene_file(o.scene_path);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "orientlab: %s\n", e.what());
     return false;
   }
-  if (!o.mesh_path.empty()) st.scene.mesh = std::filesystem::absolute(o.mesh_path).string();
+  if (!o.mesh_path.empty()) scene.mesh = std::filesystem::absolute(o.mesh_path).string();
   // As `render` without --force: never replace a file (checked again atomically when it is written).
   std::error_code exists_error;
   if (!o.screenshot_on_quit.empty() && std::filesystem::exists(o.screenshot_on_quit, exists_error)) {
@@ -62,22 +62,20 @@ bool load_inputs(AppState& st) {
     return false;
   }
   try {
-    st.mesh_data = render::load_scene_mesh(st.scene);  // a bad OBJ is bad input: say so before any window
+    st.mesh_data = render::load_scene_mesh(scene);  // a bad OBJ is bad input: say so before any window
   } catch (const std::exception& e) {
     std::fprintf(stderr, "orientlab: %s\n", e.what());
     return false;
   }
-  st.scene.overlays.ui_panel = false;
-  st.start_scene = st.scene;
+  scene.overlays.ui_panel = false;
   std::string note;
   try {
-    load_body(st.rep, st.scene, &note);
+    st.model.load(scene, &note);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "orientlab: %s: %s\n", o.scene_path.c_str(), e.what());
     return false;
   }
   if (!note.empty()) show_toast(st, note, 6.0);
-  st.shown = st.shown_target = st.rep.rotation();
   if (!o.no_settings) {
     st.settings_file = settings_path();
     std::vector<std::string> warnings;
@@ -153,10 +151,10 @@ void note_input_seen(AppState& st) {
 // the next event instead of drawing the same frame again (a lecture laptop on battery).
 bool busy(const AppState& st) {
   const ImGuiIO& io = ImGui::GetIO();
-  const bool demo = st.demo.phase != GimbalDemo::Phase::Idle &&
-                    !(st.demo.phase == GimbalDemo::Phase::Locked && st.demo.phase_time > 7.0);
-  return st.arcball.dragging() || demo || glm::length(st.spin) > 1e-3 || st.time < st.toast.until + 0.1 ||
-         !st.pending_writes.empty() || orient::dot(st.shown, st.shown_target) < 1.0 - 1e-12 ||
+  const GimbalDemo& g = st.model.gimbal_demo();
+  const bool demo = g.phase != GimbalDemo::Phase::Idle && !(g.phase == GimbalDemo::Phase::Locked && g.phase_time > 7.0);
+  return st.model.arcball().dragging() || demo || st.model.spinning() || st.time < st.toast.until + 0.1 ||
+         !st.pending_writes.empty() || st.model.lagging() ||
          io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f || io.MouseWheel != 0.0f || ImGui::IsAnyMouseDown() ||
          ImGui::IsAnyItemActive() || !st.key_presses.empty();
 }

@@ -14,7 +14,7 @@ set(app_dir ${PROJECT_SOURCE_DIR}/src/app)
 file(GLOB lecture_sources CONFIGURE_DEPENDS ${app_dir}/lecture/*.cpp)
 add_executable(orientlab_web
   main.cpp browser_window.cpp screenshot.cpp page_api.cpp png_scene.cpp
-  ${app_dir}/arcball.cpp ${app_dir}/rep_state.cpp ${app_dir}/scene_bridge.cpp ${app_dir}/settings.cpp
+  ${app_dir}/arcball.cpp ${app_dir}/demo_model.cpp ${app_dir}/rep_state.cpp ${app_dir}/scene_bridge.cpp ${app_dir}/settings.cpp
   ${app_dir}/animate.cpp ${app_dir}/frame_cache.cpp ${app_dir}/frame_stats.cpp ${app_dir}/input.cpp
   ${app_dir}/options.cpp ${app_dir}/overlay.cpp ${app_dir}/panel.cpp ${app_dir}/panel_rep.cpp
   ${app_dir}/panel_widgets.cpp ${app_dir}/state_dump.cpp ${app_dir}/ui_style.cpp ${app_dir}/layout.cpp

@@ -16,7 +16,6 @@
 
 #include "app/app.hpp"
 #include "app/lecture/host.hpp"
-#include "app/scene_bridge.hpp"
 #include "app/settings.hpp"
 #include "platform/glfw_window.hpp"
 #include "render/renderer.hpp"
@@ -45,11 +44,9 @@ void init_imgui(web::Page& p) {
 // The built-in scene (the page opens no files of the user's yet), its orientation in the
 // representation it is written in.
 void load_scene(app::AppState& st) {
-  st.scene = scene::Scene{};
-  st.scene.overlays.ui_panel = false;
-  st.start_scene = st.scene;
-  app::load_body(st.rep, st.scene, nullptr);
-  st.shown = st.shown_target = st.rep.rotation();
+  scene::Scene s;
+  s.overlays.ui_panel = false;
+  st.model.load(s);
 }
 
 // The settings the page keeps in localStorage, read from where settings.js put them (the desktop's

@@ -18,7 +18,6 @@
 
 #include "app/app.hpp"
 #include "app/frame.hpp"
-#include "app/scene_bridge.hpp"
 #include "scene/json.hpp"
 #include <nlohmann/json.hpp>
 #include "web/page.hpp"
@@ -109,12 +108,8 @@ EMSCRIPTEN_KEEPALIVE char* orientlab_open_file(const char* bytes, int size, cons
     const std::string text = png ? web::png_scene_text(data) : std::string(data);
     const std::string where = png ? std::string(source) + ":orientlab:scene" : std::string(source);
     scene::Scene s = scene::parse_embedded_scene(text, kUntrusted + where);
-    app::RepState rep = st.rep;
-    app::load_body(rep, s, nullptr);
     s.overlays.ui_panel = false;
-    st.scene = st.start_scene = s;
-    st.rep = rep;
-    st.shown = st.shown_target = st.rep.rotation();
+    st.model.load(s);  // (throws before anything changed)
     return copy_out("");
   } catch (const std::exception& e) {
     std::string message = e.what();  // a scene's error names its source already, under kUntrusted

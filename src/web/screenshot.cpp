@@ -28,7 +28,7 @@ std::filesystem::path next_screenshot_path(const std::filesystem::path& dir, std
 
 void take_screenshot(AppState& st, bool with_ui, const std::filesystem::path&) {
   // The state that reproduces this picture, as the desktop's: the scene as drawn, at the size read back.
-  scene::Scene s = st.scene;
+  scene::Scene s = st.model.scene();
   s.overlays.ui_panel = with_ui && st.show_ui;
   s.width = with_ui ? st.layout.fb_width : st.layout.view_width;
   s.height = st.layout.fb_height;

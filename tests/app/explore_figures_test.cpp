@@ -80,7 +80,7 @@ TEST(ExploreFigures, OperationsShowsTheSumAndItsNormalizationHalfwayBetween) {
     for (int r = 0; r < 3; ++r) EXPECT_NEAR(f.body[c][r], unit[c][r], 1e-12);
   EXPECT_EQ(f.ghosts.size(), 2u);
   // A drag turns q₂: the sum and the airplane follow.
-  st.rep.set_rotation(orient::quat_from_axis_angle(orient::AxisAngle<double>{{0, 1, 0}, 1.0}));
+  st.model.set_rotation(orient::quat_from_axis_angle(orient::AxisAngle<double>{{0, 1, 0}, 1.0}));
   EXPECT_NEAR(operations(st).sum.y, o.q1.y + operations(st).q2.y, 1e-15);
   EXPECT_GT(std::abs(operations(st).q2.y), 0.4);
 }
@@ -90,17 +90,17 @@ TEST(ExploreFigures, ANonUnitQuaternionScalesTheBodyByItsNormSquaredAndNormalize
   AppState st = make_state();
   go_to_slide(st, slide_of(Figure::normalization));
   gui.frame(st);
-  const double n = orient::norm(st.rep.quat());
+  const double n = orient::norm(st.model.rep().quat());
   EXPECT_GT(n, 1.2) << "the step opens with a non-unit q";
   const render::FrameDesc f = view_tiles(st)[0].frame;
-  const glm::dmat3 unit(orient::matrix_from_quat(st.rep.rotation()));
+  const glm::dmat3 unit(orient::matrix_from_quat(st.model.rep().rotation()));
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r) EXPECT_NEAR(f.body[c][r], n * n * unit[c][r], 1e-12) << "q v q* = ‖q‖² R(q̂) v";
   bool button = false;
   for (const ViewHost::ViewText& t : host(st).view_texts) button = button || t.what == "normalize button";
   EXPECT_TRUE(button);
-  normalize_stored_quaternion(st);
-  EXPECT_NEAR(orient::norm(st.rep.quat()), 1.0, 1e-15);
+  st.model.normalize_now();
+  EXPECT_NEAR(orient::norm(st.model.rep().quat()), 1.0, 1e-15);
   const render::FrameDesc g = view_tiles(st)[0].frame;
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(glm::length(g.body[c]), 1.0, 1e-12) << "normalized: the airplane's own size";
 }

@@ -257,8 +257,8 @@ TEST(LectureMode, StepsThroughEverySlideWithPageDown) {
   EXPECT_TRUE(handle_key(st, GLFW_KEY_PAGE_DOWN, false));  // starts the lecture at slide 1
   for (int i = 0; i < n; ++i) {
     const ViewHost& h = host(st);
-    ASSERT_TRUE(h.lecture.on);
-    ASSERT_EQ(h.lecture.slide, i);
+    ASSERT_TRUE(st.model.lecture().on);
+    ASSERT_EQ(st.model.lecture().slide, i);
     const Slide& s = slides()[static_cast<std::size_t>(i)];
     EXPECT_STREQ(h.current()->id(), s.view) << s.title;
     for (int f = 0; f < 3; ++f) gui.frame(st);
@@ -277,11 +277,11 @@ TEST(LectureMode, StepsThroughEverySlideWithPageDown) {
     EXPECT_EQ(j["lecture"]["slide"], i + 1);
     handle_key(st, GLFW_KEY_PAGE_DOWN, false);
   }
-  EXPECT_EQ(host(st).lecture.slide, n - 1) << "PageDown stops at the last slide";
+  EXPECT_EQ(st.model.lecture().slide, n - 1) << "PageDown stops at the last slide";
   handle_key(st, GLFW_KEY_PAGE_UP, false);
-  EXPECT_EQ(host(st).lecture.slide, n - 2);
+  EXPECT_EQ(st.model.lecture().slide, n - 2);
   handle_key(st, GLFW_KEY_ESCAPE, false);
-  EXPECT_FALSE(host(st).lecture.on);
+  EXPECT_FALSE(st.model.lecture().on);
   EXPECT_STREQ(host(st).current()->id(), "explore");
 }
 
@@ -292,16 +292,16 @@ TEST(LectureMode, VLeavesLectureModeAndPageDownComesBack) {
   AppState st = make_state();
   go_to_slide(st, 16);
   gui.frame(st);
-  ASSERT_TRUE(host(st).lecture.on);
+  ASSERT_TRUE(st.model.lecture().on);
   const std::string at = host(st).current()->id();
   EXPECT_TRUE(handle_key(st, GLFW_KEY_V, false));
   EXPECT_STRNE(host(st).current()->id(), at.c_str());
-  EXPECT_FALSE(host(st).lecture.on);
+  EXPECT_FALSE(st.model.lecture().on);
   EXPECT_FALSE(current_step(st).has_value());  // no caption band: no step
   gui.frame(st);
   handle_key(st, GLFW_KEY_PAGE_DOWN, false);
-  EXPECT_TRUE(host(st).lecture.on);
-  EXPECT_EQ(host(st).lecture.slide, 16);
+  EXPECT_TRUE(st.model.lecture().on);
+  EXPECT_EQ(st.model.lecture().slide, 16);
 }
 
 TEST(LectureMode, TheCaptionBandIsReservedBelowTheTilesAndWrapsOnANarrowView) {
@@ -324,8 +324,8 @@ TEST(LectureMode, TheCaptionBandIsReservedBelowTheTilesAndWrapsOnANarrowView) {
   go_to_slide(st, 2);
   update_layout(st, 1280, 720, 1280, 720);
   ASSERT_GT(caption_band_pixels(st), 0);
-  EXPECT_DOUBLE_EQ(st.arcball.center().y, (720 - caption_band_pixels(st)) / 2.0);
-  EXPECT_DOUBLE_EQ(st.arcball.center().x, st.layout.view_width / 2.0);
+  EXPECT_DOUBLE_EQ(st.model.arcball().center().y, (720 - caption_band_pixels(st)) / 2.0);
+  EXPECT_DOUBLE_EQ(st.model.arcball().center().x, st.layout.view_width / 2.0);
   // A narrow view wraps the caption onto more lines: the band grows, the tiles shrink.
   st.layout.view_width = 810;
   go_to_slide(st, 4);
@@ -370,7 +370,7 @@ TEST(Views, OneRegistryExploreFirstIdsUnique) {
   ASSERT_EQ(tiles.size(), 1u);
   EXPECT_EQ(tiles[0].frame.width, 810);
   EXPECT_EQ(tiles[0].frame.height, 720);
-  EXPECT_EQ(tiles[0].frame.grid, st.scene.overlays.grid);
+  EXPECT_EQ(tiles[0].frame.grid, st.model.scene().overlays.grid);
   // Every slide names a registered view.
   for (const Slide& s : slides()) EXPECT_GE(h.find(s.view), 0) << s.title;
 }
@@ -421,7 +421,7 @@ TEST(LectureMode, EverySlideIsReachableFromTheSlideList) {
     ImGuiWindow* panel = ImGui::FindWindowByName("panel");
     ASSERT_NE(panel, nullptr);
     wheel(gui, st, ImVec2(panel->Pos.x + 20, panel->Pos.y + 40), 1000.0f);  // the panel back at its top
-    click(gui, st, slide_list_button(*panel, host(st).lecture.on));
+    click(gui, st, slide_list_button(*panel, st.model.lecture().on));
     gui.frame(st);  // a popup takes its size from its contents in the frame after it opens
     ImGuiWindow* list = ImGui::FindWindowByName("##Combo_00");
     ASSERT_TRUE(list != nullptr && list->Active) << "the first click opens the slide list (before slide " << i + 1 << ")";
@@ -432,8 +432,8 @@ TEST(LectureMode, EverySlideIsReachableFromTheSlideList) {
       wheel(gui, st, ImVec2(x, list->Pos.y + list->Size.y / 2.0f), -1.0f);  // scroll the list down to the row
     ASSERT_LT(row_y(), list->InnerClipRect.Max.y) << "slide " << i + 1 << "'s row is in view";
     click(gui, st, ImVec2(x, row_y()));
-    EXPECT_TRUE(host(st).lecture.on);
-    EXPECT_EQ(host(st).lecture.slide, i) << "the second click opens the row's slide";
+    EXPECT_TRUE(st.model.lecture().on);
+    EXPECT_EQ(st.model.lecture().slide, i) << "the second click opens the row's slide";
     EXPECT_STREQ(host(st).current()->id(), slides()[static_cast<std::size_t>(i)].view);
   }
 }
@@ -562,11 +562,11 @@ TEST(RotationBetweenView, TheSlidesDefaultsKeepVWRAndThetaInSight) {
   const glm::dvec3 r(aa.axis);
   const ViewProjection vp = view.projection(st);
   const glm::dvec3 eye = vp.eye(), e = glm::normalize(eye);
-  EXPECT_LT(orient::angle_between(st.rep.rotation(), orient::quat_from_axis_angle(aa)), 1e-9) << "the airplane is turned by (r, θ)";
+  EXPECT_LT(orient::angle_between(st.model.rep().rotation(), orient::quat_from_axis_angle(aa)), 1e-9) << "the airplane is turned by (r, θ)";
   const double theta = aa.angle / kDeg;
   EXPECT_GT(theta, 60.0);
   EXPECT_LT(theta, 150.0);
-  const glm::dmat3 body = glm::dmat3(orient::matrix_from_quat(st.rep.rotation()));
+  const glm::dmat3 body = glm::dmat3(orient::matrix_from_quat(st.model.rep().rotation()));
   for (const auto& [name, u] : {std::pair{"v", v}, std::pair{"w", w}}) {
     EXPECT_GT(glm::dot(u, e), 0.2) << name << " leans towards the viewer, not behind the airplane";
     // The part of the arrow outside the airplane's bounding sphere is seen: the eye's ray to each of
@@ -607,24 +607,21 @@ TEST(RotationBetweenView, DragNearATipMovesThatVectorAndTheNumbersFollow) {
   const glm::dvec2 at(view_tiles(st).front().x, view_tiles(st).front().y);
   const auto project = [&](const glm::dvec3& p) { return vp.project(p) + at; };
   auto drag = [&](glm::dvec2 from, glm::dvec2 to) {
-    st.last_cursor = from;
-    st.arcball.begin(from);
+    st.model.press(from, arcball_tile(st, from), false, st.time);
     view.update(st);
     for (int i = 1; i <= 5; ++i) {
-      st.last_cursor = from + (to - from) * (i / 5.0);
-      st.arcball.drag(st.last_cursor);
+      st.model.move(from + (to - from) * (i / 5.0), st.time);
       view.update(st);
     }
-    st.arcball.end();
+    st.model.release(st.time);
     view.update(st);
   };
   const glm::dvec2 v_tip = project(VToW::kTip * v0);
   const glm::dvec2 target = v_tip + glm::dvec2(60, 80);
-  st.last_cursor = v_tip + glm::dvec2(4, -3);
-  st.arcball.begin(st.last_cursor);
+  st.model.press(v_tip + glm::dvec2(4, -3), arcball_tile(st, v_tip + glm::dvec2(4, -3)), false, st.time);
   view.update(st);
   EXPECT_EQ(view.dragging(), 0) << "pressed near v's tip";
-  st.arcball.end();
+  st.model.release(st.time);
   view.update(st);
   EXPECT_EQ(view.dragging(), -1);
   drag(v_tip + glm::dvec2(4, -3), target);
@@ -637,7 +634,7 @@ TEST(RotationBetweenView, DragNearATipMovesThatVectorAndTheNumbersFollow) {
   const glm::dvec3 v = view.m.v, w = view.m.w;
   EXPECT_NEAR(aa.angle, std::acos(glm::dot(v, w)), 1e-9);
   EXPECT_LT(glm::length(glm::dvec3(aa.axis) - glm::normalize(glm::cross(v, w))), 1e-12);
-  EXPECT_LT(glm::length(glm::dmat3(orient::matrix_from_quat(st.rep.rotation())) * v - w), 1e-12);
+  EXPECT_LT(glm::length(glm::dmat3(orient::matrix_from_quat(st.model.rep().rotation())) * v - w), 1e-12);
   const auto tiles = view.tiles(st, 810, 720);
   ASSERT_EQ(tiles.size(), 1u);
   EXPECT_LT(glm::length(tiles[0].frame.body * v - w), 1e-12) << "the airplane's map takes v to w";
@@ -664,7 +661,7 @@ TEST(RotationBetweenView, DragNearATipMovesThatVectorAndTheNumbersFollow) {
   EXPECT_LT(glm::length(project(VToW::kTip * view.m.v) - (w1_tip + glm::dvec2(-40, 0))), 1e-6);
   // Turning the app's orientation some other way (a slide, R reset) carries w with it: w = R v.
   const orient::Quat<double> q = orient::quat_from_axis_angle(orient::AxisAngle<double>{{0, 0, 1}, 0.7});
-  st.rep.set_rotation(q);
+  st.model.set_rotation(q);
   view.update(st);
   EXPECT_LT(glm::length(view.m.w - glm::dmat3(orient::matrix_from_quat(q)) * view.m.v), 1e-12);
 }
@@ -858,11 +855,11 @@ TEST(InterpolationView, MoreKeysModeShowsPiecewiseSlerpBesideSquad) {
   v.playing = false;
   v.t = 0.52;
   const orient::Quat<double> before = v.chain[2];
-  st.arcball.begin({400, 360});
+  st.model.press({400, 360}, arcball_tile(st, {400, 360}), false, st.time);
   v.update(st);
-  st.rep.set_rotation(orient::hamilton(orient::quat_from_axis_angle(orient::AxisAngle<double>{{0, 0, 1}, 0.4}), before));
+  st.model.set_rotation(orient::hamilton(orient::quat_from_axis_angle(orient::AxisAngle<double>{{0, 0, 1}, 0.4}), before));
   v.update(st);
-  st.arcball.end();
+  st.model.release(st.time);
   v.update(st);
   EXPECT_NEAR(orient::angle_between(v.chain[2], before), 0.4, 1e-9);
   EXPECT_DOUBLE_EQ(v.t, 0.5);
@@ -1062,7 +1059,7 @@ TEST(LectureMode, AnIntegrationSlideReachedBackwardsIsAsReachedForwards) {
     handle_key(st, GLFW_KEY_PAGE_UP, false);
     gui.frame(st);
     state(st, backwards);
-    ASSERT_EQ(host(st).lecture.slide, i);
+    ASSERT_EQ(st.model.lecture().slide, i);
     for (const char* key : {"normalize", "reorthonormalize", "steps_per_second", "h"}) {
       ASSERT_TRUE(forwards["view_state"].contains(key)) << key;
       EXPECT_EQ(forwards["view_state"][key], backwards["view_state"][key]) << slides()[static_cast<std::size_t>(i)].title << " " << key;

@@ -90,12 +90,14 @@ TEST(TileArcball, ADragTakesTheBallOfTheTileItStartsIn) {
   for (std::size_t i = 0; i < tiles.size(); ++i) {
     const Tile& t = tiles[i];
     const glm::dvec2 centre(t.x + t.frame.width / 2.0, t.y + t.frame.height / 2.0);
-    aim_arcball(st, centre + glm::dvec2(5, -3));
-    EXPECT_EQ(st.ball_tile.index, static_cast<int>(i));
-    EXPECT_NEAR(st.arcball.center().x, centre.x, 1e-9);
-    EXPECT_NEAR(st.arcball.center().y, centre.y, 1e-9);
-    EXPECT_NEAR(st.arcball.radius(), 0.42 * std::min(t.frame.width, t.frame.height), 1e-9);
-    EXPECT_EQ(st.ball_tile.camera, t.frame.camera) << "the tile's own camera (the v' tile has its own)";
+    const glm::dvec2 at = centre + glm::dvec2(5, -3);
+    st.model.press(at, arcball_tile(st, at), false, st.time);
+    EXPECT_EQ(st.model.ball_tile().index, static_cast<int>(i));
+    EXPECT_NEAR(st.model.arcball().center().x, centre.x, 1e-9);
+    EXPECT_NEAR(st.model.arcball().center().y, centre.y, 1e-9);
+    EXPECT_NEAR(st.model.arcball().radius(), 0.42 * std::min(t.frame.width, t.frame.height), 1e-9);
+    EXPECT_EQ(st.model.ball_tile().camera, t.frame.camera) << "the tile's own camera (the v' tile has its own)";
+    st.model.release(st.time);
   }
   EXPECT_NE(tiles[3].frame.camera.yaw_deg, tiles[0].frame.camera.yaw_deg) << "the test covers a tile with its own camera";
 }

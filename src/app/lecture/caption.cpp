@@ -58,16 +58,16 @@ Line line(const std::string& text, ImFont* font, float size, float pad, float wr
 Band band(const AppState& st) {
   Band b;
   const ViewHost* h = host_if_any(st);
-  if (!h || !h->lecture.on) return b;
+  if (!h || !st.model.lecture().on) return b;
   const float ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0f;
   const float vw = static_cast<float>(st.layout.view_width) / ratio, vh = static_cast<float>(st.layout.fb_height) / ratio;
   ImFont* text = st.fonts.text ? st.fonts.text : ImGui::GetCurrentContext() ? ImGui::GetFont() : nullptr;
   if (text == nullptr) return b;  // no font yet (before the first frame): nothing to measure
   ImFont* caption = st.fonts.caption ? st.fonts.caption : text;
   const float fs = text->FontSize;
-  const Slide& s = slides()[static_cast<std::size_t>(h->lecture.slide)];
+  const Slide& s = slides()[static_cast<std::size_t>(st.model.lecture().slide)];
   char head[240];
-  ui::format(head, sizeof head, "%d/%d  %s", h->lecture.slide + 1, static_cast<int>(slides().size()), s.caption1);
+  ui::format(head, sizeof head, "%d/%d  %s", st.model.lecture().slide + 1, static_cast<int>(slides().size()), s.caption1);
   // The slide's two lines at least in_view_text_px (from the caption font's raster when larger than
   // the text font's: scaled down, not magnified).
   const float least = in_view_text_px(st);

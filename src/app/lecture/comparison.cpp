@@ -251,7 +251,7 @@ float ComparisonView::draw_table(ImDrawList* dl, ImFont* font, float size, float
 
 std::vector<Tile> ComparisonView::tiles(const AppState& st, int width, int height) const {
   // The same orientation in the four formats, each with its stored numbers.
-  const orient::Quat<double> q = st.rep.rotation();
+  const orient::Quat<double> q = st.model.rep().rotation();
   const orient::Mat3<double> m = orient::matrix_from_quat(q);
   const orient::Euler<double> e = orient::euler_from_quat(q, orient::EulerSequence{}).euler;
   const orient::AxisAngle<double> a = orient::axis_angle_from_quat(q);

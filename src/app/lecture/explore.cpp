@@ -25,8 +25,8 @@ std::vector<KeyBinding> ExploreView::bindings() {
           {{GLFW_KEY_3}, "", rep(Rep::AxisAngle)},
           {{GLFW_KEY_4}, "1–4: representation", rep(Rep::Quaternion)},
           {{GLFW_KEY_G}, "G: gimbal lock", [](AppState& st, bool) { start_gimbal_demo(st); }},
-          {{GLFW_KEY_R}, "R: reset", [](AppState& st, bool) { reset_orientation(st); }},
-          {{GLFW_KEY_SPACE}, "", [](AppState& st, bool) { st.spin = glm::dvec3(0.0); }}};  // (stops a fling)
+          {{GLFW_KEY_R}, "R: reset", [](AppState& st, bool) { st.model.reset(); }},
+          {{GLFW_KEY_SPACE}, "", [](AppState& st, bool) { st.model.stop_spin(); }}};  // (stops a fling)
 }
 
 std::vector<std::string> ExploreView::mouse_hints() const {

@@ -36,9 +36,8 @@ void add_slide_figure(const AppState& st, render::FrameDesc& f);
 std::string basis_product(int row, int col);
 
 // Normalization: the body matrix of v ↦ q v q* (columns q e_i q*), for any q — ‖q‖² times q̂'s
-// rotation — and the step's Normalize (q̂ = q / ‖q‖ into the stored numbers; q = 0 stays).
+// rotation (the step's Normalize button is DemoModel::normalize_now).
 glm::dmat3 sandwich_matrix(const orient::Quat<double>& q);
-void normalize_stored_quaternion(AppState& st);
 
 // The steps whose figure is a board of numbers beside the airplane (Criteria, Quaternions, Operations, Normalization): Explore's
 // one tile takes the view's left part, the board (explore_boards.cpp) the rest.

@@ -202,7 +202,7 @@ void quaternion_board(AppState& st, Board b) {
   b.text(b.x0, y, IM_COL32(190, 40, 30, 255), line1.c_str());
   record(st, "i² = j² = k² = ijk = −1", b, y, y + line);
   y += line;
-  const orient::Quat<double> q = st.rep.rotation();
+  const orient::Quat<double> q = st.model.rep().rotation();
   char buf[128];
   ui::format(buf, sizeof buf, "q = (w, v) = (%.2f, %.2f, %.2f, %.2f)", q.w, q.x, q.y, q.z);
   b.text(b.x0, y, kInk, buf);
@@ -222,7 +222,7 @@ float normalize_button(AppState& st, const Board& b, float y) {
                    ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_AlwaysAutoResize);
   ImGui::PushFont(b.font);
   ImGui::SetWindowFontScale(b.size / b.font->FontSize);
-  if (ImGui::Button("Normalize:  q ← q / ‖q‖")) normalize_stored_quaternion(st);
+  if (ImGui::Button("Normalize:  q ← q / ‖q‖")) st.model.normalize_now();
   const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
   ImGui::PopFont();
   ImGui::End();
@@ -265,7 +265,7 @@ void half_angle_circle(AppState& st, const Board& b, float y, const orient::Quat
 }
 
 void normalization_board(AppState& st, Board b) {
-  const double n = orient::norm(st.rep.quat());
+  const double n = orient::norm(st.model.rep().quat());
   const float line = b.size * 1.3f;
   background(b, b.y1);
   float y = b.y0;
@@ -279,7 +279,7 @@ void normalization_board(AppState& st, Board b) {
   record(st, "scale", b, y, y + line);
   y += line * 1.15f;
   y += normalize_button(st, b, y) + b.size * 0.4f;
-  half_angle_circle(st, b, y, st.rep.rotation());
+  half_angle_circle(st, b, y, st.model.rep().rotation());
 }
 
 }  // namespace

@@ -67,8 +67,8 @@ void operations_figure(const AppState& st, render::FrameDesc& f) {
 // formula q v q⁻¹ reads for a unit q) — every length scaled by ‖q‖² (the world axes beside it keep
 // their length).
 void normalization_figure(const AppState& st, render::FrameDesc& f) {
-  f.body = sandwich_matrix(st.rep.quat());
-  fit_camera(f, {f.body, matrix(st.rep.rotation())});
+  f.body = sandwich_matrix(st.model.rep().quat());
+  fit_camera(f, {f.body, matrix(st.model.rep().rotation())});
 }
 
 }  // namespace
@@ -84,11 +84,6 @@ glm::dmat3 sandwich_matrix(const orient::Quat<double>& q) {
   return m;
 }
 
-void normalize_stored_quaternion(AppState& st) {
-  orient::Quat<double>& q = st.rep.quat();
-  if (orient::norm(q) > 0.0) q = orient::normalized(q);  // q̂ = q / ‖q‖
-}
-
 bool has_board(Figure f) {
   return f == Figure::criteria || f == Figure::operations || f == Figure::normalization || f == Figure::vector_part;
 }
@@ -96,7 +91,7 @@ bool has_board(Figure f) {
 Operations operations(const AppState& st) {
   Operations o;
   o.q1 = orient::quat_from_axis_angle(orient::AxisAngle<double>{{1, 0, 0}, std::acos(0.5)});  // 60° about x
-  o.q2 = st.rep.rotation();
+  o.q2 = st.model.rep().rotation();
   o.sum = o.q1 + o.q2;  // the slide's (w₁ + w₂, x₁ + x₂, y₁ + y₂, z₁ + z₂)
   o.half = kOperationsScale * o.sum;  // a(w, x, y, z) = (aw, ax, ay, az)
   // (q₁ = −q₂ sums to zero: no direction to normalize, the airplane stays at q₂)
@@ -106,12 +101,12 @@ Operations operations(const AppState& st) {
 
 Figure slide_figure(const AppState& st) {
   const ViewHost* h = host_if_any(st);
-  if (h == nullptr || !h->lecture.on) return Figure::none;
-  return slides()[static_cast<std::size_t>(h->lecture.slide)].figure;
+  if (h == nullptr || !st.model.lecture().on) return Figure::none;
+  return slides()[static_cast<std::size_t>(st.model.lecture().slide)].figure;
 }
 
 void add_slide_figure(const AppState& st, render::FrameDesc& f) {
-  const orient::Quat<double> q = st.rep.rotation();
+  const orient::Quat<double> q = st.model.rep().rotation();
   const orient::AxisAngle<double> aa = orient::axis_angle_from_quat(q);
   const glm::dvec3 r = aa.axis;
   switch (slide_figure(st)) {

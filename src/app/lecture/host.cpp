@@ -89,24 +89,22 @@ void toggle_enlarged(AppState& st) {
 }
 
 // The host's keys, in every view (before the view's own): one table for the key and its hint.
-std::vector<KeyBinding> host_bindings(const AppState& /*st*/, const ViewHost& h) {
+std::vector<KeyBinding> host_bindings(const AppState& st, const ViewHost& h) {
   const int n = static_cast<int>(slides().size());
-  std::vector<KeyBinding> b{{{GLFW_KEY_PAGE_DOWN}, h.lecture.on ? "PgDn / PgUp: next / previous slide" : "PgDn: lecture",
+  std::vector<KeyBinding> b{{{GLFW_KEY_PAGE_DOWN}, st.model.lecture().on ? "PgDn / PgUp: next / previous slide" : "PgDn: lecture",
            [n](AppState& st, bool) {
-             const ViewHost& hh = host(st);
-             go_to_slide(st, hh.lecture.on ? std::min(hh.lecture.slide + 1, n - 1) : hh.lecture.slide);
+             go_to_slide(st, st.model.lecture().on ? std::min(st.model.lecture().slide + 1, n - 1) : st.model.lecture().slide);
            }},
           {{GLFW_KEY_PAGE_UP}, "",
            [](AppState& st, bool) {
-             const ViewHost& hh = host(st);
-             go_to_slide(st, hh.lecture.on ? std::max(hh.lecture.slide - 1, 0) : hh.lecture.slide);
+             go_to_slide(st, st.model.lecture().on ? std::max(st.model.lecture().slide - 1, 0) : st.model.lecture().slide);
            }},
-          {{GLFW_KEY_ESCAPE}, h.lecture.on ? "Esc: leave the lecture" : h.active != 0 ? "Esc: back to Explore" : "",
+          {{GLFW_KEY_ESCAPE}, st.model.lecture().on ? "Esc: leave the lecture" : h.active != 0 ? "Esc: back to Explore" : "",
            [](AppState& st, bool) {  // "stop": out of lecture mode, and whatever moves on its own stops
              stop_lecture(st);
              select_view(st, "explore");
-             stop_gimbal_demo(st);
-             st.spin = glm::dvec3(0.0);
+             st.model.stop_gimbal_demo();
+             st.model.stop_spin();
            }},
           {{GLFW_KEY_V}, "V: next view", [](AppState& st, bool shift) { cycle_view(st, shift ? -1 : 1); }}};
   // (only where there are tiles to enlarge: a view of one frame has nothing to do with E)
@@ -166,16 +164,16 @@ void draw_view_section(AppState& st) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("V / Shift+V: next / previous view");
   // In lecture mode the slide's name takes a row of its own, the panel's whole width: beside the
   // view's selector, half of it cut "13/24 Quaternion Composition" to "13/24 Quaternion Con".
-  if (!h.lecture.on) ImGui::SameLine();
+  if (!st.model.lecture().on) ImGui::SameLine();
   // Lecture mode: the slide list (any slide in two clicks) and PageDown / PageUp.
   const auto& ss = slides();
   char label[160];
-  if (h.lecture.on)
-    ui::format(label, sizeof label, "%d/%d %s", h.lecture.slide + 1, static_cast<int>(ss.size()),
-                  ss[static_cast<std::size_t>(h.lecture.slide)].title);
+  if (st.model.lecture().on)
+    ui::format(label, sizeof label, "%d/%d %s", st.model.lecture().slide + 1, static_cast<int>(ss.size()),
+                  ss[static_cast<std::size_t>(st.model.lecture().slide)].title);
   else
     ui::format(label, sizeof label, "Lecture… (PgDn)");
-  ImGui::SetNextItemWidth(h.lecture.on ? ImGui::GetContentRegionAvail().x : half);
+  ImGui::SetNextItemWidth(st.model.lecture().on ? ImGui::GetContentRegionAvail().x : half);
   // (what its preview has room for — the combo less its arrow and padding — against the name: tests)
   h.panel_view.slide_name_room = ImGui::CalcItemWidth() - ImGui::GetFrameHeight() - 2.0f * ImGui::GetStyle().FramePadding.x;
   h.panel_view.slide_name_width = ImGui::CalcTextSize(label).x;
@@ -183,40 +181,40 @@ void draw_view_section(AppState& st) {
     for (int i = 0; i < static_cast<int>(ss.size()); ++i) {
       char item[160];
       ui::format(item, sizeof item, "%2d  %s", i + 1, ss[static_cast<std::size_t>(i)].title);
-      if (ImGui::Selectable(item, h.lecture.on && i == h.lecture.slide)) go_to_slide(st, i);
+      if (ImGui::Selectable(item, st.model.lecture().on && i == st.model.lecture().slide)) go_to_slide(st, i);
     }
-    if (h.lecture.on && ImGui::Selectable("leave lecture mode  (Esc)")) stop_lecture(st);
+    if (st.model.lecture().on && ImGui::Selectable("leave lecture mode  (Esc)")) stop_lecture(st);
     ImGui::EndCombo();
   }
   ImGui::Separator();
-  const bool scroll = h.lecture.on && h.lecture.scroll_pending;
-  const char* focus = h.lecture.on ? slides()[static_cast<std::size_t>(h.lecture.slide)].focus : nullptr;
+  const bool scroll = st.model.lecture().on && h.scroll_pending;
+  const char* focus = st.model.lecture().on ? slides()[static_cast<std::size_t>(st.model.lecture().slide)].focus : nullptr;
   if (scroll && focus == nullptr) ImGui::SetScrollY(0.0f);  // a new step opens at the panel's top
   h.panel_view.focus_y = -1;
   h.current()->panel(st);
-  if (scroll && h.lecture.scroll_pending) ImGui::SetScrollY(0.0f);  // its focus was not drawn: the top
-  h.lecture.scroll_pending = false;
+  if (scroll && h.scroll_pending) ImGui::SetScrollY(0.0f);  // its focus was not drawn: the top
+  h.scroll_pending = false;
   h.panel_view.scroll = ImGui::GetScrollY();
   h.panel_view.height = ImGui::GetWindowHeight();
 }
 
 void panel_anchor(AppState& st, const char* id) {
   ViewHost& h = host(st);
-  if (!h.lecture.on) return;
-  const char* focus = slides()[static_cast<std::size_t>(h.lecture.slide)].focus;
+  if (!st.model.lecture().on) return;
+  const char* focus = slides()[static_cast<std::size_t>(st.model.lecture().slide)].focus;
   if (focus == nullptr || std::string_view(focus) != id) return;
   // Relative to the panel's visible top, in this frame's scroll.
   const float y = ImGui::GetCursorScreenPos().y - ImGui::GetWindowPos().y;
   h.panel_view.focus_y = y;
-  if (!h.lecture.scroll_pending) return;
+  if (!h.scroll_pending) return;
   // The section's top a line below the panel's top (ImGui applies the scroll at the next frame).
   ImGui::SetScrollFromPosY(y - ImGui::GetFrameHeightWithSpacing(), 0.0f);
-  h.lecture.scroll_pending = false;
+  h.scroll_pending = false;
 }
 
 bool lecture_on(const AppState& st) {
   const ViewHost* h = host_if_any(st);
-  return h && h->lecture.on;
+  return h && st.model.lecture().on;
 }
 
 float in_view_text_px(const AppState& st) {
@@ -426,12 +424,12 @@ void state(const AppState& st, nlohmann::json& out) {
   nlohmann::json vs = nlohmann::json::object();
   if (v) v->state(vs);
   out["view_state"] = vs;
-  const bool on = h && h->lecture.on;
-  out["lecture"] = {{"on", on}, {"slide", on ? h->lecture.slide + 1 : 0},
-                    {"title", on ? slides()[static_cast<std::size_t>(h->lecture.slide)].title : ""},
+  const bool on = h && st.model.lecture().on;
+  out["lecture"] = {{"on", on}, {"slide", on ? st.model.lecture().slide + 1 : 0},
+                    {"title", on ? slides()[static_cast<std::size_t>(st.model.lecture().slide)].title : ""},
                     {"slides", slides().size()}};
   if (h) {
-    const char* focus = on ? slides()[static_cast<std::size_t>(h->lecture.slide)].focus : nullptr;
+    const char* focus = on ? slides()[static_cast<std::size_t>(st.model.lecture().slide)].focus : nullptr;
     out["panel"] = {{"scroll", h->panel_view.scroll}, {"height", h->panel_view.height},
                     {"focus", focus ? focus : ""}, {"focus_y", h->panel_view.focus_y},
                     {"scroll_when_shown", h->panel_view.scroll_when_shown}};

@@ -21,7 +21,10 @@ struct ViewHost {
   int active = 0;  // index into views; 0: explore
   // E: one tile of a tiled view enlarged to the whole 3D view (−1: all tiles); a view chosen goes back.
   int enlarged = -1;
-  Lecture lecture;
+  // Set when a step opens (the lecture's position is the model's, DemoModel::lecture), cleared by
+  // the next panel frame, which scrolls the panel to the slide's focus (or its top) once:
+  // afterwards the lecturer scrolls freely.
+  bool scroll_pending = false;
   // The panel as last drawn (state(): tests check what a slide scrolled into view), window
   // coordinates: its scroll, visible height, and where the current slide's focus section starts
   // relative to the panel's top (−1: not drawn).
@@ -101,10 +104,10 @@ float in_view_text_px(const AppState& st);
 int caption_band_pixels(const AppState& st);
 void draw_caption(AppState& st);
 void state(const AppState& st, nlohmann::json& out);  // state_dump.cpp
-// tile_ball.cpp: a drag pressed at `cursor` (window coordinates) takes the ball of the tile under
-// it — centre and radius of that tile, its camera (st.ball_tile) — input.cpp; and the drags and the
+// tile_ball.cpp: the tile under `cursor` (window coordinates), where a drag pressed there takes its
+// ball — that tile's rectangle and camera (DemoModel::press) — input.cpp; and the drags and the
 // ball as last set, for the state JSON.
-void aim_arcball(AppState& st, glm::dvec2 cursor);
+BallTile arcball_tile(AppState& st, glm::dvec2 cursor);
 void ball_state(const AppState& st, nlohmann::json& out);
 
 }  // namespace app::lecture

@@ -45,7 +45,7 @@ void IntegrationView::apply_preset(AppState& st, int i) {
   race.period = o.period;
   race.precession = o.precession;
   open_varying_ = race.time_varying() ? 1 : 0;
-  race.seq = st.rep.sequence();
+  race.seq = st.model.rep().sequence();
   race.reset(orient::Quat<double>{1, 0, 0, 0});
   for (auto& t : trail_) t.clear();
   step_debt_ = 0.0;
@@ -57,7 +57,7 @@ void IntegrationView::enter(AppState& st) {
 }
 
 void IntegrationView::update(AppState& st) {
-  race.seq = st.rep.sequence();
+  race.seq = st.model.rep().sequence();
   if (!playing) return;
   // Fixed steps of simulated time: the frame's wall-clock dt buys steps of h (the remainder carried
   // to the next frame), and every step — not every frame — adds its sample to the plots and its

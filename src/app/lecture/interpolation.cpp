@@ -109,7 +109,7 @@ void InterpolationView::enter(AppState& st) {
   if (!entered_) apply_preset(0);
   if (chain.empty()) apply_chain_preset(0);
   entered_ = true;
-  keys.seq = st.rep.sequence();
+  keys.seq = st.model.rep().sequence();
 }
 
 const std::array<SpeedCurve, 4>& InterpolationView::curves() const {
@@ -124,18 +124,17 @@ const std::array<SpeedCurve, 4>& InterpolationView::curves() const {
 }
 
 void InterpolationView::update(AppState& st) {
-  keys.seq = st.rep.sequence();  // the Euler lerp uses the sequence selected in the app
+  keys.seq = st.model.rep().sequence();  // the Euler lerp uses the sequence selected in the app
   // A drag in the 3D view turns the chosen key: the app's arcball turns its orientation, which
   // starts at the key and is copied back into it while the drag lasts.
-  const bool dragging = st.arcball.dragging();
+  const bool dragging = st.model.arcball().dragging();
   if (!chain_drag(st, dragging)) {
     orient::Quat<double>& k = drag_key == 0 ? keys.a : keys.b;
     if (dragging && !was_dragging_) {
-      st.rep.set_rotation(k);
-      st.shown = st.shown_target = st.rep.rotation();
+      st.model.jump_to(k);
     }
     if (dragging) {
-      k = st.rep.rotation();
+      k = st.model.rep().rotation();
       preset = -1;
       t = drag_key == 0 ? 0.0 : 1.0;  // show the key being turned
     }
@@ -162,8 +161,8 @@ std::vector<KeyBinding> InterpolationView::bindings() {
       {{GLFW_KEY_RIGHT}, "← →: step t", [this](AppState&, bool) { playing = false; t = std::min(1.0, t + 0.05); }},
       {{GLFW_KEY_HOME}, "Home: t = 0", [this](AppState&, bool) { t = 0.0; hold_ = 0.0; }}};
   if (!chain_mode) {  // (the chain's keys are turned by dragging)
-    b.push_back({{GLFW_KEY_A}, "", [this](AppState& st, bool) { keys.a = st.rep.rotation(); preset = -1; }});
-    b.push_back({{GLFW_KEY_B}, "A / B: key ← current", [this](AppState& st, bool) { keys.b = st.rep.rotation(); preset = -1; }});
+    b.push_back({{GLFW_KEY_A}, "", [this](AppState& st, bool) { keys.a = st.model.rep().rotation(); preset = -1; }});
+    b.push_back({{GLFW_KEY_B}, "A / B: key ← current", [this](AppState& st, bool) { keys.b = st.model.rep().rotation(); preset = -1; }});
     b.push_back({{GLFW_KEY_N}, keys.shortest ? "N: the long way" : "N: shortest arc",
                  [this](AppState&, bool) { keys.shortest = !keys.shortest; }});
   }

@@ -62,11 +62,10 @@ bool InterpolationView::chain_drag(AppState& st, bool dragging) {
   const double n = static_cast<double>(chain.size() - 1);
   if (dragging && chain_drag_key_ < 0) {
     chain_drag_key_ = std::clamp(static_cast<int>(std::lround(t * n)), 0, static_cast<int>(n));
-    st.rep.set_rotation(chain[static_cast<std::size_t>(chain_drag_key_)]);
-    st.shown = st.shown_target = st.rep.rotation();
+    st.model.jump_to(chain[static_cast<std::size_t>(chain_drag_key_)]);
   }
   if (dragging) {
-    chain[static_cast<std::size_t>(chain_drag_key_)] = st.rep.rotation();
+    chain[static_cast<std::size_t>(chain_drag_key_)] = st.model.rep().rotation();
     chain_preset = -1;
     t = chain_drag_key_ / n;
   } else {

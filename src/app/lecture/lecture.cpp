@@ -26,10 +26,7 @@ namespace {
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 void set_orientation(AppState& st, const orient::Quat<double>& q) {
-  stop_gimbal_demo(st);
-  st.spin = glm::dvec3(0.0);
-  st.rep.set_rotation(q);
-  st.shown = st.shown_target = st.rep.rotation();
+  st.model.place(q);
 }
 
 orient::Quat<double> zyx_deg(double yaw, double pitch, double roll) {
@@ -39,8 +36,8 @@ orient::Quat<double> zyx_deg(double yaw, double pitch, double roll) {
 void explore(AppState& st, Rep rep, const orient::Quat<double>& q) {
   select_rep(st, rep);
   if (rep == Rep::Euler) {
-    st.rep.set_sequence(orient::EulerSequence{});
-    st.gimbal_rings = true;  // the captions point at the rings
+    st.model.set_sequence(orient::EulerSequence{});
+    st.model.show_gimbal_rings(true);  // the captions point at the rings
   }
   set_orientation(st, q);
 }
@@ -119,7 +116,7 @@ const std::vector<Slide>& slides() {
        "A non-unit q (‖q‖ opens at 1.3): q\u00a0v\u00a0q* scales the airplane by ‖q‖²; Normalize snaps it back",
        [](AppState& st) {
          explore(st, Rep::Quaternion, kPose);
-         st.rep.quat() = kNonUnitNorm * st.rep.quat();  // (the stored numbers: the drag keeps ‖q‖)
+         st.model.edit_quat(kNonUnitNorm * st.model.rep().quat());  // (the stored numbers: the drag keeps ‖q‖)
        }, 0.0, nullptr, Figure::normalization},
       {"Example: 90° about z", "explore", "q = (√2/2, 0, 0, √2/2): a quarter turn about z",
        "The nose (x, red) now points along world y", [](AppState& st) {
@@ -211,24 +208,22 @@ void go_to_slide(AppState& st, int i) {
   const int n = static_cast<int>(slides().size());
   i = std::clamp(i, 0, n - 1);
   const Slide& s = slides()[static_cast<std::size_t>(i)];
-  h.lecture.on = true;
-  h.lecture.slide = i;
-  h.lecture.opened_at = st.time;
-  h.lecture.scroll_pending = true;
+  st.model.open_slide(i, st.time);
+  h.scroll_pending = true;
   select_view(st, s.view);
   s.setup(st);
   st.toast = {};  // "stored as …" from the setup: the caption says what the step is, and a toast would cover a label
 }
 
-void stop_lecture(AppState& st) { host(st).lecture.on = false; }
+void stop_lecture(AppState& st) { st.model.leave_lecture(); }
 
 std::optional<scene::LectureStep> current_step(const AppState& st) {
   const ViewHost* h = host_if_any(st);
-  if (!h || !h->lecture.on) return std::nullopt;
+  if (!h || !st.model.lecture().on) return std::nullopt;
   // Frame k after the step opened has run its animation k + 1 times (the opening frame included).
-  const double t = std::clamp(st.time - h->lecture.opened_at + st.dt, 0.0, 600.0);
+  const double t = std::clamp(st.time - st.model.lecture().opened_at + st.dt, 0.0, 600.0);
   // (the drawer as the window shows it, and the enlarged tile: a screenshot replays as it was taken)
-  return scene::LectureStep{h->lecture.slide + 1, std::round(t * 1e6) / 1e6, st.layout.drawer_width > 0, h->enlarged};
+  return scene::LectureStep{st.model.lecture().slide + 1, std::round(t * 1e6) / 1e6, st.layout.drawer_width > 0, h->enlarged};
 }
 
 }  // namespace app::lecture

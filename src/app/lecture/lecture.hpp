@@ -46,15 +46,6 @@ struct Slide {
 
 const std::vector<Slide>& slides();
 
-struct Lecture {
-  bool on = false;
-  int slide = 0;
-  double opened_at = 0;  // app time (st.time) when the step opened
-  // Set when a step opens, cleared by the next panel frame, which scrolls the panel to the
-  // slide's focus (or its top) once: afterwards the lecturer scrolls freely.
-  bool scroll_pending = false;
-};
-
 // The step shown now as a scene's "lecture" key (screenshots embed it): slide, and the time into
 // its animation — exact under --fixed-dt 1/60, the offscreen renderer's step. Empty when off.
 std::optional<scene::LectureStep> current_step(const AppState& st);

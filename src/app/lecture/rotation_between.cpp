@@ -127,7 +127,7 @@ ViewProjection RotationBetweenView::projection(const AppState& st) const {
   const render::FrameDesc f = drawn.empty() ? tile_frame(st, st.layout.view_width, tiles_height(st)) : drawn.front().frame;
   ViewProjection vp;
   vp.camera = f.camera;
-  vp.camera.distance = st.scene.camera.distance;  // as tiles() draws it
+  vp.camera.distance = st.model.scene().camera.distance;  // as tiles() draws it
   vp.width = f.width;
   vp.height = f.height;
   return vp;
@@ -135,31 +135,30 @@ ViewProjection RotationBetweenView::projection(const AppState& st) const {
 
 void RotationBetweenView::sync_rotation(AppState& st) {
   const orient::Quat<double> q = orient::quat_from_axis_angle(m.rotation());
-  st.rep.set_rotation(q);
-  st.shown = st.shown_target = st.rep.rotation();
-  synced_ = st.rep.rotation();
+  st.model.jump_to(q);
+  synced_ = st.model.rep().rotation();
 }
 
 void RotationBetweenView::enter(AppState& st) {
   // Start with the default w (100° from v), unless the orientation already moves v somewhere.
-  const glm::dvec3 rv = glm::dmat3(orient::matrix_from_quat(st.rep.rotation())) * m.v;
+  const glm::dvec3 rv = glm::dmat3(orient::matrix_from_quat(st.model.rep().rotation())) * m.v;
   if (glm::length(rv - m.v) < 1e-6) {
     m = VToW{};
-    st.rep.set_rotation(default_v_to_w());
+    st.model.set_rotation(default_v_to_w());
   }
-  m.set(1, glm::dmat3(orient::matrix_from_quat(st.rep.rotation())) * m.v);
-  st.shown = st.shown_target = st.rep.rotation();
-  synced_ = st.rep.rotation();
+  m.set(1, glm::dmat3(orient::matrix_from_quat(st.model.rep().rotation())) * m.v);
+  st.model.catch_up();
+  synced_ = st.model.rep().rotation();
   dragging_ = -1;
 }
 
 void RotationBetweenView::update(AppState& st) {
-  const bool dragging = st.arcball.dragging();
+  const bool dragging = st.model.arcball().dragging();
   const ViewProjection vp = projection(st);
   const double ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0;
   const std::vector<Tile> drawn = view_tiles(st);
   const glm::dvec2 at = drawn.empty() ? glm::dvec2(0.0) : glm::dvec2(drawn.front().x, drawn.front().y);  // the tile's corner
-  const glm::dvec2 px = st.last_cursor * ratio - at;
+  const glm::dvec2 px = st.model.cursor() * ratio - at;
   tip_window_px_[0] = (vp.project(VToW::kTip * m.v) + at) / ratio;  // before this frame's drag: where a press lands
   tip_window_px_[1] = (vp.project(VToW::kTip * m.w) + at) / ratio;
   if (dragging && dragging_ < 0) {  // a drag starts: which tip does it move?
@@ -171,14 +170,14 @@ void RotationBetweenView::update(AppState& st) {
     sync_rotation(st);
     if (!dragging) {  // released (the arcball ended this frame): no fling
       dragging_ = -1;
-      st.spin = glm::dvec3(0.0);
+      st.model.stop_spin();
     }
     return;
   }
   // Someone else turned the app's orientation (a slide, R reset, a fling): w follows, w = R v.
-  if (orient::angle_between(st.rep.rotation(), synced_) > 1e-9) {
-    m.set(1, glm::dmat3(orient::matrix_from_quat(st.rep.rotation())) * m.v);
-    synced_ = st.rep.rotation();
+  if (orient::angle_between(st.model.rep().rotation(), synced_) > 1e-9) {
+    m.set(1, glm::dmat3(orient::matrix_from_quat(st.model.rep().rotation())) * m.v);
+    synced_ = st.model.rep().rotation();
   }
 }
 
@@ -231,7 +230,7 @@ std::vector<Tile> RotationBetweenView::tiles(const AppState& st, int width, int 
   std::vector<Tile> out(1);
   Tile& t = out[0];
   t.frame = tile_frame(st, width, height);
-  t.frame.camera.distance = st.scene.camera.distance;
+  t.frame.camera.distance = st.model.scene().camera.distance;
   t.frame.body = glm::dmat3(orient::matrix_from_axis_angle(aa));
   t.frame.body_axes = false;  // v, w and r are the arrows here
   t.frame.ghosts.push_back({glm::dmat3(1.0), glm::vec3(0.55f, 0.55f, 0.6f), 0.22f});

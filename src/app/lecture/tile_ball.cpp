@@ -10,21 +10,15 @@
 #include "app/lecture/host.hpp"
 
 namespace app::lecture {
-namespace {
 
-constexpr double kBallShare = 0.42;  // of the frame's shorter side (update_layout: Explore's ball)
-
-}  // namespace
-
-void aim_arcball(AppState& st, glm::dvec2 cursor) {
+BallTile arcball_tile(AppState& st, glm::dvec2 cursor) {
   const double ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0;
-  AppState::BallTile& b = st.ball_tile;
+  BallTile b;
   // The whole view by default (a view with no tiles yet): update_layout's circle, the app's camera.
-  b = {};
   b.x1 = static_cast<float>(st.layout.view_width / ratio);
   b.y1 = static_cast<float>(tiles_height(st) / ratio);
-  b.camera.yaw_deg = st.scene.camera.yaw;
-  b.camera.pitch_deg = st.scene.camera.pitch;
+  b.camera.yaw_deg = st.model.scene().camera.yaw;
+  b.camera.pitch_deg = st.model.scene().camera.pitch;
   host(st);  // (the views exist from the first frame on: a press in it finds its tile too)
   const std::vector<Tile> tiles = view_tiles(st);
   for (std::size_t i = 0; i < tiles.size(); ++i) {
@@ -38,14 +32,13 @@ void aim_arcball(AppState& st, glm::dvec2 cursor) {
     b.camera = t.frame.camera;
     break;
   }
-  const double w = b.x1 - b.x0, h = b.y1 - b.y0;
-  st.arcball.set_circle({b.x0 + w / 2.0, b.y0 + h / 2.0}, kBallShare * std::min(w, h));
+  return b;
 }
 
 void ball_state(const AppState& st, nlohmann::json& out) {
   const auto q = [](const orient::Quat<double>& r) { return nlohmann::json{r.w, r.x, r.y, r.z}; };
   nlohmann::json drags = nlohmann::json::array();
-  for (const AppState::DragRecord& d : st.drags) {
+  for (const DragRecord& d : st.model.drags()) {
     drags.push_back({{"tile", d.tile.index},
                      {"rect", {d.tile.x0, d.tile.y0, d.tile.x1, d.tile.y1}},
                      {"camera", {{"yaw", d.tile.camera.yaw_deg}, {"pitch", d.tile.camera.pitch_deg}}},
@@ -53,7 +46,7 @@ void ball_state(const AppState& st, nlohmann::json& out) {
                      {"after", q(d.after)}});
   }
   out["drags"] = drags;
-  out["arcball"] = {{"center", {st.arcball.center().x, st.arcball.center().y}}, {"radius", st.arcball.radius()}};
+  out["arcball"] = {{"center", {st.model.arcball().center().x, st.model.arcball().center().y}}, {"radius", st.model.arcball().radius()}};
 }
 
 }  // namespace app::lecture

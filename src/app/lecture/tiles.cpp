@@ -199,7 +199,7 @@ void add_frame_fit(std::vector<FitPoint>& out, const render::FrameDesc& f) {
 }
 
 double zoom_factor(const AppState& st) {
-  return std::clamp(st.scene.camera.distance / scene::Camera{}.distance, 0.25, 6.0);
+  return std::clamp(st.model.scene().camera.distance / scene::Camera{}.distance, 0.25, 6.0);
 }
 
 std::vector<PxRect> axis_label_rects(const render::FrameDesc& f) {
