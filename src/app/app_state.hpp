@@ -37,6 +37,12 @@ struct ViewHost;  // the lecture views and lecture mode (lecture/host.hpp)
 
 namespace app {
 
+// Deletes the host where its type is complete (lecture/host.cpp), so AppState's users need not
+// include the views.
+struct ViewHostDeleter {
+  void operator()(lecture::ViewHost* h) const;
+};
+
 struct Toast {
   std::string text;
   double until = 0.0;  // app time (s) when it fades out
@@ -127,7 +133,8 @@ struct AppState {
   };
   InputSeen input_seen;
 
-  std::shared_ptr<lecture::ViewHost> lecture_host;  // the lecture views, created on first use (lecture/host.hpp)
+  // The lecture views and lecture mode, created on first use (lecture/host.hpp); AppState its one owner.
+  std::unique_ptr<lecture::ViewHost, ViewHostDeleter> lecture_host;
 
   FrameStats stats;
   long frame = 0;

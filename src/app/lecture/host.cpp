@@ -35,6 +35,12 @@ void cycle_view(AppState& st, int step) {
 
 }  // namespace
 
+}  // namespace app::lecture
+
+void app::ViewHostDeleter::operator()(lecture::ViewHost* h) const { delete h; }
+
+namespace app::lecture {
+
 int ViewHost::find(std::string_view id) const {
   for (std::size_t i = 0; i < views.size(); ++i)
     if (id == views[i]->id()) return static_cast<int>(i);
@@ -43,7 +49,7 @@ int ViewHost::find(std::string_view id) const {
 
 ViewHost& host(AppState& st) {
   if (!st.lecture_host) {
-    st.lecture_host = std::make_shared<ViewHost>();
+    st.lecture_host.reset(new ViewHost());
     if (st.options.slide > 0) go_to_slide(st, st.options.slide - 1);
     else if (!st.options.view.empty()) select_view(st, st.options.view);
   }
