@@ -249,6 +249,25 @@ TEST(IntegrationModel, EditingOmegaWhileRunningKeepsTheExactAnswerContinuous) {
   EXPECT_LT(orient::angle_between(race.exact(), race.profile().exact(race.time(), t0, before)), 1e-12);
 }
 
+// A slide's view setup is typed: the view it opens takes it, and another view refuses it (a setup
+// given to the wrong view would be dropped silently otherwise).
+TEST(LectureMode, EverySlidesViewTakesItsSetupAndNoOtherViewDoes) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  int typed = 0;
+  for (std::size_t i = 0; i < slides().size(); ++i) {
+    const Slide& s = slides()[i];
+    go_to_slide(st, static_cast<int>(i));
+    EXPECT_TRUE(host(st).current()->set_up(st, s.view_setup)) << s.title;
+    if (std::holds_alternative<std::monostate>(s.view_setup)) continue;
+    ++typed;
+    for (const auto& v : host(st).views) {
+      if (std::string_view(v->id()) != s.view) EXPECT_FALSE(v->set_up(st, s.view_setup)) << s.title << " in " << v->id();
+    }
+  }
+  EXPECT_GE(typed, 12) << "the quaternion, interpolation, integration, Euler-steps, v-to-w and comparison steps";
+}
+
 TEST(LectureMode, StepsThroughEverySlideWithPageDown) {
   HeadlessImGui gui;
   AppState st = make_state();

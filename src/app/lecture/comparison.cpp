@@ -82,6 +82,13 @@ void ComparisonView::wait() {
   if (pending_.valid()) result_ = std::make_shared<const measure::Comparison>(pending_.get());
 }
 
+bool ComparisonView::set_up(AppState& st, const ViewSetup& setup) {
+  const auto* c = std::get_if<ComparisonSetup>(&setup);
+  if (!c) return View::set_up(st, setup);
+  table_in_view = c->table_in_view;
+  return true;
+}
+
 void ComparisonView::enter(AppState& st) {
   table_in_view = false;  // (the comparison step sets it)
   // Goldens (the offscreen lecture frames: no window, --fixed-dt 1/60) must give the same pixels

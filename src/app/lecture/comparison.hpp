@@ -19,6 +19,7 @@ class ComparisonView : public View {
   const char* id() const override { return "comparison"; }
   const char* title() const override { return "Comparison table"; }
   void enter(AppState& st) override;
+  bool set_up(AppState& st, const ViewSetup& s) override;
   void update(AppState& st) override;
   void panel(AppState& st) override;
   std::vector<Tile> tiles(const AppState& st, int width, int height) const override;

@@ -69,6 +69,15 @@ orient::Quat<double> EulerStepsView::xyz() const {
   return orient::hamilton(orient::hamilton(about(0, deg[2]), about(1, deg[1])), about(2, deg[0]));
 }
 
+bool EulerStepsView::set_up(AppState& st, const ViewSetup& setup) {
+  const auto* e = std::get_if<EulerStepsSetup>(&setup);
+  if (!e) return View::set_up(st, setup);
+  deg = e->deg;
+  s = e->s;
+  playing = e->playing;
+  return true;
+}
+
 void EulerStepsView::update(AppState& st) {
   if (!playing) return;
   s += st.dt / kStepSeconds;

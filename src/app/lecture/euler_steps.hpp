@@ -15,6 +15,7 @@ class EulerStepsView : public View {
   const char* id() const override { return "euler-steps"; }
   const char* title() const override { return "Euler angles step by step"; }
   void update(AppState& st) override;
+  bool set_up(AppState& st, const ViewSetup& s) override;
   void panel(AppState& st) override;
   std::vector<KeyBinding> bindings() override;
   std::vector<Tile> tiles(const AppState& st, int width, int height) const override;

@@ -51,6 +51,15 @@ void IntegrationView::apply_preset(AppState& st, int i) {
   step_debt_ = 0.0;
 }
 
+bool IntegrationView::set_up(AppState& st, const ViewSetup& setup) {
+  const auto* v = std::get_if<IntegrationSetup>(&setup);
+  if (!v) return View::set_up(st, setup);
+  apply_preset(st, v->preset);
+  race.normalize = race.reorthonormalize = v->renormalize;
+  steps_per_second = v->steps_per_second;
+  return true;
+}
+
 void IntegrationView::enter(AppState& st) {
   if (!entered_) apply_preset(st, 0);
   entered_ = true;

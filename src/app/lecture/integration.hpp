@@ -13,6 +13,7 @@ class IntegrationView : public View {
   const char* id() const override { return "integration"; }
   const char* title() const override { return "Integration race"; }
   void enter(AppState& st) override;
+  bool set_up(AppState& st, const ViewSetup& s) override;
   void update(AppState& st) override;
   void panel(AppState& st) override;
   std::vector<KeyBinding> bindings() override;

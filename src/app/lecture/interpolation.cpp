@@ -105,6 +105,24 @@ void InterpolationView::apply_preset(int i) {
   hold_ = 0.0;
 }
 
+bool InterpolationView::set_up(AppState& st, const ViewSetup& setup) {
+  const auto* v = std::get_if<InterpolationSetup>(&setup);
+  if (!v) return View::set_up(st, setup);
+  if (v->chain_preset >= 0) {  // more keys
+    chain_mode = true;
+    apply_chain_preset(v->chain_preset);
+    playing = v->playing;
+    return true;
+  }
+  chain_mode = false;  // two keys
+  pair = v->pair;
+  apply_preset(v->preset);
+  keys.shortest = v->shortest;
+  playing = v->playing;
+  t = v->t;
+  return true;
+}
+
 void InterpolationView::enter(AppState& st) {
   if (!entered_) apply_preset(0);
   if (chain.empty()) apply_chain_preset(0);

@@ -16,6 +16,7 @@ class InterpolationView : public View {
   const char* id() const override { return "interpolation"; }
   const char* title() const override { return "Interpolation race"; }
   void enter(AppState& st) override;
+  bool set_up(AppState& st, const ViewSetup& s) override;
   void update(AppState& st) override;
   void panel(AppState& st) override;
   std::vector<KeyBinding> bindings() override;

@@ -8,14 +8,8 @@
 #include <glm/geometric.hpp>
 
 #include "app/app.hpp"
-#include "app/lecture/comparison.hpp"
-#include "app/lecture/euler_steps.hpp"
-#include "app/lecture/explore.hpp"
 #include "app/lecture/host.hpp"
-#include "app/lecture/integration.hpp"
-#include "app/lecture/interpolation.hpp"
-#include "app/lecture/quaternion.hpp"
-#include "app/lecture/rotation_between.hpp"
+#include "app/lecture/rotation_between.hpp"  // default_v_to_w
 #include "orient/axis_angle.hpp"
 #include "orient/euler.hpp"
 #include "orient/euler_sequence.hpp"
@@ -42,30 +36,55 @@ void explore(AppState& st, Rep rep, const orient::Quat<double>& q) {
   set_orientation(st, q);
 }
 
-InterpolationView& interpolation(AppState& st) {
-  return static_cast<InterpolationView&>(*host(st).current());
-}
-IntegrationView& integration(AppState& st) { return static_cast<IntegrationView&>(*host(st).current()); }
-
-void quat(AppState& st, bool playing, glm::dvec3 v) {
-  auto& q = static_cast<QuaternionView&>(*host(st).current());
-  q.axis1 = 0;
-  q.deg1 = 90;
-  q.axis2 = 2;
-  q.deg2 = 90;
+// Quaternion algebra: q₁ = 90° about x, q₂ = 90° about z, either played from the start or shown
+// at the end (s = 2).
+QuaternionSetup quat(bool playing, glm::dvec3 v) {
+  QuaternionSetup q;
   q.v = v;
   q.playing = playing;
   q.s = playing ? 0.0 : 2.0;
+  return q;
 }
 
-void interp(AppState& st, int preset, bool shortest, bool playing, double t) {
-  InterpolationView& v = interpolation(st);
-  v.chain_mode = false;  // two keys (the SQUAD step turns more keys on)
-  v.pair = false;        // all four methods (the matrix-lerp step shows two)
-  v.apply_preset(preset);
-  v.keys.shortest = shortest;
+// Two keys from a preset, all four methods (the matrix-lerp step shows two).
+InterpolationSetup interp(int preset, bool shortest, bool playing, double t) {
+  InterpolationSetup v;
+  v.preset = preset;
+  v.shortest = shortest;
   v.playing = playing;
   v.t = t;
+  return v;
+}
+
+InterpolationSetup interp_pair(int preset, double t) {
+  InterpolationSetup v = interp(preset, true, false, t);
+  v.pair = true;
+  return v;
+}
+
+InterpolationSetup interp_chain(int chain_preset) {
+  InterpolationSetup v;
+  v.chain_preset = chain_preset;
+  return v;
+}
+
+IntegrationSetup integrate(int preset, bool renormalize, double steps_per_second) {
+  return IntegrationSetup{preset, renormalize, steps_per_second};
+}
+
+QuaternionSetup inverse() {  // q₂ = q₁⁻¹: the same axis, the angle negated
+  QuaternionSetup q = quat(true, {1, 0, 0});
+  q.axis2 = q.axis1;
+  q.deg2 = -q.deg1;
+  return q;
+}
+
+QuaternionSetup to_matrix() {  // a general q (not a quarter turn: no entry of R is 0 or ±1)
+  QuaternionSetup q = quat(false, {0, 1, 0.5});
+  q.deg1 = 40;
+  q.axis2 = 1;
+  q.deg2 = 70;
+  return q;
 }
 
 const orient::Quat<double> kPose = zyx_deg(35, -20, 15);  // a pose that reads well: nose left, up a bit
@@ -90,10 +109,7 @@ const std::vector<Slide>& slides() {
        [](AppState& st) { explore(st, Rep::Matrix, kPose); }, 0.0, nullptr, Figure::basis},
       {"Euler Angles", "euler-steps", "Three rotations about coordinate axes, one after another (ZYX)",
        "Top: about the body's z, y', x'' = about the world's X, Y, Z, reversed. Bottom: ZYX is not XYZ",
-       [](AppState& st) {
-         auto& v = static_cast<EulerStepsView&>(*host(st).current());
-         v = EulerStepsView{};  // its angles, from the first rotation, playing
-       }, 3.0},
+       nullptr, 3.0, nullptr, Figure::none, EulerStepsSetup{}},
       {"Euler Angles: gimbal lock", "explore", "At the middle angle's singular value one degree of freedom is lost",
        "Watch the outer and inner rings become coplanar; then a₁ and a₃ turn about the same axis",
        [](AppState& st) {
@@ -106,9 +122,8 @@ const std::vector<Slide>& slides() {
       {"Axis-angle: the rotation taking v to w", "v-to-w", "r = v × w,  θ = arccos(v · w)",
        "Drag either tip, v (green) or w (orange); the airplane turns by θ about r (purple)", [](AppState& st) {
          select_rep(st, Rep::AxisAngle);
-         static_cast<RotationBetweenView&>(*host(st).current()).m = VToW{};  // v, w, r, θ all in sight
          set_orientation(st, default_v_to_w());
-       }, 0.0},
+       }, 0.0, nullptr, Figure::none, RotationBetweenSetup{}},
       {"Quaternions", "explore", "q = w + xi + yj + zk = (w, v): a scalar and a 3D vector",
        "Right: i, j, k multiplied by the Hamilton product; the orange arrow is q's vector part v",
        [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0, nullptr, Figure::vector_part},
@@ -127,78 +142,45 @@ const std::vector<Slide>& slides() {
        [](AppState& st) { explore(st, Rep::Quaternion, kOperandQ2); }, 0.0, nullptr, Figure::operations},
       {"Quaternion Negation", "interpolation", "−q is the same rotation: 360°\u00a0−\u00a0θ about −r",
        "SLERP and NLERP to −q_B take the long way round (270° instead of 90°)",
-       [](AppState& st) { interp(st, 1, false, true, 0.0); }, 2.0},
+       nullptr, 2.0, nullptr, Figure::none, interp(1, false, true, 0.0)},
       {"Quaternion Composition", "quaternion", "First q₁, then q₂ is q₂q₁: 16 multiplications, 12 additions",
-       "Order matters: 90° about x then z (left) is not z then x (right)", [](AppState& st) { quat(st, true, {1, 0, 0}); }, 3.0},
+       "Order matters: 90° about x then z (left) is not z then x (right)", nullptr, 3.0, nullptr, Figure::none,
+       quat(true, {1, 0, 0})},
       {"Quaternion Inverse", "quaternion", "q⁻¹ = (w, −v): negate the axis — inverting is fast",
        "Top left: q₁, then q₂ = q₁⁻¹ turns the airplane back to where it started: q₁⁻¹q₁ = (1, 0, 0, 0)",
-       [](AppState& st) {
-         quat(st, true, {1, 0, 0});
-         auto& q = static_cast<QuaternionView&>(*host(st).current());
-         q.axis2 = q.axis1;  // q₂ = q₁⁻¹: the same axis, the angle negated
-         q.deg2 = -q.deg1;
-       }, 3.0},
+       nullptr, 3.0, nullptr, Figure::none, inverse()},
       {"Rotating Vectors with Quaternions", "quaternion", "v' = q v q⁻¹ with v = (0, x, y, z)",
        "Bottom right: v (green) turned to v' (orange); the panel (Tab) shows q v, then q v q⁻¹",
-       [](AppState& st) { quat(st, false, {0, 1, 0.5}); }, 0.0, kFocusRotateVector},
+       nullptr, 0.0, kFocusRotateVector, Figure::none, quat(false, {0, 1, 0.5})},
       {"Quaternion to Rotational Matrix", "quaternion", "Simplifying q v q⁻¹ gives R (1 − 2y² − 2z², 2xy − 2wz, …)",
        "A general q (40° about x, then 70° about y): the panel's R v (Tab) = vector part of q v q⁻¹",
-       [](AppState& st) {
-         quat(st, false, {0, 1, 0.5});
-         auto& q = static_cast<QuaternionView&>(*host(st).current());
-         q.deg1 = 40;  // (not a quarter turn: no entry of R is 0 or ±1)
-         q.axis2 = 1;
-         q.deg2 = 70;
-       }, 0.0, kFocusRotateVector},
+       nullptr, 0.0, kFocusRotateVector, Figure::none, to_matrix()},
       {"Interpolating Rotations: matrix lerp", "interpolation", "(1 − t) M₁ + t M₂ is NOT a rotation",
        "Left: matrix lerp at t = ½, the airplane squashed nose to tail (det 0.18). Right: SLERP",
-       [](AppState& st) {
-         interp(st, 2, true, false, 0.5);
-         interpolation(st).pair = true;
-       }, 0.0},
+       nullptr, 0.0, nullptr, Figure::none, interp_pair(2, 0.5)},
       {"Quaternion Interpolations: LERP", "interpolation", "Normalized LERP is a rotation, but not at constant speed",
        "Dots at t = 0, 0.1, …, 1: NLERP's spread out in the middle, crowd at the ends (speed plot: Tab; E: all four)",
-       [](AppState& st) {
-         interp(st, 0, true, true, 0.0);
-         host(st).enlarged = 2;  // kMethods: matrix lerp, Euler lerp, NLERP, SLERP
-       }, 2.0},
+       [](AppState& st) { host(st).enlarged = 2; },  // kMethods: matrix lerp, Euler lerp, NLERP, SLERP
+       2.0, nullptr, Figure::none, interp(0, true, true, 0.0)},
       {"Quaternion Interpolations: SLERP", "interpolation", "SLERP follows the great arc at constant angular speed",
        "SLERP's dots at t = 0, 0.1, …, 1 are evenly spaced: max/min = 1.000 (speed plot: Tab; E: all four)",
-       [](AppState& st) {
-         interp(st, 0, true, true, 0.0);
-         host(st).enlarged = 3;
-       }, 2.0, kFocusSpeedPlot},
+       [](AppState& st) { host(st).enlarged = 3; }, 2.0, kFocusSpeedPlot, Figure::none, interp(0, true, true, 0.0)},
       {"More keys: SQUAD vs piecewise SLERP", "interpolation", "More keys: SQUAD is smooth, piecewise SLERP kinks",
        "Blue, piecewise SLERP: a kink and a speed step at each key; orange, SQUAD: smooth",
-       [](AppState& st) {
-         InterpolationView& v = interpolation(st);
-         v.chain_mode = true;
-         v.apply_chain_preset(0);  // a loop through 5 keys
-         v.playing = true;
-       }, 6.0, kFocusChainPlot},
+       nullptr, 6.0, kFocusChainPlot, Figure::none, interp_chain(0)},  // a loop through 5 keys
       {"Euler-angle interpolation", "interpolation", "Lerping Euler angles depends on the sequence and wraps badly",
        "Yaw 170° → −170°: Euler lerp (green) turns 340° the long way",
-       [](AppState& st) { interp(st, 3, true, true, 0.0); }, 2.0},
+       nullptr, 2.0, nullptr, Figure::none, interp(3, true, true, 0.0)},
       {"Numerical integration: drift", "integration", "First-order steps drift off the rotations",
        "Unnormalized, the matrix grows and shears and ‖q‖ drifts; the grey ghost is exact",
-       [](AppState& st) {  // (all set: coming back from the next slide must undo its toggles)
-         integration(st).apply_preset(st, 1);
-         integration(st).race.normalize = integration(st).race.reorthonormalize = false;
-         integration(st).steps_per_second = 50;
-       }, 3.0},
+       nullptr, 3.0, nullptr, Figure::none, integrate(1, false, 50)},  // (all set: coming back from the next slide must undo its toggles)
       {"Numerical integration: Euler angles", "integration", "Euler-angle integration races near the singularity",
-       "The path passes within 0.1° of gimbal lock: the Euler error jumps, the others stay small", [](AppState& st) {
-         integration(st).apply_preset(st, 2);
-         integration(st).race.normalize = integration(st).race.reorthonormalize = true;
-         integration(st).steps_per_second = 40;
-       }, 4.0},
+       "The path passes within 0.1° of gimbal lock: the Euler error jumps, the others stay small", nullptr, 4.0,
+       nullptr, Figure::none, integrate(2, true, 40)},
       {"Comparisons of these representations", "comparison",
        "The criteria measured on this machine: storage, cost, interpolation, integration",
        "Counted operations and measured ns, as `orientlab compare`; shorter bars are better",
-       [](AppState& st) {
-         explore(st, Rep::Quaternion, kPose);
-         static_cast<ComparisonView&>(*host(st).current()).table_in_view = true;
-       }, 0.0},
+       [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0, nullptr, Figure::none, ComparisonSetup{true}},
   };
   return s;
 }
@@ -211,7 +193,8 @@ void go_to_slide(AppState& st, int i) {
   st.model.open_slide(i, st.time);
   h.scroll_pending = true;
   select_view(st, s.view);
-  s.setup(st);
+  if (s.setup) s.setup(st);
+  h.current()->set_up(st, s.view_setup);
   st.toast = {};  // "stored as …" from the setup: the caption says what the step is, and a toast would cover a label
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "app/lecture/setups.hpp"
 #include "scene/scene.hpp"
 
 namespace app {
@@ -34,7 +35,7 @@ struct Slide {
   const char* view;      // the view it opens ("explore": the app's own panel)
   const char* caption1;  // the claim, as the slide makes it
   const char* caption2;  // what to look at on the screen
-  void (*setup)(AppState& st);  // orientation, representation, the view's settings
+  void (*setup)(AppState& st);  // the app's part: orientation, representation (nullptr: none)
   // The step's figure (golden image, docs picture): its animation this many seconds after the
   // step opens, advanced in fixed steps (1/60 s; at least the 2 frames ImGui needs to lay out).
   double figure_s;
@@ -42,6 +43,7 @@ struct Slide {
   // the step opens; nullptr: the panel opens at its top.
   const char* focus = nullptr;
   Figure figure = Figure::none;  // the Explore view's figure for this step (other views: none)
+  ViewSetup view_setup = {};     // the view's part, its type the view's (View::set_up)
 };
 
 const std::vector<Slide>& slides();
@@ -50,7 +52,7 @@ const std::vector<Slide>& slides();
 // its animation — exact under --fixed-dt 1/60, the offscreen renderer's step. Empty when off.
 std::optional<scene::LectureStep> current_step(const AppState& st);
 
-// Opens slide i (clamped), lecture mode on: selects its view and runs its setup.
+// Opens slide i (clamped), lecture mode on: selects its view, runs its setup, then its view's.
 void go_to_slide(AppState& st, int i);
 void stop_lecture(AppState& st);
 

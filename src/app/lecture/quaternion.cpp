@@ -111,6 +111,19 @@ orient::Quat<double> QuaternionView::partial(const orient::Quat<double>& a, cons
   return orient::hamilton(orient::slerp(id, b, std::clamp(s - 1.0, 0.0, 1.0)), a);  // first a, then b: b·a
 }
 
+bool QuaternionView::set_up(AppState& st, const ViewSetup& setup) {
+  const auto* q = std::get_if<QuaternionSetup>(&setup);
+  if (!q) return View::set_up(st, setup);
+  axis1 = q->axis1;
+  deg1 = q->deg1;
+  axis2 = q->axis2;
+  deg2 = q->deg2;
+  v = q->v;
+  playing = q->playing;
+  s = q->s;
+  return true;
+}
+
 void QuaternionView::update(AppState& st) {
   if (!playing) return;
   s += st.dt / 1.5;  // 1.5 s per rotation

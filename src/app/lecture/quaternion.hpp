@@ -29,6 +29,7 @@ class QuaternionView : public View {
   const char* id() const override { return "quaternion"; }
   const char* title() const override { return "Quaternion algebra"; }
   void update(AppState& st) override;
+  bool set_up(AppState& st, const ViewSetup& s) override;
   void panel(AppState& st) override;
   std::vector<KeyBinding> bindings() override;
   std::vector<Tile> tiles(const AppState& st, int width, int height) const override;

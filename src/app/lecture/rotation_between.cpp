@@ -139,6 +139,12 @@ void RotationBetweenView::sync_rotation(AppState& st) {
   synced_ = st.model.rep().rotation();
 }
 
+bool RotationBetweenView::set_up(AppState& st, const ViewSetup& setup) {
+  if (!std::holds_alternative<RotationBetweenSetup>(setup)) return View::set_up(st, setup);
+  m = VToW{};  // v, w, r, θ all in sight
+  return true;
+}
+
 void RotationBetweenView::enter(AppState& st) {
   // Start with the default w (100° from v), unless the orientation already moves v somewhere.
   const glm::dvec3 rv = glm::dmat3(orient::matrix_from_quat(st.model.rep().rotation())) * m.v;

@@ -57,6 +57,7 @@ class RotationBetweenView : public View {
   const char* id() const override { return "v-to-w"; }
   const char* title() const override { return "Rotation taking v to w"; }
   void enter(AppState& st) override;
+  bool set_up(AppState& st, const ViewSetup& s) override;
   void update(AppState& st) override;
   void panel(AppState& st) override;
   std::vector<Tile> tiles(const AppState& st, int width, int height) const override;

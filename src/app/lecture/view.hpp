@@ -14,6 +14,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "app/app_state.hpp"
+#include "app/lecture/setups.hpp"
 #include "render/frame.hpp"
 
 namespace app::lecture {
@@ -54,6 +55,9 @@ class View {
   virtual const char* id() const = 0;     // "interpolation": --view, the state JSON, slides
   virtual const char* title() const = 0;  // "Interpolation race": the selector
   virtual void enter(AppState& /*st*/) {}  // selected (by the selector, a key or a slide)
+  // A lecture step's settings for this view (after enter); false: not this view's setup type
+  // (monostate, the view as it opens, is every view's).
+  virtual bool set_up(AppState& /*st*/, const ViewSetup& s) { return std::holds_alternative<std::monostate>(s); }
   virtual void update(AppState& /*st*/) {}  // every frame, after the app's animation (st.dt)
   virtual void panel(AppState& st) = 0;     // its panel section (ImGui)
   // The keys the view answers (bindings: handled by key(), listed by the hint bar), and what the
