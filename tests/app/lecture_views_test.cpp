@@ -262,7 +262,8 @@ TEST(LectureMode, EverySlidesViewTakesItsSetupAndNoOtherViewDoes) {
     if (std::holds_alternative<std::monostate>(s.view_setup)) continue;
     ++typed;
     for (const auto& v : host(st).views) {
-      if (std::string_view(v->id()) != s.view) EXPECT_FALSE(v->set_up(st, s.view_setup)) << s.title << " in " << v->id();
+      if (std::string_view(v->id()) == s.view) continue;
+      EXPECT_FALSE(v->set_up(st, s.view_setup)) << s.title << " in " << v->id();
     }
   }
   EXPECT_GE(typed, 12) << "the quaternion, interpolation, integration, Euler-steps, v-to-w and comparison steps";
