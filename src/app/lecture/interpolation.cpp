@@ -47,11 +47,6 @@ Weights weights(Method m, const InterpolationKeys& k, double t) {
 }  // namespace
 namespace {
 
-// One colour per method, used for its tile caption, trail and plot line.
-constexpr glm::vec4 kMethodColor[4] = {{0.85f, 0.33f, 0.10f, 1.0f},   // matrix lerp: orange
-                                       {0.15f, 0.55f, 0.20f, 1.0f},   // Euler lerp: green
-                                       {0.55f, 0.20f, 0.70f, 1.0f},   // NLERP: purple
-                                       {0.10f, 0.35f, 0.85f, 1.0f}};  // SLERP: blue
 ImU32 u32(glm::vec4 c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a)); }
 
 bool same(const orient::Quat<double>& a, const orient::Quat<double>& b) {
@@ -116,6 +111,7 @@ bool InterpolationView::set_up(AppState& st, const ViewSetup& setup) {
   }
   chain_mode = false;  // two keys
   pair = v->pair;
+  arc_figure = v->arc_figure;
   apply_preset(v->preset);
   keys.shortest = v->shortest;
   playing = v->playing;
@@ -209,6 +205,7 @@ void InterpolationView::panel(AppState& st) {
               "\"NO!\"), Euler lerp depends on the sequence, NLERP speeds up in the middle, SLERP keeps a "
               "constant angular speed along the great arc.");
   ImGui::Checkbox("only matrix lerp beside SLERP, larger", &pair);
+  ImGui::Checkbox("SLERP beside its arc figure", &arc_figure);
   const auto& presets = key_presets();
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
   if (ImGui::BeginCombo("##preset", preset >= 0 ? presets[static_cast<std::size_t>(preset)].name : "keys set by hand")) {
@@ -293,6 +290,7 @@ std::vector<Tile> InterpolationView::tiles(const AppState& st, int width, int he
   const auto& cs = curves();
   for (Method m : kMethods) {
     if (pair && m != Method::MatrixLerp && m != Method::Slerp) continue;
+    if (arc_figure && !pair && m != Method::Slerp) continue;
     Tile tile;
     tile.frame = tile_frame(st, width, height);
     tile.fit = race_fit(m, tile.frame.ui_scale);
@@ -340,6 +338,7 @@ std::vector<Tile> InterpolationView::tiles(const AppState& st, int width, int he
     out.push_back(std::move(tile));
   }
   lay_out(out, width, height);
+  if (arc_figure && !pair) out[0].frame.width = std::max(1, static_cast<int>(width * kArcTileShare));  // (draw_board: the rest)
   return out;
 }
 
@@ -356,6 +355,7 @@ void InterpolationView::state(nlohmann::json& out) const {
   }
   out["matrix_lerp_det_now"] = squash_at(Method::MatrixLerp, keys, t).det;
   out["pair"] = pair;
+  out["arc_figure"] = arc_figure;
   out["chain_mode"] = chain_mode;
   if (chain_mode) chain_state(out);
 }

@@ -62,6 +62,12 @@ InterpolationSetup interp_pair(int preset, double t) {
   return v;
 }
 
+InterpolationSetup interp_arc(int preset) {  // SLERP beside the plane of its keys
+  InterpolationSetup v = interp(preset, true, true, 0.0);
+  v.arc_figure = true;
+  return v;
+}
+
 InterpolationSetup interp_chain(int chain_preset) {
   InterpolationSetup v;
   v.chain_preset = chain_preset;
@@ -79,9 +85,17 @@ QuaternionSetup inverse() {  // q₂ = q₁⁻¹: the same axis, the angle negat
   return q;
 }
 
-QuaternionSetup to_matrix() {  // a general q (not a quarter turn: no entry of R is 0 or ±1)
+QuaternionSetup two_step() {  // v turned by q, then by p; below, by p q at once
   QuaternionSetup q = quat(false, {0, 1, 0.5});
-  q.deg1 = 40;
+  q.layout = QuaternionLayout::two_step;
+  return q;
+}
+
+QuaternionSetup to_matrix() {  // a general q, each entry of R as its term with q's numbers
+  QuaternionSetup q = quat(false, {0, 1, 0.5});
+  q.layout = QuaternionLayout::to_matrix;
+  q.term_column = 1;  // (column 1 is x after 40° about x: R₂₁ = 0; column 2 has no 0 or ±1)
+  q.deg1 = 40;        // (not a quarter turn: no entry of R is ±1, one is 0)
   q.axis2 = 1;
   q.deg2 = 70;
   return q;
@@ -91,6 +105,10 @@ const orient::Quat<double> kPose = zyx_deg(35, -20, 15);  // a pose that reads w
 // The Operations step's q₂ (its q₁ is 60° about x, explore_figures.cpp): 90° about z, so the
 // normalized sum is a turn about neither axis.
 constexpr double kNonUnitNorm = 1.3;  // the normalization step's ‖q‖: the airplane 1.69 times its size
+// The negation step's q: 110° about an axis tilted off z, so the nose's two paths (θ one way,
+// 360° − θ the other) read as arcs from the step's camera.
+const orient::Quat<double> kNegationQ =
+    orient::quat_from_axis_angle(orient::AxisAngle<double>{glm::normalize(glm::dvec3(0.25, 0.35, 1.0)), 110 * kDeg});
 const orient::Quat<double> kOperandQ2 = orient::quat_from_axis_angle(orient::AxisAngle<double>{{0, 0, 1}, 90 * kDeg});
 
 }  // namespace
@@ -134,26 +152,27 @@ const std::vector<Slide>& slides() {
          st.model.edit_quat(kNonUnitNorm * st.model.rep().quat());  // (the stored numbers: the drag keeps ‖q‖)
        }, 0.0, nullptr, Figure::normalization},
       {"Example: 90° about z", "explore", "q = (√2/2, 0, 0, √2/2): a quarter turn about z",
-       "The nose (x, red) now points along world y", [](AppState& st) {
+       "From the start's ghost the nose (x, red) turns from world x to world y, again and again", [](AppState& st) {
          explore(st, Rep::Quaternion, orient::quat_from_axis_angle(orient::AxisAngle<double>{{0, 0, 1}, 90 * kDeg}));
-       }, 0.0, nullptr, Figure::quarter_turn},
+       }, 1.2, nullptr, Figure::quarter_turn},
       {"Quaternion Operations", "explore", "Added and scaled like 4-vectors: a(w,\u00a0x,\u00a0y,\u00a0z) = (aw,\u00a0ax,\u00a0ay,\u00a0az)",
        "Ghosts: q₁ (blue), q₂ (orange; drag to turn it). The airplane: (q₁\u00a0+\u00a0q₂)\u00a0/\u00a0‖q₁\u00a0+\u00a0q₂‖",
        [](AppState& st) { explore(st, Rep::Quaternion, kOperandQ2); }, 0.0, nullptr, Figure::operations},
-      {"Quaternion Negation", "interpolation", "−q is the same rotation: 360°\u00a0−\u00a0θ about −r",
-       "SLERP and NLERP to −q_B take the long way round (270° instead of 90°)",
-       nullptr, 2.0, nullptr, Figure::none, interp(1, false, true, 0.0)},
+      {"Quaternion Negation", "negation", "−q is the same rotation: 360°\u00a0−\u00a0θ about −r",
+       "Left: q turns θ about r from the ghost; right: −q turns 360°\u00a0−\u00a0θ about −r, the other way, to the same airplane",
+       [](AppState& st) { explore(st, Rep::Quaternion, kNegationQ); }, 3.0, nullptr, Figure::none,
+       NegationSetup{}},  // from the start, playing
       {"Quaternion Composition", "quaternion", "First q₁, then q₂ is q₂q₁: 16 multiplications, 12 additions",
        "Order matters: 90° about x then z (left) is not z then x (right)", nullptr, 3.0, nullptr, Figure::none,
        quat(true, {1, 0, 0})},
       {"Quaternion Inverse", "quaternion", "q⁻¹ = (w, −v): negate the axis — inverting is fast",
        "Top left: q₁, then q₂ = q₁⁻¹ turns the airplane back to where it started: q₁⁻¹q₁ = (1, 0, 0, 0)",
        nullptr, 3.0, nullptr, Figure::none, inverse()},
-      {"Rotating Vectors with Quaternions", "quaternion", "v' = q v q⁻¹ with v = (0, x, y, z)",
-       "Bottom right: v (green) turned to v' (orange); the panel (Tab) shows q v, then q v q⁻¹",
-       nullptr, 0.0, kFocusRotateVector, Figure::none, quat(false, {0, 1, 0.5})},
+      {"Rotating Vectors with Quaternions", "quaternion", "v' = q v q⁻¹ with v = (0, x, y, z); then v'' = p v' p⁻¹ = (p q) v (p q)⁻¹",
+       "Top: v turned by q (90° about x), then by p (90° about z). Below: p q at once, the same v''",
+       nullptr, 0.0, kFocusRotateVector, Figure::none, two_step()},
       {"Quaternion to Rotational Matrix", "quaternion", "Simplifying q v q⁻¹ gives R (1 − 2y² − 2z², 2xy − 2wz, …)",
-       "A general q (40° about x, then 70° about y): the panel's R v (Tab) = vector part of q v q⁻¹",
+       "A general q (40° about x, then 70° about y): each entry's term with q's numbers (C: next column); R v = q v q⁻¹",
        nullptr, 0.0, kFocusRotateVector, Figure::none, to_matrix()},
       {"Interpolating Rotations: matrix lerp", "interpolation", "(1 − t) M₁ + t M₂ is NOT a rotation",
        "Left: matrix lerp at t = ½, the airplane squashed nose to tail (det 0.18). Right: SLERP",
@@ -163,8 +182,9 @@ const std::vector<Slide>& slides() {
        [](AppState& st) { host(st).enlarged = 2; },  // kMethods: matrix lerp, Euler lerp, NLERP, SLERP
        2.0, nullptr, Figure::none, interp(0, true, true, 0.0)},
       {"Quaternion Interpolations: SLERP", "interpolation", "SLERP follows the great arc at constant angular speed",
-       "SLERP's dots at t = 0, 0.1, …, 1 are evenly spaced: max/min = 1.000 (speed plot: Tab; E: all four)",
-       [](AppState& st) { host(st).enlarged = 3; }, 2.0, kFocusSpeedPlot, Figure::none, interp(0, true, true, 0.0)},
+       "Right, the plane of q_A and q_B: SLERP's dots evenly spaced on the arc, NLERP's bunched at the ends; "
+       "below, their angular speed",
+       nullptr, 2.0, kFocusSpeedPlot, Figure::none, interp_arc(0)},
       {"More keys: SQUAD vs piecewise SLERP", "interpolation", "More keys: SQUAD is smooth, piecewise SLERP kinks",
        "Blue, piecewise SLERP: a kink and a speed step at each key; orange, SQUAD: smooth",
        nullptr, 6.0, kFocusChainPlot, Figure::none, interp_chain(0)},  // a loop through 5 keys

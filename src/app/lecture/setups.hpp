@@ -20,9 +20,13 @@ struct EulerStepsSetup {
 // The rotation taking v to w (rotation_between.hpp): its default v and w, v, w, r and θ all in sight.
 struct RotationBetweenSetup {};
 
-// Quaternion algebra (quaternion.hpp): q₁ and q₂ (axis 0/1/2 = x/y/z, degrees), the vector v, and
-// the animation (0 → 1 the first rotation, 1 → 2 the second).
+// Quaternion algebra (quaternion.hpp): its layout, q₁ and q₂ (axis 0/1/2 = x/y/z, degrees), the
+// vector v, the animation (0 → 1 the first rotation, 1 → 2 the second), and the column of R whose
+// terms the to_matrix layout writes out.
+enum class QuaternionLayout { algebra, two_step, to_matrix };
 struct QuaternionSetup {
+  QuaternionLayout layout = QuaternionLayout::algebra;
+  int term_column = 0;
   int axis1 = 0;
   double deg1 = 90;
   int axis2 = 2;
@@ -33,7 +37,8 @@ struct QuaternionSetup {
 };
 
 // The interpolation race (interpolation.hpp): two keys from a preset (the shorter arc or not),
-// all four methods or matrix lerp beside SLERP (pair), t and playing; or, with chain_preset ≥ 0,
+// all four methods, matrix lerp beside SLERP (pair) or SLERP beside the plane of its keys
+// (arc_figure), t and playing; or, with chain_preset ≥ 0,
 // more keys (SQUAD beside piecewise SLERP) from that chain preset, playing.
 struct InterpolationSetup {
   int preset = 0;
@@ -41,8 +46,12 @@ struct InterpolationSetup {
   bool playing = true;
   double t = 0.0;
   bool pair = false;
+  bool arc_figure = false;
   int chain_preset = -1;
 };
+
+// Quaternion negation (negation.hpp): q beside −q, from the start, playing.
+struct NegationSetup {};
 
 // The integration race (integration.hpp): a preset, the renormalizing toggles, the steps per second.
 struct IntegrationSetup {
@@ -58,6 +67,6 @@ struct ComparisonSetup {
 
 // monostate: the view as it opens (Explore's steps: the app's orientation and representation only).
 using ViewSetup = std::variant<std::monostate, EulerStepsSetup, RotationBetweenSetup, QuaternionSetup,
-                               InterpolationSetup, IntegrationSetup, ComparisonSetup>;
+                               NegationSetup, InterpolationSetup, IntegrationSetup, ComparisonSetup>;
 
 }  // namespace app::lecture
