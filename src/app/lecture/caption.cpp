@@ -86,7 +86,7 @@ void add_keys(Band& b, const AppState& st, const std::vector<std::string>& items
 Band band(const AppState& st) {
   Band b;
   const ViewHost* h = host_if_any(st);
-  if (!h || (!h->lecture.on && (!st.show_ui || !h->current()->tiled()))) return b;
+  if (!h || (!st.model.lecture().on && (!st.show_ui || !h->current()->tiled()))) return b;
   const float ratio = st.layout.pixel_ratio > 0 ? st.layout.pixel_ratio : 1.0f;
   const float vw = static_cast<float>(st.layout.view_width) / ratio, vh = static_cast<float>(st.layout.fb_height) / ratio;
   ImFont* text = st.fonts.text ? st.fonts.text : ImGui::GetCurrentContext() ? ImGui::GetFont() : nullptr;
@@ -95,15 +95,15 @@ Band band(const AppState& st) {
   const float fs = text->FontSize;
   b.wrap = std::max(vw - fs * 2.0f, fs * 4.0f);  // inside the margins and the boxes' padding
   const float gap = b.gap = fs * 0.45f;
-  if (!h->lecture.on) {
+  if (!st.model.lecture().on) {
     add_keys(b, st, key_hints(st), text, caption, 3);
     b.height = std::min(gap + b.keys.box.y + gap, vh * 0.4f);
     return b;
   }
   b.lecture = true;
-  const Slide& s = slides()[static_cast<std::size_t>(h->lecture.slide)];
+  const Slide& s = slides()[static_cast<std::size_t>(st.model.lecture().slide)];
   char head[240];
-  ui::format(head, sizeof head, "%d/%d  %s", h->lecture.slide + 1, static_cast<int>(slides().size()), s.caption1);
+  ui::format(head, sizeof head, "%d/%d  %s", st.model.lecture().slide + 1, static_cast<int>(slides().size()), s.caption1);
   // The slide's two lines at least in_view_text_px (from the caption font's raster when larger than
   // the text font's: scaled down, not magnified).
   const float least = in_view_text_px(st);

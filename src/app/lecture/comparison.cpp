@@ -82,6 +82,13 @@ void ComparisonView::wait() {
   if (pending_.valid()) result_ = std::make_shared<const measure::Comparison>(pending_.get());
 }
 
+bool ComparisonView::set_up(AppState& st, const ViewSetup& setup) {
+  const auto* c = std::get_if<ComparisonSetup>(&setup);
+  if (!c) return View::set_up(st, setup);
+  table_in_view = c->table_in_view;
+  return true;
+}
+
 void ComparisonView::enter(AppState& st) {
   table_in_view = false;  // (the comparison step sets it)
   // Goldens (the offscreen lecture frames: no window, --fixed-dt 1/60) must give the same pixels
@@ -251,7 +258,7 @@ float ComparisonView::draw_table(ImDrawList* dl, ImFont* font, float size, float
 
 std::vector<Tile> ComparisonView::tiles(const AppState& st, int width, int height) const {
   // The same orientation in the four formats, each with its stored numbers.
-  const orient::Quat<double> q = st.rep.rotation();
+  const orient::Quat<double> q = st.model.rep().rotation();
   const orient::Mat3<double> m = orient::matrix_from_quat(q);
   const orient::Euler<double> e = orient::euler_from_quat(q, orient::EulerSequence{}).euler;
   const orient::AxisAngle<double> a = orient::axis_angle_from_quat(q);

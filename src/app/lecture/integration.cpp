@@ -45,10 +45,19 @@ void IntegrationView::apply_preset(AppState& st, int i) {
   race.period = o.period;
   race.precession = o.precession;
   open_varying_ = race.time_varying() ? 1 : 0;
-  race.seq = st.rep.sequence();
+  race.seq = st.model.rep().sequence();
   race.reset(orient::Quat<double>{1, 0, 0, 0});
   for (auto& t : trail_) t.clear();
   step_debt_ = 0.0;
+}
+
+bool IntegrationView::set_up(AppState& st, const ViewSetup& setup) {
+  const auto* v = std::get_if<IntegrationSetup>(&setup);
+  if (!v) return View::set_up(st, setup);
+  apply_preset(st, v->preset);
+  race.normalize = race.reorthonormalize = v->renormalize;
+  steps_per_second = v->steps_per_second;
+  return true;
 }
 
 void IntegrationView::enter(AppState& st) {
@@ -57,7 +66,7 @@ void IntegrationView::enter(AppState& st) {
 }
 
 void IntegrationView::update(AppState& st) {
-  race.seq = st.rep.sequence();
+  race.seq = st.model.rep().sequence();
   if (const float ui = st.ui_scale * st.content_scale; !fit_cache_matches(ui))
     fit_cache_ = {race.profile(), race.start(), ui, race_fit(ui), new_fit_generation()};
   if (!playing) return;

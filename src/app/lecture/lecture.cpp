@@ -8,15 +8,8 @@
 #include <glm/geometric.hpp>
 
 #include "app/app.hpp"
-#include "app/lecture/comparison.hpp"
-#include "app/lecture/euler_steps.hpp"
-#include "app/lecture/explore.hpp"
 #include "app/lecture/host.hpp"
-#include "app/lecture/integration.hpp"
-#include "app/lecture/interpolation.hpp"
-#include "app/lecture/negation.hpp"
-#include "app/lecture/quaternion.hpp"
-#include "app/lecture/rotation_between.hpp"
+#include "app/lecture/rotation_between.hpp"  // default_v_to_w
 #include "orient/axis_angle.hpp"
 #include "orient/euler.hpp"
 #include "orient/euler_sequence.hpp"
@@ -27,10 +20,7 @@ namespace {
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 void set_orientation(AppState& st, const orient::Quat<double>& q) {
-  stop_gimbal_demo(st);
-  st.spin = glm::dvec3(0.0);
-  st.rep.set_rotation(q);
-  st.shown = st.shown_target = st.rep.rotation();
+  st.model.place(q);
 }
 
 orient::Quat<double> zyx_deg(double yaw, double pitch, double roll) {
@@ -40,39 +30,75 @@ orient::Quat<double> zyx_deg(double yaw, double pitch, double roll) {
 void explore(AppState& st, Rep rep, const orient::Quat<double>& q) {
   select_rep(st, rep);
   if (rep == Rep::Euler) {
-    st.rep.set_sequence(orient::EulerSequence{});
-    st.gimbal_rings = true;  // the captions point at the rings
+    st.model.set_sequence(orient::EulerSequence{});
+    st.model.show_gimbal_rings(true);  // the captions point at the rings
   }
   set_orientation(st, q);
 }
 
-InterpolationView& interpolation(AppState& st) {
-  return static_cast<InterpolationView&>(*host(st).current());
-}
-IntegrationView& integration(AppState& st) { return static_cast<IntegrationView&>(*host(st).current()); }
-
-void quat(AppState& st, bool playing, glm::dvec3 v) {
-  auto& q = static_cast<QuaternionView&>(*host(st).current());
-  q.axis1 = 0;
-  q.deg1 = 90;
-  q.axis2 = 2;
-  q.deg2 = 90;
+// Quaternion algebra: q₁ = 90° about x, q₂ = 90° about z, either played from the start or shown
+// at the end (s = 2).
+QuaternionSetup quat(bool playing, glm::dvec3 v) {
+  QuaternionSetup q;
   q.v = v;
   q.playing = playing;
   q.s = playing ? 0.0 : 2.0;
-  q.layout = QuaternionView::Layout::algebra;
-  q.term_column = 0;
+  return q;
 }
 
-void interp(AppState& st, int preset, bool shortest, bool playing, double t) {
-  InterpolationView& v = interpolation(st);
-  v.chain_mode = false;  // two keys (the SQUAD step turns more keys on)
-  v.pair = false;        // all four methods (the matrix-lerp step shows two)
-  v.arc_figure = false;  // (the SLERP step shows SLERP beside its plane)
-  v.apply_preset(preset);
-  v.keys.shortest = shortest;
+// Two keys from a preset, all four methods (the matrix-lerp step shows two).
+InterpolationSetup interp(int preset, bool shortest, bool playing, double t) {
+  InterpolationSetup v;
+  v.preset = preset;
+  v.shortest = shortest;
   v.playing = playing;
   v.t = t;
+  return v;
+}
+
+InterpolationSetup interp_pair(int preset, double t) {
+  InterpolationSetup v = interp(preset, true, false, t);
+  v.pair = true;
+  return v;
+}
+
+InterpolationSetup interp_arc(int preset) {  // SLERP beside the plane of its keys
+  InterpolationSetup v = interp(preset, true, true, 0.0);
+  v.arc_figure = true;
+  return v;
+}
+
+InterpolationSetup interp_chain(int chain_preset) {
+  InterpolationSetup v;
+  v.chain_preset = chain_preset;
+  return v;
+}
+
+IntegrationSetup integrate(int preset, bool renormalize, double steps_per_second) {
+  return IntegrationSetup{preset, renormalize, steps_per_second};
+}
+
+QuaternionSetup inverse() {  // q₂ = q₁⁻¹: the same axis, the angle negated
+  QuaternionSetup q = quat(true, {1, 0, 0});
+  q.axis2 = q.axis1;
+  q.deg2 = -q.deg1;
+  return q;
+}
+
+QuaternionSetup two_step() {  // v turned by q, then by p; below, by p q at once
+  QuaternionSetup q = quat(false, {0, 1, 0.5});
+  q.layout = QuaternionLayout::two_step;
+  return q;
+}
+
+QuaternionSetup to_matrix() {  // a general q, each entry of R as its term with q's numbers
+  QuaternionSetup q = quat(false, {0, 1, 0.5});
+  q.layout = QuaternionLayout::to_matrix;
+  q.term_column = 1;  // (column 1 is x after 40° about x: R₂₁ = 0; column 2 has no 0 or ±1)
+  q.deg1 = 40;        // (not a quarter turn: no entry of R is ±1, one is 0)
+  q.axis2 = 1;
+  q.deg2 = 70;
+  return q;
 }
 
 const orient::Quat<double> kPose = zyx_deg(35, -20, 15);  // a pose that reads well: nose left, up a bit
@@ -101,10 +127,7 @@ const std::vector<Slide>& slides() {
        [](AppState& st) { explore(st, Rep::Matrix, kPose); }, 0.0, nullptr, Figure::basis},
       {"Euler Angles", "euler-steps", "Three rotations about coordinate axes, one after another (ZYX)",
        "Top: about the body's z, y', x'' = about the world's X, Y, Z, reversed. Bottom: ZYX is not XYZ",
-       [](AppState& st) {
-         auto& v = static_cast<EulerStepsView&>(*host(st).current());
-         v = EulerStepsView{};  // its angles, from the first rotation, playing
-       }, 3.0},
+       nullptr, 3.0, nullptr, Figure::none, EulerStepsSetup{}},
       {"Euler Angles: gimbal lock", "explore", "At the middle angle's singular value one degree of freedom is lost",
        "Watch the outer and inner rings become coplanar; then a₁ and a₃ turn about the same axis",
        [](AppState& st) {
@@ -117,9 +140,8 @@ const std::vector<Slide>& slides() {
       {"Axis-angle: the rotation taking v to w", "v-to-w", "r = v × w,  θ = arccos(v · w)",
        "Drag either tip, v (green) or w (orange); the airplane turns by θ about r (purple)", [](AppState& st) {
          select_rep(st, Rep::AxisAngle);
-         static_cast<RotationBetweenView&>(*host(st).current()).m = VToW{};  // v, w, r, θ all in sight
          set_orientation(st, default_v_to_w());
-       }, 0.0},
+       }, 0.0, nullptr, Figure::none, RotationBetweenSetup{}},
       {"Quaternions", "explore", "q = w + xi + yj + zk = (w, v): a scalar and a 3D vector",
        "Right: i, j, k multiplied by the Hamilton product; the orange arrow is q's vector part v",
        [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0, nullptr, Figure::vector_part},
@@ -127,7 +149,7 @@ const std::vector<Slide>& slides() {
        "A non-unit q (‖q‖ opens at 1.3): q\u00a0v\u00a0q* scales the airplane by ‖q‖²; Normalize snaps it back",
        [](AppState& st) {
          explore(st, Rep::Quaternion, kPose);
-         st.rep.quat() = kNonUnitNorm * st.rep.quat();  // (the stored numbers: the drag keeps ‖q‖)
+         st.model.edit_quat(kNonUnitNorm * st.model.rep().quat());  // (the stored numbers: the drag keeps ‖q‖)
        }, 0.0, nullptr, Figure::normalization},
       {"Example: 90° about z", "explore", "q = (√2/2, 0, 0, √2/2): a quarter turn about z",
        "From the start's ghost the nose (x, red) turns from world x to world y, again and again", [](AppState& st) {
@@ -138,87 +160,47 @@ const std::vector<Slide>& slides() {
        [](AppState& st) { explore(st, Rep::Quaternion, kOperandQ2); }, 0.0, nullptr, Figure::operations},
       {"Quaternion Negation", "negation", "−q is the same rotation: 360°\u00a0−\u00a0θ about −r",
        "Left: q turns θ about r from the ghost; right: −q turns 360°\u00a0−\u00a0θ about −r, the other way, to the same airplane",
-       [](AppState& st) {
-         explore(st, Rep::Quaternion, kNegationQ);
-         static_cast<NegationView&>(*host(st).current()) = NegationView{};  // from the start, playing
-       }, 3.0},
+       [](AppState& st) { explore(st, Rep::Quaternion, kNegationQ); }, 3.0, nullptr, Figure::none,
+       NegationSetup{}},  // from the start, playing
       {"Quaternion Composition", "quaternion", "First q₁, then q₂ is q₂q₁: 16 multiplications, 12 additions",
-       "Order matters: 90° about x then z (left) is not z then x (right)", [](AppState& st) { quat(st, true, {1, 0, 0}); }, 3.0},
+       "Order matters: 90° about x then z (left) is not z then x (right)", nullptr, 3.0, nullptr, Figure::none,
+       quat(true, {1, 0, 0})},
       {"Quaternion Inverse", "quaternion", "q⁻¹ = (w, −v): negate the axis — inverting is fast",
        "Top left: q₁, then q₂ = q₁⁻¹ turns the airplane back to where it started: q₁⁻¹q₁ = (1, 0, 0, 0)",
-       [](AppState& st) {
-         quat(st, true, {1, 0, 0});
-         auto& q = static_cast<QuaternionView&>(*host(st).current());
-         q.axis2 = q.axis1;  // q₂ = q₁⁻¹: the same axis, the angle negated
-         q.deg2 = -q.deg1;
-       }, 3.0},
+       nullptr, 3.0, nullptr, Figure::none, inverse()},
       {"Rotating Vectors with Quaternions", "quaternion", "v' = q v q⁻¹ with v = (0, x, y, z); then v'' = p v' p⁻¹ = (p q) v (p q)⁻¹",
        "Top: v turned by q (90° about x), then by p (90° about z). Below: p q at once, the same v''",
-       [](AppState& st) {
-         quat(st, false, {0, 1, 0.5});
-         static_cast<QuaternionView&>(*host(st).current()).layout = QuaternionView::Layout::two_step;
-       }, 0.0, kFocusRotateVector},
+       nullptr, 0.0, kFocusRotateVector, Figure::none, two_step()},
       {"Quaternion to Rotational Matrix", "quaternion", "Simplifying q v q⁻¹ gives R (1 − 2y² − 2z², 2xy − 2wz, …)",
        "A general q (40° about x, then 70° about y): each entry's term with q's numbers (C: next column); R v = q v q⁻¹",
-       [](AppState& st) {
-         quat(st, false, {0, 1, 0.5});
-         auto& q = static_cast<QuaternionView&>(*host(st).current());
-         q.layout = QuaternionView::Layout::to_matrix;
-         q.term_column = 1;  // (column 1 is x after 40° about x: R₂₁ = 0; column 2 has no 0 or ±1)
-         q.deg1 = 40;  // (not a quarter turn: no entry of R is ±1, one is 0)
-         q.axis2 = 1;
-         q.deg2 = 70;
-       }, 0.0, kFocusRotateVector},
+       nullptr, 0.0, kFocusRotateVector, Figure::none, to_matrix()},
       {"Interpolating Rotations: matrix lerp", "interpolation", "(1 − t) M₁ + t M₂ is NOT a rotation",
        "Left: matrix lerp at t = ½, the airplane squashed nose to tail (det 0.18). Right: SLERP",
-       [](AppState& st) {
-         interp(st, 2, true, false, 0.5);
-         interpolation(st).pair = true;
-       }, 0.0},
+       nullptr, 0.0, nullptr, Figure::none, interp_pair(2, 0.5)},
       {"Quaternion Interpolations: LERP", "interpolation", "Normalized LERP is a rotation, but not at constant speed",
        "Dots at t = 0, 0.1, …, 1: NLERP's spread out in the middle, crowd at the ends (speed plot: Tab; E: all four)",
-       [](AppState& st) {
-         interp(st, 0, true, true, 0.0);
-         host(st).enlarged = 2;  // kMethods: matrix lerp, Euler lerp, NLERP, SLERP
-       }, 2.0},
+       [](AppState& st) { host(st).enlarged = 2; },  // kMethods: matrix lerp, Euler lerp, NLERP, SLERP
+       2.0, nullptr, Figure::none, interp(0, true, true, 0.0)},
       {"Quaternion Interpolations: SLERP", "interpolation", "SLERP follows the great arc at constant angular speed",
        "Right, the plane of q_A and q_B: SLERP's dots evenly spaced on the arc, NLERP's bunched at the ends; "
        "below, their angular speed",
-       [](AppState& st) {
-         interp(st, 0, true, true, 0.0);
-         interpolation(st).arc_figure = true;
-       }, 2.0, kFocusSpeedPlot},
+       nullptr, 2.0, kFocusSpeedPlot, Figure::none, interp_arc(0)},
       {"More keys: SQUAD vs piecewise SLERP", "interpolation", "More keys: SQUAD is smooth, piecewise SLERP kinks",
        "Blue, piecewise SLERP: a kink and a speed step at each key; orange, SQUAD: smooth",
-       [](AppState& st) {
-         InterpolationView& v = interpolation(st);
-         v.chain_mode = true;
-         v.apply_chain_preset(0);  // a loop through 5 keys
-         v.playing = true;
-       }, 6.0, kFocusChainPlot},
+       nullptr, 6.0, kFocusChainPlot, Figure::none, interp_chain(0)},  // a loop through 5 keys
       {"Euler-angle interpolation", "interpolation", "Lerping Euler angles depends on the sequence and wraps badly",
        "Yaw 170° → −170°: Euler lerp (green) turns 340° the long way",
-       [](AppState& st) { interp(st, 3, true, true, 0.0); }, 2.0},
+       nullptr, 2.0, nullptr, Figure::none, interp(3, true, true, 0.0)},
       {"Numerical integration: drift", "integration", "First-order steps drift off the rotations",
        "Unnormalized, the matrix grows and shears and ‖q‖ drifts; the grey ghost is exact",
-       [](AppState& st) {  // (all set: coming back from the next slide must undo its toggles)
-         integration(st).apply_preset(st, 1);
-         integration(st).race.normalize = integration(st).race.reorthonormalize = false;
-         integration(st).steps_per_second = 50;
-       }, 3.0},
+       nullptr, 3.0, nullptr, Figure::none, integrate(1, false, 50)},  // (all set: coming back from the next slide must undo its toggles)
       {"Numerical integration: Euler angles", "integration", "Euler-angle integration races near the singularity",
-       "The path passes within 0.1° of gimbal lock: the Euler error jumps, the others stay small", [](AppState& st) {
-         integration(st).apply_preset(st, 2);
-         integration(st).race.normalize = integration(st).race.reorthonormalize = true;
-         integration(st).steps_per_second = 40;
-       }, 4.0},
+       "The path passes within 0.1° of gimbal lock: the Euler error jumps, the others stay small", nullptr, 4.0,
+       nullptr, Figure::none, integrate(2, true, 40)},
       {"Comparisons of these representations", "comparison",
        "The criteria measured on this machine: storage, cost, interpolation, integration",
        "Counted operations and measured ns, as `orientlab compare`; shorter bars are better",
-       [](AppState& st) {
-         explore(st, Rep::Quaternion, kPose);
-         static_cast<ComparisonView&>(*host(st).current()).table_in_view = true;
-       }, 0.0},
+       [](AppState& st) { explore(st, Rep::Quaternion, kPose); }, 0.0, nullptr, Figure::none, ComparisonSetup{true}},
   };
   return s;
 }
@@ -228,24 +210,23 @@ void go_to_slide(AppState& st, int i) {
   const int n = static_cast<int>(slides().size());
   i = std::clamp(i, 0, n - 1);
   const Slide& s = slides()[static_cast<std::size_t>(i)];
-  h.lecture.on = true;
-  h.lecture.slide = i;
-  h.lecture.opened_at = st.time;
-  h.lecture.scroll_pending = true;
+  st.model.open_slide(i, st.time);
+  h.scroll_pending = true;
   select_view(st, s.view);
-  s.setup(st);
+  if (s.setup) s.setup(st);
+  h.current()->set_up(st, s.view_setup);
   st.toast = {};  // "stored as …" from the setup: the caption says what the step is, and a toast would cover a label
 }
 
-void stop_lecture(AppState& st) { host(st).lecture.on = false; }
+void stop_lecture(AppState& st) { st.model.leave_lecture(); }
 
 std::optional<scene::LectureStep> current_step(const AppState& st) {
   const ViewHost* h = host_if_any(st);
-  if (!h || !h->lecture.on) return std::nullopt;
+  if (!h || !st.model.lecture().on) return std::nullopt;
   // Frame k after the step opened has run its animation k + 1 times (the opening frame included).
-  const double t = std::clamp(st.time - h->lecture.opened_at + st.dt, 0.0, 600.0);
+  const double t = std::clamp(st.time - st.model.lecture().opened_at + st.dt, 0.0, 600.0);
   // (the drawer as the window shows it, and the enlarged tile: a screenshot replays as it was taken)
-  return scene::LectureStep{h->lecture.slide + 1, std::round(t * 1e6) / 1e6, st.layout.drawer_width > 0, h->enlarged};
+  return scene::LectureStep{st.model.lecture().slide + 1, std::round(t * 1e6) / 1e6, st.layout.drawer_width > 0, h->enlarged};
 }
 
 }  // namespace app::lecture

@@ -100,9 +100,15 @@ orient::Quat<double> NegationView::turned(const AngleAbout& a, double s) {
   return orient::quat_from_axis_angle(orient::AxisAngle<double>{a.r, std::clamp(s, 0.0, 1.0) * a.theta});
 }
 
+bool NegationView::set_up(AppState& st, const ViewSetup& setup) {
+  if (!std::holds_alternative<NegationSetup>(setup)) return View::set_up(st, setup);
+  *this = NegationView{};  // from the start, playing
+  return true;
+}
+
 void NegationView::update(AppState& st) {
-  q_ = st.rep.rotation();
-  if (st.arcball.dragging()) {  // a drag turns the pose itself: show it reached, and hold it (Space plays again)
+  q_ = st.model.rep().rotation();
+  if (st.model.arcball().dragging()) {  // a drag turns the pose itself: show it reached, and hold it (Space plays again)
     s = 1.0;
     playing = false;
   }
@@ -127,7 +133,7 @@ void NegationView::panel(AppState& st) {
   ui::explain("q = (cos θ/2, sin θ/2 r) turns by θ about r. Its negation −q = (cos(2π − θ)/2, sin(2π − θ)/2 · (−r)) "
               "turns by 2π − θ about −r: the other way round, to the same orientation. Left: q from the start's "
               "ghost; right: −q. A drag turns q.");
-  const orient::Quat<double> q = st.rep.rotation(), n = orient::negate(q);
+  const orient::Quat<double> q = st.model.rep().rotation(), n = orient::negate(q);
   const AngleAbout a = angle_about(q), b = angle_about(n);
   ImGui::PushFont(st.fonts.numbers);
   ui::text_fitted(quat_text("q", q), "=");
@@ -144,7 +150,7 @@ void NegationView::panel(AppState& st) {
 }
 
 std::vector<Tile> NegationView::tiles(const AppState& st, int width, int height) const {
-  const orient::Quat<double> q = st.rep.rotation();
+  const orient::Quat<double> q = st.model.rep().rotation();
   const AngleAbout a = angle_about(q), b = angle_about(orient::negate(q));
   std::vector<Tile> out{turn_tile(st, width, height, a, s, kQColor), turn_tile(st, width, height, b, s, kNegColor)};
   out[0].label = "q: θ about r";

@@ -22,6 +22,7 @@ class NegationView : public View {
  public:
   const char* id() const override { return "negation"; }
   const char* title() const override { return "Quaternion negation"; }
+  bool set_up(AppState& st, const ViewSetup& s) override;
   void update(AppState& st) override;
   void panel(AppState& st) override;
   std::vector<KeyBinding> bindings() override;

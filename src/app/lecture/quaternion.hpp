@@ -39,6 +39,7 @@ class QuaternionView : public View {
   const char* id() const override { return "quaternion"; }
   const char* title() const override { return "Quaternion algebra"; }
   void update(AppState& st) override;
+  bool set_up(AppState& st, const ViewSetup& s) override;
   void panel(AppState& st) override;
   std::vector<KeyBinding> bindings() override;
   std::vector<Tile> tiles(const AppState& st, int width, int height) const override;
@@ -52,7 +53,7 @@ class QuaternionView : public View {
   bool playing = true;
   // What the tiles show: the algebra (the two orders, q / −q, v'), the two-step rotation of a vector
   // (q then p, beside p q at once), or q → R (R's entries as the slide's terms, one column at a time).
-  enum class Layout { algebra, two_step, to_matrix };
+  using Layout = QuaternionLayout;  // (setups.hpp: a slide chooses it)
   Layout layout = Layout::algebra;
   int term_column = 0;  // to_matrix: the column of R whose terms are written out (C: the next)
 

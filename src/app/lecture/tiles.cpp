@@ -205,7 +205,7 @@ std::uint64_t new_fit_generation() {
 }
 
 double zoom_factor(const AppState& st) {
-  return std::clamp(st.scene.camera.distance / scene::Camera{}.distance, 0.25, 6.0);
+  return std::clamp(st.model.scene().camera.distance / scene::Camera{}.distance, 0.25, 6.0);
 }
 
 std::vector<PxRect> axis_label_rects(const render::FrameDesc& f) {
