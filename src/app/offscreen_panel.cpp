@@ -134,8 +134,10 @@ render::Image render_with_panel(const scene::Scene& s, render::Renderer& rendere
   glClearColor(static_cast<float>(s.background[0]), static_cast<float>(s.background[1]),
                static_cast<float>(s.background[2]), 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
-  // The window's frame function, with this framebuffer in place of the window's.
-  frame.draw(renderer, fbo.id());
+  // The window's frame function, with this framebuffer in place of the window's (a lecture step's
+  // 3D view alone: what Shift+S reads, before the UI is drawn).
+  if (s.lecture && s.lecture->view_only) frame.draw_3d(renderer, fbo.id());
+  else frame.draw(renderer, fbo.id());
   render::Image img;
   img.width = width;
   img.height = height;

@@ -61,13 +61,15 @@ void take_screenshot(AppState& st, bool with_ui, const std::filesystem::path& ex
   s.overlays.ui_panel = with_ui && st.show_ui;
   s.width = with_ui ? st.layout.fb_width : st.layout.view_width;
   s.height = st.layout.fb_height;
-  if (with_ui) {  // a lecture step: `orientlab render --from-png` draws that step again, tiles and caption
-    if (auto step = lecture::current_step(st)) {
-      s.lecture = step;
-      s.body = scene::Orientation{};  // the slide sets the body, ghosts and trails
-      s.ghosts = {};
-      s.trails = {};
-    }
+  // A lecture step: `orientlab render --from-png` draws that step again — tiles and caption, or (Shift+S)
+  // the tiles alone, laid out as the window's UI left them room ("ui_panel": whether it was shown).
+  if (auto step = lecture::current_step(st)) {
+    s.overlays.ui_panel = st.show_ui;
+    step->view_only = !with_ui;
+    s.lecture = step;
+    s.body = scene::Orientation{};  // the slide sets the body, ghosts and trails
+    s.ghosts = {};
+    s.trails = {};
   }
   image::Rgba8 img = read_pixels(s.width, s.height);
   std::filesystem::path path = explicit_path;

@@ -292,6 +292,7 @@ LectureStep lecture_step(const json& j, const std::string& path, const Context& 
   int enlarged = -2;
   read(r, "enlarged", enlarged, -1, 63);  // (past the step's tiles: all of them)
   if (enlarged >= -1) l.enlarged = enlarged;
+  read(r, "view_only", l.view_only);
   r.finish();
   return l;
 }

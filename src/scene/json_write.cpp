@@ -96,6 +96,7 @@ std::string write_scene(const Scene& s) {
     if (s.lecture->time) j["lecture"]["time"] = *s.lecture->time;
     if (s.lecture->drawer) j["lecture"]["drawer"] = true;
     if (s.lecture->enlarged) j["lecture"]["enlarged"] = *s.lecture->enlarged;
+    if (s.lecture->view_only) j["lecture"]["view_only"] = true;
   }
   std::string out;
   print(j, 0, out);

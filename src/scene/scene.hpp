@@ -100,6 +100,7 @@ struct LectureStep {
   std::optional<double> time;   // seconds into the step (default: the slide's own figure moment)
   bool drawer = false;          // lecture mode's panel drawer open (with "ui_panel")
   std::optional<int> enlarged;  // a tile enlarged to the whole view (E): its index, −1 all tiles; none: as the step opens
+  bool view_only = false;       // the 3D view alone, as Shift+S saves it: the tiles, none of the text over them
   bool operator==(const LectureStep&) const = default;
 };
 

@@ -12,7 +12,16 @@
 
 #include <memory>
 #include <string>
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>  // (Debian's valgrind: requests that do nothing outside callgrind)
+#else
+#define CALLGRIND_START_INSTRUMENTATION
+#define CALLGRIND_STOP_INSTRUMENTATION
+#define CALLGRIND_ZERO_STATS
+#define CALLGRIND_DUMP_STATS_AT(name) (void)(name)
+#endif
 
+#include "app/lecture/lecture.hpp"
 #include "app/offscreen_panel.hpp"
 #include "platform/offscreen_render.hpp"
 #include "render/gl_types.hpp"
@@ -81,6 +90,40 @@ void BM_LectureFrameUi(benchmark::State& state) { run(state, Part::ui); }
 BENCHMARK(BM_LectureFrame) LECTURE_SLIDES;
 BENCHMARK(BM_LectureFrame3d) LECTURE_SLIDES;
 BENCHMARK(BM_LectureFrameUi) LECTURE_SLIDES;
+
+// Work per frame for every lecture step, in instructions (deterministic, unlike time on a shared
+// machine): under `valgrind --tool=callgrind --instr-atstart=no` only each step's measured frames —
+// after two that warm its caches — are instrumented, one dump named by the step
+// (scripts/lecture-instructions.sh divides by the frames).
+// Outside valgrind the requests do nothing and this is one more timing.
+void BM_StepFrames(benchmark::State& state) {
+  platform::OffscreenRenderer& o = offscreen();
+  const int slide = static_cast<int>(state.range(0));
+  WindowTarget target;
+  app::OffscreenWindowFrame frame(lecture_step(slide), nullptr);
+  const auto one_frame = [&] {
+    frame.advance();
+    frame.draw_3d(o.renderer(), target.fbo.id());
+    frame.draw_ui(target.fbo.id());
+    glFinish();  // (llvmpipe's raster threads done: their work is the frame's)
+  };
+  one_frame();
+  one_frame();
+  CALLGRIND_START_INSTRUMENTATION;
+  CALLGRIND_ZERO_STATS;
+  for (auto _ : state) one_frame();
+  const std::string name = "slide " + std::to_string(slide) + " frames " + std::to_string(state.iterations()) + " " +
+                           app::lecture::slides()[static_cast<std::size_t>(slide - 1)].title;
+  CALLGRIND_DUMP_STATS_AT(name.c_str());
+  CALLGRIND_STOP_INSTRUMENTATION;
+  state.SetLabel(name);
+}
+BENCHMARK(BM_StepFrames)
+    ->Apply([](benchmark::internal::Benchmark* b) {
+      for (int i = 1; i <= static_cast<int>(app::lecture::slides().size()); ++i) b->Arg(i);
+    })
+    ->Iterations(6)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -284,10 +284,13 @@ TEST(SceneJson, LectureStepIsReadStrictly) {
   EXPECT_FALSE(parse_scene(with(R"("lecture": {"slide": 3})"), "scene.json").lecture->time.has_value());
   EXPECT_FALSE(parse_scene(with(""), "scene.json").lecture.has_value());
   EXPECT_ERROR(with(R"("lecture": {"slide": 3, "slides": 4})"),
-               "scene.json: /lecture/slides: unknown key (known here: slide, time, drawer, enlarged)");
+               "scene.json: /lecture/slides: unknown key (known here: slide, time, drawer, enlarged, view_only)");
   // The drawer and an enlarged tile (a screenshot taken with them replays with them); absent: as the step opens.
-  const scene::Scene d = parse_scene(with(R"("lecture": {"slide": 13, "drawer": true, "enlarged": 2})"), "scene.json");
+  const scene::Scene d =
+      parse_scene(with(R"("lecture": {"slide": 13, "drawer": true, "enlarged": 2, "view_only": true})"), "scene.json");
   EXPECT_TRUE(d.lecture->drawer);
+  EXPECT_TRUE(d.lecture->view_only);
+  EXPECT_FALSE(s.lecture->view_only);
   EXPECT_EQ(d.lecture->enlarged, 2);
   EXPECT_FALSE(s.lecture->drawer);
   EXPECT_FALSE(s.lecture->enlarged.has_value());

@@ -11,7 +11,8 @@ foreach(t ${ORIENTLAB_WINDOW_TESTS})
 endforeach()
 
 # The lecture views and lecture mode.
-foreach(t pagedown interpolation vtow allslides integration fixed_dt panelfocus integration_rate partial_frames partial_resize)
+foreach(t pagedown interpolation vtow allslides integration fixed_dt panelfocus integration_rate partial_frames partial_resize
+          board_replay)
   add_test(NAME window.lecture_${t}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/lecture_window_test.py ${t} --orientlab $<TARGET_FILE:orientlab>)
   set_tests_properties(window.lecture_${t} PROPERTIES LABELS "window" TIMEOUT 900 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)

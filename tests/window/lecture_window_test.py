@@ -266,6 +266,32 @@ def test_allslides(binary, workdir):
     check(differing <= 1280 * 720 * 0.0005, f"the window's step 3 equals its golden within the thresholds ({differing:.0f} px)")
 
 
+def test_board_replay(binary, workdir):
+    # The Explore boards (slides 2, 8, 9, 11: the airplane beside a board of the slide's numbers, the
+    # slide's own body and ghosts): S and Shift+S (--screenshot-no-ui) of each, redrawn by
+    # `orientlab render --from-png`, are the same picture — Shift+S's is the step's 3D view alone.
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    from window_test import png_size, png_text_chunks  # the PNG's size and embedded scene
+    for slide in (2, 8, 9, 11):
+        for mode in ("with_ui", "view_only"):
+            shot = os.path.join(workdir, f"board_{slide}_{mode}.png")
+            again = os.path.join(workdir, f"board_{slide}_{mode}_again.png")
+            run_frames(binary, workdir, ["--slide", str(slide), "--fixed-dt", repr(1 / 60), "--quit-after-frames", "20",
+                                         "--screenshot-on-quit", shot] + (["--screenshot-no-ui"] if mode == "view_only" else []))
+            scene = json.loads(png_text_chunks(shot)["orientlab:scene"])
+            check(scene["lecture"]["slide"] == slide and scene["lecture"].get("view_only", False) == (mode == "view_only"),
+                  f"slide {slide}, {mode}: the screenshot carries its step ({scene['lecture']})")
+            r = subprocess.run([binary, "render", "--from-png", shot, "--out", again], stdout=subprocess.PIPE,
+                               stderr=subprocess.STDOUT, text=True, env=dict(os.environ, DISPLAY=""))
+            check(r.returncode == 0, f"slide {slide}, {mode}: render --from-png ({r.stdout.strip()})")
+            # (the window's text and the offscreen frame's differ in a few glyph pixels: the goldens' threshold)
+            c = subprocess.run(["compare", "-fuzz", "10%", "-metric", "AE", "-alpha", "off", shot, again, "null:"],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+            n = float(c.stderr.split()[0])
+            w, h = png_size(shot)
+            check(n <= w * h * 0.0005, f"slide {slide}, {mode}: the replay is the screenshot ({n:.0f} px differ)")
+
+
 def pixels_differing(a, b):
     """How many pixels of two images differ at all (ImageMagick; alpha ignored: a screen grab has none)."""
     c = subprocess.run(["compare", "-metric", "AE", "-alpha", "off", a, b, "null:"],
@@ -349,7 +375,8 @@ def main():
     run_test({"pagedown": test_pagedown, "interpolation": test_interpolation, "vtow": test_vtow,
               "integration": test_integration, "fixed_dt": test_fixed_dt, "allslides": test_allslides,
               "panelfocus": test_panelfocus, "integration_rate": test_integration_rate,
-              "partial_frames": test_partial_frames, "partial_resize": test_partial_resize},
+              "partial_frames": test_partial_frames, "partial_resize": test_partial_resize,
+              "board_replay": test_board_replay},
              tools=("xvfb-run", "xdotool", "compare"))
 
 
