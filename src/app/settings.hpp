@@ -11,6 +11,7 @@ namespace app {
 struct Settings {
   float ui_scale = 0.0f;  // 0: not chosen yet (the app picks one from the window size and DPI)
   std::string screenshots_dir;  // last folder chosen in the panel (empty: the default)
+  bool operator==(const Settings&) const = default;
 };
 
 std::filesystem::path settings_path();  // empty if neither XDG_CONFIG_HOME nor HOME is set

@@ -33,6 +33,9 @@ target_link_options(orientlab_web PRIVATE
   -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sALLOW_MEMORY_GROWTH=1
   -sEXPORTED_FUNCTIONS=_main,_free,_malloc
   -sEXPORTED_RUNTIME_METHODS=callMain,ccall,UTF8ToString,FS
+  # No WebGL extension is enabled at the start (WebGL2's core is all the renderer and ImGui use):
+  # asking the browser for each costs the start a wait on its GPU process.
+  -sGL_SUPPORT_AUTOMATIC_ENABLE_EXTENSIONS=0
   -sINVOKE_RUN=0 -sEXIT_RUNTIME=0 -sMODULARIZE=0
   "SHELL:--embed-file ${dejavu}/DejaVuSans.ttf@${dejavu}/DejaVuSans.ttf"
   "SHELL:--embed-file ${dejavu}/DejaVuSansMono.ttf@${dejavu}/DejaVuSansMono.ttf")

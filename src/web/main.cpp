@@ -79,6 +79,8 @@ Page& page() {
   return p;
 }
 
+void Page::mark(const char* step) { start_marks.emplace_back(step, emscripten_get_now()); }
+
 }  // namespace web
 
 int main(int argc, char** argv) {
@@ -89,22 +91,29 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "orientlab: %s\n", e.what());
     return web::kExitUsage;
   }
+  p.mark("options");
   web::load_scene(p.st);
+  p.mark("scene");
   if (!p.st.options.no_settings) web::load_settings(p.st);
+  p.settings_kept = p.st.settings;
+  p.mark("settings");
   try {
     platform::WindowOptions wo;
     wo.width = p.st.options.width.value_or(1280);
     wo.height = p.st.options.height.value_or(720);
     p.window = std::make_unique<platform::GlfwWindow>(wo);
     p.st.window = p.window.get();
+    p.mark("context");  // the WebGL2 context
     p.renderer = std::make_unique<render::Renderer>();
     p.st.renderer = p.renderer.get();
+    p.mark("renderer");  // its shader programs compiled and linked, its meshes uploaded
   } catch (const std::exception& e) {
     std::fprintf(stderr, "orientlab: %s\n", e.what());
     return 1;
   }
   web::init_imgui(p);
   web::choose_ui_scale(p.st);
+  p.mark("imgui");
   emscripten_set_main_loop([] { web::run_frame(web::page()); }, 0, 0);
   return 0;
 }

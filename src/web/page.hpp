@@ -3,11 +3,13 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/app_state.hpp"
 #include "app/frame.hpp"
 #include "app/imgui_context.hpp"
+#include "app/settings.hpp"
 #include "platform/glfw_window.hpp"
 #include "render/renderer.hpp"
 
@@ -20,8 +22,12 @@ struct Page {
   std::unique_ptr<app::ImGuiSession> imgui;
   std::unique_ptr<app::Presentation> presentation = app::whole_frame_presentation();  // a browser shows whole frames
   double started = -1.0;  // emscripten_get_now() of the first frame, ms
-  double first_frame_ms = -1.0;  // emscripten_get_now() (ms from navigation start) when the first frame was drawn
   std::vector<double> work_ms;   // each frame's time in run_frame, ms
+  app::Settings settings_kept;   // the settings as localStorage holds them (settings.js)
+  // The steps of the start (window.orientlab.startTimes()): emscripten_get_now() (ms from navigation
+  // start) when each was done, in order.
+  std::vector<std::pair<std::string, double>> start_marks;
+  void mark(const char* step);
 };
 
 Page& page();  // the one page (main.cpp)
@@ -31,5 +37,7 @@ Page& page();  // the one page (main.cpp)
 bool run_frame(Page& p);
 // {"frames", "interval_ms": [p50, p95, p99] between frames, "work_ms": the same of the time in run_frame}.
 std::string frame_stats_json(const Page& p);
+// {"step": ms, ...}: the start's marks.
+std::string start_marks_json(const Page& p);
 
 }  // namespace web

@@ -109,14 +109,48 @@ async function openSceneFromUrl(search) {
 }
 
 let pageReady = false;  // started, and the URL's scene (if any) opened or refused
-const startTimes = {};  // performance.now() (ms from navigation start) at each step of the start
+const startTimes = {page_js: performance.now()};  // performance.now() (ms from navigation start) at each step of the start
+
+// orientlab.wasm is fetched and compiled from here, while orientlab.js is still loading, and compiled
+// as its bytes arrive (streaming: the server sends it as application/wasm, as Python's http.server
+// and the usual web servers do). Emscripten's own loader would start only once orientlab.js ran.
+function compileWasm() {
+  const fetched = fetch('orientlab.wasm', {credentials: 'same-origin'});
+  const compiled = WebAssembly.compileStreaming(fetched).catch((e) => {
+    console.warn(`orientlab: orientlab.wasm compiled without streaming (${e.message}): ` +
+                 'the server should send it as application/wasm');
+    return fetch('orientlab.wasm', {credentials: 'same-origin'})
+      .then((r) => r.arrayBuffer())
+      .then((bytes) => WebAssembly.compile(bytes));
+  });
+  return compiled.then((module) => {
+    startTimes.wasm_compiled = performance.now();
+    return module;
+  });
+}
+const wasmModule = compileWasm();
+
+// Module.instantiateWasm: Emscripten's imports into the module compiled above.
+function instantiateWasm(imports, receiveInstance) {
+  wasmModule
+    .then((module) => WebAssembly.instantiate(module, imports).then((instance) => {
+      startTimes.wasm_instantiated = performance.now();
+      receiveInstance(instance, module);
+    }))
+    .catch((e) => {
+      console.error('orientlab: orientlab.wasm did not start: ' + e.message);
+      statusLine.textContent = 'orientlab could not start: ' + e.message;
+    });
+  return {};  // (asynchronous: the exports come through receiveInstance)
+}
 
 var Module = {
   canvas: canvas,
   arguments: optionsFromUrl(window.location.search),
   print: (text) => console.log(text),
   printErr: (text) => console.warn(text),
-  preRun: [() => { startTimes.wasm_ready = performance.now(); }, restoreSettings],  // orientlab.wasm compiled and instantiated
+  instantiateWasm: instantiateWasm,
+  preRun: [restoreSettings],
   onRuntimeInitialized: () => {
     startTimes.runtime_ready = performance.now();  // the file system and static constructors done
     statusLine.remove();
@@ -125,7 +159,6 @@ var Module = {
     fitCanvas();
     acceptFiles();
     acceptTouch();
-    keepSettings();
     new ResizeObserver(fitCanvas).observe(canvas);
     window.matchMedia(`(resolution: ${window.devicePixelRatio}dppx)`).addEventListener('change', fitCanvas);
     canvas.focus();
@@ -144,8 +177,9 @@ window.orientlab = {
   frames: () => Module._orientlab_frames(),
   screenshot: screenshot,
   openScene: openScene,
-  // For benchmarks: ms from navigation start to each step of the start and to the end of the first
-  // frame drawn; the frames' intervals and their time in the program (p50/p95/p99, ms).
-  startTimes: () => Object.assign({first_frame: Module._orientlab_first_frame_ms()}, startTimes),
+  // For benchmarks: ms from navigation start to each step of the start, in order: page_js,
+  // wasm_compiled, wasm_instantiated, runtime_ready, context, renderer, imgui, main_returned,
+  // first_frame_built, first_frame; the frames' intervals and their time in the program (p50/p95/p99, ms).
+  startTimes: () => Object.assign({}, startTimes, JSON.parse(takeString(Module._orientlab_start_marks_json()))),
   frameStats: () => JSON.parse(takeString(Module._orientlab_frame_stats_json())),
 };

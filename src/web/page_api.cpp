@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include <emscripten/em_asm.h>
 #include <emscripten/emscripten.h>
 
 #include "render/gl.hpp"
@@ -28,6 +29,15 @@
 namespace web {
 namespace {
 constexpr std::size_t kMaxWorkSamples = 100000;  // frames whose time in run_frame is kept (about half an hour)
+
+// The frame changed the settings (Ctrl +/−), so the program saved them: settings.js copies the file
+// into localStorage.
+void keep_settings(Page& p) {
+  if (p.st.settings == p.settings_kept) return;
+  p.settings_kept = p.st.settings;
+  EM_ASM({ keepSettingsFile(); });
+}
+
 }  // namespace
 
 // The desktop's frame function with the page's clock and canvas; whole frames (a browser shows
@@ -43,6 +53,7 @@ bool run_frame(Page& p) {
   if (in.fb_width <= 0 || in.fb_height <= 0) return false;  // a hidden or 0×0 canvas: nothing to draw
   ImGui_ImplGlfw_NewFrame();
   app::build_frame(st, in);
+  if (st.frame == 0) p.mark("first_frame_built");  // with ImGui's font atlas
   // The canvas is cleared after the browser shows it, lazily: Chromium clears it at the next draw or
   // clear, not at a blit, so a frame copied in by a blit first would be wiped by the UI's first draw.
   // Clearing it first settles that before the 3D view is copied in.
@@ -53,8 +64,9 @@ bool run_frame(Page& p) {
   app::draw_frame(st, *p.renderer, *p.presentation, 0);
   st.stats.frame_presented(true);
   ++st.frame;
+  keep_settings(p);
   const double done_ms = emscripten_get_now();
-  if (p.first_frame_ms < 0) p.first_frame_ms = done_ms;
+  if (st.frame == 1) p.mark("first_frame");
   if (p.work_ms.size() < kMaxWorkSamples) p.work_ms.push_back(done_ms - now_ms);
   return true;
 }
@@ -71,6 +83,12 @@ std::string frame_stats_json(const Page& p) {
   nlohmann::json j = {{"frames", p.st.frame},
                       {"interval_ms", {s.percentile_ms(50), s.percentile_ms(95), s.percentile_ms(99)}},
                       {"work_ms", {work_at(50), work_at(95), work_at(99)}}};
+  return j.dump();
+}
+
+std::string start_marks_json(const Page& p) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [step, ms] : p.start_marks) j[step] = ms;
   return j.dump();
 }
 
@@ -93,8 +111,8 @@ char* copy_out(const std::string& s) {
 
 EMSCRIPTEN_KEEPALIVE char* orientlab_state_json() { return copy_out(app::state_json(web::page().st)); }
 EMSCRIPTEN_KEEPALIVE int orientlab_frames() { return web::page().st.frame; }
-// performance.now() at the end of the first frame drawn (ms from navigation start), or -1.
-EMSCRIPTEN_KEEPALIVE double orientlab_first_frame_ms() { return web::page().first_frame_ms; }
+// performance.now() (ms from navigation start) at each step of the start done so far, as JSON.
+EMSCRIPTEN_KEEPALIVE char* orientlab_start_marks_json() { return copy_out(web::start_marks_json(web::page())); }
 EMSCRIPTEN_KEEPALIVE char* orientlab_frame_stats_json() { return copy_out(web::frame_stats_json(web::page())); }
 
 // Opens a scene the page fetched (?scene=URL) or was given (a dropped or picked file: scene JSON, or an

@@ -2,7 +2,7 @@
 // in the browser's localStorage. The stored text is put where the desktop's settings reader looks
 // (app/settings.cpp, $HOME in Emscripten's file system) before the program starts, so it is read as
 // on the desktop: anything malformed is ignored with a console warning and the defaults are used. What
-// the program saves there is copied back to localStorage.
+// the program saves there is copied back to localStorage when it saves.
 'use strict';
 
 const kSettingsKey = 'orientlab.settings';
@@ -31,32 +31,20 @@ function restoreSettings() {
   FS.writeFile(kSettingsFile, text);
 }
 
-// Which settings file is there now: the program saves by renaming a new file over it (a new inode).
-function settingsFileVersion() {
+// Called by the program (page_api.cpp) after a frame in which its settings changed, which it saved in
+// the desktop's settings file: that file into localStorage. Nothing is looked at in other frames.
+function keepSettingsFile() {
+  let text;
   try {
-    const st = FS.stat(kSettingsFile);
-    return `${st.ino}:${st.mtime.getTime()}`;
+    text = FS.readFile(kSettingsFile, {encoding: 'utf8'});
   } catch (e) {
-    return null;  // none yet
+    return;  // not saved: the program says why on the page
   }
-}
-
-// After every animation frame: the settings file, when the program wrote it anew, into localStorage.
-function keepSettings() {
   const store = storage();
   if (!store) return;
-  let kept = settingsFileVersion();  // what was restored needs no copy back
-  const copy = () => {
-    const version = settingsFileVersion();
-    if (version !== null && version !== kept) {
-      kept = version;
-      try {
-        store.setItem(kSettingsKey, FS.readFile(kSettingsFile, {encoding: 'utf8'}));
-      } catch (e) {
-        console.warn('orientlab: settings not kept (' + e.message + ')');
-      }
-    }
-    requestAnimationFrame(copy);
-  };
-  requestAnimationFrame(copy);
+  try {
+    store.setItem(kSettingsKey, text);
+  } catch (e) {
+    console.warn('orientlab: settings not kept (' + e.message + ')');
+  }
 }

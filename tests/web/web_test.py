@@ -427,15 +427,30 @@ def test_touch(server, args, wd):
 
 
 def test_settings(server, args, wd):
-    """The UI scale chosen with Ctrl + is kept in localStorage and comes back on reload; a malformed
-    stored value is ignored with a console warning, and the page starts with its default."""
+    """The UI scale chosen with Ctrl + is kept in localStorage and comes back on reload, the settings
+    file read only when the settings change (not every frame); a malformed stored value is ignored
+    with a console warning, and the page starts with its default."""
     p = Page(server)
     default = p.state()["ui"]["scale"]
+    # The settings file is looked at only when the settings change: count what reads it and what stores it.
+    p.js("""window.settingsLooks = {stat: 0, read: 0, stored: 0};
+            for (const [name, key] of [['stat', 'stat'], ['readFile', 'read']]) {
+              const f = FS[name];
+              FS[name] = function (...a) { if (a[0] === kSettingsFile) ++settingsLooks[key]; return f.apply(this, a); };
+            }
+            const setItem = Storage.prototype.setItem;
+            Storage.prototype.setItem = function (...a) { ++settingsLooks.stored; return setItem.apply(this, a); };""")
+    p.wait_frames(5)
+    looks = p.js("return settingsLooks")
+    check(looks == {"stat": 0, "read": 0, "stored": 0}, f"frames without a change leave the settings alone ({looks})")
     ActionChains(p.driver).key_down(Keys.CONTROL).send_keys("-").key_up(Keys.CONTROL).perform()
     p.wait("Ctrl -", "return window.orientlab.state().ui.scale < arguments[0]", default)
     chosen = p.state()["ui"]["scale"]
     p.wait("the scale kept", "const t = localStorage.getItem('orientlab.settings');"
            "return t && Math.abs(JSON.parse(t).ui_scale - arguments[0]) < 1e-4", chosen)
+    p.wait_frames(5)
+    looks = p.js("return settingsLooks")
+    check(looks["read"] == 1 and looks["stored"] == 1, f"one change is read and stored once ({looks})")
     p.reload()
     check(abs(p.state()["ui"]["scale"] - chosen) < 1e-4, f"the kept scale {chosen} came back on reload")
     p.console()  # (read: only what follows counts)
