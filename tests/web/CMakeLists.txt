@@ -2,6 +2,14 @@
 # the built page is: `-DORIENTLAB_WEB_DIR=build-web/web` (scripts/web.sh --build-only builds it; .ci/run
 # does both). The desktop orientlab checks the page's screenshots. RUN_SERIAL: each test runs a browser
 # rendering in software.
+# The page's PNG chunk reader, built for the host (a unit test, whether or not the page is built).
+include(GoogleTest)
+add_executable(web_png_scene_tests png_scene_test.cpp ${PROJECT_SOURCE_DIR}/src/web/png_scene.cpp)
+target_include_directories(web_png_scene_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(web_png_scene_tests PRIVATE ORIENTLAB_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
+target_link_libraries(web_png_scene_tests PRIVATE orientlab_image orientlab_options GTest::gtest_main)
+gtest_discover_tests(web_png_scene_tests DISCOVERY_TIMEOUT 30 TEST_PREFIX "web." PROPERTIES LABELS unit)
+
 set(ORIENTLAB_WEB_DIR "" CACHE PATH "The built page (scripts/web.sh --build-only): registers the web tests")
 if(NOT ORIENTLAB_WEB_DIR)
   return()
