@@ -25,6 +25,11 @@ add_library(orientlab_fuzz_mesh STATIC ${PROJECT_SOURCE_DIR}/src/render/mesh_loa
 target_include_directories(orientlab_fuzz_mesh PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(orientlab_fuzz_mesh PUBLIC glm::glm orientlab_options PRIVATE tinyobjloader::tinyobjloader orientlab_sys)
 
+# The page's PNG chunk reader (src/web: the rest of the browser front end is not built here).
+add_library(orientlab_fuzz_png_scene STATIC ${PROJECT_SOURCE_DIR}/src/web/png_scene.cpp)
+target_include_directories(orientlab_fuzz_png_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(orientlab_fuzz_png_scene PRIVATE orientlab_options)
+
 function(orientlab_fuzzer name)
   add_executable(${name}_fuzz ${name}_fuzz.cpp)
   target_link_libraries(${name}_fuzz PRIVATE orientlab_options ${ARGN})
@@ -35,3 +40,4 @@ orientlab_fuzzer(calc orientlab_fuzz_calc)
 orientlab_fuzzer(number orientlab_fuzz_calc)
 orientlab_fuzzer(obj orientlab_fuzz_mesh)
 orientlab_fuzzer(png orientlab_image orientlab_scene)
+orientlab_fuzzer(png_scene orientlab_fuzz_png_scene orientlab_scene)

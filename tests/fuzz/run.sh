@@ -4,7 +4,7 @@
 # timeout (> 60 s for one input: a loaded machine can stall a process for seconds) or running out of
 # memory (> 2 GB) fails the run; the input that did
 # it is left in build-fuzz/findings/NAME/ and the harness's log is printed.
-# Usage: tests/fuzz/run.sh [SECONDS] [NAME...]     (NAME: scene calc number obj png; default all)
+# Usage: tests/fuzz/run.sh [SECONDS] [NAME...]     (NAME: scene calc number obj png png_scene; default all)
 # New inputs that reach new code go to build-fuzz/corpus/NAME/, never into the committed seeds.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -12,7 +12,7 @@ scripts/setup-deps.sh  # (Clang 14 and its libFuzzer runtime are among them)
 seconds=${1:-60}
 shift || true
 names=("$@")
-[ ${#names[@]} -gt 0 ] || names=(scene calc number obj png)
+[ ${#names[@]} -gt 0 ] || names=(scene calc number obj png png_scene)
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz -j 2 --target "${names[@]/%/_fuzz}"
 
