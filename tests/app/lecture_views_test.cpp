@@ -22,6 +22,7 @@
 #include "app/lecture/interpolation.hpp"
 #include "app/lecture/interpolation_model.hpp"
 #include "app/lecture/lecture.hpp"
+#include "app/lecture/negation.hpp"
 #include "app/lecture/plot.hpp"
 #include "app/lecture/quaternion.hpp"
 #include "app/lecture/rotation_between.hpp"
@@ -31,6 +32,7 @@
 #include "orient/convert.hpp"
 #include "orient/euler.hpp"
 #include "orient/integrate.hpp"
+#include "orient/quat_matrix.hpp"
 #include "orient/quaternion.hpp"
 #include "render/mesh.hpp"
 #include "headless_gui.hpp"
@@ -99,6 +101,36 @@ TEST(InterpolationModel, NegatedKeyTakesTheLongWayRound) {
   EXPECT_NEAR(orient::angle_between(rotation_at(Method::Slerp, k, 1.0), k.b), 0.0, 1e-9);
   // Matrix and Euler lerp do not care about the quaternion's sign.
   EXPECT_NEAR(squash_at(Method::MatrixLerp, k, 0.5).det, squash_at(Method::MatrixLerp, preset_keys(1), 0.5).det, 1e-12);
+}
+
+// The SLERP slide's plane of q_A and q_B: the keys on the unit circle θ = arccos(q_A·q_B) apart,
+// SLERP's equal-t points equal angles apart on it, LERP's equal steps along the chord, and NLERP's
+// (those pushed out onto the circle) closer together at the ends than in the middle; the points are
+// the quaternions the race draws (their 4D angle from q_A is their angle in the plane).
+TEST(InterpolationModel, ThePlaneOfTheKeysHasSlerpEvenOnTheArcAndNlerpBunchedAtTheEnds) {
+  for (const bool shortest : {true, false}) {
+    InterpolationKeys k = preset_keys(0);
+    k.shortest = shortest;
+    const ArcPlane a = arc_plane(k, 0.3);
+    ASSERT_EQ(a.slerp.size(), 11u);
+    EXPECT_NEAR(a.theta, arc_angle(k) / 2.0, 1e-12) << "half the rotation's angle";
+    EXPECT_LT(glm::length(a.slerp.front() - glm::dvec2(1, 0)), 1e-12);
+    EXPECT_LT(glm::length(a.slerp.back() - glm::dvec2(std::cos(a.theta), std::sin(a.theta))), 1e-12);
+    const auto angle = [](glm::dvec2 p) { return std::atan2(p.y, p.x); };
+    for (std::size_t i = 0; i < 11; ++i) {
+      const double t = static_cast<double>(i) / 10.0;
+      EXPECT_NEAR(glm::length(a.slerp[i]), 1.0, 1e-12);
+      EXPECT_NEAR(angle(a.slerp[i]), t * a.theta, 1e-9) << "SLERP at t = " << t;
+      EXPECT_NEAR(glm::length(a.nlerp[i]), 1.0, 1e-12);
+      EXPECT_NEAR(angle(a.nlerp[i]), std::acos(std::clamp(orient::dot(k.a, rotation_at(Method::Nlerp, k, t)), -1.0, 1.0)), 1e-7)
+          << "NLERP at t = " << t;
+      EXPECT_LT(glm::length(a.lerp[i] - ((1 - t) * a.lerp.front() + t * a.lerp.back())), 1e-12) << "on the chord";
+    }
+    const double end_step = angle(a.nlerp[1]) - angle(a.nlerp[0]), mid_step = angle(a.nlerp[6]) - angle(a.nlerp[5]);
+    EXPECT_LT(end_step, 0.9 * a.theta / 10.0) << "NLERP's first step shorter than SLERP's";
+    EXPECT_GT(mid_step, 1.1 * end_step) << "and its middle ones longer";
+    EXPECT_NEAR(angle(a.slerp_now), 0.3 * a.theta, 1e-9);
+  }
 }
 
 TEST(InterpolationModel, EulerLerpGoesTheLongWayWhenYawWraps) {
@@ -269,8 +301,8 @@ TEST(LectureMode, StepsThroughEverySlideWithPageDown) {
       EXPECT_GT(t.frame.width, 100);
       EXPECT_LE(t.x + t.frame.width, 810);
       EXPECT_LE(t.y + t.frame.height, 720);
-      // Explore is the app's own frame (no caption); every other view labels its tiles.
-      EXPECT_EQ(t.label.empty(), std::string(v->id()) == "explore") << s.title;
+      // Explore is the app's own frame (no caption but the Example's live q(φ)); every other view labels its tiles.
+      EXPECT_EQ(t.label.empty(), std::string(v->id()) == "explore" && s.figure != Figure::quarter_turn) << s.title;
     }
     nlohmann::json j;
     state(st, j);
@@ -753,6 +785,87 @@ TEST(LectureMode, TheStepAfterSlerpShowsSquadAgainstPiecewiseSlerp) {
   }
 }
 
+// Slide "SLERP": the SLERP tile alone at the left, and beside it the plane of the keys and the speed
+// plot drawn in the view, its texts recorded; slide "LERP" (NLERP enlarged) has neither, and the
+// figure follows a new key B.
+TEST(LectureMode, TheSlerpStepShowsThePlaneOfTheKeysAndTheSpeedPlotBesideSlerp) {
+  HeadlessImGui gui(1024, 768);
+  AppState st = projector_state(768);
+  int slerp = -1;
+  for (std::size_t i = 0; i < slides().size(); ++i)
+    if (std::string(slides()[i].title) == "Quaternion Interpolations: SLERP") slerp = static_cast<int>(i);
+  ASSERT_GE(slerp, 1);
+  const auto count = [&](const std::string& prefix) {
+    int n = 0;
+    for (const ViewHost::ViewText& t : host(st).view_texts) n += t.what.rfind(prefix, 0) == 0;
+    return n;
+  };
+  go_to_slide(st, slerp);
+  for (int f = 0; f < 3; ++f) window_frame(st, 1024, 768);
+  const auto tiles = view_tiles(st);
+  ASSERT_EQ(tiles.size(), 1u);
+  EXPECT_EQ(tiles[0].label, "SLERP");
+  EXPECT_LT(tiles[0].frame.width, 1024 / 2) << "the figure takes the rest";
+  EXPECT_GE(count("arc: "), 5) << "the legend, q_A, q_B and θ";
+  EXPECT_GE(count("speed plot"), 3) << "the plot, SLERP's and NLERP's max/min";
+  auto& v = static_cast<InterpolationView&>(*host(st).current());
+  for (const ViewHost::ViewText& t : host(st).view_texts) {
+    if (t.what.rfind("arc: ", 0) != 0 && t.what.rfind("speed plot", 0) != 0) continue;
+    EXPECT_GE(t.box.x0, static_cast<float>(tiles[0].frame.width)) << t.what << ": right of the SLERP tile";
+  }
+  v.keys.b = orient::quat_from_axis_angle(orient::AxisAngle<double>{{0, 0, 1}, 20 * kDeg});  // B ← a nearer key
+  window_frame(st, 1024, 768);
+  EXPECT_NEAR(arc_plane(v.keys, v.t).theta, orient::angle_between(v.keys.a, v.keys.b) / 2.0, 1e-9);
+  go_to_slide(st, slerp - 1);
+  for (int f = 0; f < 3; ++f) window_frame(st, 1024, 768);
+  EXPECT_EQ(count("arc: "), 0) << "the LERP step has no plane figure";
+  EXPECT_EQ(view_tiles(st).size(), 1u) << "NLERP enlarged";
+  EXPECT_EQ(view_tiles(st)[0].label, "NLERP");
+}
+
+// Slide "Quaternion Negation": q read as θ about r and −q as 2π − θ about −r, from the formula
+// q = (cos θ/2, sin θ/2 r); the two tiles turn from the start by those two ways and end at the same
+// airplane (one fit: the same size too), and a drag (the app's orientation) is what both show.
+TEST(NegationView, QAndMinusQTurnOppositeWaysToTheSameAirplane) {
+  const orient::Quat<double> q = orient::quat_from_axis_angle(orient::AxisAngle<double>{glm::normalize(glm::dvec3(1, 2, 3)), 110 * kDeg});
+  const AngleAbout a = angle_about(q), b = angle_about(orient::negate(q));
+  EXPECT_NEAR(a.theta / kDeg, 110.0, 1e-9);
+  EXPECT_NEAR(b.theta / kDeg, 250.0, 1e-9) << "2π − θ";
+  EXPECT_LT(glm::length(a.r + b.r), 1e-12) << "about −r";
+  for (double s : {0.0, 0.5}) {
+    const double apart = orient::angle_between(NegationView::turned(a, s), NegationView::turned(b, s)) / kDeg;
+    EXPECT_NEAR(apart, s == 0.0 ? 0.0 : 180.0, 1e-6) << "halfway they are on opposite sides, s = " << s;
+  }
+  EXPECT_LT(orient::angle_between(NegationView::turned(a, 1.0), q), 1e-9);
+  EXPECT_LT(orient::angle_between(NegationView::turned(b, 1.0), q), 1e-9);
+
+  HeadlessImGui gui(1024, 768);
+  AppState st = projector_state(768);
+  int negation = -1;
+  for (std::size_t i = 0; i < slides().size(); ++i)
+    if (std::string(slides()[i].title) == "Quaternion Negation") negation = static_cast<int>(i);
+  ASSERT_GE(negation, 0);
+  go_to_slide(st, negation);
+  EXPECT_STREQ(host(st).current()->id(), "negation");
+  const int frames = static_cast<int>(std::ceil(slides()[static_cast<std::size_t>(negation)].figure_s * 60.0));
+  for (int f = 0; f < frames; ++f) window_frame(st, 1024, 768);
+  const auto tiles = view_tiles(st);
+  ASSERT_EQ(tiles.size(), 2u);
+  for (int c = 0; c < 3; ++c)
+    EXPECT_LT(glm::length(tiles[0].frame.body[c] - tiles[1].frame.body[c]), 1e-12) << "the two airplanes identical, column " << c;
+  EXPECT_EQ(tiles[0].frame.camera, tiles[1].frame.camera) << "seen alike";
+  EXPECT_NE(tiles[0].frame.trails[0].points.back(), tiles[1].frame.trails[0].points.back()) << "r and −r";
+  EXPECT_NE(tiles[0].note.find("110"), std::string::npos) << tiles[0].note;
+  EXPECT_NE(tiles[1].note.find("250"), std::string::npos) << tiles[1].note;
+  const orient::Quat<double> turned = orient::quat_from_axis_angle(orient::AxisAngle<double>{{1, 0, 0}, 40 * kDeg});
+  st.rep.set_rotation(turned);
+  window_frame(st, 1024, 768);
+  nlohmann::json j;
+  state(st, j);
+  EXPECT_NEAR(j["view_state"]["theta_deg"].get<double>(), 40.0, 1e-6);
+  EXPECT_NEAR(j["view_state"]["neg_theta_deg"].get<double>(), 320.0, 1e-6);
+}
+
 // Slide "Quaternion Composition" (90° about x, then 90° about z): the figures the panel shows,
 // q₂q₁ = (½, ½, ½, ½) and q₁q₂ = (½, ½, −½, ½), 120° apart, agree with the matrix path R₂R₁ / R₁R₂;
 // the tiles end with the nose along +y (first x, then z) and along +z (first z, then x).
@@ -765,6 +878,7 @@ TEST(QuaternionView, TheVectorTilesCameraHoldsStillWhileVIsEdited) {
   go_to_slide(st, 14);  // "Rotating Vectors with Quaternions"
   auto& view = static_cast<QuaternionView&>(*host(st).current());
   ASSERT_STREQ(view.id(), "quaternion");
+  view.layout = QuaternionView::Layout::algebra;  // (the 2 × 2 layout's v' tile, bottom right)
   gui.frame(st);
   const auto camera = [&] { return view.tiles(st, 810, 604)[3].frame.camera; };
   const render::Camera usual = view.tiles(st, 810, 604)[0].frame.camera;
@@ -969,11 +1083,16 @@ TEST(LectureMode, NoTileCaptionHidesAnAxisLetterInAnyStep) {
         ASSERT_FALSE(c.boxes.empty());
         for (const PxRect& b : c.boxes) {
           EXPECT_GE(b.x0, tiles[k].x - 0.5f);
-          EXPECT_LE(b.y1, tiles[k].y + 0.5f) << "above the tile's picture";
+          EXPECT_LE(b.y1, tiles[k].y + 0.5f) << slides()[static_cast<std::size_t>(i)].title << ", tile " << tiles[k].label
+                                             << ": above the tile's picture";
           for (const PxRect& l : c.labels)
             ASSERT_FALSE(b.overlaps(l)) << slides()[static_cast<std::size_t>(i)].title << ", frame " << f << ", tile "
                                         << tiles[k].label << ": a box at (" << b.x0 << ", " << b.y0 << ")–(" << b.x1
                                         << ", " << b.y1 << ") covers an axis letter at (" << l.x0 << ", " << l.y0 << ")";
+        }
+        for (const PxRect& b : c.tags) {  // (an arrow's name, over the picture: clear of the airplane and the letters)
+          EXPECT_FALSE(b.overlaps(c.body)) << slides()[static_cast<std::size_t>(i)].title << ": a tag covers the airplane";
+          for (const PxRect& l : c.labels) EXPECT_FALSE(b.overlaps(l)) << slides()[static_cast<std::size_t>(i)].title;
         }
       }
     }
@@ -1068,6 +1187,103 @@ TEST(LectureMode, AnIntegrationSlideReachedBackwardsIsAsReachedForwards) {
       EXPECT_EQ(forwards["view_state"][key], backwards["view_state"][key]) << slides()[static_cast<std::size_t>(i)].title << " " << key;
     }
   }
+}
+
+}  // namespace app::lecture
+
+namespace app::lecture {
+
+// Slide "Quaternion to Rotational Matrix": each entry's term, evaluated as the slide writes it with
+// q's numbers, is orient's matrix_from_quat entry, for the step's q and a few others.
+TEST(QuaternionView, EachEntryTermOfRIsTheMatrixOfQ) {
+  const orient::Quat<double> qs[] = {{0.77, 0.28, 0.54, -0.20}, {0.5, 0.5, 0.5, 0.5}, {0.1, -0.7, 0.3, 0.63}};
+  for (orient::Quat<double> q : qs) {
+    q = orient::normalized(q);
+    const orient::Mat3<double> R = orient::matrix_from_quat(q);
+    for (int row = 0; row < 3; ++row)
+      for (int col = 0; col < 3; ++col) {
+        const EntryTerm e = r_entry_term(q, row, col);
+        EXPECT_NEAR(e.value, R[col][row], 1e-12) << e.symbol << " = " << e.formula;
+      }
+  }
+  const EntryTerm d = r_entry_term({0.77, 0.28, 0.54, -0.20}, 0, 0), o = r_entry_term({0.77, 0.28, 0.54, -0.20}, 1, 0);
+  EXPECT_EQ(d.symbol, "R₁₁");
+  EXPECT_EQ(d.formula, "1 − 2y² − 2z²");
+  EXPECT_EQ(d.substituted, "1 − 2·0.54² − 2·(−0.20)²");
+  EXPECT_EQ(o.formula, "2xy + 2wz");
+  EXPECT_EQ(o.substituted, "2·0.28·0.54 + 2·0.77·(−0.20)");
+}
+
+// Slides 15 and 16 have layouts of their own (the two-step rotation of v; q → R), and each is the
+// same picture whichever way it is reached: PageDown from the slide before, PageUp from the one after.
+TEST(QuaternionView, TheVectorSlidesHaveTheirOwnLayoutsFromEitherSide) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  const auto slide_of = [](const char* title) {
+    for (std::size_t i = 0; i < slides().size(); ++i)
+      if (std::string(slides()[i].title) == title) return static_cast<int>(i);
+    return -1;
+  };
+  const int rotating = slide_of("Rotating Vectors with Quaternions"), to_matrix = slide_of("Quaternion to Rotational Matrix");
+  ASSERT_GE(rotating, 1);
+  ASSERT_EQ(to_matrix, rotating + 1);
+  const auto picture = [&] {
+    gui.frame(st);
+    std::string out;
+    for (const Tile& t : view_tiles(st)) {
+      out += t.label + "|" + t.note + "|" + std::to_string(t.frame.camera.yaw_deg) + "|" + std::to_string(t.frame.camera.distance);
+      for (const TileTag& g : t.tags) out += "|" + g.text;
+      out += "\n";
+    }
+    return out;
+  };
+  go_to_slide(st, rotating - 1);
+  gui.frame(st);
+  handle_key(st, GLFW_KEY_PAGE_DOWN, false);
+  const std::string forwards = picture();
+  go_to_slide(st, rotating + 1);
+  gui.frame(st);
+  handle_key(st, GLFW_KEY_PAGE_UP, false);
+  const std::string backwards = picture();
+  EXPECT_EQ(forwards, backwards);
+  EXPECT_NE(forwards.find("v''"), std::string::npos) << forwards;  // v'' = p v' p⁻¹, and at once
+  EXPECT_NE(forwards.find("(p q) v (p q)⁻¹"), std::string::npos) << forwards;
+  go_to_slide(st, to_matrix);
+  const std::string matrix = picture();
+  EXPECT_NE(matrix, forwards);
+  EXPECT_NE(matrix.find("R₁₂\u00a0=\u00a02xy\u00a0−\u00a02wz"), std::string::npos) << matrix;  // column 2's terms
+  EXPECT_NE(matrix.find("R v"), std::string::npos) << matrix;
+  EXPECT_NE(matrix.find("q v q⁻¹"), std::string::npos) << matrix;
+  EXPECT_TRUE(handle_key(st, GLFW_KEY_C, false));  // the next column
+  EXPECT_NE(picture().find("R₁₃\u00a0=\u00a02xz\u00a0+\u00a02wy"), std::string::npos);
+}
+
+// The integration race with a time-varying ω (the wobbling rate, the precessing axis): the tiles'
+// fit points are sampled once from ω(t) over the whole run, so the camera holds still while it
+// plays, and they carry a generation (the host reuses its fitted camera without reading them).
+TEST(IntegrationView, ATimeVaryingOmegaKeepsTheTilesCameraStill) {
+  HeadlessImGui gui;
+  AppState st = make_state();
+  ASSERT_TRUE(select_view(st, "integration"));
+  auto& view = static_cast<IntegrationView&>(*host(st).current());
+  for (const int preset : {4, 5}) {
+    view.apply_preset(st, preset);
+    ASSERT_TRUE(view.race.time_varying()) << preset;
+    gui.frame(st);
+    const std::vector<Tile> first = view_tiles(st);
+    ASSERT_EQ(first.size(), 4u);
+    EXPECT_NE(first[0].fit_generation, 0u) << "cached fit points";
+    for (int f = 0; f < 90; ++f) gui.frame(st);
+    ASSERT_GT(view.race.time(), 0.5) << "it played";
+    const std::vector<Tile> later = view_tiles(st);
+    for (std::size_t k = 0; k < 4; ++k) {
+      EXPECT_EQ(later[k].fit_generation, first[k].fit_generation);
+      EXPECT_TRUE(later[k].frame.camera == first[k].frame.camera) << "preset " << preset << ", tile " << k;
+    }
+  }
+  view.race.omega = {0.0, 1.0, 0.0};  // an edited ω: sampled afresh
+  gui.frame(st);
+  EXPECT_NE(view_tiles(st)[0].fit_generation, 0u);
 }
 
 }  // namespace app::lecture
