@@ -33,6 +33,9 @@ struct Options {
   // wall clock: the same frame count gives the same pixels (docs figures, tests; the offscreen
   // lecture frames run with 1/60 and, unlike the window, leave the comparison's measured ns out).
   std::optional<double> fixed_dt;
+  // The comparison view measures its "compose ns" and "rotate ns" rows (false: left out, "—", as in
+  // the offscreen frames — the browser page under fixed_dt, whose frames are compared with the goldens).
+  bool comparison_times = true;
   // --full-redraw: draw and show the whole window every frame, even where a software-rendered
   // window could draw only what changed (window_damage.hpp) — the reference the tests compare with.
   bool full_redraw = false;

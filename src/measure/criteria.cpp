@@ -30,23 +30,58 @@ void keep(const T& value) {
 }
 
 constexpr int kArray = 256;
-constexpr int kPasses = 16;  // one timed batch = kArray * kPasses operations
+constexpr int kPasses = 16;  // the fewest passes over the array in one timed batch
+
+// How the operations are timed: for about budget_s each, in batches of kArray * passes operations.
+struct Timing {
+  double budget_s = 0;
+  int passes = kPasses;
+};
 
 template <class Op>
-double best_ns_per_op(double budget_s, Op&& op) {
+double best_ns_per_op(const Timing& t, Op&& op) {
   using clock = std::chrono::steady_clock;
-  const auto stop = clock::now() + std::chrono::duration<double>(budget_s);
+  const auto stop = clock::now() + std::chrono::duration<double>(t.budget_s);
   double best = 1e300;
   int batches = 0;
   do {
     const auto t0 = clock::now();
-    for (int p = 0; p < kPasses; ++p)
+    for (int p = 0; p < t.passes; ++p)
       for (int i = 0; i < kArray; ++i) op(i);
     const double ns = std::chrono::duration<double, std::nano>(clock::now() - t0).count();
-    best = std::min(best, ns / (kArray * kPasses));
+    best = std::min(best, ns / (kArray * t.passes));
     ++batches;
   } while (clock::now() < stop || batches < 3);
   return best;
+}
+
+// The clock's step: the smallest non-zero difference between two readings. Linux's steady clock
+// steps by tens of nanoseconds; a browser's (performance.now()) by 0.1 ms or more.
+double clock_step_ns() {
+  using clock = std::chrono::steady_clock;
+  double step = 1e300;
+  for (int i = 0; i < 5; ++i) {
+    const auto t0 = clock::now();
+    auto t1 = clock::now();
+    while (t1 == t0) t1 = clock::now();
+    step = std::min(step, std::chrono::duration<double, std::nano>(t1 - t0).count());
+  }
+  return step;
+}
+
+// Passes per batch, doubled from kPasses until a batch of the fastest operation (the Hamilton
+// product) lasts 100 clock steps: the clock's step is then at most 1 % of a measured time. (Under a
+// browser's 0.1 ms step a 4096-operation batch, a few µs, read as 0 ns.)
+int calibrated_passes(const std::vector<Qd>& q1, const std::vector<Qd>& q2) {
+  const double enough_ns = 100 * clock_step_ns();
+  std::vector<Qd> composed(kArray);
+  const auto product = [&](int i) {
+    composed[i] = orient::compose(q2[i], q1[i]);
+    keep(composed[i]);
+  };
+  int passes = kPasses;
+  while (passes < (1 << 20) && best_ns_per_op(Timing{0, passes}, product) * kArray * passes < enough_ns) passes *= 2;
+  return passes;
 }
 
 struct Samples {
@@ -74,15 +109,15 @@ Samples make_samples() {
 }
 
 template <class R>
-void time_ops(double budget_s, const std::vector<R>& r1, const std::vector<R>& r2, const std::vector<Vd>& v,
+void time_ops(const Timing& timing, const std::vector<R>& r1, const std::vector<R>& r2, const std::vector<Vd>& v,
               RepresentationFigures& f) {
   std::vector<R> composed(kArray);
   std::vector<Vd> rotated(kArray);
-  f.compose.ns = best_ns_per_op(budget_s, [&](int i) {
+  f.compose.ns = best_ns_per_op(timing, [&](int i) {
     composed[i] = orient::compose(r2[i], r1[i]);
     keep(composed[i]);
   });
-  f.rotate.ns = best_ns_per_op(budget_s, [&](int i) {
+  f.rotate.ns = best_ns_per_op(timing, [&](int i) {
     rotated[i] = orient::rotate(r1[i], v[i]);
     keep(rotated[i]);
   });
@@ -164,7 +199,6 @@ Comparison measure_comparison(double time_budget_s) {
   c.setup.interpolate_from = {from.w, from.x, from.y, from.z};
   c.setup.interpolate_to = {to.w, to.x, to.y, to.z};
   c.setup.interpolate_angle = orient::angle_between(from, to);
-  c.setup.timing_batch = kArray * kPasses;
 
   c.reps.resize(4);
   RepresentationFigures &m = c.reps[0], &e = c.reps[1], &a = c.reps[2], &q = c.reps[3];
@@ -196,13 +230,15 @@ Comparison measure_comparison(double time_budget_s) {
   const Samples s = make_samples();
 
   const auto t0 = std::chrono::steady_clock::now();
-  const double budget = time_budget_s / 9;  // 4 representations × (compose, rotate) + the naive rotation
-  time_ops(budget, s.m1, s.m2, s.v, m);
-  time_ops(budget, s.e1, s.e2, s.v, e);
-  time_ops(budget, s.a1, s.a2, s.v, a);
-  time_ops(budget, s.q1, s.q2, s.v, q);
+  // 4 representations × (compose, rotate) + the naive rotation
+  const Timing timing{time_budget_s / 9, calibrated_passes(s.q1, s.q2)};
+  c.setup.timing_batch = kArray * timing.passes;
+  time_ops(timing, s.m1, s.m2, s.v, m);
+  time_ops(timing, s.e1, s.e2, s.v, e);
+  time_ops(timing, s.a1, s.a2, s.v, a);
+  time_ops(timing, s.q1, s.q2, s.v, q);
   std::vector<Vd> rotated(kArray);
-  naive.ns = best_ns_per_op(budget, [&](int i) {
+  naive.ns = best_ns_per_op(timing, [&](int i) {
     rotated[i] = orient::rotate_naive(s.q1[i], s.v[i]);
     keep(rotated[i]);
   });

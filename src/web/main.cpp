@@ -84,6 +84,9 @@ int main(int argc, char** argv) {
   web::Page& p = web::page();
   try {
     p.st.options = app::parse_options(argc, argv);
+    // fixed_dt is for tests, which compare the page's frames with the desktop's goldens: the
+    // comparison's measured times are left out there, as in the goldens.
+    if (p.st.options.fixed_dt) p.st.options.comparison_times = false;
   } catch (const app::OptionsError& e) {
     std::fprintf(stderr, "orientlab: %s\n", e.what());
     return web::kExitUsage;

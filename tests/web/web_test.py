@@ -295,7 +295,7 @@ def compare(orientlab, expected_png, scene_json, wd, name):
 # Slides whose first moment is still (no animation runs from the slide's start): the page's step and
 # the desktop golden of it are then the same picture. FIXED_DT: the page's clock nearly stands.
 # (Slide 10 plays its quarter turn from the start: its golden is a moment of that turn.)
-STILL_SLIDES = (1, 2, 3, 8, 16)
+STILL_SLIDES = (1, 2, 3, 8, 16, 24)
 FIXED_DT = "0.001"
 
 

@@ -96,7 +96,7 @@ void ComparisonView::enter(AppState& st) {
   // --fixed-dt too: a docs figure (scripts/lecture-screenshots.sh) shows this machine's real
   // times — only those digits vary run to run — and measures at once, blocking the step's first
   // frame for the timing budget, so the table is complete at the same frame count every run.
-  timed_ = !st.options.fixed_dt || st.window != nullptr;
+  timed_ = st.options.comparison_times && (!st.options.fixed_dt || st.window != nullptr);
   if (st.options.fixed_dt && !result_)
     result_ = std::make_shared<const measure::Comparison>(measure::measure_comparison(timed_ ? 0.2 : 0.0));
   if (!result_) measure();
