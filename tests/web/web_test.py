@@ -193,6 +193,18 @@ def test_loads(server, args, wd):
     bad = errors(p)
     p.close()
     check(not bad, f"no console errors ({bad})")
+    # The comparison step opened first: the page, on one thread, measures its times at once (nothing
+    # to wait for on another thread), and a browser's coarse clock still gives times above zero.
+    p = Page(server, "slide=24")
+    p.wait_frames(3)
+    vs = p.state()["view_state"]
+    bad = errors(p)
+    p.close()
+    check(vs.get("measured") and vs.get("times_shown"), f"slide 24 opened first is measured ({vs.get('measured')})")
+    slowest = max(r["compose_ns"] for r in vs["reps"].values())
+    fastest = min(r["compose_ns"] for r in vs["reps"].values())
+    check(fastest > 0 and slowest > fastest, f"its compose times are measured (fastest {fastest} ns, slowest {slowest} ns)")
+    check(not bad, f"no console errors on slide 24 ({bad})")
 
 
 def test_drag(server, args, wd):

@@ -74,8 +74,14 @@ const std::vector<Row>& rows() {
 }  // namespace
 
 void ComparisonView::measure() {
+#ifdef __EMSCRIPTEN__
+  // The browser page runs on one thread, which has no second thread to measure on: it measures at
+  // once, holding that frame for the timing budget.
+  result_ = std::make_shared<const measure::Comparison>(measure::measure_comparison(0.2));
+#else
   if (pending_.valid()) return;
   pending_ = std::async(std::launch::async, [] { return measure::measure_comparison(0.2); });
+#endif
 }
 
 void ComparisonView::wait() {
