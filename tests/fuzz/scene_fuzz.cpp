@@ -1,11 +1,14 @@
 // The scene parser on any bytes: a ParseError or a scene; a scene written out parses back to the
 // same scene (write_scene's promise, scene/json.hpp) and writes the same text again; and resolving
-// it never throws (the parser has already refused every invalid orientation, scene/resolve.hpp).
+// it throws nothing but resolve's one documented refusal, orient::InvalidRotation: a motion that has no
+// rotation to give (an Euler integration through gimbal lock, an nlerp through zero), which
+// `orientlab render` reports with exit 2 (scene/resolve.hpp). The parser has refused every invalid orientation.
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
 
 #include "fuzz_check.hpp"
+#include "orient/types.hpp"
 #include "scene/json.hpp"
 #include "scene/resolve.hpp"
 
@@ -26,6 +29,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   fuzz::check(again == s, "parse(write(s)) != s:\n" + written);
   fuzz::check(scene::write_scene(again) == written, "write(parse(write(s))) != write(s)");
-  (void)scene::resolve(s);  // an exception here escapes: libFuzzer reports it
+  try {
+    (void)scene::resolve(s);  // any other exception escapes: libFuzzer reports it
+  } catch (const orient::InvalidRotation&) {
+  }
   return 0;
 }
